@@ -1,0 +1,182 @@
+//! The `uavplan` command line: glue between the planning crates and the terminal. It parses
+//! arguments, loads scenarios, calls the libraries and formats their results; it holds no
+//! planning logic.
+//!
+//! The JSON documents it prints are built by [`output`], so tests can snapshot exactly what a
+//! user sees.
+
+#![allow(
+    clippy::print_stdout,
+    clippy::print_stderr,
+    reason = "a command line prints its results and its errors"
+)]
+
+pub mod output;
+
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand, ValueEnum};
+use uavplan_costmap::{CostMap, VisibilityGraph};
+use uavplan_mission::Scenario;
+
+/// Robust multi-UAV planning: scenarios, visibility graphs and cost maps.
+#[derive(Debug, Parser)]
+#[command(name = "uavplan", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Output format.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// For people.
+    #[default]
+    Text,
+    /// For machines.
+    Json,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Validate a scenario file: exit 0, or print every problem and exit 1.
+    Check {
+        /// The scenario (.ron or .json).
+        scenario: PathBuf,
+    },
+    /// Build the visibility graph of a scenario's initial state.
+    Visgraph {
+        /// The scenario (.ron or .json).
+        scenario: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// Compute the cost map among the vehicles and targets of a scenario's initial state.
+    Costmap {
+        /// The scenario (.ron or .json).
+        scenario: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// Apply the scenario's events to the cost map, incrementally and from scratch, and time
+    /// each; with --verify, exit 1 if they ever differ.
+    Replay {
+        /// The scenario (.ron or .json).
+        scenario: PathBuf,
+        /// Compare the incremental result with the rebuild after every step.
+        #[arg(long)]
+        verify: bool,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+}
+
+/// Runs the command line on `args` (the first is the program name); errors go to stderr.
+pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(error) => {
+            // Help and version are not failures; clap knows which is which.
+            let _ = error.print();
+            return if error.use_stderr() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
+    match run(&cli.command) {
+        Ok(code) => code,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn load(path: &Path) -> Result<Scenario> {
+    // The scenario error already names the file, line and column.
+    Ok(Scenario::load(path)?)
+}
+
+fn graph_of(scenario: &Scenario, path: &Path) -> Result<VisibilityGraph> {
+    let scene = scenario
+        .initial_scene()
+        .map_err(|(id, e)| anyhow::anyhow!("obstacle {id}: {e}"))
+        .with_context(|| path.display().to_string())?;
+    VisibilityGraph::build(&scene).with_context(|| path.display().to_string())
+}
+
+fn print_json(value: &impl serde::Serialize) -> Result<()> {
+    println!("{}", serde_json::to_string_pretty(value)?);
+    Ok(())
+}
+
+/// Runs one command.
+pub fn run(command: &Command) -> Result<ExitCode> {
+    match command {
+        Command::Check { scenario: path } => {
+            let scenario = load(path)?;
+            println!(
+                "{}: ok ({} vehicles, {} targets, {} obstacles, {} events)",
+                path.display(),
+                scenario.vehicles.len(),
+                scenario.targets.len(),
+                scenario.obstacles.len(),
+                scenario.events.len()
+            );
+        }
+        Command::Visgraph {
+            scenario: path,
+            format,
+        } => {
+            let scenario = load(path)?;
+            let graph = graph_of(&scenario, path)?;
+            match format {
+                Format::Json => print_json(&output::visgraph_document(&graph))?,
+                Format::Text => print!("{}", output::visgraph_text(&graph)),
+            }
+        }
+        Command::Costmap {
+            scenario: path,
+            format,
+        } => {
+            let scenario = load(path)?;
+            let graph = graph_of(&scenario, path)?;
+            let costs = CostMap::compute(&graph);
+            match format {
+                Format::Json => print_json(&output::costmap_document(&costs, &graph))?,
+                Format::Text => print!("{}", output::costmap_text(&costs, &graph)),
+            }
+        }
+        Command::Replay {
+            scenario: path,
+            verify,
+            format,
+        } => {
+            let scenario = load(path)?;
+            let report = uavplan_mission::replay(&scenario, *verify)
+                .with_context(|| path.display().to_string())?;
+            match format {
+                Format::Json => print_json(&report)?,
+                Format::Text => print!("{}", output::replay_text(&report)),
+            }
+            if !report.all_equal() {
+                eprintln!(
+                    "error: {}: the incremental cost map differs from the rebuild",
+                    path.display()
+                );
+                return Ok(ExitCode::FAILURE);
+            }
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

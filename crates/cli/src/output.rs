@@ -1,0 +1,210 @@
+//! The documents the command line prints: JSON for machines, text for people.
+
+use std::fmt::Write;
+
+use serde::Serialize;
+use uavplan_costmap::{CostMap, NodeKey, VisibilityGraph};
+use uavplan_mission::ReplayReport;
+
+/// A node as `visgraph` and `costmap` list it. For a corner, `id` is its obstacle's id and
+/// `vertex` its position in that obstacle's vertex list.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NodeDoc {
+    /// `"vehicle"`, `"target"` or `"corner"`.
+    pub kind: &'static str,
+    /// The entity's id (the obstacle's, for a corner).
+    pub id: u32,
+    /// For a corner: the vertex's index in its obstacle.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vertex: Option<u32>,
+    /// Position, x.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub x: Option<f64>,
+    /// Position, y.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub y: Option<f64>,
+}
+
+impl NodeDoc {
+    fn new(key: NodeKey) -> NodeDoc {
+        let (kind, id, vertex) = match key {
+            NodeKey::Vehicle(id) => ("vehicle", id, None),
+            NodeKey::Target(id) => ("target", id, None),
+            NodeKey::Corner { obstacle, vertex } => ("corner", obstacle, Some(vertex)),
+        };
+        NodeDoc {
+            kind,
+            id,
+            vertex,
+            x: None,
+            y: None,
+        }
+    }
+}
+
+/// `uavplan visgraph --format json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct VisgraphDoc {
+    /// Nodes in canonical order: vehicles, targets, corners, each by id.
+    pub nodes: Vec<NodeDoc>,
+    /// `[a, b, length]`, `a < b` indexes into `nodes`.
+    pub edges: Vec<(usize, usize, f64)>,
+}
+
+/// `uavplan costmap --format json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CostmapDoc {
+    /// Vehicles then targets, each by id.
+    pub nodes: Vec<NodeDoc>,
+    /// `cost[i][j]`: shortest length from `nodes[i]` to `nodes[j]`, `null` when unreachable.
+    pub cost: Vec<Vec<Option<f64>>>,
+    /// `paths[i][j]`: its waypoints `[x, y]` from start to end, `null` when unreachable.
+    pub paths: Vec<Vec<Option<Vec<[f64; 2]>>>>,
+}
+
+/// The visibility graph as a document.
+pub fn visgraph_document(graph: &VisibilityGraph) -> VisgraphDoc {
+    let nodes = graph.nodes();
+    let position: std::collections::HashMap<NodeKey, usize> =
+        nodes.iter().enumerate().map(|(i, n)| (n.0, i)).collect();
+    VisgraphDoc {
+        nodes: nodes
+            .iter()
+            .map(|&(key, _, p)| NodeDoc {
+                x: Some(p.x),
+                y: Some(p.y),
+                ..NodeDoc::new(key)
+            })
+            .collect(),
+        edges: graph
+            .edges()
+            .into_iter()
+            .map(|(a, b, length)| (position[&a], position[&b], length))
+            .collect(),
+    }
+}
+
+/// The cost map as a document.
+pub fn costmap_document(costs: &CostMap, graph: &VisibilityGraph) -> CostmapDoc {
+    let table = costs.table(graph);
+    CostmapDoc {
+        nodes: table.nodes.iter().map(|&k| NodeDoc::new(k)).collect(),
+        cost: table.cost,
+        paths: table
+            .paths
+            .into_iter()
+            .map(|row| {
+                row.into_iter()
+                    .map(|p| p.map(|pts| pts.iter().map(|q| [q.x, q.y]).collect()))
+                    .collect()
+            })
+            .collect(),
+    }
+}
+
+/// A short label: `V1`, `T14`, `O3.2` (corner 2 of obstacle 3).
+fn short(key: NodeKey) -> String {
+    match key {
+        NodeKey::Vehicle(id) => format!("V{id}"),
+        NodeKey::Target(id) => format!("T{id}"),
+        NodeKey::Corner { obstacle, vertex } => format!("O{obstacle}.{vertex}"),
+    }
+}
+
+/// The visibility graph for people: counts, then each node's neighbours.
+pub fn visgraph_text(graph: &VisibilityGraph) -> String {
+    let nodes = graph.nodes();
+    let count = |f: fn(&NodeKey) -> bool| nodes.iter().filter(|n| f(&n.0)).count();
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{} nodes ({} vehicles, {} targets, {} convex corners), {} edges",
+        nodes.len(),
+        count(|k| matches!(k, NodeKey::Vehicle(_))),
+        count(|k| matches!(k, NodeKey::Target(_))),
+        count(|k| matches!(k, NodeKey::Corner { .. })),
+        graph.edge_count()
+    );
+    for (key, slot, p) in &nodes {
+        let mut neighbours: Vec<NodeKey> = graph
+            .neighbours(*slot)
+            .iter()
+            .filter_map(|&(n, _)| graph.key(n))
+            .collect();
+        neighbours.sort_unstable();
+        let list: Vec<String> = neighbours.into_iter().map(short).collect();
+        let _ = writeln!(
+            out,
+            "{:>8} ({:>8.2}, {:>8.2})  sees {}",
+            short(*key),
+            p.x,
+            p.y,
+            list.join(" ")
+        );
+    }
+    out
+}
+
+/// The cost map for people: a matrix of lengths, `-` where unreachable.
+pub fn costmap_text(costs: &CostMap, graph: &VisibilityGraph) -> String {
+    let table = costs.table(graph);
+    let mut out = String::new();
+    let _ = write!(out, "{:>8}", "from\\to");
+    for key in &table.nodes {
+        let _ = write!(out, " {:>8}", short(*key));
+    }
+    out.push('\n');
+    for (i, key) in table.nodes.iter().enumerate() {
+        let _ = write!(out, "{:>8}", short(*key));
+        for cost in &table.cost[i] {
+            match cost {
+                Some(c) => {
+                    let _ = write!(out, " {c:>8.2}");
+                }
+                None => {
+                    let _ = write!(out, " {:>8}", "-");
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The replay for people: one line per replan.
+pub fn replay_text(report: &ReplayReport) -> String {
+    let ms = |s: f64| s * 1e3;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "initial plan: visibility {:.3} ms, dijkstra {:.3} ms",
+        ms(report.initial.visibility),
+        ms(report.initial.dijkstra)
+    );
+    let _ = writeln!(
+        out,
+        "{:>8}  {:>12} {:>12} {:>12} {:>12} {:>7}  {:<8} events",
+        "time", "incr vis ms", "incr dij ms", "scr vis ms", "scr dij ms", "speedup", "equal"
+    );
+    for step in &report.steps {
+        let speedup = step.scratch.total() / step.incremental.total().max(f64::MIN_POSITIVE);
+        let equal = match step.equal {
+            Some(true) => "yes",
+            Some(false) => "NO",
+            None => "-",
+        };
+        let _ = writeln!(
+            out,
+            "{:>8.1}  {:>12.3} {:>12.3} {:>12.3} {:>12.3} {:>6.1}x  {:<8} {}",
+            step.time,
+            ms(step.incremental.visibility),
+            ms(step.incremental.dijkstra),
+            ms(step.scratch.visibility),
+            ms(step.scratch.dijkstra),
+            speedup,
+            equal,
+            step.events.join(", ")
+        );
+    }
+    out
+}

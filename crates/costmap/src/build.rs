@@ -1,0 +1,105 @@
+//! Building the visibility graph from scratch: the fast builder and the plain oracle.
+
+use std::collections::BTreeMap;
+
+use rayon::prelude::*;
+use uavplan_geom::segment_enters_interior;
+
+use crate::graph::{Node, corner_nodes, tangent};
+use crate::{CostmapError, NodeIndex, NodeKey, Scene, VisibilityGraph};
+
+impl VisibilityGraph {
+    /// Builds the graph of `scene` from scratch.
+    ///
+    /// Every pair of nodes is considered, in parallel (rayon); the tangency test discards most
+    /// pairs at the cost of two orientation tests, and the visibility test of the rest visits
+    /// only the obstacles whose boxes the segment crosses, nearest first (a bounding-volume
+    /// hierarchy), stopping at the first that blocks.
+    pub fn build(scene: &Scene) -> Result<VisibilityGraph, CostmapError> {
+        let mut graph = VisibilityGraph::with_nodes(scene)?;
+        let slots: Vec<NodeIndex> = (0..graph.slots.len() as NodeIndex).collect();
+        let edges: Vec<Vec<NodeIndex>> = slots
+            .par_iter()
+            .map(|&a| {
+                ((a + 1)..graph.slots.len() as NodeIndex)
+                    .filter(|&b| graph.edge_allowed(a, b))
+                    .collect()
+            })
+            .collect();
+        for (a, list) in edges.into_iter().enumerate() {
+            for b in list {
+                graph.add_edge(a as NodeIndex, b);
+            }
+        }
+        Ok(graph)
+    }
+
+    /// The test oracle: the same graph by the plainest method, O(N^2 V) for N nodes and V
+    /// obstacle vertices, every pair against every obstacle, no spatial index, one thread.
+    pub fn build_naive(scene: &Scene) -> Result<VisibilityGraph, CostmapError> {
+        let mut graph = VisibilityGraph::with_nodes(scene)?;
+        let n = graph.slots.len() as NodeIndex;
+        for a in 0..n {
+            for b in (a + 1)..n {
+                let (na, nb) = (graph.node(a), graph.node(b));
+                let visible = graph
+                    .polygons
+                    .values()
+                    .all(|polygon| !segment_enters_interior(na.position, nb.position, polygon));
+                if visible && tangent(na, nb.position) && tangent(nb, na.position) {
+                    graph.add_edge(a, b);
+                }
+            }
+        }
+        Ok(graph)
+    }
+
+    /// A graph holding the scene's obstacles and nodes, without edges; validates the scene.
+    fn with_nodes(scene: &Scene) -> Result<VisibilityGraph, CostmapError> {
+        let mut graph = VisibilityGraph::default();
+        let mut polygons = BTreeMap::new();
+        for (id, polygon) in &scene.obstacles {
+            if polygons.insert(*id, polygon.clone()).is_some() {
+                return Err(CostmapError::DuplicateObstacle(*id));
+            }
+        }
+        graph.polygons = polygons;
+        graph.reindex_obstacles();
+        let mut terminals: Vec<(NodeKey, uavplan_geom::Point)> = scene
+            .vehicles
+            .iter()
+            .map(|&(id, p)| (NodeKey::Vehicle(id), p))
+            .chain(
+                scene
+                    .targets
+                    .iter()
+                    .map(|&(id, p)| (NodeKey::Target(id), p)),
+            )
+            .collect();
+        terminals.sort_by_key(|t| t.0);
+        for pair in terminals.windows(2) {
+            if pair[0].0 == pair[1].0 {
+                return Err(CostmapError::DuplicateNode(pair[0].0));
+            }
+        }
+        for &(key, position) in &terminals {
+            graph.check_free(key, position)?;
+        }
+        for (key, position) in terminals {
+            graph.insert_node(Node {
+                key,
+                position,
+                beside: None,
+            });
+        }
+        let corners: Vec<Node> = graph
+            .polygons
+            .iter()
+            .flat_map(|(&id, polygon)| corner_nodes(id, polygon))
+            .collect();
+        for corner in corners {
+            graph.insert_node(corner);
+        }
+        Ok(graph)
+    }
+}

@@ -1,0 +1,300 @@
+//! The visibility graph: its nodes, edges and the edge rule shared by every builder.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+
+use uavplan_geom::{Obstacles, Orientation, Point, Polygon, orientation};
+
+use crate::{CostmapError, NodeIndex, NodeKey, Scene};
+
+/// A node: what it is, where it is, and for a corner the two vertices beside it.
+#[derive(Clone, Debug)]
+pub(crate) struct Node {
+    pub(crate) key: NodeKey,
+    pub(crate) position: Point,
+    /// For a corner: the previous and next vertex of its polygon (counter-clockwise).
+    pub(crate) beside: Option<(Point, Point)>,
+}
+
+/// The visibility graph over vehicles, targets and convex obstacle corners.
+///
+/// An edge joins two nodes that see each other (the segment between them crosses no
+/// obstacle's interior) and that is tangent at each corner end (see the crate docs). Its
+/// weight is the Euclidean length.
+#[derive(Clone, Debug, Default)]
+pub struct VisibilityGraph {
+    pub(crate) slots: Vec<Option<Node>>,
+    pub(crate) free_slots: Vec<NodeIndex>,
+    pub(crate) adjacency: Vec<Vec<(NodeIndex, f64)>>,
+    pub(crate) index_of: HashMap<NodeKey, NodeIndex>,
+    /// Obstacles by id (the source of truth), and the spatial index over them.
+    pub(crate) polygons: BTreeMap<u32, Polygon>,
+    pub(crate) obstacles: Obstacles,
+}
+
+/// What one update changed, in the slots of the graph after the update.
+///
+/// Edges incident to removed nodes are listed in `removed_edges`; edges of added nodes in
+/// `added_edges`. A moved vehicle keeps its slot: its old edges are removed, its new ones
+/// added, and it is listed in `moved_nodes`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct GraphDelta {
+    /// Nodes added, with their slots.
+    pub added_nodes: Vec<(NodeIndex, NodeKey)>,
+    /// Nodes removed, with the slots they had.
+    pub removed_nodes: Vec<(NodeIndex, NodeKey)>,
+    /// Nodes that kept their slot but changed position.
+    pub moved_nodes: Vec<(NodeIndex, NodeKey)>,
+    /// Edges added, as slot pairs.
+    pub added_edges: Vec<(NodeIndex, NodeIndex)>,
+    /// Edges removed, as slot pairs (slots as they were before the update).
+    pub removed_edges: Vec<(NodeIndex, NodeIndex)>,
+}
+
+impl GraphDelta {
+    /// Whether nothing changed.
+    pub fn is_empty(&self) -> bool {
+        self.added_nodes.is_empty()
+            && self.removed_nodes.is_empty()
+            && self.moved_nodes.is_empty()
+            && self.added_edges.is_empty()
+            && self.removed_edges.is_empty()
+    }
+}
+
+impl VisibilityGraph {
+    /// The scene the graph currently describes, in canonical order (each list by id).
+    pub fn scene(&self) -> Scene {
+        let mut vehicles = Vec::new();
+        let mut targets = Vec::new();
+        for node in self.slots.iter().flatten() {
+            match node.key {
+                NodeKey::Vehicle(id) => vehicles.push((id, node.position)),
+                NodeKey::Target(id) => targets.push((id, node.position)),
+                NodeKey::Corner { .. } => {}
+            }
+        }
+        vehicles.sort_by_key(|v| v.0);
+        targets.sort_by_key(|t| t.0);
+        Scene {
+            vehicles,
+            targets,
+            obstacles: self
+                .polygons
+                .iter()
+                .map(|(&id, p)| (id, p.clone()))
+                .collect(),
+        }
+    }
+
+    /// Number of live nodes.
+    pub fn node_count(&self) -> usize {
+        self.index_of.len()
+    }
+
+    /// Number of edges.
+    pub fn edge_count(&self) -> usize {
+        self.adjacency.iter().map(Vec::len).sum::<usize>() / 2
+    }
+
+    /// One past the largest slot in use: the length of per-slot arrays.
+    pub fn slot_capacity(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// The slot of a node, if it is in the graph.
+    pub fn index(&self, key: NodeKey) -> Option<NodeIndex> {
+        self.index_of.get(&key).copied()
+    }
+
+    /// What the node in `slot` is, if the slot is live.
+    pub fn key(&self, slot: NodeIndex) -> Option<NodeKey> {
+        self.slot(slot).map(|n| n.key)
+    }
+
+    /// Where the node in `slot` is, if the slot is live.
+    pub fn position(&self, slot: NodeIndex) -> Option<Point> {
+        self.slot(slot).map(|n| n.position)
+    }
+
+    /// The neighbours of `slot` and the edge lengths (empty for a dead slot).
+    pub fn neighbours(&self, slot: NodeIndex) -> &[(NodeIndex, f64)] {
+        self.adjacency
+            .get(slot as usize)
+            .map_or(&[][..], Vec::as_slice)
+    }
+
+    /// Live nodes in canonical order (see [`NodeKey`]), with their slots and positions.
+    pub fn nodes(&self) -> Vec<(NodeKey, NodeIndex, Point)> {
+        let mut nodes: Vec<_> = self
+            .slots
+            .iter()
+            .enumerate()
+            .filter_map(|(i, n)| n.as_ref().map(|n| (n.key, i as NodeIndex, n.position)))
+            .collect();
+        nodes.sort_by_key(|n| n.0);
+        nodes
+    }
+
+    /// Every edge once, as `(a, b, length)` with `a < b` in canonical order, sorted.
+    pub fn edges(&self) -> Vec<(NodeKey, NodeKey, f64)> {
+        let mut edges = Vec::with_capacity(self.edge_count());
+        for (i, list) in self.adjacency.iter().enumerate() {
+            let Some(a) = self.key(i as NodeIndex) else {
+                continue;
+            };
+            for &(j, length) in list {
+                if let Some(b) = self.key(j)
+                    && a < b
+                {
+                    edges.push((a, b, length));
+                }
+            }
+        }
+        edges.sort_by(|x, y| (x.0, x.1).cmp(&(y.0, y.1)));
+        edges
+    }
+
+    /// The edges as a set of key pairs, for comparisons.
+    pub fn edge_set(&self) -> BTreeSet<(NodeKey, NodeKey)> {
+        self.edges().into_iter().map(|(a, b, _)| (a, b)).collect()
+    }
+
+    /// Whether two graphs have the same nodes at the same positions and the same edges with
+    /// the same lengths, whatever their slots.
+    pub fn same_as(&self, other: &VisibilityGraph) -> bool {
+        let positions =
+            |g: &VisibilityGraph| -> Vec<_> { g.nodes().into_iter().map(|n| (n.0, n.2)).collect() };
+        positions(self) == positions(other) && self.edges() == other.edges()
+    }
+
+    /// The obstacles by id.
+    pub fn polygons(&self) -> &BTreeMap<u32, Polygon> {
+        &self.polygons
+    }
+
+    pub(crate) fn slot(&self, slot: NodeIndex) -> Option<&Node> {
+        self.slots.get(slot as usize).and_then(Option::as_ref)
+    }
+
+    pub(crate) fn node(&self, slot: NodeIndex) -> &Node {
+        self.slots[slot as usize]
+            .as_ref()
+            .expect("slot refers to a live node")
+    }
+
+    /// Places a node in a free slot (or a new one) without edges.
+    pub(crate) fn insert_node(&mut self, node: Node) -> NodeIndex {
+        let key = node.key;
+        let slot = match self.free_slots.pop() {
+            Some(slot) => {
+                self.slots[slot as usize] = Some(node);
+                slot
+            }
+            None => {
+                self.slots.push(Some(node));
+                self.adjacency.push(Vec::new());
+                (self.slots.len() - 1) as NodeIndex
+            }
+        };
+        self.index_of.insert(key, slot);
+        slot
+    }
+
+    /// Removes a node and its edges, recording them.
+    pub(crate) fn remove_node(&mut self, slot: NodeIndex, delta: &mut GraphDelta) {
+        self.remove_edges_of(slot, delta);
+        let node = self.slots[slot as usize].take().expect("live slot");
+        self.index_of.remove(&node.key);
+        self.free_slots.push(slot);
+        delta.removed_nodes.push((slot, node.key));
+    }
+
+    /// Removes every edge at `slot`, recording them.
+    pub(crate) fn remove_edges_of(&mut self, slot: NodeIndex, delta: &mut GraphDelta) {
+        let list = std::mem::take(&mut self.adjacency[slot as usize]);
+        for (other, _) in list {
+            self.adjacency[other as usize].retain(|&(n, _)| n != slot);
+            delta.removed_edges.push((slot, other));
+        }
+    }
+
+    /// Adds an undirected edge (the caller knows it is absent).
+    pub(crate) fn add_edge(&mut self, a: NodeIndex, b: NodeIndex) {
+        let length = (self.node(a).position - self.node(b).position).norm();
+        self.adjacency[a as usize].push((b, length));
+        self.adjacency[b as usize].push((a, length));
+    }
+
+    /// Rebuilds the spatial index after the obstacle set changed.
+    pub(crate) fn reindex_obstacles(&mut self) {
+        self.obstacles = Obstacles::new(self.polygons.values().cloned().collect());
+    }
+
+    /// The id of obstacle number `index` of the spatial index.
+    pub(crate) fn obstacle_id(&self, index: usize) -> u32 {
+        *self
+            .polygons
+            .keys()
+            .nth(index)
+            .expect("spatial index and obstacle map agree")
+    }
+
+    /// Fails when `position` lies strictly inside an obstacle.
+    pub(crate) fn check_free(&self, node: NodeKey, position: Point) -> Result<(), CostmapError> {
+        if !position.x.is_finite() || !position.y.is_finite() {
+            return Err(CostmapError::NonFinite {
+                node,
+                x: position.x,
+                y: position.y,
+            });
+        }
+        if let Some(&index) = self.obstacles.containing(position).first() {
+            return Err(CostmapError::InsideObstacle {
+                node,
+                x: position.x,
+                y: position.y,
+                obstacle: self.obstacle_id(index),
+            });
+        }
+        Ok(())
+    }
+
+    /// The edge rule: tangent at both ends and visible. Used by every builder, so the
+    /// incremental and scratch graphs agree by construction of the rule.
+    pub(crate) fn edge_allowed(&self, a: NodeIndex, b: NodeIndex) -> bool {
+        let (na, nb) = (self.node(a), self.node(b));
+        tangent(na, nb.position)
+            && tangent(nb, na.position)
+            && self.obstacles.is_visible(na.position, nb.position)
+    }
+}
+
+/// Whether an edge from `node` to `other` is tangent at `node`: always for a vehicle or
+/// target; for a corner, when its two neighbouring vertices are not strictly on opposite
+/// sides of the line through the edge.
+pub(crate) fn tangent(node: &Node, other: Point) -> bool {
+    match node.beside {
+        None => true,
+        Some((prev, next)) => {
+            let a = orientation(other, node.position, prev);
+            let b = orientation(other, node.position, next);
+            !matches!(
+                (a, b),
+                (Orientation::CounterClockwise, Orientation::Clockwise)
+                    | (Orientation::Clockwise, Orientation::CounterClockwise)
+            )
+        }
+    }
+}
+
+/// The corner nodes of obstacle `id`.
+pub(crate) fn corner_nodes(id: u32, polygon: &Polygon) -> impl Iterator<Item = Node> + '_ {
+    polygon.convex_corners().map(move |i| Node {
+        key: NodeKey::Corner {
+            obstacle: id,
+            vertex: polygon.input_index(i) as u32,
+        },
+        position: polygon.vertex(i),
+        beside: Some(polygon.neighbours(i)),
+    })
+}

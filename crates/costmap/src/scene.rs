@@ -1,0 +1,49 @@
+//! The input of the cost map: a scene of vehicles, targets and obstacles, and its changes.
+
+use uavplan_geom::{Point, Polygon};
+
+/// Vehicles, targets and obstacles at one moment, each with its id.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    /// Vehicle ids and positions.
+    pub vehicles: Vec<(u32, Point)>,
+    /// Target ids and positions.
+    pub targets: Vec<(u32, Point)>,
+    /// Obstacle ids and polygons. Obstacles may touch or overlap.
+    pub obstacles: Vec<(u32, Polygon)>,
+}
+
+/// One change of the world, as listed in thesis sec. 2.1.
+///
+/// A target whose position is updated (thesis sec. 2.3, item 2) is a [`WorldChange::RemoveTarget`]
+/// followed by a [`WorldChange::PopUpTarget`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum WorldChange {
+    /// A new obstacle is found.
+    PopUpObstacle {
+        /// Its id, not in use.
+        id: u32,
+        /// Its shape.
+        polygon: Polygon,
+    },
+    /// An obstacle is not there after all (or a SAM site was cleared).
+    RemoveObstacle(u32),
+    /// A new target is found.
+    PopUpTarget {
+        /// Its id, not in use.
+        id: u32,
+        /// Where it is.
+        position: Point,
+    },
+    /// A target was visited or is not there.
+    RemoveTarget(u32),
+    /// A vehicle is destroyed or out of contact.
+    VehicleLost(u32),
+    /// A vehicle has moved.
+    VehicleMoved {
+        /// The vehicle's id.
+        id: u32,
+        /// Where it is now.
+        position: Point,
+    },
+}

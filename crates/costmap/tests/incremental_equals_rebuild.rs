@@ -1,0 +1,152 @@
+//! Property tests: after any sequence of changes, the incremental graph equals a rebuild
+//! from scratch edge for edge, the fast builder equals the plain oracle, and the refreshed
+//! cost map equals a full recomputation.
+
+use proptest::prelude::*;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use uavplan_costmap::random_scene::{RandomSceneParams, random_change, random_scene};
+use uavplan_costmap::{CostMap, Scene, VisibilityGraph, WorldChange};
+use uavplan_geom::{Point, Polygon};
+
+/// Applies `changes` one by one and checks every invariant after each.
+fn check_sequence(scene: &Scene, changes: impl Fn(&VisibilityGraph, usize) -> Option<WorldChange>) {
+    let mut graph = VisibilityGraph::build(scene).expect("valid scene");
+    let oracle = VisibilityGraph::build_naive(scene).expect("valid scene");
+    assert!(
+        graph.same_as(&oracle),
+        "fast builder differs from the oracle"
+    );
+    let mut costs = CostMap::compute(&graph);
+    let mut step = 0;
+    while let Some(change) = changes(&graph, step) {
+        step += 1;
+        let delta = match graph.apply(&change) {
+            Ok(delta) => delta,
+            // A change the scene refuses must leave the graph as it was.
+            Err(_) => {
+                let rebuilt = VisibilityGraph::build(&graph.scene()).expect("scene stays valid");
+                assert!(graph.same_as(&rebuilt), "refused change altered the graph");
+                continue;
+            }
+        };
+        costs.refresh(&graph, &delta);
+        let current = graph.scene();
+        let rebuilt = VisibilityGraph::build(&current).expect("scene stays valid");
+        assert!(
+            graph.same_as(&rebuilt),
+            "after {change:?}: incremental graph differs from a rebuild\nonly incremental: {:?}\nonly rebuild: {:?}",
+            graph
+                .edge_set()
+                .difference(&rebuilt.edge_set())
+                .collect::<Vec<_>>(),
+            rebuilt
+                .edge_set()
+                .difference(&graph.edge_set())
+                .collect::<Vec<_>>(),
+        );
+        let full = CostMap::compute(&graph);
+        assert!(
+            costs.agrees_with(&full),
+            "after {change:?}: refreshed cost map differs"
+        );
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Random scenes and random event sequences (all six kinds).
+    #[test]
+    fn random_event_sequences(seed in any::<u64>(), obstacles in 0usize..14, steps in 1usize..10) {
+        let params = RandomSceneParams { obstacles, vehicles: 3, targets: 5, seed };
+        let scene = random_scene(&params);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed);
+        let mut next_id = 10_000;
+        let rng = std::cell::RefCell::new(&mut rng);
+        let next_id = std::cell::RefCell::new(&mut next_id);
+        check_sequence(&scene, |graph, step| {
+            (step < steps).then(|| random_change(graph, *rng.borrow_mut(), *next_id.borrow_mut()))
+        });
+    }
+}
+
+/// A rectangle with integer corners.
+fn rect(x: i32, y: i32, w: i32, h: i32) -> Polygon {
+    let (x0, y0, x1, y1) = (
+        f64::from(x),
+        f64::from(y),
+        f64::from(x + w),
+        f64::from(y + h),
+    );
+    Polygon::new(vec![
+        Point::new(x0, y0),
+        Point::new(x1, y0),
+        Point::new(x1, y1),
+        Point::new(x0, y1),
+    ])
+    .expect("a rectangle is valid")
+}
+
+/// Degenerate scenes: rectangles on a small integer grid that touch, share corners and
+/// overlap; vehicles and targets on grid points, so on edges and corners too.
+fn grid_scene() -> impl Strategy<Value = (Scene, Vec<(u8, i32, i32, i32, i32)>)> {
+    let rects = prop::collection::vec((0i32..8, 0i32..8, 1i32..4, 1i32..4), 0..6);
+    let points = prop::collection::vec((0i32..11, 0i32..11), 2..8);
+    let events = prop::collection::vec((0u8..6, 0i32..8, 0i32..8, 1i32..4, 1i32..4), 1..8);
+    (rects, points, events).prop_map(|(rects, points, events)| {
+        let obstacles: Vec<(u32, Polygon)> = rects
+            .iter()
+            .enumerate()
+            .map(|(i, &(x, y, w, h))| (i as u32 + 1, rect(x, y, w, h)))
+            .collect();
+        let free = |p: Point| obstacles.iter().all(|(_, poly)| !poly.contains_strictly(p));
+        let mut vehicles = Vec::new();
+        let mut targets = Vec::new();
+        for (i, &(x, y)) in points.iter().enumerate() {
+            let p = Point::new(f64::from(x), f64::from(y));
+            if !free(p) {
+                continue;
+            }
+            if i % 2 == 0 {
+                vehicles.push((i as u32 + 1, p));
+            } else {
+                targets.push((i as u32 + 1, p));
+            }
+        }
+        (
+            Scene {
+                vehicles,
+                targets,
+                obstacles,
+            },
+            events,
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Touching, overlapping, collinear: every degeneracy the grid can make.
+    #[test]
+    fn degenerate_grid_sequences((scene, events) in grid_scene()) {
+        check_sequence(&scene, |graph, step| {
+            let &(kind, x, y, w, h) = events.get(step)?;
+            let current = graph.scene();
+            let point = Point::new(f64::from(x), f64::from(y));
+            let pick = |ids: Vec<u32>| ids.get((x + y) as usize % ids.len().max(1)).copied();
+            Some(match kind {
+                0 => WorldChange::PopUpObstacle { id: 100 + step as u32, polygon: rect(x, y, w, h) },
+                1 => WorldChange::RemoveObstacle(pick(current.obstacles.iter().map(|o| o.0).collect()).unwrap_or(999)),
+                2 => WorldChange::PopUpTarget { id: 100 + step as u32, position: point },
+                3 => WorldChange::RemoveTarget(pick(current.targets.iter().map(|t| t.0).collect()).unwrap_or(999)),
+                4 => WorldChange::VehicleLost(pick(current.vehicles.iter().map(|v| v.0).collect()).unwrap_or(999)),
+                _ => WorldChange::VehicleMoved {
+                    id: pick(current.vehicles.iter().map(|v| v.0).collect()).unwrap_or(999),
+                    position: point,
+                },
+            })
+        });
+    }
+}

@@ -1,0 +1,115 @@
+//! A set of obstacle polygons with a bounding-volume hierarchy for visibility queries.
+
+use crate::{Bvh, Point, Polygon, segment_enters_interior};
+
+/// Obstacles indexed for fast visibility and containment queries.
+///
+/// Obstacles may touch or overlap each other. Indices are positions in the vector given to
+/// [`Obstacles::new`].
+#[derive(Clone, Debug, Default)]
+pub struct Obstacles {
+    polygons: Vec<Polygon>,
+    bvh: Bvh,
+}
+
+impl Obstacles {
+    /// Indexes `polygons`.
+    pub fn new(polygons: Vec<Polygon>) -> Obstacles {
+        let boxes: Vec<_> = polygons.iter().map(Polygon::aabb).collect();
+        let bvh = Bvh::new(&boxes);
+        Obstacles { polygons, bvh }
+    }
+
+    /// The polygons, in index order.
+    pub fn polygons(&self) -> &[Polygon] {
+        &self.polygons
+    }
+
+    /// Number of obstacles.
+    pub fn len(&self) -> usize {
+        self.polygons.len()
+    }
+
+    /// Whether there is no obstacle.
+    pub fn is_empty(&self) -> bool {
+        self.polygons.is_empty()
+    }
+
+    /// Whether `p` and `q` see each other: the segment between them passes through the
+    /// interior of no obstacle.
+    pub fn is_visible(&self, p: Point, q: Point) -> bool {
+        self.first_blocker(p, q).is_none()
+    }
+
+    /// An obstacle whose interior the segment `p-q` passes through, nearer ones tried first.
+    pub fn first_blocker(&self, p: Point, q: Point) -> Option<usize> {
+        let mut blocker = None;
+        self.bvh.any_along_segment(p, q, |i| {
+            if segment_enters_interior(p, q, &self.polygons[i]) {
+                blocker = Some(i);
+                true
+            } else {
+                false
+            }
+        });
+        blocker
+    }
+
+    /// The obstacles whose open interior contains `p`.
+    pub fn containing(&self, p: Point) -> Vec<usize> {
+        let mut inside = Vec::new();
+        self.bvh.for_each_containing(p, |i| {
+            if self.polygons[i].contains_strictly(p) {
+                inside.push(i);
+            }
+        });
+        inside.sort_unstable();
+        inside
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x: f64, y: f64, side: f64) -> Polygon {
+        Polygon::new(vec![
+            Point::new(x, y),
+            Point::new(x + side, y),
+            Point::new(x + side, y + side),
+            Point::new(x, y + side),
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn visibility_agrees_with_testing_every_polygon() {
+        let polygons: Vec<Polygon> = (0..25)
+            .map(|i| square((i % 5) as f64 * 3.0, (i / 5) as f64 * 3.0, 1.5))
+            .collect();
+        let obstacles = Obstacles::new(polygons.clone());
+        let probes: Vec<Point> = (0..30)
+            .map(|i| Point::new((i * 7 % 16) as f64, (i * 11 % 16) as f64 - 0.25))
+            .collect();
+        for &a in &probes {
+            for &b in &probes {
+                let brute = polygons
+                    .iter()
+                    .all(|poly| !segment_enters_interior(a, b, poly));
+                assert_eq!(obstacles.is_visible(a, b), brute, "{a:?} {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn overlapping_obstacles_and_containment() {
+        let obstacles = Obstacles::new(vec![square(0., 0., 2.), square(1., 1., 2.)]);
+        assert_eq!(obstacles.containing(Point::new(1.5, 1.5)), vec![0, 1]);
+        assert_eq!(obstacles.containing(Point::new(0.5, 0.5)), vec![0]);
+        assert!(obstacles.containing(Point::new(2.0, 2.0)).len() == 1);
+        // The corner (2, 2) of the first square lies inside the second: it sees nothing
+        // through the second square's interior.
+        assert!(!obstacles.is_visible(Point::new(2., 2.), Point::new(5., 5.)));
+        assert!(Obstacles::default().is_visible(Point::new(0., 0.), Point::new(1., 1.)));
+    }
+}

@@ -1,0 +1,126 @@
+//! The visibility predicate: does a segment pass through the interior of a polygon?
+//!
+//! SPEC "Chapter 2": two points see each other when the segment between them does not pass
+//! through the interior of any obstacle; touching a corner or running along an edge is
+//! allowed. The test below is exact (it only uses exact orientations and coordinate
+//! comparisons).
+//!
+//! Why it is complete: if the open segment `p-q` meets the interior at some point `x`, walk
+//! from `x` towards `p` until the boundary is first met, at `y`. Either `y` is `p` itself
+//! (then `p` is on the boundary and the segment leaves it inwards, or `p` is inside), or `y`
+//! is in the open segment: on an edge's relative interior, where the segment crosses the edge
+//! properly, or at a vertex, where the segment leaves the vertex into the interior wedge.
+//! Each of these four cases is tested.
+
+use crate::polygon::PointLocation;
+use crate::predicates::{Orientation, orientation, strictly_between_collinear};
+use crate::{Point, Polygon};
+
+/// Whether the segment `p-q` passes through the open interior of `polygon`.
+///
+/// A segment that only touches the boundary (a vertex, or along an edge) does not.
+/// A degenerate segment (`p == q`) enters the interior when the point is inside.
+pub fn segment_enters_interior(p: Point, q: Point, polygon: &Polygon) -> bool {
+    if p == q {
+        return polygon.contains_strictly(p);
+    }
+    let vertices = polygon.vertices();
+    let n = vertices.len();
+    for i in 0..n {
+        let a = vertices[i];
+        let b = vertices[(i + 1) % n];
+        let side_a = orientation(p, q, a);
+        let side_b = orientation(p, q, b);
+        if side_a.sign() * side_b.sign() < 0 {
+            let side_p = orientation(a, b, p);
+            let side_q = orientation(a, b, q);
+            if side_p.sign() * side_q.sign() < 0 {
+                // A proper crossing of an edge always enters the interior.
+                return true;
+            }
+        }
+        if side_a == Orientation::Collinear
+            && strictly_between_collinear(p, q, a)
+            && (polygon.points_inward_at_vertex(i, q) || polygon.points_inward_at_vertex(i, p))
+        {
+            return true;
+        }
+    }
+    endpoint_enters(p, q, polygon) || endpoint_enters(q, p, polygon)
+}
+
+/// Whether the segment, leaving `from` towards `towards`, starts inside the polygon.
+fn endpoint_enters(from: Point, towards: Point, polygon: &Polygon) -> bool {
+    match polygon.locate(from) {
+        PointLocation::Inside => true,
+        PointLocation::AtVertex(i) => polygon.points_inward_at_vertex(i, towards),
+        PointLocation::OnEdge(i) => polygon.points_inward_at_edge(i, towards),
+        PointLocation::Outside => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    fn poly(points: &[(f64, f64)]) -> Polygon {
+        Polygon::new(points.iter().map(|&(x, y)| p(x, y)).collect()).unwrap()
+    }
+
+    /// One case: segment, polygon, expected "enters the interior".
+    fn check(polygon: &Polygon, a: (f64, f64), b: (f64, f64), enters: bool) {
+        let (a, b) = (p(a.0, a.1), p(b.0, b.1));
+        assert_eq!(
+            segment_enters_interior(a, b, polygon),
+            enters,
+            "{a:?} -> {b:?}"
+        );
+        assert_eq!(
+            segment_enters_interior(b, a, polygon),
+            enters,
+            "{b:?} -> {a:?}"
+        );
+    }
+
+    #[test]
+    fn square_cases() {
+        let sq = poly(&[(0., 0.), (2., 0.), (2., 2.), (0., 2.)]);
+        check(&sq, (-1., 1.), (3., 1.), true); // straight through
+        check(&sq, (0., 0.), (2., 2.), true); // diagonal, corner to corner
+        check(&sq, (0., 0.), (2., 0.), false); // along an edge
+        check(&sq, (-1., 0.), (3., 0.), false); // along an edge, beyond both corners
+        check(&sq, (-1., -1.), (3., 3.), true); // through two corners and the interior
+        check(&sq, (-1., 1.), (1., 3.), false); // touches the corner (0, 2) only
+        check(&sq, (1., 0.), (1., -3.), false); // from an edge outwards
+        check(&sq, (1., 0.), (1., 3.), true); // from an edge inwards
+        check(&sq, (0.5, 0.5), (1.5, 1.5), true); // wholly inside
+        check(&sq, (3., 3.), (4., 5.), false); // far away
+        check(&sq, (1., 1.), (1., 1.), true); // a point inside
+        check(&sq, (5., 1.), (5., 1.), false); // a point outside
+    }
+
+    #[test]
+    fn reflex_vertex_cases() {
+        // A U shape opening upwards; (1, 1) and (2, 1) are reflex.
+        let u = poly(&[
+            (0., 0.),
+            (3., 0.),
+            (3., 2.),
+            (2., 2.),
+            (2., 1.),
+            (1., 1.),
+            (1., 2.),
+            (0., 2.),
+        ]);
+        check(&u, (1., 2.), (2., 2.), false); // across the open mouth
+        check(&u, (1., 1.), (2., 1.), false); // along the floor of the notch
+        check(&u, (0., 1.), (3., 1.), true); // through both arms
+        check(&u, (1., 1.), (0., 0.), true); // from a reflex corner into the body
+        check(&u, (1., 1.), (1.5, 3.), false); // from a reflex corner out of the notch
+        check(&u, (0., 2.), (3., 2.), false); // along both arms' tops and across the mouth
+    }
+}

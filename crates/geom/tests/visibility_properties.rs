@@ -1,0 +1,180 @@
+//! Property tests of the visibility predicate: symmetry, edges, diagonals, and invariance
+//! under translation and scaling by powers of two.
+
+use proptest::prelude::*;
+use uavplan_geom::{Obstacles, Point, Polygon, segment_enters_interior};
+
+/// Convex hull (Andrew's monotone chain) of integer points, counter-clockwise, no collinear
+/// points kept.
+fn convex_hull(mut points: Vec<(i32, i32)>) -> Vec<(i32, i32)> {
+    points.sort_unstable();
+    points.dedup();
+    if points.len() < 3 {
+        return points;
+    }
+    let cross = |o: (i32, i32), a: (i32, i32), b: (i32, i32)| {
+        i64::from(a.0 - o.0) * i64::from(b.1 - o.1) - i64::from(a.1 - o.1) * i64::from(b.0 - o.0)
+    };
+    let mut hull: Vec<(i32, i32)> = Vec::new();
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &(i32, i32)>> = if pass == 0 {
+            Box::new(points.iter())
+        } else {
+            Box::new(points.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+fn to_polygon(points: &[(i32, i32)]) -> Option<Polygon> {
+    Polygon::new(
+        points
+            .iter()
+            .map(|&(x, y)| Point::new(f64::from(x), f64::from(y)))
+            .collect(),
+    )
+    .ok()
+}
+
+/// A convex polygon with integer corners inside a 40 x 40 box.
+fn convex_polygon() -> impl Strategy<Value = Polygon> {
+    prop::collection::vec((0i32..40, 0i32..40), 3..12).prop_filter_map("degenerate hull", |pts| {
+        let hull = convex_hull(pts);
+        if hull.len() >= 3 {
+            to_polygon(&hull)
+        } else {
+            None
+        }
+    })
+}
+
+/// A star-shaped, possibly non-convex polygon around an integer centre.
+fn star_polygon() -> impl Strategy<Value = Polygon> {
+    ((5i32..35, 5i32..35), prop::collection::vec(1i32..12, 3..10)).prop_filter_map(
+        "not simple",
+        |((cx, cy), radii)| {
+            let n = radii.len();
+            let points: Vec<(i32, i32)> = radii
+                .iter()
+                .enumerate()
+                .map(|(i, &r)| {
+                    let angle = std::f64::consts::TAU * i as f64 / n as f64;
+                    (
+                        cx + (f64::from(r) * angle.cos()).round() as i32,
+                        cy + (f64::from(r) * angle.sin()).round() as i32,
+                    )
+                })
+                .collect();
+            to_polygon(&points)
+        },
+    )
+}
+
+fn scene() -> impl Strategy<Value = Vec<Polygon>> {
+    prop::collection::vec(prop_oneof![convex_polygon(), star_polygon()], 1..6)
+}
+
+/// Probe points: integer points and, to hit corners and edges, polygon vertices.
+fn probes(polygons: &[Polygon], seeds: &[(i32, i32)]) -> Vec<Point> {
+    let mut points: Vec<Point> = seeds
+        .iter()
+        .map(|&(x, y)| Point::new(f64::from(x), f64::from(y)))
+        .collect();
+    for poly in polygons {
+        points.extend(poly.vertices().iter().copied());
+    }
+    points
+}
+
+fn transform(polygons: &[Polygon], f: impl Fn(Point) -> Point + Copy) -> Vec<Polygon> {
+    polygons
+        .iter()
+        .map(|p| {
+            p.map_vertices(f)
+                .expect("exact transforms keep polygons valid")
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn visibility_is_symmetric(
+        polygons in scene(),
+        seeds in prop::collection::vec((-2i32..42, -2i32..42), 2..8),
+    ) {
+        let obstacles = Obstacles::new(polygons.clone());
+        let points = probes(&polygons, &seeds);
+        for &a in &points {
+            for &b in &points {
+                prop_assert_eq!(obstacles.is_visible(a, b), obstacles.is_visible(b, a));
+            }
+        }
+    }
+
+    #[test]
+    fn points_of_one_convex_edge_see_each_other(
+        polygon in convex_polygon(),
+        edge in any::<prop::sample::Index>(),
+        s in 0u32..=8,
+        t in 0u32..=8,
+    ) {
+        let i = edge.index(polygon.len());
+        let a = polygon.vertex(i);
+        let b = polygon.vertex((i + 1) % polygon.len());
+        // Eighths of an integer edge are exact in binary floating point.
+        let at = |k: u32| a + (b - a) * (f64::from(k) / 8.0);
+        prop_assert!(!segment_enters_interior(at(s), at(t), &polygon));
+    }
+
+    #[test]
+    fn diagonals_of_a_convex_polygon_are_blocked(
+        polygon in convex_polygon(),
+        first in any::<prop::sample::Index>(),
+        gap in any::<prop::sample::Index>(),
+    ) {
+        let n = polygon.len();
+        prop_assume!(n >= 4);
+        let i = first.index(n);
+        // A non-adjacent vertex: 2 ..= n - 2 steps ahead.
+        let j = (i + 2 + gap.index(n - 3)) % n;
+        prop_assert!(segment_enters_interior(polygon.vertex(i), polygon.vertex(j), &polygon));
+        let obstacles = Obstacles::new(vec![polygon.clone()]);
+        prop_assert!(!obstacles.is_visible(polygon.vertex(i), polygon.vertex(j)));
+    }
+
+    #[test]
+    fn visibility_is_invariant_under_translation_and_power_of_two_scaling(
+        polygons in scene(),
+        seeds in prop::collection::vec((-2i32..42, -2i32..42), 2..6),
+        (dx, dy) in (-1000i32..1000, -1000i32..1000),
+        exponent in -20i32..20,
+    ) {
+        let original = Obstacles::new(polygons.clone());
+        let shift = nalgebra::Vector2::new(f64::from(dx), f64::from(dy));
+        let scale = 2f64.powi(exponent);
+        let moved = |p: Point| p + shift;
+        let scaled = move |p: Point| Point::new(p.x * scale, p.y * scale);
+        let translated = Obstacles::new(transform(&polygons, moved));
+        let rescaled = Obstacles::new(transform(&polygons, scaled));
+        let points = probes(&polygons, &seeds);
+        for &a in &points {
+            for &b in &points {
+                let seen = original.is_visible(a, b);
+                prop_assert_eq!(translated.is_visible(moved(a), moved(b)), seen);
+                prop_assert_eq!(rescaled.is_visible(scaled(a), scaled(b)), seen);
+            }
+        }
+    }
+}

@@ -1,0 +1,48 @@
+//! The BRAIN of uavplan; for now its scenario model: the types a scenario file is made of,
+//! loading and saving them as RON or JSON, and their validation.
+//!
+//! A scenario is the world rectangle, the team, the targets and obstacles known at the
+//! start, and a timeline of events (thesis sec. 2.1-2.3). `docs/scenario-format.md` describes
+//! the file format and every validation rule. Loading always validates, and every error names
+//! the file, the line and the column:
+//!
+//! ```
+//! use uavplan_mission::{Event, Scenario, ScenarioError};
+//!
+//! let text = r#"(
+//!   name: "example",
+//!   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+//!   vehicles: [(id: 1, position: (10.0, 5.0), speed: 0.25)],
+//!   targets: [(id: 1, position: (50.0, 80.0), value: 100.0)],
+//!   obstacles: [(id: 1, vertices: [(20.0, 20.0), (30.0, 20.0), (30.0, 30.0), (20.0, 30.0)])],
+//!   events: [
+//!     (time: 12.0, event: VehicleLost(1)),
+//!     (time: 30.0, event: PopUpTarget((id: 14, position: (70.0, 60.0), value: 100.0))),
+//!   ],
+//! )"#;
+//! let scenario = Scenario::from_ron_str(text, "example.ron")?;
+//! assert!(scenario.validate().is_ok());
+//! assert_eq!(scenario.events[0].event, Event::VehicleLost(1));
+//!
+//! // A target inside the obstacle is reported at the line where the target is written.
+//! let bad = text.replace("(50.0, 80.0)", "(25.0, 25.0)");
+//! let error = Scenario::from_ron_str(&bad, "bad.ron").unwrap_err();
+//! assert_eq!(
+//!     error.to_string(),
+//!     "bad.ron:5:13: target 1: position (25.0, 25.0) is inside obstacle 1"
+//! );
+//! # Ok::<(), ScenarioError>(())
+//! ```
+
+mod costmap_input;
+mod load;
+mod locate;
+mod replay;
+mod scenario;
+mod validate;
+
+pub use load::{Format, ScenarioError};
+pub use locate::TextPosition;
+pub use replay::{PhaseSeconds, ReplayError, ReplayReport, ReplayStep, replay};
+pub use scenario::{Event, Obstacle, Position, Scenario, Target, TimedEvent, Vehicle, World};
+pub use validate::{EntityRef, Problem};

@@ -1,0 +1,403 @@
+//! Reading and writing scenario files (RON or JSON, chosen by extension), with errors that
+//! name the file, line and column.
+
+use crate::locate::TextPosition;
+use crate::scenario::Scenario;
+use crate::validate::{EntityRef, Problem};
+use std::fmt;
+use std::io::{self, Write as _};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// The text formats a scenario can be written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// Rusty Object Notation, extension `.ron`: the format of the shipped scenarios.
+    Ron,
+    /// JSON, extension `.json`, in serde's representation of the same structure.
+    Json,
+}
+
+impl Format {
+    /// The format named by the extension of `path` (`.ron` or `.json`, in any case).
+    pub fn from_path(path: &Path) -> Option<Format> {
+        let extension = path.extension()?.to_str()?.to_ascii_lowercase();
+        match extension.as_str() {
+            "ron" => Some(Format::Ron),
+            "json" => Some(Format::Json),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Format::Ron => "RON",
+            Format::Json => "JSON",
+        })
+    }
+}
+
+/// Why a scenario could not be loaded or saved. Every variant names the file (for text that
+/// came from elsewhere, the origin name given to the parser).
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    /// The extension is neither `.ron` nor `.json`.
+    #[error("{}: unknown scenario format: expected a .ron or .json file", file.display())]
+    UnknownFormat {
+        /// The file.
+        file: PathBuf,
+    },
+    /// The file could not be read.
+    #[error("{}: cannot read the file", file.display())]
+    Read {
+        /// The file.
+        file: PathBuf,
+        /// What the operating system said.
+        source: io::Error,
+    },
+    /// The file could not be written.
+    #[error("{}: cannot write the file", file.display())]
+    Write {
+        /// The file.
+        file: PathBuf,
+        /// What the operating system said.
+        source: io::Error,
+    },
+    /// The scenario could not be turned into text.
+    #[error("{}: cannot write the scenario as {format}: {message}", file.display())]
+    Serialize {
+        /// The file.
+        file: PathBuf,
+        /// The format it was to be written in.
+        format: Format,
+        /// The serializer's message.
+        message: String,
+    },
+    /// The text is not a scenario in the format: bad syntax, a missing or misspelt field,
+    /// a value of the wrong type.
+    #[error("{}:{line}:{column}: {message}", file.display())]
+    Parse {
+        /// The file.
+        file: PathBuf,
+        /// The format it was read as.
+        format: Format,
+        /// Line of the fault, from 1.
+        line: usize,
+        /// Column of the fault, from 1.
+        column: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// The scenario parsed but breaks validation rules; one line per problem.
+    #[error("{}", InvalidDisplay { file, problems })]
+    Invalid {
+        /// The file.
+        file: PathBuf,
+        /// Every problem found, each with its location in the text when it was found.
+        problems: Vec<Problem>,
+    },
+}
+
+impl ScenarioError {
+    /// The file (or origin name) the error is about.
+    pub fn file(&self) -> &Path {
+        match self {
+            ScenarioError::UnknownFormat { file }
+            | ScenarioError::Read { file, .. }
+            | ScenarioError::Write { file, .. }
+            | ScenarioError::Serialize { file, .. }
+            | ScenarioError::Parse { file, .. }
+            | ScenarioError::Invalid { file, .. } => file,
+        }
+    }
+}
+
+/// Displays the problems of [`ScenarioError::Invalid`] as `file:line:column: problem` lines.
+struct InvalidDisplay<'a> {
+    file: &'a Path,
+    problems: &'a [Problem],
+}
+
+impl fmt::Display for InvalidDisplay<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, problem) in self.problems.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            match problem.location {
+                Some(location) => write!(f, "{}:{location}: {problem}", self.file.display())?,
+                None => write!(f, "{}: {problem}", self.file.display())?,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Scenario {
+    /// Reads and validates the scenario in `path`, as RON or JSON by its extension.
+    pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+        let format = Format::from_path(path).ok_or_else(|| ScenarioError::UnknownFormat {
+            file: path.to_owned(),
+        })?;
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+            file: path.to_owned(),
+            source,
+        })?;
+        Scenario::parse(&text, format, path)
+    }
+
+    /// Parses and validates a RON scenario; `origin` names it in errors (a file name, or
+    /// something like `<stdin>`).
+    pub fn from_ron_str(text: &str, origin: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
+        Scenario::parse(text, Format::Ron, origin.as_ref())
+    }
+
+    /// Parses and validates a JSON scenario; `origin` names it in errors.
+    pub fn from_json_str(text: &str, origin: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
+        Scenario::parse(text, Format::Json, origin.as_ref())
+    }
+
+    /// Parses and validates a scenario in `format`; `origin` names it in errors.
+    pub fn parse(text: &str, format: Format, origin: &Path) -> Result<Scenario, ScenarioError> {
+        let parse_error = |line, column, message| ScenarioError::Parse {
+            file: origin.to_owned(),
+            format,
+            line,
+            column,
+            message,
+        };
+        let scenario: Scenario = match format {
+            Format::Ron => ron::from_str(text).map_err(|error| {
+                let start = error.span.start;
+                parse_error(start.line, start.col, error.code.to_string())
+            })?,
+            Format::Json => serde_json::from_str(text).map_err(|error| {
+                let (line, column) = (error.line(), error.column());
+                // serde_json appends the position to its message; we put it in front.
+                let message = error.to_string();
+                let suffix = format!(" at line {line} column {column}");
+                let message = message.strip_suffix(&suffix).unwrap_or(&message).to_owned();
+                parse_error(line, column.max(1), message)
+            })?,
+        };
+        scenario
+            .validate()
+            .map_err(|problems| ScenarioError::Invalid {
+                file: origin.to_owned(),
+                problems: locate_problems(text, problems),
+            })?;
+        Ok(scenario)
+    }
+
+    /// The scenario as pretty-printed RON in the style of the shipped scenarios (one line per
+    /// vehicle, target, obstacle and event), which [`Scenario::from_ron_str`] reads back to an
+    /// equal value.
+    pub fn to_ron_string(&self) -> Result<String, ron::Error> {
+        let config = ron::ser::PrettyConfig::new().depth_limit(2).indentor("  ");
+        let mut text = ron::ser::to_string_pretty(self, config)?;
+        text.push('\n');
+        Ok(text)
+    }
+
+    /// The scenario as pretty-printed JSON. JSON has no NaN or infinity: serde_json writes
+    /// them as `null`, which does not read back (a valid scenario has none).
+    pub fn to_json_string(&self) -> Result<String, serde_json::Error> {
+        let mut text = serde_json::to_string_pretty(self)?;
+        text.push('\n');
+        Ok(text)
+    }
+
+    /// Writes the scenario to `path`, as pretty RON or JSON by its extension.
+    ///
+    /// The text goes to a temporary file in the same directory, which is then renamed over
+    /// `path`, so a reader sees either the old file or the whole new one. The scenario is not
+    /// validated: a scenario being designed may be saved half-finished.
+    pub fn save(&self, path: &Path) -> Result<(), ScenarioError> {
+        let format = Format::from_path(path).ok_or_else(|| ScenarioError::UnknownFormat {
+            file: path.to_owned(),
+        })?;
+        let serialize_error = |message: String| ScenarioError::Serialize {
+            file: path.to_owned(),
+            format,
+            message,
+        };
+        let text = match format {
+            Format::Ron => self
+                .to_ron_string()
+                .map_err(|e| serialize_error(e.to_string()))?,
+            Format::Json => self
+                .to_json_string()
+                .map_err(|e| serialize_error(e.to_string()))?,
+        };
+        write_atomically(path, text.as_bytes()).map_err(|source| ScenarioError::Write {
+            file: path.to_owned(),
+            source,
+        })
+    }
+}
+
+/// Fills in where each problem's entity is written in `text`.
+fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
+    for problem in &mut problems {
+        problem.location = match problem.entity {
+            EntityRef::World => TextPosition::of_field(text, "world"),
+            EntityRef::Vehicle { index, .. } => TextPosition::of_element(text, "vehicles", index),
+            EntityRef::Target { index, .. } => TextPosition::of_element(text, "targets", index),
+            EntityRef::Obstacle { index, .. } => TextPosition::of_element(text, "obstacles", index),
+            EntityRef::Event { index, .. } => TextPosition::of_element(text, "events", index),
+        };
+    }
+    problems
+}
+
+/// Writes `bytes` to a fresh temporary file beside `path`, flushes it to disk, and renames it
+/// over `path`.
+fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    // Distinguishes concurrent saves from this process; the pid, from other processes.
+    static SAVES: AtomicU64 = AtomicU64::new(0);
+    let name = path
+        .file_name()
+        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the path names no file"))?;
+    let directory = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent,
+        _ => Path::new("."),
+    };
+    let mut temporary_name = std::ffi::OsString::from(".");
+    temporary_name.push(name);
+    temporary_name.push(format!(
+        ".{}-{}.tmp",
+        std::process::id(),
+        SAVES.fetch_add(1, Ordering::Relaxed)
+    ));
+    let temporary = directory.join(temporary_name);
+    let written = (|| {
+        let mut file = std::fs::File::create(&temporary)?;
+        file.write_all(bytes)?;
+        file.sync_all()?;
+        drop(file);
+        std::fs::rename(&temporary, path)
+    })();
+    if written.is_err() {
+        // Best effort: the error that matters is the one being returned.
+        let _ = std::fs::remove_file(&temporary);
+    }
+    written
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const VALID: &str = r#"(
+  name: "ok",
+  world: (min: (0.0, 0.0), max: (10.0, 10.0)),
+  vehicles: [(id: 1, position: (1.0, 1.0), speed: 1.0)],
+  targets: [(id: 1, position: (9.0, 9.0), value: 1.0)],
+)"#;
+
+    /// Parses `text` as `format` from origin `bad.ron` or `bad.json` and checks the error's
+    /// Display (empty: no error).
+    fn check(format: Format, text: &str, expected: &str) {
+        let origin = match format {
+            Format::Ron => "bad.ron",
+            Format::Json => "bad.json",
+        };
+        let found = match Scenario::parse(text, format, Path::new(origin)) {
+            Ok(_) => String::new(),
+            Err(error) => error.to_string(),
+        };
+        assert_eq!(found, expected, "for {text}");
+    }
+
+    #[test]
+    fn ron_parse_errors_have_a_position() {
+        check(Format::Ron, VALID, "");
+        check(
+            Format::Ron,
+            &VALID.replace("speed", "sped"),
+            "bad.ron:4:44: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, or `speed` instead",
+        );
+    }
+
+    #[test]
+    fn json_parse_errors_have_a_position() {
+        check(
+            Format::Json,
+            "{\n  \"name\": \"x\",\n  \"world\": {\"min\": [0.0, 0.0], \"max\": [1.0, 1.0]},\n  \"vehicles\": [], \"targets\": [], \"oops\": 1\n}",
+            "bad.json:4:39: unknown field `oops`, expected one of `name`, `world`, `vehicles`, `targets`, `obstacles`, `events`",
+        );
+        check(
+            Format::Json,
+            "{\"name\": ",
+            "bad.json:1:9: EOF while parsing a value",
+        );
+    }
+
+    #[test]
+    fn validation_problems_are_located() {
+        let text = VALID
+            .replace("speed: 1.0", "speed: 0.0")
+            .replace("max: (10.0, 10.0)", "max: (10.0, 0.0)");
+        check(
+            Format::Ron,
+            &text,
+            "bad.ron:3:10: world: min (0.0, 0.0) must be below and to the left of max (10.0, 0.0)\n\
+             bad.ron:4:14: vehicle 1: speed must be finite and > 0, not 0.0",
+        );
+    }
+
+    #[test]
+    fn formats_come_from_extensions() {
+        assert_eq!(Format::from_path(Path::new("a/b.RON")), Some(Format::Ron));
+        assert_eq!(Format::from_path(Path::new("b.json")), Some(Format::Json));
+        assert_eq!(Format::from_path(Path::new("b.yaml")), None);
+        assert_eq!(Format::from_path(Path::new("ron")), None);
+        let error = Scenario::load(Path::new("scenarios/x.yaml")).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "scenarios/x.yaml: unknown scenario format: expected a .ron or .json file"
+        );
+        let error = Scenario::load(Path::new("does/not/exist.ron")).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "does/not/exist.ron: cannot read the file"
+        );
+        assert!(
+            matches!(error, ScenarioError::Read { source, .. } if source.kind() == io::ErrorKind::NotFound)
+        );
+    }
+
+    #[test]
+    fn save_then_load_in_both_formats() {
+        let scenario = Scenario::from_ron_str(VALID, "valid.ron").unwrap();
+        let directory =
+            std::env::temp_dir().join(format!("uavplan-mission-save-{}", std::process::id()));
+        std::fs::create_dir_all(&directory).unwrap();
+        for name in ["s.ron", "s.json"] {
+            let path = directory.join(name);
+            scenario.save(&path).unwrap();
+            // Saving again replaces the file.
+            scenario.save(&path).unwrap();
+            assert_eq!(Scenario::load(&path).unwrap(), scenario);
+        }
+        let mut names: Vec<_> = std::fs::read_dir(&directory)
+            .unwrap()
+            .map(|entry| entry.unwrap().file_name().into_string().unwrap())
+            .collect();
+        names.sort();
+        assert_eq!(
+            names,
+            ["s.json", "s.ron"],
+            "no temporary file is left behind"
+        );
+        let error = scenario.save(&directory.join("missing/s.ron")).unwrap_err();
+        assert!(matches!(error, ScenarioError::Write { .. }));
+        assert!(matches!(
+            scenario.save(&directory.join("s.txt")),
+            Err(ScenarioError::UnknownFormat { .. })
+        ));
+        std::fs::remove_dir_all(&directory).unwrap();
+    }
+}

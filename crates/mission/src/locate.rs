@@ -1,0 +1,369 @@
+//! Finds where a top-level field, or the k-th element of a top-level list, is written in the
+//! text of a RON or JSON scenario file, so that validation problems can name a line.
+//!
+//! This is a scanner, not a parser: it splits the text into brackets, separators, keys and
+//! other atoms, skipping strings, character literals and comments, and tracks bracket depth.
+//! It runs only on text that has already parsed, so it never has to report an error; on text
+//! it does not understand it finds nothing rather than something wrong.
+
+use std::fmt;
+
+/// A place in a text: 1-based line and 1-based column, counted in characters (as ron and
+/// most editors count them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct TextPosition {
+    /// Line, from 1.
+    pub line: usize,
+    /// Column, from 1, in characters.
+    pub column: usize,
+}
+
+impl fmt::Display for TextPosition {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}", self.line, self.column)
+    }
+}
+
+impl TextPosition {
+    /// Where the value of the top-level field `field` begins, in RON (`world: (...)`) or JSON
+    /// (`"world": {...}`) text.
+    pub fn of_field(text: &str, field: &str) -> Option<TextPosition> {
+        let tokens = tokenize(text);
+        field_value_index(&tokens, field).map(|i| tokens[i].position)
+    }
+
+    /// Where element `index` (from 0) of the list in top-level field `field` begins.
+    pub fn of_element(text: &str, field: &str, index: usize) -> Option<TextPosition> {
+        let tokens = tokenize(text);
+        let open = field_value_index(&tokens, field)?;
+        if tokens[open].kind != TokenKind::Open('[') {
+            return None;
+        }
+        // Walk the list at depth one below its bracket; an element starts at the first token
+        // after the `[` or after a comma at that depth, unless that token closes the list.
+        let mut depth = 0usize;
+        let mut element = 0usize;
+        let mut expecting_element = true;
+        for token in &tokens[open + 1..] {
+            match token.kind {
+                TokenKind::Close(_) if depth == 0 => return None,
+                TokenKind::Comma if depth == 0 => {
+                    expecting_element = true;
+                    continue;
+                }
+                _ => {}
+            }
+            if expecting_element && depth == 0 {
+                if element == index {
+                    return Some(token.position);
+                }
+                element += 1;
+                expecting_element = false;
+            }
+            match token.kind {
+                TokenKind::Open(_) => depth += 1,
+                TokenKind::Close(_) => depth -= 1,
+                _ => {}
+            }
+        }
+        None
+    }
+}
+
+/// The index of the first token of the value of top-level field `field`.
+fn field_value_index(tokens: &[Token], field: &str) -> Option<usize> {
+    let mut depth = 0usize;
+    for (i, token) in tokens.iter().enumerate() {
+        match &token.kind {
+            TokenKind::Open(_) => depth += 1,
+            TokenKind::Close(_) => depth = depth.saturating_sub(1),
+            TokenKind::Key(name)
+                if depth == 1
+                    && name == field
+                    && tokens.get(i + 1).map(|t| &t.kind) == Some(&TokenKind::Colon) =>
+            {
+                return (i + 2 < tokens.len()).then_some(i + 2);
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+#[derive(Debug, PartialEq)]
+enum TokenKind {
+    Open(char),
+    Close(char),
+    Comma,
+    Colon,
+    /// An identifier or a string: something that can name a field.
+    Key(String),
+    /// Anything else: a number, a char literal, `#`, `!`, ...
+    Other,
+}
+
+#[derive(Debug)]
+struct Token {
+    kind: TokenKind,
+    position: TextPosition,
+}
+
+/// A cursor over the characters of the text that keeps the line and column.
+struct Cursor<'a> {
+    chars: std::iter::Peekable<std::str::Chars<'a>>,
+    position: TextPosition,
+}
+
+impl Cursor<'_> {
+    fn peek(&mut self) -> Option<char> {
+        self.chars.peek().copied()
+    }
+
+    fn bump(&mut self) -> Option<char> {
+        let c = self.chars.next()?;
+        if c == '\n' {
+            self.position.line += 1;
+            self.position.column = 1;
+        } else {
+            self.position.column += 1;
+        }
+        Some(c)
+    }
+
+    /// Skips a string whose opening `"` has been consumed, honouring backslash escapes.
+    /// Returns its content with escapes left as written, which is enough to compare keys.
+    fn string(&mut self) -> String {
+        let mut content = String::new();
+        while let Some(c) = self.bump() {
+            match c {
+                '"' => break,
+                '\\' => {
+                    content.push(c);
+                    if let Some(escaped) = self.bump() {
+                        content.push(escaped);
+                    }
+                }
+                _ => content.push(c),
+            }
+        }
+        content
+    }
+
+    /// Skips a RON raw string `r#"..."#` after its `r`, with any number of hashes.
+    fn raw_string(&mut self) {
+        let mut hashes = 0usize;
+        while self.peek() == Some('#') {
+            self.bump();
+            hashes += 1;
+        }
+        if self.bump() != Some('"') {
+            return;
+        }
+        'content: while let Some(c) = self.bump() {
+            if c != '"' {
+                continue;
+            }
+            for _ in 0..hashes {
+                if self.peek() != Some('#') {
+                    continue 'content;
+                }
+                self.bump();
+            }
+            return;
+        }
+    }
+
+    /// Skips a block comment after its `/*`; RON block comments nest.
+    fn block_comment(&mut self) {
+        let mut depth = 1usize;
+        while let Some(c) = self.bump() {
+            match (c, self.peek()) {
+                ('*', Some('/')) => {
+                    self.bump();
+                    depth -= 1;
+                    if depth == 0 {
+                        return;
+                    }
+                }
+                ('/', Some('*')) => {
+                    self.bump();
+                    depth += 1;
+                }
+                _ => {}
+            }
+        }
+    }
+}
+
+fn is_identifier_char(c: char) -> bool {
+    c.is_alphanumeric() || c == '_'
+}
+
+fn tokenize(text: &str) -> Vec<Token> {
+    let mut cursor = Cursor {
+        chars: text.chars().peekable(),
+        position: TextPosition { line: 1, column: 1 },
+    };
+    let mut tokens = Vec::new();
+    while let Some(c) = cursor.peek() {
+        let position = cursor.position;
+        let mut push = |kind| tokens.push(Token { kind, position });
+        if c.is_whitespace() {
+            cursor.bump();
+            continue;
+        }
+        cursor.bump();
+        match c {
+            '(' | '[' | '{' => push(TokenKind::Open(c)),
+            ')' | ']' | '}' => push(TokenKind::Close(c)),
+            ',' => push(TokenKind::Comma),
+            ':' => push(TokenKind::Colon),
+            '"' => push(TokenKind::Key(cursor.string())),
+            '\'' => {
+                // A char literal such as 'a' or '\''.
+                while let Some(c) = cursor.bump() {
+                    match c {
+                        '\\' => {
+                            cursor.bump();
+                        }
+                        '\'' => break,
+                        _ => {}
+                    }
+                }
+                push(TokenKind::Other);
+            }
+            '/' if cursor.peek() == Some('/') => {
+                while cursor.peek().is_some_and(|c| c != '\n') {
+                    cursor.bump();
+                }
+            }
+            '/' if cursor.peek() == Some('*') => {
+                cursor.bump();
+                cursor.block_comment();
+            }
+            'r' if matches!(cursor.peek(), Some('#' | '"')) => {
+                cursor.raw_string();
+                push(TokenKind::Other);
+            }
+            'b' if cursor.peek() == Some('"') => {
+                cursor.bump();
+                cursor.string();
+                push(TokenKind::Other);
+            }
+            c if is_identifier_char(c) => {
+                let mut word = String::from(c);
+                while let Some(next) = cursor.peek().filter(|&c| is_identifier_char(c)) {
+                    word.push(next);
+                    cursor.bump();
+                }
+                push(TokenKind::Key(word));
+            }
+            _ => push(TokenKind::Other),
+        }
+    }
+    tokens
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `text` marks the expected element starts with `$`; checks that element `k` of `field`
+    /// is found at the k-th mark and that there are no more elements.
+    fn check(text: &str, field: &str) {
+        let mut marks = Vec::new();
+        let mut clean = String::new();
+        let mut position = TextPosition { line: 1, column: 1 };
+        for c in text.chars() {
+            if c == '$' {
+                marks.push(position);
+                continue;
+            }
+            clean.push(c);
+            if c == '\n' {
+                position.line += 1;
+                position.column = 1;
+            } else {
+                position.column += 1;
+            }
+        }
+        for (k, &mark) in marks.iter().enumerate() {
+            assert_eq!(
+                TextPosition::of_element(&clean, field, k),
+                Some(mark),
+                "element {k} in {clean}"
+            );
+        }
+        assert_eq!(TextPosition::of_element(&clean, field, marks.len()), None);
+    }
+
+    #[test]
+    fn ron_lists() {
+        check("(vehicles: [$(id: 1), $(id: 2)])", "vehicles");
+        check("(vehicles: [$(id: 1), $(id: 2),])", "vehicles");
+        check("(vehicles: [])", "vehicles");
+        check("(vehicles: [\n  $(id: 1),\n  $(id: 2),\n])", "vehicles");
+        check(
+            "Scenario(targets: [1], vehicles: [$(a: [1, 2]), $3])",
+            "vehicles",
+        );
+        check(
+            "#![enable(implicit_some)]\n(vehicles: [$(id: 1)])",
+            "vehicles",
+        );
+    }
+
+    #[test]
+    fn nested_fields_of_the_same_name_are_not_top_level() {
+        check("(a: (vehicles: [1, 2]), vehicles: [$3])", "vehicles");
+        check(
+            "(events: [$(time: 1.0, event: PopUpObstacle((id: 1, vertices: [(0.0, 0.0)])))])",
+            "events",
+        );
+    }
+
+    #[test]
+    fn strings_and_comments_are_skipped() {
+        check(
+            "(name: \"vehicles: [x, y]\", vehicles: [$(id: 1) /* , (id: 9) */, $2])",
+            "vehicles",
+        );
+        check(
+            "(vehicles: [ // a comment, with a comma\n $1, /* a /* nested */ one, */ $2])",
+            "vehicles",
+        );
+        check(
+            "(name: r#\"a \"raw\" ], string\"#, vehicles: [$1])",
+            "vehicles",
+        );
+        check(
+            "(name: \"a \\\" quote ]\", vehicles: [$'\\'', $'a'])",
+            "vehicles",
+        );
+        check("(name: \"ünïcödé\", vehicles: [$1])", "vehicles");
+    }
+
+    #[test]
+    fn json_lists() {
+        check(
+            "{\"name\": \"x\", \"vehicles\": [${\"id\": 1}, ${\"id\": 2} ]}",
+            "vehicles",
+        );
+        check("{\"vehicles\": [\n  $[1, 2],\n  $[3, 4]\n]}", "vehicles");
+    }
+
+    #[test]
+    fn fields() {
+        let text = "(\n  name: \"x\",\n  world: (min: (0.0, 0.0), max: (1.0, 1.0)),\n)";
+        assert_eq!(
+            TextPosition::of_field(text, "world"),
+            Some(TextPosition {
+                line: 3,
+                column: 10
+            })
+        );
+        assert_eq!(TextPosition::of_field(text, "min"), None);
+        assert_eq!(TextPosition::of_field(text, "vehicles"), None);
+        assert_eq!(TextPosition::of_element(text, "name", 0), None);
+    }
+}

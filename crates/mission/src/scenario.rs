@@ -1,0 +1,153 @@
+//! The scenario model: the world, the team, the targets, the obstacles and the timeline of
+//! events, exactly as a scenario file writes them.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// A whole scenario: what is known at the start and what happens later.
+///
+/// The fields mirror the file format (see `docs/scenario-format.md`); a field that the file
+/// misspells is a parse error, not silently ignored. A value of this type has not necessarily
+/// been validated: [`Scenario::validate`] checks it, and the loaders call it for you.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// A human-readable name, used in reports and plots.
+    pub name: String,
+    /// The rectangle that everything lives in.
+    pub world: World,
+    /// The team at the start of the mission.
+    pub vehicles: Vec<Vehicle>,
+    /// The targets known at the start of the mission.
+    pub targets: Vec<Target>,
+    /// The obstacles known at the start of the mission (none when the file omits the field).
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+    /// What changes during the mission, in non-decreasing time order (none when omitted).
+    #[serde(default)]
+    pub events: Vec<TimedEvent>,
+}
+
+/// The world: the closed axis-aligned rectangle from `min` (lower left) to `max` (upper right).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct World {
+    /// Lower-left corner.
+    pub min: Position,
+    /// Upper-right corner.
+    pub max: Position,
+}
+
+impl World {
+    /// Whether `p` lies in the closed rectangle (the border belongs to the world).
+    pub fn contains(&self, p: Position) -> bool {
+        self.min.0 <= p.0 && p.0 <= self.max.0 && self.min.1 <= p.1 && p.1 <= self.max.1
+    }
+}
+
+/// A point of the plane, `(x, y)` in metres: RON `(10.0, 5.0)`, JSON `[10.0, 5.0]`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Position(pub f64, pub f64);
+
+impl Position {
+    /// The same point as a geometry point.
+    pub fn point(&self) -> uavplan_geom::Point {
+        uavplan_geom::Point::new(self.0, self.1)
+    }
+
+    /// Whether both coordinates are finite numbers.
+    pub fn is_finite(&self) -> bool {
+        self.0.is_finite() && self.1.is_finite()
+    }
+}
+
+/// Writes `(x, y)` the way a scenario file does, with `Debug` float formatting so that
+/// `10.0` reads as `10.0` and `NaN` as `NaN`.
+impl fmt::Display for Position {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "({:?}, {:?})", self.0, self.1)
+    }
+}
+
+/// One UAV of the team.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    /// Unique among the vehicles.
+    pub id: u32,
+    /// Where it starts.
+    pub position: Position,
+    /// Nominal speed in metres per second (the thesis's rovers: 0.25).
+    pub speed: f64,
+}
+
+/// A target to visit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Target {
+    /// Unique among the targets.
+    pub id: u32,
+    /// Where it is.
+    pub position: Position,
+    /// What visiting it is worth to the task assignment (any unit; `>= 0`).
+    pub value: f64,
+}
+
+/// An obstacle: a simple polygon, its vertices in either orientation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Obstacle {
+    /// Unique among the obstacles.
+    pub id: u32,
+    /// The corners in order around the polygon; the last is joined to the first.
+    pub vertices: Vec<Position>,
+}
+
+/// An event and the mission time at which it happens.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimedEvent {
+    /// Seconds from the start of the mission.
+    pub time: f64,
+    /// What happens.
+    pub event: Event,
+}
+
+/// A change to the scenario during the mission (thesis sec. 2.1 and 2.2).
+///
+/// A target whose position is updated is written as a [`Event::RemoveTarget`] followed by an
+/// [`Event::PopUpTarget`], as in thesis sec. 2.3.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Event {
+    /// A new obstacle appears.
+    PopUpObstacle(Obstacle),
+    /// The obstacle with this id disappears.
+    RemoveObstacle(u32),
+    /// A new target is found.
+    PopUpTarget(Target),
+    /// The target with this id is gone (visited by someone else, or no longer of interest).
+    RemoveTarget(u32),
+    /// The vehicle with this id is destroyed or out of contact; planning forgets it.
+    VehicleLost(u32),
+    /// The vehicle with this id is now at `position`.
+    VehicleMoved {
+        /// The vehicle.
+        id: u32,
+        /// Where it is now.
+        position: Position,
+    },
+}
+
+impl Event {
+    /// A short name of the event kind, as the file spells it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Event::PopUpObstacle(_) => "PopUpObstacle",
+            Event::RemoveObstacle(_) => "RemoveObstacle",
+            Event::PopUpTarget(_) => "PopUpTarget",
+            Event::RemoveTarget(_) => "RemoveTarget",
+            Event::VehicleLost(_) => "VehicleLost",
+            Event::VehicleMoved { .. } => "VehicleMoved",
+        }
+    }
+}

@@ -1,0 +1,35 @@
+//! The examples of `docs/scenario-format.md` are what the code reads: the RON example and its
+//! JSON form load, validate and are the same scenario.
+
+use std::path::Path;
+use uavplan_mission::Scenario;
+
+/// The code blocks of the document tagged with `language`, in order.
+fn code_blocks(language: &str) -> Vec<String> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md");
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut blocks = Vec::new();
+    let mut current: Option<String> = None;
+    for line in text.lines() {
+        match &mut current {
+            None if line == format!("```{language}") => current = Some(String::new()),
+            Some(_) if line == "```" => blocks.extend(current.take()),
+            Some(block) => {
+                block.push_str(line);
+                block.push('\n');
+            }
+            None => {}
+        }
+    }
+    blocks
+}
+
+#[test]
+fn the_example_and_its_json_form_are_the_same_valid_scenario() {
+    let ron_example = &code_blocks("ron")[0];
+    let json_example = &code_blocks("json")[0];
+    let from_ron = Scenario::from_ron_str(ron_example, "example.ron").unwrap();
+    let from_json = Scenario::from_json_str(json_example, "example.json").unwrap();
+    assert_eq!(from_ron, from_json);
+    assert_eq!(from_ron.events.len(), 3);
+}

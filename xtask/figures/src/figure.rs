@@ -1,0 +1,69 @@
+//! What a reproduced figure is: the [`Figure`] trait, the [`Context`] it runs in and the
+//! [`FigureOutput`] it returns.
+
+use std::path::PathBuf;
+
+/// One figure or table of the thesis that we reproduce.
+pub trait Figure {
+    /// A short, file-name-safe id such as `fig2-5b` or `table3-2`: the output files are
+    /// `<id>.svg` and `<id>.csv`, and `--only <id>` selects it.
+    fn id(&self) -> &'static str;
+
+    /// What the figure shows, e.g. "Fig. 2-5(b): planning time per replan".
+    fn title(&self) -> &'static str;
+
+    /// Computes the figure. Must be deterministic: every random thing takes a fixed seed.
+    fn run(&self, ctx: &Context) -> anyhow::Result<FigureOutput>;
+}
+
+/// How the figures are run.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Context {
+    /// Smaller runs (fewer graphs, realizations or steps) that finish in minutes, for CI; their
+    /// numbers are indicative only.
+    pub quick: bool,
+    /// Where the outputs go; a figure that wants to write extra files may write them here, named
+    /// `<id>-*`.
+    pub out_dir: PathBuf,
+}
+
+/// What a figure produced.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct FigureOutput {
+    /// The figure as an SVG document (see [`crate::chart`]).
+    pub svg: String,
+    /// The data behind it, as CSV with a header line (see [`crate::csv::to_string`]).
+    pub csv: String,
+    /// The numbers to compare with the thesis, in the order the report lists them.
+    pub rows: Vec<ReportRow>,
+}
+
+/// One line of `REPORT.md`: a number of the thesis beside ours.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct ReportRow {
+    /// What is compared, e.g. "Fig. 2-5(b) cost-map time reduction".
+    pub item: String,
+    /// The thesis's value, e.g. "-90% (1.6 s -> 0.15 s)".
+    pub thesis: String,
+    /// Our value, in the same form.
+    pub ours: String,
+    /// One line on why they differ, or empty when they agree.
+    pub why_differs: String,
+}
+
+impl ReportRow {
+    /// A row from its four cells.
+    pub fn new(
+        item: impl Into<String>,
+        thesis: impl Into<String>,
+        ours: impl Into<String>,
+        why_differs: impl Into<String>,
+    ) -> Self {
+        Self {
+            item: item.into(),
+            thesis: thesis.into(),
+            ours: ours.into(),
+            why_differs: why_differs.into(),
+        }
+    }
+}

@@ -1,0 +1,22 @@
+//! The registry of reproduced figures and tables, in the order `REPORT.md` lists them (thesis
+//! order).
+//!
+//! To add one: write `figures/<id>.rs` (for `fig2-5b`, `fig2_5b.rs`) holding a type that
+//! implements [`Figure`], declare it here with `mod fig2_5b;`, and add it to [`all`]. Its `run`
+//! should honour [`Context::quick`](crate::Context::quick) and take fixed seeds.
+
+use crate::Figure;
+
+/// Every reproduced figure, in report order.
+pub fn all() -> Vec<Box<dyn Figure>> {
+    // One line per figure, in thesis order, e.g. `Box::new(fig2_5b::Fig2_5b),`.
+    vec![]
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn registered_ids_are_unique_and_file_name_safe() {
+        crate::run::select(super::all(), None).unwrap();
+    }
+}

@@ -1,0 +1,777 @@
+//! `cargo xtask tidy`: the workspace's house rules as checks that read the tree: crate layering
+//! (SPEC.md "Layers"), the `//!` header of every source file, and no `#[ignore]`d test.
+//!
+//! Each check reports every offender, not just the first. The same checks run as `#[test]`s of
+//! this crate, so `cargo test --workspace` enforces them too.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context as _, Result, bail};
+
+/// One broken rule, at a file (and a line, when we know it).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Problem {
+    /// Relative to the workspace root.
+    pub(crate) path: PathBuf,
+    pub(crate) line: Option<usize>,
+    pub(crate) message: String,
+}
+
+impl Problem {
+    fn new(path: &Path, line: Option<usize>, message: impl Into<String>) -> Self {
+        Self {
+            path: path.to_path_buf(),
+            line,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "{}:{line}: {}", self.path.display(), self.message),
+            None => write!(f, "{}: {}", self.path.display(), self.message),
+        }
+    }
+}
+
+/// A check of the whole tree: every problem it finds, or why it could not look.
+type Check = fn(&Path) -> Result<Vec<Problem>>;
+
+/// Runs every check on the tree at `root` and fails when any finds a problem.
+pub(crate) fn run(root: &Path) -> Result<()> {
+    let checks: [(&str, Check); 3] = [
+        ("layering", layering_problems),
+        ("headers", header_problems),
+        ("no #[ignore]", ignore_problems),
+    ];
+    let mut total = 0;
+    for (name, check) in checks {
+        let problems = check(root).with_context(|| format!("tidy check `{name}` could not run"))?;
+        if problems.is_empty() {
+            println!("tidy: {name}: ok");
+        } else {
+            println!("tidy: {name}: {} problem(s)", problems.len());
+            for problem in &problems {
+                println!("  {problem}");
+            }
+        }
+        total += problems.len();
+    }
+    if total > 0 {
+        bail!("tidy found {total} problem(s)");
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Layering
+
+/// Which workspace packages a package may depend on.
+#[derive(Debug, Clone, Copy)]
+enum MayUse {
+    Only(&'static [&'static str]),
+    Anything,
+}
+
+const GEOM: &str = "uavplan-geom";
+const COSTMAP: &str = "uavplan-costmap";
+const ROBUST_PATH: &str = "uavplan-robust-path";
+const RHTA: &str = "uavplan-rhta";
+const SEARCH_TRACK: &str = "uavplan-search-track";
+const ROVER_HW: &str = "uavplan-rover-hw";
+const MISSION: &str = "uavplan-mission";
+const GUI: &str = "uavplan-gui";
+
+/// The layer table of SPEC.md "Layers": each package and the workspace packages it may use, in
+/// `[dependencies]`, `[dev-dependencies]` and `[build-dependencies]` alike.
+const LAYERS: &[(&str, MayUse)] = &[
+    (GEOM, MayUse::Only(&[])),
+    (COSTMAP, MayUse::Only(&[GEOM])),
+    (ROBUST_PATH, MayUse::Only(&[GEOM, COSTMAP])),
+    (RHTA, MayUse::Only(&[GEOM, COSTMAP, ROBUST_PATH])),
+    (SEARCH_TRACK, MayUse::Only(&[GEOM])),
+    (ROVER_HW, MayUse::Only(&[GEOM])),
+    (
+        MISSION,
+        MayUse::Only(&[GEOM, COSTMAP, ROBUST_PATH, RHTA, SEARCH_TRACK, ROVER_HW]),
+    ),
+    (
+        GUI,
+        MayUse::Only(&[
+            GEOM,
+            COSTMAP,
+            ROBUST_PATH,
+            RHTA,
+            SEARCH_TRACK,
+            ROVER_HW,
+            MISSION,
+        ]),
+    ),
+    (
+        "uavplan",
+        MayUse::Only(&[
+            GEOM,
+            COSTMAP,
+            ROBUST_PATH,
+            RHTA,
+            SEARCH_TRACK,
+            ROVER_HW,
+            MISSION,
+            GUI,
+        ]),
+    ),
+    ("uavplan-tests", MayUse::Anything),
+    ("xtask-figures", MayUse::Anything),
+    // xtask must build before the system prerequisites of the others are installed.
+    ("xtask", MayUse::Only(&[])),
+];
+
+fn layer_of(package: &str) -> Option<MayUse> {
+    LAYERS
+        .iter()
+        .find(|(name, _)| *name == package)
+        .map(|&(_, may_use)| may_use)
+}
+
+/// Whether a dependency is on a package of this workspace.
+fn is_workspace_package(package: &str) -> bool {
+    package.starts_with("uavplan") || layer_of(package).is_some()
+}
+
+/// The manifests the layering check reads, relative to the root: every `crates/*/Cargo.toml`,
+/// then `tests/`, `xtask/` and `xtask/figures/`. A directory under `crates/` without a manifest is
+/// a problem of its own.
+fn manifest_paths(root: &Path) -> Result<(Vec<PathBuf>, Vec<Problem>)> {
+    let mut manifests = Vec::new();
+    let mut problems = Vec::new();
+    let crates = root.join("crates");
+    let mut crate_dirs: Vec<PathBuf> = fs::read_dir(&crates)
+        .with_context(|| format!("reading {}", crates.display()))?
+        .filter_map(Result::ok)
+        .map(|entry| entry.path())
+        .filter(|path| path.is_dir())
+        .collect();
+    crate_dirs.sort();
+    for dir in crate_dirs {
+        let manifest = dir.join("Cargo.toml");
+        let relative = relative_to(root, &manifest);
+        if manifest.is_file() {
+            manifests.push(relative);
+        } else {
+            problems.push(Problem::new(
+                &relative,
+                None,
+                "missing: every directory under crates/ is a workspace member",
+            ));
+        }
+    }
+    for fixed in [
+        "tests/Cargo.toml",
+        "xtask/Cargo.toml",
+        "xtask/figures/Cargo.toml",
+    ] {
+        if root.join(fixed).is_file() {
+            manifests.push(PathBuf::from(fixed));
+        } else {
+            problems.push(Problem::new(Path::new(fixed), None, "missing"));
+        }
+    }
+    Ok((manifests, problems))
+}
+
+/// The layering check on the tree at `root`.
+pub(crate) fn layering_problems(root: &Path) -> Result<Vec<Problem>> {
+    let workspace_manifest = fs::read_to_string(root.join("Cargo.toml"))
+        .with_context(|| format!("reading {}", root.join("Cargo.toml").display()))?;
+    let workspace_deps = workspace_dependency_packages(&workspace_manifest)
+        .context("parsing the workspace's Cargo.toml")?;
+    let (manifests, mut problems) = manifest_paths(root)?;
+    for relative in manifests {
+        let text = fs::read_to_string(root.join(&relative))
+            .with_context(|| format!("reading {}", relative.display()))?;
+        problems.extend(check_manifest(&relative, &text, &workspace_deps));
+    }
+    Ok(problems)
+}
+
+/// For each `[workspace.dependencies]` key, the package it names (its `package = ...` or itself).
+fn workspace_dependency_packages(workspace_manifest: &str) -> Result<BTreeMap<String, String>> {
+    let table: toml::Table = workspace_manifest.parse()?;
+    let mut packages = BTreeMap::new();
+    if let Some(deps) = table
+        .get("workspace")
+        .and_then(|workspace| workspace.get("dependencies"))
+        .and_then(toml::Value::as_table)
+    {
+        for (key, spec) in deps {
+            packages.insert(key.clone(), renamed_package(spec).unwrap_or(key).to_owned());
+        }
+    }
+    Ok(packages)
+}
+
+fn renamed_package(spec: &toml::Value) -> Option<&str> {
+    spec.get("package").and_then(toml::Value::as_str)
+}
+
+/// One dependency of a manifest: the table it sits in, the key it is written under, and the
+/// package it names.
+struct Dependency {
+    section: String,
+    key: String,
+    package: String,
+}
+
+const DEPENDENCY_SECTIONS: [&str; 3] = ["dependencies", "dev-dependencies", "build-dependencies"];
+
+fn dependencies(
+    manifest: &toml::Table,
+    workspace_deps: &BTreeMap<String, String>,
+) -> Vec<Dependency> {
+    let mut sections: Vec<(String, &toml::Table)> = Vec::new();
+    for section in DEPENDENCY_SECTIONS {
+        if let Some(deps) = manifest.get(section).and_then(toml::Value::as_table) {
+            sections.push((section.to_owned(), deps));
+        }
+    }
+    if let Some(targets) = manifest.get("target").and_then(toml::Value::as_table) {
+        for (target, tables) in targets {
+            for section in DEPENDENCY_SECTIONS {
+                if let Some(deps) = tables.get(section).and_then(toml::Value::as_table) {
+                    sections.push((format!("target.{target}.{section}"), deps));
+                }
+            }
+        }
+    }
+    let mut found = Vec::new();
+    for (section, deps) in sections {
+        for (key, spec) in deps {
+            let inherits = spec
+                .get("workspace")
+                .and_then(toml::Value::as_bool)
+                .unwrap_or(false);
+            let package = match renamed_package(spec) {
+                Some(package) => package.to_owned(),
+                None if inherits => workspace_deps
+                    .get(key)
+                    .cloned()
+                    .unwrap_or_else(|| key.clone()),
+                None => key.clone(),
+            };
+            found.push(Dependency {
+                section: section.clone(),
+                key: key.clone(),
+                package,
+            });
+        }
+    }
+    found
+}
+
+/// The layering problems of one manifest, given the packages `[workspace.dependencies]` names.
+fn check_manifest(
+    path: &Path,
+    text: &str,
+    workspace_deps: &BTreeMap<String, String>,
+) -> Vec<Problem> {
+    let manifest: toml::Table = match text.parse() {
+        Ok(manifest) => manifest,
+        Err(error) => {
+            return vec![Problem::new(path, None, format!("not valid TOML: {error}"))];
+        }
+    };
+    let Some(package) = manifest
+        .get("package")
+        .and_then(|package| package.get("name"))
+        .and_then(toml::Value::as_str)
+    else {
+        return vec![Problem::new(path, None, "no [package] name")];
+    };
+    let Some(may_use) = layer_of(package) else {
+        return vec![Problem::new(
+            path,
+            None,
+            format!(
+                "unknown package `{package}`: add it to the layer table in xtask/src/tidy.rs \
+                 (and to SPEC.md \"Layers\")"
+            ),
+        )];
+    };
+    let MayUse::Only(allowed) = may_use else {
+        return Vec::new();
+    };
+    dependencies(&manifest, workspace_deps)
+        .into_iter()
+        .filter(|dep| {
+            is_workspace_package(&dep.package) && !allowed.contains(&dep.package.as_str())
+        })
+        .map(|dep| {
+            let may = if allowed.is_empty() {
+                "no workspace crate".to_owned()
+            } else {
+                allowed.join(", ")
+            };
+            Problem::new(
+                path,
+                line_of_key(text, &dep.section, &dep.key),
+                format!(
+                    "`{package}` may not depend on `{}` (in [{}]); its layer may use: {may}",
+                    dep.package, dep.section
+                ),
+            )
+        })
+        .collect()
+}
+
+/// The 1-based line where `key` is written in `[section]` (or as `[section.key]`), found by
+/// reading the text, since the parsed table keeps no positions.
+fn line_of_key(text: &str, section: &str, key: &str) -> Option<usize> {
+    let section_header = format!("[{section}]");
+    let own_table = format!("[{section}.{key}]");
+    let mut in_section = false;
+    for (index, line) in text.lines().enumerate() {
+        let trimmed = line.trim();
+        if trimmed.starts_with('[') {
+            if trimmed == own_table {
+                return Some(index + 1);
+            }
+            in_section = trimmed == section_header;
+            continue;
+        }
+        let key_here = trimmed
+            .strip_prefix(key)
+            .is_some_and(|rest| rest.starts_with([' ', '=', '.', '\t']));
+        if in_section && key_here {
+            return Some(index + 1);
+        }
+    }
+    None
+}
+
+// ---------------------------------------------------------------------------------------------
+// Source files
+
+/// The directories whose `.rs` files the header and `#[ignore]` checks read.
+const SOURCE_ROOTS: [&str; 3] = ["crates", "xtask", "tests"];
+
+/// This file, which must spell `#[ignore]` to look for it.
+const TIDY_SELF: &str = "xtask/src/tidy.rs";
+
+/// Every `.rs` file under the source roots, relative to `root`, sorted. Skips build output
+/// (`target/`), hidden directories and fuzzing corpora and artifacts.
+pub(crate) fn source_files(root: &Path) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for source_root in SOURCE_ROOTS {
+        let dir = root.join(source_root);
+        if dir.is_dir() {
+            collect_rs_files(root, &dir, &mut files)?;
+        }
+    }
+    files.sort();
+    Ok(files)
+}
+
+fn collect_rs_files(root: &Path, dir: &Path, files: &mut Vec<PathBuf>) -> Result<()> {
+    let entries = fs::read_dir(dir).with_context(|| format!("reading {}", dir.display()))?;
+    for entry in entries {
+        let entry = entry.with_context(|| format!("reading {}", dir.display()))?;
+        let path = entry.path();
+        let file_type = entry.file_type()?;
+        if file_type.is_dir() {
+            if !is_skipped_dir(&path) {
+                collect_rs_files(root, &path, files)?;
+            }
+        } else if file_type.is_file() && path.extension().is_some_and(|ext| ext == "rs") {
+            files.push(relative_to(root, &path));
+        }
+    }
+    Ok(())
+}
+
+fn is_skipped_dir(path: &Path) -> bool {
+    let name = path
+        .file_name()
+        .map(|name| name.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let parent_is_fuzz = path
+        .parent()
+        .and_then(Path::file_name)
+        .is_some_and(|parent| parent == "fuzz");
+    name == "target"
+        || name.starts_with('.')
+        || (parent_is_fuzz && (name == "corpus" || name == "artifacts"))
+}
+
+/// The header check of one file: its first non-blank line must be a `//!` line saying what the
+/// file is.
+fn check_header(path: &Path, text: &str) -> Option<Problem> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    match text
+        .lines()
+        .enumerate()
+        .find(|(_, line)| !line.trim().is_empty())
+    {
+        Some((_, line)) if line.trim_start().starts_with("//!") => None,
+        Some((index, _)) => Some(Problem::new(
+            path,
+            Some(index + 1),
+            "the first line must be a `//!` comment saying what this file is",
+        )),
+        None => Some(Problem::new(
+            path,
+            None,
+            "empty file: it needs a `//!` line saying what it is",
+        )),
+    }
+}
+
+/// The `#[ignore]` check of one file: STYLE.md allows no ignored test.
+fn check_no_ignore(path: &Path, text: &str) -> Vec<Problem> {
+    text.lines()
+        .enumerate()
+        .filter(|(_, line)| {
+            let compact: String = line.chars().filter(|c| !c.is_whitespace()).collect();
+            !compact.starts_with("//")
+                && (compact.contains("#[ignore]")
+                    || compact.contains("#[ignore=")
+                    || (compact.contains("#[cfg_attr(") && compact.contains(",ignore")))
+        })
+        .map(|(index, _)| {
+            Problem::new(
+                path,
+                Some(index + 1),
+                "`#[ignore]`: STYLE.md allows no ignored test; fix or delete the test",
+            )
+        })
+        .collect()
+}
+
+/// The header check on the tree at `root`.
+pub(crate) fn header_problems(root: &Path) -> Result<Vec<Problem>> {
+    let mut problems = Vec::new();
+    for relative in source_files(root)? {
+        let text = read_source(root, &relative)?;
+        problems.extend(check_header(&relative, &text));
+    }
+    Ok(problems)
+}
+
+/// The `#[ignore]` check on the tree at `root`.
+pub(crate) fn ignore_problems(root: &Path) -> Result<Vec<Problem>> {
+    let mut problems = Vec::new();
+    for relative in source_files(root)? {
+        if relative == Path::new(TIDY_SELF) {
+            continue;
+        }
+        let text = read_source(root, &relative)?;
+        problems.extend(check_no_ignore(&relative, &text));
+    }
+    Ok(problems)
+}
+
+fn read_source(root: &Path, relative: &Path) -> Result<String> {
+    let bytes =
+        fs::read(root.join(relative)).with_context(|| format!("reading {}", relative.display()))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
+fn relative_to(root: &Path, path: &Path) -> PathBuf {
+    path.strip_prefix(root).unwrap_or(path).to_path_buf()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn workspace_deps() -> BTreeMap<String, String> {
+        workspace_dependency_packages(
+            r#"
+            [workspace]
+            members = ["crates/*"]
+            [workspace.dependencies]
+            uavplan-geom = { path = "crates/geom" }
+            uavplan-costmap = { path = "crates/costmap" }
+            mission = { package = "uavplan-mission", path = "crates/mission" }
+            anyhow = "1"
+            "#,
+        )
+        .unwrap()
+    }
+
+    fn check(text: &str) -> Vec<String> {
+        check_manifest(Path::new("crates/x/Cargo.toml"), text, &workspace_deps())
+            .into_iter()
+            .map(|problem| problem.to_string())
+            .collect()
+    }
+
+    #[test]
+    fn a_manifest_that_follows_its_layer_passes() {
+        let problems = check(
+            r#"
+            [package]
+            name = "uavplan-costmap"
+            [dependencies]
+            uavplan-geom.workspace = true
+            anyhow.workspace = true
+            thiserror = "2"
+            [dev-dependencies]
+            uavplan-geom = { workspace = true, features = ["serde"] }
+            "#,
+        );
+        assert_eq!(problems, Vec::<String>::new());
+    }
+
+    #[test]
+    fn a_dependency_on_a_higher_layer_fails_with_its_line() {
+        let problems = check(
+            "[package]\nname = \"uavplan-geom\"\n\n[dependencies]\nuavplan-costmap.workspace = true\n",
+        );
+        assert_eq!(
+            problems,
+            [
+                "crates/x/Cargo.toml:5: `uavplan-geom` may not depend on `uavplan-costmap` (in \
+              [dependencies]); its layer may use: no workspace crate"
+            ]
+        );
+    }
+
+    #[test]
+    fn dev_dependencies_follow_the_same_rule_and_every_offender_is_reported() {
+        let problems = check(
+            r#"
+            [package]
+            name = "uavplan-costmap"
+            [dependencies]
+            uavplan-search-track = { path = "../search-track" }
+            [dev-dependencies]
+            uavplan-geom.workspace = true
+            mission.workspace = true
+            [target.'cfg(unix)'.dev-dependencies.uavplan-gui]
+            path = "../gui"
+            "#,
+        );
+        assert_eq!(problems.len(), 3, "{problems:#?}");
+        assert!(problems[0].contains("`uavplan-search-track` (in [dependencies])"));
+        assert!(problems[1].contains("`uavplan-mission` (in [dev-dependencies])"));
+        assert!(problems[2].contains("`uavplan-gui`"));
+    }
+
+    #[test]
+    fn a_renamed_dependency_is_judged_by_its_package() {
+        let problems = check(
+            r#"
+            [package]
+            name = "uavplan-rover-hw"
+            [dependencies]
+            geometry = { package = "uavplan-geom", path = "../geom" }
+            planner = { package = "uavplan-rhta", path = "../rhta-milp" }
+            "#,
+        );
+        assert_eq!(problems.len(), 1, "{problems:#?}");
+        assert!(problems[0].contains("may not depend on `uavplan-rhta`"));
+    }
+
+    #[test]
+    fn tests_and_figures_may_use_anything_but_xtask_nothing() {
+        for name in ["uavplan-tests", "xtask-figures"] {
+            let text = format!(
+                "[package]\nname = \"{name}\"\n[dependencies]\nuavplan.workspace = true\n\
+                 uavplan-gui.workspace = true\n"
+            );
+            assert_eq!(check(&text), Vec::<String>::new(), "{name}");
+        }
+        let problems =
+            check("[package]\nname = \"xtask\"\n[dependencies]\nuavplan-geom.workspace = true\n");
+        assert_eq!(problems.len(), 1);
+    }
+
+    #[test]
+    fn an_unknown_package_must_be_added_to_the_table() {
+        let problems = check("[package]\nname = \"uavplan-weather\"\n");
+        assert_eq!(problems.len(), 1);
+        assert!(problems[0].contains("add it to the layer table in xtask/src/tidy.rs"));
+    }
+
+    #[test]
+    fn a_broken_manifest_is_a_problem_not_a_crash() {
+        assert!(check("[package\nname = ")[0].contains("not valid TOML"));
+        assert!(check("[dependencies]\n")[0].contains("no [package] name"));
+    }
+
+    #[test]
+    fn every_layer_may_use_only_packages_of_the_table() {
+        for (package, may_use) in LAYERS {
+            if let MayUse::Only(allowed) = may_use {
+                for dep in *allowed {
+                    assert!(layer_of(dep).is_some(), "{package} may use unknown {dep}");
+                    assert_ne!(dep, package, "{package} may use itself");
+                }
+            }
+        }
+    }
+
+    fn header(text: &str) -> Option<String> {
+        check_header(Path::new("crates/x/src/lib.rs"), text).map(|problem| problem.to_string())
+    }
+
+    #[test]
+    fn headers() {
+        assert_eq!(header("//! The cost map.\nfn f() {}\n"), None);
+        assert_eq!(header("\n\n   //! Indented, after blank lines.\n"), None);
+        assert_eq!(header("\u{feff}//! After a byte-order mark.\n"), None);
+        assert_eq!(
+            header("\n#![allow(missing_docs)]\n//! Too late.\n").as_deref(),
+            Some(
+                "crates/x/src/lib.rs:2: the first line must be a `//!` comment saying what this \
+                 file is"
+            )
+        );
+        assert!(header("// A plain comment.\n").is_some());
+        assert!(header("/// An item doc.\nfn f() {}\n").is_some());
+        assert!(header("\n  \n").unwrap().contains("empty file"));
+    }
+
+    #[test]
+    fn ignored_tests_are_found_with_their_lines() {
+        let text = "//! Tests.\n#[test]\n#[ignore]\nfn a() {}\n# [ ignore = \"slow\" ]\nfn b() {}\n\
+                    #[cfg_attr(miri, ignore)]\nfn c() {}\n// #[ignore] in a comment is fine\n\
+                    #[test]\nfn ignore_me_is_a_fine_name() {}\n";
+        let lines: Vec<Option<usize>> = check_no_ignore(Path::new("tests/t.rs"), text)
+            .into_iter()
+            .map(|problem| problem.line)
+            .collect();
+        assert_eq!(lines, [Some(3), Some(5), Some(7)]);
+    }
+
+    struct ScratchTree(PathBuf);
+
+    impl ScratchTree {
+        fn new(name: &str) -> Self {
+            let dir =
+                std::env::temp_dir().join(format!("xtask-tidy-{name}-{}", std::process::id()));
+            let _ = fs::remove_dir_all(&dir);
+            fs::create_dir_all(&dir).unwrap();
+            Self(dir)
+        }
+
+        fn write(&self, relative: &str, text: &str) {
+            let path = self.0.join(relative);
+            fs::create_dir_all(path.parent().unwrap()).unwrap();
+            fs::write(path, text).unwrap();
+        }
+    }
+
+    impl Drop for ScratchTree {
+        fn drop(&mut self) {
+            let _ = fs::remove_dir_all(&self.0);
+        }
+    }
+
+    #[test]
+    fn the_source_walk_skips_build_output_and_fuzz_corpora() {
+        let tree = ScratchTree::new("walk");
+        tree.write("crates/geom/src/lib.rs", "//! Geometry.\n");
+        tree.write("crates/geom/src/bad.rs", "fn no_header() {}\n");
+        tree.write("crates/geom/target/debug/build/out.rs", "generated\n");
+        tree.write("crates/geom/fuzz/corpus/seed.rs", "data\n");
+        tree.write(
+            "crates/geom/fuzz/fuzz_targets/polygon.rs",
+            "fn no_header() {}\n",
+        );
+        tree.write("tests/it.rs", "//! Integration.\n#[ignore]\n");
+        tree.write("xtask/src/tidy.rs", "//! Tidy.\n#[ignore]\n");
+        tree.write("crates/geom/README.md", "not rust\n");
+
+        let files = source_files(&tree.0).unwrap();
+        let files: Vec<&str> = files.iter().map(|path| path.to_str().unwrap()).collect();
+        assert_eq!(
+            files,
+            [
+                "crates/geom/fuzz/fuzz_targets/polygon.rs",
+                "crates/geom/src/bad.rs",
+                "crates/geom/src/lib.rs",
+                "tests/it.rs",
+                "xtask/src/tidy.rs",
+            ]
+        );
+        let headers: Vec<String> = header_problems(&tree.0)
+            .unwrap()
+            .into_iter()
+            .map(|problem| problem.path.display().to_string())
+            .collect();
+        assert_eq!(
+            headers,
+            [
+                "crates/geom/fuzz/fuzz_targets/polygon.rs",
+                "crates/geom/src/bad.rs"
+            ]
+        );
+        let ignores: Vec<String> = ignore_problems(&tree.0)
+            .unwrap()
+            .into_iter()
+            .map(|problem| problem.to_string())
+            .collect();
+        assert_eq!(ignores.len(), 1);
+        assert!(ignores[0].starts_with("tests/it.rs:2: "));
+    }
+
+    #[test]
+    fn the_layering_walk_reports_a_crate_dir_without_manifest() {
+        let tree = ScratchTree::new("layers");
+        tree.write("Cargo.toml", "[workspace]\nmembers = [\"crates/*\"]\n");
+        tree.write(
+            "crates/geom/Cargo.toml",
+            "[package]\nname = \"uavplan-geom\"\n",
+        );
+        tree.write("crates/half-done/src/lib.rs", "//! Soon.\n");
+        tree.write("tests/Cargo.toml", "[package]\nname = \"uavplan-tests\"\n");
+        tree.write("xtask/Cargo.toml", "[package]\nname = \"xtask\"\n");
+        tree.write(
+            "xtask/figures/Cargo.toml",
+            "[package]\nname = \"xtask-figures\"\n",
+        );
+        let problems: Vec<String> = layering_problems(&tree.0)
+            .unwrap()
+            .into_iter()
+            .map(|problem| problem.to_string())
+            .collect();
+        assert_eq!(problems.len(), 1, "{problems:#?}");
+        assert!(problems[0].starts_with("crates/half-done/Cargo.toml: missing"));
+    }
+
+    fn assert_tidy(problems: Result<Vec<Problem>>, what: &str) {
+        let problems = problems.unwrap();
+        let listed: Vec<String> = problems.iter().map(ToString::to_string).collect();
+        assert!(
+            problems.is_empty(),
+            "{what}: {} problem(s):\n{}",
+            problems.len(),
+            listed.join("\n")
+        );
+    }
+
+    fn real_root() -> PathBuf {
+        crate::command::workspace_root()
+    }
+
+    #[test]
+    fn real_tree_follows_the_layering() {
+        assert_tidy(layering_problems(&real_root()), "layering");
+    }
+
+    #[test]
+    fn real_tree_source_files_have_headers() {
+        assert_tidy(header_problems(&real_root()), "headers");
+    }
+
+    #[test]
+    fn real_tree_has_no_ignored_tests() {
+        assert_tidy(ignore_problems(&real_root()), "no #[ignore]");
+    }
+}
