@@ -43,9 +43,6 @@ fn replaying_every_shipped_scenario_matches_a_rebuild() {
         let scenario = Scenario::load(path).unwrap();
         let report = uavplan_mission::replay(&scenario, true).unwrap();
         assert!(report.all_equal(), "{}", path.display());
-        assert_eq!(
-            report.steps.iter().map(|s| s.events.len()).sum::<usize>(),
-            scenario.events.len()
-        );
+        assert_eq!(report.steps.len(), scenario.events.len());
     });
 }

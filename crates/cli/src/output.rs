@@ -171,7 +171,7 @@ pub fn costmap_text(costs: &CostMap, graph: &VisibilityGraph) -> String {
     out
 }
 
-/// The replay for people: one line per replan.
+/// The replay for people: one line per event.
 pub fn replay_text(report: &ReplayReport) -> String {
     let ms = |s: f64| s * 1e3;
     let mut out = String::new();
@@ -183,8 +183,16 @@ pub fn replay_text(report: &ReplayReport) -> String {
     );
     let _ = writeln!(
         out,
-        "{:>8}  {:>12} {:>12} {:>12} {:>12} {:>7}  {:<8} events",
-        "time", "incr vis ms", "incr dij ms", "scr vis ms", "scr dij ms", "speedup", "equal"
+        "{:>8}  {:<20} {:>11} {:>11} {:>11} {:>11} {:>8} {:>6} {:>6}  equal",
+        "time",
+        "event",
+        "incr vis ms",
+        "incr dij ms",
+        "scr vis ms",
+        "scr dij ms",
+        "speedup",
+        "+edges",
+        "-edges"
     );
     for step in &report.steps {
         let speedup = step.scratch.total() / step.incremental.total().max(f64::MIN_POSITIVE);
@@ -195,15 +203,17 @@ pub fn replay_text(report: &ReplayReport) -> String {
         };
         let _ = writeln!(
             out,
-            "{:>8.1}  {:>12.3} {:>12.3} {:>12.3} {:>12.3} {:>6.1}x  {:<8} {}",
+            "{:>8.1}  {:<20} {:>11.3} {:>11.3} {:>11.3} {:>11.3} {:>7.1}x {:>6} {:>6}  {}",
             step.time,
+            step.event,
             ms(step.incremental.visibility),
             ms(step.incremental.dijkstra),
             ms(step.scratch.visibility),
             ms(step.scratch.dijkstra),
             speedup,
-            equal,
-            step.events.join(", ")
+            step.edges_added,
+            step.edges_removed,
+            equal
         );
     }
     out

@@ -39,7 +39,7 @@ fn one_change_of_each_kind(graph: &VisibilityGraph) -> Vec<WorldChange> {
             found.push(change);
         }
     }
-    found.sort_by_key(|c| event_name(c));
+    found.sort_by_key(event_name);
     found
 }
 
@@ -47,6 +47,7 @@ fn build(c: &mut Criterion) {
     let mut group = c.benchmark_group("costmap-build");
     group
         .sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(3));
     for n in SIZES {
         let scene = random_scene(&RandomSceneParams::benchmark(n, SEED));
@@ -76,6 +77,7 @@ fn events(c: &mut Criterion) {
             let mut group = c.benchmark_group(format!("costmap-{}", event_name(&change)));
             group
                 .sample_size(10)
+                .warm_up_time(Duration::from_millis(500))
                 .measurement_time(Duration::from_secs(2));
             // Check the answer once: incremental == rebuild, refresh == recomputation.
             let mut updated = graph.clone();

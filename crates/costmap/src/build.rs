@@ -2,10 +2,10 @@
 
 use std::collections::BTreeMap;
 
-use rayon::prelude::*;
 use uavplan_geom::segment_enters_interior;
 
 use crate::graph::{Node, corner_nodes, tangent};
+use crate::parallel::flat_map_range;
 use crate::{CostmapError, NodeIndex, NodeKey, Scene, VisibilityGraph};
 
 impl VisibilityGraph {
@@ -17,19 +17,14 @@ impl VisibilityGraph {
     /// hierarchy), stopping at the first that blocks.
     pub fn build(scene: &Scene) -> Result<VisibilityGraph, CostmapError> {
         let mut graph = VisibilityGraph::with_nodes(scene)?;
-        let slots: Vec<NodeIndex> = (0..graph.slots.len() as NodeIndex).collect();
-        let edges: Vec<Vec<NodeIndex>> = slots
-            .par_iter()
-            .map(|&a| {
-                ((a + 1)..graph.slots.len() as NodeIndex)
-                    .filter(|&b| graph.edge_allowed(a, b))
-                    .collect()
-            })
-            .collect();
-        for (a, list) in edges.into_iter().enumerate() {
-            for b in list {
-                graph.add_edge(a as NodeIndex, b);
-            }
+        let n = graph.slots.len() as NodeIndex;
+        let pairs = (n as usize) * (n as usize) / 2;
+        let edges = flat_map_range(n, pairs, |a| {
+            let graph = &graph;
+            ((a + 1)..n).filter_map(move |b| graph.edge_allowed(a, b).then_some((a, b)))
+        });
+        for (a, b) in edges {
+            graph.add_edge(a, b);
         }
         Ok(graph)
     }

@@ -3,11 +3,11 @@
 
 use std::collections::{BTreeMap, HashSet};
 
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use uavplan_geom::Point;
 
 use crate::dijkstra::{NO_NODE, ShortestPathTree};
+use crate::parallel::{map_slice, map_slice_mut};
 use crate::{GraphDelta, NodeIndex, NodeKey, VisibilityGraph};
 
 /// Shortest-path trees from every vehicle and target over a [`VisibilityGraph`].
@@ -61,11 +61,13 @@ impl CostMap {
             .filter(|n| n.0.is_terminal())
             .map(|n| (n.0, n.1))
             .collect();
-        let trees = sources
-            .par_iter()
-            .map(|&(key, slot)| (key, ShortestPathTree::compute(graph, slot)))
-            .collect();
-        CostMap { trees }
+        let work = sources.len() * graph.slot_capacity();
+        let trees = map_slice(&sources, work, |&(key, slot)| {
+            (key, ShortestPathTree::compute(graph, slot))
+        });
+        CostMap {
+            trees: trees.into_iter().collect(),
+        }
     }
 
     /// Repairs the map after `graph` was updated by the change that returned `delta`.
@@ -92,12 +94,16 @@ impl CostMap {
             .collect();
         let fresh_keys: HashSet<NodeKey> = fresh.iter().map(|f| f.0).collect();
         let capacity = graph.slot_capacity();
-        let outcomes: Vec<bool> = self
+        let mut kept: Vec<&mut ShortestPathTree> = self
             .trees
-            .par_iter_mut()
+            .iter_mut()
             .filter(|(key, _)| !fresh_keys.contains(key))
-            .map(|(_, tree)| repair(tree, graph, delta, &removed, capacity))
+            .map(|(_, tree)| tree)
             .collect();
+        let work = kept.len() * capacity;
+        let outcomes = map_slice_mut(&mut kept, work, |tree| {
+            repair(tree, graph, delta, &removed, capacity)
+        });
         for repaired in outcomes {
             if repaired {
                 stats.repaired += 1;
@@ -105,10 +111,9 @@ impl CostMap {
                 stats.recomputed += 1;
             }
         }
-        let recomputed: Vec<(NodeKey, ShortestPathTree)> = fresh
-            .par_iter()
-            .map(|&(key, slot)| (key, ShortestPathTree::compute(graph, slot)))
-            .collect();
+        let recomputed = map_slice(&fresh, fresh.len() * capacity, |&(key, slot)| {
+            (key, ShortestPathTree::compute(graph, slot))
+        });
         stats.recomputed += recomputed.len();
         self.trees.extend(recomputed);
         stats

@@ -1,9 +1,9 @@
 //! Incremental update of the visibility graph for the six events of thesis sec. 2.2.
 
-use rayon::prelude::*;
 use uavplan_geom::{Point, Polygon, segment_enters_interior};
 
 use crate::graph::{Node, corner_nodes};
+use crate::parallel::flat_map_range;
 use crate::{CostmapError, GraphDelta, NodeIndex, NodeKey, VisibilityGraph, WorldChange};
 
 impl VisibilityGraph {
@@ -63,9 +63,10 @@ impl VisibilityGraph {
         // Only edges that cross the new obstacle can disappear.
         let inflated = polygon.aabb().inflated();
         let graph = &*self;
-        let blocked: Vec<(NodeIndex, NodeIndex)> = (0..graph.slots.len() as NodeIndex)
-            .into_par_iter()
-            .flat_map_iter(|a| {
+        let blocked: Vec<(NodeIndex, NodeIndex)> = flat_map_range(
+            graph.slots.len() as NodeIndex,
+            2 * graph.edge_count(),
+            |a| {
                 let pa = graph.slots[a as usize].as_ref().map(|n| n.position);
                 graph
                     .neighbours(a)
@@ -77,8 +78,8 @@ impl VisibilityGraph {
                             && segment_enters_interior(pa, pb, polygon))
                         .then_some((a, b))
                     })
-            })
-            .collect();
+            },
+        );
         for &(a, b) in &blocked {
             self.adjacency[a as usize].retain(|&(n, _)| n != b);
             self.adjacency[b as usize].retain(|&(n, _)| n != a);
@@ -126,19 +127,18 @@ impl VisibilityGraph {
             .enumerate()
             .filter_map(|(i, n)| n.as_ref().map(|n| (i as NodeIndex, n.position)))
             .collect();
-        let added: Vec<(NodeIndex, NodeIndex)> = (0..live.len())
-            .into_par_iter()
-            .flat_map_iter(|i| {
-                let (a, pa) = live[i];
+        let pairs = live.len() * live.len() / 2;
+        let added: Vec<(NodeIndex, NodeIndex)> =
+            flat_map_range(live.len() as NodeIndex, pairs, |i| {
+                let (a, pa) = live[i as usize];
                 let polygon = &polygon;
-                live[i + 1..].iter().filter_map(move |&(b, pb)| {
+                live[i as usize + 1..].iter().filter_map(move |&(b, pb)| {
                     (inflated.may_intersect_segment(pa, pb)
                         && segment_enters_interior(pa, pb, polygon)
                         && graph.edge_allowed(a, b))
                     .then_some((a, b))
                 })
-            })
-            .collect();
+            });
         for &(a, b) in &added {
             self.add_edge(a, b);
         }
@@ -200,27 +200,184 @@ impl VisibilityGraph {
     fn join_to_all(&mut self, new: &[NodeIndex], delta: &mut GraphDelta) {
         let capacity = self.slots.len() as NodeIndex;
         let graph = &*self;
-        let edges: Vec<(NodeIndex, NodeIndex)> = new
-            .iter()
-            .enumerate()
-            .flat_map(|(k, &a)| {
-                (0..capacity)
-                    .into_par_iter()
-                    .filter_map(move |b| {
-                        // Among the new nodes, each pair once: the earlier one joins the later.
-                        let new_before = new[..=k].contains(&b);
-                        (b != a
-                            && !new_before
-                            && graph.slots[b as usize].is_some()
-                            && graph.edge_allowed(a, b))
-                        .then_some((a, b))
-                    })
-                    .collect::<Vec<_>>()
+        let work = new.len() * capacity as usize;
+        let edges: Vec<(NodeIndex, NodeIndex)> = flat_map_range(capacity, work, |b| {
+            new.iter().enumerate().filter_map(move |(k, &a)| {
+                // Among the new nodes, each pair once: the earlier one joins the later.
+                let new_before = new[..=k].contains(&b);
+                (b != a
+                    && !new_before
+                    && graph.slots[b as usize].is_some()
+                    && graph.edge_allowed(a, b))
+                .then_some((a, b))
             })
-            .collect();
+        });
         for &(a, b) in &edges {
             self.add_edge(a, b);
         }
         delta.added_edges.extend(edges);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Scene;
+
+    fn square(x: f64, y: f64, side: f64) -> Polygon {
+        Polygon::new(vec![
+            Point::new(x, y),
+            Point::new(x + side, y),
+            Point::new(x + side, y + side),
+            Point::new(x, y + side),
+        ])
+        .unwrap()
+    }
+
+    /// Two vehicles, two targets, one square between them.
+    fn scene() -> Scene {
+        Scene {
+            vehicles: vec![(1, Point::new(0.0, 0.0)), (2, Point::new(20.0, 0.0))],
+            targets: vec![(1, Point::new(0.0, 20.0)), (2, Point::new(20.0, 20.0))],
+            obstacles: vec![(1, square(8.0, 8.0, 4.0))],
+        }
+    }
+
+    /// Applies `change` and checks what the delta names, against a rebuild.
+    fn check(change: WorldChange, expect: impl Fn(&VisibilityGraph, &GraphDelta)) {
+        let mut graph = VisibilityGraph::build(&scene()).unwrap();
+        let delta = graph.apply(&change).unwrap();
+        assert!(graph.same_as(&VisibilityGraph::build(&graph.scene()).unwrap()));
+        expect(&graph, &delta);
+    }
+
+    #[test]
+    fn pop_up_target_touches_only_the_new_node() {
+        check(
+            WorldChange::PopUpTarget {
+                id: 9,
+                position: Point::new(10.0, 30.0),
+            },
+            |graph, delta| {
+                let slot = graph.index(NodeKey::Target(9)).unwrap();
+                assert_eq!(delta.added_nodes, vec![(slot, NodeKey::Target(9))]);
+                assert!(delta.removed_edges.is_empty());
+                assert!(!delta.added_edges.is_empty());
+                assert!(
+                    delta
+                        .added_edges
+                        .iter()
+                        .all(|&(a, b)| a == slot || b == slot)
+                );
+            },
+        );
+    }
+
+    #[test]
+    fn removing_a_target_or_vehicle_only_erases() {
+        for change in [WorldChange::RemoveTarget(1), WorldChange::VehicleLost(2)] {
+            check(change, |_, delta| {
+                assert_eq!(delta.removed_nodes.len(), 1);
+                assert!(delta.added_edges.is_empty());
+                assert!(delta.added_nodes.is_empty());
+            });
+        }
+    }
+
+    #[test]
+    fn pop_up_obstacle_removes_crossing_edges_and_adds_its_corners() {
+        check(
+            WorldChange::PopUpObstacle {
+                id: 2,
+                polygon: square(-1.0, 9.0, 2.0),
+            },
+            |graph, delta| {
+                assert_eq!(delta.added_nodes.len(), 4);
+                // Vehicle 1 no longer sees target 1 straight up.
+                let v1 = graph.index(NodeKey::Vehicle(1)).unwrap();
+                let t1 = graph.index(NodeKey::Target(1)).unwrap();
+                assert!(delta.removed_edges.contains(&(v1.min(t1), v1.max(t1))));
+            },
+        );
+    }
+
+    #[test]
+    fn removing_an_obstacle_reopens_blocked_pairs() {
+        check(WorldChange::RemoveObstacle(1), |graph, delta| {
+            assert_eq!(delta.removed_nodes.len(), 4);
+            let v1 = graph.index(NodeKey::Vehicle(1)).unwrap();
+            let t2 = graph.index(NodeKey::Target(2)).unwrap();
+            assert!(delta.added_edges.contains(&(v1.min(t2), v1.max(t2))));
+            assert_eq!(graph.edge_count(), 6);
+        });
+    }
+
+    #[test]
+    fn a_moved_vehicle_keeps_its_slot() {
+        let before = VisibilityGraph::build(&scene()).unwrap();
+        let slot = before.index(NodeKey::Vehicle(1)).unwrap();
+        check(
+            WorldChange::VehicleMoved {
+                id: 1,
+                position: Point::new(10.0, 2.0),
+            },
+            |graph, delta| {
+                assert_eq!(graph.index(NodeKey::Vehicle(1)), Some(slot));
+                assert_eq!(delta.moved_nodes, vec![(slot, NodeKey::Vehicle(1))]);
+                assert_eq!(graph.position(slot), Some(Point::new(10.0, 2.0)));
+            },
+        );
+    }
+
+    #[test]
+    fn refused_changes_name_the_fault_and_change_nothing() {
+        let cases = [
+            (
+                WorldChange::PopUpTarget {
+                    id: 5,
+                    position: Point::new(10.0, 10.0),
+                },
+                "target 5 at (10, 10) lies inside obstacle 1",
+            ),
+            (
+                WorldChange::PopUpTarget {
+                    id: 1,
+                    position: Point::new(1.0, 1.0),
+                },
+                "target 1 appears twice",
+            ),
+            (
+                WorldChange::RemoveObstacle(7),
+                "obstacle 7 is not in the scene",
+            ),
+            (WorldChange::VehicleLost(7), "vehicle 7 is not in the scene"),
+            (
+                WorldChange::PopUpObstacle {
+                    id: 3,
+                    polygon: square(-1.0, -1.0, 2.0),
+                },
+                "vehicle 1 at (0, 0) lies inside obstacle 3",
+            ),
+            (
+                WorldChange::PopUpObstacle {
+                    id: 1,
+                    polygon: square(30.0, 30.0, 2.0),
+                },
+                "obstacle 1 appears twice",
+            ),
+            (
+                WorldChange::VehicleMoved {
+                    id: 2,
+                    position: Point::new(f64::NAN, 0.0),
+                },
+                "vehicle 2 has a non-finite position (NaN, 0)",
+            ),
+        ];
+        for (change, message) in cases {
+            let mut graph = VisibilityGraph::build(&scene()).unwrap();
+            let error = graph.apply(&change).unwrap_err();
+            assert_eq!(error.to_string(), message);
+            assert!(graph.same_as(&VisibilityGraph::build(&scene()).unwrap()));
+        }
     }
 }

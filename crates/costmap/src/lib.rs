@@ -56,6 +56,7 @@ mod error;
 mod graph;
 mod incremental;
 mod node;
+mod parallel;
 pub mod random_scene;
 mod scene;
 

@@ -90,7 +90,10 @@ fn rect(x: i32, y: i32, w: i32, h: i32) -> Polygon {
 
 /// Degenerate scenes: rectangles on a small integer grid that touch, share corners and
 /// overlap; vehicles and targets on grid points, so on edges and corners too.
-fn grid_scene() -> impl Strategy<Value = (Scene, Vec<(u8, i32, i32, i32, i32)>)> {
+/// A change drawn on the grid: kind, x, y, width, height.
+type GridEvent = (u8, i32, i32, i32, i32);
+
+fn grid_scene() -> impl Strategy<Value = (Scene, Vec<GridEvent>)> {
     let rects = prop::collection::vec((0i32..8, 0i32..8, 1i32..4, 1i32..4), 0..6);
     let points = prop::collection::vec((0i32..11, 0i32..11), 2..8);
     let events = prop::collection::vec((0u8..6, 0i32..8, 0i32..8, 1i32..4, 1i32..4), 1..8);

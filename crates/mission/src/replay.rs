@@ -24,23 +24,26 @@ impl PhaseSeconds {
     }
 }
 
-/// One replan: the events that happened at one time, and what updating the cost map for them
-/// cost each way.
+/// One event: what updating the cost map for it cost each way.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ReplayStep {
-    /// Mission time of the events.
+    /// Mission time of the event.
     pub time: f64,
-    /// The events, as `Kind(id)` labels, in file order.
-    pub events: Vec<String>,
+    /// The event, as a `Kind(id)` label.
+    pub event: String,
     /// Incremental update of the graph, then refresh of the cost map.
     pub incremental: PhaseSeconds,
     /// Rebuild of the graph from scratch, then Dijkstra from every vehicle and target.
     pub scratch: PhaseSeconds,
     /// What the refresh did.
     pub refresh: RefreshStats,
-    /// Nodes and edges of the graph after the step.
+    /// Edges the update added.
+    pub edges_added: usize,
+    /// Edges the update removed.
+    pub edges_removed: usize,
+    /// Nodes of the graph after the event.
     pub nodes: usize,
-    /// Edges after the step.
+    /// Edges of the graph after the event.
     pub edges: usize,
     /// With verification: whether the incremental graph and cost map equal the scratch ones.
     pub equal: Option<bool>,
@@ -51,7 +54,7 @@ pub struct ReplayStep {
 pub struct ReplayReport {
     /// The first plan, before the mission starts (always from scratch, as in the thesis).
     pub initial: PhaseSeconds,
-    /// One step per distinct event time.
+    /// One step per event, in file order.
     pub steps: Vec<ReplayStep>,
 }
 
@@ -60,6 +63,44 @@ impl ReplayReport {
     pub fn all_equal(&self) -> bool {
         self.steps.iter().all(|s| s.equal != Some(false))
     }
+
+    /// The steps grouped into replans: one per distinct event time, as the BRAIN replans
+    /// once for the events it learns at one moment (thesis sec. 2.3). A replan's
+    /// incremental time is the sum over its events; its scratch time is one rebuild of the
+    /// state after its last event.
+    pub fn replans(&self) -> Vec<Replan> {
+        let mut replans: Vec<Replan> = Vec::new();
+        for step in &self.steps {
+            match replans.last_mut() {
+                Some(last) if last.time == step.time => {
+                    last.events.push(step.event.clone());
+                    last.incremental.visibility += step.incremental.visibility;
+                    last.incremental.dijkstra += step.incremental.dijkstra;
+                    last.scratch = step.scratch;
+                }
+                _ => replans.push(Replan {
+                    time: step.time,
+                    events: vec![step.event.clone()],
+                    incremental: step.incremental,
+                    scratch: step.scratch,
+                }),
+            }
+        }
+        replans
+    }
+}
+
+/// The events of one moment and what the replan's cost map cost each way.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Replan {
+    /// Mission time.
+    pub time: f64,
+    /// The events, as `Kind(id)` labels, in file order.
+    pub events: Vec<String>,
+    /// Sum of the incremental updates of the events.
+    pub incremental: PhaseSeconds,
+    /// One rebuild of the state after the last event.
+    pub scratch: PhaseSeconds,
 }
 
 /// Why a replay could not run.
@@ -73,9 +114,10 @@ pub enum ReplayError {
     Costmap(#[from] CostmapError),
 }
 
-/// Applies the scenario's events in time order, grouping events of equal time into one
-/// replan, and times the cost map each way. With `verify`, also compares the incremental
-/// result with the scratch one after each step (outside the timed sections).
+/// Applies the scenario's events in file order (validated files are in time order) and times
+/// the cost map each way: the incremental update of the graph and refresh of the map, and a
+/// rebuild of both from scratch. With `verify`, also compares the two after each event
+/// (outside the timed sections).
 pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayError> {
     let scene = scenario
         .initial_scene()
@@ -89,34 +131,21 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
         visibility,
         dijkstra: start.elapsed().as_secs_f64(),
     };
-    let mut steps = Vec::new();
-    let mut index = 0;
-    while index < scenario.events.len() {
-        let time = scenario.events[index].time;
-        let group: Vec<_> = scenario.events[index..]
-            .iter()
-            .take_while(|e| e.time == time)
-            .collect();
-        index += group.len();
-        let changes = group
-            .iter()
-            .map(|e| e.event.world_change())
-            .collect::<Result<Vec<_>, _>>()
+    let mut steps = Vec::with_capacity(scenario.events.len());
+    for timed in &scenario.events {
+        let change = timed
+            .event
+            .world_change()
             .map_err(|(id, e)| ReplayError::Polygon(id, e))?;
-
-        let mut incremental = PhaseSeconds::default();
-        let mut refresh = RefreshStats::default();
-        for change in &changes {
-            let start = Instant::now();
-            let delta = graph.apply(change)?;
-            incremental.visibility += start.elapsed().as_secs_f64();
-            let start = Instant::now();
-            let stats = costs.refresh(&graph, &delta);
-            incremental.dijkstra += start.elapsed().as_secs_f64();
-            refresh.recomputed += stats.recomputed;
-            refresh.repaired += stats.repaired;
-            refresh.dropped += stats.dropped;
-        }
+        let start = Instant::now();
+        let delta = graph.apply(&change)?;
+        let visibility = start.elapsed().as_secs_f64();
+        let start = Instant::now();
+        let refresh = costs.refresh(&graph, &delta);
+        let incremental = PhaseSeconds {
+            visibility,
+            dijkstra: start.elapsed().as_secs_f64(),
+        };
 
         let current = graph.scene();
         let start = Instant::now();
@@ -130,15 +159,71 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
         };
         let equal = verify.then(|| graph.same_as(&rebuilt) && costs.agrees_with(&recomputed));
         steps.push(ReplayStep {
-            time,
-            events: group.iter().map(|e| e.event.label()).collect(),
+            time: timed.time,
+            event: timed.event.label(),
             incremental,
             scratch,
             refresh,
+            edges_added: delta.added_edges.len(),
+            edges_removed: delta.removed_edges.len(),
             nodes: graph.node_count(),
             edges: graph.edge_count(),
             equal,
         });
     }
     Ok(ReplayReport { initial, steps })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENARIO: &str = r#"(
+      name: "replay",
+      world: (min: (0.0, 0.0), max: (40.0, 40.0)),
+      vehicles: [(id: 1, position: (2.0, 2.0), speed: 1.0), (id: 2, position: (30.0, 2.0), speed: 1.0)],
+      targets: [(id: 1, position: (20.0, 35.0), value: 1.0)],
+      obstacles: [(id: 1, vertices: [(10.0, 10.0), (25.0, 10.0), (25.0, 20.0), (10.0, 20.0)])],
+      events: [
+        (time: 5.0, event: VehicleLost(2)),
+        (time: 9.0, event: RemoveTarget(1)),
+        (time: 9.0, event: PopUpTarget((id: 2, position: (20.0, 30.0), value: 1.0))),
+        (time: 12.0, event: RemoveObstacle(1)),
+      ],
+    )"#;
+
+    #[test]
+    fn every_event_is_a_verified_step_and_replans_group_by_time() {
+        let scenario = Scenario::from_ron_str(SCENARIO, "replay.ron").unwrap();
+        let report = replay(&scenario, true).unwrap();
+        let labels: Vec<&str> = report.steps.iter().map(|s| s.event.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "VehicleLost(2)",
+                "RemoveTarget(1)",
+                "PopUpTarget(2)",
+                "RemoveObstacle(1)"
+            ]
+        );
+        assert!(report.all_equal());
+        assert!(report.steps.iter().all(|s| s.equal == Some(true)));
+        // A lost vehicle only erases: its edges go, none come.
+        assert_eq!(report.steps[0].edges_added, 0);
+        assert!(report.steps[0].edges_removed > 0);
+        // Without the obstacle, only the vehicle and the target remain, joined directly.
+        assert_eq!((report.steps[3].nodes, report.steps[3].edges), (2, 1));
+        let replans = report.replans();
+        assert_eq!(replans.len(), 3);
+        assert_eq!(replans[1].events, ["RemoveTarget(1)", "PopUpTarget(2)"]);
+        assert_eq!(replans[1].scratch, report.steps[2].scratch);
+    }
+
+    #[test]
+    fn unverified_replays_say_nothing_about_equality() {
+        let scenario = Scenario::from_ron_str(SCENARIO, "replay.ron").unwrap();
+        let report = replay(&scenario, false).unwrap();
+        assert!(report.steps.iter().all(|s| s.equal.is_none()));
+        assert!(report.all_equal());
+    }
 }

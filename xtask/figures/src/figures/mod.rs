@@ -7,10 +7,11 @@
 
 use crate::Figure;
 
+mod fig2_5b;
+
 /// Every reproduced figure, in report order.
 pub fn all() -> Vec<Box<dyn Figure>> {
-    // One line per figure, in thesis order, e.g. `Box::new(fig2_5b::Fig2_5b),`.
-    vec![]
+    vec![Box::new(fig2_5b::Fig2_5b)]
 }
 
 #[cfg(test)]

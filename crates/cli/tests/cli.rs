@@ -1,0 +1,151 @@
+//! End-to-end tests of the `uavplan` binary: exit codes, error messages, JSON shapes.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn uavplan(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn shipped_scenarios() -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(root().join("scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".ron"))
+        .map(|n| format!("scenarios/{n}"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 5);
+    names
+}
+
+#[test]
+fn every_command_works_on_every_shipped_scenario() {
+    for scenario in shipped_scenarios() {
+        let check = uavplan(&["check", &scenario]);
+        assert!(check.status.success(), "{scenario}: {}", stderr(&check));
+        assert!(stdout(&check).contains(": ok ("));
+        for command in ["visgraph", "costmap"] {
+            for format in ["text", "json"] {
+                let out = uavplan(&[command, &scenario, "--format", format]);
+                assert!(
+                    out.status.success(),
+                    "{command} {scenario}: {}",
+                    stderr(&out)
+                );
+                assert!(!stdout(&out).is_empty());
+            }
+        }
+        let replay = uavplan(&["replay", &scenario, "--verify", "--format", "json"]);
+        assert!(replay.status.success(), "{scenario}: {}", stderr(&replay));
+        let report: serde_json::Value = serde_json::from_str(&stdout(&replay)).unwrap();
+        for step in report["steps"].as_array().unwrap() {
+            assert_eq!(step["equal"], serde_json::Value::Bool(true));
+        }
+    }
+}
+
+#[test]
+fn visgraph_json_has_the_documented_shape() {
+    let out = uavplan(&["visgraph", "scenarios/tiny.ron", "--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let nodes = doc["nodes"].as_array().unwrap();
+    assert_eq!(nodes[0]["kind"], "vehicle");
+    assert!(
+        nodes
+            .iter()
+            .any(|n| n["kind"] == "corner" && n["id"].is_u64())
+    );
+    for edge in doc["edges"].as_array().unwrap() {
+        let edge = edge.as_array().unwrap();
+        let (a, b) = (edge[0].as_u64().unwrap(), edge[1].as_u64().unwrap());
+        assert!(a < b && (b as usize) < nodes.len());
+        let (pa, pb) = (&nodes[a as usize], &nodes[b as usize]);
+        let dx = pa["x"].as_f64().unwrap() - pb["x"].as_f64().unwrap();
+        let dy = pa["y"].as_f64().unwrap() - pb["y"].as_f64().unwrap();
+        assert!((dx.hypot(dy) - edge[2].as_f64().unwrap()).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn unreachable_pairs_are_null_not_infinity() {
+    let out = uavplan(&[
+        "costmap",
+        "crates/cli/tests/data/walled-in.ron",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let keys: Vec<String> = doc["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| format!("{}{}", n["kind"].as_str().unwrap(), n["id"]))
+        .collect();
+    assert_eq!(keys, ["vehicle1", "target1", "target2"]);
+    assert!(doc["cost"][0][1].as_f64().unwrap() > 0.0);
+    assert!(doc["cost"][0][2].is_null());
+    assert!(doc["paths"][0][2].is_null());
+    assert!(doc["cost"][2][2].as_f64() == Some(0.0));
+    let text = uavplan(&["costmap", "crates/cli/tests/data/walled-in.ron"]);
+    assert!(stdout(&text).contains('-'));
+}
+
+/// Each bad file fails with exit 1 and the message that names file, line and fault.
+#[test]
+fn bad_scenarios_fail_with_located_errors() {
+    let cases = [
+        ("bad-syntax.ron", "bad-syntax.ron:"),
+        ("bad-misspelt-field.ron", "bad-misspelt-field.ron:"),
+        (
+            "bad-self-intersecting.ron",
+            "bad-self-intersecting.ron:7:5: obstacle",
+        ),
+        ("bad-entities.ron", "inside obstacle 1"),
+        ("bad-events.ron", "bad-events.ron:"),
+        ("bad-obstacles.json", "bad-obstacles.json:"),
+    ];
+    for (file, expected) in cases {
+        let path = format!("crates/mission/tests/data/{file}");
+        for command in ["check", "visgraph", "costmap", "replay"] {
+            let out = uavplan(&[command, &path]);
+            assert_eq!(out.status.code(), Some(1), "{command} {file}");
+            assert!(
+                stdout(&out).is_empty(),
+                "{command} {file}: nothing on stdout"
+            );
+            let err = stderr(&out);
+            assert!(err.starts_with("error: "), "{err}");
+            assert!(err.contains(expected), "{command} {file}: {err}");
+        }
+    }
+}
+
+#[test]
+fn missing_files_and_unknown_formats_are_named() {
+    let out = uavplan(&["check", "scenarios/no-such-file.ron"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("scenarios/no-such-file.ron"));
+    let out = uavplan(&["check", "Cargo.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("Cargo.toml"), "{}", stderr(&out));
+    let out = uavplan(&["visgraph", "scenarios/tiny.ron", "--format", "yaml"]);
+    assert_eq!(out.status.code(), Some(2));
+}
