@@ -22,10 +22,12 @@ pub struct CostMap {
 /// How much work a [`CostMap::refresh`] did.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RefreshStats {
-    /// Rows computed by a full Dijkstra (new or moved sources, or trees that lost an inner edge).
+    /// Rows computed by a full Dijkstra (new or moved sources).
     pub recomputed: usize,
-    /// Rows repaired in place (end points relabelled, improvements from new edges spread).
+    /// Rows repaired in place.
     pub repaired: usize,
+    /// Labels reset and recomputed in the repaired rows (nodes below a lost tree edge).
+    pub relabelled: usize,
     /// Rows dropped with their source.
     pub dropped: usize,
 }
@@ -73,10 +75,13 @@ impl CostMap {
     /// Repairs the map after `graph` was updated by the change that returned `delta`.
     ///
     /// Thesis sec. 2.3 reruns every Dijkstra; here a row is recomputed only when its source
-    /// is new or moved, or when its tree lost an edge into a corner. Otherwise the row keeps
-    /// its labels (still exact: its tree is intact and removing edges never shortens a path),
-    /// relabels the vehicles and targets whose tree edge went (they are end points, so
-    /// nothing hangs below them), and spreads any improvement the added edges bring.
+    /// is new or moved. Every other row is repaired in place, in two steps that together
+    /// leave every label exact:
+    /// 1. the nodes below a tree edge that went are relabelled from their neighbours outside
+    ///    those subtrees, by a Dijkstra over the relabelled nodes only (labels elsewhere stay
+    ///    exact: their tree paths are intact, and removing edges never shortens a path);
+    /// 2. every added edge that improves a label seeds a Dijkstra that spreads the
+    ///    improvement as far as it reaches.
     pub fn refresh(&mut self, graph: &VisibilityGraph, delta: &GraphDelta) -> RefreshStats {
         let mut stats = RefreshStats::default();
         for (_, key) in &delta.removed_nodes {
@@ -101,16 +106,11 @@ impl CostMap {
             .map(|(_, tree)| tree)
             .collect();
         let work = kept.len() * capacity;
-        let outcomes = map_slice_mut(&mut kept, work, |tree| {
+        let relabelled = map_slice_mut(&mut kept, work, |tree| {
             repair(tree, graph, delta, &removed, capacity)
         });
-        for repaired in outcomes {
-            if repaired {
-                stats.repaired += 1;
-            } else {
-                stats.recomputed += 1;
-            }
-        }
+        stats.repaired = relabelled.len();
+        stats.relabelled = relabelled.into_iter().sum();
         let recomputed = map_slice(&fresh, fresh.len() * capacity, |&(key, slot)| {
             (key, ShortestPathTree::compute(graph, slot))
         });
@@ -196,36 +196,31 @@ impl CostMap {
     }
 }
 
-/// Repairs one tree in place; `false` when it had to be recomputed in full.
+/// Repairs one tree in place; returns how many labels it reset.
 fn repair(
     tree: &mut ShortestPathTree,
     graph: &VisibilityGraph,
     delta: &GraphDelta,
     removed: &HashSet<NodeIndex>,
     capacity: usize,
-) -> bool {
+) -> usize {
     tree.resize(capacity);
-    let mut end_points = Vec::new();
+    let mut cut = Vec::new();
     for &(a, b) in &delta.removed_edges {
         for (parent, child) in [(a, b), (b, a)] {
-            if tree.predecessor[child as usize] != parent || removed.contains(&child) {
-                continue;
-            }
-            if graph.key(child).is_some_and(NodeKey::is_terminal) {
-                end_points.push(child);
-            } else {
-                // A corner lost its tree edge: labels below it may all be wrong.
-                *tree = ShortestPathTree::compute(graph, tree.source);
-                return false;
+            if tree.predecessor[child as usize] == parent && !removed.contains(&child) {
+                cut.push(child);
             }
         }
     }
     for &slot in removed {
         tree.clear(slot);
     }
-    for slot in end_points {
-        tree.relabel_end_point(graph, slot);
-    }
+    let relabelled = if cut.is_empty() {
+        0
+    } else {
+        tree.reattach_subtrees(graph, &cut)
+    };
     tree.relax_added_edges(graph, &delta.added_edges);
-    true
+    relabelled
 }

@@ -106,19 +106,72 @@ impl ShortestPathTree {
         self.predecessor[slot as usize] = NO_NODE;
     }
 
-    /// Recomputes the label of an end point (a vehicle or target other than the source) from
-    /// its neighbours, whose labels are exact.
-    pub(crate) fn relabel_end_point(&mut self, graph: &VisibilityGraph, slot: NodeIndex) {
-        self.clear(slot);
-        for &(from, length) in graph.neighbours(slot) {
-            if self.passes_through(graph, from) {
-                let candidate = self.distance[from as usize] + length;
-                if candidate < self.distance[slot as usize] {
-                    self.distance[slot as usize] = candidate;
-                    self.predecessor[slot as usize] = from;
-                }
+    /// Repairs the tree after the tree edges into `cut` were removed (Ramalingam-Reps style
+    /// decremental repair): every node below a cut node loses its label, takes the best label
+    /// offered by a neighbour outside the cut subtrees, and a Dijkstra restricted to what
+    /// improves settles the rest. Returns how many nodes were relabelled.
+    ///
+    /// Labels outside the cut subtrees stay exact: their tree paths are intact and removing
+    /// edges never shortens a path.
+    pub(crate) fn reattach_subtrees(
+        &mut self,
+        graph: &VisibilityGraph,
+        cut: &[NodeIndex],
+    ) -> usize {
+        let n = self.predecessor.len();
+        // Children lists in compressed form: `first[p]..first[p + 1]` indexes `children`.
+        let mut first = vec![0u32; n + 1];
+        for &p in &self.predecessor {
+            if p != NO_NODE {
+                first[p as usize + 1] += 1;
             }
         }
+        for i in 0..n {
+            first[i + 1] += first[i];
+        }
+        let mut fill = first.clone();
+        let mut children = vec![0 as NodeIndex; first[n] as usize];
+        for (child, &p) in self.predecessor.iter().enumerate() {
+            if p != NO_NODE {
+                children[fill[p as usize] as usize] = child as NodeIndex;
+                fill[p as usize] += 1;
+            }
+        }
+        let mut affected = vec![false; n];
+        let mut members = Vec::new();
+        let mut stack: Vec<NodeIndex> = cut.to_vec();
+        while let Some(x) = stack.pop() {
+            if std::mem::replace(&mut affected[x as usize], true) {
+                continue;
+            }
+            members.push(x);
+            let range = first[x as usize] as usize..first[x as usize + 1] as usize;
+            stack.extend_from_slice(&children[range]);
+        }
+        for &x in &members {
+            self.clear(x);
+        }
+        let mut seeds = Vec::new();
+        for &x in &members {
+            for &(from, length) in graph.neighbours(x) {
+                if affected[from as usize] || !self.passes_through(graph, from) {
+                    continue;
+                }
+                let candidate = self.distance[from as usize] + length;
+                if candidate < self.distance[x as usize] {
+                    self.distance[x as usize] = candidate;
+                    self.predecessor[x as usize] = from;
+                }
+            }
+            if self.distance[x as usize].is_finite() {
+                seeds.push(Entry {
+                    distance: self.distance[x as usize],
+                    slot: x,
+                });
+            }
+        }
+        self.propagate(graph, seeds);
+        members.len()
     }
 
     /// Lowers labels after edges were added: every added edge that improves an end's label

@@ -121,23 +121,37 @@ impl VisibilityGraph {
         // already joined stay joined: removing an obstacle never blocks anything.
         let inflated = polygon.aabb().inflated();
         let graph = &*self;
-        let live: Vec<(NodeIndex, Point)> = graph
+        // Cohen-Sutherland outcodes: two points on the same outer side of the box cannot
+        // join across it, which rejects most pairs with one AND.
+        let outcode = |p: Point| {
+            u8::from(p.x < inflated.min.x)
+                | (u8::from(p.x > inflated.max.x) << 1)
+                | (u8::from(p.y < inflated.min.y) << 2)
+                | (u8::from(p.y > inflated.max.y) << 3)
+        };
+        let live: Vec<(NodeIndex, Point, u8)> = graph
             .slots
             .iter()
             .enumerate()
-            .filter_map(|(i, n)| n.as_ref().map(|n| (i as NodeIndex, n.position)))
+            .filter_map(|(i, n)| {
+                n.as_ref()
+                    .map(|n| (i as NodeIndex, n.position, outcode(n.position)))
+            })
             .collect();
         let pairs = live.len() * live.len() / 2;
         let added: Vec<(NodeIndex, NodeIndex)> =
             flat_map_range(live.len() as NodeIndex, pairs, |i| {
-                let (a, pa) = live[i as usize];
+                let (a, pa, code_a) = live[i as usize];
                 let polygon = &polygon;
-                live[i as usize + 1..].iter().filter_map(move |&(b, pb)| {
-                    (inflated.may_intersect_segment(pa, pb)
-                        && segment_enters_interior(pa, pb, polygon)
-                        && graph.edge_allowed(a, b))
-                    .then_some((a, b))
-                })
+                live[i as usize + 1..]
+                    .iter()
+                    .filter_map(move |&(b, pb, code_b)| {
+                        (code_a & code_b == 0
+                            && inflated.may_intersect_segment(pa, pb)
+                            && segment_enters_interior(pa, pb, polygon)
+                            && graph.edge_allowed(a, b))
+                        .then_some((a, b))
+                    })
             });
         for &(a, b) in &added {
             self.add_edge(a, b);
