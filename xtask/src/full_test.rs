@@ -44,12 +44,14 @@ fn steps(root: &Path) -> Vec<Step<'_>> {
             name: "tidy",
             action: Box::new(move || tidy::run(root)),
         },
+        // The dev profile, not release: it reuses the dependencies the test step just built
+        // (HiGHS among them, a long C++ build), and dependencies are optimised in dev too
+        // (`[profile.dev.package."*"]` in the root manifest), so the quick runs stay fast.
         cargo_step(
             root,
             "reproduce-figures --quick",
             &[
                 "run",
-                "--release",
                 "-p",
                 "xtask-figures",
                 "--",
