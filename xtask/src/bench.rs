@@ -32,6 +32,16 @@ const RATIOS: [(&str, &str); 3] = [
     ("oracle", "scratch"),
 ];
 
+/// The package whose bench target `name` is: `uavplan-NAME`, except where a crate's name is
+/// longer than its benchmark's.
+fn bench_package(name: &str) -> String {
+    match name {
+        "search" => "uavplan-search-track".to_owned(),
+        "robust" => "uavplan-robust-path".to_owned(),
+        other => format!("uavplan-{other}"),
+    }
+}
+
 /// Runs the benchmarks, then prints and writes the summary.
 pub(crate) fn run(root: &Path, name: Option<&str>, criterion_args: &[String]) -> Result<()> {
     let started = SystemTime::now();
@@ -39,7 +49,7 @@ pub(crate) fn run(root: &Path, name: Option<&str>, criterion_args: &[String]) ->
     bench.current_dir(root).arg("bench");
     match name {
         Some(name) => {
-            bench.args(["-p", &format!("uavplan-{name}"), "--bench", name]);
+            bench.args(["-p", &bench_package(name), "--bench", name]);
         }
         // Bench targets only: criterion's arguments would confuse libtest's harness.
         None => {
@@ -474,6 +484,13 @@ Median time per run (criterion).
             error.contains("estimates.json has no median.point_estimate"),
             "{error}"
         );
+    }
+
+    #[test]
+    fn bench_names_map_to_their_packages() {
+        assert_eq!(bench_package("costmap"), "uavplan-costmap");
+        assert_eq!(bench_package("search"), "uavplan-search-track");
+        assert_eq!(bench_package("robust"), "uavplan-robust-path");
     }
 
     #[test]

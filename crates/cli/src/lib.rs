@@ -12,6 +12,7 @@
 )]
 
 pub mod output;
+pub mod search;
 
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -77,6 +78,9 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t)]
         format: Format,
     },
+    /// Run a search-and-track mission (thesis ch. 4) and print its curves; with --out, write
+    /// heat maps of the probability map and an animation.
+    Search(search::SearchArgs),
 }
 
 /// Runs the command line on `args` (the first is the program name); errors go to stderr.
@@ -177,6 +181,7 @@ pub fn run(command: &Command) -> Result<ExitCode> {
                 return Ok(ExitCode::FAILURE);
             }
         }
+        Command::Search(args) => return search::run(args),
     }
     Ok(ExitCode::SUCCESS)
 }

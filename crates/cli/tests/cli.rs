@@ -149,3 +149,25 @@ fn missing_files_and_unknown_formats_are_named() {
     let out = uavplan(&["visgraph", "scenarios/tiny.ron", "--format", "yaml"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn search_runs_each_shipped_search_scenario_and_rejects_other_files() {
+    for scenario in ["fig4-5", "fig4-11", "fig4-18"] {
+        let path = format!("scenarios/search/{scenario}.ron");
+        let out = uavplan(&["search", &path, "--steps", "15", "--seed", "3", "--format", "json"]);
+        assert!(out.status.success(), "{path}: {}", stderr(&out));
+        let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+        let steps = doc["steps"].as_array().unwrap();
+        assert_eq!(steps.len(), 16, "step 0 and 15 steps");
+        for step in steps {
+            let u = step["mean_uncertainty"].as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&u));
+        }
+        // Deterministic for a seed.
+        let again = uavplan(&["search", &path, "--steps", "15", "--seed", "3", "--format", "json"]);
+        assert_eq!(stdout(&again), stdout(&out));
+    }
+    let wrong = uavplan(&["search", "scenarios/fig2-4.ron"]);
+    assert_eq!(wrong.status.code(), Some(1));
+    assert!(stderr(&wrong).contains("scenarios/fig2-4.ron:"), "{}", stderr(&wrong));
+}

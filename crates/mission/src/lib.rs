@@ -40,10 +40,12 @@ mod load;
 mod locate;
 mod replay;
 mod scenario;
+mod search_scenario;
 mod validate;
 
 pub use load::{Format, ScenarioError};
 pub use locate::TextPosition;
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};
 pub use scenario::{Event, Obstacle, Position, Scenario, Target, TimedEvent, Vehicle, World};
+pub use search_scenario::{SearchPart, SearchProblem, SearchScenario, SearchScenarioError};
 pub use validate::{EntityRef, Problem};

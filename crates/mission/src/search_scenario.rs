@@ -1,0 +1,377 @@
+//! Search-and-track scenario files (thesis ch. 4): a grid world, prior discs, the team, the
+//! hidden targets (static or on roads), the planner's parameters and the number of steps,
+//! read from RON or JSON into `uavplan-search-track`'s types, with errors that name the file,
+//! line and column like [`Scenario::load`](crate::Scenario::load).
+//!
+//! This is a file kind of its own, not the ch. 2 [`Scenario`](crate::Scenario):
+//!
+//! ```
+//! use uavplan_mission::SearchScenario;
+//!
+//! let text = r#"(
+//!   name: "tiny",
+//!   steps: 20,
+//!   grid: (width: 30, height: 30),
+//!   discs: [(center: (15.0, 15.0), radius: 5.0, probability: 0.6)],
+//!   uavs: [(position: (2.0, 2.0), heading: 0.785)],
+//!   targets: [
+//!     (id: 1, motion: Static((16.0, 14.0))),
+//!     (id: 2, motion: Road((waypoints: [(5.0, 25.0), (25.0, 25.0)], speed: 2.0, noise: 0.5))),
+//!   ],
+//!   parameters: (max_turn: 0.436),
+//! )"#;
+//! let scenario = SearchScenario::from_ron_str(text, "tiny.ron")?;
+//! assert_eq!(scenario.world().targets.len(), 2);
+//! assert_eq!(scenario.parameters.step_length, 5.0);
+//!
+//! let bad = text.replace("(2.0, 2.0)", "(31.0, 2.0)");
+//! let error = SearchScenario::from_ron_str(&bad, "bad.ron").unwrap_err();
+//! assert_eq!(error.to_string(), "bad.ron:6:10: uav 0: position (31.0, 2.0) is outside the world");
+//! # Ok::<(), uavplan_mission::SearchScenarioError>(())
+//! ```
+
+use crate::load::Format;
+use crate::locate::TextPosition;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::io;
+use std::path::{Path, PathBuf};
+use uavplan_search_track::{
+    ConfigPart, ConfigProblem, Grid, PriorDisc, SearchParameters, SearchWorld, TargetSpec,
+    UavStart, validate,
+};
+
+/// A search-and-track scenario, as its file writes it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SearchScenario {
+    /// A human-readable name.
+    pub name: String,
+    /// How many steps the mission runs (thesis: 500 static, 1000 moving).
+    pub steps: u64,
+    /// The grid of 1 x 1 cells.
+    pub grid: Grid,
+    /// P outside the discs at the start (0.5 when omitted).
+    #[serde(default = "one_half")]
+    pub prior: f64,
+    /// Prior high-probability discs (none when omitted).
+    #[serde(default)]
+    pub discs: Vec<PriorDisc>,
+    /// The team.
+    pub uavs: Vec<UavStart>,
+    /// The hidden targets.
+    pub targets: Vec<TargetSpec>,
+    /// What differs from [`SearchParameters::default`] (sec. 4.3.3's values).
+    #[serde(default)]
+    pub parameters: SearchParameters,
+}
+
+fn one_half() -> f64 {
+    0.5
+}
+
+/// The part of a search scenario a [`SearchProblem`] is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SearchPart {
+    /// The `steps` field.
+    Steps,
+    /// A part of the world or the parameters.
+    Config(ConfigPart),
+}
+
+impl fmt::Display for SearchPart {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SearchPart::Steps => write!(f, "steps"),
+            SearchPart::Config(part) => write!(f, "{part}"),
+        }
+    }
+}
+
+/// One thing wrong with a search scenario; displays as `part: message`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SearchProblem {
+    /// What is at fault.
+    pub part: SearchPart,
+    /// What is wrong with it.
+    pub message: String,
+    /// Where the part is written, when read from text.
+    pub location: Option<TextPosition>,
+}
+
+impl fmt::Display for SearchProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.part, self.message)
+    }
+}
+
+/// Why a search scenario could not be loaded. Every variant names the file.
+#[derive(Debug, thiserror::Error)]
+pub enum SearchScenarioError {
+    /// The extension is neither `.ron` nor `.json`.
+    #[error("{}: unknown scenario format: expected a .ron or .json file", file.display())]
+    UnknownFormat {
+        /// The file.
+        file: PathBuf,
+    },
+    /// The file could not be read.
+    #[error("{}: cannot read the file", file.display())]
+    Read {
+        /// The file.
+        file: PathBuf,
+        /// What the operating system said.
+        source: io::Error,
+    },
+    /// The text is not a search scenario: bad syntax, a missing or misspelt field, a value of
+    /// the wrong type.
+    #[error("{}:{line}:{column}: {message}", file.display())]
+    Parse {
+        /// The file.
+        file: PathBuf,
+        /// Line of the fault, from 1.
+        line: usize,
+        /// Column of the fault, from 1.
+        column: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// The scenario parsed but breaks rules; one line per problem.
+    #[error("{}", InvalidDisplay { file, problems })]
+    Invalid {
+        /// The file.
+        file: PathBuf,
+        /// Every problem, located in the text.
+        problems: Vec<SearchProblem>,
+    },
+}
+
+struct InvalidDisplay<'a> {
+    file: &'a Path,
+    problems: &'a [SearchProblem],
+}
+
+impl fmt::Display for InvalidDisplay<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, problem) in self.problems.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            match problem.location {
+                Some(location) => write!(f, "{}:{location}: {problem}", self.file.display())?,
+                None => write!(f, "{}: {problem}", self.file.display())?,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl SearchScenario {
+    /// The world the simulation runs in.
+    pub fn world(&self) -> SearchWorld {
+        SearchWorld {
+            grid: self.grid,
+            prior: self.prior,
+            discs: self.discs.clone(),
+            uavs: self.uavs.clone(),
+            targets: self.targets.clone(),
+        }
+    }
+
+    /// Every problem of the scenario (unlocated), or `Ok`.
+    pub fn validate(&self) -> Result<(), Vec<SearchProblem>> {
+        let mut problems = Vec::new();
+        if !(1..=1_000_000).contains(&self.steps) {
+            problems.push(SearchProblem {
+                part: SearchPart::Steps,
+                message: format!("must be in 1..=1000000, not {}", self.steps),
+                location: None,
+            });
+        }
+        problems.extend(validate(&self.world(), &self.parameters).into_iter().map(
+            |ConfigProblem { part, message }| SearchProblem {
+                part: SearchPart::Config(part),
+                message,
+                location: None,
+            },
+        ));
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(problems)
+        }
+    }
+
+    /// Reads and validates the search scenario in `path`, as RON or JSON by its extension.
+    pub fn load(path: &Path) -> Result<SearchScenario, SearchScenarioError> {
+        let format = Format::from_path(path).ok_or_else(|| SearchScenarioError::UnknownFormat {
+            file: path.to_owned(),
+        })?;
+        let text = std::fs::read_to_string(path).map_err(|source| SearchScenarioError::Read {
+            file: path.to_owned(),
+            source,
+        })?;
+        SearchScenario::parse(&text, format, path)
+    }
+
+    /// Parses and validates a RON search scenario; `origin` names it in errors.
+    pub fn from_ron_str(
+        text: &str,
+        origin: impl AsRef<Path>,
+    ) -> Result<SearchScenario, SearchScenarioError> {
+        SearchScenario::parse(text, Format::Ron, origin.as_ref())
+    }
+
+    /// Parses and validates a search scenario in `format`; `origin` names it in errors.
+    pub fn parse(
+        text: &str,
+        format: Format,
+        origin: &Path,
+    ) -> Result<SearchScenario, SearchScenarioError> {
+        let parse_error = |line, column, message| SearchScenarioError::Parse {
+            file: origin.to_owned(),
+            line,
+            column,
+            message,
+        };
+        let scenario: SearchScenario = match format {
+            Format::Ron => ron::from_str(text).map_err(|error| {
+                let start = error.span.start;
+                parse_error(start.line, start.col, error.code.to_string())
+            })?,
+            Format::Json => serde_json::from_str(text).map_err(|error| {
+                let (line, column) = (error.line(), error.column());
+                let message = error.to_string();
+                let suffix = format!(" at line {line} column {column}");
+                let message = message.strip_suffix(&suffix).unwrap_or(&message).to_owned();
+                parse_error(line, column.max(1), message)
+            })?,
+        };
+        scenario
+            .validate()
+            .map_err(|problems| SearchScenarioError::Invalid {
+                file: origin.to_owned(),
+                problems: problems
+                    .into_iter()
+                    .map(|problem| SearchProblem {
+                        location: locate(text, problem.part),
+                        ..problem
+                    })
+                    .collect(),
+            })?;
+        Ok(scenario)
+    }
+}
+
+/// Where `part` is written in `text`.
+fn locate(text: &str, part: SearchPart) -> Option<TextPosition> {
+    match part {
+        SearchPart::Steps => TextPosition::of_field(text, "steps"),
+        SearchPart::Config(part) => match part {
+            ConfigPart::Grid => TextPosition::of_field(text, "grid"),
+            ConfigPart::Prior => TextPosition::of_field(text, "prior"),
+            ConfigPart::Disc { index } => TextPosition::of_element(text, "discs", index),
+            ConfigPart::Uav { index } => TextPosition::of_element(text, "uavs", index),
+            ConfigPart::Target { index, .. } => TextPosition::of_element(text, "targets", index),
+            ConfigPart::Parameters => TextPosition::of_field(text, "parameters"),
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const VALID: &str = r#"(
+  name: "ok",
+  steps: 10,
+  grid: (width: 20, height: 20),
+  uavs: [(position: (1.0, 1.0), heading: 0.0)],
+  targets: [(id: 1, motion: Static((5.0, 5.0)))],
+)"#;
+
+    /// Parses `text` as `format` from origin `bad.ron`/`bad.json` and checks the error's
+    /// Display (empty: no error).
+    fn check(format: Format, text: &str, expected: &str) {
+        let origin = match format {
+            Format::Ron => "bad.ron",
+            Format::Json => "bad.json",
+        };
+        let found = match SearchScenario::parse(text, format, Path::new(origin)) {
+            Ok(_) => String::new(),
+            Err(error) => error.to_string(),
+        };
+        assert_eq!(found, expected, "for {text}");
+    }
+
+    #[test]
+    fn a_minimal_scenario_takes_the_thesis_defaults() {
+        check(Format::Ron, VALID, "");
+        let scenario = SearchScenario::from_ron_str(VALID, "ok.ron").unwrap();
+        assert_eq!(scenario.prior, 0.5);
+        assert_eq!(scenario.parameters, SearchParameters::default());
+    }
+
+    #[test]
+    fn parse_errors_have_a_position() {
+        check(
+            Format::Ron,
+            &VALID.replace("heading", "headin"),
+            "bad.ron:5:33: Unexpected field named `headin` in `UavStart`, expected either `position` or `heading` instead",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace("],\n)", "],\n  parameters: (zeta: 0.7),\n)"),
+            "bad.ron:7:16: Unexpected field named `zeta` in `SearchParameters`, expected one of `step_length`, `max_turn`, `headings`, `planning_horizon`, `execution_horizon`, `sensor_accuracy`, `confirmation_threshold`, `weights`, `footprint_width`, `look_ahead_radius`, `look_ahead_half_angle`, `uncertainty`, `normalisation`, `cooperation`, `cooperation_distance`, `cooperation_heading_weight`, `tracking`, or `spreading` instead",
+        );
+        check(
+            Format::Json,
+            "{\"name\": \"x\",\n \"steps\": 1, \"grid\": {\"width\": 5}}",
+            "bad.json:2:33: missing field `height`",
+        );
+    }
+
+    #[test]
+    fn validation_problems_are_located() {
+        let text = VALID
+            .replace("steps: 10", "steps: 0")
+            .replace("(5.0, 5.0)", "(5.0, 50.0)")
+            .replace("],\n)", "],\n  parameters: (headings: 0),\n)");
+        check(
+            Format::Ron,
+            &text,
+            "bad.ron:3:10: steps: must be in 1..=1000000, not 0\n\
+             bad.ron:6:13: target 1: position (5.0, 50.0) is outside the world\n\
+             bad.ron:7:15: parameters: headings (m) must be in 1..=9, not 0",
+        );
+    }
+
+    #[test]
+    fn unknown_extensions_and_missing_files_name_the_file() {
+        let error = SearchScenario::load(Path::new("s/x.yaml")).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "s/x.yaml: unknown scenario format: expected a .ron or .json file"
+        );
+        let error = SearchScenario::load(Path::new("does/not/exist.ron")).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "does/not/exist.ron: cannot read the file"
+        );
+    }
+
+    #[test]
+    fn the_shipped_search_scenarios_load() {
+        let directory = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/search");
+        let mut names = Vec::new();
+        for entry in std::fs::read_dir(&directory).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "ron") {
+                let scenario = SearchScenario::load(&path).unwrap();
+                assert!(!scenario.uavs.is_empty());
+                names.push(path.file_stem().unwrap().to_string_lossy().into_owned());
+            }
+        }
+        names.sort();
+        assert_eq!(names, ["fig4-11", "fig4-18", "fig4-5"]);
+    }
+}

@@ -1,0 +1,640 @@
+//! What a search mission is made of: the world (grid, prior map, UAVs, targets) and the
+//! planner's parameters, with the thesis's values and our documented defaults
+//! (`docs/search-track.md`), and their validation.
+
+use crate::grid::{Grid, Position};
+use crate::uncertainty::UncertaintyMeasure;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// The world of a search mission: the grid, what is believed before the start, the team and
+/// the (hidden) targets.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SearchWorld {
+    /// The grid of 1 x 1 cells.
+    pub grid: Grid,
+    /// P of every cell outside the discs at the start (0.5: nothing known).
+    pub prior: f64,
+    /// Regions believed likely to hold targets (the circles of Figs. 4-5 and 4-11).
+    pub discs: Vec<PriorDisc>,
+    /// The team at the start.
+    pub uavs: Vec<UavStart>,
+    /// The targets: the truth, hidden from the planner.
+    pub targets: Vec<TargetSpec>,
+}
+
+/// A disc of prior belief: cells whose centre is within `radius` of `center` start at
+/// `probability`. A disc with `growth > 0` stands for a moving target of unknown heading
+/// (sec. 4.4.3): its radius grows by `growth` per step, and its cells drift back towards
+/// `probability`, until a target is confirmed inside it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PriorDisc {
+    /// Centre.
+    pub center: Position,
+    /// Radius at the start, cells.
+    pub radius: f64,
+    /// P of its cells at the start.
+    pub probability: f64,
+    /// Radial growth per step (0: a static prior).
+    #[serde(default)]
+    pub growth: f64,
+}
+
+/// A UAV at the start of the mission.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UavStart {
+    /// Position.
+    pub position: Position,
+    /// Heading, radians counter-clockwise from +x.
+    pub heading: f64,
+}
+
+/// One target of the truth.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TargetSpec {
+    /// Unique among the targets.
+    pub id: u32,
+    /// How it moves.
+    pub motion: Motion,
+}
+
+/// How a target moves.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Motion {
+    /// It stays at this position.
+    Static(Position),
+    /// It drives along a road (sec. 4.4.3).
+    Road(Road),
+}
+
+/// A piecewise-linear road driven back and forth at `speed` cells per step, the target's
+/// position perturbed each step by a uniform offset of at most `noise` in x and in y.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Road {
+    /// At least two points; the target starts at the first.
+    pub waypoints: Vec<Position>,
+    /// Cells per step (the thesis: 1 to 3).
+    pub speed: f64,
+    /// Bound of the perturbation, cells.
+    #[serde(default)]
+    pub noise: f64,
+}
+
+/// How the objectives are normalised over the candidates of one UAV (the thesis says only
+/// "normalized").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Normalisation {
+    /// J / max |J| over the candidates: an objective that hardly varies hardly counts.
+    #[default]
+    Max,
+    /// (J - min) / (max - min): every objective spans [0, 1], however small its spread.
+    MinMax,
+}
+
+/// How the UAVs' choices are combined (J5 and the sharing of swept cells).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Cooperation {
+    /// UAVs plan one after another in team order; each sees the paths already chosen this
+    /// step (for J5) and does not count cells those paths will sweep (for J1, J3).
+    #[default]
+    Sequential,
+    /// Each UAV plans alone; J5 sees the others' straight-ahead predictions only.
+    Independent,
+}
+
+/// The tracking model of sec. 4.4 (eq. 4.12-4.14). Absent: all targets are assumed static
+/// (sec. 4.3) and nothing is tracked.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrackingParameters {
+    /// A found target within this distance of a UAV is tracked (thesis: 10).
+    pub range: f64,
+    /// Tracked steps after which a target is classified static or moving (thesis: 4).
+    pub classify_after: u32,
+    /// A target whose fitted speed is below this (cells per step) is classified static.
+    pub static_speed: f64,
+    /// The speed assumed for a target before it is measured ("a certain speed from initial
+    /// estimates"): the middle of the thesis's 1-3.
+    pub prior_speed: f64,
+    /// The speed error epsilon_v when a target is first found (half of 1-3).
+    pub initial_speed_error: f64,
+    /// The heading error epsilon_theta when first found: pi, nothing known.
+    pub initial_heading_error: f64,
+    /// Per tracked step, both errors are multiplied by this (eq. 4.12: they shrink).
+    pub shrink: f64,
+    /// Per untracked step, both errors grow by this fraction (eq. 4.13: d eps / dt = g eps).
+    pub growth: f64,
+    /// The smallest speed error tracking can reach.
+    pub min_speed_error: f64,
+    /// The smallest heading error tracking can reach.
+    pub min_heading_error: f64,
+    /// Measured positions kept for the straight-line fit of velocity and heading.
+    pub fit_window: usize,
+    /// h(d) of eq. 4.14 is max(0, 1 - d / attraction_range).
+    pub attraction_range: f64,
+}
+
+impl Default for TrackingParameters {
+    fn default() -> Self {
+        TrackingParameters {
+            range: 10.0,
+            classify_after: 4,
+            static_speed: 0.5,
+            prior_speed: 2.0,
+            initial_speed_error: 1.0,
+            initial_heading_error: PI,
+            shrink: 0.6,
+            growth: 0.05,
+            min_speed_error: 0.2,
+            min_heading_error: 0.1,
+            fit_window: 6,
+            attraction_range: 20.0,
+        }
+    }
+}
+
+/// How the probability of an untracked target spreads over its predicted fan (Figs. 4-9,
+/// 4-10) and over a growing prior disc.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SpreadingParameters {
+    /// Each step a fan cell of density d moves its P a fraction `rate * d` of the way to
+    /// `level`.
+    pub rate: f64,
+    /// What fan cells drift towards: high uncertainty, and enough belief that one detection
+    /// (zeta = 0.75) confirms the target again (0.7 -> 0.875 >= Gamma).
+    pub level: f64,
+    /// The fan stops growing at this range, cells.
+    pub max_range: f64,
+    /// Added to both ends of the fan's range for the target's position noise, cells.
+    pub margin: f64,
+}
+
+impl Default for SpreadingParameters {
+    fn default() -> Self {
+        SpreadingParameters {
+            rate: 0.05,
+            level: 0.7,
+            max_range: 15.0,
+            margin: 2.0,
+        }
+    }
+}
+
+/// The planner's parameters. `SearchParameters::default()` is sec. 4.3.3's list plus our
+/// defaults for what the thesis leaves open; a scenario file writes only what differs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SearchParameters {
+    /// v dt: the distance a UAV flies per step (thesis: 5).
+    pub step_length: f64,
+    /// theta_max: the largest heading change per step, radians (thesis: pi/12, pi/7.2).
+    pub max_turn: f64,
+    /// m: headings per step, evenly spread over [-theta_max, theta_max] (thesis: 3).
+    pub headings: usize,
+    /// N_p: depth of the waypoint tree (thesis: 3).
+    pub planning_horizon: usize,
+    /// N_e: steps executed before planning again, 1 <= N_e <= N_p (thesis: 1).
+    pub execution_horizon: usize,
+    /// zeta: sensor accuracy (thesis: 0.75).
+    pub sensor_accuracy: f64,
+    /// Gamma: P at which a target is confirmed (thesis: 0.85).
+    pub confirmation_threshold: f64,
+    /// w1..w5 (static, eq. 4.11) or w1..w6 (eq. 4.15); a missing w6 is 0.
+    pub weights: Vec<f64>,
+    /// Width of the swept rectangle R of Fig. 4-4, cells.
+    pub footprint_width: f64,
+    /// Radius of the look-ahead sector S of Fig. 4-4, cells.
+    pub look_ahead_radius: f64,
+    /// Half-angle of the look-ahead sector, radians.
+    pub look_ahead_half_angle: f64,
+    /// U by eq. 4.3 or 4.4.
+    pub uncertainty: UncertaintyMeasure,
+    /// How objectives are normalised over the candidates.
+    pub normalisation: Normalisation,
+    /// How the UAVs' choices are combined.
+    pub cooperation: Cooperation,
+    /// f(d, theta) of eq. 4.10 is min(d / D, 1) + c theta / pi; this is D, cells.
+    pub cooperation_distance: f64,
+    /// The c of f(d, theta).
+    pub cooperation_heading_weight: f64,
+    /// Sec. 4.4's tracking model; `None` assumes every target static (sec. 4.3).
+    pub tracking: Option<TrackingParameters>,
+    /// How untracked targets spread (used with `tracking` and growing discs).
+    pub spreading: SpreadingParameters,
+}
+
+impl Default for SearchParameters {
+    fn default() -> Self {
+        SearchParameters {
+            step_length: 5.0,
+            max_turn: PI / 12.0,
+            headings: 3,
+            planning_horizon: 3,
+            execution_horizon: 1,
+            sensor_accuracy: 0.75,
+            confirmation_threshold: 0.85,
+            weights: vec![0.1, 0.13, 0.17, 0.18, 0.18],
+            footprint_width: 18.0,
+            look_ahead_radius: 15.0,
+            look_ahead_half_angle: PI / 4.0,
+            uncertainty: UncertaintyMeasure::Quadratic,
+            normalisation: Normalisation::Max,
+            cooperation: Cooperation::Sequential,
+            cooperation_distance: 30.0,
+            cooperation_heading_weight: 0.5,
+            tracking: None,
+            spreading: SpreadingParameters::default(),
+        }
+    }
+}
+
+impl SearchParameters {
+    /// Weight `i` (1-based, as in eq. 4.15); 0 when not given.
+    pub fn weight(&self, i: usize) -> f64 {
+        self.weights.get(i - 1).copied().unwrap_or(0.0)
+    }
+}
+
+/// The part of a search mission a [`ConfigProblem`] is about; indices are positions in the
+/// lists as written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConfigPart {
+    /// The grid.
+    Grid,
+    /// The background prior.
+    Prior,
+    /// An entry of `discs`.
+    Disc {
+        /// Its position in the list.
+        index: usize,
+    },
+    /// An entry of `uavs`.
+    Uav {
+        /// Its position in the list.
+        index: usize,
+    },
+    /// An entry of `targets`.
+    Target {
+        /// Its id.
+        id: u32,
+        /// Its position in the list.
+        index: usize,
+    },
+    /// The planner's parameters.
+    Parameters,
+}
+
+impl fmt::Display for ConfigPart {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConfigPart::Grid => write!(f, "grid"),
+            ConfigPart::Prior => write!(f, "prior"),
+            ConfigPart::Disc { index } => write!(f, "disc {index}"),
+            ConfigPart::Uav { index } => write!(f, "uav {index}"),
+            ConfigPart::Target { id, .. } => write!(f, "target {id}"),
+            ConfigPart::Parameters => write!(f, "parameters"),
+        }
+    }
+}
+
+/// One thing wrong with a search mission; displays as `part: message`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ConfigProblem {
+    /// What is at fault.
+    pub part: ConfigPart,
+    /// What is wrong with it.
+    pub message: String,
+}
+
+impl fmt::Display for ConfigProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.part, self.message)
+    }
+}
+
+/// Why a simulation could not be set up.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum SearchError {
+    /// The world or the parameters break a rule; every problem is listed.
+    #[error("invalid search mission: {}", problems.iter().map(ToString::to_string).collect::<Vec<_>>().join("; "))]
+    Invalid {
+        /// Every problem found.
+        problems: Vec<ConfigProblem>,
+    },
+}
+
+fn probability(x: f64) -> bool {
+    (0.0..=1.0).contains(&x)
+}
+
+/// Every problem of `world` with `parameters`, in the order grid, prior, discs, UAVs,
+/// targets, parameters; empty when the mission can run.
+pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<ConfigProblem> {
+    let mut problems = Vec::new();
+    let mut report = |part, message: String| problems.push(ConfigProblem { part, message });
+    let grid = world.grid;
+    if grid.width == 0 || grid.height == 0 || grid.width > 10_000 || grid.height > 10_000 {
+        report(
+            ConfigPart::Grid,
+            format!(
+                "width and height must be in 1..=10000, not {} x {}",
+                grid.width, grid.height
+            ),
+        );
+    }
+    if !probability(world.prior) {
+        report(
+            ConfigPart::Prior,
+            format!("must be in [0, 1], not {:?}", world.prior),
+        );
+    }
+    for (index, disc) in world.discs.iter().enumerate() {
+        let part = ConfigPart::Disc { index };
+        if !disc.center.is_finite() {
+            report(part, format!("center {} must be finite", disc.center));
+        }
+        if !(disc.radius.is_finite() && disc.radius > 0.0) {
+            report(
+                part,
+                format!("radius must be finite and > 0, not {:?}", disc.radius),
+            );
+        }
+        if !probability(disc.probability) {
+            report(
+                part,
+                format!("probability must be in [0, 1], not {:?}", disc.probability),
+            );
+        }
+        if !(disc.growth.is_finite() && disc.growth >= 0.0) {
+            report(
+                part,
+                format!("growth must be finite and >= 0, not {:?}", disc.growth),
+            );
+        }
+    }
+    if world.uavs.is_empty() {
+        report(ConfigPart::Grid, "the team has no UAV".to_owned());
+    }
+    for (index, uav) in world.uavs.iter().enumerate() {
+        let part = ConfigPart::Uav { index };
+        if !uav.position.is_finite() || !grid.contains(uav.position) {
+            report(
+                part,
+                format!("position {} is outside the world", uav.position),
+            );
+        }
+        if !uav.heading.is_finite() {
+            report(
+                part,
+                format!("heading must be finite, not {:?}", uav.heading),
+            );
+        }
+    }
+    let mut ids = std::collections::BTreeMap::new();
+    for (index, target) in world.targets.iter().enumerate() {
+        let part = ConfigPart::Target {
+            id: target.id,
+            index,
+        };
+        if let Some(first) = ids.insert(target.id, index) {
+            report(
+                part,
+                format!("duplicate id: also target number {first} of the list"),
+            );
+        }
+        match &target.motion {
+            Motion::Static(position) => {
+                if !position.is_finite() || !grid.contains(*position) {
+                    report(part, format!("position {position} is outside the world"));
+                }
+            }
+            Motion::Road(road) => {
+                if road.waypoints.len() < 2 {
+                    report(part, "a road needs at least two waypoints".to_owned());
+                }
+                for (k, &point) in road.waypoints.iter().enumerate() {
+                    if !point.is_finite() || !grid.contains(point) {
+                        report(
+                            part,
+                            format!("road waypoint {k} {point} is outside the world"),
+                        );
+                    }
+                }
+                if !(road.speed.is_finite() && road.speed > 0.0) {
+                    report(
+                        part,
+                        format!("speed must be finite and > 0, not {:?}", road.speed),
+                    );
+                }
+                if !(road.noise.is_finite() && road.noise >= 0.0) {
+                    report(
+                        part,
+                        format!("noise must be finite and >= 0, not {:?}", road.noise),
+                    );
+                }
+            }
+        }
+    }
+    let p = parameters;
+    let mut parameter = |ok: bool, message: String| {
+        if !ok {
+            report(ConfigPart::Parameters, message);
+        }
+    };
+    let positive = |x: f64| x.is_finite() && x > 0.0;
+    parameter(
+        positive(p.step_length),
+        format!(
+            "step_length must be finite and > 0, not {:?}",
+            p.step_length
+        ),
+    );
+    parameter(
+        p.max_turn.is_finite() && (0.0..=PI).contains(&p.max_turn),
+        format!("max_turn must be in [0, pi], not {:?}", p.max_turn),
+    );
+    parameter(
+        (1..=9).contains(&p.headings),
+        format!("headings (m) must be in 1..=9, not {}", p.headings),
+    );
+    parameter(
+        (1..=8).contains(&p.planning_horizon),
+        format!(
+            "planning_horizon (N_p) must be in 1..=8, not {}",
+            p.planning_horizon
+        ),
+    );
+    parameter(
+        (1..=p.planning_horizon.max(1)).contains(&p.execution_horizon),
+        format!(
+            "execution_horizon (N_e) must be in 1..=N_p = {}, not {}",
+            p.planning_horizon, p.execution_horizon
+        ),
+    );
+    parameter(
+        probability(p.sensor_accuracy),
+        format!(
+            "sensor_accuracy must be in [0, 1], not {:?}",
+            p.sensor_accuracy
+        ),
+    );
+    parameter(
+        probability(p.confirmation_threshold),
+        format!(
+            "confirmation_threshold must be in [0, 1], not {:?}",
+            p.confirmation_threshold
+        ),
+    );
+    parameter(
+        (5..=6).contains(&p.weights.len()) && p.weights.iter().all(|&w| probability(w)),
+        format!(
+            "weights must be 5 or 6 numbers in [0, 1], not {:?}",
+            p.weights
+        ),
+    );
+    for (name, value) in [
+        ("footprint_width", p.footprint_width),
+        ("look_ahead_radius", p.look_ahead_radius),
+        ("cooperation_distance", p.cooperation_distance),
+    ] {
+        parameter(
+            positive(value),
+            format!("{name} must be finite and > 0, not {value:?}"),
+        );
+    }
+    parameter(
+        p.look_ahead_half_angle.is_finite() && (0.0..=PI).contains(&p.look_ahead_half_angle),
+        format!(
+            "look_ahead_half_angle must be in [0, pi], not {:?}",
+            p.look_ahead_half_angle
+        ),
+    );
+    parameter(
+        p.cooperation_heading_weight.is_finite() && p.cooperation_heading_weight >= 0.0,
+        format!(
+            "cooperation_heading_weight must be finite and >= 0, not {:?}",
+            p.cooperation_heading_weight
+        ),
+    );
+    let s = &p.spreading;
+    parameter(
+        probability(s.rate) && probability(s.level),
+        format!(
+            "spreading rate and level must be in [0, 1], not {:?} and {:?}",
+            s.rate, s.level
+        ),
+    );
+    parameter(
+        positive(s.max_range) && s.margin.is_finite() && s.margin >= 0.0,
+        format!(
+            "spreading max_range must be > 0 and margin >= 0, not {:?} and {:?}",
+            s.max_range, s.margin
+        ),
+    );
+    if let Some(t) = &p.tracking {
+        for (name, value) in [
+            ("range", t.range),
+            ("attraction_range", t.attraction_range),
+            ("initial_heading_error", t.initial_heading_error),
+            ("min_heading_error", t.min_heading_error),
+        ] {
+            parameter(
+                positive(value),
+                format!("tracking {name} must be finite and > 0, not {value:?}"),
+            );
+        }
+        for (name, value) in [
+            ("static_speed", t.static_speed),
+            ("prior_speed", t.prior_speed),
+            ("initial_speed_error", t.initial_speed_error),
+            ("min_speed_error", t.min_speed_error),
+            ("growth", t.growth),
+        ] {
+            parameter(
+                value.is_finite() && value >= 0.0,
+                format!("tracking {name} must be finite and >= 0, not {value:?}"),
+            );
+        }
+        parameter(
+            t.shrink.is_finite() && (0.0..=1.0).contains(&t.shrink),
+            format!("tracking shrink must be in [0, 1], not {:?}", t.shrink),
+        );
+        parameter(
+            t.classify_after >= 1 && t.fit_window >= 2,
+            format!(
+                "tracking classify_after must be >= 1 and fit_window >= 2, not {} and {}",
+                t.classify_after, t.fit_window
+            ),
+        );
+    }
+    problems
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_defaults_are_sec_4_3_3() {
+        let p = SearchParameters::default();
+        assert_eq!((p.step_length, p.headings, p.planning_horizon), (5.0, 3, 3));
+        assert_eq!(p.weight(5), 0.18);
+        assert_eq!(p.weight(6), 0.0);
+    }
+
+    #[test]
+    fn every_problem_is_reported() {
+        let world = SearchWorld {
+            grid: Grid {
+                width: 10,
+                height: 10,
+            },
+            prior: 1.5,
+            discs: vec![],
+            uavs: vec![UavStart {
+                position: Position(11.0, 0.0),
+                heading: 0.0,
+            }],
+            targets: vec![
+                TargetSpec {
+                    id: 1,
+                    motion: Motion::Static(Position(1.0, 1.0)),
+                },
+                TargetSpec {
+                    id: 1,
+                    motion: Motion::Road(Road {
+                        waypoints: vec![Position(1.0, 1.0)],
+                        speed: 0.0,
+                        noise: 0.0,
+                    }),
+                },
+            ],
+        };
+        let parameters = SearchParameters {
+            execution_horizon: 4,
+            ..SearchParameters::default()
+        };
+        let text: Vec<String> = validate(&world, &parameters)
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        assert_eq!(
+            text,
+            [
+                "prior: must be in [0, 1], not 1.5",
+                "uav 0: position (11.0, 0.0) is outside the world",
+                "target 1: duplicate id: also target number 0 of the list",
+                "target 1: a road needs at least two waypoints",
+                "target 1: speed must be finite and > 0, not 0.0",
+                "parameters: execution_horizon (N_e) must be in 1..=N_p = 3, not 4",
+            ]
+        );
+    }
+}

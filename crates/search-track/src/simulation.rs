@@ -1,0 +1,482 @@
+//! The mission loop: plan (tree or random), fly, move the targets, sense, track, confirm,
+//! spread the untracked targets' probability, and record the curves of Figs. 4-7, 4-8 and
+//! 4-13 to 4-18. One seed gives one run.
+
+use crate::config::{
+    Cooperation, PriorDisc, SearchError, SearchParameters, SearchWorld, TrackingParameters,
+    validate,
+};
+use crate::grid::{Grid, Position};
+use crate::probability_map::{ProbabilityMap, is_confirmed};
+use crate::random_search::plan_random;
+use crate::regions::{Fan, for_footprint_cells};
+use crate::sensor::SensorModel;
+use crate::targets::TargetState;
+use crate::tracking::{TargetClass, TrackEstimate};
+use crate::waypoint_tree::{ClaimedCells, PlanningContext, TrackView, UavState, plan_tree};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::collections::VecDeque;
+
+/// Which planner flies the team.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub enum PlannerKind {
+    /// The waypoint tree of sec. 4.1-4.4.
+    #[default]
+    Tree,
+    /// Uniform random headings (the baseline of sec. 4.3.3).
+    Random,
+}
+
+/// One point of the curves: the state after step `step` (step 0 is the start).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StepRecord {
+    /// The step.
+    pub step: u64,
+    /// Mean U over the cells, in [0, 1] (Figs. 4-7, 4-13, 4-18).
+    pub mean_uncertainty: f64,
+    /// Targets confirmed so far (Figs. 4-8, 4-14).
+    pub found: usize,
+    /// Targets classified static or moving so far.
+    pub classified: usize,
+    /// Of them, classified static (Fig. 4-15).
+    pub classified_static: usize,
+    /// Targets tracked in this step (Figs. 4-16, 4-17).
+    pub tracked: usize,
+}
+
+/// What is known of one target, with the truth beside it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TargetStatus {
+    /// Its id.
+    pub id: u32,
+    /// Its true position.
+    pub position: Position,
+    /// Whether it truly moves.
+    pub moving: bool,
+    /// The step it was confirmed in.
+    pub found_at: Option<u64>,
+    /// Whether a UAV tracks it in this step.
+    pub tracked: bool,
+    /// Its classification, once made.
+    pub class: Option<TargetClass>,
+}
+
+#[derive(Clone, Debug)]
+struct DiscState {
+    disc: PriorDisc,
+    radius: f64,
+    growing: bool,
+}
+
+/// A running search mission.
+#[derive(Clone, Debug)]
+pub struct SearchSimulation {
+    grid: Grid,
+    parameters: SearchParameters,
+    planner: PlannerKind,
+    map: ProbabilityMap,
+    uavs: Vec<UavState>,
+    queues: Vec<VecDeque<UavState>>,
+    targets: Vec<TargetState>,
+    found_at: Vec<Option<u64>>,
+    tracks: Vec<Option<TrackEstimate>>,
+    tracked_now: Vec<bool>,
+    discs: Vec<DiscState>,
+    step: u64,
+    sensor_rng: ChaCha8Rng,
+    target_rng: ChaCha8Rng,
+    planner_rng: ChaCha8Rng,
+    claimed: ClaimedCells,
+    /// The P each cell's cached values below were computed from (NaN: not yet).
+    cached_probability: Vec<f64>,
+    reading_gain: Vec<f64>,
+    uncertainty: Vec<f64>,
+    unconfirmed: Vec<f64>,
+}
+
+impl SearchSimulation {
+    /// The mission at step 0, or every problem of the world and parameters.
+    pub fn new(
+        world: &SearchWorld,
+        parameters: &SearchParameters,
+        planner: PlannerKind,
+        seed: u64,
+    ) -> Result<SearchSimulation, SearchError> {
+        let problems = validate(world, parameters);
+        if !problems.is_empty() {
+            return Err(SearchError::Invalid { problems });
+        }
+        let grid = world.grid;
+        let mut map = ProbabilityMap::uniform(grid, world.prior);
+        for disc in &world.discs {
+            paint_disc(&mut map, disc.center, disc.radius, |_| disc.probability);
+        }
+        // Independent streams: the sensor's draws do not shift when the planner's do.
+        let stream = |n: u64| {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            rng.set_stream(n);
+            rng
+        };
+        let cells = grid.cells();
+        let mut simulation = SearchSimulation {
+            grid,
+            parameters: parameters.clone(),
+            planner,
+            map,
+            uavs: world
+                .uavs
+                .iter()
+                .map(|u| UavState {
+                    position: u.position,
+                    heading: crate::grid::wrap_angle(u.heading),
+                })
+                .collect(),
+            queues: vec![VecDeque::new(); world.uavs.len()],
+            targets: world.targets.iter().map(TargetState::new).collect(),
+            found_at: vec![None; world.targets.len()],
+            tracks: vec![None; world.targets.len()],
+            tracked_now: vec![false; world.targets.len()],
+            discs: world
+                .discs
+                .iter()
+                .map(|d| DiscState {
+                    disc: d.clone(),
+                    radius: d.radius,
+                    growing: d.growth > 0.0,
+                })
+                .collect(),
+            step: 0,
+            sensor_rng: stream(1),
+            target_rng: stream(2),
+            planner_rng: stream(3),
+            claimed: ClaimedCells::new(cells),
+            cached_probability: vec![f64::NAN; cells],
+            reading_gain: vec![0.0; cells],
+            uncertainty: vec![0.0; cells],
+            unconfirmed: vec![0.0; cells],
+        };
+        simulation.refresh_cells();
+        Ok(simulation)
+    }
+
+    /// Runs `steps` steps and returns the records of step 0 to `steps`.
+    pub fn run(&mut self, steps: u64) -> Vec<StepRecord> {
+        let mut records = vec![self.record()];
+        for _ in 0..steps {
+            records.push(self.advance());
+        }
+        records
+    }
+
+    /// The steps done so far.
+    pub fn step(&self) -> u64 {
+        self.step
+    }
+
+    /// The shared probability map.
+    pub fn map(&self) -> &ProbabilityMap {
+        &self.map
+    }
+
+    /// The team.
+    pub fn uavs(&self) -> &[UavState] {
+        &self.uavs
+    }
+
+    /// The parameters.
+    pub fn parameters(&self) -> &SearchParameters {
+        &self.parameters
+    }
+
+    /// Every target, by list order.
+    pub fn targets(&self) -> Vec<TargetStatus> {
+        self.targets
+            .iter()
+            .enumerate()
+            .map(|(i, t)| TargetStatus {
+                id: t.id,
+                position: t.position,
+                moving: t.is_moving(),
+                found_at: self.found_at[i],
+                tracked: self.tracked_now[i],
+                class: self.tracks[i].as_ref().and_then(|e| e.class),
+            })
+            .collect()
+    }
+
+    /// The curves' point for the current state.
+    pub fn record(&self) -> StepRecord {
+        let classes = || self.tracks.iter().flatten().filter_map(|e| e.class);
+        StepRecord {
+            step: self.step,
+            // The cache is refreshed at the end of every step (and at the start).
+            mean_uncertainty: self.uncertainty.iter().sum::<f64>()
+                / self.uncertainty.len().max(1) as f64,
+            found: self.found_at.iter().flatten().count(),
+            classified: classes().count(),
+            classified_static: classes().filter(|&c| c == TargetClass::Static).count(),
+            tracked: self.tracked_now.iter().filter(|&&t| t).count(),
+        }
+    }
+
+    /// One step of the mission; returns its record.
+    pub fn advance(&mut self) -> StepRecord {
+        if self.queues.iter().any(VecDeque::is_empty) {
+            self.plan();
+        }
+        let before: Vec<UavState> = self.uavs.clone();
+        for (uav, queue) in self.uavs.iter_mut().zip(&mut self.queues) {
+            let mut next = queue.pop_front().unwrap_or(*uav);
+            // The planners keep inside already; this makes it an invariant.
+            next.position = self.grid.clamp(next.position);
+            *uav = next;
+        }
+        for target in &mut self.targets {
+            target.step(&self.grid, &mut self.target_rng);
+        }
+        let occupied: Vec<usize> = self
+            .targets
+            .iter()
+            .filter_map(|t| self.grid.cell_of(t.position))
+            .collect();
+        let sensor = SensorModel {
+            accuracy: self.parameters.sensor_accuracy,
+            footprint_width: self.parameters.footprint_width,
+        };
+        for (from, to) in before.iter().zip(&self.uavs) {
+            sensor.sweep(
+                &mut self.map,
+                from.position,
+                to.position,
+                |cell| occupied.contains(&cell),
+                &mut self.sensor_rng,
+            );
+        }
+        self.step += 1;
+        if let Some(tracking) = self.parameters.tracking.clone() {
+            self.track(&tracking);
+        }
+        self.confirm();
+        if self.parameters.tracking.is_some() {
+            self.spread_fans();
+        }
+        self.spread_discs();
+        self.refresh_cells();
+        self.record()
+    }
+
+    /// Fills the queue of every UAV whose queue is empty.
+    fn plan(&mut self) {
+        let parameters = &self.parameters;
+        let execute = parameters.execution_horizon;
+        match self.planner {
+            PlannerKind::Random => {
+                for (uav, queue) in self.uavs.iter().zip(&mut self.queues) {
+                    if queue.is_empty() {
+                        queue.push_back(plan_random(
+                            &self.grid,
+                            *uav,
+                            parameters,
+                            &mut self.planner_rng,
+                        ));
+                    }
+                }
+            }
+            PlannerKind::Tree => {
+                self.refresh_cells();
+                let parameters = &self.parameters;
+                let tracks = self.track_views();
+                let context = PlanningContext {
+                    grid: self.grid,
+                    parameters,
+                    reading_gain: &self.reading_gain,
+                    uncertainty: &self.uncertainty,
+                    unconfirmed_probability: &self.unconfirmed,
+                    tracks: &tracks,
+                };
+                self.claimed.clear();
+                let mut plans: Vec<Option<Vec<UavState>>> = vec![None; self.uavs.len()];
+                for me in 0..self.uavs.len() {
+                    if !self.queues[me].is_empty() {
+                        continue;
+                    }
+                    let path = plan_tree(&context, me, &self.uavs, &plans, &self.claimed);
+                    if parameters.cooperation == Cooperation::Sequential {
+                        let mut from = self.uavs[me].position;
+                        for node in &path {
+                            for_footprint_cells(
+                                &self.grid,
+                                from,
+                                node.position,
+                                parameters.footprint_width,
+                                |cell| self.claimed.claim(cell),
+                            );
+                            from = node.position;
+                        }
+                    }
+                    self.queues[me].extend(path.iter().take(execute).copied());
+                    plans[me] = Some(path);
+                }
+            }
+        }
+    }
+
+    /// Recomputes the per-cell summands of the objectives where P changed since last time.
+    fn refresh_cells(&mut self) {
+        let measure = self.parameters.uncertainty;
+        let zeta = self.parameters.sensor_accuracy;
+        let gamma = self.parameters.confirmation_threshold;
+        for (cell, &p) in self.map.values().iter().enumerate() {
+            // Bitwise equality: the cache holds exactly the P it was computed from.
+            if self.cached_probability[cell].to_bits() == p.to_bits() {
+                continue;
+            }
+            self.cached_probability[cell] = p;
+            self.uncertainty[cell] = measure.of(p);
+            self.reading_gain[cell] = measure.expected_reduction(p, zeta);
+            self.unconfirmed[cell] = if is_confirmed(p, gamma) { 0.0 } else { p };
+        }
+    }
+
+    /// The targets J6 considers: found, not known to be static.
+    fn track_views(&self) -> Vec<TrackView> {
+        let Some(tracking) = &self.parameters.tracking else {
+            return Vec::new();
+        };
+        let spreading = &self.parameters.spreading;
+        let horizon = self.parameters.planning_horizon as u64;
+        self.tracks
+            .iter()
+            .flatten()
+            .filter(|e| e.may_move())
+            .map(|estimate| {
+                let predicted = (0..=horizon)
+                    .map(|q| estimate.predicted_position(self.step + q, spreading))
+                    .collect();
+                // The fan one step from now, with the errors one step grown.
+                let mut coasted = estimate.clone();
+                coasted.coast(tracking);
+                let fan = coasted.fan(self.step + 1, spreading);
+                let measure = self.parameters.uncertainty;
+                let mut loss = 0.0;
+                fan.for_cells(&self.grid, |cell, density| {
+                    let p = self.map.get(cell);
+                    let relaxed = p + spreading.rate * density * (spreading.level - p);
+                    loss += measure.of(relaxed) - measure.of(p);
+                });
+                TrackView {
+                    predicted,
+                    loss: loss.max(0.0),
+                }
+            })
+            .collect()
+    }
+
+    /// Eq. 4.12/4.13: found targets within tracking range of a UAV are measured; the others'
+    /// errors grow.
+    fn track(&mut self, tracking: &TrackingParameters) {
+        let gamma = self.parameters.confirmation_threshold;
+        for (i, target) in self.targets.iter().enumerate() {
+            let Some(estimate) = &mut self.tracks[i] else {
+                self.tracked_now[i] = false;
+                continue;
+            };
+            let in_range = self
+                .uavs
+                .iter()
+                .any(|u| u.position.distance(target.position) <= tracking.range);
+            self.tracked_now[i] = in_range;
+            if in_range {
+                estimate.measure(self.step, target.position, tracking);
+                // The tracking sensor sees it: its cell is confirmed.
+                if let Some(cell) = self.grid.cell_of(target.position) {
+                    self.map.set(cell, self.map.get(cell).max(gamma));
+                }
+            } else if estimate.may_move() {
+                estimate.coast(tracking);
+            }
+        }
+    }
+
+    /// Eq. 4.8: a target whose cell reaches Gamma is found.
+    fn confirm(&mut self) {
+        let gamma = self.parameters.confirmation_threshold;
+        for (i, target) in self.targets.iter().enumerate() {
+            if self.found_at[i].is_some() {
+                continue;
+            }
+            let Some(cell) = self.grid.cell_of(target.position) else {
+                continue;
+            };
+            if !is_confirmed(self.map.get(cell), gamma) {
+                continue;
+            }
+            self.found_at[i] = Some(self.step);
+            if let Some(tracking) = &self.parameters.tracking {
+                self.tracks[i] = Some(TrackEstimate::new(self.step, target.position, tracking));
+            }
+            for disc in &mut self.discs {
+                if disc.growing && disc.disc.center.distance(target.position) <= disc.radius {
+                    disc.growing = false;
+                }
+            }
+        }
+    }
+
+    /// Figs. 4-9/4-10: every found target that may move and is not tracked pulls the cells
+    /// of its fan towards the spreading level, in proportion to the fan's density.
+    fn spread_fans(&mut self) {
+        let spreading = self.parameters.spreading.clone();
+        let fans: Vec<Fan> = self
+            .tracks
+            .iter()
+            .zip(&self.tracked_now)
+            .filter_map(|(estimate, &tracked)| match estimate {
+                Some(e) if !tracked && e.may_move() => Some(e.fan(self.step, &spreading)),
+                _ => None,
+            })
+            .collect();
+        for fan in fans {
+            let map = &mut self.map;
+            fan.for_cells(&self.grid, |cell, density| {
+                let p = map.get(cell);
+                map.set(cell, p + spreading.rate * density * (spreading.level - p));
+            });
+        }
+    }
+
+    /// Growing prior discs (moving targets of unknown heading, sec. 4.4.3) widen and pull
+    /// their cells back towards their probability, until a target is found inside.
+    fn spread_discs(&mut self) {
+        let rate = self.parameters.spreading.rate;
+        for disc in &mut self.discs {
+            if !disc.growing {
+                continue;
+            }
+            // A disc grows to the largest fan range at most (or stays as large as it began).
+            let largest = disc.disc.radius.max(self.parameters.spreading.max_range);
+            disc.radius = (disc.radius + disc.disc.growth).min(largest);
+            let level = disc.disc.probability;
+            paint_disc(&mut self.map, disc.disc.center, disc.radius, |p| {
+                p + rate * (level - p)
+            });
+        }
+    }
+}
+
+/// Sets every cell whose centre is within `radius` of `center` to `value(P)`.
+fn paint_disc(map: &mut ProbabilityMap, center: Position, radius: f64, value: impl Fn(f64) -> f64) {
+    let grid = map.grid();
+    grid.for_cells_in_box(
+        Position(center.0 - radius, center.1 - radius),
+        Position(center.0 + radius, center.1 + radius),
+        |cell, centre| {
+            if centre.distance(center) <= radius {
+                let p = map.get(cell);
+                map.set(cell, value(p));
+            }
+        },
+    );
+}

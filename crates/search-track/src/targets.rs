@@ -1,0 +1,167 @@
+//! The truth: targets that stay put or drive back and forth along a polyline road with a
+//! bounded random perturbation of their position (sec. 4.4.3).
+
+use crate::config::{Motion, Road, TargetSpec};
+use crate::grid::{Grid, Position};
+use rand::{Rng, RngExt};
+
+/// A target as the simulation moves it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TargetState {
+    /// Its id.
+    pub id: u32,
+    /// Where it is now.
+    pub position: Position,
+    road: Option<RoadProgress>,
+}
+
+/// How far along its road a moving target is.
+#[derive(Clone, Debug, PartialEq)]
+struct RoadProgress {
+    road: Road,
+    /// Cumulative length at each waypoint.
+    lengths: Vec<f64>,
+    /// Distance along the road from the first waypoint.
+    along: f64,
+    /// Driving towards the last waypoint.
+    forward: bool,
+}
+
+impl RoadProgress {
+    fn total(&self) -> f64 {
+        self.lengths.last().copied().unwrap_or(0.0)
+    }
+
+    /// The point of the road at distance `along` from its start.
+    fn point_at(&self, along: f64) -> Position {
+        let points = &self.road.waypoints;
+        let segment = self
+            .lengths
+            .windows(2)
+            .position(|w| along <= w[1])
+            .unwrap_or(points.len().saturating_sub(2));
+        let (a, b) = (points[segment], points[segment + 1]);
+        let span = self.lengths[segment + 1] - self.lengths[segment];
+        let t = if span > 0.0 {
+            ((along - self.lengths[segment]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Position(a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
+    }
+}
+
+impl TargetState {
+    /// The target at the start of the mission.
+    pub fn new(spec: &TargetSpec) -> TargetState {
+        match &spec.motion {
+            Motion::Static(position) => TargetState {
+                id: spec.id,
+                position: *position,
+                road: None,
+            },
+            Motion::Road(road) => {
+                let mut lengths = vec![0.0];
+                for pair in road.waypoints.windows(2) {
+                    let last = lengths.last().copied().unwrap_or(0.0);
+                    lengths.push(last + pair[0].distance(pair[1]));
+                }
+                TargetState {
+                    id: spec.id,
+                    position: road.waypoints[0],
+                    road: Some(RoadProgress {
+                        road: road.clone(),
+                        lengths,
+                        along: 0.0,
+                        forward: true,
+                    }),
+                }
+            }
+        }
+    }
+
+    /// Whether it moves.
+    pub fn is_moving(&self) -> bool {
+        self.road.is_some()
+    }
+
+    /// One step: `speed` along the road, turning back at either end, then the perturbation;
+    /// the result is kept in the world.
+    pub fn step(&mut self, grid: &Grid, rng: &mut impl Rng) {
+        let Some(progress) = &mut self.road else {
+            return;
+        };
+        let total = progress.total();
+        let mut along = progress.along
+            + if progress.forward {
+                progress.road.speed
+            } else {
+                -progress.road.speed
+            };
+        // Bounce off the ends (a road shorter than a step just bounces again).
+        for _ in 0..4 {
+            if along > total {
+                along = 2.0 * total - along;
+                progress.forward = false;
+            } else if along < 0.0 {
+                along = -along;
+                progress.forward = true;
+            } else {
+                break;
+            }
+        }
+        progress.along = along.clamp(0.0, total);
+        let nominal = progress.point_at(progress.along);
+        let noise = progress.road.noise;
+        let offset = if noise > 0.0 {
+            Position(
+                rng.random_range(-noise..=noise),
+                rng.random_range(-noise..=noise),
+            )
+        } else {
+            Position(0.0, 0.0)
+        };
+        self.position = grid.clamp(Position(nominal.0 + offset.0, nominal.1 + offset.1));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn a_road_is_driven_back_and_forth() {
+        let grid = Grid {
+            width: 20,
+            height: 20,
+        };
+        let spec = TargetSpec {
+            id: 1,
+            motion: Motion::Road(Road {
+                waypoints: vec![Position(0.0, 0.0), Position(4.0, 0.0), Position(4.0, 4.0)],
+                speed: 3.0,
+                noise: 0.0,
+            }),
+        };
+        let mut target = TargetState::new(&spec);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut seen = Vec::new();
+        for _ in 0..6 {
+            target.step(&grid, &mut rng);
+            seen.push(target.position);
+        }
+        assert_eq!(
+            seen,
+            [
+                Position(3.0, 0.0),
+                Position(4.0, 2.0),
+                Position(4.0, 3.0),
+                Position(4.0, 0.0),
+                Position(1.0, 0.0),
+                Position(2.0, 0.0),
+            ]
+        );
+    }
+}

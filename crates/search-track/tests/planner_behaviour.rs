@@ -1,0 +1,156 @@
+//! What the planners do on small, hand-made worlds: the tree beats random search on the
+//! thesis's static scenario shape, a UAV tracks a target it has found, and a UAV flies to the
+//! unexplored side.
+
+use std::f64::consts::FRAC_PI_4;
+use uavplan_search_track::{
+    ClaimedCells, Grid, Motion, PlannerKind, PlanningContext, Position, PriorDisc, Road,
+    SearchParameters, SearchSimulation, SearchWorld, TargetSpec, TrackingParameters, UavStart,
+    UavState, plan_tree,
+};
+
+fn static_world() -> SearchWorld {
+    SearchWorld {
+        grid: Grid {
+            width: 60,
+            height: 60,
+        },
+        prior: 0.5,
+        discs: vec![PriorDisc {
+            center: Position(40.0, 40.0),
+            radius: 8.0,
+            probability: 0.6,
+            growth: 0.0,
+        }],
+        uavs: vec![
+            UavStart {
+                position: Position(3.0, 3.0),
+                heading: FRAC_PI_4,
+            },
+            UavStart {
+                position: Position(6.0, 3.0),
+                heading: FRAC_PI_4,
+            },
+        ],
+        targets: vec![
+            TargetSpec {
+                id: 1,
+                motion: Motion::Static(Position(41.5, 38.5)),
+            },
+            TargetSpec {
+                id: 2,
+                motion: Motion::Static(Position(15.5, 45.5)),
+            },
+        ],
+    }
+}
+
+#[test]
+fn the_tree_reduces_uncertainty_faster_than_random_search() {
+    let parameters = SearchParameters {
+        footprint_width: 10.0,
+        ..SearchParameters::default()
+    };
+    let final_uncertainty = |planner| {
+        (0..4)
+            .map(|seed| {
+                let mut simulation =
+                    SearchSimulation::new(&static_world(), &parameters, planner, seed).unwrap();
+                simulation.run(120).last().unwrap().mean_uncertainty
+            })
+            .sum::<f64>()
+            / 4.0
+    };
+    let (tree, random) = (
+        final_uncertainty(PlannerKind::Tree),
+        final_uncertainty(PlannerKind::Random),
+    );
+    assert!(tree < random, "tree {tree} against random {random}");
+}
+
+#[test]
+fn a_uav_heads_for_the_uncertain_side() {
+    // Left half known (P = 0.01), right half unknown: from the middle heading up, the first
+    // step turns right (towards +x).
+    let grid = Grid {
+        width: 40,
+        height: 40,
+    };
+    let parameters = SearchParameters::default();
+    let p: Vec<f64> = (0..grid.cells())
+        .map(|c| if grid.centre(c).0 < 20.0 { 0.01 } else { 0.5 })
+        .collect();
+    let uncertainty: Vec<f64> = p.iter().map(|&p| parameters.uncertainty.of(p)).collect();
+    let gain: Vec<f64> = p
+        .iter()
+        .map(|&p| {
+            parameters
+                .uncertainty
+                .expected_reduction(p, parameters.sensor_accuracy)
+        })
+        .collect();
+    let context = PlanningContext {
+        grid,
+        parameters: &parameters,
+        reading_gain: &gain,
+        uncertainty: &uncertainty,
+        unconfirmed_probability: &p,
+        tracks: &[],
+    };
+    let me = UavState {
+        position: Position(20.0, 10.0),
+        heading: std::f64::consts::FRAC_PI_2,
+    };
+    let path = plan_tree(
+        &context,
+        0,
+        &[me],
+        &[None],
+        &ClaimedCells::new(grid.cells()),
+    );
+    assert_eq!(path.len(), parameters.planning_horizon);
+    assert!(path[0].heading < me.heading, "{path:?}");
+    assert!(path.last().unwrap().position.0 > 20.0);
+}
+
+#[test]
+fn a_found_moving_target_is_tracked_and_classified() {
+    let world = SearchWorld {
+        grid: Grid {
+            width: 60,
+            height: 60,
+        },
+        prior: 0.5,
+        discs: vec![PriorDisc {
+            center: Position(30.0, 30.0),
+            radius: 6.0,
+            probability: 0.7,
+            growth: 0.1,
+        }],
+        uavs: vec![UavStart {
+            position: Position(30.0, 15.0),
+            heading: std::f64::consts::FRAC_PI_2,
+        }],
+        targets: vec![TargetSpec {
+            id: 1,
+            motion: Motion::Road(Road {
+                waypoints: vec![Position(30.0, 30.0), Position(30.0, 55.0)],
+                speed: 1.0,
+                noise: 0.2,
+            }),
+        }],
+    };
+    let parameters = SearchParameters {
+        max_turn: std::f64::consts::PI / 7.2,
+        weights: vec![0.12, 0.15, 0.13, 0.17, 0.23, 0.2],
+        tracking: Some(TrackingParameters::default()),
+        ..SearchParameters::default()
+    };
+    let mut simulation = SearchSimulation::new(&world, &parameters, PlannerKind::Tree, 3).unwrap();
+    let records = simulation.run(200);
+    let target = &simulation.targets()[0];
+    assert!(target.found_at.is_some(), "{records:?}");
+    assert!(records.iter().any(|r| r.tracked == 1));
+    assert_eq!(records.last().unwrap().classified, 1);
+    assert_eq!(records.last().unwrap().classified_static, 0);
+}
