@@ -154,7 +154,9 @@ fn missing_files_and_unknown_formats_are_named() {
 fn search_runs_each_shipped_search_scenario_and_rejects_other_files() {
     for scenario in ["fig4-5", "fig4-11", "fig4-18"] {
         let path = format!("scenarios/search/{scenario}.ron");
-        let out = uavplan(&["search", &path, "--steps", "15", "--seed", "3", "--format", "json"]);
+        let out = uavplan(&[
+            "search", &path, "--steps", "15", "--seed", "3", "--format", "json",
+        ]);
         assert!(out.status.success(), "{path}: {}", stderr(&out));
         let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
         let steps = doc["steps"].as_array().unwrap();
@@ -164,10 +166,16 @@ fn search_runs_each_shipped_search_scenario_and_rejects_other_files() {
             assert!((0.0..=1.0).contains(&u));
         }
         // Deterministic for a seed.
-        let again = uavplan(&["search", &path, "--steps", "15", "--seed", "3", "--format", "json"]);
+        let again = uavplan(&[
+            "search", &path, "--steps", "15", "--seed", "3", "--format", "json",
+        ]);
         assert_eq!(stdout(&again), stdout(&out));
     }
     let wrong = uavplan(&["search", "scenarios/fig2-4.ron"]);
     assert_eq!(wrong.status.code(), Some(1));
-    assert!(stderr(&wrong).contains("scenarios/fig2-4.ron:"), "{}", stderr(&wrong));
+    assert!(
+        stderr(&wrong).contains("scenarios/fig2-4.ron:"),
+        "{}",
+        stderr(&wrong)
+    );
 }
