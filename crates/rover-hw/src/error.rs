@@ -1,0 +1,157 @@
+//! Errors of the rover layer: invalid parameters, undecodable packets, and a failed robot link.
+
+use std::time::Duration;
+
+/// A model, sensor, filter or follower parameter that cannot be used.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ParameterError {
+    /// A parameter that must be positive and finite is not.
+    #[error("{name} must be positive and finite, got {value}")]
+    NotPositive {
+        /// The parameter's name, as its field is spelled.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A parameter that must be finite (and may be zero or negative) is not.
+    #[error("{name} must be finite, got {value}")]
+    NotFinite {
+        /// The parameter's name, as its field is spelled.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A probability outside `[0, 1]`.
+    #[error("{name} must lie in [0, 1], got {value}")]
+    NotAProbability {
+        /// The parameter's name, as its field is spelled.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A path needs at least two waypoints.
+    #[error("a path needs at least 2 waypoints, got {count}")]
+    PathTooShort {
+        /// How many waypoints were given.
+        count: usize,
+    },
+    /// A waypoint repeats the one before it (the segment between them has no direction).
+    #[error("waypoint {index} repeats waypoint {}", index - 1)]
+    RepeatedWaypoint {
+        /// The index of the second of the two equal waypoints.
+        index: usize,
+    },
+    /// A waypoint has a non-finite coordinate.
+    #[error("waypoint {index} is not finite")]
+    NonFiniteWaypoint {
+        /// The index of the waypoint.
+        index: usize,
+    },
+}
+
+/// Checks that `value` is positive and finite.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ParameterError::NotPositive { name, value })
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ParameterError::NotFinite { name, value })
+    }
+}
+
+/// Why a checksummed frame's payload is not a valid client command or server packet.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PacketError {
+    /// The payload is empty: no command number or packet type.
+    #[error("empty payload")]
+    Empty,
+    /// An argument type byte that is none of 0x3B, 0x1B, 0x2B.
+    #[error("unknown argument type 0x{type_byte:02X} after command {command}")]
+    UnknownArgumentType {
+        /// The command number.
+        command: u8,
+        /// The type byte found.
+        type_byte: u8,
+    },
+    /// The payload's length does not match what its argument type says.
+    #[error("command {command}: argument of {expected} bytes expected, {found} found")]
+    ArgumentLength {
+        /// The command number.
+        command: u8,
+        /// The bytes the argument type calls for.
+        expected: usize,
+        /// The bytes present.
+        found: usize,
+    },
+    /// An integer argument whose magnitude does not fit a signed 16-bit integer.
+    #[error("command {command}: integer argument {value} does not fit 16 bits")]
+    IntegerOutOfRange {
+        /// The command number.
+        command: u8,
+        /// The value the argument carries.
+        value: i32,
+    },
+    /// A command number this codec does not know, or one that takes no such argument.
+    #[error("command {command} is unknown or takes another argument")]
+    UnknownCommand {
+        /// The command number.
+        command: u8,
+    },
+    /// A server information packet shorter than its fixed fields.
+    #[error("SIP of {found} bytes, at least {expected} needed")]
+    SipTooShort {
+        /// The minimum payload length.
+        expected: usize,
+        /// The payload length found.
+        found: usize,
+    },
+    /// A payload that would not fit in one packet (the byte count is at most 200).
+    #[error("payload of {length} bytes does not fit one packet (at most {max})")]
+    TooLong {
+        /// The payload length.
+        length: usize,
+        /// The largest payload a packet can carry.
+        max: usize,
+    },
+}
+
+/// Why talking to a robot failed.
+#[derive(Debug, thiserror::Error)]
+pub enum LinkError {
+    /// The robot sent nothing usable for too long; the link has told it to stop.
+    #[error("no {waiting_for} from the robot within {waited:?}; the robot was told to stop")]
+    Timeout {
+        /// What the link was waiting for.
+        waiting_for: &'static str,
+        /// How long it waited.
+        waited: Duration,
+    },
+    /// The byte stream ended (the robot or the simulator closed the connection).
+    #[error("the robot closed the connection while the link waited for {waiting_for}")]
+    Closed {
+        /// What the link was waiting for.
+        waiting_for: &'static str,
+    },
+    /// The byte stream failed.
+    #[error("robot link i/o failed: {0}")]
+    Io(#[from] std::io::Error),
+    /// A command could not be encoded.
+    #[error("cannot encode a command: {0}")]
+    Encode(#[from] PacketError),
+    /// A drive command had a non-finite speed or turn rate.
+    #[error("drive command is not finite: speed {speed}, turn rate {turn_rate}")]
+    NonFiniteCommand {
+        /// The commanded speed in m/s.
+        speed: f64,
+        /// The commanded turn rate in rad/s.
+        turn_rate: f64,
+    },
+}

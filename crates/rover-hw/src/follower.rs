@@ -1,0 +1,197 @@
+//! The low-level controller: pure pursuit along a waypoint path, with the curvature held to
+//! the vehicle's minimum turning radius, reporting the cross-track error.
+//!
+//! Why pure pursuit: the planner's paths are polylines whose corners a constant-speed vehicle
+//! cannot fly exactly. Dubins segments would fly them "optimally" but need the exact pose,
+//! and replanning the fillet on every noisy estimate makes the command chatter; pure pursuit
+//! steers towards a point one lookahead ahead on the path, is a smooth function of the pose,
+//! recovers from any offset, and saturating its curvature at `1 / min_turn_radius` keeps
+//! every command flyable. With a lookahead of at least the turning radius it does not
+//! oscillate on straight legs (Coulter, "Implementation of the Pure Pursuit Path Tracking
+//! Algorithm", CMU-RI-TR-92-01). The price is a rounded corner, which the cross-track error
+//! reports.
+
+use crate::error::{ParameterError, positive};
+use crate::vehicle::{DriveCommand, Pose, VehicleParams};
+use uavplan_geom::{Point, Vector};
+
+/// The follower's tuning.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FollowerParams {
+    /// Distance along the path from the rover's projection to the point it steers at, metres.
+    pub lookahead: f64,
+    /// The path is done when the rover is this close to its last waypoint, metres.
+    pub goal_tolerance: f64,
+}
+
+impl FollowerParams {
+    /// Our tuning for `vehicle`: a lookahead of twice the turning radius, a goal tolerance
+    /// of a tenth of it.
+    pub fn for_vehicle(vehicle: &VehicleParams) -> Self {
+        Self {
+            lookahead: 2.0 * vehicle.min_turn_radius,
+            goal_tolerance: 0.1 * vehicle.min_turn_radius,
+        }
+    }
+}
+
+/// What the follower decided for one pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FollowerOutput {
+    /// The command, already within the vehicle's limits; [`DriveCommand::STOP`] once done.
+    pub command: DriveCommand,
+    /// Distance from the rover to the path segment it is on, metres.
+    pub cross_track: f64,
+    /// The index of that segment (from waypoint `segment` to `segment + 1`).
+    pub segment: usize,
+    /// Whether the goal is reached.
+    pub finished: bool,
+}
+
+/// A pure-pursuit follower of one waypoint path.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathFollower {
+    path: Vec<Point>,
+    vehicle: VehicleParams,
+    params: FollowerParams,
+    segment: usize,
+    finished: bool,
+}
+
+/// The closest point of segment `a`-`b` to `p`, as the parameter `t` (unclamped) and the
+/// distance to the clamped point.
+fn project(p: Point, a: Point, b: Point) -> (f64, f64) {
+    let ab = b - a;
+    let t = (p - a).dot(&ab) / ab.norm_squared();
+    let closest = a + ab * t.clamp(0.0, 1.0);
+    (t, (p - closest).norm())
+}
+
+impl PathFollower {
+    /// A follower of `path` for `vehicle`. The path needs two or more finite waypoints, no
+    /// two successive ones equal.
+    pub fn new(
+        path: Vec<Point>,
+        vehicle: VehicleParams,
+        params: FollowerParams,
+    ) -> Result<Self, ParameterError> {
+        if path.len() < 2 {
+            return Err(ParameterError::PathTooShort { count: path.len() });
+        }
+        for (index, point) in path.iter().enumerate() {
+            if !(point.x.is_finite() && point.y.is_finite()) {
+                return Err(ParameterError::NonFiniteWaypoint { index });
+            }
+            if index > 0 && path[index - 1] == *point {
+                return Err(ParameterError::RepeatedWaypoint { index });
+            }
+        }
+        positive("lookahead", params.lookahead)?;
+        positive("goal_tolerance", params.goal_tolerance)?;
+        Ok(Self {
+            path,
+            vehicle,
+            params,
+            segment: 0,
+            finished: false,
+        })
+    }
+
+    /// The path.
+    pub fn path(&self) -> &[Point] {
+        &self.path
+    }
+
+    /// Whether the goal has been reached.
+    pub fn is_finished(&self) -> bool {
+        self.finished
+    }
+
+    /// The command for a rover at `pose`.
+    pub fn command(&mut self, pose: Pose) -> FollowerOutput {
+        let position = pose.position;
+        let last = self.path.len() - 2;
+        // Move on to the next segment once past this one's end, or once the next one is the
+        // nearer: a rover rounding a corner inside never projects past the corner.
+        while self.segment < last {
+            let (t, here) = project(
+                position,
+                self.path[self.segment],
+                self.path[self.segment + 1],
+            );
+            let (_, next) = project(
+                position,
+                self.path[self.segment + 1],
+                self.path[self.segment + 2],
+            );
+            if t >= 1.0 || next < here {
+                self.segment += 1;
+            } else {
+                break;
+            }
+        }
+        let (a, b) = (self.path[self.segment], self.path[self.segment + 1]);
+        let (t, cross_track) = project(position, a, b);
+        let goal = self.path[self.path.len() - 1];
+        if self.segment == last
+            && ((position - goal).norm() <= self.params.goal_tolerance || t >= 1.0)
+        {
+            self.finished = true;
+        }
+        if self.finished {
+            return FollowerOutput {
+                command: DriveCommand::STOP,
+                cross_track,
+                segment: self.segment,
+                finished: true,
+            };
+        }
+        let target = self.lookahead_point(a + (b - a) * t.clamp(0.0, 1.0));
+        let curvature = self.pursuit_curvature(pose, target);
+        let command = self.vehicle.limit(DriveCommand {
+            speed: self.vehicle.speed,
+            turn_rate: curvature * self.vehicle.speed,
+        });
+        FollowerOutput {
+            command,
+            cross_track,
+            segment: self.segment,
+            finished: false,
+        }
+    }
+
+    /// The point `lookahead` metres along the path from `start`, which lies on the current
+    /// segment; the goal when the path ends sooner.
+    fn lookahead_point(&self, start: Point) -> Point {
+        let mut remaining = self.params.lookahead;
+        let mut from = start;
+        for &to in &self.path[self.segment + 1..] {
+            let length = (to - from).norm();
+            if length >= remaining {
+                return from + (to - from) * (remaining / length);
+            }
+            remaining -= length;
+            from = to;
+        }
+        from
+    }
+
+    /// Pure pursuit: the arc through the rover, tangent to its heading, that reaches `target`
+    /// has curvature `2 y / d^2` (`y` the target's lateral offset in the rover's frame, `d` its
+    /// distance). A target behind the rover gets the tightest turn towards it.
+    fn pursuit_curvature(&self, pose: Pose, target: Point) -> f64 {
+        let offset: Vector = target - pose.position;
+        let (sin, cos) = pose.heading.sin_cos();
+        let ahead = offset.x * cos + offset.y * sin;
+        let lateral = -offset.x * sin + offset.y * cos;
+        let max = self.vehicle.max_curvature();
+        let distance_squared = offset.norm_squared();
+        if distance_squared == 0.0 {
+            return 0.0;
+        }
+        if ahead < 0.0 {
+            return if lateral < 0.0 { -max } else { max };
+        }
+        (2.0 * lateral / distance_squared).clamp(-max, max)
+    }
+}

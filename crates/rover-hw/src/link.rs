@@ -1,0 +1,316 @@
+//! The link to a Pioneer-class robot over any byte stream (a serial port, or TCP to
+//! MobileSim/AMRISim or to [`crate::SimulatedRobotServer`]): the SYNC handshake, OPEN, ENABLE,
+//! velocity commands, PULSE, poses from server information packets, and timeouts.
+
+use crate::error::LinkError;
+use crate::protocol::sip::POSITION_MASK;
+use crate::protocol::{Command, FrameDecoder, ServerPacket, Sip};
+use crate::rover::Rover;
+use crate::vehicle::{DriveCommand, Pose};
+use std::io::{ErrorKind, Read, Write};
+use std::net::{TcpStream, ToSocketAddrs};
+use std::time::{Duration, Instant};
+
+/// How the link waits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LinkConfig {
+    /// How long to wait for a handshake reply or an information packet before giving up
+    /// (and telling the robot to stop).
+    pub timeout: Duration,
+    /// Send a PULSE when nothing else was sent for this long, so that the firmware's
+    /// watchdog (about 2 s) does not stop the robot.
+    pub pulse_interval: Duration,
+    /// The read timeout set on a TCP stream by [`PioneerLink::connect_tcp`]: how often the
+    /// link checks its own deadline.
+    pub poll: Duration,
+}
+
+impl Default for LinkConfig {
+    /// 1 s timeout (ten missed information packets), a pulse every 1 s, 10 ms polling.
+    fn default() -> Self {
+        Self {
+            timeout: Duration::from_secs(1),
+            pulse_interval: Duration::from_secs(1),
+            poll: Duration::from_millis(10),
+        }
+    }
+}
+
+/// Odometry unwrapping: XPOS and YPOS are 15 bits and roll over; successive deltas are
+/// taken modulo 2^15 into `[-2^14, 2^14)`, which holds while the robot moves less than
+/// 16 m between packets.
+#[derive(Clone, Copy, Debug, Default)]
+struct Unwrapped {
+    last: Option<(u16, u16)>,
+    x_mm: i64,
+    y_mm: i64,
+}
+
+fn signed_15(delta: i64) -> i64 {
+    (delta + 0x4000).rem_euclid(0x8000) - 0x4000
+}
+
+impl Unwrapped {
+    fn update(&mut self, sip: &Sip) {
+        let (x, y) = (sip.x & POSITION_MASK, sip.y & POSITION_MASK);
+        match self.last {
+            None => {
+                self.x_mm = signed_15(i64::from(x));
+                self.y_mm = signed_15(i64::from(y));
+            }
+            Some((last_x, last_y)) => {
+                self.x_mm += signed_15(i64::from(x) - i64::from(last_x));
+                self.y_mm += signed_15(i64::from(y) - i64::from(last_y));
+            }
+        }
+        self.last = Some((x, y));
+    }
+}
+
+/// A connected robot.
+pub struct PioneerLink<S: Read + Write> {
+    stream: S,
+    decoder: FrameDecoder,
+    config: LinkConfig,
+    last_sent: Instant,
+    odometry: Unwrapped,
+    robot_identity: Vec<String>,
+    malformed: u64,
+    last_sip: Option<Sip>,
+    closed: bool,
+}
+
+impl PioneerLink<TcpStream> {
+    /// Connects over TCP (MobileSim listens on port 8101) and sets the stream's read
+    /// timeout to `config.poll`.
+    pub fn connect_tcp(address: impl ToSocketAddrs, config: LinkConfig) -> Result<Self, LinkError> {
+        let stream = TcpStream::connect(address)?;
+        stream.set_read_timeout(Some(config.poll))?;
+        stream.set_nodelay(true)?;
+        Self::connect(stream, config)
+    }
+}
+
+impl<S: Read + Write> PioneerLink<S> {
+    /// Runs the handshake (SYNC0, SYNC1, SYNC2, each answered by its echo), then OPEN and
+    /// ENABLE. The stream should have a read timeout shorter than `config.timeout`
+    /// (a read that blocks forever cannot be timed out).
+    pub fn connect(stream: S, config: LinkConfig) -> Result<Self, LinkError> {
+        let mut link = Self {
+            stream,
+            decoder: FrameDecoder::new(),
+            config,
+            last_sent: Instant::now(),
+            odometry: Unwrapped::default(),
+            robot_identity: Vec::new(),
+            malformed: 0,
+            last_sip: None,
+            closed: false,
+        };
+        for (step, command, waiting_for) in [
+            (0, Command::Sync0, "SYNC0 echo"),
+            (1, Command::Sync1, "SYNC1 echo"),
+            (2, Command::Sync2, "SYNC2 echo"),
+        ] {
+            link.send_command(command)?;
+            let rest = link.wait_for(waiting_for, |packet| match packet {
+                ServerPacket::SyncReply { step: got, rest } if got == step => Some(rest),
+                _ => None,
+            })?;
+            if step == 2 {
+                link.robot_identity = rest
+                    .split(|b| *b == 0)
+                    .filter(|s| !s.is_empty())
+                    .map(|s| String::from_utf8_lossy(s).into_owned())
+                    .collect();
+            }
+        }
+        link.send_command(Command::Open)?;
+        link.send_command(Command::Enable(true))?;
+        Ok(link)
+    }
+
+    /// The robot's name, class and subclass from the SYNC2 reply.
+    pub fn robot_identity(&self) -> &[String] {
+        &self.robot_identity
+    }
+
+    /// Frames with a good checksum whose contents did not parse, plus the decoder's counts.
+    pub fn malformed_packets(&self) -> u64 {
+        self.malformed
+    }
+
+    /// The decoder's counts of frames and of skipped bytes.
+    pub fn decoder_stats(&self) -> crate::protocol::DecoderStats {
+        self.decoder.stats()
+    }
+
+    /// The last information packet received.
+    pub fn last_sip(&self) -> Option<&Sip> {
+        self.last_sip.as_ref()
+    }
+
+    /// Sends one command.
+    pub fn send_command(&mut self, command: Command) -> Result<(), LinkError> {
+        self.stream.write_all(&command.encode())?;
+        self.stream.flush()?;
+        self.last_sent = Instant::now();
+        Ok(())
+    }
+
+    /// Stops the robot and sends CLOSE. Dropping the link does the same, ignoring errors.
+    pub fn close(mut self) -> Result<(), LinkError> {
+        self.closed = true;
+        self.send_command(Command::Vel(0))?;
+        self.send_command(Command::RVel(0))?;
+        self.send_command(Command::Close)
+    }
+
+    /// Tells the robot to stop, ignoring failures: used on the way out of an error.
+    fn stop_best_effort(&mut self) {
+        let _ = self.send_command(Command::Vel(0));
+        let _ = self.send_command(Command::RVel(0));
+    }
+
+    /// Reads until `want` accepts a packet, or the timeout passes.
+    fn wait_for<T>(
+        &mut self,
+        waiting_for: &'static str,
+        mut want: impl FnMut(ServerPacket) -> Option<T>,
+    ) -> Result<T, LinkError> {
+        let start = Instant::now();
+        let mut buffer = [0u8; 512];
+        loop {
+            while let Some(payload) = self.decoder.next_frame() {
+                match ServerPacket::decode(&payload) {
+                    Ok(packet) => {
+                        if let Some(found) = want(packet) {
+                            return Ok(found);
+                        }
+                    }
+                    Err(_) => self.malformed += 1,
+                }
+            }
+            let waited = start.elapsed();
+            if waited >= self.config.timeout {
+                self.stop_best_effort();
+                return Err(LinkError::Timeout {
+                    waiting_for,
+                    waited,
+                });
+            }
+            if self.last_sent.elapsed() >= self.config.pulse_interval {
+                self.send_command(Command::Pulse)?;
+            }
+            match self.stream.read(&mut buffer) {
+                Ok(0) => {
+                    self.stop_best_effort();
+                    return Err(LinkError::Closed { waiting_for });
+                }
+                Ok(n) => self.decoder.push(&buffer[..n]),
+                Err(e)
+                    if matches!(
+                        e.kind(),
+                        ErrorKind::WouldBlock | ErrorKind::TimedOut | ErrorKind::Interrupted
+                    ) => {}
+                Err(e) => {
+                    self.stop_best_effort();
+                    return Err(LinkError::Io(e));
+                }
+            }
+        }
+    }
+}
+
+impl<S: Read + Write> Drop for PioneerLink<S> {
+    fn drop(&mut self) {
+        if !self.closed {
+            self.stop_best_effort();
+            let _ = self.send_command(Command::Close);
+        }
+    }
+}
+
+/// Metres to the VEL argument (mm/s), rounded and saturated.
+fn velocity_argument(speed: f64) -> i16 {
+    (speed * 1000.0)
+        .round()
+        .clamp(f64::from(i16::MIN), f64::from(i16::MAX)) as i16
+}
+
+/// Radians per second to the RVEL argument (deg/s), truncated towards zero so that the
+/// robot never turns tighter than asked (the turning radius holds after quantisation).
+fn turn_rate_argument(turn_rate: f64) -> i16 {
+    turn_rate
+        .to_degrees()
+        .trunc()
+        .clamp(f64::from(i16::MIN), f64::from(i16::MAX)) as i16
+}
+
+impl<S: Read + Write> Rover for PioneerLink<S> {
+    /// Sends VEL (mm/s) then RVEL (deg/s).
+    fn send(&mut self, command: DriveCommand) -> Result<(), LinkError> {
+        if !(command.speed.is_finite() && command.turn_rate.is_finite()) {
+            return Err(LinkError::NonFiniteCommand {
+                speed: command.speed,
+                turn_rate: command.turn_rate,
+            });
+        }
+        self.send_command(Command::Vel(velocity_argument(command.speed)))?;
+        self.send_command(Command::RVel(turn_rate_argument(command.turn_rate)))
+    }
+
+    /// Waits for the next information packet; the pose is the robot's odometry, unwrapped,
+    /// in metres and radians.
+    fn read_pose(&mut self) -> Result<Pose, LinkError> {
+        let sip = self.wait_for("server information packet", |packet| match packet {
+            ServerPacket::Sip(sip) => Some(sip),
+            _ => None,
+        })?;
+        self.odometry.update(&sip);
+        let pose = Pose::new(
+            self.odometry.x_mm as f64 / 1000.0,
+            self.odometry.y_mm as f64 / 1000.0,
+            sip.heading_radians(),
+        );
+        self.last_sip = Some(sip);
+        Ok(pose)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn odometry_unwraps_across_the_15_bit_roll_over() {
+        let mut odometry = Unwrapped::default();
+        let sip = |x: u16, y: u16| Sip {
+            motor_status: 3,
+            x,
+            y,
+            heading: 0,
+            left_velocity: 0,
+            right_velocity: 0,
+            battery: 120,
+            stall_and_bumpers: 0,
+            control: 0,
+            flags: 0,
+            compass: 0,
+            sonar: vec![],
+            rest: vec![],
+        };
+        odometry.update(&sip(32_760, 5));
+        assert_eq!((odometry.x_mm, odometry.y_mm), (-8, 5));
+        odometry.update(&sip(3, 32_767));
+        assert_eq!((odometry.x_mm, odometry.y_mm), (3, -1));
+    }
+
+    #[test]
+    fn turn_rates_round_towards_zero_and_speeds_to_nearest() {
+        assert_eq!(turn_rate_argument(0.4999), 28);
+        assert_eq!(turn_rate_argument(-0.4999), -28);
+        assert_eq!(velocity_argument(0.2496), 250);
+        assert_eq!(velocity_argument(1e9), i16::MAX);
+    }
+}

@@ -1,0 +1,151 @@
+//! The `Rover` trait (send a command, read a pose), the simulated rover behind it, and the
+//! loop that drives any rover along a path with the follower.
+
+use crate::error::{LinkError, ParameterError};
+use crate::follower::PathFollower;
+use crate::kalman::{KalmanFilter, KalmanParams};
+use crate::positioning::PositioningSensor;
+use crate::vehicle::{DriveCommand, Pose, Vehicle};
+
+/// A rover a controller can drive: the simulated one or a real robot over a link.
+///
+/// One control cycle is one [`Rover::read_pose`]: it waits for the next pose (the
+/// simulation advances one sensor period; a robot link waits for its next information
+/// packet), and the last command sent holds meanwhile.
+pub trait Rover {
+    /// Sends a command; it holds until the next one.
+    fn send(&mut self, command: DriveCommand) -> Result<(), LinkError>;
+
+    /// Waits for the next pose and returns it.
+    fn read_pose(&mut self) -> Result<Pose, LinkError>;
+
+    /// Stops the rover.
+    fn stop(&mut self) -> Result<(), LinkError> {
+        self.send(DriveCommand::STOP)
+    }
+}
+
+/// The simulated rover: the exact vehicle model, the IPS sensor model and the Kalman
+/// filter. Its pose is the filter's position with the heading from odometry (which is
+/// exact in simulation).
+#[derive(Clone, Debug)]
+pub struct SimulatedRover {
+    vehicle: Vehicle,
+    sensor: PositioningSensor,
+    filter: KalmanFilter,
+    command: DriveCommand,
+    since_fix: f64,
+    fixes: u64,
+    dropouts: u64,
+}
+
+impl SimulatedRover {
+    /// A rover at `vehicle`'s pose. The filter starts from the true position; it needs a
+    /// first fix there, so a start where the sensor drops out still starts exactly.
+    pub fn new(
+        vehicle: Vehicle,
+        sensor: PositioningSensor,
+        filter: KalmanParams,
+    ) -> Result<Self, ParameterError> {
+        let filter = KalmanFilter::new(filter, vehicle.pose().position)?;
+        Ok(Self {
+            vehicle,
+            sensor,
+            filter,
+            command: DriveCommand::STOP,
+            since_fix: 0.0,
+            fixes: 0,
+            dropouts: 0,
+        })
+    }
+
+    /// The true pose.
+    pub fn true_pose(&self) -> Pose {
+        self.vehicle.pose()
+    }
+
+    /// The filter.
+    pub fn filter(&self) -> &KalmanFilter {
+        &self.filter
+    }
+
+    /// Fixes received and lost so far.
+    pub fn fix_counts(&self) -> (u64, u64) {
+        (self.fixes, self.dropouts)
+    }
+}
+
+impl Rover for SimulatedRover {
+    fn send(&mut self, command: DriveCommand) -> Result<(), LinkError> {
+        if !(command.speed.is_finite() && command.turn_rate.is_finite()) {
+            return Err(LinkError::NonFiniteCommand {
+                speed: command.speed,
+                turn_rate: command.turn_rate,
+            });
+        }
+        self.command = command;
+        Ok(())
+    }
+
+    fn read_pose(&mut self) -> Result<Pose, LinkError> {
+        let period = self.sensor.params().period;
+        self.vehicle.step(self.command, period);
+        self.since_fix += period;
+        match self.sensor.measure(self.vehicle.pose().position) {
+            Ok(fix) => {
+                // Predict over the whole gap since the last fix: one prediction per fix keeps
+                // the filter's time step equal to the one its process noise was sized for.
+                self.filter.predict(self.since_fix);
+                self.filter.update(fix);
+                self.since_fix = 0.0;
+                self.fixes += 1;
+            }
+            Err(_) => self.dropouts += 1,
+        }
+        // Between fixes the position is the filter's prediction from its last update.
+        let mut predicted = self.filter.clone();
+        predicted.predict(self.since_fix);
+        Ok(Pose {
+            position: predicted.position(),
+            heading: self.vehicle.pose().heading,
+        })
+    }
+}
+
+/// What [`drive_path`] saw.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DriveReport {
+    /// Every pose read, in order.
+    pub poses: Vec<Pose>,
+    /// The largest cross-track error reported by the follower, metres.
+    pub max_cross_track: f64,
+    /// Whether the follower reached the goal (otherwise the cycle budget ran out).
+    pub finished: bool,
+}
+
+/// Drives `rover` with `follower` for at most `max_cycles` control cycles, then stops it.
+/// An error from the rover ends the drive (a link stops the robot itself on a timeout).
+pub fn drive_path<R: Rover + ?Sized>(
+    rover: &mut R,
+    follower: &mut PathFollower,
+    max_cycles: usize,
+) -> Result<DriveReport, LinkError> {
+    let mut report = DriveReport {
+        poses: Vec::new(),
+        max_cross_track: 0.0,
+        finished: false,
+    };
+    for _ in 0..max_cycles {
+        let pose = rover.read_pose()?;
+        report.poses.push(pose);
+        let output = follower.command(pose);
+        report.max_cross_track = report.max_cross_track.max(output.cross_track);
+        if output.finished {
+            report.finished = true;
+            break;
+        }
+        rover.send(output.command)?;
+    }
+    rover.stop()?;
+    Ok(report)
+}
