@@ -1,0 +1,256 @@
+//! Errors of the crate: a graph or file that cannot be accepted, and a query that cannot be run.
+//!
+//! Every error names the thing at fault: the arc's index in the input list and its end nodes,
+//! the node, the parameter, or the position of a parse error.
+
+/// Why a graph, a problem or a graph file was refused.
+///
+/// Arcs are named by their 0-based index in the input list (`arcs` of a file) and their
+/// `from -> to` end nodes, also 0-based.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum GraphError {
+    /// An arc names a node that does not exist.
+    #[error("arc {arc} names node {node}, but the graph has {node_count} nodes (0..{node_count})")]
+    UnknownNode {
+        /// The arc's index.
+        arc: usize,
+        /// The node it names.
+        node: usize,
+        /// The number of nodes.
+        node_count: usize,
+    },
+    /// An arc joins a node to itself.
+    #[error("arc {arc} ({node} -> {node}) is a self-loop")]
+    SelfLoop {
+        /// The arc's index.
+        arc: usize,
+        /// The node.
+        node: usize,
+    },
+    /// A cost number is NaN or infinite.
+    #[error("arc {arc} ({from} -> {to}): {quantity} is {value}, not a finite number")]
+    NonFinite {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+        /// Which number: `lower`, `upper`, `mean`, `sigma`, or the upper end derived from
+        /// moments.
+        quantity: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A cost number that must not be negative is.
+    #[error("arc {arc} ({from} -> {to}): {quantity} is {value}, but it must not be negative")]
+    Negative {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+        /// Which number: `lower`, `mean` or `sigma`.
+        quantity: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// An interval whose lower end is above its upper end.
+    #[error("arc {arc} ({from} -> {to}): lower {lower} is above upper {upper}")]
+    LowerAboveUpper {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+        /// The lower cost.
+        lower: f64,
+        /// The upper cost.
+        upper: f64,
+    },
+    /// Moments whose uniform interval `mean -+ sqrt(3) sigma` goes below zero.
+    #[error(
+        "arc {arc} ({from} -> {to}): mean {mean} and sigma {sigma} give the uniform interval \
+         [{lower}, {upper}], which goes below zero; arc costs must not be negative"
+    )]
+    UniformBelowZero {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+        /// The mean given.
+        mean: f64,
+        /// The standard deviation given.
+        sigma: f64,
+        /// `mean - sqrt(3) sigma`.
+        lower: f64,
+        /// `mean + sqrt(3) sigma`.
+        upper: f64,
+    },
+    /// A node coordinate is NaN or infinite.
+    #[error("node {node} has a non-finite position ({x}, {y})")]
+    NonFinitePosition {
+        /// The node.
+        node: usize,
+        /// Its x coordinate.
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
+    /// A problem's origin or goal is not a node of its graph.
+    #[error("the {role} is node {node}, but the graph has {node_count} nodes (0..{node_count})")]
+    UnknownEndpoint {
+        /// `origin` or `goal`.
+        role: &'static str,
+        /// The node given.
+        node: usize,
+        /// The number of nodes.
+        node_count: usize,
+    },
+    /// A file arc gives neither `lower` and `upper` nor `mean` and `sigma`, or mixes them.
+    #[error(
+        "arc {arc} ({from} -> {to}): give either \"lower\" and \"upper\" or \"mean\" and \
+         \"sigma\"; found {found}"
+    )]
+    ArcCostFields {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+        /// The cost fields present, e.g. `lower, mean` or `none`.
+        found: String,
+    },
+    /// A file gives both or neither of `nodes` and `node_count`.
+    #[error("give either \"nodes\" (a list of [x, y]) or \"node_count\"; found {found}")]
+    NodeFields {
+        /// What was found, e.g. `both` or `neither`.
+        found: &'static str,
+    },
+    /// A file is not valid JSON or RON, or does not have the format's shape.
+    #[error("{format} line {line}, column {column}: {message}")]
+    Parse {
+        /// `JSON` or `RON`.
+        format: &'static str,
+        /// 1-based line of the error.
+        line: usize,
+        /// 1-based column of the error.
+        column: usize,
+        /// What the parser says.
+        message: String,
+    },
+    /// Writing a file failed (a value the format cannot hold).
+    #[error("cannot write {format}: {message}")]
+    Write {
+        /// `JSON` or `RON`.
+        format: &'static str,
+        /// What the writer says.
+        message: String,
+    },
+}
+
+/// Why a planner could not run on the given query.
+///
+/// "No path between origin and goal" is not an error: planners return `None` (or a status)
+/// for it. A MILP that stops at its time limit is not an error either: see
+/// [`crate::MilpStatus`].
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlanError {
+    /// The origin or goal is not a node of the graph.
+    #[error("the {role} is node {node}, but the graph has {node_count} nodes (0..{node_count})")]
+    UnknownNode {
+        /// `origin` or `goal`.
+        role: &'static str,
+        /// The node given.
+        node: usize,
+        /// The number of nodes.
+        node_count: usize,
+    },
+    /// A parameter is out of its range.
+    #[error("{name} is {value}, but it must be {requirement}")]
+    InvalidParameter {
+        /// The parameter: `alpha`, `beta`, `gamma`, `samples`, ...
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// What it must be, e.g. `finite and >= 0`.
+        requirement: &'static str,
+    },
+    /// A weight function gave a negative or NaN weight, which Dijkstra cannot use.
+    #[error("arc {arc} ({from} -> {to}) has weight {weight}; Dijkstra needs weights >= 0")]
+    InvalidWeight {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+        /// The weight given.
+        weight: f64,
+    },
+    /// A node sequence has no arc between two consecutive nodes.
+    #[error("step {step} of the path: there is no arc from node {from} to node {to}")]
+    NoArc {
+        /// 0-based index of the step.
+        step: usize,
+        /// The node the step leaves.
+        from: usize,
+        /// The node it should reach.
+        to: usize,
+    },
+    /// An arc sequence does not chain from the origin.
+    #[error("step {step} of the path: arc {arc} does not leave node {node}")]
+    BrokenPath {
+        /// 0-based index of the step.
+        step: usize,
+        /// The arc given.
+        arc: usize,
+        /// The node the step should leave.
+        node: usize,
+    },
+    /// HiGHS refused the model or failed while solving it (not a time limit).
+    #[error("HiGHS failed on the {model} model: {message}")]
+    Solver {
+        /// `RDSP` or `Bertsimas-Sim`.
+        model: &'static str,
+        /// What HiGHS or good_lp says.
+        message: String,
+    },
+}
+
+impl PlanError {
+    /// Checks that `node` is a node of a graph with `node_count` nodes.
+    pub(crate) fn check_node(
+        role: &'static str,
+        node: usize,
+        node_count: usize,
+    ) -> Result<(), PlanError> {
+        if node < node_count {
+            Ok(())
+        } else {
+            Err(PlanError::UnknownNode {
+                role,
+                node,
+                node_count,
+            })
+        }
+    }
+
+    /// Checks that a parameter is finite and not negative.
+    pub(crate) fn check_non_negative(name: &'static str, value: f64) -> Result<(), PlanError> {
+        if value.is_finite() && value >= 0.0 {
+            Ok(())
+        } else {
+            Err(PlanError::InvalidParameter {
+                name,
+                value,
+                requirement: "finite and >= 0",
+            })
+        }
+    }
+}

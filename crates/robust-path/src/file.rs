@@ -1,0 +1,298 @@
+//! The graph file format (JSON or RON, `docs/robust-graph-format.md`): text to
+//! [`RobustProblem`] and back. This crate reads no files: callers pass the text.
+
+use ron::extensions::Extensions;
+use serde::{Deserialize, Serialize};
+use uavplan_geom::Point;
+
+use crate::{ArcCost, ArcInput, GraphError, RobustProblem, UncertainGraph};
+
+/// The file as serde sees it.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GraphFile {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    nodes: Option<Vec<[f64; 2]>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    node_count: Option<usize>,
+    #[serde(default)]
+    directed: bool,
+    origin: usize,
+    goal: usize,
+    arcs: Vec<ArcRecord>,
+}
+
+/// One arc as serde sees it: an interval or moments.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ArcRecord {
+    from: usize,
+    to: usize,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    lower: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    upper: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    mean: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    sigma: Option<f64>,
+}
+
+impl RobustProblem {
+    /// Parses a graph file in JSON. Errors give the line and column of a syntax or shape
+    /// error, or name the arc (or node) at fault.
+    pub fn from_json_str(text: &str) -> Result<RobustProblem, GraphError> {
+        let file: GraphFile = serde_json::from_str(text).map_err(|e| {
+            let message = e.to_string();
+            // serde_json appends " at line L column C"; the error carries them already.
+            let message = match message.rfind(" at line ") {
+                Some(at) => message[..at].to_string(),
+                None => message,
+            };
+            GraphError::Parse {
+                format: "JSON",
+                line: e.line(),
+                column: e.column(),
+                message,
+            }
+        })?;
+        file.into_problem()
+    }
+
+    /// Parses a graph file in RON (optional fields may be written without `Some(..)`).
+    pub fn from_ron_str(text: &str) -> Result<RobustProblem, GraphError> {
+        let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
+        let file: GraphFile = options.from_str(text).map_err(|e| GraphError::Parse {
+            format: "RON",
+            line: e.span.start.line,
+            column: e.span.start.col,
+            message: e.code.to_string(),
+        })?;
+        file.into_problem()
+    }
+
+    /// The problem as pretty JSON. Arcs keep the form they were given in (interval or
+    /// moments). Positions are written when every node has one; otherwise only the node
+    /// count is.
+    pub fn to_json_string(&self) -> Result<String, GraphError> {
+        serde_json::to_string_pretty(&GraphFile::from_problem(self)).map_err(|e| {
+            GraphError::Write {
+                format: "JSON",
+                message: e.to_string(),
+            }
+        })
+    }
+
+    /// The problem as pretty RON (one arc per line), with the same choices as
+    /// [`Self::to_json_string`].
+    pub fn to_ron_string(&self) -> Result<String, GraphError> {
+        let config = ron::ser::PrettyConfig::new()
+            .depth_limit(2)
+            .indentor("  ")
+            .extensions(Extensions::IMPLICIT_SOME);
+        ron::ser::to_string_pretty(&GraphFile::from_problem(self), config).map_err(|e| {
+            GraphError::Write {
+                format: "RON",
+                message: e.to_string(),
+            }
+        })
+    }
+}
+
+impl GraphFile {
+    fn into_problem(self) -> Result<RobustProblem, GraphError> {
+        let positions = match (self.nodes, self.node_count) {
+            (Some(nodes), None) => nodes
+                .into_iter()
+                .map(|[x, y]| Some(Point::new(x, y)))
+                .collect(),
+            (None, Some(count)) => vec![None; count],
+            (Some(_), Some(_)) => return Err(GraphError::NodeFields { found: "both" }),
+            (None, None) => return Err(GraphError::NodeFields { found: "neither" }),
+        };
+        let arcs = self
+            .arcs
+            .into_iter()
+            .enumerate()
+            .map(|(index, record)| record.into_input(index))
+            .collect::<Result<Vec<_>, _>>()?;
+        let graph = UncertainGraph::new(positions, self.directed, arcs)?;
+        RobustProblem::new(graph, self.origin, self.goal)
+    }
+
+    fn from_problem(problem: &RobustProblem) -> GraphFile {
+        let graph = problem.graph();
+        let all_placed: Option<Vec<[f64; 2]>> = graph
+            .positions()
+            .iter()
+            .map(|p| p.map(|p| [p.x, p.y]))
+            .collect();
+        let (nodes, node_count) = match all_placed {
+            Some(nodes) if !nodes.is_empty() => (Some(nodes), None),
+            _ => (None, Some(graph.node_count())),
+        };
+        let arcs = graph
+            .arcs()
+            .iter()
+            .map(|arc| {
+                let mut record = ArcRecord {
+                    from: arc.from(),
+                    to: arc.to(),
+                    lower: None,
+                    upper: None,
+                    mean: None,
+                    sigma: None,
+                };
+                match arc.given() {
+                    ArcCost::Interval { lower, upper } => {
+                        record.lower = Some(lower);
+                        record.upper = Some(upper);
+                    }
+                    ArcCost::Moments { mean, sigma } => {
+                        record.mean = Some(mean);
+                        record.sigma = Some(sigma);
+                    }
+                }
+                record
+            })
+            .collect();
+        GraphFile {
+            nodes,
+            node_count,
+            directed: graph.is_directed(),
+            origin: problem.origin(),
+            goal: problem.goal(),
+            arcs,
+        }
+    }
+}
+
+impl ArcRecord {
+    fn into_input(self, arc: usize) -> Result<ArcInput, GraphError> {
+        let cost = match (self.lower, self.upper, self.mean, self.sigma) {
+            (Some(lower), Some(upper), None, None) => ArcCost::Interval { lower, upper },
+            (None, None, Some(mean), Some(sigma)) => ArcCost::Moments { mean, sigma },
+            (lower, upper, mean, sigma) => {
+                let present: Vec<&str> = [
+                    ("lower", lower),
+                    ("upper", upper),
+                    ("mean", mean),
+                    ("sigma", sigma),
+                ]
+                .iter()
+                .filter(|(_, v)| v.is_some())
+                .map(|(name, _)| *name)
+                .collect();
+                return Err(GraphError::ArcCostFields {
+                    arc,
+                    from: self.from,
+                    to: self.to,
+                    found: if present.is_empty() {
+                        "none".to_string()
+                    } else {
+                        present.join(", ")
+                    },
+                });
+            }
+        };
+        Ok(ArcInput {
+            from: self.from,
+            to: self.to,
+            cost,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check_json(text: &str, expect: Result<(usize, usize), &str>) {
+        match (RobustProblem::from_json_str(text), expect) {
+            (Ok(problem), Ok((nodes, arcs))) => {
+                assert_eq!(problem.graph().node_count(), nodes);
+                assert_eq!(problem.graph().arc_count(), arcs);
+                let again = RobustProblem::from_json_str(&problem.to_json_string().unwrap());
+                assert_eq!(again.unwrap(), problem);
+                let ron = RobustProblem::from_ron_str(&problem.to_ron_string().unwrap());
+                assert_eq!(ron.unwrap(), problem);
+            }
+            (Err(e), Err(message)) => assert_eq!(e.to_string(), message),
+            (got, want) => panic!("got {got:?}, want {want:?}"),
+        }
+    }
+
+    #[test]
+    fn the_documented_shape() {
+        check_json(
+            r#"{"nodes":[[0,0],[1,0],[1,1]],
+                "arcs":[{"from":0,"to":1,"lower":1,"upper":2},
+                        {"from":1,"to":2,"mean":1.5,"sigma":0.1}],
+                "directed":false,"origin":0,"goal":2}"#,
+            Ok((3, 2)),
+        );
+        check_json(
+            r#"{"node_count":2,"arcs":[{"from":0,"to":1,"lower":1,"upper":1}],
+                "origin":1,"goal":0}"#,
+            Ok((2, 1)),
+        );
+    }
+
+    #[test]
+    fn errors_name_the_arc_or_the_position() {
+        check_json(
+            r#"{"node_count":2,"arcs":[{"from":0,"to":1,"lower":3,"upper":1}],"origin":0,"goal":1}"#,
+            Err("arc 0 (0 -> 1): lower 3 is above upper 1"),
+        );
+        check_json(
+            r#"{"node_count":2,"arcs":[{"from":0,"to":1,"lower":1,"upper":1},
+                {"from":0,"to":1,"lower":1,"mean":1}],"origin":0,"goal":1}"#,
+            Err(
+                "arc 1 (0 -> 1): give either \"lower\" and \"upper\" or \"mean\" and \
+                 \"sigma\"; found lower, mean",
+            ),
+        );
+        check_json(
+            r#"{"node_count":2,"arcs":[{"from":0,"to":3,"lower":1,"upper":1}],"origin":0,"goal":1}"#,
+            Err("arc 0 names node 3, but the graph has 2 nodes (0..2)"),
+        );
+        check_json(
+            r#"{"node_count":2,"arcs":[],"origin":0,"goal":5}"#,
+            Err("the goal is node 5, but the graph has 2 nodes (0..2)"),
+        );
+        check_json(
+            r#"{"arcs":[],"origin":0,"goal":0}"#,
+            Err("give either \"nodes\" (a list of [x, y]) or \"node_count\"; found neither"),
+        );
+        check_json(
+            "{\"node_count\":2,\n \"arcs\":[{\"from\":0,\"to\":1,\"uper\":1}],\"origin\":0,\"goal\":1}",
+            Err(
+                "JSON line 2, column 32: unknown field `uper`, expected one of `from`, `to`, \
+                 `lower`, `upper`, `mean`, `sigma`",
+            ),
+        );
+    }
+
+    #[test]
+    fn ron_reads_without_some() {
+        let problem = RobustProblem::from_ron_str(
+            "(node_count: 2, origin: 0, goal: 1, directed: true,
+              arcs: [(from: 0, to: 1, mean: 2.0, sigma: 0.5)])",
+        )
+        .unwrap();
+        assert!(problem.graph().is_directed());
+        assert_eq!(problem.graph().arc(0).mean(), 2.0);
+        let e = RobustProblem::from_ron_str("(node_count: 2,\n  origin: x)").unwrap_err();
+        assert!(
+            matches!(
+                e,
+                GraphError::Parse {
+                    format: "RON",
+                    line: 2,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,173 @@
+//! The random graphs of thesis sec. 3.6.3: nodes in the unit square, arcs whose cost ranges
+//! from their length up to ten times it inside a region of high uncertainty.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use uavplan_geom::{Aabb, Point};
+
+use super::connect::{segment_meets_box, spanning_tree_plus_shortest_pairs};
+use crate::{ArcCost, ArcInput, PlanError, RobustProblem, UncertainGraph};
+
+/// Table 3.1: node count and mean arc count of the thesis's random graphs.
+pub const TABLE_3_1: [(usize, usize); 6] = [
+    (50, 262),
+    (80, 466),
+    (110, 625),
+    (140, 746),
+    (170, 1162),
+    (200, 1609),
+];
+
+/// The square of high uncertainty, (0.4, 0.5)-(0.8, 0.9).
+pub fn high_uncertainty_region() -> Aabb {
+    Aabb {
+        min: Point::new(0.4, 0.5),
+        max: Point::new(0.8, 0.9),
+    }
+}
+
+/// The arc count for `nodes` nodes: Table 3.1's mean where the table has the size; between
+/// its sizes, linear interpolation (rounded); outside them, the average degree of the nearest
+/// end (262/50 below, 1609/200 above). Always at least `nodes - 1`, at most all pairs.
+pub fn table_3_1_arc_count(nodes: usize) -> usize {
+    let (first, last) = (TABLE_3_1[0], TABLE_3_1[TABLE_3_1.len() - 1]);
+    let count = if nodes <= first.0 {
+        (first.1 as f64 * nodes as f64 / first.0 as f64).round() as usize
+    } else if nodes >= last.0 {
+        (last.1 as f64 * nodes as f64 / last.0 as f64).round() as usize
+    } else {
+        let k = TABLE_3_1
+            .iter()
+            .position(|&(n, _)| n >= nodes)
+            .expect("inside the table");
+        let ((n0, a0), (n1, a1)) = (TABLE_3_1[k - 1], TABLE_3_1[k]);
+        let t = (nodes - n0) as f64 / (n1 - n0) as f64;
+        (a0 as f64 + t * (a1 as f64 - a0 as f64)).round() as usize
+    };
+    count.clamp(nodes.saturating_sub(1), nodes * nodes.saturating_sub(1) / 2)
+}
+
+/// What [`thesis_3_6`] generates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Thesis36Params {
+    /// Number of nodes, origin and goal included (at least 2).
+    pub nodes: usize,
+    /// Number of (undirected) arcs.
+    pub arcs: usize,
+    /// Seed: the same parameters give the same graph.
+    pub seed: u64,
+}
+
+impl Thesis36Params {
+    /// `nodes` nodes with [`table_3_1_arc_count`] arcs.
+    pub fn new(nodes: usize, seed: u64) -> Thesis36Params {
+        Thesis36Params {
+            nodes,
+            arcs: table_3_1_arc_count(nodes),
+            seed,
+        }
+    }
+}
+
+/// A random graph of sec. 3.6.3.
+///
+/// - Nodes: the origin, node 0, at (0, 0); the goal, the last node, at (1, 1); the others
+///   uniform in the unit square. (The thesis does not place the origin and goal; opposite
+///   corners make every path cross the square, as in sec. 3.7.)
+/// - Arcs, undirected: the Euclidean minimum spanning tree, then the shortest other pairs
+///   until `arcs` (see [`spanning_tree_plus_shortest_pairs`]), so the graph is connected and
+///   the count is exact.
+/// - Costs: lower = length; upper = gamma * lower with gamma uniform on [1, 10] for an arc
+///   that meets the [`high_uncertainty_region`] and on [1, 3] elsewhere (SPEC "Chapter 3").
+///
+/// Errors: fewer than 2 nodes.
+pub fn thesis_3_6(params: &Thesis36Params) -> Result<RobustProblem, PlanError> {
+    let n = params.nodes;
+    if n < 2 {
+        return Err(PlanError::InvalidParameter {
+            name: "nodes",
+            value: n as f64,
+            requirement: "at least 2",
+        });
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    let mut points = vec![Point::new(0.0, 0.0)];
+    for _ in 1..n - 1 {
+        points.push(Point::new(rng.random::<f64>(), rng.random::<f64>()));
+    }
+    points.push(Point::new(1.0, 1.0));
+    let region = high_uncertainty_region();
+    let arcs = spanning_tree_plus_shortest_pairs(&points, params.arcs)
+        .into_iter()
+        .map(|(from, to)| {
+            let lower = (points[from] - points[to]).norm();
+            let spread = if segment_meets_box(points[from], points[to], region) {
+                10.0
+            } else {
+                3.0
+            };
+            let gamma = rng.random_range(1.0..=spread);
+            ArcInput {
+                from,
+                to,
+                cost: ArcCost::Interval {
+                    lower,
+                    upper: gamma * lower,
+                },
+            }
+        })
+        .collect();
+    let graph = UncertainGraph::new(points.into_iter().map(Some).collect(), false, arcs)
+        .expect("generated costs are valid");
+    Ok(RobustProblem::new(graph, 0, n - 1).expect("origin and goal are nodes"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(nodes: usize, arcs: usize) {
+        assert_eq!(table_3_1_arc_count(nodes), arcs, "{nodes} nodes");
+    }
+
+    #[test]
+    fn arc_counts_follow_table_3_1() {
+        for (n, a) in TABLE_3_1 {
+            check(n, a);
+        }
+        check(65, 364);
+        check(300, 2414);
+        check(20, 105);
+        // 52 by degree, but 10 nodes have only 45 pairs.
+        check(10, 45);
+        check(3, 3);
+        check(1, 0);
+    }
+
+    #[test]
+    fn graphs_are_seeded_connected_and_uncertain_in_the_square() {
+        let params = Thesis36Params::new(50, 3);
+        let problem = thesis_3_6(&params).unwrap();
+        assert_eq!(problem, thesis_3_6(&params).unwrap());
+        let g = problem.graph();
+        assert_eq!((g.node_count(), g.arc_count()), (50, 262));
+        assert_eq!(g.position(0), Some(Point::new(0.0, 0.0)));
+        assert_eq!(g.position(49), Some(Point::new(1.0, 1.0)));
+        assert!(g.connects(problem.origin(), problem.goal()));
+        for arc in g.arcs() {
+            let ratio = arc.upper() / arc.lower();
+            let (p, q) = (
+                g.position(arc.from()).unwrap(),
+                g.position(arc.to()).unwrap(),
+            );
+            let limit = if segment_meets_box(p, q, high_uncertainty_region()) {
+                10.0
+            } else {
+                3.0
+            };
+            assert!((1.0..=limit + 1e-12).contains(&ratio), "ratio {ratio}");
+        }
+        assert_ne!(problem, thesis_3_6(&Thesis36Params::new(50, 4)).unwrap());
+        assert!(thesis_3_6(&Thesis36Params::new(1, 0)).is_err());
+    }
+}
