@@ -12,6 +12,7 @@
 )]
 
 pub mod output;
+pub mod robust;
 pub mod search;
 
 use std::ffi::OsString;
@@ -81,6 +82,13 @@ pub enum Command {
     /// Run a search-and-track mission (thesis ch. 4) and print its curves; with --out, write
     /// heat maps of the probability map and an animation.
     Search(search::SearchArgs),
+    /// Plan a robust shortest path with ARSP on a graph file (thesis sec. 3.5).
+    RobustPath(robust::RobustPathArgs),
+    /// Compare nominal Dijkstra, ARSP, Bertsimas-Sim and RDSP on a graph file, each evaluated
+    /// by Monte Carlo (thesis sec. 3.6.3).
+    RobustCompare(robust::RobustCompareArgs),
+    /// Generate one of the thesis's random uncertain graphs (secs. 3.6.3, 3.7) as a graph file.
+    GenGraph(robust::GenGraphArgs),
 }
 
 /// Runs the command line on `args` (the first is the program name); errors go to stderr.
@@ -182,6 +190,47 @@ pub fn run(command: &Command) -> Result<ExitCode> {
             }
         }
         Command::Search(args) => return search::run(args),
+        Command::RobustPath(args) => match robust::robust_path(args)? {
+            Some(route) => match args.format {
+                Format::Json => print_json(&route)?,
+                Format::Text => println!(
+                    "path {:?}\nmean {:.6}  variance {:.6}  objective {:.6}  alpha {}",
+                    route.path, route.mean, route.variance, route.objective, route.alpha
+                ),
+            },
+            None => {
+                eprintln!(
+                    "error: {}: the goal cannot be reached from the origin",
+                    args.graph.display()
+                );
+                return Ok(ExitCode::FAILURE);
+            }
+        },
+        Command::RobustCompare(args) => {
+            let doc = robust::robust_compare(args)?;
+            match args.format {
+                Format::Json => print_json(&doc)?,
+                Format::Text => {
+                    println!(
+                        "{:<14} {:>10} {:>10} {:>10} {:>10}  status",
+                        "algorithm", "objective", "mc mean", "mc sd", "ms"
+                    );
+                    for (name, a) in &doc.algorithms {
+                        let cell = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.4}"));
+                        println!(
+                            "{:<14} {:>10} {:>10} {:>10} {:>10.3}  {}",
+                            name,
+                            cell(a.objective),
+                            cell(a.mc_mean),
+                            cell(a.mc_sd),
+                            a.seconds * 1e3,
+                            a.status.map_or(String::new(), |s| format!("{s:?}"))
+                        );
+                    }
+                }
+            }
+        }
+        Command::GenGraph(args) => println!("{}", robust::gen_graph(args)?),
     }
     Ok(ExitCode::SUCCESS)
 }

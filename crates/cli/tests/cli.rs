@@ -179,3 +179,67 @@ fn search_runs_each_shipped_search_scenario_and_rejects_other_files() {
         stderr(&wrong)
     );
 }
+
+#[test]
+fn robust_commands_on_a_generated_graph() {
+    let dir = std::env::temp_dir().join(format!("uavplan-robust-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let graph = dir.join("g30.json");
+    let generated = uavplan(&[
+        "gen-graph",
+        "--kind",
+        "thesis-3.6",
+        "--nodes",
+        "30",
+        "--seed",
+        "4",
+    ]);
+    assert!(generated.status.success(), "{}", stderr(&generated));
+    std::fs::write(&graph, &generated.stdout).unwrap();
+    let graph = graph.to_str().unwrap();
+
+    let out = uavplan(&["robust-path", graph, "--alpha", "3", "--format", "json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let route: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let path = route["path"].as_array().unwrap();
+    assert_eq!(path.first().unwrap(), 0);
+    assert_eq!(path.last().unwrap(), 29);
+    let (mean, variance, objective) = (
+        route["mean"].as_f64().unwrap(),
+        route["variance"].as_f64().unwrap(),
+        route["objective"].as_f64().unwrap(),
+    );
+    assert!((mean + 3.0 * variance - objective).abs() < 1e-9);
+
+    let out = uavplan(&[
+        "robust-compare",
+        graph,
+        "--samples",
+        "200",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    for name in ["nominal", "arsp", "bertsimas_sim", "rdsp"] {
+        let a = &doc["algorithms"][name];
+        assert!(a["mc_sd"].as_f64().unwrap() >= 0.0, "{name}");
+        assert!(a["seconds"].as_f64().unwrap() >= 0.0, "{name}");
+    }
+    assert_eq!(doc["algorithms"]["rdsp"]["status"], "optimal");
+
+    let bad = dir.join("bad.json");
+    std::fs::write(
+        &bad,
+        r#"{"nodes":[[0,0],[1,0]],"arcs":[{"from":0,"to":1,"lower":2,"upper":1}],"origin":0,"goal":1}"#,
+    )
+    .unwrap();
+    let out = uavplan(&["robust-path", bad.to_str().unwrap(), "--alpha", "1"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("arc 0 (0 -> 1): lower 2 is above upper 1"),
+        "{}",
+        stderr(&out)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

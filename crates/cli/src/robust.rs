@@ -1,0 +1,299 @@
+//! `uavplan robust-path`, `robust-compare` and `gen-graph`: the robust shortest paths of
+//! thesis ch. 3 on graph files (`docs/robust-graph-format.md`).
+
+use std::path::{Path as FilePath, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+use uavplan_robust_path::generators::{Thesis36Params, Thesis37Params, thesis_3_6, thesis_3_7};
+use uavplan_robust_path::{
+    MilpOptions, MilpStatus, Path, RobustProblem, UncertainGraph, arsp_for_beta, arsp_route,
+    bertsimas_sim_pruned, evaluate_paths, nominal_path, path_stats, rdsp,
+};
+
+use crate::Format;
+
+/// `uavplan robust-path`.
+#[derive(Debug, Args)]
+pub struct RobustPathArgs {
+    /// The graph file (.json or .ron).
+    pub graph: PathBuf,
+    /// Weight on variance: ARSP minimises mean + alpha * variance (sec. 3.5).
+    #[arg(long, conflicts_with = "beta", required_unless_present = "beta")]
+    pub alpha: Option<f64>,
+    /// Confidence weight: alpha is chosen for mean + beta * sigma by eq. 3.11.
+    #[arg(long)]
+    pub beta: Option<f64>,
+    /// Origin node (default: the file's origin).
+    #[arg(long)]
+    pub from: Option<usize>,
+    /// Goal node (default: the file's goal).
+    #[arg(long)]
+    pub to: Option<usize>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t)]
+    pub format: Format,
+}
+
+/// `uavplan robust-compare`.
+#[derive(Debug, Args)]
+pub struct RobustCompareArgs {
+    /// The graph file (.json or .ron).
+    pub graph: PathBuf,
+    /// ARSP's weight on variance (the thesis's sec. 3.6.3: 3).
+    #[arg(long, default_value_t = 3.0)]
+    pub alpha: f64,
+    /// Bertsimas-Sim's budget of deviating arcs (the thesis: 8).
+    #[arg(long, default_value_t = 8.0)]
+    pub gamma: f64,
+    /// Monte Carlo realizations (the thesis: 2000).
+    #[arg(long, default_value_t = 2000)]
+    pub samples: usize,
+    /// Seed of the realizations.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// RDSP's time limit in seconds.
+    #[arg(long, default_value_t = 60.0)]
+    pub time_limit: f64,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t)]
+    pub format: Format,
+}
+
+/// Which generator `gen-graph` runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum GraphKind {
+    /// The random graphs of sec. 3.6.3 (Table 3.1 arc counts).
+    #[value(name = "thesis-3.6")]
+    Thesis36,
+    /// The 250-node graph of sec. 3.7.
+    #[value(name = "thesis-3.7")]
+    Thesis37,
+}
+
+/// Graph file formats.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum GraphFormat {
+    /// JSON.
+    #[default]
+    Json,
+    /// RON.
+    Ron,
+}
+
+/// `uavplan gen-graph`.
+#[derive(Debug, Args)]
+pub struct GenGraphArgs {
+    /// Which graph.
+    #[arg(long, value_enum)]
+    pub kind: GraphKind,
+    /// Number of nodes (thesis-3.6 only; thesis-3.7 has 250).
+    #[arg(long, default_value_t = 50)]
+    pub nodes: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t)]
+    pub format: GraphFormat,
+}
+
+/// Reads a graph file, choosing the parser by extension; errors name the file.
+pub fn load_graph(path: &FilePath) -> Result<RobustProblem> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    let extension = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let parsed = match extension.as_deref() {
+        Some("json") => RobustProblem::from_json_str(&text),
+        Some("ron") => RobustProblem::from_ron_str(&text),
+        _ => bail!(
+            "{}: unknown graph format: expected a .json or .ron file",
+            path.display()
+        ),
+    };
+    parsed.with_context(|| path.display().to_string())
+}
+
+/// A route as `robust-path` prints it.
+#[derive(Debug, Serialize)]
+pub struct RouteDoc {
+    /// Nodes from origin to goal.
+    pub path: Vec<usize>,
+    /// Mean cost.
+    pub mean: f64,
+    /// Cost variance.
+    pub variance: f64,
+    /// ARSP's objective, mean + alpha * variance.
+    pub objective: f64,
+    /// The alpha used.
+    pub alpha: f64,
+    /// The beta asked for, when alpha was chosen from it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub beta: Option<f64>,
+}
+
+fn endpoints(problem: &RobustProblem, from: Option<usize>, to: Option<usize>) -> (usize, usize) {
+    (
+        from.unwrap_or(problem.origin()),
+        to.unwrap_or(problem.goal()),
+    )
+}
+
+/// Runs `robust-path`; `None` when the goal cannot be reached.
+pub fn robust_path(args: &RobustPathArgs) -> Result<Option<RouteDoc>> {
+    let problem = load_graph(&args.graph)?;
+    let (origin, goal) = endpoints(&problem, args.from, args.to);
+    let graph = problem.graph();
+    let context = || args.graph.display().to_string();
+    let (route, beta) = match (args.alpha, args.beta) {
+        (Some(alpha), _) => (
+            arsp_route(graph, origin, goal, alpha).with_context(context)?,
+            None,
+        ),
+        (None, Some(beta)) => (
+            arsp_for_beta(graph, origin, goal, beta)
+                .with_context(context)?
+                .map(|(_, route)| route),
+            Some(beta),
+        ),
+        (None, None) => bail!("give --alpha or --beta"),
+    };
+    Ok(route.map(|r| RouteDoc {
+        path: r.path.nodes().to_vec(),
+        mean: r.mean,
+        variance: r.variance,
+        objective: r.objective,
+        alpha: r.alpha,
+        beta,
+    }))
+}
+
+/// One algorithm's line in `robust-compare`.
+#[derive(Debug, Serialize)]
+pub struct AlgorithmDoc {
+    /// Nodes from origin to goal; `null` when the algorithm found none.
+    pub path: Option<Vec<usize>>,
+    /// The algorithm's own criterion on its path.
+    pub objective: Option<f64>,
+    /// Monte Carlo mean of the path's cost.
+    pub mc_mean: Option<f64>,
+    /// Monte Carlo standard deviation of the path's cost.
+    pub mc_sd: Option<f64>,
+    /// Planning time.
+    pub seconds: f64,
+    /// For RDSP: how HiGHS ended.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub status: Option<MilpStatus>,
+}
+
+/// `robust-compare`'s document.
+#[derive(Debug, Serialize)]
+pub struct CompareDoc {
+    /// Keyed `nominal`, `arsp`, `bertsimas_sim`, `rdsp`.
+    pub algorithms: std::collections::BTreeMap<&'static str, AlgorithmDoc>,
+    /// Realizations used.
+    pub samples: usize,
+}
+
+/// One algorithm's result before evaluation: name, path, objective, seconds, MILP status.
+type Entry = (
+    &'static str,
+    Option<Path>,
+    Option<f64>,
+    f64,
+    Option<MilpStatus>,
+);
+
+fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let start = Instant::now();
+    let value = f();
+    (value, start.elapsed().as_secs_f64())
+}
+
+/// Runs `robust-compare`.
+pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
+    let problem = load_graph(&args.graph)?;
+    let (origin, goal) = (problem.origin(), problem.goal());
+    let graph: &UncertainGraph = problem.graph();
+    let context = || args.graph.display().to_string();
+    let (nominal, t_nominal) = timed(|| nominal_path(graph, origin, goal));
+    let nominal = nominal.with_context(context)?;
+    let (arsp, t_arsp) = timed(|| arsp_route(graph, origin, goal, args.alpha));
+    let arsp = arsp.with_context(context)?;
+    let (bs, t_bs) = timed(|| bertsimas_sim_pruned(graph, origin, goal, args.gamma));
+    let bs = bs.with_context(context)?;
+    let options = MilpOptions {
+        time_limit: Some(std::time::Duration::from_secs_f64(args.time_limit)),
+        ..MilpOptions::default()
+    };
+    let (rd, t_rd) = timed(|| rdsp(graph, origin, goal, &options));
+    let rd = rd.with_context(context)?;
+
+    let entries: Vec<Entry> = vec![
+        (
+            "nominal",
+            nominal.clone(),
+            nominal.as_ref().map(|p| path_stats(graph, p).mean),
+            t_nominal,
+            None,
+        ),
+        (
+            "arsp",
+            arsp.as_ref().map(|r| r.path.clone()),
+            arsp.as_ref().map(|r| r.objective),
+            t_arsp,
+            None,
+        ),
+        (
+            "bertsimas_sim",
+            bs.as_ref().map(|r| r.path.clone()),
+            bs.as_ref().map(|r| r.objective),
+            t_bs,
+            None,
+        ),
+        ("rdsp", rd.path.clone(), rd.objective, t_rd, Some(rd.status)),
+    ];
+    let found: Vec<Path> = entries.iter().filter_map(|e| e.1.clone()).collect();
+    let mut costs = if found.is_empty() {
+        Vec::new()
+    } else {
+        evaluate_paths(graph, &found, args.samples, args.seed).with_context(context)?
+    }
+    .into_iter();
+    let mut algorithms = std::collections::BTreeMap::new();
+    for (name, path, objective, seconds, status) in entries {
+        let distribution = path.as_ref().and_then(|_| costs.next());
+        algorithms.insert(
+            name,
+            AlgorithmDoc {
+                path: path.map(|p| p.nodes().to_vec()),
+                objective,
+                mc_mean: distribution.as_ref().map(|d| d.mean),
+                mc_sd: distribution.as_ref().map(|d| d.sd),
+                seconds,
+                status,
+            },
+        );
+    }
+    Ok(CompareDoc {
+        algorithms,
+        samples: args.samples,
+    })
+}
+
+/// Runs `gen-graph`: the generated problem as file text.
+pub fn gen_graph(args: &GenGraphArgs) -> Result<String> {
+    let problem = match args.kind {
+        GraphKind::Thesis36 => thesis_3_6(&Thesis36Params::new(args.nodes, args.seed))?,
+        GraphKind::Thesis37 => thesis_3_7(&Thesis37Params::thesis(args.seed))?,
+    };
+    Ok(match args.format {
+        GraphFormat::Json => problem.to_json_string()?,
+        GraphFormat::Ron => problem.to_ron_string()?,
+    })
+}
