@@ -43,7 +43,7 @@ mod scenario;
 mod search_scenario;
 mod validate;
 
-pub use load::{Format, ScenarioError};
+pub use load::{Format, ScenarioError, write_atomically};
 pub use locate::TextPosition;
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};
 pub use scenario::{Event, Obstacle, Position, Scenario, Target, TimedEvent, Vehicle, World};

@@ -114,19 +114,32 @@ impl ScenarioError {
     }
 }
 
-/// Displays the problems of [`ScenarioError::Invalid`] as `file:line:column: problem` lines.
-struct InvalidDisplay<'a> {
-    file: &'a Path,
-    problems: &'a [Problem],
+/// A validation problem that may know where in the file it is written.
+pub(crate) trait Located: fmt::Display {
+    /// Line and column of the entity at fault, when found in the text.
+    fn location(&self) -> Option<TextPosition>;
 }
 
-impl fmt::Display for InvalidDisplay<'_> {
+impl Located for Problem {
+    fn location(&self) -> Option<TextPosition> {
+        self.location
+    }
+}
+
+/// Displays validation problems as `file:line:column: problem` lines (scenario files and
+/// search-scenario files alike).
+pub(crate) struct InvalidDisplay<'a, P> {
+    pub(crate) file: &'a Path,
+    pub(crate) problems: &'a [P],
+}
+
+impl<P: Located> fmt::Display for InvalidDisplay<'_, P> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for (i, problem) in self.problems.iter().enumerate() {
             if i > 0 {
                 writeln!(f)?;
             }
-            match problem.location {
+            match problem.location() {
                 Some(location) => write!(f, "{}:{location}: {problem}", self.file.display())?,
                 None => write!(f, "{}: {problem}", self.file.display())?,
             }
@@ -253,8 +266,8 @@ fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
 }
 
 /// Writes `bytes` to a fresh temporary file beside `path`, flushes it to disk, and renames it
-/// over `path`.
-fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
+/// over `path`, so a reader sees the old file or the whole new one, never half of it.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
     // Distinguishes concurrent saves from this process; the pid, from other processes.
     static SAVES: AtomicU64 = AtomicU64::new(0);
     let name = path

@@ -30,7 +30,7 @@
 //! # Ok::<(), uavplan_mission::SearchScenarioError>(())
 //! ```
 
-use crate::load::Format;
+use crate::load::{Format, InvalidDisplay};
 use crate::locate::TextPosition;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -145,23 +145,9 @@ pub enum SearchScenarioError {
     },
 }
 
-struct InvalidDisplay<'a> {
-    file: &'a Path,
-    problems: &'a [SearchProblem],
-}
-
-impl fmt::Display for InvalidDisplay<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, problem) in self.problems.iter().enumerate() {
-            if i > 0 {
-                writeln!(f)?;
-            }
-            match problem.location {
-                Some(location) => write!(f, "{}:{location}: {problem}", self.file.display())?,
-                None => write!(f, "{}: {problem}", self.file.display())?,
-            }
-        }
-        Ok(())
+impl crate::load::Located for SearchProblem {
+    fn location(&self) -> Option<TextPosition> {
+        self.location
     }
 }
 
