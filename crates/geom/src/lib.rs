@@ -25,6 +25,7 @@
 
 pub mod aabb;
 pub mod bvh;
+pub mod clip;
 pub mod obstacles;
 pub mod polygon;
 pub mod predicates;

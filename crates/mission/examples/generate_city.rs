@@ -71,11 +71,7 @@ fn city() -> Scenario {
     let vehicles = [30.0, 80.0, 130.0, 180.0]
         .into_iter()
         .zip(1..)
-        .map(|(x, id)| Vehicle {
-            id,
-            position: Position(x, 8.0),
-            speed: 0.25,
-        })
+        .map(|(x, id)| Vehicle::new(id, Position(x, 8.0), 0.25))
         .collect();
 
     // 20 of the 28 inner crossings, chosen by the hash; values from 50 to 200.
@@ -89,10 +85,8 @@ fn city() -> Scenario {
     let targets = chosen
         .iter()
         .zip(1..)
-        .map(|(&(column, row), id)| Target {
-            id,
-            position: crossing(column, row),
-            value: 50.0 * f64::from(1 + id % 4),
+        .map(|(&(column, row), id)| {
+            Target::new(id, crossing(column, row), 50.0 * f64::from(1 + id % 4))
         })
         .collect();
 
@@ -114,11 +108,7 @@ fn city() -> Scenario {
         at(100.0, Event::PopUpObstacle(road_block)),
         at(
             120.0,
-            Event::PopUpTarget(Target {
-                id: 21,
-                position: Position(crossing(6, 3).0, 145.0),
-                value: 200.0,
-            }),
+            Event::PopUpTarget(Target::new(21, Position(crossing(6, 3).0, 145.0), 200.0)),
         ),
         at(150.0, Event::RemoveTarget(chosen.len() as u32 / 2)),
         at(
@@ -140,6 +130,8 @@ fn city() -> Scenario {
         vehicles,
         targets,
         obstacles,
+        sam_sites: Vec::new(),
+        uncertainty_regions: Vec::new(),
         events,
     }
 }

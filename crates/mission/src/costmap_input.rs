@@ -3,7 +3,7 @@
 use uavplan_costmap::{Scene, WorldChange};
 use uavplan_geom::{Point, Polygon, PolygonError};
 
-use crate::{Event, Obstacle, Scenario};
+use crate::{Event, Obstacle, Position, SamRisk, SamSite, Scenario, UncertaintyRegion};
 
 impl Obstacle {
     /// The obstacle as a validated polygon.
@@ -12,16 +12,58 @@ impl Obstacle {
     }
 }
 
+impl UncertaintyRegion {
+    /// The region as a validated polygon.
+    pub fn polygon(&self) -> Result<Polygon, PolygonError> {
+        Polygon::new(self.vertices.iter().map(|v| v.point()).collect())
+    }
+}
+
+impl SamSite {
+    /// How many sides the polygon of a SAM site's disc has.
+    pub const POLYGON_SIDES: usize = 16;
+
+    /// The vertices of the regular polygon that the planner uses for the disc: 16 sides,
+    /// circumscribed about the circle (its edges touch it), so that it covers the whole disc.
+    pub fn vertices(&self) -> Vec<Position> {
+        let n = Self::POLYGON_SIDES;
+        let step = std::f64::consts::TAU / n as f64;
+        let circumradius = self.radius / (step / 2.0).cos();
+        (0..n)
+            .map(|k| {
+                let angle = step * k as f64;
+                Position(
+                    self.position.0 + circumradius * angle.cos(),
+                    self.position.1 + circumradius * angle.sin(),
+                )
+            })
+            .collect()
+    }
+
+    /// The disc as a validated polygon (see [`SamSite::vertices`]).
+    pub fn polygon(&self) -> Result<Polygon, PolygonError> {
+        Polygon::new(self.vertices().iter().map(Position::point).collect())
+    }
+
+    /// Whether the planner treats the site as an obstacle.
+    pub fn is_no_fly(&self) -> bool {
+        self.risk == SamRisk::NoFly
+    }
+}
+
 impl Scenario {
-    /// What is known at the start, as the cost map's input.
+    /// What is known at the start, as the cost map's input: the obstacles, then the no-fly
+    /// SAM sites as obstacles under their own ids.
     ///
-    /// Call on a validated scenario (the loaders validate): an invalid obstacle polygon is
-    /// returned as the error of that obstacle.
+    /// Call on a validated scenario (the loaders validate): an invalid polygon is returned as
+    /// the error of that obstacle or site.
     pub fn initial_scene(&self) -> Result<Scene, (u32, PolygonError)> {
+        let sam_sites = self.sam_sites.iter().filter(|s| s.is_no_fly());
         let obstacles = self
             .obstacles
             .iter()
             .map(|o| o.polygon().map(|p| (o.id, p)).map_err(|e| (o.id, e)))
+            .chain(sam_sites.map(|s| s.polygon().map(|p| (s.id, p)).map_err(|e| (s.id, e))))
             .collect::<Result<_, _>>()?;
         Ok(Scene {
             vehicles: self

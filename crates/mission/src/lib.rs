@@ -41,11 +41,16 @@ mod locate;
 mod replay;
 mod scenario;
 mod search_scenario;
+mod uncertainty;
 mod validate;
 
 pub use load::{Format, ScenarioError, write_atomically};
 pub use locate::TextPosition;
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};
-pub use scenario::{Event, Obstacle, Position, Scenario, Target, TimedEvent, Vehicle, World};
+pub use scenario::{
+    AfterTarget, DEFAULT_VEHICLE_KIND, Event, Obstacle, Position, SamRisk, SamSite, Scenario,
+    Target, TimeWindow, TimedEvent, UncertaintyRegion, Vehicle, World,
+};
 pub use search_scenario::{SearchPart, SearchProblem, SearchScenario, SearchScenarioError};
+pub use uncertainty::UncertaintyField;
 pub use validate::{EntityRef, Problem};

@@ -259,6 +259,10 @@ fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
             EntityRef::Vehicle { index, .. } => TextPosition::of_element(text, "vehicles", index),
             EntityRef::Target { index, .. } => TextPosition::of_element(text, "targets", index),
             EntityRef::Obstacle { index, .. } => TextPosition::of_element(text, "obstacles", index),
+            EntityRef::SamSite { index, .. } => TextPosition::of_element(text, "sam_sites", index),
+            EntityRef::UncertaintyRegion { index, .. } => {
+                TextPosition::of_element(text, "uncertainty_regions", index)
+            }
             EntityRef::Event { index, .. } => TextPosition::of_element(text, "events", index),
         };
     }
@@ -330,7 +334,7 @@ mod tests {
         check(
             Format::Ron,
             &VALID.replace("speed", "sped"),
-            "bad.ron:4:44: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, or `speed` instead",
+            "bad.ron:4:44: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
         );
     }
 
@@ -339,7 +343,7 @@ mod tests {
         check(
             Format::Json,
             "{\n  \"name\": \"x\",\n  \"world\": {\"min\": [0.0, 0.0], \"max\": [1.0, 1.0]},\n  \"vehicles\": [], \"targets\": [], \"oops\": 1\n}",
-            "bad.json:4:39: unknown field `oops`, expected one of `name`, `world`, `vehicles`, `targets`, `obstacles`, `events`",
+            "bad.json:4:39: unknown field `oops`, expected one of `name`, `world`, `vehicles`, `targets`, `obstacles`, `sam_sites`, `uncertainty_regions`, `events`",
         );
         check(
             Format::Json,

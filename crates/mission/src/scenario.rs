@@ -1,5 +1,5 @@
-//! The scenario model: the world, the team, the targets, the obstacles and the timeline of
-//! events, exactly as a scenario file writes them.
+//! The scenario model: the world, the team, the targets, the obstacles, the SAM sites and
+//! regions of uncertainty, and the timeline of events, exactly as a scenario file writes them.
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -23,6 +23,14 @@ pub struct Scenario {
     /// The obstacles known at the start of the mission (none when the file omits the field).
     #[serde(default)]
     pub obstacles: Vec<Obstacle>,
+    /// Surface-to-air missile sites (thesis sec. 5.1.3): no-fly discs, which the planner
+    /// treats as obstacles, or risk discs, which make crossing arcs uncertain (none when
+    /// omitted).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub sam_sites: Vec<SamSite>,
+    /// Regions where travel is uncertain (thesis sec. 3.1, Fig. 3-1; none when omitted).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub uncertainty_regions: Vec<UncertaintyRegion>,
     /// What changes during the mission, in non-decreasing time order (none when omitted).
     #[serde(default)]
     pub events: Vec<TimedEvent>,
@@ -79,6 +87,43 @@ pub struct Vehicle {
     pub position: Position,
     /// Nominal speed in metres per second (the thesis's rovers: 0.25).
     pub speed: f64,
+    /// Its type, which targets may demand (`"uav"` when omitted).
+    #[serde(
+        default = "default_vehicle_kind",
+        skip_serializing_if = "is_default_vehicle_kind"
+    )]
+    pub kind: String,
+    /// The mission time, in seconds, from which it can fly (0 when omitted).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub available_at: f64,
+}
+
+impl Vehicle {
+    /// A vehicle of the default kind, available from the start.
+    pub fn new(id: u32, position: Position, speed: f64) -> Vehicle {
+        Vehicle {
+            id,
+            position,
+            speed,
+            kind: default_vehicle_kind(),
+            available_at: 0.0,
+        }
+    }
+}
+
+/// The kind a vehicle has when its file does not say.
+pub const DEFAULT_VEHICLE_KIND: &str = "uav";
+
+fn default_vehicle_kind() -> String {
+    DEFAULT_VEHICLE_KIND.to_owned()
+}
+
+fn is_default_vehicle_kind(kind: &str) -> bool {
+    kind == DEFAULT_VEHICLE_KIND
+}
+
+fn is_zero(value: &f64) -> bool {
+    *value == 0.0
 }
 
 /// A target to visit.
@@ -91,6 +136,98 @@ pub struct Target {
     pub position: Position,
     /// What visiting it is worth to the task assignment (any unit; `>= 0`).
     pub value: f64,
+    /// The vehicle kinds that may visit it; any vehicle when empty or omitted.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub kinds: Vec<String>,
+    /// When it may be visited; any time when omitted.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub window: Option<TimeWindow>,
+    /// Targets that must be visited before this one, each with a minimum gap between the
+    /// two visits (thesis sec. 5.1.3, "timing constraints"; none when omitted).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub after: Vec<AfterTarget>,
+}
+
+impl Target {
+    /// A target any vehicle may visit at any time.
+    pub fn new(id: u32, position: Position, value: f64) -> Target {
+        Target {
+            id,
+            position,
+            value,
+            kinds: Vec::new(),
+            window: None,
+            after: Vec::new(),
+        }
+    }
+}
+
+/// A closed interval of mission time, in seconds.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimeWindow {
+    /// The earliest visit time; a vehicle that comes sooner loiters.
+    pub open: f64,
+    /// The latest visit time.
+    pub close: f64,
+}
+
+/// A precedence: the target that carries it is visited at least `gap` seconds after `target`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AfterTarget {
+    /// The id of the target to visit first.
+    pub target: u32,
+    /// The minimum time between the two visits, in seconds (`>= 0`).
+    pub gap: f64,
+}
+
+/// A surface-to-air missile site: a disc of threat around a position.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SamSite {
+    /// Unique among the SAM sites; a no-fly site's id is also an obstacle id (the two share
+    /// one id space, so `RemoveObstacle(id)` can lift it).
+    pub id: u32,
+    /// The centre of the disc.
+    pub position: Position,
+    /// The radius of the disc (`> 0`).
+    pub radius: f64,
+    /// What the site does to a path (`NoFly` when omitted).
+    #[serde(default)]
+    pub risk: SamRisk,
+}
+
+/// What a SAM site does to paths that cross it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub enum SamRisk {
+    /// No path may enter the disc: the planner sees it as an obstacle.
+    #[default]
+    NoFly,
+    /// Paths may cross the disc at a risk: the disc is an uncertainty region with this
+    /// standard deviation per unit length (see [`UncertaintyRegion::sigma`]).
+    Risk {
+        /// Standard deviation of cost per unit length crossed.
+        sigma: f64,
+    },
+}
+
+/// A region where the cost of travel is uncertain: a simple polygon and the standard
+/// deviation it adds per unit length of path inside it.
+///
+/// An arc that runs a length `l` inside the region gains variance `sigma^2 * l` (independent
+/// increments; see `docs/scenario-format.md`, "Uncertainty"), so splitting an arc in two does
+/// not change its variance. Overlapping regions add their variances.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintyRegion {
+    /// Unique among the uncertainty regions.
+    pub id: u32,
+    /// The polygon, its vertices in either orientation.
+    pub vertices: Vec<Position>,
+    /// Standard deviation of cost per square-root unit length inside (`>= 0`): a length `l`
+    /// inside has variance `sigma^2 * l`.
+    pub sigma: f64,
 }
 
 /// An obstacle: a simple polygon, its vertices in either orientation.

@@ -2,8 +2,8 @@
 //! and the obstacles, and the event timeline simulated against the live sets of ids.
 
 use crate::locate::TextPosition;
-use crate::scenario::{Event, Obstacle, Position, Scenario, Target, World};
-use std::collections::BTreeMap;
+use crate::scenario::{Event, Position, SamRisk, SamSite, Scenario, Target, World};
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use uavplan_geom::Polygon;
 
@@ -36,6 +36,20 @@ pub enum EntityRef {
         /// Its position in the list.
         index: usize,
     },
+    /// An entry of `sam_sites`.
+    SamSite {
+        /// Its id.
+        id: u32,
+        /// Its position in the list.
+        index: usize,
+    },
+    /// An entry of `uncertainty_regions`.
+    UncertaintyRegion {
+        /// Its id.
+        id: u32,
+        /// Its position in the list.
+        index: usize,
+    },
     /// An entry of `events`.
     Event {
         /// Its position in the list.
@@ -52,6 +66,8 @@ impl fmt::Display for EntityRef {
             EntityRef::Vehicle { id, .. } => write!(f, "vehicle {id}"),
             EntityRef::Target { id, .. } => write!(f, "target {id}"),
             EntityRef::Obstacle { id, .. } => write!(f, "obstacle {id}"),
+            EntityRef::SamSite { id, .. } => write!(f, "SAM site {id}"),
+            EntityRef::UncertaintyRegion { id, .. } => write!(f, "uncertainty region {id}"),
             EntityRef::Event { index, time } => write!(f, "event {index} at t={time}"),
         }
     }
@@ -80,7 +96,8 @@ impl fmt::Display for Problem {
 
 impl Scenario {
     /// Checks everything that `docs/scenario-format.md` lists under "Validation" and returns
-    /// every problem found, in the order world, vehicles, targets, obstacles, events.
+    /// every problem found, in the order world, vehicles, targets, obstacles, SAM sites,
+    /// uncertainty regions, events.
     pub fn validate(&self) -> Result<(), Vec<Problem>> {
         let problems = Checker::default().run(self);
         if problems.is_empty() {
@@ -91,9 +108,10 @@ impl Scenario {
     }
 }
 
-/// The obstacles alive at some moment, by id; `None` for one whose polygon is invalid (its id
-/// is live, but it takes no part in position checks).
-type LiveObstacles = BTreeMap<u32, Option<Polygon>>;
+/// The obstacles alive at some moment, by id, with what kind of entity each is
+/// (`"obstacle"` or `"SAM site"`); `None` for one whose polygon is invalid (its id is live,
+/// but it takes no part in position checks).
+type LiveObstacles = BTreeMap<u32, (&'static str, Option<Polygon>)>;
 
 #[derive(Default)]
 struct Checker {
@@ -124,13 +142,27 @@ impl Checker {
                     index,
                 };
                 let mut checker = Checker::default();
-                let polygon = checker.check_obstacle(entity, "", obstacle, world);
+                let polygon = checker.check_polygon(entity, "", &obstacle.vertices, world);
                 (polygon, checker.problems)
             })
             .unzip();
         let mut live_obstacles = LiveObstacles::new();
         for (obstacle, polygon) in scenario.obstacles.iter().zip(polygons) {
-            live_obstacles.entry(obstacle.id).or_insert(polygon);
+            live_obstacles
+                .entry(obstacle.id)
+                .or_insert(("obstacle", polygon));
+        }
+        // No-fly SAM sites are obstacles to the planner, under their own ids.
+        let obstacle_ids: BTreeSet<u32> = live_obstacles.keys().copied().collect();
+        for site in scenario.sam_sites.iter().filter(|s| s.is_no_fly()) {
+            if !obstacle_ids.contains(&site.id) {
+                let polygon = sam_site_is_usable(site)
+                    .then(|| site.polygon().ok())
+                    .flatten();
+                live_obstacles
+                    .entry(site.id)
+                    .or_insert(("SAM site", polygon));
+            }
         }
 
         let mut live_vehicles = BTreeMap::new();
@@ -147,6 +179,16 @@ impl Checker {
                 self.report(
                     entity,
                     format!("speed must be finite and > 0, not {speed:?}"),
+                );
+            }
+            if vehicle.kind.trim().is_empty() {
+                self.report(entity, "kind must not be empty");
+            }
+            if !(vehicle.available_at.is_finite() && vehicle.available_at >= 0.0) {
+                let time = vehicle.available_at;
+                self.report(
+                    entity,
+                    format!("available_at must be finite and >= 0, not {time:?}"),
                 );
             }
             live_vehicles.entry(vehicle.id).or_insert(vehicle.position);
@@ -173,6 +215,32 @@ impl Checker {
             self.check_duplicate(entity, "obstacle", &mut first_index, obstacle.id, index);
             self.problems.append(&mut polygon_problems[index]);
         }
+
+        let mut first_index = BTreeMap::new();
+        for (index, site) in scenario.sam_sites.iter().enumerate() {
+            let entity = EntityRef::SamSite { id: site.id, index };
+            self.check_duplicate(entity, "SAM site", &mut first_index, site.id, index);
+            self.check_sam_site(entity, site, world, &obstacle_ids);
+        }
+
+        let mut first_index = BTreeMap::new();
+        for (index, region) in scenario.uncertainty_regions.iter().enumerate() {
+            let entity = EntityRef::UncertaintyRegion {
+                id: region.id,
+                index,
+            };
+            self.check_duplicate(
+                entity,
+                "uncertainty region",
+                &mut first_index,
+                region.id,
+                index,
+            );
+            self.check_polygon(entity, "", &region.vertices, world);
+            self.check_sigma(entity, region.sigma);
+        }
+
+        self.check_precedences(scenario);
 
         let mut timeline = Timeline {
             world,
@@ -280,28 +348,33 @@ impl Checker {
             return;
         }
         let point = position.point();
-        let inside: Vec<String> = obstacles
+        let inside: Vec<(&str, u32)> = obstacles
             .iter()
-            .filter(|(_, polygon)| polygon.as_ref().is_some_and(|p| p.contains_strictly(point)))
-            .map(|(id, _)| id.to_string())
+            .filter(|(_, (_, polygon))| {
+                polygon.as_ref().is_some_and(|p| p.contains_strictly(point))
+            })
+            .map(|(id, (kind, _))| (*kind, *id))
             .collect();
-        match inside.len() {
-            0 => {}
-            1 => self.report(
-                entity,
-                format!(
-                    "{prefix}position {position} is inside obstacle {}",
-                    inside[0]
-                ),
-            ),
-            _ => self.report(
-                entity,
-                format!(
-                    "{prefix}position {position} is inside obstacles {}",
-                    inside.join(", ")
-                ),
-            ),
-        }
+        let list = |items: &[(&str, u32)]| {
+            items
+                .iter()
+                .map(|(kind, id)| format!("{kind} {id}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let what = match inside.as_slice() {
+            [] => return,
+            [_] => list(&inside),
+            _ if inside.iter().all(|(kind, _)| *kind == "obstacle") => {
+                let ids: Vec<String> = inside.iter().map(|(_, id)| id.to_string()).collect();
+                format!("obstacles {}", ids.join(", "))
+            }
+            _ => list(&inside),
+        };
+        self.report(
+            entity,
+            format!("{prefix}position {position} is inside {what}"),
+        );
     }
 
     fn check_target(
@@ -320,18 +393,164 @@ impl Checker {
                 format!("{prefix}value must be finite and >= 0, not {value:?}"),
             );
         }
+        if target.kinds.iter().any(|kind| kind.trim().is_empty()) {
+            self.report(entity, format!("{prefix}kinds must not hold an empty name"));
+        }
+        if let Some(window) = target.window {
+            let (open, close) = (window.open, window.close);
+            if !(open.is_finite() && close.is_finite() && open >= 0.0) {
+                self.report(
+                    entity,
+                    format!(
+                        "{prefix}window must be finite and start at >= 0, not {open:?}..{close:?}"
+                    ),
+                );
+            } else if close < open {
+                self.report(
+                    entity,
+                    format!("{prefix}window closes at {close:?} before it opens at {open:?}"),
+                );
+            }
+        }
+        for after in &target.after {
+            if after.target == target.id {
+                self.report(entity, format!("{prefix}cannot come after itself"));
+            }
+            if !(after.gap.is_finite() && after.gap >= 0.0) {
+                let gap = after.gap;
+                self.report(
+                    entity,
+                    format!(
+                        "{prefix}gap after target {} must be finite and >= 0, not {gap:?}",
+                        after.target
+                    ),
+                );
+            }
+        }
     }
 
-    /// Validates the polygon of `obstacle` and that its vertices lie in the world; returns
-    /// the polygon when it is valid.
-    fn check_obstacle(
+    /// Checks a SAM site's numbers and, for a no-fly site, that its id is not an obstacle's.
+    fn check_sam_site(
+        &mut self,
+        entity: EntityRef,
+        site: &SamSite,
+        world: Option<World>,
+        obstacle_ids: &BTreeSet<u32>,
+    ) {
+        let no_obstacles = LiveObstacles::new();
+        self.check_position(entity, "", site.position, world, &no_obstacles);
+        if !(site.radius.is_finite() && site.radius > 0.0) {
+            let radius = site.radius;
+            self.report(
+                entity,
+                format!("radius must be finite and > 0, not {radius:?}"),
+            );
+        }
+        match site.risk {
+            SamRisk::Risk { sigma } => self.check_sigma(entity, sigma),
+            SamRisk::NoFly if obstacle_ids.contains(&site.id) => self.report(
+                entity,
+                format!(
+                    "id {} is an obstacle's too: no-fly SAM sites and obstacles share one id space",
+                    site.id
+                ),
+            ),
+            SamRisk::NoFly => {}
+        }
+    }
+
+    fn check_sigma(&mut self, entity: EntityRef, sigma: f64) {
+        if !(sigma.is_finite() && sigma >= 0.0) {
+            self.report(
+                entity,
+                format!("sigma must be finite and >= 0, not {sigma:?}"),
+            );
+        }
+    }
+
+    /// Checks that every `after` names a target of the scenario (known at the start or popped
+    /// up later) and that the precedences have no cycle.
+    fn check_precedences(&mut self, scenario: &Scenario) {
+        let popped_up = scenario.events.iter().filter_map(|e| match &e.event {
+            Event::PopUpTarget(target) => Some(target),
+            _ => None,
+        });
+        let mut precedences: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
+        let all_targets: Vec<&Target> = scenario.targets.iter().chain(popped_up).collect();
+        let known: BTreeSet<u32> = all_targets.iter().map(|t| t.id).collect();
+        for (index, target) in scenario.targets.iter().enumerate() {
+            let entity = EntityRef::Target {
+                id: target.id,
+                index,
+            };
+            for after in &target.after {
+                if !known.contains(&after.target) {
+                    self.report(
+                        entity,
+                        format!(
+                            "comes after target {}, which the scenario never has",
+                            after.target
+                        ),
+                    );
+                }
+            }
+        }
+        for target in &all_targets {
+            let before = precedences.entry(target.id).or_default();
+            before.extend(
+                target
+                    .after
+                    .iter()
+                    .map(|a| a.target)
+                    .filter(|&id| id != target.id),
+            );
+        }
+        if let Some(cycle) = find_cycle(&precedences) {
+            let (index, id) = scenario
+                .targets
+                .iter()
+                .enumerate()
+                .find(|(_, t)| cycle.contains(&t.id))
+                .map_or((0, cycle[0]), |(index, t)| (index, t.id));
+            let names: Vec<String> = cycle.iter().map(u32::to_string).collect();
+            self.report(
+                EntityRef::Target { id, index },
+                format!(
+                    "the after constraints form a cycle through targets {}: none can go first",
+                    names.join(", ")
+                ),
+            );
+        }
+        for (index, timed) in scenario.events.iter().enumerate() {
+            let Event::PopUpTarget(target) = &timed.event else {
+                continue;
+            };
+            let entity = EntityRef::Event {
+                index,
+                time: timed.time,
+            };
+            for after in target.after.iter().filter(|a| !known.contains(&a.target)) {
+                self.report(
+                    entity,
+                    format!(
+                        "target {}: comes after target {}, which the scenario never has",
+                        target.id, after.target
+                    ),
+                );
+            }
+        }
+    }
+
+    /// Validates the polygon of an obstacle or region and that its vertices lie in the world;
+    /// returns the polygon when it is valid.
+    fn check_polygon(
         &mut self,
         entity: EntityRef,
         prefix: &str,
-        obstacle: &Obstacle,
+        vertices: &[Position],
         world: Option<World>,
     ) -> Option<Polygon> {
-        let points = obstacle.vertices.iter().map(Position::point).collect();
+        let points = vertices.iter().map(Position::point).collect();
         let polygon = match Polygon::new(points) {
             Ok(polygon) => polygon,
             Err(error) => {
@@ -340,7 +559,7 @@ impl Checker {
             }
         };
         if let Some(world) = world {
-            for (k, &vertex) in obstacle.vertices.iter().enumerate() {
+            for (k, &vertex) in vertices.iter().enumerate() {
                 if !world.contains(vertex) {
                     self.report(
                         entity,
@@ -369,7 +588,8 @@ impl Checker {
                     self.report(entity, already_live("obstacle", id));
                 }
                 let prefix = format!("obstacle {id}: ");
-                let polygon = self.check_obstacle(entity, &prefix, obstacle, timeline.world);
+                let polygon =
+                    self.check_polygon(entity, &prefix, &obstacle.vertices, timeline.world);
                 if let Some(polygon) = &polygon {
                     let covered = timeline
                         .vehicles
@@ -386,7 +606,7 @@ impl Checker {
                     }
                 }
                 if !duplicate {
-                    timeline.obstacles.insert(id, polygon);
+                    timeline.obstacles.insert(id, ("obstacle", polygon));
                 }
             }
             Event::RemoveObstacle(id) => {
@@ -432,6 +652,58 @@ impl Checker {
             }
         }
     }
+}
+
+/// Whether a SAM site's numbers make a polygon worth building.
+fn sam_site_is_usable(site: &SamSite) -> bool {
+    site.position.is_finite() && site.radius.is_finite() && site.radius > 0.0
+}
+
+/// A cycle of the precedence graph (`target -> the targets it comes after`), if any, as the
+/// targets on it in order, starting from the smallest id on it.
+fn find_cycle(precedences: &BTreeMap<u32, Vec<u32>>) -> Option<Vec<u32>> {
+    #[derive(Clone, Copy, PartialEq)]
+    enum Mark {
+        Open,
+        Done,
+    }
+    fn visit(
+        node: u32,
+        precedences: &BTreeMap<u32, Vec<u32>>,
+        marks: &mut BTreeMap<u32, Mark>,
+        stack: &mut Vec<u32>,
+    ) -> Option<Vec<u32>> {
+        match marks.get(&node) {
+            Some(Mark::Done) => return None,
+            Some(Mark::Open) => {
+                let start = stack
+                    .iter()
+                    .position(|&n| n == node)
+                    .expect("open nodes are stacked");
+                let mut cycle = stack[start..].to_vec();
+                let smallest = (0..cycle.len())
+                    .min_by_key(|&i| cycle[i])
+                    .expect("non-empty");
+                cycle.rotate_left(smallest);
+                return Some(cycle);
+            }
+            None => {}
+        }
+        marks.insert(node, Mark::Open);
+        stack.push(node);
+        for &before in precedences.get(&node).into_iter().flatten() {
+            if let Some(cycle) = visit(before, precedences, marks, stack) {
+                return Some(cycle);
+            }
+        }
+        stack.pop();
+        marks.insert(node, Mark::Done);
+        None
+    }
+    let mut marks = BTreeMap::new();
+    precedences
+        .keys()
+        .find_map(|&node| visit(node, precedences, &mut marks, &mut Vec::new()))
 }
 
 /// The live sets of ids while the events are simulated in order.
@@ -585,6 +857,116 @@ mod tests {
             "targets",
             "[(id: 2, position: (1.0, 1.0), value: 1.0), (id: 3, position: (1.0, 2.0), value: 1.0), (id: 2, position: (1.0, 3.0), value: 1.0)]",
             "target 2: duplicate id: the target at index 0 has id 2 too",
+        );
+    }
+
+    #[test]
+    fn vehicle_kinds_and_availability() {
+        check_field(
+            "vehicles",
+            r#"[(id: 1, position: (10.0, 5.0), speed: 1.0, kind: "rover", available_at: 30.0)]"#,
+            "",
+        );
+        check_field(
+            "vehicles",
+            r#"[(id: 1, position: (10.0, 5.0), speed: 1.0, kind: " ", available_at: -1.0)]"#,
+            "vehicle 1: kind must not be empty\n\
+             vehicle 1: available_at must be finite and >= 0, not -1.0",
+        );
+    }
+
+    #[test]
+    fn target_timing_and_kinds() {
+        check_field(
+            "targets",
+            r#"[(id: 1, position: (50.0, 80.0), value: 1.0, kinds: ["uav"], window: Some((open: 10.0, close: 20.0))), (id: 2, position: (60.0, 80.0), value: 1.0, after: [(target: 1, gap: 5.0)])]"#,
+            "",
+        );
+        check_field(
+            "targets",
+            r#"[(id: 1, position: (50.0, 80.0), value: 1.0, kinds: [""], window: Some((open: 20.0, close: 10.0)), after: [(target: 1, gap: -1.0), (target: 9, gap: 0.0)])]"#,
+            "target 1: kinds must not hold an empty name\n\
+             target 1: window closes at 10.0 before it opens at 20.0\n\
+             target 1: cannot come after itself\n\
+             target 1: gap after target 1 must be finite and >= 0, not -1.0\n\
+             target 1: comes after target 9, which the scenario never has",
+        );
+        check_field(
+            "targets",
+            "[(id: 1, position: (50.0, 80.0), value: 1.0, window: Some((open: -1.0, close: inf)))]",
+            "target 1: window must be finite and start at >= 0, not -1.0..inf",
+        );
+    }
+
+    #[test]
+    fn precedence_cycles_are_reported_once() {
+        check_field(
+            "targets",
+            "[(id: 1, position: (50.0, 80.0), value: 1.0, after: [(target: 3, gap: 0.0)]), (id: 2, position: (60.0, 80.0), value: 1.0, after: [(target: 1, gap: 0.0)])]",
+            "target 1: comes after target 3, which the scenario never has",
+        );
+        // 1 after 3 (popped up later), 3 after 2, 2 after 1.
+        check(
+            &BASE
+                .replace(
+                    "value: 100.0), (id: 2",
+                    "value: 100.0, after: [(target: 3, gap: 1.0)]), (id: 2",
+                )
+                .replace(
+                    "(60.0, 80.0), value: 100.0)",
+                    "(60.0, 80.0), value: 100.0, after: [(target: 1, gap: 1.0)])",
+                )
+                .replace(
+                    "events: [],",
+                    "events: [(time: 5.0, event: PopUpTarget((id: 3, position: (70.0, 80.0), value: 1.0, after: [(target: 2, gap: 0.0), (target: 8, gap: 0.0)])))],",
+                ),
+            "target 1: the after constraints form a cycle through targets 1, 3, 2: none can go first\n\
+             event 0 at t=5: target 3: comes after target 8, which the scenario never has",
+        );
+    }
+
+    #[test]
+    fn sam_sites_and_uncertainty_regions() {
+        let with = |sites: &str, regions: &str| {
+            BASE.replace(
+                "events: [],",
+                &format!("sam_sites: {sites},\n uncertainty_regions: {regions},\n events: [],"),
+            )
+        };
+        check(
+            &with(
+                "[(id: 7, position: (50.0, 50.0), radius: 5.0), (id: 8, position: (80.0, 50.0), radius: 5.0, risk: Risk(sigma: 1.0))]",
+                "[(id: 1, vertices: [(0.0, 40.0), (10.0, 40.0), (10.0, 50.0)], sigma: 0.5)]",
+            ),
+            "",
+        );
+        // A no-fly site covers target 2 and takes obstacle 1's id; a risk site covers nothing.
+        check(
+            &with(
+                "[(id: 1, position: (60.0, 82.0), radius: 4.0), (id: 1, position: (150.0, 50.0), radius: 0.0, risk: Risk(sigma: -1.0)), (id: 5, position: (50.0, 80.0), radius: 2.0, risk: Risk(sigma: 1.0))]",
+                "[(id: 1, vertices: [(0.0, 40.0), (10.0, 40.0), (10.0, 50.0)], sigma: NaN), (id: 1, vertices: [(0.0, 0.0), (1.0, 1.0), (2.0, 2.0)], sigma: 0.0)]",
+            ),
+            "SAM site 1: id 1 is an obstacle's too: no-fly SAM sites and obstacles share one id space\n\
+             SAM site 1: duplicate id: the SAM site at index 0 has id 1 too\n\
+             SAM site 1: position (150.0, 50.0) is outside the world (0.0, 0.0)-(100.0, 100.0)\n\
+             SAM site 1: radius must be finite and > 0, not 0.0\n\
+             SAM site 1: sigma must be finite and >= 0, not -1.0\n\
+             uncertainty region 1: sigma must be finite and >= 0, not NaN\n\
+             uncertainty region 1: duplicate id: the uncertainty region at index 0 has id 1 too\n\
+             uncertainty region 1: the polygon has zero area: all its vertices lie on one line",
+        );
+        check(
+            &with("[(id: 9, position: (60.0, 82.0), radius: 4.0)]", "[]"),
+            "target 2: position (60.0, 80.0) is inside SAM site 9",
+        );
+        // A no-fly site is an obstacle of the timeline: it can be removed, and then its id
+        // can pop up again as an obstacle.
+        check(
+            &with("[(id: 9, position: (60.0, 50.0), radius: 4.0)]", "[]").replace(
+                "events: [],",
+                "events: [(time: 1.0, event: RemoveObstacle(9)), (time: 2.0, event: PopUpObstacle((id: 9, vertices: [(40.0, 40.0), (45.0, 40.0), (45.0, 45.0)])))],",
+            ),
+            "",
         );
     }
 

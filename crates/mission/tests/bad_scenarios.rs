@@ -31,7 +31,7 @@ fn structure_errors() {
     check(
         "bad-misspelt-field.ron",
         "tests/data/bad-misspelt-field.ron:7:36: Unexpected field named `sped` in `Vehicle`, \
-         expected one of `id`, `position`, or `speed` instead",
+         expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
     );
     check(
         "bad-missing-field.ron",

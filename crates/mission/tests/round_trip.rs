@@ -3,7 +3,8 @@
 
 use proptest::prelude::*;
 use uavplan_mission::{
-    Event, Obstacle, Position, Scenario, Target, TextPosition, TimedEvent, Vehicle, World,
+    AfterTarget, Event, Obstacle, Position, SamRisk, SamSite, Scenario, Target, TextPosition,
+    TimeWindow, TimedEvent, UncertaintyRegion, Vehicle, World,
 };
 
 /// The example of `docs/scenario-format.md`: the contract of the format.
@@ -30,16 +31,8 @@ fn documented_example_parses() {
             min: Position(0.0, 0.0),
             max: Position(100.0, 100.0),
         },
-        vehicles: vec![Vehicle {
-            id: 1,
-            position: Position(10.0, 5.0),
-            speed: 0.25,
-        }],
-        targets: vec![Target {
-            id: 1,
-            position: Position(50.0, 80.0),
-            value: 100.0,
-        }],
+        vehicles: vec![Vehicle::new(1, Position(10.0, 5.0), 0.25)],
+        targets: vec![Target::new(1, Position(50.0, 80.0), 100.0)],
         obstacles: vec![Obstacle {
             id: 1,
             vertices: vec![
@@ -49,6 +42,8 @@ fn documented_example_parses() {
                 Position(20.0, 30.0),
             ],
         }],
+        sam_sites: vec![],
+        uncertainty_regions: vec![],
         events: vec![
             TimedEvent {
                 time: 12.0,
@@ -56,11 +51,7 @@ fn documented_example_parses() {
             },
             TimedEvent {
                 time: 30.0,
-                event: Event::PopUpTarget(Target {
-                    id: 14,
-                    position: Position(70.0, 60.0),
-                    value: 100.0,
-                }),
+                event: Event::PopUpTarget(Target::new(14, Position(70.0, 60.0), 100.0)),
             },
             TimedEvent {
                 time: 40.0,
@@ -131,10 +122,51 @@ fn target() -> impl Strategy<Value = Target> {
         position(),
         any::<f64>().prop_filter("finite", |v| v.is_finite()),
     )
-        .prop_map(|(id, position, value)| Target {
+        .prop_map(|(id, position, value)| Target::new(id, position, value))
+        .prop_flat_map(|target| {
+            (
+                Just(target),
+                prop::collection::vec("[a-z]{1,6}", 0..3),
+                prop::option::of((0.0..1e4f64, 0.0..1e4f64)),
+                prop::collection::vec((any::<u32>(), 0.0..1e3f64), 0..3),
+            )
+        })
+        .prop_map(|(mut target, kinds, window, after)| {
+            target.kinds = kinds;
+            target.window = window.map(|(open, close)| TimeWindow { open, close });
+            target.after = after
+                .into_iter()
+                .map(|(target, gap)| AfterTarget { target, gap })
+                .collect();
+            target
+        })
+}
+
+fn sam_site() -> impl Strategy<Value = SamSite> {
+    (
+        any::<u32>(),
+        position(),
+        0.0..1e3f64,
+        prop::option::of(0.0..10.0f64),
+    )
+        .prop_map(|(id, position, radius, sigma)| SamSite {
             id,
             position,
-            value,
+            radius,
+            risk: sigma.map_or(SamRisk::NoFly, |sigma| SamRisk::Risk { sigma }),
+        })
+}
+
+fn uncertainty_region() -> impl Strategy<Value = UncertaintyRegion> {
+    (
+        any::<u32>(),
+        prop::collection::vec(position(), 0..6),
+        0.0..10.0f64,
+    )
+        .prop_map(|(id, vertices, sigma)| UncertaintyRegion {
+            id,
+            vertices,
+            sigma,
         })
 }
 
@@ -156,11 +188,19 @@ fn event() -> impl Strategy<Value = Event> {
 
 /// Random scenarios, not necessarily valid: the round trip is about the format only.
 fn scenario() -> impl Strategy<Value = Scenario> {
-    let vehicle =
-        (any::<u32>(), position(), 0.0..1e3f64).prop_map(|(id, position, speed)| Vehicle {
+    let vehicle = (
+        any::<u32>(),
+        position(),
+        0.0..1e3f64,
+        "[a-z]{1,6}",
+        0.0..1e4f64,
+    )
+        .prop_map(|(id, position, speed, kind, available_at)| Vehicle {
             id,
             position,
             speed,
+            kind,
+            available_at,
         });
     let timed = (0.0..1e6f64, event()).prop_map(|(time, event)| TimedEvent { time, event });
     (
@@ -171,14 +211,18 @@ fn scenario() -> impl Strategy<Value = Scenario> {
         prop::collection::vec(target(), 0..4),
         prop::collection::vec(obstacle(), 0..4),
         prop::collection::vec(timed, 0..6),
+        prop::collection::vec(sam_site(), 0..3),
+        prop::collection::vec(uncertainty_region(), 0..3),
     )
         .prop_map(
-            |(name, min, max, vehicles, targets, obstacles, events)| Scenario {
+            |(name, min, max, vehicles, targets, obstacles, events, sam_sites, regions)| Scenario {
                 name,
                 world: World { min, max },
                 vehicles,
                 targets,
                 obstacles,
+                sam_sites,
+                uncertainty_regions: regions,
                 events,
             },
         )
@@ -215,6 +259,13 @@ proptest! {
         elements_are_found(&text, "targets", scenario.targets.len(), '(')?;
         elements_are_found(&text, "obstacles", scenario.obstacles.len(), '(')?;
         elements_are_found(&text, "events", scenario.events.len(), '(')?;
+        if !scenario.sam_sites.is_empty() {
+            elements_are_found(&text, "sam_sites", scenario.sam_sites.len(), '(')?;
+        }
+        if !scenario.uncertainty_regions.is_empty() {
+            let len = scenario.uncertainty_regions.len();
+            elements_are_found(&text, "uncertainty_regions", len, '(')?;
+        }
     }
 
     #[test]
