@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the robust planners on the random graphs of thesis sec. 3.6.3:
 //! nominal Dijkstra against ARSP from 50 to 300 nodes (Fig. 3-10), Bertsimas-Sim at 200
-//! nodes, RDSP at small sizes (Fig. 3-9), and the Monte Carlo evaluation of Table 3.2.
+//! nodes, RDSP on HiGHS at 50, 110 and 200 nodes beside ARSP (Fig. 3-9), and the Monte Carlo
+//! evaluation of Table 3.2.
 //!
 //! Group names follow `cargo xtask bench robust`: `robust-<what>`, functions `dijkstra`,
 //! `arsp`, `bertsimas_sim`, `lee_kwon`, `pruned`, `rdsp`, `evaluate_paths`, parameter = node
@@ -102,7 +103,7 @@ fn rdsp_small(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
     let options = MilpOptions::default();
-    for nodes in [20, 35, 50] {
+    for nodes in [50, 110, 200] {
         let problem = problem(nodes);
         let (graph, origin, goal) = (problem.graph(), problem.origin(), problem.goal());
         let route = rdsp(graph, origin, goal, &options).unwrap();
@@ -112,6 +113,10 @@ fn rdsp_small(c: &mut Criterion) {
         assert!(route.objective.unwrap() <= robust_deviation(graph, &nominal) + 1e-9);
         group.bench_with_input(BenchmarkId::new("rdsp", nodes), &problem, |b, p| {
             b.iter(|| rdsp(black_box(p.graph()), p.origin(), p.goal(), &options).unwrap())
+        });
+        // ARSP on the same graph, for the RDSP / ARSP ratio the thesis quotes.
+        group.bench_with_input(BenchmarkId::new("arsp", nodes), &problem, |b, p| {
+            b.iter(|| arsp(black_box(p.graph()), p.goal(), ALPHA).unwrap())
         });
     }
     group.finish();

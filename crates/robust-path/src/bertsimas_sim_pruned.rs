@@ -15,6 +15,17 @@
 //! consistent potential because every subproblem weight is at least the lower cost; with the
 //! cut, it settles only nodes through which a path could still beat `Z`.
 //!
+//! The least `G` found so far starts as an upper bound before any subproblem: `Z* <= R(x)`
+//! for every path `x`, `R` its worst-case cost ([`crate::robust_cost`], which is the least
+//! `f_x(t)` over `t`), so the lower-cost and the upper-cost shortest paths give a `Z` to
+//! prune with from the first round on. After each round `Z` also takes `R` of every path
+//! found, which is at most its `G`. Neither drops a threshold whose `G` is the optimum,
+//! since that `G` is at most any `R`.
+//!
+//! The potentials are sharpened by a few anchors: forward distances from the origin at up
+//! to `ANCHORS` live thresholds; a threshold uses the first anchor at or above it, whose
+//! weights are at most its own, so the potential stays consistent and is much closer.
+//!
 //! The search solves every 16th threshold (`GRID`) and both ends, then repeatedly splits
 //! each gap between solved thresholds whose bound does not exceed `Z`, until none is left.
 //! A threshold is dropped only when its bound exceeds `Z` strictly, so every threshold whose
@@ -24,9 +35,23 @@
 
 use rayon::prelude::*;
 
-use crate::dijkstra::{distances_from, guided_single_pair_within};
+use crate::dijkstra::{distances_from, guided_single_pair_within, single_pair};
 use crate::lee_kwon::lee_kwon_thresholds;
-use crate::{BertsimasSimRoute, Path, PlanError, UncertainGraph};
+use crate::{BertsimasSimRoute, Path, PlanError, UncertainArc, UncertainGraph, robust_cost};
+
+/// Relative slack on the worst-case-cost bounds: `G` and the worst-case cost `R` of the same
+/// path are equal in exact arithmetic at the optimum but summed in different orders, so a
+/// bound taken from `R` is widened by this much before it may drop a threshold. Far above
+/// the rounding of sums of a few thousand costs, far below any difference that matters.
+const BOUND_SLACK: f64 = 1e-9;
+
+/// An upper bound from a worst-case cost, widened by [`BOUND_SLACK`].
+fn widened(bound: f64) -> f64 {
+    bound + BOUND_SLACK * bound.abs()
+}
+
+/// How many anchors (forward trees at live thresholds) sharpen the A* potentials.
+const ANCHORS: usize = 8;
 
 /// Spacing of the first round of solved thresholds.
 const GRID: usize = 16;
@@ -56,7 +81,8 @@ impl Known {
 /// Bertsimas-Sim with bound pruning (see the module docs): the objective of
 /// [`crate::bertsimas_sim`] (to rounding), from the Lee-Kwon sequence when Gamma is an
 /// integer and from every distinct deviation otherwise. `subproblems` counts the searches
-/// started, the one at lower costs included. None when there is no path.
+/// started, the three before the first round (lower-cost distances, the two bounding paths)
+/// included. None when there is no path.
 ///
 /// Errors: unknown origin or goal; `gamma` negative or not finite.
 pub fn bertsimas_sim_pruned(
@@ -87,29 +113,72 @@ pub fn bertsimas_sim_pruned(
     let from_origin = distances_from(graph, origin, |e| arcs[e.arc as usize].lower())?;
     let lower_length = from_origin[goal];
     let mut known = vec![Known::Open; thresholds.len()];
-    let mut best = f64::INFINITY;
-    let mut subproblems = 1;
+    // `cut` bounds Z* from above: the least G solved, and the worst-case costs of the paths
+    // seen (first the lower-cost and the upper-cost shortest paths), widened by BOUND_SLACK
+    // so that rounding cannot put it below the optimum's own G.
+    let mut cut = f64::INFINITY;
+    let bounding: [fn(&UncertainArc) -> f64; 2] = [UncertainArc::lower, UncertainArc::upper];
+    for weight in bounding {
+        if let Some(path) = single_pair(graph, origin, goal, |e| weight(&arcs[e.arc as usize]))? {
+            cut = cut.min(widened(robust_cost(graph, &path, gamma)));
+        }
+    }
+    // The lower-cost distances and the two bounding paths.
+    let mut subproblems = 3;
+    // Sharper A* potentials: forward distances at a few live thresholds (anchors). The
+    // weights at an anchor are at most those at any smaller threshold, so its distances are
+    // a consistent potential for every threshold up to it; above the last anchor, the
+    // lower-cost distances serve.
+    let live_end = thresholds
+        .iter()
+        .rposition(|&t| gamma * t + lower_length <= cut)
+        .map_or(0, |k| k + 1);
+    let spacing = live_end.div_ceil(ANCHORS).max(1);
+    let anchor_indices: Vec<usize> = (1..=ANCHORS)
+        .map(|a| (a * spacing).min(live_end).saturating_sub(1))
+        .filter(|&k| live_end > 0 && k < live_end)
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    let anchor_distances: Vec<Vec<f64>> = anchor_indices
+        .par_iter()
+        .map(|&k| {
+            let t = thresholds[k];
+            distances_from(graph, origin, |e| {
+                let arc = &arcs[e.arc as usize];
+                arc.lower() + (arc.deviation() - t).max(0.0)
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    subproblems += anchor_indices.len();
+    // The potential of threshold k: the first anchor at or above it.
+    let potential_of = |k: usize| -> &[f64] {
+        match anchor_indices.iter().position(|&a| a >= k) {
+            Some(a) => &anchor_distances[a],
+            None => &from_origin,
+        }
+    };
     let mut round: Vec<usize> = (0..=last).step_by(GRID).collect();
     if round.last() != Some(&last) {
         round.push(last);
     }
     while !round.is_empty() {
-        // A threshold whose own bound already exceeds the best is not solved; all that is
+        // A threshold whose own bound already exceeds the cut is not solved; all that is
         // known of it is SP(t) >= SP_l.
         round.retain(|&k| {
-            let live = gamma * thresholds[k] + lower_length <= best;
+            let live = gamma * thresholds[k] + lower_length <= cut;
             if !live {
                 known[k] = Known::Above(lower_length);
             }
             live
         });
         subproblems += round.len();
-        let cut = best;
         let results: Vec<Result<Known, PlanError>> = round
             .par_iter()
             .map(|&k| {
                 let t = thresholds[k];
                 let limit = cut - gamma * t;
+                let potential = potential_of(k);
                 let found = guided_single_pair_within(
                     graph,
                     origin,
@@ -119,7 +188,7 @@ pub fn bertsimas_sim_pruned(
                         let arc = &arcs[e.arc as usize];
                         arc.lower() + (arc.deviation() - t).max(0.0)
                     },
-                    |node| from_origin[node],
+                    |node| potential[node],
                 )?;
                 Ok(match found {
                     Some((length, path)) => Known::Solved(gamma * t + length, path),
@@ -129,12 +198,12 @@ pub fn bertsimas_sim_pruned(
             .collect();
         for (&k, result) in round.iter().zip(results) {
             let result = result?;
-            if let Known::Solved(g, _) = result {
-                best = best.min(g);
+            if let Known::Solved(g, path) = &result {
+                cut = cut.min(*g).min(widened(robust_cost(graph, path, gamma)));
             }
             known[k] = result;
         }
-        round = next_round(&thresholds, &known, gamma, lower_length, best);
+        round = next_round(&thresholds, &known, gamma, lower_length, cut);
     }
     let mut winner: Option<(f64, usize)> = None;
     for (k, entry) in known.iter().enumerate() {
@@ -214,5 +283,13 @@ mod tests {
         check(30, 2, 2.5);
         check(50, 3, 0.0);
         check(50, 4, 8.0);
+    }
+
+    #[test]
+    fn anchored_potentials_and_path_bounds_keep_the_objective() {
+        // The benchmark's graph, where the anchors and the worst-case-cost cut do most.
+        check(200, 2004, 8.0);
+        check(120, 5, 3.0);
+        check(80, 6, 8.5);
     }
 }

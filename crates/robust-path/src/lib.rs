@@ -16,7 +16,8 @@
 //! - [`rdsp`]: the minimax-regret path of sec. 3.6.1 (eq. 3.12) on HiGHS, with a time limit
 //!   and a [`MilpStatus`];
 //! - [`evaluate_paths`]: seeded, parallel Monte Carlo of path costs (sec. 3.6.3);
-//! - [`generators`]: the thesis's random graphs (sec. 3.6.3, sec. 3.7, Fig. 3-3), and
+//! - [`generators`]: the thesis's random graphs (sec. 3.6.3, with costs in the unit of its
+//!   Table 3.2, [`generators::THESIS_3_6_COST_PER_LENGTH`]; sec. 3.7; Fig. 3-3), and
 //!   [`berry_esseen`]: the bound of eq. 3.5 and the error it bounds (Fig. 3-2).
 //!
 //! Graph files (JSON or RON, `docs/robust-graph-format.md`) are parsed from text by

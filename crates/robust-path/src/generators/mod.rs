@@ -10,6 +10,7 @@ mod thesis_3_7;
 pub use connect::{segment_meets_box, spanning_tree_plus_shortest_pairs};
 pub use fig_3_3::{FIG_3_3_CROSSOVER_SIGMA, fig_3_3};
 pub use thesis_3_6::{
-    TABLE_3_1, Thesis36Params, high_uncertainty_region, table_3_1_arc_count, thesis_3_6,
+    TABLE_3_1, THESIS_3_6_COST_PER_LENGTH, Thesis36Params, high_uncertainty_region,
+    table_3_1_arc_count, thesis_3_6,
 };
 pub use thesis_3_7::{Thesis37Params, thesis_3_7};

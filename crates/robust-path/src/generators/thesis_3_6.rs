@@ -1,5 +1,6 @@
 //! The random graphs of thesis sec. 3.6.3: nodes in the unit square, arcs whose cost ranges
-//! from their length up to ten times it inside a region of high uncertainty.
+//! from their length (in the thesis's cost unit, [`THESIS_3_6_COST_PER_LENGTH`]) up to ten
+//! times it inside a region of high uncertainty.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -17,6 +18,22 @@ pub const TABLE_3_1: [(usize, usize); 6] = [
     (170, 1162),
     (200, 1609),
 ];
+
+/// Cost of one unit of length in the graphs of sec. 3.6.3: an arc's lower cost is this times
+/// its length.
+///
+/// Calibrated, not read: the thesis says only that an arc's cost is uniform on
+/// `[c_l, gamma c_l]`, and SPEC reads `c_l` as the arc's length. But its Table 3.2 nominal
+/// means (3.53 to 4.39, average 3.93 over 8 graphs of 200 nodes) are about 2.08 times what
+/// unit-square lengths give on such graphs (1.89 on average over 128 of ours, from (0, 0) to
+/// (1, 1)). The scale matters because alpha has the unit 1/cost: on lengths, `alpha = 3`
+/// weighs variance half as much as the thesis's did, and ARSP barely leaves the nominal path
+/// (sd -2% against the thesis's -8.92%). With the factor, which was fitted to the nominal
+/// mean alone, the other numbers of Table 3.2 that depend on the scale land near the thesis's:
+/// nominal sd 0.13 (thesis 0.08 to 0.24, average 0.14), ARSP sd -4% to -6% for +0.1% mean
+/// over 64 graphs (thesis, 8 graphs: -8.92% for +0.29%, with a spread of 0 to -27%).
+/// Bertsimas-Sim and RDSP do not depend on the scale (their choice is invariant under it).
+pub const THESIS_3_6_COST_PER_LENGTH: f64 = 2.08;
 
 /// The square of high uncertainty, (0.4, 0.5)-(0.8, 0.9).
 pub fn high_uncertainty_region() -> Aabb {
@@ -54,16 +71,20 @@ pub struct Thesis36Params {
     pub nodes: usize,
     /// Number of (undirected) arcs.
     pub arcs: usize,
+    /// Lower cost per unit of length (positive; 1 gives plain lengths).
+    pub cost_per_length: f64,
     /// Seed: the same parameters give the same graph.
     pub seed: u64,
 }
 
 impl Thesis36Params {
-    /// `nodes` nodes with [`table_3_1_arc_count`] arcs.
+    /// `nodes` nodes with [`table_3_1_arc_count`] arcs, costs in the thesis's unit
+    /// ([`THESIS_3_6_COST_PER_LENGTH`]).
     pub fn new(nodes: usize, seed: u64) -> Thesis36Params {
         Thesis36Params {
             nodes,
             arcs: table_3_1_arc_count(nodes),
+            cost_per_length: THESIS_3_6_COST_PER_LENGTH,
             seed,
         }
     }
@@ -77,10 +98,12 @@ impl Thesis36Params {
 /// - Arcs, undirected: the Euclidean minimum spanning tree, then the shortest other pairs
 ///   until `arcs` (see [`spanning_tree_plus_shortest_pairs`]), so the graph is connected and
 ///   the count is exact.
-/// - Costs: lower = length; upper = gamma * lower with gamma uniform on [1, 10] for an arc
-///   that meets the [`high_uncertainty_region`] and on [1, 3] elsewhere (SPEC "Chapter 3").
+/// - Costs: lower = `cost_per_length` * length (see [`THESIS_3_6_COST_PER_LENGTH`] for why
+///   the thesis's unit is not the plain length); upper = gamma * lower with gamma uniform on
+///   [1, 10] for an arc that meets the [`high_uncertainty_region`] and on [1, 3] elsewhere
+///   (SPEC "Chapter 3").
 ///
-/// Errors: fewer than 2 nodes.
+/// Errors: fewer than 2 nodes; `cost_per_length` not positive and finite.
 pub fn thesis_3_6(params: &Thesis36Params) -> Result<RobustProblem, PlanError> {
     let n = params.nodes;
     if n < 2 {
@@ -88,6 +111,13 @@ pub fn thesis_3_6(params: &Thesis36Params) -> Result<RobustProblem, PlanError> {
             name: "nodes",
             value: n as f64,
             requirement: "at least 2",
+        });
+    }
+    if !(params.cost_per_length.is_finite() && params.cost_per_length > 0.0) {
+        return Err(PlanError::InvalidParameter {
+            name: "cost_per_length",
+            value: params.cost_per_length,
+            requirement: "finite and > 0",
         });
     }
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
@@ -100,7 +130,7 @@ pub fn thesis_3_6(params: &Thesis36Params) -> Result<RobustProblem, PlanError> {
     let arcs = spanning_tree_plus_shortest_pairs(&points, params.arcs)
         .into_iter()
         .map(|(from, to)| {
-            let lower = (points[from] - points[to]).norm();
+            let lower = params.cost_per_length * (points[from] - points[to]).norm();
             let spread = if segment_meets_box(points[from], points[to], region) {
                 10.0
             } else {
@@ -169,5 +199,30 @@ mod tests {
         }
         assert_ne!(problem, thesis_3_6(&Thesis36Params::new(50, 4)).unwrap());
         assert!(thesis_3_6(&Thesis36Params::new(1, 0)).is_err());
+    }
+
+    #[test]
+    fn lower_costs_are_lengths_in_the_cost_unit() {
+        let mut params = Thesis36Params::new(40, 9);
+        let thesis = thesis_3_6(&params).unwrap();
+        params.cost_per_length = 1.0;
+        let plain = thesis_3_6(&params).unwrap();
+        for (scaled, arc) in thesis.graph().arcs().iter().zip(plain.graph().arcs()) {
+            let g = plain.graph();
+            let length = (g.position(arc.from()).unwrap() - g.position(arc.to()).unwrap()).norm();
+            assert!((arc.lower() - length).abs() <= 1e-15 * length.max(1.0));
+            let ratio = scaled.lower() / arc.lower();
+            assert!(
+                (ratio - THESIS_3_6_COST_PER_LENGTH).abs() < 1e-12,
+                "ratio {ratio}"
+            );
+            // The same gamma: the scale changes the unit, not the shape of the uncertainty.
+            let gammas = (scaled.upper() / scaled.lower(), arc.upper() / arc.lower());
+            assert!((gammas.0 - gammas.1).abs() < 1e-12);
+        }
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            params.cost_per_length = bad;
+            assert!(thesis_3_6(&params).is_err(), "{bad}");
+        }
     }
 }

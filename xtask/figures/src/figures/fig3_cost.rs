@@ -1,0 +1,163 @@
+//! Figs. 3-7, 3-8 and 3-14 to 3-17 (sec. 3.6.3): for one graph size, the mean and sd of each
+//! planner's path cost and their change from nominal Dijkstra, from the shared experiment
+//! of [`super::table3_2`].
+
+use anyhow::Result;
+
+use super::table3_2::{Planner, Summary, change_chart, change_row, experiment, thesis_change};
+use crate::{Context, Figure, FigureOutput, ReportRow, csv};
+
+/// One cost-distribution figure: its id, title and graph size.
+pub(crate) struct CostFigure {
+    id: &'static str,
+    title: &'static str,
+    label: &'static str,
+    nodes: usize,
+}
+
+impl CostFigure {
+    /// Fig. 3-7: 110 nodes.
+    pub(crate) const FIG_3_7: CostFigure = CostFigure {
+        id: "fig3-7",
+        title: "Fig. 3-7: cost change from nominal, 110 nodes (ARSP, RDSP, Bertsimas-Sim)",
+        label: "Fig. 3-7",
+        nodes: 110,
+    };
+    /// Fig. 3-8: 200 nodes.
+    pub(crate) const FIG_3_8: CostFigure = CostFigure {
+        id: "fig3-8",
+        title: "Fig. 3-8: cost change from nominal, 200 nodes (ARSP, RDSP, Bertsimas-Sim)",
+        label: "Fig. 3-8",
+        nodes: 200,
+    };
+    /// Fig. 3-14: 50 nodes.
+    pub(crate) const FIG_3_14: CostFigure = CostFigure {
+        id: "fig3-14",
+        title: "Fig. 3-14: cost change from nominal, 50 nodes (ARSP, RDSP, Bertsimas-Sim)",
+        label: "Fig. 3-14",
+        nodes: 50,
+    };
+    /// Fig. 3-15: 80 nodes.
+    pub(crate) const FIG_3_15: CostFigure = CostFigure {
+        id: "fig3-15",
+        title: "Fig. 3-15: cost change from nominal, 80 nodes (ARSP, RDSP, Bertsimas-Sim)",
+        label: "Fig. 3-15",
+        nodes: 80,
+    };
+    /// Fig. 3-16: 140 nodes.
+    pub(crate) const FIG_3_16: CostFigure = CostFigure {
+        id: "fig3-16",
+        title: "Fig. 3-16: cost change from nominal, 140 nodes (ARSP, RDSP, Bertsimas-Sim)",
+        label: "Fig. 3-16",
+        nodes: 140,
+    };
+    /// Fig. 3-17: 170 nodes.
+    pub(crate) const FIG_3_17: CostFigure = CostFigure {
+        id: "fig3-17",
+        title: "Fig. 3-17: cost change from nominal, 170 nodes (ARSP, RDSP, Bertsimas-Sim)",
+        label: "Fig. 3-17",
+        nodes: 170,
+    };
+}
+
+impl Figure for CostFigure {
+    fn id(&self) -> &'static str {
+        self.id
+    }
+
+    fn title(&self) -> &'static str {
+        self.title
+    }
+
+    fn run(&self, ctx: &Context) -> Result<FigureOutput> {
+        let experiment = experiment(ctx.quick)?;
+        let runs = experiment.of_size(self.nodes);
+        anyhow::ensure!(!runs.is_empty(), "no graphs of {} nodes", self.nodes);
+        let svg = change_chart(self.title, &runs)?;
+        let mut lines = Vec::new();
+        for run in &runs {
+            for planner in Planner::ALL {
+                let (Some(outcome), Some((dm, ds))) =
+                    (run.outcomes.get(&planner), run.change(planner))
+                else {
+                    continue;
+                };
+                lines.push(vec![
+                    (run.index + 1).to_string(),
+                    run.seed.to_string(),
+                    planner.name().to_owned(),
+                    format!("{:.4}", outcome.mean),
+                    format!("{:.4}", outcome.sd),
+                    format!("{dm:.3}"),
+                    format!("{ds:.3}"),
+                    outcome.arcs.to_string(),
+                ]);
+            }
+        }
+        let csv = csv::to_string(
+            &[
+                "graph",
+                "seed",
+                "planner",
+                "mean",
+                "sd",
+                "mean_change_percent",
+                "sd_change_percent",
+                "path_arcs",
+            ],
+            lines,
+        );
+        let note = experiment.quick_note();
+        let thesis = |planner| {
+            if self.nodes == 200 {
+                thesis_change(planner)
+            } else {
+                "plotted, not printed".to_owned()
+            }
+        };
+        let nominal_means: Vec<f64> = runs
+            .iter()
+            .map(|r| r.outcomes[&Planner::Nominal].mean)
+            .collect();
+        let nominal_sds: Vec<f64> = runs
+            .iter()
+            .map(|r| r.outcomes[&Planner::Nominal].sd)
+            .collect();
+        let mut rows = vec![ReportRow::new(
+            format!(
+                "{} nominal mean and sd of path cost, {} nodes",
+                self.label, self.nodes
+            ),
+            if self.nodes == 200 {
+                "mean 3.53-4.39, sd 0.08-0.24"
+            } else {
+                "plotted, not printed"
+            },
+            format!(
+                "mean {:.3} [{:.3}, {:.3}], sd {:.4} [{:.4}, {:.4}]",
+                Summary::of(&nominal_means).mean,
+                Summary::of(&nominal_means).min,
+                Summary::of(&nominal_means).max,
+                Summary::of(&nominal_sds).mean,
+                Summary::of(&nominal_sds).min,
+                Summary::of(&nominal_sds).max,
+            ),
+            note.clone(),
+        )];
+        for planner in [Planner::Arsp, Planner::Rdsp, Planner::BertsimasSim] {
+            rows.push(change_row(
+                &format!(
+                    "{} {} change from nominal, {} nodes",
+                    self.label,
+                    planner.name(),
+                    self.nodes
+                ),
+                thesis(planner),
+                planner,
+                &runs,
+                &note,
+            ));
+        }
+        Ok(FigureOutput { svg, csv, rows })
+    }
+}

@@ -1,0 +1,736 @@
+//! The experiment of sec. 3.6.3, run once per process and shared by Table 3.1, Table 3.2,
+//! Fig. 3-9 and the cost-distribution figures (Figs. 3-7, 3-8, 3-14 to 3-17): random graphs
+//! of every size of Table 3.1, on each nominal Dijkstra, ARSP (alpha = 3), RDSP (eq. 3.12 on
+//! HiGHS) and Bertsimas-Sim (Gamma = 8), every path evaluated under the same 2000
+//! realizations, every planner timed.
+
+use std::collections::HashMap;
+use std::hint::black_box;
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::Instant;
+
+use anyhow::{Result, anyhow};
+use uavplan_robust_path::generators::{TABLE_3_1, Thesis36Params, thesis_3_6};
+use uavplan_robust_path::{
+    MilpOptions, MilpStatus, Path, THESIS_SAMPLES, arsp, bertsimas_sim, bertsimas_sim_pruned,
+    evaluate_paths, nominal_path, nominal_tree, rdsp,
+};
+
+use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+
+/// The thesis's alpha and Gamma (sec. 3.6.3).
+pub(crate) const ALPHA: f64 = 3.0;
+/// The Bertsimas-Sim budget.
+pub(crate) const GAMMA: f64 = 8.0;
+/// The thesis's graphs per size.
+pub(crate) const THESIS_GRAPHS: usize = 8;
+
+/// The four planners of the comparison, in the thesis's column order, and the unpruned
+/// Bertsimas-Sim timed beside them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) enum Planner {
+    Nominal,
+    Arsp,
+    Rdsp,
+    BertsimasSim,
+}
+
+impl Planner {
+    pub(crate) const ALL: [Planner; 4] = [
+        Planner::Nominal,
+        Planner::Arsp,
+        Planner::Rdsp,
+        Planner::BertsimasSim,
+    ];
+
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Planner::Nominal => "Dijkstra (nominal)",
+            Planner::Arsp => "ARSP",
+            Planner::Rdsp => "RDSP",
+            Planner::BertsimasSim => "Bertsimas-Sim",
+        }
+    }
+
+    fn column(self) -> &'static str {
+        match self {
+            Planner::Nominal => "nominal",
+            Planner::Arsp => "arsp",
+            Planner::Rdsp => "rdsp",
+            Planner::BertsimasSim => "bertsimas_sim",
+        }
+    }
+}
+
+/// One planner on one graph.
+#[derive(Clone, Debug)]
+pub(crate) struct Outcome {
+    /// Monte Carlo mean of the path's cost.
+    pub(crate) mean: f64,
+    /// Monte Carlo standard deviation.
+    pub(crate) sd: f64,
+    /// Arcs on the path.
+    pub(crate) arcs: usize,
+    /// Seconds per run: RDSP's one run; for the others the median of interleaved rounds.
+    pub(crate) seconds: f64,
+    /// The path, for the figures that compare paths.
+    pub(crate) path: Path,
+}
+
+/// One graph of the experiment.
+#[derive(Clone, Debug)]
+pub(crate) struct GraphRun {
+    pub(crate) nodes: usize,
+    /// Index of the graph among those of its size (0-based).
+    pub(crate) index: usize,
+    pub(crate) seed: u64,
+    pub(crate) arcs: usize,
+    /// Per planner; RDSP is missing where it was not run (quick runs, large graphs).
+    pub(crate) outcomes: HashMap<Planner, Outcome>,
+    /// RDSP's status where it ran.
+    pub(crate) rdsp_status: Option<MilpStatus>,
+    /// Seconds of the unpruned Bertsimas-Sim (one Dijkstra per distinct deviation).
+    pub(crate) bertsimas_sim_full_seconds: f64,
+    /// Wall-clock seconds of this graph's whole part of the experiment (generation, four
+    /// planners once each, Monte Carlo), without the repeated timing runs.
+    pub(crate) wall_seconds: f64,
+}
+
+impl GraphRun {
+    /// `100 (planner - nominal) / nominal` of the mean and of the sd; None where the planner
+    /// did not run.
+    pub(crate) fn change(&self, planner: Planner) -> Option<(f64, f64)> {
+        let nominal = &self.outcomes[&Planner::Nominal];
+        let outcome = self.outcomes.get(&planner)?;
+        let percent = |x: f64, base: f64| 100.0 * (x - base) / base;
+        Some((
+            percent(outcome.mean, nominal.mean),
+            percent(outcome.sd, nominal.sd),
+        ))
+    }
+}
+
+/// The whole experiment.
+#[derive(Debug)]
+pub(crate) struct Experiment {
+    pub(crate) quick: bool,
+    pub(crate) sizes: Vec<usize>,
+    pub(crate) graphs_per_size: usize,
+    pub(crate) samples: usize,
+    /// Largest size RDSP runs on.
+    pub(crate) rdsp_max_nodes: usize,
+    pub(crate) runs: Vec<GraphRun>,
+}
+
+impl Experiment {
+    /// The runs of one size, in graph order.
+    pub(crate) fn of_size(&self, nodes: usize) -> Vec<&GraphRun> {
+        self.runs.iter().filter(|r| r.nodes == nodes).collect()
+    }
+
+    /// Wall-clock seconds of the thesis-sized part: the first 8 graphs of each size.
+    pub(crate) fn thesis_sized_seconds(&self) -> f64 {
+        self.runs
+            .iter()
+            .filter(|r| r.index < THESIS_GRAPHS)
+            .map(|r| r.wall_seconds)
+            .sum()
+    }
+
+    /// A note for the report rows of a quick run, or nothing.
+    pub(crate) fn quick_note(&self) -> String {
+        if self.quick {
+            format!(
+                "quick run ({} graphs per size, {} realizations, RDSP up to {} nodes), \
+                 indicative only; ",
+                self.graphs_per_size, self.samples, self.rdsp_max_nodes
+            )
+        } else {
+            String::new()
+        }
+    }
+}
+
+/// The seed of graph `index` of size `nodes`: the same graphs in every run and figure.
+pub(crate) fn graph_seed(nodes: usize, index: usize) -> u64 {
+    1000 * nodes as u64 + index as u64
+}
+
+/// Seconds per run of each of `planners`: the median over `rounds` rounds of `batch` runs
+/// each, the planners taking turns within every round, so that load from other processes
+/// falls on all of them alike.
+pub(crate) fn interleaved_medians(
+    rounds: usize,
+    batch: u32,
+    planners: &mut [&mut dyn FnMut() -> Result<()>],
+) -> Result<Vec<f64>> {
+    let mut samples = vec![Vec::with_capacity(rounds); planners.len()];
+    for _ in 0..rounds.max(1) {
+        for (planner, samples) in planners.iter_mut().zip(samples.iter_mut()) {
+            let started = Instant::now();
+            for _ in 0..batch.max(1) {
+                planner()?;
+            }
+            samples.push(started.elapsed().as_secs_f64() / f64::from(batch.max(1)));
+        }
+    }
+    Ok(samples.into_iter().map(median).collect())
+}
+
+/// The median of some values (NaN for none).
+pub(crate) fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => values[n / 2],
+        _ => 0.5 * (values[n / 2 - 1] + values[n / 2]),
+    }
+}
+
+/// The experiment for this mode, computed on first use and shared by every figure of the
+/// process.
+pub(crate) fn experiment(quick: bool) -> Result<Arc<Experiment>> {
+    static CACHE: OnceLock<Mutex<HashMap<bool, Arc<Experiment>>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let mut cache = cache
+        .lock()
+        .map_err(|_| anyhow!("the experiment cache was poisoned by a panic"))?;
+    if let Some(found) = cache.get(&quick) {
+        return Ok(Arc::clone(found));
+    }
+    let computed = Arc::new(run_experiment(quick)?);
+    cache.insert(quick, Arc::clone(&computed));
+    Ok(computed)
+}
+
+fn run_experiment(quick: bool) -> Result<Experiment> {
+    let sizes: Vec<usize> = TABLE_3_1.iter().map(|&(n, _)| n).collect();
+    // The full run averages over twice the thesis's graphs; quick runs (CI, unoptimised
+    // workspace crates) keep two per size and RDSP on the small ones.
+    let (graphs_per_size, samples, rdsp_max_nodes) = if quick {
+        (2, 500, 80)
+    } else {
+        (2 * THESIS_GRAPHS, THESIS_SAMPLES, 200)
+    };
+    // RDSP runs once (its time is that run's); the others are timed in repeated rounds.
+    let options = MilpOptions::default();
+    let mut runs = Vec::new();
+    for &nodes in &sizes {
+        for index in 0..graphs_per_size {
+            let started = Instant::now();
+            let seed = graph_seed(nodes, index);
+            let problem = thesis_3_6(&Thesis36Params::new(nodes, seed))?;
+            let (g, origin, goal) = (problem.graph(), problem.origin(), problem.goal());
+            let no_path = || anyhow!("{nodes} nodes, graph {index}: no path");
+            let nominal = nominal_path(g, origin, goal)?.ok_or_else(no_path)?;
+            let arsp_path = arsp(g, goal, ALPHA)?
+                .path_from(origin)
+                .ok_or_else(no_path)?;
+            let bertsimas = bertsimas_sim_pruned(g, origin, goal, GAMMA)?
+                .ok_or_else(no_path)?
+                .path;
+            let mut paths = vec![
+                (Planner::Nominal, nominal),
+                (Planner::Arsp, arsp_path),
+                (Planner::BertsimasSim, bertsimas),
+            ];
+            let mut rdsp_status = None;
+            let mut rdsp_seconds = 0.0;
+            if nodes <= rdsp_max_nodes {
+                let rdsp_started = Instant::now();
+                let route = rdsp(g, origin, goal, &options)?;
+                rdsp_seconds = rdsp_started.elapsed().as_secs_f64();
+                rdsp_status = Some(route.status);
+                paths.push((Planner::Rdsp, route.path.ok_or_else(no_path)?));
+            }
+            let only_paths: Vec<Path> = paths.iter().map(|(_, p)| p.clone()).collect();
+            let costs = evaluate_paths(g, &only_paths, samples, seed)?;
+            let wall_seconds = started.elapsed().as_secs_f64();
+
+            // Timing, after the answers: each fast planner as the figures use it (ARSP and
+            // Dijkstra build the whole tree from the goal), in interleaved rounds.
+            let (rounds, batch) = if quick { (3, 2) } else { (9, 10) };
+            let fast = interleaved_medians(
+                rounds,
+                batch,
+                &mut [
+                    &mut || {
+                        black_box(nominal_tree(g, goal)?);
+                        Ok(())
+                    },
+                    &mut || {
+                        black_box(arsp(g, goal, ALPHA)?);
+                        Ok(())
+                    },
+                ],
+            )?;
+            let slow = interleaved_medians(
+                if quick { 1 } else { 3 },
+                1,
+                &mut [
+                    &mut || {
+                        black_box(bertsimas_sim_pruned(g, origin, goal, GAMMA)?);
+                        Ok(())
+                    },
+                    &mut || {
+                        black_box(bertsimas_sim(g, origin, goal, GAMMA)?);
+                        Ok(())
+                    },
+                ],
+            )?;
+            let (nominal_seconds, arsp_seconds) = (fast[0], fast[1]);
+            let (pruned_seconds, full_seconds) = (slow[0], slow[1]);
+            let seconds = |planner| match planner {
+                Planner::Nominal => nominal_seconds,
+                Planner::Arsp => arsp_seconds,
+                Planner::Rdsp => rdsp_seconds,
+                Planner::BertsimasSim => pruned_seconds,
+            };
+            let outcomes = paths
+                .into_iter()
+                .zip(costs)
+                .map(|((planner, path), cost)| {
+                    let outcome = Outcome {
+                        mean: cost.mean,
+                        sd: cost.sd,
+                        arcs: path.len(),
+                        seconds: seconds(planner),
+                        path,
+                    };
+                    (planner, outcome)
+                })
+                .collect();
+            runs.push(GraphRun {
+                nodes,
+                index,
+                seed,
+                arcs: g.arc_count(),
+                outcomes,
+                rdsp_status,
+                bertsimas_sim_full_seconds: full_seconds,
+                wall_seconds,
+            });
+        }
+    }
+    Ok(Experiment {
+        quick,
+        sizes,
+        graphs_per_size,
+        samples,
+        rdsp_max_nodes,
+        runs,
+    })
+}
+
+/// Mean, standard deviation (n - 1) and range of some values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Summary {
+    pub(crate) count: usize,
+    pub(crate) mean: f64,
+    pub(crate) sd: f64,
+    pub(crate) min: f64,
+    pub(crate) max: f64,
+}
+
+impl Summary {
+    /// The summary of `values` (all NaN when empty).
+    pub(crate) fn of(values: &[f64]) -> Summary {
+        let count = values.len();
+        let mean = values.iter().sum::<f64>() / count as f64;
+        let sd = if count > 1 {
+            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (count - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+        let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if count == 0 {
+            let nan = f64::NAN;
+            return Summary {
+                count,
+                mean: nan,
+                sd: nan,
+                min: nan,
+                max: nan,
+            };
+        }
+        Summary {
+            count,
+            mean,
+            sd,
+            min,
+            max,
+        }
+    }
+
+    /// `mean +- sd [min, max] (n = count)` with `decimals` decimals and a unit.
+    pub(crate) fn describe(&self, decimals: usize, unit: &str) -> String {
+        let d = decimals;
+        format!(
+            "{:+.d$}{unit} +- {:.d$} [{:+.d$}, {:+.d$}] (n = {})",
+            self.mean, self.sd, self.min, self.max, self.count
+        )
+    }
+}
+
+/// Table 3.1.
+pub(crate) struct Table3_1;
+
+/// Table 3.2.
+pub(crate) struct Table3_2;
+
+impl Figure for Table3_1 {
+    fn id(&self) -> &'static str {
+        "table3-1"
+    }
+
+    fn title(&self) -> &'static str {
+        "Table 3.1: problem sizes of the random graphs (nodes, mean arc count)"
+    }
+
+    fn run(&self, ctx: &Context) -> Result<FigureOutput> {
+        let experiment = experiment(ctx.quick)?;
+        let mut lines = Vec::new();
+        let mut ours = Vec::new();
+        for &(nodes, thesis_arcs) in &TABLE_3_1 {
+            let runs = experiment.of_size(nodes);
+            let arcs: Vec<f64> = runs.iter().map(|r| r.arcs as f64).collect();
+            let path_arcs: Vec<f64> = runs
+                .iter()
+                .map(|r| r.outcomes[&Planner::Nominal].arcs as f64)
+                .collect();
+            let mean_arcs = Summary::of(&arcs).mean;
+            let mean_path = Summary::of(&path_arcs).mean;
+            ours.push(mean_arcs);
+            lines.push(vec![
+                nodes.to_string(),
+                thesis_arcs.to_string(),
+                format!("{mean_arcs:.0}"),
+                format!("{:.2}", 2.0 * mean_arcs / nodes as f64),
+                format!("{mean_path:.1}"),
+                runs.len().to_string(),
+            ]);
+        }
+        let labels: Vec<String> = TABLE_3_1
+            .iter()
+            .map(|&(n, _)| format!("{n} nodes"))
+            .collect();
+        let svg = chart::grouped_bar_chart(
+            self.title(),
+            &labels,
+            &[
+                (
+                    "thesis E(|A|)",
+                    TABLE_3_1.iter().map(|&(_, a)| a as f64).collect(),
+                ),
+                ("ours (mean)", ours.clone()),
+            ],
+            "arcs",
+        )?;
+        let csv = csv::to_string(
+            &[
+                "nodes",
+                "thesis_mean_arcs",
+                "our_mean_arcs",
+                "our_mean_degree",
+                "our_nominal_path_arcs",
+                "graphs",
+            ],
+            lines,
+        );
+        let worst = TABLE_3_1
+            .iter()
+            .zip(&ours)
+            .map(|(&(_, t), &o)| (o - t as f64).abs() / t as f64)
+            .fold(0.0, f64::max);
+        let rows = vec![ReportRow::new(
+            "Table 3.1 mean arc count for 50, 80, 110, 140, 170, 200 nodes",
+            TABLE_3_1
+                .iter()
+                .map(|&(_, a)| a.to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            format!(
+                "{} (largest difference {:.1}%)",
+                ours.iter()
+                    .map(|a| format!("{a:.0}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                100.0 * worst
+            ),
+            "the thesis's arc counts vary by graph; our generator (minimum spanning tree, then \
+             the shortest remaining pairs) hits the mean exactly in every graph",
+        )];
+        Ok(FigureOutput { svg, csv, rows })
+    }
+}
+
+/// The thesis's Table 3.2 averages (200 nodes, 8 graphs): (mean %, sd %) per robust planner.
+pub(crate) fn thesis_table_3_2_average(planner: Planner) -> Option<(f64, f64)> {
+    match planner {
+        Planner::Nominal => None,
+        Planner::Arsp => Some((0.29, -8.92)),
+        Planner::Rdsp => Some((0.73, -9.34)),
+        Planner::BertsimasSim => Some((3.43, -5.5)),
+    }
+}
+
+/// Table 3.2's averages of a robust planner as a report cell.
+pub(crate) fn thesis_change(planner: Planner) -> String {
+    match thesis_table_3_2_average(planner) {
+        Some((mean, sd)) => format!("mean {mean:+.2}%, sd {sd:+.2}% (average of 8)"),
+        None => String::new(),
+    }
+}
+
+impl Figure for Table3_2 {
+    fn id(&self) -> &'static str {
+        "table3-2"
+    }
+
+    fn title(&self) -> &'static str {
+        "Table 3.2: mean and sd of path cost, 200 nodes, nominal / ARSP / RDSP / Bertsimas-Sim"
+    }
+
+    fn run(&self, ctx: &Context) -> Result<FigureOutput> {
+        let experiment = experiment(ctx.quick)?;
+        let runs = experiment.of_size(200);
+        let mut lines = Vec::new();
+        for run in &runs {
+            let mut line = vec![(run.index + 1).to_string(), run.seed.to_string()];
+            for planner in Planner::ALL {
+                match (run.outcomes.get(&planner), run.change(planner)) {
+                    (Some(o), Some((dm, ds))) => line.extend([
+                        format!("{:.4}", o.mean),
+                        format!("{:.4}", o.sd),
+                        format!("{dm:.2}"),
+                        format!("{ds:.2}"),
+                    ]),
+                    _ => line.extend([String::new(), String::new(), String::new(), String::new()]),
+                }
+            }
+            lines.push(line);
+        }
+        let mut headers = vec!["graph".to_owned(), "seed".to_owned()];
+        for planner in Planner::ALL {
+            for what in ["mean", "sd", "mean_change_percent", "sd_change_percent"] {
+                headers.push(format!("{}_{what}", planner.column()));
+            }
+        }
+        let header_refs: Vec<&str> = headers.iter().map(String::as_str).collect();
+        let csv = csv::to_string(&header_refs, lines);
+        let svg = change_chart(self.title(), &runs)?;
+
+        let note = experiment.quick_note();
+        let mut rows = Vec::new();
+        let nominal_means: Vec<f64> = runs
+            .iter()
+            .map(|r| r.outcomes[&Planner::Nominal].mean)
+            .collect();
+        let nominal_sds: Vec<f64> = runs
+            .iter()
+            .map(|r| r.outcomes[&Planner::Nominal].sd)
+            .collect();
+        let (m, s) = (Summary::of(&nominal_means), Summary::of(&nominal_sds));
+        rows.push(ReportRow::new(
+            "Table 3.2 nominal path: mean cost, sd of cost (range over graphs)",
+            "mean 3.53-4.39, sd 0.08-0.24 (8 graphs)",
+            format!(
+                "mean {:.2}-{:.2}, sd {:.3}-{:.3} ({} graphs)",
+                m.min, m.max, s.min, s.max, m.count
+            ),
+            format!("{note}{COST_SCALE_WHY}"),
+        ));
+        for planner in [Planner::Arsp, Planner::Rdsp, Planner::BertsimasSim] {
+            rows.push(change_row(
+                &format!(
+                    "Table 3.2 {} change from nominal, 200 nodes",
+                    planner.name()
+                ),
+                thesis_change(planner),
+                planner,
+                &runs,
+                &format!("{note}{}", change_why(planner)),
+            ));
+        }
+        let unchanged = runs
+            .iter()
+            .filter(|r| r.outcomes[&Planner::Arsp].path == r.outcomes[&Planner::Nominal].path)
+            .count();
+        rows.push(ReportRow::new(
+            "Table 3.2 graphs where ARSP keeps the nominal path",
+            "2 of 8",
+            format!("{unchanged} of {}", runs.len()),
+            format!(
+                "{note}the share depends on how often the nominal path crosses the square of \
+                 high uncertainty, which the thesis's unstated origin and goal decide"
+            ),
+        ));
+        let statuses: Vec<MilpStatus> = experiment
+            .runs
+            .iter()
+            .filter_map(|r| r.rdsp_status)
+            .collect();
+        let optimal = statuses
+            .iter()
+            .filter(|&&s| s == MilpStatus::Optimal)
+            .count();
+        rows.push(ReportRow::new(
+            "Sec. 3.6.3 experiment wall time: 6 sizes x 8 graphs, 4 planners, Monte Carlo (goal: under 60 s on 2 cores)",
+            "not reported (CPLEX on a Pentium 4)",
+            format!(
+                "{:.1} s for the first {THESIS_GRAPHS} graphs of each size ({} graphs in all, {:.1} s); \
+                 RDSP optimal on {optimal} of {} graphs",
+                experiment.thesis_sized_seconds(),
+                experiment.runs.len(),
+                experiment.runs.iter().map(|r| r.wall_seconds).sum::<f64>(),
+                statuses.len()
+            ),
+            format!(
+                "{note}{} realizations per graph; timing repetitions for Fig. 3-9 excluded",
+                experiment.samples
+            ),
+        ));
+        Ok(FigureOutput { svg, csv, rows })
+    }
+}
+
+/// Why our costs are on the scale they are (see `THESIS_3_6_COST_PER_LENGTH`).
+pub(crate) const COST_SCALE_WHY: &str = "costs in the thesis's unit: lower = 2.08 x length \
+     (THESIS_3_6_COST_PER_LENGTH, calibrated on this row's mean alone; with plain lengths the \
+     means are 1.9 and ARSP at alpha = 3 barely moves, sd -2%); origin (0, 0), goal (1, 1)";
+
+/// Why a robust planner's Table 3.2 average may differ from the thesis's.
+fn change_why(planner: Planner) -> &'static str {
+    match planner {
+        Planner::Nominal => "",
+        Planner::Arsp => {
+            "within the sampling spread: the thesis's 8 per-graph sd changes run from 0 to -27% \
+             (standard error of their mean about 3 points)"
+        }
+        Planner::Rdsp => {
+            "within the spread of per-graph changes; RDSP's choice does not depend on the cost \
+             scale"
+        }
+        Planner::BertsimasSim => {
+            "unresolved: ours equals its MILP on HiGHS (tested), and its choice does not depend \
+             on the cost scale; the thesis gives no detail of its CPLEX model"
+        }
+    }
+}
+
+/// A report row of one robust planner's change from nominal over `runs`, beside Table 3.2's
+/// averages.
+pub(crate) fn change_row(
+    item: &str,
+    thesis: String,
+    planner: Planner,
+    runs: &[&GraphRun],
+    note: &str,
+) -> ReportRow {
+    let changes: Vec<(f64, f64)> = runs.iter().filter_map(|r| r.change(planner)).collect();
+    if changes.is_empty() {
+        return ReportRow::new(
+            item,
+            thesis,
+            "not run",
+            format!("{note}RDSP is run only up to the quick run's size limit"),
+        );
+    }
+    let means: Vec<f64> = changes.iter().map(|c| c.0).collect();
+    let sds: Vec<f64> = changes.iter().map(|c| c.1).collect();
+    ReportRow::new(
+        item,
+        thesis,
+        format!(
+            "mean {}, sd {}",
+            Summary::of(&means).describe(2, "%"),
+            Summary::of(&sds).describe(2, "%")
+        ),
+        note.to_owned(),
+    )
+}
+
+/// The chart of Figs. 3-7, 3-8, 3-14 to 3-17(b) and Table 3.2: per robust planner, the
+/// change of mean and of sd from nominal, averaged over the graphs, with the least and the
+/// largest change beside the average to show the spread.
+pub(crate) fn change_chart(title: &str, runs: &[&GraphRun]) -> Result<String> {
+    let mut labels = Vec::new();
+    let (mut average, mut least, mut largest) = (Vec::new(), Vec::new(), Vec::new());
+    for planner in [Planner::Arsp, Planner::Rdsp, Planner::BertsimasSim] {
+        let changes: Vec<(f64, f64)> = runs.iter().filter_map(|r| r.change(planner)).collect();
+        if changes.is_empty() {
+            continue;
+        }
+        for (what, pick) in [("mean", 0), ("sd", 1)] {
+            let values: Vec<f64> = changes
+                .iter()
+                .map(|c| if pick == 0 { c.0 } else { c.1 })
+                .collect();
+            let summary = Summary::of(&values);
+            labels.push(format!("{} {what}", planner.name()));
+            average.push(summary.mean);
+            least.push(summary.min);
+            largest.push(summary.max);
+        }
+    }
+    chart::grouped_bar_chart(
+        &format!("{title} ({} graphs)", runs.len()),
+        &labels,
+        &[
+            ("average over graphs", average),
+            ("least", least),
+            ("largest", largest),
+        ],
+        "change from nominal Dijkstra (%)",
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_of_known_values() {
+        let s = Summary::of(&[1.0, 2.0, 3.0, 6.0]);
+        assert_eq!((s.count, s.mean, s.min, s.max), (4, 3.0, 1.0, 6.0));
+        assert!((s.sd - (14.0_f64 / 3.0).sqrt()).abs() < 1e-12);
+        assert_eq!(s.describe(1, "%"), "+3.0% +- 2.2 [+1.0, +6.0] (n = 4)");
+        assert_eq!(Summary::of(&[5.0]).sd, 0.0);
+        assert!(Summary::of(&[]).mean.is_nan());
+    }
+
+    #[test]
+    fn thesis_averages_are_those_of_table_3_2_rows() {
+        // Table 3.2's ARSP sd column: its mean is the -8.92% the text quotes.
+        let arsp_sd = [-27.44, -8.47, -13.35, -1.96, 0.0, -11.41, -8.72, 0.0];
+        let mean = Summary::of(&arsp_sd).mean;
+        assert!((mean - thesis_table_3_2_average(Planner::Arsp).unwrap().1).abs() < 0.005);
+    }
+
+    #[test]
+    fn interleaved_timing_runs_every_planner_every_round() {
+        let (mut a, mut b) = (0, 0);
+        let seconds = interleaved_medians(
+            3,
+            4,
+            &mut [
+                &mut || {
+                    a += 1;
+                    Ok(())
+                },
+                &mut || {
+                    b += 1;
+                    Ok(())
+                },
+            ],
+        )
+        .unwrap();
+        assert_eq!((a, b), (12, 12));
+        assert!(seconds.len() == 2 && seconds.iter().all(|&s| s >= 0.0));
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(vec![4.0, 1.0, 3.0, 2.0]), 2.5);
+        assert!(median(Vec::new()).is_nan());
+    }
+}

@@ -1,0 +1,456 @@
+//! Sec. 3.7, the 250-node example: ARSP with alpha swept over [0, 50], its distinct paths
+//! evaluated under 2000 realizations: Table 3.3, Fig. 3-12 (mean against variance of the
+//! solutions) and Fig. 3-13 (the distribution of their costs). Computed once per process.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+use anyhow::{Result, anyhow};
+use uavplan_robust_path::generators::{Thesis37Params, thesis_3_7};
+use uavplan_robust_path::{
+    CostDistribution, Path, PathStats, THESIS_SAMPLES, arsp, evaluate_paths, path_stats,
+};
+
+use super::table3_2::Summary;
+use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+
+/// The alpha grid: [0, 50] in steps of 1/8, which holds the thesis's 1.125, 4.5 and 5.625.
+const ALPHA_STEP: f64 = 0.125;
+const ALPHA_MAX: f64 = 50.0;
+/// The graph the figures show (see `Thesis37Params::thesis`).
+const SHOWN_SEED: u64 = 1;
+
+/// Table 3.3 of the thesis: alpha, mean, sd.
+const THESIS_TABLE_3_3: [(f64, f64, f64); 4] = [
+    (0.0, 2.9735, 0.2297),
+    (1.125, 2.9756, 0.1905),
+    (4.5, 3.0680, 0.1009),
+    (5.625, 3.1144, 0.0383),
+];
+
+/// One distinct ARSP path of the sweep.
+#[derive(Clone, Debug)]
+struct Solution {
+    /// The least alpha of the grid that gives it.
+    alpha: f64,
+    path: Path,
+    stats: PathStats,
+    cost: CostDistribution,
+}
+
+/// The sweep on one graph.
+#[derive(Debug)]
+struct Sweep {
+    seed: u64,
+    solutions: Vec<Solution>,
+}
+
+impl Sweep {
+    /// `100 (last - first) / first` of the Monte Carlo mean and sd.
+    fn last_change(&self) -> (f64, f64) {
+        let (first, last) = (
+            &self.solutions[0].cost,
+            &self.solutions[self.solutions.len() - 1].cost,
+        );
+        (
+            100.0 * (last.mean - first.mean) / first.mean,
+            100.0 * (last.sd - first.sd) / first.sd,
+        )
+    }
+}
+
+/// The distinct paths, in order of alpha, of ARSP over `alphas` (consecutive repeats merged).
+fn distinct_paths(
+    alphas: &[f64],
+    mut plan: impl FnMut(f64) -> Result<Path>,
+) -> Result<Vec<(f64, Path)>> {
+    let mut out: Vec<(f64, Path)> = Vec::new();
+    for &alpha in alphas {
+        let path = plan(alpha)?;
+        if out.last().is_none_or(|(_, last)| *last != path) {
+            out.push((alpha, path));
+        }
+    }
+    Ok(out)
+}
+
+fn sweep(seed: u64, samples: usize) -> Result<Sweep> {
+    let problem = thesis_3_7(&Thesis37Params::thesis(seed))?;
+    let (graph, origin, goal) = (problem.graph(), problem.origin(), problem.goal());
+    let steps = (ALPHA_MAX / ALPHA_STEP).round() as usize;
+    let alphas: Vec<f64> = (0..=steps).map(|k| k as f64 * ALPHA_STEP).collect();
+    let found = distinct_paths(&alphas, |alpha| {
+        arsp(graph, goal, alpha)?
+            .path_from(origin)
+            .ok_or_else(|| anyhow!("sec. 3.7 graph, seed {seed}: no path"))
+    })?;
+    let paths: Vec<Path> = found.iter().map(|(_, p)| p.clone()).collect();
+    let costs = evaluate_paths(graph, &paths, samples, seed)?;
+    let solutions = found
+        .into_iter()
+        .zip(costs)
+        .map(|((alpha, path), cost)| Solution {
+            alpha,
+            stats: path_stats(graph, &path),
+            path,
+            cost,
+        })
+        .collect();
+    Ok(Sweep { seed, solutions })
+}
+
+/// The sweeps of this mode: the shown graph first, then the others of the spread.
+fn sweeps(quick: bool) -> Result<Arc<Vec<Sweep>>> {
+    static CACHE: OnceLock<Mutex<HashMap<bool, Arc<Vec<Sweep>>>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let mut cache = cache
+        .lock()
+        .map_err(|_| anyhow!("the sweep cache was poisoned by a panic"))?;
+    if let Some(found) = cache.get(&quick) {
+        return Ok(Arc::clone(found));
+    }
+    let (graphs, samples) = if quick {
+        (2, 500)
+    } else {
+        (32, THESIS_SAMPLES)
+    };
+    let computed = Arc::new(
+        (0..graphs)
+            .map(|k| sweep(SHOWN_SEED + k as u64, samples))
+            .collect::<Result<Vec<_>>>()?,
+    );
+    cache.insert(quick, Arc::clone(&computed));
+    Ok(computed)
+}
+
+fn quick_note(ctx: &Context) -> &'static str {
+    if ctx.quick {
+        "quick run: 500 realizations, 2 graphs; "
+    } else {
+        ""
+    }
+}
+
+/// Table 3.3.
+pub(crate) struct Table3_3;
+/// Fig. 3-12.
+pub(crate) struct Fig3_12;
+/// Fig. 3-13.
+pub(crate) struct Fig3_13;
+
+impl Figure for Table3_3 {
+    fn id(&self) -> &'static str {
+        "table3-3"
+    }
+
+    fn title(&self) -> &'static str {
+        "Table 3.3: distinct ARSP paths for alpha in [0, 50] on the 250-node graph of sec. 3.7"
+    }
+
+    fn run(&self, ctx: &Context) -> Result<FigureOutput> {
+        let all = sweeps(ctx.quick)?;
+        let shown = &all[0];
+        let base = &shown.solutions[0].cost;
+        let change = |x: f64, b: f64| 100.0 * (x - b) / b;
+        let labels: Vec<String> = shown
+            .solutions
+            .iter()
+            .map(|s| format!("alpha = {}", s.alpha))
+            .collect();
+        let svg = chart::grouped_bar_chart(
+            &format!("{} (seed {})", self.title(), shown.seed),
+            &labels,
+            &[
+                (
+                    "mean change (%)",
+                    shown
+                        .solutions
+                        .iter()
+                        .map(|s| change(s.cost.mean, base.mean))
+                        .collect(),
+                ),
+                (
+                    "sd change (%)",
+                    shown
+                        .solutions
+                        .iter()
+                        .map(|s| change(s.cost.sd, base.sd))
+                        .collect(),
+                ),
+            ],
+            "change from the nominal path (%)",
+        )?;
+        let mut lines = Vec::new();
+        for sweep in all.iter() {
+            let base = &sweep.solutions[0].cost;
+            for s in &sweep.solutions {
+                lines.push(vec![
+                    sweep.seed.to_string(),
+                    s.alpha.to_string(),
+                    s.path.len().to_string(),
+                    format!("{:.4}", s.cost.mean),
+                    format!("{:.3}", change(s.cost.mean, base.mean)),
+                    format!("{:.4}", s.cost.sd),
+                    format!("{:.3}", change(s.cost.sd, base.sd)),
+                    format!("{:.4}", s.stats.mean),
+                    format!("{:.4}", s.stats.sigma()),
+                ]);
+            }
+        }
+        let csv = csv::to_string(
+            &[
+                "seed",
+                "alpha",
+                "path_arcs",
+                "mc_mean",
+                "mean_change_percent",
+                "mc_sd",
+                "sd_change_percent",
+                "exact_mean",
+                "exact_sigma",
+            ],
+            lines,
+        );
+        let note = quick_note(ctx);
+        let mut rows = vec![ReportRow::new(
+            format!(
+                "Table 3.3 distinct paths for alpha in [0, 50], seed {}",
+                shown.seed
+            ),
+            "4 (alpha 0, 1.125, 4.5, 5.625)",
+            format!(
+                "{} (alpha {})",
+                shown.solutions.len(),
+                shown
+                    .solutions
+                    .iter()
+                    .map(|s| s.alpha.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            format!(
+                "{note}the thesis's graph and regions are only drawn (Fig. 3-11); ours are \
+                 generated (Thesis37Params::thesis), so the alphas of the switches differ"
+            ),
+        )];
+        for (k, s) in shown.solutions.iter().enumerate() {
+            let thesis = THESIS_TABLE_3_3
+                .get(k)
+                .map_or("-".to_owned(), |&(a, m, sd)| {
+                    format!(
+                        "alpha {a}: mean {m} ({:+.2}%), sd {sd} ({:+.2}%)",
+                        change(m, THESIS_TABLE_3_3[0].1),
+                        change(sd, THESIS_TABLE_3_3[0].2)
+                    )
+                });
+            rows.push(ReportRow::new(
+                format!("Table 3.3 solution {}", k + 1),
+                thesis,
+                format!(
+                    "alpha {}: mean {:.4} ({:+.2}%), sd {:.4} ({:+.2}%)",
+                    s.alpha,
+                    s.cost.mean,
+                    change(s.cost.mean, base.mean),
+                    s.cost.sd,
+                    change(s.cost.sd, base.sd)
+                ),
+                note.to_owned(),
+            ));
+        }
+        let counts: Vec<f64> = all.iter().map(|s| s.solutions.len() as f64).collect();
+        let means: Vec<f64> = all.iter().map(|s| s.last_change().0).collect();
+        let sds: Vec<f64> = all.iter().map(|s| s.last_change().1).collect();
+        rows.push(ReportRow::new(
+            format!(
+                "Sec. 3.7 over {} generated graphs: distinct paths; last path's mean and sd change",
+                all.len()
+            ),
+            "one graph: 4 paths, +4.74% mean, -83.31% sd",
+            format!(
+                "paths {}; mean {}; sd {}",
+                Summary::of(&counts).describe(1, ""),
+                Summary::of(&means).describe(2, "%"),
+                Summary::of(&sds).describe(2, "%")
+            ),
+            format!("{note}beyond the thesis: the same generator with other seeds"),
+        ));
+        Ok(FigureOutput { svg, csv, rows })
+    }
+}
+
+impl Figure for Fig3_12 {
+    fn id(&self) -> &'static str {
+        "fig3-12"
+    }
+
+    fn title(&self) -> &'static str {
+        "Fig. 3-12: mean against variance of the ARSP solutions, alpha in [0, 50] (sec. 3.7)"
+    }
+
+    fn run(&self, ctx: &Context) -> Result<FigureOutput> {
+        let all = sweeps(ctx.quick)?;
+        let shown = &all[0];
+        let points =
+            |f: fn(&Solution) -> (f64, f64)| shown.solutions.iter().map(f).collect::<Vec<_>>();
+        let svg = chart::line_chart(
+            &format!("{} (seed {})", self.title(), shown.seed),
+            "variance of path cost",
+            "mean path cost",
+            &[
+                (
+                    "exact (sum of arc moments)",
+                    points(|s| (s.stats.variance, s.stats.mean)),
+                ),
+                ("Monte Carlo", points(|s| (s.cost.sd.powi(2), s.cost.mean))),
+            ],
+        )?;
+        let csv = csv::to_string(
+            &[
+                "alpha",
+                "exact_mean",
+                "exact_variance",
+                "mc_mean",
+                "mc_variance",
+            ],
+            shown.solutions.iter().map(|s| {
+                vec![
+                    s.alpha.to_string(),
+                    format!("{:.5}", s.stats.mean),
+                    format!("{:.6}", s.stats.variance),
+                    format!("{:.5}", s.cost.mean),
+                    format!("{:.6}", s.cost.sd.powi(2)),
+                ]
+            }),
+        );
+        // Along the sweep the mean should rise and the variance fall (sec. 3.7).
+        let monotone = shown.solutions.windows(2).all(|w| {
+            w[1].stats.mean >= w[0].stats.mean && w[1].stats.variance <= w[0].stats.variance
+        });
+        let rows = vec![ReportRow::new(
+            "Fig. 3-12 mean against variance along the sweep",
+            "4 solutions; variance falls as the mean rises",
+            format!(
+                "{} solutions; {}",
+                shown.solutions.len(),
+                if monotone {
+                    "variance falls as the mean rises"
+                } else {
+                    "NOT monotone"
+                }
+            ),
+            quick_note(ctx),
+        )];
+        Ok(FigureOutput { svg, csv, rows })
+    }
+}
+
+impl Figure for Fig3_13 {
+    fn id(&self) -> &'static str {
+        "fig3-13"
+    }
+
+    fn title(&self) -> &'static str {
+        "Fig. 3-13: cost distribution of the ARSP solutions over the realizations (sec. 3.7)"
+    }
+
+    fn run(&self, ctx: &Context) -> Result<FigureOutput> {
+        const BINS: usize = 40;
+        let all = sweeps(ctx.quick)?;
+        let shown = &all[0];
+        let lower = shown
+            .solutions
+            .iter()
+            .map(|s| s.cost.min)
+            .fold(f64::INFINITY, f64::min);
+        let upper = shown
+            .solutions
+            .iter()
+            .map(|s| s.cost.max)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let histograms: Vec<_> = shown
+            .solutions
+            .iter()
+            .map(|s| s.cost.histogram_over(BINS, lower, upper))
+            .collect();
+        let width = (upper - lower) / BINS as f64;
+        let centre = |bin: usize| lower + (bin as f64 + 0.5) * width;
+        let series: Vec<(String, Vec<(f64, f64)>)> = shown
+            .solutions
+            .iter()
+            .zip(&histograms)
+            .map(|(s, h)| {
+                (
+                    format!("alpha = {}", s.alpha),
+                    h.counts
+                        .iter()
+                        .enumerate()
+                        .map(|(bin, &count)| (centre(bin), count as f64))
+                        .collect(),
+                )
+            })
+            .collect();
+        let svg = chart::line_chart(
+            &format!("{} (seed {})", self.title(), shown.seed),
+            "path cost",
+            "realizations per bin",
+            &series,
+        )?;
+        let mut headers = vec!["bin_centre".to_owned()];
+        headers.extend(shown.solutions.iter().map(|s| format!("alpha_{}", s.alpha)));
+        let header_refs: Vec<&str> = headers.iter().map(String::as_str).collect();
+        let csv = csv::to_string(
+            &header_refs,
+            (0..BINS).map(|bin| {
+                let mut line = vec![format!("{:.4}", centre(bin))];
+                line.extend(histograms.iter().map(|h| h.counts[bin].to_string()));
+                line
+            }),
+        );
+        let (first, last) = (
+            &shown.solutions[0].cost,
+            &shown.solutions[shown.solutions.len() - 1].cost,
+        );
+        let rows = vec![ReportRow::new(
+            "Fig. 3-13 worst realization, nominal against most robust path",
+            "the robust path is protected against the worst case",
+            format!(
+                "nominal max {:.3}, robust max {:.3} (95th percentile {:.3} against {:.3})",
+                first.max,
+                last.max,
+                first.quantile(0.95),
+                last.quantile(0.95)
+            ),
+            quick_note(ctx),
+        )];
+        Ok(FigureOutput { svg, csv, rows })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use uavplan_robust_path::UncertainGraph;
+
+    #[test]
+    fn consecutive_repeats_are_merged() {
+        let graph = UncertainGraph::from_intervals(
+            3,
+            false,
+            &[(0, 1, 1.0, 1.0), (1, 2, 1.0, 1.0), (0, 2, 3.0, 3.0)],
+        )
+        .unwrap();
+        let short = Path::from_nodes(&graph, vec![0, 1, 2]).unwrap();
+        let long = Path::from_nodes(&graph, vec![0, 2]).unwrap();
+        let plan = |alpha: f64| {
+            Ok(if alpha < 2.0 {
+                short.clone()
+            } else {
+                long.clone()
+            })
+        };
+        let found = distinct_paths(&[0.0, 1.0, 2.0, 3.0], plan).unwrap();
+        assert_eq!(found.len(), 2);
+        assert_eq!((found[0].0, found[1].0), (0.0, 2.0));
+        assert_eq!(found[1].1, long);
+    }
+}
