@@ -38,6 +38,7 @@ fn bench_package(name: &str) -> String {
     match name {
         "search" => "uavplan-search-track".to_owned(),
         "robust" => "uavplan-robust-path".to_owned(),
+        "rhta" => "uavplan-rhta".to_owned(),
         other => format!("uavplan-{other}"),
     }
 }
@@ -491,6 +492,7 @@ Median time per run (criterion).
         assert_eq!(bench_package("costmap"), "uavplan-costmap");
         assert_eq!(bench_package("search"), "uavplan-search-track");
         assert_eq!(bench_package("robust"), "uavplan-robust-path");
+        assert_eq!(bench_package("rhta"), "uavplan-rhta");
     }
 
     #[test]

@@ -1,0 +1,537 @@
+//! One horizon's MILP on HiGHS: choose at most one petal per vehicle and each target at
+//! most once, with precedence rows for "after" constraints and timing cuts for the waits
+//! between vehicles, to maximise score plus cost-to-go.
+//!
+//! ```text
+//! max  sum_p (s_p + g_p) x_p  -  sum_q L_q
+//! s.t. sum_{p of v} x_p <= 1                      every vehicle v (no petal = empty petal)
+//!      sum_{p ∋ j} x_p <= 1   (= 1 if j must be visited)          every open target j
+//!      sum_{p ∋ b} x_p <= sum_{p ∋ a} x_p          every "b after a", a and b open
+//!      L_q >= loss_c (x_q + sum_{p in P_c} x_p - |P_c|)            every loss cut c of q
+//!      sum_{p in P_c} x_p <= |P_c| - 1                       every conflict cut c
+//!      x binary, L >= 0
+//! ```
+//!
+//! `s_p` scores petal `p` at its own arrival times. When it waits for a target on another
+//! petal its true score is lower, and the difference is not linear in any time variable
+//! (it is `value * discount^t`). So the waits are handled lazily and exactly: each round's
+//! choice is evaluated by [`crate::schedule::earliest_schedule`]; a choice that deadlocks or
+//! misses a window gets a conflict cut on the petals that cause it, and a petal that loses
+//! score `loss` to waiting for petals `P` gets a loss cut (it loses at least that much
+//! whenever those petals are chosen with it, because adding petals only adds constraints).
+//! The model's value is then an upper bound of the true value of every choice, exact on the
+//! ones evaluated; the rounds stop when the model's optimum is a choice already evaluated
+//! (or no better than the best one found), which is therefore optimal.
+
+use std::collections::BTreeSet;
+use std::time::{Duration, Instant};
+
+use good_lp::{
+    Expression, ProblemVariables, SolverModel, Variable, solvers::highs::highs, variable,
+};
+use highs::{HighsModelStatus, HighsSolutionStatus};
+
+use crate::schedule::{Schedule, earliest_schedule};
+use crate::state::PlanState;
+use crate::{PetalSet, Problem, RhtaOptions, SolveStatus};
+
+/// The solved horizon: the chosen petals (indices into the set) and their true schedule.
+#[derive(Clone, Debug)]
+pub(crate) struct HorizonChoice {
+    pub(crate) chosen: Vec<usize>,
+    pub(crate) times: Vec<Vec<f64>>,
+    pub(crate) status: SolveStatus,
+    pub(crate) rounds: usize,
+    pub(crate) gap: Option<f64>,
+}
+
+/// A loss cut: a petal of `group` (the petals of `vehicle` that begin with one prefix)
+/// loses at least `loss` when, from every group of `others`, some petal is chosen.
+#[derive(Clone, Debug)]
+struct LossCut {
+    vehicle: usize,
+    group: Vec<usize>,
+    others: Vec<Vec<usize>>,
+    loss: f64,
+}
+
+/// The petals of `petals.petals[chosen]`'s vehicle that begin with its first `length`
+/// targets.
+fn prefix_group(petals: &PetalSet, chosen: usize, length: usize) -> Vec<usize> {
+    let model = &petals.petals[chosen];
+    let prefix = &model.targets[..length];
+    (0..petals.len())
+        .filter(|&p| {
+            let petal = &petals.petals[p];
+            petal.vehicle == model.vehicle && petal.targets.starts_with(prefix)
+        })
+        .collect()
+}
+
+/// Whether the choice holds a petal of every group.
+fn holds_all(groups: &[Vec<usize>], chosen: &[usize]) -> bool {
+    groups
+        .iter()
+        .all(|group| group.iter().any(|p| chosen.contains(p)))
+}
+
+/// How one HiGHS run ended.
+struct Run {
+    status: SolveStatus,
+    values: Option<Vec<f64>>,
+    gap: Option<f64>,
+}
+
+/// Solves one horizon. `warm` is a feasible choice to start HiGHS from (the previous
+/// horizon's remaining plan). `Err` holds why no feasible choice came out of HiGHS.
+pub(crate) fn solve_horizon(
+    problem: &Problem,
+    state: &PlanState,
+    petals: &PetalSet,
+    warm: Option<&[usize]>,
+    options: &RhtaOptions,
+    started: Instant,
+) -> Result<HorizonChoice, String> {
+    let deadline = options.time_limit.map(|limit| started + limit);
+    let scale = petals
+        .petals
+        .iter()
+        .map(|p| p.objective())
+        .fold(0.0f64, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let tolerance = 1e-9 * scale;
+    let mut loss_cuts: Vec<LossCut> = Vec::new();
+    let mut conflict_cuts: Vec<Vec<Vec<usize>>> = Vec::new();
+    let mut best: Option<(f64, Vec<usize>, Schedule)> = None;
+    let mut warm: Option<Vec<usize>> = warm.map(<[usize]>::to_vec);
+    let mut last_gap = None;
+    let mut limited = false;
+    let mut rounds = 0;
+    for round in 1..=options.max_cut_rounds {
+        rounds = round;
+        let remaining = match deadline {
+            Some(d) => {
+                let left = d.saturating_duration_since(Instant::now());
+                if left.is_zero() {
+                    limited = true;
+                    break;
+                }
+                Some(left)
+            }
+            None => None,
+        };
+        let run = run_highs(
+            problem,
+            state,
+            petals,
+            &loss_cuts,
+            &conflict_cuts,
+            warm.as_deref(),
+            scale,
+            options,
+            remaining,
+        )?;
+        last_gap = run.gap;
+        let Some(values) = run.values else {
+            limited = true;
+            break;
+        };
+        let chosen: Vec<usize> = (0..petals.len()).filter(|&p| values[p] > 0.5).collect();
+        let chosen_petals: Vec<&crate::Petal> = chosen.iter().map(|&p| &petals.petals[p]).collect();
+        let model_value = model_value(petals, &loss_cuts, &chosen);
+        let mut new_cut = false;
+        match earliest_schedule(problem, state, &chosen_petals, options.discount) {
+            Err(conflict) if conflict.prefixes.is_empty() => {
+                return Err("HiGHS chose a target without one it must follow".to_owned());
+            }
+            Err(conflict) => {
+                let cut: Vec<Vec<usize>> = conflict
+                    .prefixes
+                    .iter()
+                    .map(|&(c, length)| prefix_group(petals, chosen[c], length))
+                    .collect();
+                if !conflict_cuts.contains(&cut) {
+                    conflict_cuts.push(cut);
+                    new_cut = true;
+                }
+            }
+            Ok(schedule) => {
+                let true_value: f64 = chosen
+                    .iter()
+                    .zip(&schedule.loss)
+                    .map(|(&p, loss)| petals.petals[p].objective() - loss)
+                    .sum();
+                for (c, &p) in chosen.iter().enumerate() {
+                    let charged = charged_loss(&loss_cuts, p, &chosen);
+                    if schedule.loss[c] > charged + tolerance {
+                        loss_cuts.push(LossCut {
+                            vehicle: petals.petals[p].vehicle,
+                            group: prefix_group(petals, p, schedule.losing_prefix[c]),
+                            others: schedule.depends_on[c]
+                                .iter()
+                                .map(|&(o, length)| prefix_group(petals, chosen[o], length))
+                                .collect(),
+                            loss: schedule.loss[c],
+                        });
+                        new_cut = true;
+                    }
+                }
+                if best.as_ref().is_none_or(|b| true_value > b.0) {
+                    best = Some((true_value, chosen.clone(), schedule));
+                }
+            }
+        }
+        let best_value = best.as_ref().map_or(f64::NEG_INFINITY, |b| b.0);
+        let proven = !new_cut || model_value <= best_value + tolerance;
+        if run.status == SolveStatus::TimeLimit {
+            limited = true;
+            break;
+        }
+        if proven {
+            break;
+        }
+        if round == options.max_cut_rounds {
+            limited = true;
+        }
+        warm = best.as_ref().map(|b| b.1.clone());
+    }
+    let Some((_, chosen, schedule)) = best else {
+        return Err(if limited {
+            "no feasible choice before the limit".to_owned()
+        } else {
+            "HiGHS returned no feasible choice".to_owned()
+        });
+    };
+    Ok(HorizonChoice {
+        rounds,
+        chosen,
+        times: schedule.times,
+        status: if limited {
+            SolveStatus::TimeLimit
+        } else {
+            SolveStatus::Optimal
+        },
+        gap: last_gap,
+    })
+}
+
+/// The largest loss cut of petal `p` that applies to the choice `chosen`.
+fn charged_loss(cuts: &[LossCut], p: usize, chosen: &[usize]) -> f64 {
+    cuts.iter()
+        .filter(|c| c.group.contains(&p) && holds_all(&c.others, chosen))
+        .map(|c| c.loss)
+        .fold(0.0, f64::max)
+}
+
+/// The model's objective at the choice `chosen`, unscaled.
+fn model_value(petals: &PetalSet, cuts: &[LossCut], chosen: &[usize]) -> f64 {
+    chosen
+        .iter()
+        .map(|&p| petals.petals[p].objective() - charged_loss(cuts, p, chosen))
+        .sum()
+}
+
+/// Builds the model with the cuts so far and runs HiGHS on it.
+#[allow(clippy::too_many_arguments)]
+fn run_highs(
+    problem: &Problem,
+    state: &PlanState,
+    petals: &PetalSet,
+    loss_cuts: &[LossCut],
+    conflict_cuts: &[Vec<Vec<usize>>],
+    warm: Option<&[usize]>,
+    scale: f64,
+    options: &RhtaOptions,
+    time_limit: Option<Duration>,
+) -> Result<Run, String> {
+    let mut variables = ProblemVariables::new();
+    let x: Vec<Variable> = (0..petals.len())
+        .map(|_| variables.add(variable().binary()))
+        .collect();
+    // One L variable per vehicle that has loss cuts, after the x columns: the loss of the
+    // vehicle's chosen petal, the largest of its cuts that apply (one petal per vehicle, so
+    // no loss is counted twice).
+    let cut_vehicles: BTreeSet<usize> = loss_cuts.iter().map(|c| c.vehicle).collect();
+    let cut_vehicles: Vec<usize> = cut_vehicles.into_iter().collect();
+    // L_v never needs to exceed the largest cut loss of its vehicle (a tight bound helps
+    // HiGHS's presolve and relaxation).
+    let charge: Vec<Variable> = cut_vehicles
+        .iter()
+        .map(|&v| {
+            let most = loss_cuts
+                .iter()
+                .filter(|c| c.vehicle == v)
+                .map(|c| c.loss / scale)
+                .fold(0.0, f64::max);
+            variables.add(variable().min(0.0).max(most))
+        })
+        .collect();
+    let mut charge_of: Vec<Option<Variable>> = vec![None; problem.vehicles.len()];
+    for (&v, &l) in cut_vehicles.iter().zip(&charge) {
+        charge_of[v] = Some(l);
+    }
+    let timing = TimingColumns::new(problem, state, petals, &mut variables);
+    let mut objective = Expression::from(0.0);
+    for (p, petal) in petals.petals.iter().enumerate() {
+        objective += (petal.objective() / scale) * x[p];
+    }
+    for &l in &charge {
+        objective -= l;
+    }
+    let mut constraints = Vec::new();
+    let mut per_vehicle: Vec<Expression> = vec![Expression::from(0.0); problem.vehicles.len()];
+    let mut per_target: Vec<Expression> = vec![Expression::from(0.0); problem.targets.len()];
+    let mut touched = vec![false; problem.targets.len()];
+    for (p, petal) in petals.petals.iter().enumerate() {
+        per_vehicle[petal.vehicle] += x[p];
+        for &j in &petal.targets {
+            per_target[j] += x[p];
+            touched[j] = true;
+        }
+    }
+    for expression in per_vehicle {
+        constraints.push(expression.leq(1.0));
+    }
+    for j in 0..problem.targets.len() {
+        if !state.is_open(problem, j) {
+            continue;
+        }
+        if state.must_visit[j] {
+            constraints.push(per_target[j].clone().eq(1.0));
+        } else if touched[j] {
+            constraints.push(per_target[j].clone().leq(1.0));
+        }
+        for &(k, _) in &problem.predecessors[j] {
+            if touched[j] && state.is_open(problem, k) {
+                constraints.push((per_target[j].clone() - per_target[k].clone()).leq(0.0));
+            }
+        }
+    }
+    for cut in loss_cuts {
+        let Some(l) = charge_of[cut.vehicle] else {
+            continue;
+        };
+        let mut chosen_all = Expression::from(0.0);
+        for &o in cut.group.iter().chain(cut.others.iter().flatten()) {
+            chosen_all += x[o];
+        }
+        let loss = cut.loss / scale;
+        constraints.push((l - loss * chosen_all).geq(-loss * cut.others.len() as f64));
+    }
+    for cut in conflict_cuts {
+        let mut all = Expression::from(0.0);
+        for &p in cut.iter().flatten() {
+            all += x[p];
+        }
+        constraints.push(all.leq(cut.len() as f64 - 1.0));
+    }
+    if let Some(timing) = &timing {
+        constraints.extend(timing.rows(problem, state, petals, &x));
+    }
+    let columns = petals.len() + charge.len() + timing.as_ref().map_or(0, |t| t.count);
+    let mut model = variables.maximise(objective).using(highs);
+    for constraint in constraints {
+        model.add_constraint(constraint);
+    }
+    let mut highs_model = model.try_into_inner().map_err(|e| e.to_string())?;
+    if let Some(limit) = time_limit {
+        highs_model
+            .try_set_option("time_limit", limit.as_secs_f64())
+            .map_err(|e| format!("time_limit: {e:?}"))?;
+    }
+    highs_model
+        .try_set_option("mip_rel_gap", options.relative_gap)
+        .map_err(|e| format!("mip_rel_gap: {e:?}"))?;
+    highs_model
+        .try_set_option("mip_abs_gap", 1e-7)
+        .map_err(|e| format!("mip_abs_gap: {e:?}"))?;
+    if let Some(warm) = warm {
+        let warm_petals: Vec<&crate::Petal> = warm.iter().map(|&p| &petals.petals[p]).collect();
+        // The start's times are its earliest schedule; a choice without one is no start.
+        if let Ok(schedule) = earliest_schedule(problem, state, &warm_petals, options.discount) {
+            let mut start = vec![0.0; columns];
+            for &p in warm {
+                start[p] = 1.0;
+            }
+            for (i, &v) in cut_vehicles.iter().enumerate() {
+                if let Some(&q) = warm.iter().find(|&&q| petals.petals[q].vehicle == v) {
+                    start[petals.len() + i] = charged_loss(loss_cuts, q, warm) / scale;
+                }
+            }
+            if let Some(timing) = &timing {
+                for (petal, times) in warm_petals.iter().zip(&schedule.times) {
+                    for (&j, &t) in petal.targets.iter().zip(times) {
+                        if let Some(column) = timing.column[j] {
+                            start[petals.len() + charge.len() + column] = t;
+                        }
+                    }
+                }
+            }
+            // A start HiGHS refuses only costs it the head start.
+            if let Err(e) = highs_model.try_set_solution(Some(&start), None, None, None) {
+                tracing::debug!("HiGHS refused the warm start: {e:?}");
+            }
+        }
+    }
+    let solved = highs_model.try_solve().map_err(|e| format!("{e:?}"))?;
+    let status = match solved.status() {
+        HighsModelStatus::Optimal
+        | HighsModelStatus::ObjectiveBound
+        | HighsModelStatus::ObjectiveTarget => SolveStatus::Optimal,
+        HighsModelStatus::ReachedTimeLimit
+        | HighsModelStatus::ReachedIterationLimit
+        | HighsModelStatus::ReachedSolutionLimit
+        | HighsModelStatus::ReachedInterrupt
+        | HighsModelStatus::ReachedMemoryLimit => SolveStatus::TimeLimit,
+        other => return Err(format!("HiGHS model status {other:?}")),
+    };
+    if solved.primal_solution_status() != HighsSolutionStatus::Feasible {
+        if status == SolveStatus::Optimal {
+            return Err("HiGHS: optimal status without a solution".to_owned());
+        }
+        return Ok(Run {
+            status,
+            values: None,
+            gap: None,
+        });
+    }
+    let solution = solved.get_solution();
+    let values = solution.columns().to_vec();
+    if values.len() != columns {
+        return Err(format!(
+            "HiGHS: {} columns for {columns} variables",
+            values.len(),
+        ));
+    }
+    let gap = solved.mip_gap();
+    Ok(Run {
+        status,
+        values: Some(values),
+        gap: gap.is_finite().then(|| gap.max(0.0)),
+    })
+}
+
+/// The arrival-time columns of a horizon with timing-sensitive targets, which make the MILP
+/// reject every choice that misses a window or deadlocks (big-M rows), so that the cut
+/// rounds only have to price the waits. Without timing-sensitive targets no choice can
+/// conflict and there are none.
+///
+/// ```text
+/// t_j >= sum_{p ∋ j} a_pj x_p                       own arrival (travel, windows, loiter)
+/// t_j >= t_h + travel_v(h, j) - M (1 - y_vhj)      y_vhj: petals of v visiting h then j
+/// t_b >= t_a + gap - M (1 - sum_{p ∋ b} x_p)        every "b after a", both open
+/// t_j <= deadline_j + M (1 - sum_{p ∋ j} x_p)       finite deadlines
+/// ```
+///
+/// The least solution is the earliest schedule of the chosen petals, which is bounded by
+/// the latest petal arrival plus, per vehicle, its longest petal's travel, plus every gap
+/// (a longest path uses each petal's travel and each gap at most once); `M` is twice that.
+struct TimingColumns {
+    /// The time column of each target (offset after the x and L columns), if it has one.
+    column: Vec<Option<usize>>,
+    variables: Vec<Variable>,
+    count: usize,
+    big_m: f64,
+}
+
+impl TimingColumns {
+    fn new(
+        problem: &Problem,
+        state: &PlanState,
+        petals: &PetalSet,
+        variables: &mut ProblemVariables,
+    ) -> Option<TimingColumns> {
+        let sensitive = state.timing_sensitive(problem);
+        if !sensitive.iter().any(|&s| s) {
+            return None;
+        }
+        let mut column = vec![None; problem.targets.len()];
+        let mut vars = Vec::new();
+        for petal in &petals.petals {
+            for &j in &petal.targets {
+                if column[j].is_none() {
+                    column[j] = Some(vars.len());
+                    vars.push(variables.add(variable().min(0.0)));
+                }
+            }
+        }
+        let latest = petals
+            .petals
+            .iter()
+            .filter_map(|p| p.arrivals.last().copied())
+            .fold(0.0f64, f64::max);
+        let mut longest_travel = vec![0.0f64; problem.vehicles.len()];
+        for petal in &petals.petals {
+            let travel: f64 = petal
+                .targets
+                .windows(2)
+                .map(|w| problem.target_travel(petal.vehicle, w[0], w[1]))
+                .sum();
+            longest_travel[petal.vehicle] = longest_travel[petal.vehicle].max(travel);
+        }
+        let gaps: f64 = (0..problem.targets.len())
+            .filter(|&j| state.is_open(problem, j))
+            .flat_map(|j| problem.predecessors[j].iter())
+            .filter(|&&(k, _)| state.is_open(problem, k))
+            .map(|&(_, gap)| gap)
+            .sum();
+        let big_m = 2.0 * (latest + longest_travel.iter().sum::<f64>() + gaps) + 1.0;
+        Some(TimingColumns {
+            count: vars.len(),
+            column,
+            variables: vars,
+            big_m,
+        })
+    }
+
+    fn time(&self, j: usize) -> Option<Variable> {
+        self.column[j].map(|c| self.variables[c])
+    }
+
+    fn rows(
+        &self,
+        problem: &Problem,
+        state: &PlanState,
+        petals: &PetalSet,
+        x: &[Variable],
+    ) -> Vec<good_lp::Constraint> {
+        let n = problem.targets.len();
+        let m = self.big_m;
+        let mut own: Vec<Expression> = vec![Expression::from(0.0); n];
+        let mut visited: Vec<Expression> = vec![Expression::from(0.0); n];
+        let mut consecutive: std::collections::BTreeMap<(usize, usize, usize), Expression> =
+            Default::default();
+        for (p, petal) in petals.petals.iter().enumerate() {
+            for (i, (&j, &a)) in petal.targets.iter().zip(&petal.arrivals).enumerate() {
+                own[j] += a * x[p];
+                visited[j] += x[p];
+                if i > 0 {
+                    *consecutive
+                        .entry((petal.vehicle, petal.targets[i - 1], j))
+                        .or_insert_with(|| Expression::from(0.0)) += x[p];
+                }
+            }
+        }
+        let mut rows = Vec::new();
+        for j in 0..n {
+            let Some(t) = self.time(j) else { continue };
+            rows.push((t - own[j].clone()).geq(0.0));
+            let deadline = state.deadline[j];
+            if deadline.is_finite() {
+                rows.push((t + m * visited[j].clone()).leq(deadline + crate::TIME_TOLERANCE + m));
+            }
+            for &(k, gap) in &problem.predecessors[j] {
+                if let Some(tk) = self.time(k) {
+                    rows.push((t - tk - m * visited[j].clone()).geq(gap - m));
+                }
+            }
+        }
+        for ((v, h, j), y) in consecutive {
+            if let (Some(th), Some(tj)) = (self.time(h), self.time(j)) {
+                let travel = problem.target_travel(v, h, j);
+                rows.push((tj - th - m * y).geq(travel - m));
+            }
+        }
+        rows
+    }
+}

@@ -1,0 +1,383 @@
+//! The receding-horizon loop: solve a horizon, commit each vehicle's first target, move
+//! the vehicles there, and solve again until every reachable target is assigned.
+
+use std::time::Instant;
+
+use crate::milp::solve_horizon;
+use crate::petal::enumerate;
+use crate::state::PlanState;
+use crate::{
+    Assignment, PetalSet, Problem, RhtaError, RhtaOptions, SolveRecord, SolveStatus, Unassigned,
+    UnassignedReason, VehiclePlan,
+};
+
+/// Each vehicle's planned but uncommitted visits: (target, arrival).
+type Remainder = Vec<Vec<(usize, f64)>>;
+
+/// Receding Horizon Task Assignment of `problem` (thesis sec. 1.1.2; `docs/rhta.md`).
+///
+/// Each horizon enumerates the petals of at most [`RhtaOptions::horizon`] targets, solves
+/// the horizon MILP on HiGHS (warm-started from the previous horizon's remaining plan),
+/// commits the first target of every chosen petal at its scheduled arrival and advances
+/// those vehicles. The loop ends when no vehicle can visit any open target. HiGHS failing is
+/// not an error: that horizon falls back to the previous remaining plan or a greedy round,
+/// with a `tracing::warn!`, and its record says [`SolveStatus::Fallback`].
+///
+/// Errors: invalid options; [`RhtaError::TooManyPetals`].
+pub fn plan(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
+    options.validate()?;
+    let mut state = PlanState::new(problem);
+    let mut solves = Vec::new();
+    let mut remainder: Remainder = vec![Vec::new(); problem.vehicles.len()];
+    while !state.open_targets(problem).is_empty() {
+        let started = Instant::now();
+        let petals = enumerate(problem, &state, options.horizon, options)?;
+        if petals.is_empty() {
+            break;
+        }
+        let warm = warm_start(&petals, &remainder);
+        let mut next: Remainder = vec![Vec::new(); problem.vehicles.len()];
+        let mut visits = Vec::new();
+        let record =
+            match solve_horizon(problem, &state, &petals, warm.as_deref(), options, started) {
+                Ok(choice) => {
+                    for (c, &p) in choice.chosen.iter().enumerate() {
+                        let petal = &petals.petals[p];
+                        let times = &choice.times[c];
+                        visits.push((petal.vehicle, petal.targets[0], times[0]));
+                        next[petal.vehicle] = petal.targets[1..]
+                            .iter()
+                            .copied()
+                            .zip(times[1..].iter().copied())
+                            .collect();
+                    }
+                    SolveRecord {
+                        seconds: started.elapsed().as_secs_f64(),
+                        status: choice.status,
+                        petals: petals.len(),
+                        rounds: choice.rounds,
+                        gap: choice.gap,
+                    }
+                }
+                Err(why) => {
+                    let planned = remainder.iter().any(|r| !r.is_empty());
+                    tracing::warn!(
+                        horizon = solves.len() + 1,
+                        "task assignment MILP failed ({why}); falling back to {}",
+                        if planned {
+                            "the previous plan"
+                        } else {
+                            "a greedy round"
+                        }
+                    );
+                    if planned {
+                        for (v, planned) in remainder.iter().enumerate() {
+                            if let Some((&(j, t), rest)) = planned.split_first() {
+                                visits.push((v, j, t));
+                                next[v] = rest.to_vec();
+                            }
+                        }
+                    } else {
+                        visits = crate::greedy::greedy_round(problem, &state, options.discount);
+                    }
+                    SolveRecord {
+                        seconds: started.elapsed().as_secs_f64(),
+                        status: SolveStatus::Fallback,
+                        petals: petals.len(),
+                        rounds: 0,
+                        gap: None,
+                    }
+                }
+            };
+        solves.push(record);
+        if visits.is_empty() {
+            break;
+        }
+        state.commit(problem, &visits);
+        remainder = next;
+    }
+    Ok(assemble(problem, &state, options.discount, solves))
+}
+
+/// The previous horizon's remaining plan as petal indices of the new horizon, when every
+/// remaining visit sequence is a petal (or a petal of the same targets in the same order of
+/// preference, for sets whose order does not matter to the MILP).
+fn warm_start(petals: &PetalSet, remainder: &Remainder) -> Option<Vec<usize>> {
+    let mut start = Vec::new();
+    for (v, planned) in remainder.iter().enumerate() {
+        if planned.is_empty() {
+            continue;
+        }
+        let sequence: Vec<usize> = planned.iter().map(|&(j, _)| j).collect();
+        let mut set = sequence.clone();
+        set.sort_unstable();
+        let same_set = |targets: &[usize]| {
+            let mut other = targets.to_vec();
+            other.sort_unstable();
+            other == set
+        };
+        let found = petals
+            .petals
+            .iter()
+            .position(|p| p.vehicle == v && p.targets == sequence)
+            .or_else(|| {
+                petals
+                    .petals
+                    .iter()
+                    .position(|p| p.vehicle == v && same_set(&p.targets))
+            })?;
+        start.push(found);
+    }
+    (!start.is_empty()).then_some(start)
+}
+
+/// The assignment of the committed visits in `state`.
+pub(crate) fn assemble(
+    problem: &Problem,
+    state: &PlanState,
+    discount: f64,
+    solves: Vec<SolveRecord>,
+) -> Assignment {
+    let vehicles = problem
+        .vehicles
+        .iter()
+        .zip(&state.sequences)
+        .map(|(vehicle, visits)| VehiclePlan {
+            id: vehicle.id,
+            targets: visits.iter().map(|&(j, _)| problem.targets[j].id).collect(),
+            arrivals: visits.iter().map(|&(_, t)| t).collect(),
+        })
+        .collect();
+    let score = state
+        .sequences
+        .iter()
+        .flatten()
+        .map(|&(j, t)| problem.targets[j].value * discount.powf(t))
+        .sum();
+    let unassigned = (0..problem.targets.len())
+        .filter(|&j| state.committed[j].is_none())
+        .map(|j| Unassigned {
+            id: problem.targets[j].id,
+            reason: problem.unservable[j].unwrap_or(UnassignedReason::NotReached),
+        })
+        .collect();
+    Assignment {
+        vehicles,
+        score,
+        unassigned,
+        solves,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::time::Duration;
+
+    use super::*;
+    use crate::testing::plane_problem;
+    use crate::{AfterTarget, TargetSpec, TimeWindow, VehicleSpec, exact, verify};
+
+    fn vehicle(id: u32) -> VehicleSpec {
+        VehicleSpec::new(id, 1.0)
+    }
+
+    fn planned(assignment: &Assignment) -> Vec<(u32, Vec<u32>)> {
+        assignment
+            .vehicles
+            .iter()
+            .map(|v| (v.id, v.targets.clone()))
+            .collect()
+    }
+
+    fn check(problem: &Problem, options: &RhtaOptions) -> Assignment {
+        let assignment = plan(problem, options).expect("plans");
+        let problems = verify(problem, &assignment, options.discount);
+        assert!(problems.is_empty(), "{problems:#?}");
+        assignment
+    }
+
+    #[test]
+    fn each_vehicle_takes_its_near_targets_in_order() {
+        let problem = plane_problem(
+            vec![(vehicle(1), (0.0, 0.0)), (vehicle(2), (100.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 10.0)),
+                (TargetSpec::new(2, 100.0), (0.0, 20.0)),
+                (TargetSpec::new(3, 100.0), (100.0, 10.0)),
+                (TargetSpec::new(4, 100.0), (100.0, 20.0)),
+            ],
+        );
+        let assignment = check(&problem, &RhtaOptions::default());
+        assert_eq!(planned(&assignment), vec![(1, vec![1, 2]), (2, vec![3, 4])]);
+        assert_eq!(assignment.vehicles[0].arrivals, vec![10.0, 20.0]);
+        assert!(
+            assignment
+                .solves
+                .iter()
+                .all(|s| s.status == SolveStatus::Optimal)
+        );
+        // Two horizons: the first commits targets 1 and 3, the second 2 and 4.
+        assert_eq!(assignment.solves.len(), 2);
+    }
+
+    #[test]
+    fn a_target_that_demands_a_kind_gets_that_kind_even_from_afar() {
+        let mut rover = vehicle(2);
+        rover.kind = "rover".into();
+        let mut ground = TargetSpec::new(1, 100.0);
+        ground.kinds = vec!["rover".into()];
+        let problem = plane_problem(
+            vec![(vehicle(1), (0.0, 0.0)), (rover, (50.0, 0.0))],
+            vec![(ground, (0.0, 5.0))],
+        );
+        let assignment = check(&problem, &RhtaOptions::default());
+        assert_eq!(planned(&assignment), vec![(1, vec![]), (2, vec![1])]);
+    }
+
+    #[test]
+    fn an_early_vehicle_loiters_until_the_window_opens() {
+        let mut late = TargetSpec::new(1, 100.0);
+        late.window = Some(TimeWindow {
+            open: 30.0,
+            close: 40.0,
+        });
+        let problem = plane_problem(
+            vec![(vehicle(1), (0.0, 0.0))],
+            vec![
+                (late, (0.0, 10.0)),
+                (TargetSpec::new(2, 100.0), (0.0, 20.0)),
+            ],
+        );
+        let assignment = check(&problem, &RhtaOptions::default());
+        // Target 2 first (t = 20), back to target 1 at 30: or target 1 at 30 then 2 at 40.
+        let v = &assignment.vehicles[0];
+        let at_1 = v.arrivals[v.targets.iter().position(|&t| t == 1).unwrap()];
+        assert_eq!(at_1, 30.0);
+        assert_eq!(v.targets, vec![2, 1]);
+    }
+
+    #[test]
+    fn a_vehicle_loiters_for_an_after_gap_on_another_vehicles_target() {
+        let mut second = TargetSpec::new(2, 100.0);
+        second.after.push(AfterTarget {
+            target: 1,
+            gap: 15.0,
+        });
+        let problem = plane_problem(
+            vec![(vehicle(1), (0.0, 0.0)), (vehicle(2), (100.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 10.0)),
+                (second, (100.0, 5.0)),
+            ],
+        );
+        for options in [RhtaOptions::with_horizon(1), RhtaOptions::default()] {
+            let assignment = check(&problem, &options);
+            assert_eq!(planned(&assignment), vec![(1, vec![1]), (2, vec![2])]);
+            assert_eq!(assignment.vehicles[1].arrivals, vec![25.0]);
+        }
+    }
+
+    #[test]
+    fn waiting_for_another_vehicle_is_scored_at_the_true_arrival() {
+        // Vehicle 2 can visit target 2 (worth more, but not before t = 80: 60 s after
+        // vehicle 1 reaches target 1 at t = 20) then 3, or 3 then 2. At their own arrival
+        // times [2, 3] scores more; with the wait, [3, 2] does. Only the evaluated timing
+        // cut tells the MILP so.
+        let mut gated = TargetSpec::new(2, 100.0);
+        gated.after.push(AfterTarget {
+            target: 1,
+            gap: 60.0,
+        });
+        let problem = plane_problem(
+            vec![
+                (VehicleSpec::new(1, 0.5), (0.0, 0.0)),
+                (vehicle(2), (50.0, 0.0)),
+            ],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 10.0)),
+                (gated, (50.0, 10.0)),
+                (TargetSpec::new(3, 80.0), (60.0, 0.0)),
+            ],
+        );
+        let options = RhtaOptions {
+            discount: 0.98,
+            ..RhtaOptions::default()
+        };
+        let best = exact(&problem, &options).unwrap();
+        assert!(verify(&problem, &best, options.discount).is_empty());
+        assert_eq!(best.vehicles[1].targets, vec![3, 2]);
+        assert!(best.solves[0].rounds > 1, "{:?}", best.solves);
+        let rhta = check(
+            &problem,
+            &RhtaOptions {
+                horizon: 3,
+                ..options
+            },
+        );
+        assert!((rhta.score - best.score).abs() <= 1e-9 * best.score);
+    }
+
+    #[test]
+    fn a_zero_time_limit_falls_back_to_greedy_and_still_plans() {
+        let problem = plane_problem(
+            vec![(vehicle(1), (0.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 10.0)),
+                (TargetSpec::new(2, 100.0), (0.0, 20.0)),
+            ],
+        );
+        let options = RhtaOptions {
+            time_limit: Some(Duration::ZERO),
+            ..RhtaOptions::default()
+        };
+        let assignment = check(&problem, &options);
+        assert_eq!(planned(&assignment), vec![(1, vec![1, 2])]);
+        assert!(
+            assignment
+                .solves
+                .iter()
+                .all(|s| s.status == SolveStatus::Fallback)
+        );
+    }
+
+    #[test]
+    fn targets_left_out_are_reported_with_their_reason() {
+        let mut closed = TargetSpec::new(2, 100.0);
+        closed.window = Some(TimeWindow {
+            open: 0.0,
+            close: 5.0,
+        });
+        let mut tight_a = TargetSpec::new(3, 100.0);
+        tight_a.window = Some(TimeWindow {
+            open: 0.0,
+            close: 12.0,
+        });
+        let mut tight_b = TargetSpec::new(4, 100.0);
+        tight_b.window = Some(TimeWindow {
+            open: 0.0,
+            close: 12.0,
+        });
+        // One vehicle cannot make both 3 and 4 by t = 12 (they are 20 apart, 10 away).
+        let problem = plane_problem(
+            vec![(vehicle(1), (0.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 1.0)),
+                (closed, (0.0, 50.0)),
+                (tight_a, (-10.0, 0.0)),
+                (tight_b, (10.0, 0.0)),
+            ],
+        );
+        let assignment = check(&problem, &RhtaOptions::default());
+        let reasons: Vec<(u32, UnassignedReason)> = assignment
+            .unassigned
+            .iter()
+            .map(|u| (u.id, u.reason))
+            .collect();
+        assert!(reasons.contains(&(2, UnassignedReason::WindowImpossible)));
+        assert_eq!(reasons.len(), 2, "{reasons:?}");
+        assert!(
+            reasons.contains(&(3, UnassignedReason::NotReached))
+                || reasons.contains(&(4, UnassignedReason::NotReached))
+        );
+    }
+}

@@ -1,0 +1,221 @@
+//! Property tests on random small instances: every schedule RHTA or the exact baseline
+//! returns is feasible, RHTA never beats the exact optimum, RHTA with a horizon covering
+//! every target equals it, and the exact baseline equals brute force over all plans.
+
+use proptest::prelude::*;
+use uavplan_rhta::{
+    Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, TIME_TOLERANCE, exact,
+    plan, random_instance, verify,
+};
+
+/// The best score over every plan (each target to a vehicle or to none, every visiting
+/// order), each plan flown at its earliest schedule. Independent of the crate's MILP.
+fn brute_force(problem: &Problem, discount: f64) -> f64 {
+    let n = problem.targets().len();
+    let vehicles = problem.vehicles().len();
+    let mut best = 0.0f64;
+    let mut owner = vec![0usize; n]; // 0 = nobody, v + 1 = vehicle v
+    loop {
+        let mut sets: Vec<Vec<usize>> = vec![Vec::new(); vehicles];
+        for (j, &o) in owner.iter().enumerate() {
+            if o > 0 {
+                sets[o - 1].push(j);
+            }
+        }
+        let mut orders = sets.clone();
+        permute_all(&mut orders, 0, &mut |sequences| {
+            if let Some(score) = evaluate(problem, sequences, discount) {
+                best = best.max(score);
+            }
+        });
+        // Next owner vector (base vehicles + 1 counter).
+        let mut k = 0;
+        loop {
+            if k == n {
+                return best;
+            }
+            owner[k] += 1;
+            if owner[k] <= vehicles {
+                break;
+            }
+            owner[k] = 0;
+            k += 1;
+        }
+    }
+}
+
+/// Calls `f` with every combination of orders of the vehicles' sequences from `v` on.
+fn permute_all(sequences: &mut Vec<Vec<usize>>, v: usize, f: &mut dyn FnMut(&[Vec<usize>])) {
+    if v == sequences.len() {
+        f(sequences);
+        return;
+    }
+    let len = sequences[v].len();
+    permute(sequences, v, 0, len, f);
+}
+
+fn permute(
+    sequences: &mut Vec<Vec<usize>>,
+    v: usize,
+    k: usize,
+    len: usize,
+    f: &mut dyn FnMut(&[Vec<usize>]),
+) {
+    if k == len {
+        permute_all(sequences, v + 1, f);
+        return;
+    }
+    for i in k..len {
+        sequences[v].swap(k, i);
+        permute(sequences, v, k + 1, len, f);
+        sequences[v].swap(k, i);
+    }
+}
+
+/// The score of flying `sequences` at the earliest times, or `None` if infeasible.
+fn evaluate(problem: &Problem, sequences: &[Vec<usize>], discount: f64) -> Option<f64> {
+    let targets = problem.targets();
+    let n = targets.len();
+    let mut visited = vec![false; n];
+    for (v, sequence) in sequences.iter().enumerate() {
+        for &j in sequence {
+            if !problem.may_visit(v, j) {
+                return None;
+            }
+            visited[j] = true;
+        }
+    }
+    let index = |id: u32| targets.iter().position(|t| t.id == id).unwrap();
+    for (j, t) in targets.iter().enumerate() {
+        if visited[j] && t.after.iter().any(|a| !visited[index(a.target)]) {
+            return None;
+        }
+    }
+    // Fixed-point iteration of the earliest times; no convergence means a deadlock cycle.
+    let mut time = vec![f64::NEG_INFINITY; n];
+    let mut converged = false;
+    for _ in 0..=n + 1 {
+        let mut changed = false;
+        for (v, sequence) in sequences.iter().enumerate() {
+            let mut previous: Option<usize> = None;
+            let mut at = problem.vehicles()[v].available_at;
+            for &j in sequence {
+                let mut t = at + problem.travel_time(v, previous, j);
+                if let Some(w) = targets[j].window {
+                    t = t.max(w.open);
+                }
+                for a in &targets[j].after {
+                    t = t.max(time[index(a.target)] + a.gap);
+                }
+                if t != time[j] {
+                    changed = true;
+                    time[j] = t;
+                }
+                at = t;
+                previous = Some(j);
+            }
+        }
+        if !changed {
+            converged = true;
+            break;
+        }
+    }
+    if !converged {
+        return None;
+    }
+    let mut score = 0.0;
+    for j in 0..n {
+        if !visited[j] {
+            continue;
+        }
+        if !time[j].is_finite() {
+            return None;
+        }
+        if let Some(w) = targets[j].window
+            && time[j] > w.close + TIME_TOLERANCE
+        {
+            return None;
+        }
+        score += targets[j].value * discount.powf(time[j]);
+    }
+    Some(score)
+}
+
+/// Random instances of up to `vehicles` vehicles, `targets` targets and `after` "after"
+/// constraints, with 0-2 obstacles, 1-2 kinds and up to 70% windows.
+fn instance(
+    vehicles: usize,
+    targets: usize,
+    after: usize,
+) -> impl Strategy<Value = RandomInstanceParams> {
+    (
+        1usize..=vehicles,
+        1usize..=targets,
+        0usize..=2,
+        1usize..=2,
+        0.0f64..0.7,
+        0usize..=after,
+        any::<u64>(),
+    )
+        .prop_map(
+            |(vehicles, targets, obstacles, kinds, windows, after, seed)| RandomInstanceParams {
+                vehicles,
+                targets,
+                obstacles,
+                kinds,
+                windows,
+                after,
+                seed,
+            },
+        )
+}
+
+fn close(a: f64, b: f64) -> bool {
+    // The MILPs stop at a relative gap of 1e-6.
+    (a - b).abs() <= 1e-5 * a.abs().max(b.abs()).max(1e-9)
+}
+
+proptest! {
+    // HiGHS takes tens of milliseconds per cut round on these models (see docs/rhta.md,
+    // "Known limits"), so the cases are few and small.
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_schedule_is_feasible_and_rhta_never_beats_exact(
+        params in instance(3, 5, 2),
+        m in 1usize..=3,
+    ) {
+        let problem = random_instance(&params).problem().unwrap();
+        let options = RhtaOptions { horizon: m, discount: 0.98, ..RhtaOptions::default() };
+        let rhta = plan(&problem, &options).unwrap();
+        let violations = verify(&problem, &rhta, options.discount);
+        prop_assert!(violations.is_empty(), "RHTA m = {}: {:#?}\n{:#?}", m, violations, rhta);
+        let best = exact(&problem, &options).unwrap();
+        let violations = verify(&problem, &best, options.discount);
+        prop_assert!(violations.is_empty(), "exact: {:#?}\n{:#?}", violations, best);
+        // The bound needs the exact optimum, not a time-limited incumbent.
+        prop_assume!(best.solves.iter().all(|s| s.status == SolveStatus::Optimal));
+        prop_assert!(rhta.score <= best.score * (1.0 + 1e-5) + 1e-9,
+            "RHTA {} > exact {}", rhta.score, best.score);
+    }
+
+    #[test]
+    fn rhta_with_the_whole_horizon_equals_exact_equals_brute_force(params in instance(2, 4, 1)) {
+        let problem = random_instance(&params).problem().unwrap();
+        let options = RhtaOptions {
+            horizon: params.targets,
+            discount: 0.98,
+            ..RhtaOptions::default()
+        };
+        let best = exact(&problem, &options).unwrap();
+        let rhta = plan(&problem, &options).unwrap();
+        // Equality needs every solve proven optimal (no time limit reached).
+        let optimal =
+            |a: &Assignment| a.solves.iter().all(|s| s.status == SolveStatus::Optimal);
+        prop_assert!(optimal(&best) && optimal(&rhta), "{:?} {:?}", best.solves, rhta.solves);
+        let oracle = brute_force(&problem, options.discount);
+        prop_assert!(close(best.score, oracle), "exact {} vs brute force {}", best.score, oracle);
+        prop_assert!(close(rhta.score, best.score), "RHTA {} vs exact {}\n{:#?}\n{:#?}",
+            rhta.score, best.score, rhta, best);
+    }
+}
