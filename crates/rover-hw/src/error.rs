@@ -134,6 +134,14 @@ pub enum LinkError {
         /// How long it waited.
         waited: Duration,
     },
+    /// No TCP connection could be made within the link's timeout (nothing answers there).
+    #[error("no TCP connection to {address} within {waited:?}")]
+    ConnectTimeout {
+        /// The address tried.
+        address: std::net::SocketAddr,
+        /// How long the link waited.
+        waited: Duration,
+    },
     /// The byte stream ended (the robot or the simulator closed the connection).
     #[error("the robot closed the connection while the link waited for {waiting_for}")]
     Closed {

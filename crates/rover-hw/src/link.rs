@@ -82,12 +82,33 @@ pub struct PioneerLink<S: Read + Write> {
 
 impl PioneerLink<TcpStream> {
     /// Connects over TCP (MobileSim listens on port 8101) and sets the stream's read
-    /// timeout to `config.poll`.
+    /// timeout to `config.poll`. Each address `address` resolves to is tried in turn, each
+    /// for at most `config.timeout`, so an address where nothing answers is a
+    /// [`LinkError::ConnectTimeout`] rather than a hang.
     pub fn connect_tcp(address: impl ToSocketAddrs, config: LinkConfig) -> Result<Self, LinkError> {
-        let stream = TcpStream::connect(address)?;
-        stream.set_read_timeout(Some(config.poll))?;
-        stream.set_nodelay(true)?;
-        Self::connect(stream, config)
+        let mut last_error = None;
+        for candidate in address.to_socket_addrs()? {
+            match TcpStream::connect_timeout(&candidate, config.timeout) {
+                Ok(stream) => {
+                    stream.set_read_timeout(Some(config.poll))?;
+                    stream.set_nodelay(true)?;
+                    return Self::connect(stream, config);
+                }
+                Err(e) if matches!(e.kind(), ErrorKind::TimedOut | ErrorKind::WouldBlock) => {
+                    last_error = Some(LinkError::ConnectTimeout {
+                        address: candidate,
+                        waited: config.timeout,
+                    });
+                }
+                Err(e) => last_error = Some(LinkError::Io(e)),
+            }
+        }
+        Err(last_error.unwrap_or_else(|| {
+            LinkError::Io(std::io::Error::new(
+                ErrorKind::AddrNotAvailable,
+                "the address resolves to no socket address",
+            ))
+        }))
     }
 }
 

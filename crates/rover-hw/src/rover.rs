@@ -119,6 +119,9 @@ pub struct DriveReport {
     pub poses: Vec<Pose>,
     /// The largest cross-track error reported by the follower, metres.
     pub max_cross_track: f64,
+    /// The mean over every pose read of the follower's cross-track error, metres (0 when
+    /// no pose was read).
+    pub mean_cross_track: f64,
     /// Whether the follower reached the goal (otherwise the cycle budget ran out).
     pub finished: bool,
 }
@@ -133,18 +136,24 @@ pub fn drive_path<R: Rover + ?Sized>(
     let mut report = DriveReport {
         poses: Vec::new(),
         max_cross_track: 0.0,
+        mean_cross_track: 0.0,
         finished: false,
     };
+    let mut cross_track_sum = 0.0;
     for _ in 0..max_cycles {
         let pose = rover.read_pose()?;
         report.poses.push(pose);
         let output = follower.command(pose);
         report.max_cross_track = report.max_cross_track.max(output.cross_track);
+        cross_track_sum += output.cross_track;
         if output.finished {
             report.finished = true;
             break;
         }
         rover.send(output.command)?;
+    }
+    if !report.poses.is_empty() {
+        report.mean_cross_track = cross_track_sum / report.poses.len() as f64;
     }
     rover.stop()?;
     Ok(report)

@@ -47,6 +47,12 @@ fn a_planned_path_is_driven_over_loopback_tcp() {
         "cross-track {}",
         report.max_cross_track
     );
+    assert!(
+        report.mean_cross_track > 0.0 && report.mean_cross_track <= report.max_cross_track,
+        "mean cross-track {} against max {}",
+        report.mean_cross_track,
+        report.max_cross_track
+    );
     assert_eq!(link.decoder_stats().bad_checksum, 0);
     link.close().unwrap();
     let seen = server.join();
@@ -91,6 +97,22 @@ fn a_silent_robot_is_a_timeout_and_is_told_to_stop() {
             .starts_with(&[Command::Vel(0), Command::RVel(0)]),
         "{:?}",
         seen.commands_after_silence
+    );
+}
+
+#[test]
+fn a_closed_port_is_a_connection_error_not_a_hang() {
+    // Bind, learn the port, close it: nothing listens there any more.
+    let address = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap();
+    let error = PioneerLink::connect_tcp(address, config())
+        .err()
+        .expect("nothing listens");
+    assert!(
+        matches!(&error, LinkError::Io(e) if e.kind() == std::io::ErrorKind::ConnectionRefused),
+        "{error}"
     );
 }
 

@@ -1,0 +1,414 @@
+//! `uavplan rover`: the rover experiment of thesis sec. 5.2 (Fig. 5-5). Plans with ARSP on a
+//! scenario's uncertain visibility graph, drives a rover along the path (the simulated robot
+//! server over loopback TCP by default, the simulated rover in process, or a Pioneer-class
+//! robot or simulator at a TCP address), and prints the route, its length and variance and the
+//! tracking error; with `--out`, writes a picture of the run (`rover.svg`).
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use anyhow::{Context, Result};
+use serde::Serialize;
+use uavplan_mission::{
+    DEFAULT_MIN_TURN_RADIUS, LinkStats, Position, RegionCrossing, RoverLink, RoverRunOptions,
+    RoverRunReport, Scenario, run_rover,
+};
+
+use crate::Format;
+
+/// The arguments of `uavplan rover`.
+#[derive(Debug, clap::Args)]
+pub struct RoverArgs {
+    /// The scenario (.ron or .json): one vehicle (the start), one target (the goal), and
+    /// uncertainty regions (e.g. scenarios/fig5-5.ron).
+    pub scenario: PathBuf,
+    /// ARSP's weight on variance: the path minimises length + alpha * variance (sec. 3.5).
+    #[arg(long, allow_negative_numbers = true)]
+    pub alpha: f64,
+    /// The rover: `sim` (the simulated robot server over loopback TCP), `in-process` (the
+    /// simulated rover, no TCP), or `tcp://HOST:PORT` (a Pioneer-class robot or MobileSim).
+    #[arg(long, default_value = "sim", value_parser = parse_link, value_name = "LINK")]
+    pub link: RoverLink,
+    /// Seed of the positioning sensor's noise.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// The rover's minimum turning radius, metres.
+    #[arg(long, default_value_t = DEFAULT_MIN_TURN_RADIUS, value_name = "METRES")]
+    pub turn_radius: f64,
+    /// How long to wait for the robot (connection, handshake, each pose), seconds.
+    #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
+    pub timeout: f64,
+    /// Write a picture of the run, `rover.svg`, into this directory.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t)]
+    pub format: Format,
+}
+
+/// Parses `--link`: `sim`, `in-process` or `tcp://HOST:PORT`.
+pub fn parse_link(text: &str) -> Result<RoverLink, String> {
+    match text {
+        "sim" => Ok(RoverLink::SimulatedServer),
+        "in-process" => Ok(RoverLink::InProcess),
+        _ => {
+            let address = text.strip_prefix("tcp://").ok_or_else(|| {
+                format!("`{text}`: expected `sim`, `in-process` or `tcp://HOST:PORT`")
+            })?;
+            match address.rsplit_once(':') {
+                Some((host, port)) if !host.is_empty() && port.parse::<u16>().is_ok() => {
+                    Ok(RoverLink::Tcp(address.to_owned()))
+                }
+                _ => Err(format!(
+                    "`{text}`: expected tcp://HOST:PORT with a port number in 0-65535"
+                )),
+            }
+        }
+    }
+}
+
+/// `uavplan rover --format json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoverDoc {
+    /// The scenario's name.
+    pub scenario: String,
+    /// The alpha planned with.
+    pub alpha: f64,
+    /// `sim`, `in-process` or `tcp://HOST:PORT`.
+    pub link: String,
+    /// The planned waypoints, `[x, y]`, start first.
+    pub path: Vec<Position>,
+    /// The path's length, metres.
+    pub length: f64,
+    /// ARSP's mean cost of the path.
+    pub mean: f64,
+    /// ARSP's cost variance of the path.
+    pub variance: f64,
+    /// ARSP's objective, mean + alpha * variance.
+    pub objective: f64,
+    /// The path's index among ARSP's distinct routes over alpha, by length (0: shortest).
+    pub route_index: usize,
+    /// How many distinct routes there are.
+    pub route_count: usize,
+    /// The uncertainty regions the path crosses.
+    pub regions: Vec<RegionCrossing>,
+    /// The largest cross-track error of the drive, metres.
+    pub max_cross_track: f64,
+    /// The mean cross-track error, metres.
+    pub mean_cross_track: f64,
+    /// The largest distance between the filter's estimate and the true position, metres.
+    pub max_estimate_error: f64,
+    /// Control cycles.
+    pub cycles: usize,
+    /// Robot seconds driven.
+    pub duration: f64,
+    /// Distance from the end of the drive to the goal, metres.
+    pub distance_to_goal: f64,
+    /// The driven trajectory, `[x, y]`, one point per control cycle.
+    pub trajectory: Vec<Position>,
+    /// What went over the link.
+    pub link_stats: LinkStats,
+}
+
+impl RoverDoc {
+    /// The document of a run.
+    pub fn of(report: &RoverRunReport) -> RoverDoc {
+        let (plan, drive) = (&report.plan, &report.drive);
+        RoverDoc {
+            scenario: report.scenario.clone(),
+            alpha: plan.alpha,
+            link: report.link.link.clone(),
+            path: plan.waypoints.clone(),
+            length: plan.length,
+            mean: plan.mean,
+            variance: plan.variance,
+            objective: plan.objective,
+            route_index: plan.route_index,
+            route_count: plan.route_count,
+            regions: plan.regions.clone(),
+            max_cross_track: drive.max_cross_track,
+            mean_cross_track: drive.mean_cross_track,
+            max_estimate_error: drive.max_estimate_error,
+            cycles: drive.cycles,
+            duration: drive.duration,
+            distance_to_goal: drive.distance_to_goal,
+            trajectory: drive.trajectory.clone(),
+            link_stats: report.link.clone(),
+        }
+    }
+}
+
+/// The text form of a run.
+pub fn rover_text(report: &RoverRunReport) -> String {
+    let (plan, drive, link) = (&report.plan, &report.drive, &report.link);
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "{}: alpha {}, link {}",
+        report.scenario, plan.alpha, link.link
+    );
+    let waypoints: Vec<String> = plan
+        .waypoints
+        .iter()
+        .map(|p| format!("({:.3}, {:.3})", p.0, p.1))
+        .collect();
+    let _ = writeln!(
+        text,
+        "route {} of {} (by length): {}",
+        plan.route_index + 1,
+        plan.route_count,
+        waypoints.join(" -> ")
+    );
+    let _ = writeln!(
+        text,
+        "length {:.3} m  mean {:.3}  variance {:.3}  objective {:.3}",
+        plan.length, plan.mean, plan.variance, plan.objective
+    );
+    for region in &plan.regions {
+        let _ = writeln!(
+            text,
+            "region {} (sigma {}): {:.3} m inside",
+            region.id, region.sigma, region.length_inside
+        );
+    }
+    let _ = writeln!(
+        text,
+        "drive: {} cycles, {:.1} s, {:.3} m driven, stopped {:.3} m from the goal",
+        drive.cycles, drive.duration, drive.driven_length, drive.distance_to_goal
+    );
+    let _ = writeln!(
+        text,
+        "cross-track error: max {:.3} m, mean {:.3} m; filter error max {:.2} mm",
+        drive.max_cross_track,
+        drive.mean_cross_track,
+        drive.max_estimate_error * 1e3
+    );
+    let _ = write!(
+        text,
+        "link: {} poses, {} fixes, {} dropouts",
+        link.poses, link.fixes, link.dropouts
+    );
+    if !link.robot_identity.is_empty() {
+        let _ = write!(
+            text,
+            "; robot {}; {} frames, {} bad, {} garbage bytes, {} malformed",
+            link.robot_identity.join(" "),
+            link.frames,
+            link.bad_frames,
+            link.garbage_bytes,
+            link.malformed_packets
+        );
+    }
+    if let Some(server) = &link.server {
+        let _ = write!(
+            text,
+            "; server sent {} packets, got {} commands{}",
+            server.sips_sent,
+            server.commands,
+            if server.closed_by_client {
+                ", closed by the client"
+            } else {
+                ""
+            }
+        );
+    }
+    text.push('\n');
+    text
+}
+
+/// Pixels per metre and the margin of [`scenario_svg`].
+struct Frame {
+    scale: f64,
+    min: (f64, f64),
+    max_y: f64,
+}
+
+impl Frame {
+    fn point(&self, p: Position) -> (f64, f64) {
+        (
+            (p.0 - self.min.0) * self.scale,
+            (self.max_y - p.1) * self.scale,
+        )
+    }
+
+    fn points(&self, points: &[Position]) -> String {
+        points
+            .iter()
+            .map(|&p| {
+                let (x, y) = self.point(p);
+                format!("{x:.1},{y:.1}")
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+
+fn xml_escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The width and height, in pixels, of [`scenario_svg`]'s documents for `scenario` at
+/// `width` pixels wide.
+pub fn scenario_svg_size(scenario: &Scenario, width: f64) -> (f64, f64) {
+    let world = scenario.world;
+    let (w, h) = (world.max.0 - world.min.0, world.max.1 - world.min.1);
+    (width, width / w * h + 28.0)
+}
+
+/// A picture of a rover scenario, `width` pixels wide, as a standalone SVG document: the
+/// obstacles (grey), the uncertainty regions shaded by sigma (the darker, the more
+/// uncertain), the start (green) and the goal (red); with a run, its planned path (blue) and
+/// the driven trajectory (black).
+pub fn scenario_svg(
+    scenario: &Scenario,
+    run: Option<&RoverRunReport>,
+    title: &str,
+    width: f64,
+) -> String {
+    let world = scenario.world;
+    let frame = Frame {
+        scale: width / (world.max.0 - world.min.0),
+        min: (world.min.0, world.min.1),
+        max_y: world.max.1,
+    };
+    let (_, height) = scenario_svg_size(scenario, width);
+    let mut svg = format!(
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><title>{title}</title><rect width="100%" height="100%" fill="#ffffff"/><text x="4" y="18" font-family="sans-serif" font-size="14">{title}</text><g transform="translate(0,28)"><rect x="0" y="0" width="{width:.1}" height="{:.1}" fill="none" stroke="#000000"/>"##,
+        height - 28.0,
+        title = xml_escape(title),
+    );
+    let max_sigma = scenario
+        .uncertainty_regions
+        .iter()
+        .map(|r| r.sigma)
+        .fold(0.0, f64::max);
+    for region in &scenario.uncertainty_regions {
+        let shade = if max_sigma > 0.0 {
+            region.sigma / max_sigma
+        } else {
+            0.0
+        };
+        let _ = write!(
+            svg,
+            r##"<polygon points="{}" fill="#d55e00" fill-opacity="{:.2}" stroke="#d55e00"/>"##,
+            frame.points(&region.vertices),
+            0.1 + 0.6 * shade
+        );
+        let centre = region.vertices.iter().fold(Position(0.0, 0.0), |sum, p| {
+            Position(sum.0 + p.0, sum.1 + p.1)
+        });
+        let n = region.vertices.len().max(1) as f64;
+        let (x, y) = frame.point(Position(centre.0 / n, centre.1 / n));
+        let _ = write!(
+            svg,
+            r##"<text x="{x:.1}" y="{y:.1}" font-family="sans-serif" font-size="12" text-anchor="middle">&#963;={}</text>"##,
+            region.sigma
+        );
+    }
+    for obstacle in &scenario.obstacles {
+        let _ = write!(
+            svg,
+            r##"<polygon points="{}" fill="#606060" stroke="#303030"/>"##,
+            frame.points(&obstacle.vertices)
+        );
+    }
+    if let Some(run) = run {
+        let _ = write!(
+            svg,
+            r##"<polyline points="{}" fill="none" stroke="#0072b2" stroke-width="3" stroke-dasharray="8 4"/><polyline points="{}" fill="none" stroke="#000000" stroke-width="1.5"/>"##,
+            frame.points(&run.plan.waypoints),
+            frame.points(&run.drive.trajectory)
+        );
+    }
+    for vehicle in &scenario.vehicles {
+        let (x, y) = frame.point(vehicle.position);
+        let _ = write!(
+            svg,
+            r##"<circle cx="{x:.1}" cy="{y:.1}" r="6" fill="#009e73"/>"##
+        );
+    }
+    for target in &scenario.targets {
+        let (x, y) = frame.point(target.position);
+        let _ = write!(
+            svg,
+            r##"<rect x="{:.1}" y="{:.1}" width="12" height="12" fill="#cc0000"/>"##,
+            x - 6.0,
+            y - 6.0
+        );
+    }
+    svg.push_str("</g></svg>\n");
+    svg
+}
+
+/// Runs `uavplan rover`.
+pub fn run(args: &RoverArgs) -> Result<ExitCode> {
+    // The scenario error already names the file, line and column.
+    let scenario = Scenario::load(&args.scenario)?;
+    anyhow::ensure!(
+        args.timeout.is_finite() && args.timeout > 0.0,
+        "--timeout must be a positive number of seconds, got {}",
+        args.timeout
+    );
+    let mut options = RoverRunOptions::new(args.alpha, args.link.clone());
+    options.seed = args.seed;
+    options.min_turn_radius = args.turn_radius;
+    options.link_config.timeout = Duration::from_secs_f64(args.timeout);
+    let report =
+        run_rover(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
+    if let Some(directory) = &args.out {
+        std::fs::create_dir_all(directory)
+            .with_context(|| format!("{}: cannot create the directory", directory.display()))?;
+        let title = format!(
+            "{}: alpha = {} (route {} of {}, length {:.2} m, variance {:.2})",
+            report.scenario,
+            report.plan.alpha,
+            report.plan.route_index + 1,
+            report.plan.route_count,
+            report.plan.length,
+            report.plan.variance
+        );
+        let svg = scenario_svg(&scenario, Some(&report), &title, 720.0);
+        let path = directory.join("rover.svg");
+        uavplan_mission::write_atomically(&path, svg.as_bytes())
+            .with_context(|| format!("{}: cannot write the file", path.display()))?;
+    }
+    match args.format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&RoverDoc::of(&report))?),
+        Format::Text => print!("{}", rover_text(&report)),
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn links_parse_and_bad_links_are_named() {
+        assert_eq!(parse_link("sim"), Ok(RoverLink::SimulatedServer));
+        assert_eq!(parse_link("in-process"), Ok(RoverLink::InProcess));
+        assert_eq!(
+            parse_link("tcp://localhost:8101"),
+            Ok(RoverLink::Tcp("localhost:8101".to_owned()))
+        );
+        assert_eq!(
+            parse_link("tcp://[::1]:8101"),
+            Ok(RoverLink::Tcp("[::1]:8101".to_owned()))
+        );
+        for bad in [
+            "serial",
+            "tcp://host",
+            "tcp://:8101",
+            "tcp://host:99999",
+            "",
+        ] {
+            let error = parse_link(bad).unwrap_err();
+            assert!(error.contains(&format!("`{bad}`")), "{error}");
+        }
+    }
+}

@@ -1,0 +1,193 @@
+//! End-to-end tests of `uavplan rover`: a run over loopback TCP, the JSON and the picture,
+//! and the errors of a bad scenario, a bad `--link` and a robot that is not there.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn uavplan(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn scratch_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("uavplan-rover-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn a_run_over_loopback_tcp_prints_the_route_and_draws_it() {
+    let out = scratch_dir("good");
+    let output = uavplan(&[
+        "rover",
+        "scenarios/fig5-5.ron",
+        "--alpha",
+        "0.1",
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+    let path = doc["path"].as_array().unwrap();
+    assert_eq!(path[0], serde_json::json!([1.0, 0.8]));
+    assert_eq!(path[path.len() - 1], serde_json::json!([4.0, 7.4]));
+    let number = |key: &str| {
+        doc[key]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{key} is not a number"))
+    };
+    // The medium route: through region 2 only, the second of three by length.
+    assert_eq!(doc["route_index"], 1);
+    assert_eq!(doc["route_count"], 3);
+    assert_eq!(doc["regions"][0]["id"], 2);
+    assert_eq!(doc["regions"].as_array().unwrap().len(), 1);
+    assert!((number("length") - number("mean")).abs() < 1e-9);
+    assert!(number("variance") > 0.0);
+    let cross_track = number("max_cross_track");
+    assert!(cross_track > 0.0 && cross_track < 0.2, "{cross_track}");
+    assert!(number("distance_to_goal") < 0.1);
+    assert_eq!(doc["link"], "sim");
+    let stats = &doc["link_stats"];
+    assert_eq!(stats["bad_frames"], 0);
+    assert_eq!(stats["server"]["closed_by_client"], true);
+    assert!(stats["frames"].as_u64().unwrap() > 100);
+    let trajectory = doc["trajectory"].as_array().unwrap();
+    assert!(trajectory.len() > 100);
+    let svg = std::fs::read_to_string(out.join("rover.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    // Three regions, two obstacles, the plan and the trajectory.
+    assert_eq!(svg.matches("<polygon").count(), 5);
+    assert_eq!(svg.matches("<polyline").count(), 2);
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+#[test]
+fn the_in_process_rover_prints_text() {
+    let output = uavplan(&[
+        "rover",
+        "scenarios/fig5-5.ron",
+        "--alpha",
+        "0",
+        "--link",
+        "in-process",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    assert!(
+        text.starts_with("fig5-5: alpha 0, link in-process\n"),
+        "{text}"
+    );
+    assert!(text.contains("route 1 of 3 (by length)"), "{text}");
+    assert!(text.contains("region 1 (sigma 0.45)"), "{text}");
+}
+
+#[test]
+fn a_scenario_that_is_not_a_rover_experiment_is_refused() {
+    let output = uavplan(&["rover", "scenarios/fig2-4.ron", "--alpha", "0.1"]);
+    assert_eq!(output.status.code(), Some(1));
+    let error = stderr(&output);
+    assert!(
+        error.contains("scenarios/fig2-4.ron")
+            && error.contains("needs exactly one vehicle (the rover's start); the scenario has 4"),
+        "{error}"
+    );
+    let output = uavplan(&["rover", "scenarios/fig5-5.ron", "--alpha", "-1"]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(
+        stderr(&output).contains("alpha is -1, but it must be finite and >= 0"),
+        "{}",
+        stderr(&output)
+    );
+    let output = uavplan(&["rover", "scenarios/no-such-file.ron", "--alpha", "0"]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(stderr(&output).contains("no-such-file.ron"));
+}
+
+#[test]
+fn a_bad_link_is_a_usage_error() {
+    for bad in ["serial", "tcp://localhost", "tcp://localhost:port"] {
+        let output = uavplan(&[
+            "rover",
+            "scenarios/fig5-5.ron",
+            "--alpha",
+            "0",
+            "--link",
+            bad,
+        ]);
+        assert_eq!(output.status.code(), Some(2), "{bad}");
+        let error = stderr(&output);
+        assert!(
+            error.contains("--link") && error.contains(&format!("`{bad}`")),
+            "{error}"
+        );
+    }
+}
+
+#[test]
+fn no_robot_at_the_address_is_a_connection_error() {
+    // A port where nothing listens: bound, then closed.
+    let address = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap();
+    let link = format!("tcp://{address}");
+    let output = uavplan(&[
+        "rover",
+        "scenarios/fig5-5.ron",
+        "--alpha",
+        "0",
+        "--link",
+        &link,
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    let error = stderr(&output);
+    assert!(
+        error.contains(&format!("cannot connect to the robot at {address}"))
+            && error.to_lowercase().contains("refused"),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_robot_that_never_answers_is_a_timeout() {
+    // A listener that accepts connections (the kernel does, from its backlog) and says nothing.
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let address = listener.local_addr().unwrap();
+    let link = format!("tcp://{address}");
+    let output = uavplan(&[
+        "rover",
+        "scenarios/fig5-5.ron",
+        "--alpha",
+        "0",
+        "--link",
+        &link,
+        "--timeout",
+        "0.3",
+    ]);
+    drop(listener);
+    assert_eq!(output.status.code(), Some(1));
+    let error = stderr(&output);
+    assert!(
+        error.contains(&format!("cannot connect to the robot at {address}"))
+            && error.contains("no SYNC0 echo from the robot within"),
+        "{error}"
+    );
+}

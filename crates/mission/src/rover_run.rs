@@ -1,0 +1,958 @@
+//! The rover experiment of thesis sec. 5.2 (Fig. 5-5): plan a robust path with ARSP on a
+//! scenario's uncertain visibility graph, then drive a rover along it through the positioning
+//! sensor, the Kalman filter and the pure-pursuit follower, in process or over a Pioneer link.
+//!
+//! The scenario holds one vehicle (the rover's start) and one target (the goal). Its
+//! uncertainty regions make each arc's cost uncertain by [`UncertaintyField`]'s rule; ARSP
+//! minimises `c + alpha sigma^2` (SPEC "Chapter 3"). The rover starts at the vehicle, facing
+//! along the first leg of the path, and drives at the vehicle's speed with a minimum turning
+//! radius ([`RoverRunOptions::min_turn_radius`]).
+//!
+//! Three links ([`RoverLink`]):
+//! - [`RoverLink::InProcess`]: [`SimulatedRover`], the exact vehicle model with the IPS model
+//!   and the filter, one control cycle per IPS period;
+//! - [`RoverLink::SimulatedServer`]: a [`SimulatedRobotServer`] on loopback TCP, driven
+//!   through a [`PioneerLink`];
+//! - [`RoverLink::Tcp`]: a [`PioneerLink`] to a robot or simulator (MobileSim, AMRISim) at a
+//!   TCP address.
+//!
+//! A link reports the robot's odometry. We have no IPS on the wire, so the odometry, moved to
+//! the scenario's frame (its first pose is the vehicle's start), stands in for the true
+//! position, and the IPS model measures it and the filter smooths it, as on the thesis's
+//! testbed; over a link one control cycle is one server information packet
+//! ([`RoverRunOptions::link_period`] of robot time).
+
+use std::time::Duration;
+
+use serde::Serialize;
+use uavplan_costmap::{CostmapError, NodeKey, VisibilityGraph};
+use uavplan_geom::{Point, PolygonError, Vector};
+use uavplan_robust_path::{ArspRoute, GraphError, PlanError, UncertainGraph, arsp, arsp_route};
+use uavplan_rover_hw::{
+    DriveReport, FollowerParams, KalmanFilter, KalmanParams, LinkConfig, LinkError, ParameterError,
+    PathFollower, PioneerLink, Pose, PositioningParams, PositioningSensor, Rover, ServerConfig,
+    SimulatedRobotServer, SimulatedRover, Transmitter, Vehicle, VehicleParams, drive_path,
+    wrap_angle,
+};
+
+use crate::{Position, SamRisk, Scenario, UncertaintyField, World};
+
+/// The minimum turning radius of our rovers, metres. The thesis gives none (sec. 5.1 says
+/// only that there is one); 0.5 m is a Pioneer-class rover steered like a car.
+pub const DEFAULT_MIN_TURN_RADIUS: f64 = 0.5;
+
+/// Robot seconds between the Pioneer firmware's server information packets (its default).
+pub const PIONEER_SIP_PERIOD: f64 = 0.1;
+
+/// The alphas over which [`plan_rover_route`] looks for ARSP's distinct routes: 0 and 161
+/// values from 1e-4 to 1e4, 20 per decade.
+fn route_sweep() -> impl Iterator<Item = f64> {
+    std::iter::once(0.0).chain((-80..=80).map(|k| 10f64.powf(f64::from(k) / 20.0)))
+}
+
+/// Which rover drives the path.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RoverLink {
+    /// The simulated rover in this process ([`SimulatedRover`]).
+    InProcess,
+    /// The simulated robot server on loopback TCP, through the Pioneer link.
+    SimulatedServer,
+    /// A Pioneer-class robot or simulator at this TCP address (`HOST:PORT`).
+    Tcp(String),
+}
+
+impl RoverLink {
+    /// A short name: `in-process`, `sim` or `tcp://HOST:PORT`.
+    pub fn name(&self) -> String {
+        match self {
+            RoverLink::InProcess => "in-process".to_owned(),
+            RoverLink::SimulatedServer => "sim".to_owned(),
+            RoverLink::Tcp(address) => format!("tcp://{address}"),
+        }
+    }
+}
+
+/// How the simulated robot server keeps time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ServerTiming {
+    /// Real time between information packets.
+    pub sip_period: Duration,
+    /// Robot seconds per real second: `sip_period * time_scale` should be
+    /// [`RoverRunOptions::link_period`].
+    pub time_scale: f64,
+}
+
+impl Default for ServerTiming {
+    /// A packet every 5 ms of real time, each 100 ms of robot time (the firmware's rate at
+    /// 20 times real time), so a 10 m drive at 0.25 m/s takes 2 s.
+    fn default() -> Self {
+        Self {
+            sip_period: Duration::from_millis(5),
+            time_scale: 20.0,
+        }
+    }
+}
+
+/// Everything a run needs besides the scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoverRunOptions {
+    /// ARSP's weight on variance (`>= 0`; 0 is the nominal shortest path).
+    pub alpha: f64,
+    /// Which rover drives.
+    pub link: RoverLink,
+    /// The rover's minimum turning radius, metres.
+    pub min_turn_radius: f64,
+    /// Seed of the positioning sensor's noise.
+    pub seed: u64,
+    /// Timeouts of the Pioneer link.
+    pub link_config: LinkConfig,
+    /// Timing of the simulated robot server ([`RoverLink::SimulatedServer`] only).
+    pub server: ServerTiming,
+    /// Robot seconds between two poses over a link (the filter's time step there).
+    pub link_period: f64,
+}
+
+impl RoverRunOptions {
+    /// Our defaults for `alpha` and `link`: [`DEFAULT_MIN_TURN_RADIUS`], seed 0, the link's
+    /// default timeouts, [`ServerTiming::default`], [`PIONEER_SIP_PERIOD`].
+    pub fn new(alpha: f64, link: RoverLink) -> Self {
+        Self {
+            alpha,
+            link,
+            min_turn_radius: DEFAULT_MIN_TURN_RADIUS,
+            seed: 0,
+            link_config: LinkConfig::default(),
+            server: ServerTiming::default(),
+            link_period: PIONEER_SIP_PERIOD,
+        }
+    }
+}
+
+/// Why the experiment could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum RoverRunError {
+    /// The scenario does not have exactly one vehicle.
+    #[error(
+        "the rover experiment needs exactly one vehicle (the rover's start); the scenario has {0}"
+    )]
+    VehicleCount(usize),
+    /// The scenario does not have exactly one target.
+    #[error("the rover experiment needs exactly one target (the goal); the scenario has {0}")]
+    TargetCount(usize),
+    /// Alpha is negative or not finite.
+    #[error("alpha is {0}, but it must be finite and >= 0")]
+    InvalidAlpha(f64),
+    /// An obstacle's polygon is invalid.
+    #[error("obstacle {id}: {source}")]
+    Obstacle {
+        /// The obstacle (or no-fly SAM site).
+        id: u32,
+        /// What is wrong with it.
+        source: PolygonError,
+    },
+    /// An uncertainty region's polygon is invalid.
+    #[error("uncertainty region {id}: {source}")]
+    Region {
+        /// The region (or risk SAM site).
+        id: u32,
+        /// What is wrong with it.
+        source: PolygonError,
+    },
+    /// The visibility graph could not be built.
+    #[error("visibility graph: {0}")]
+    Visibility(#[from] CostmapError),
+    /// The uncertain graph could not be built.
+    #[error("uncertain graph: {0}")]
+    UncertainGraph(#[from] GraphError),
+    /// ARSP refused its input.
+    #[error("ARSP: {0}")]
+    Plan(#[from] PlanError),
+    /// The goal cannot be reached from the start.
+    #[error("no path from vehicle {vehicle} to target {target}")]
+    NoPath {
+        /// The vehicle.
+        vehicle: u32,
+        /// The target.
+        target: u32,
+    },
+    /// A rover, sensor, filter or follower parameter is invalid.
+    #[error("rover parameters: {0}")]
+    Parameter(#[from] ParameterError),
+    /// The simulated robot server could not start.
+    #[error("cannot start the simulated robot server: {0}")]
+    Server(std::io::Error),
+    /// The link could not be opened (no connection, or no handshake).
+    #[error("cannot connect to the robot at {address}: {source}")]
+    Connect {
+        /// Where.
+        address: String,
+        /// Why.
+        source: LinkError,
+    },
+    /// The link failed during the drive (a silent robot is a timeout, and it was told to
+    /// stop).
+    #[error("the robot link failed during the drive: {0}")]
+    Link(LinkError),
+    /// The rover did not reach the goal within its budget of control cycles.
+    #[error(
+        "the rover did not reach the goal within {cycles} control cycles; it stopped {distance:.3} m from it"
+    )]
+    NotFinished {
+        /// The budget.
+        cycles: usize,
+        /// Distance from the last position to the goal, metres.
+        distance: f64,
+    },
+}
+
+/// How much of a path lies in one uncertainty region.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RegionCrossing {
+    /// The region's id (an uncertainty region's, or a risk SAM site's).
+    pub id: u32,
+    /// The region's sigma.
+    pub sigma: f64,
+    /// Length of the path inside the region, metres.
+    pub length_inside: f64,
+}
+
+/// The planned path.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoverPlan {
+    /// The alpha it was planned with.
+    pub alpha: f64,
+    /// The waypoints, start first.
+    pub waypoints: Vec<Position>,
+    /// The polyline's length, metres.
+    pub length: f64,
+    /// ARSP's `M`: the path's mean cost (its length, by the uncertainty rule).
+    pub mean: f64,
+    /// ARSP's `V`: the path's cost variance.
+    pub variance: f64,
+    /// ARSP's `D = M + alpha V`.
+    pub objective: f64,
+    /// The regions the path enters, in the scenario's order (uncertainty regions, then risk
+    /// SAM sites).
+    pub regions: Vec<RegionCrossing>,
+    /// The index of this path among the distinct routes ARSP picks as alpha sweeps
+    /// `{0} u [1e-4, 1e4]`, ordered by length (0 is the shortest, the nominal path).
+    pub route_index: usize,
+    /// How many distinct routes that sweep finds.
+    pub route_count: usize,
+}
+
+/// What the drive did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoverDrive {
+    /// The rover's true position (in process) or its odometry in the scenario's frame (over a
+    /// link), once per control cycle.
+    pub trajectory: Vec<Position>,
+    /// The largest cross-track error the follower saw, metres.
+    pub max_cross_track: f64,
+    /// The mean cross-track error over the control cycles, metres.
+    pub mean_cross_track: f64,
+    /// The largest distance between the filter's estimate and the true position, metres.
+    pub max_estimate_error: f64,
+    /// Control cycles run.
+    pub cycles: usize,
+    /// Robot seconds the drive took.
+    pub duration: f64,
+    /// Length of the driven trajectory, metres.
+    pub driven_length: f64,
+    /// Distance from the last position to the goal, metres.
+    pub distance_to_goal: f64,
+}
+
+/// What went over the link.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct LinkStats {
+    /// [`RoverLink::name`].
+    pub link: String,
+    /// Poses read.
+    pub poses: u64,
+    /// Positioning fixes received.
+    pub fixes: u64,
+    /// Positioning fixes lost (a receiver too close to a transmitter, see
+    /// [`lab_positioning`]).
+    pub dropouts: u64,
+    /// The robot's name, class and subclass from the handshake (links only).
+    pub robot_identity: Vec<String>,
+    /// Frames with a good checksum decoded by the client (links only).
+    pub frames: u64,
+    /// Frames dropped for a bad checksum, a short or an oversized count (links only).
+    pub bad_frames: u64,
+    /// Bytes skipped between frames (links only).
+    pub garbage_bytes: u64,
+    /// Frames that decoded but did not parse (links only).
+    pub malformed_packets: u64,
+    /// The simulated server's side ([`RoverLink::SimulatedServer`] only).
+    pub server: Option<ServerStats>,
+}
+
+/// What the simulated robot server saw.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ServerStats {
+    /// Information packets it sent.
+    pub sips_sent: u32,
+    /// Commands it received after the handshake.
+    pub commands: usize,
+    /// Whether the client closed the connection with CLOSE.
+    pub closed_by_client: bool,
+    /// Where its robot ended, in the scenario's frame.
+    pub final_position: Position,
+}
+
+/// The whole run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoverRunReport {
+    /// The scenario's name.
+    pub scenario: String,
+    /// The plan.
+    pub plan: RoverPlan,
+    /// The drive.
+    pub drive: RoverDrive,
+    /// The link.
+    pub link: LinkStats,
+}
+
+/// The start, the goal and the ids of a rover scenario.
+struct Ends {
+    vehicle: u32,
+    target: u32,
+    start: Point,
+    goal: Point,
+    speed: f64,
+}
+
+fn ends(scenario: &Scenario) -> Result<Ends, RoverRunError> {
+    let [vehicle] = scenario.vehicles.as_slice() else {
+        return Err(RoverRunError::VehicleCount(scenario.vehicles.len()));
+    };
+    let [target] = scenario.targets.as_slice() else {
+        return Err(RoverRunError::TargetCount(scenario.targets.len()));
+    };
+    Ok(Ends {
+        vehicle: vehicle.id,
+        target: target.id,
+        start: vehicle.position.point(),
+        goal: target.position.point(),
+        speed: vehicle.speed,
+    })
+}
+
+/// The ids of the field's regions, in [`UncertaintyField::of_scenario`]'s order.
+fn region_ids(scenario: &Scenario) -> Vec<u32> {
+    let risk_sites = scenario
+        .sam_sites
+        .iter()
+        .filter(|site| matches!(site.risk, SamRisk::Risk { .. }))
+        .map(|site| site.id);
+    scenario
+        .uncertainty_regions
+        .iter()
+        .map(|region| region.id)
+        .chain(risk_sites)
+        .collect()
+}
+
+/// The uncertain visibility graph of a scenario with its field, and the nodes of its ends.
+struct Planning {
+    graph: UncertainGraph,
+    field: UncertaintyField,
+    region_ids: Vec<u32>,
+    origin: usize,
+    goal: usize,
+}
+
+fn planning(scenario: &Scenario, ends: &Ends) -> Result<Planning, RoverRunError> {
+    let scene = scenario
+        .initial_scene()
+        .map_err(|(id, source)| RoverRunError::Obstacle { id, source })?;
+    let visibility = VisibilityGraph::build(&scene)?;
+    let field = UncertaintyField::of_scenario(scenario)
+        .map_err(|(id, source)| RoverRunError::Region { id, source })?;
+    let keyed = field.uncertain_graph(&visibility)?;
+    let node = |key| keyed.node(key);
+    let no_path = RoverRunError::NoPath {
+        vehicle: ends.vehicle,
+        target: ends.target,
+    };
+    let (Some(origin), Some(goal)) = (
+        node(NodeKey::Vehicle(ends.vehicle)),
+        node(NodeKey::Target(ends.target)),
+    ) else {
+        return Err(no_path);
+    };
+    Ok(Planning {
+        graph: keyed.graph,
+        field,
+        region_ids: region_ids(scenario),
+        origin,
+        goal,
+    })
+}
+
+fn waypoints(graph: &UncertainGraph, route: &ArspRoute) -> Vec<Point> {
+    route
+        .path
+        .nodes()
+        .iter()
+        .filter_map(|&node| graph.position(node))
+        .collect()
+}
+
+fn polyline_length(points: &[Point]) -> f64 {
+    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+/// Plans the ARSP path of a rover scenario (one vehicle, one target) for `alpha`, with its
+/// regions and its place among ARSP's distinct routes.
+pub fn plan_rover_route(scenario: &Scenario, alpha: f64) -> Result<RoverPlan, RoverRunError> {
+    if !(alpha.is_finite() && alpha >= 0.0) {
+        return Err(RoverRunError::InvalidAlpha(alpha));
+    }
+    let ends = ends(scenario)?;
+    let planning = planning(scenario, &ends)?;
+    let no_path = || RoverRunError::NoPath {
+        vehicle: ends.vehicle,
+        target: ends.target,
+    };
+    let route =
+        arsp_route(&planning.graph, planning.origin, planning.goal, alpha)?.ok_or_else(no_path)?;
+    let points = waypoints(&planning.graph, &route);
+    let regions = planning
+        .field
+        .regions()
+        .iter()
+        .zip(&planning.region_ids)
+        .filter_map(|((polygon, sigma), &id)| {
+            let length_inside: f64 = points
+                .windows(2)
+                .map(|w| polygon.length_inside(w[0], w[1]))
+                .sum();
+            (length_inside > 0.0).then_some(RegionCrossing {
+                id,
+                sigma: *sigma,
+                length_inside,
+            })
+        })
+        .collect();
+    // The distinct routes of the sweep, by length; ties (equal lengths) by variance.
+    let mut routes: Vec<(f64, f64, Vec<usize>)> = Vec::new();
+    for sweep_alpha in route_sweep().chain(std::iter::once(alpha)) {
+        let tree = arsp(&planning.graph, planning.goal, sweep_alpha)?;
+        if let Some(found) = tree.route_from(planning.origin)
+            && !routes.iter().any(|r| r.2 == found.path.nodes())
+        {
+            routes.push((found.mean, found.variance, found.path.nodes().to_vec()));
+        }
+    }
+    routes.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let route_index = routes
+        .iter()
+        .position(|r| r.2 == route.path.nodes())
+        .unwrap_or_default();
+    Ok(RoverPlan {
+        alpha,
+        length: polyline_length(&points),
+        waypoints: points.iter().map(|p| Position(p.x, p.y)).collect(),
+        mean: route.mean,
+        variance: route.variance,
+        objective: route.objective,
+        regions,
+        route_index,
+        route_count: routes.len(),
+    })
+}
+
+/// The positioning system of our lab: two IPS transmitters (the thesis's Fig. 5-1 shows two),
+/// 1 m outside the middle of the world's left and right sides, 1.5 m up, with the thesis's
+/// accuracy and beam ([`PositioningParams::thesis`]). A receiver within about 2.1 m of a
+/// transmitter is under its beam and loses the fix.
+pub fn lab_positioning(world: &World) -> PositioningParams {
+    let middle = (world.min.1 + world.max.1) / 2.0;
+    PositioningParams::thesis(vec![
+        Transmitter {
+            position: Point::new(world.min.0 - 1.0, middle),
+            height: 1.5,
+        },
+        Transmitter {
+            position: Point::new(world.max.0 + 1.0, middle),
+            height: 1.5,
+        },
+    ])
+}
+
+/// The budget of control cycles for a path: four times its length at cruise speed, plus a
+/// minute.
+fn cycle_budget(length: f64, speed: f64, period: f64) -> usize {
+    ((4.0 * length / speed + 60.0) / period).ceil() as usize
+}
+
+/// Records the true pose of the in-process rover after each cycle.
+struct RecordedRover {
+    rover: SimulatedRover,
+    truth: Vec<Point>,
+}
+
+impl Rover for RecordedRover {
+    fn send(&mut self, command: uavplan_rover_hw::DriveCommand) -> Result<(), LinkError> {
+        self.rover.send(command)
+    }
+
+    fn read_pose(&mut self) -> Result<Pose, LinkError> {
+        let pose = self.rover.read_pose()?;
+        self.truth.push(self.rover.true_pose().position);
+        Ok(pose)
+    }
+}
+
+/// A link's odometry moved to the scenario's frame, measured by the IPS model and smoothed by
+/// the filter.
+struct TrackedLink<'a, L: Rover> {
+    link: &'a mut L,
+    start: Pose,
+    origin: Option<Pose>,
+    sensor: PositioningSensor,
+    filter: KalmanFilter,
+    period: f64,
+    since_fix: f64,
+    fixes: u64,
+    dropouts: u64,
+    truth: Vec<Point>,
+}
+
+impl<L: Rover> TrackedLink<'_, L> {
+    /// The odometry pose in the scenario's frame: the first pose read is the start.
+    fn scenario_pose(&mut self, odometry: Pose) -> Pose {
+        let origin = *self.origin.get_or_insert(odometry);
+        let turn = self.start.heading - origin.heading;
+        let (sin, cos) = turn.sin_cos();
+        let d = odometry.position - origin.position;
+        let rotated = Vector::new(cos * d.x - sin * d.y, sin * d.x + cos * d.y);
+        Pose {
+            position: self.start.position + rotated,
+            heading: wrap_angle(odometry.heading + turn),
+        }
+    }
+}
+
+impl<L: Rover> Rover for TrackedLink<'_, L> {
+    fn send(&mut self, command: uavplan_rover_hw::DriveCommand) -> Result<(), LinkError> {
+        self.link.send(command)
+    }
+
+    fn read_pose(&mut self) -> Result<Pose, LinkError> {
+        let odometry = self.link.read_pose()?;
+        let truth = self.scenario_pose(odometry);
+        self.truth.push(truth.position);
+        self.since_fix += self.period;
+        match self.sensor.measure(truth.position) {
+            Ok(fix) => {
+                self.filter.predict(self.since_fix);
+                self.filter.update(fix);
+                self.since_fix = 0.0;
+                self.fixes += 1;
+            }
+            Err(_) => self.dropouts += 1,
+        }
+        let mut predicted = self.filter.clone();
+        predicted.predict(self.since_fix);
+        Ok(Pose {
+            position: predicted.position(),
+            heading: truth.heading,
+        })
+    }
+}
+
+/// The drive as the report gives it.
+fn drive_summary(
+    report: &DriveReport,
+    truth: &[Point],
+    period: f64,
+    goal: Point,
+    budget: usize,
+) -> Result<RoverDrive, RoverRunError> {
+    let last = truth.last().copied().unwrap_or(goal);
+    let distance_to_goal = (last - goal).norm();
+    if !report.finished {
+        return Err(RoverRunError::NotFinished {
+            cycles: budget,
+            distance: distance_to_goal,
+        });
+    }
+    let max_estimate_error = report
+        .poses
+        .iter()
+        .zip(truth)
+        .map(|(pose, true_position)| (pose.position - true_position).norm())
+        .fold(0.0, f64::max);
+    Ok(RoverDrive {
+        trajectory: truth.iter().map(|p| Position(p.x, p.y)).collect(),
+        max_cross_track: report.max_cross_track,
+        mean_cross_track: report.mean_cross_track,
+        max_estimate_error,
+        cycles: report.poses.len(),
+        duration: report.poses.len() as f64 * period,
+        driven_length: polyline_length(truth),
+        distance_to_goal,
+    })
+}
+
+/// Plans with ARSP and drives the path (see the module's documentation).
+pub fn run_rover(
+    scenario: &Scenario,
+    options: &RoverRunOptions,
+) -> Result<RoverRunReport, RoverRunError> {
+    let plan = plan_rover_route(scenario, options.alpha)?;
+    let ends = ends(scenario)?;
+    let vehicle = VehicleParams::new(ends.speed, options.min_turn_radius)?;
+    let path: Vec<Point> = plan.waypoints.iter().map(Position::point).collect();
+    let first_leg = path[1] - path[0];
+    let start = Pose::new(ends.start.x, ends.start.y, first_leg.y.atan2(first_leg.x));
+    let mut follower = PathFollower::new(path, vehicle, FollowerParams::for_vehicle(&vehicle))?;
+    let sensor = PositioningSensor::new(lab_positioning(&scenario.world), options.seed)?;
+    let (drive, link) = match &options.link {
+        RoverLink::InProcess => {
+            let period = sensor.params().period;
+            let budget = cycle_budget(plan.length, vehicle.speed, period);
+            let rover =
+                SimulatedRover::new(Vehicle::new(vehicle, start), sensor, KalmanParams::rover())?;
+            let mut recorded = RecordedRover {
+                rover,
+                truth: Vec::new(),
+            };
+            let report =
+                drive_path(&mut recorded, &mut follower, budget).map_err(RoverRunError::Link)?;
+            let (fixes, dropouts) = recorded.rover.fix_counts();
+            let drive = drive_summary(&report, &recorded.truth, period, ends.goal, budget)?;
+            let link = LinkStats {
+                link: options.link.name(),
+                poses: report.poses.len() as u64,
+                fixes,
+                dropouts,
+                ..LinkStats::default()
+            };
+            (drive, link)
+        }
+        RoverLink::SimulatedServer => {
+            let timing = options.server;
+            let budget = cycle_budget(plan.length, vehicle.speed, options.link_period);
+            // Long enough for the whole budget in real time, and a little more.
+            let real_budget = budget as f64 * timing.sip_period.as_secs_f64() + 5.0;
+            let server = SimulatedRobotServer::start(ServerConfig {
+                sip_period: timing.sip_period,
+                time_scale: timing.time_scale,
+                max_duration: Duration::from_secs_f64(real_budget),
+                start,
+                ..ServerConfig::default()
+            })
+            .map_err(RoverRunError::Server)?;
+            let address = server.address();
+            let result = drive_link(
+                &address.to_string(),
+                options,
+                start,
+                sensor,
+                &mut follower,
+                budget,
+                ends.goal,
+            );
+            // The link is closed (or dropped, which closes it) by now, so the server ends.
+            let seen = server.join();
+            let (drive, mut link) = result?;
+            link.server = Some(ServerStats {
+                sips_sent: seen.sips_sent,
+                commands: seen.commands.len(),
+                closed_by_client: seen.closed_by_client,
+                final_position: Position(seen.final_pose.position.x, seen.final_pose.position.y),
+            });
+            (drive, link)
+        }
+        RoverLink::Tcp(address) => {
+            let budget = cycle_budget(plan.length, vehicle.speed, options.link_period);
+            drive_link(
+                address,
+                options,
+                start,
+                sensor,
+                &mut follower,
+                budget,
+                ends.goal,
+            )?
+        }
+    };
+    Ok(RoverRunReport {
+        scenario: scenario.name.clone(),
+        plan,
+        drive,
+        link,
+    })
+}
+
+/// Connects a Pioneer link to `address` and drives the follower's path over it.
+fn drive_link(
+    address: &str,
+    options: &RoverRunOptions,
+    start: Pose,
+    sensor: PositioningSensor,
+    follower: &mut PathFollower,
+    budget: usize,
+    goal: Point,
+) -> Result<(RoverDrive, LinkStats), RoverRunError> {
+    let connect_error = |source| RoverRunError::Connect {
+        address: address.to_owned(),
+        source,
+    };
+    let mut link = PioneerLink::connect_tcp(address, options.link_config).map_err(connect_error)?;
+    let filter = KalmanFilter::new(KalmanParams::rover(), start.position)?;
+    let mut tracked = TrackedLink {
+        link: &mut link,
+        start,
+        origin: None,
+        sensor,
+        filter,
+        period: options.link_period,
+        since_fix: 0.0,
+        fixes: 0,
+        dropouts: 0,
+        truth: Vec::new(),
+    };
+    let report = drive_path(&mut tracked, follower, budget).map_err(RoverRunError::Link)?;
+    let (fixes, dropouts) = (tracked.fixes, tracked.dropouts);
+    let truth = std::mem::take(&mut tracked.truth);
+    let decoder = link.decoder_stats();
+    let stats = LinkStats {
+        link: options.link.name(),
+        poses: report.poses.len() as u64,
+        fixes,
+        dropouts,
+        robot_identity: link.robot_identity().to_vec(),
+        frames: decoder.frames,
+        bad_frames: decoder.bad_checksum + decoder.short + decoder.oversized,
+        garbage_bytes: decoder.garbage_bytes,
+        malformed_packets: link.malformed_packets(),
+        server: None,
+    };
+    link.close().map_err(RoverRunError::Link)?;
+    let drive = drive_summary(&report, &truth, options.link_period, goal, budget)?;
+    Ok((drive, stats))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use uavplan_rover_hw::protocol::Command;
+
+    fn fig5_5() -> Scenario {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/fig5-5.ron");
+        Scenario::load(&path).unwrap()
+    }
+
+    /// The one region a plan crosses.
+    fn only_region(plan: &RoverPlan) -> u32 {
+        let ids: Vec<u32> = plan.regions.iter().map(|r| r.id).collect();
+        assert_eq!(ids.len(), 1, "alpha {}: regions {ids:?}", plan.alpha);
+        ids[0]
+    }
+
+    #[test]
+    fn fig5_5_alpha_0_01_05_pick_short_medium_long_with_margin() {
+        let scenario = fig5_5();
+        let plans: Vec<RoverPlan> = [0.0, 0.1, 0.5]
+            .iter()
+            .map(|&alpha| plan_rover_route(&scenario, alpha).unwrap())
+            .collect();
+        let [short, medium, long] = &plans[..] else {
+            unreachable!()
+        };
+        // Short through region 1 (high), medium through 2, long through 3 (low).
+        assert_eq!(plans.iter().map(only_region).collect::<Vec<_>>(), [1, 2, 3]);
+        assert_eq!(
+            plans.iter().map(|p| p.route_index).collect::<Vec<_>>(),
+            [0, 1, 2]
+        );
+        assert!(plans.iter().all(|p| p.route_count == 3));
+        assert!(short.length < medium.length && medium.length < long.length);
+        assert!(short.variance > medium.variance && medium.variance > long.variance);
+        for plan in &plans {
+            assert!((plan.length - plan.mean).abs() < 1e-9);
+            assert!((plan.objective - plan.mean - plan.alpha * plan.variance).abs() < 1e-9);
+        }
+        // Where ARSP switches: each thesis alpha sits a factor of two inside its interval.
+        let short_to_medium = (medium.length - short.length) / (short.variance - medium.variance);
+        let medium_to_long = (long.length - medium.length) / (medium.variance - long.variance);
+        assert!(short_to_medium <= 0.1 / 2.0, "{short_to_medium}");
+        assert!(medium_to_long >= 0.1 * 2.0, "{medium_to_long}");
+        assert!(medium_to_long <= 0.5 / 2.0, "{medium_to_long}");
+        // The start and the goal are the path's ends.
+        for plan in &plans {
+            assert_eq!(plan.waypoints.first(), Some(&Position(1.0, 0.8)));
+            assert_eq!(plan.waypoints.last(), Some(&Position(4.0, 7.4)));
+        }
+    }
+
+    #[test]
+    fn a_scenario_must_have_one_vehicle_one_target_and_a_path() {
+        let mut scenario = fig5_5();
+        let mut second = scenario.vehicles[0].clone();
+        second.id = 2;
+        scenario.vehicles.push(second);
+        assert!(matches!(
+            plan_rover_route(&scenario, 0.1),
+            Err(RoverRunError::VehicleCount(2))
+        ));
+        let mut scenario = fig5_5();
+        scenario.targets.clear();
+        let error = plan_rover_route(&scenario, 0.1).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "the rover experiment needs exactly one target (the goal); the scenario has 0"
+        );
+        for alpha in [-0.1, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                plan_rover_route(&fig5_5(), alpha),
+                Err(RoverRunError::InvalidAlpha(_))
+            ));
+        }
+        // A goal walled in by four overlapping obstacles cannot be reached.
+        let mut scenario = fig5_5();
+        let goal = scenario.targets[0].position;
+        let wall = |id, x0: f64, y0: f64, x1: f64, y1: f64| crate::Obstacle {
+            id,
+            vertices: vec![
+                Position(goal.0 + x0, goal.1 + y0),
+                Position(goal.0 + x1, goal.1 + y0),
+                Position(goal.0 + x1, goal.1 + y1),
+                Position(goal.0 + x0, goal.1 + y1),
+            ],
+        };
+        scenario.obstacles = vec![
+            wall(1, -0.4, -0.4, 0.4, -0.3),
+            wall(2, 0.3, -0.4, 0.4, 0.4),
+            wall(3, -0.4, 0.3, 0.4, 0.4),
+            wall(4, -0.4, -0.4, -0.3, 0.4),
+        ];
+        let error = plan_rover_route(&scenario, 0.1).unwrap_err();
+        assert_eq!(error.to_string(), "no path from vehicle 1 to target 1");
+    }
+
+    #[test]
+    fn the_in_process_rover_drives_the_medium_route_to_the_goal() {
+        let scenario = fig5_5();
+        let report =
+            run_rover(&scenario, &RoverRunOptions::new(0.1, RoverLink::InProcess)).unwrap();
+        assert_eq!(report.plan.route_index, 1);
+        let drive = &report.drive;
+        assert!(drive.distance_to_goal < 0.1, "{}", drive.distance_to_goal);
+        assert!(
+            drive.max_cross_track > 0.0 && drive.max_cross_track < 0.2,
+            "{}",
+            drive.max_cross_track
+        );
+        assert!(drive.mean_cross_track <= drive.max_cross_track);
+        // The filter tracks the IPS fixes to about a millimetre.
+        assert!(
+            drive.max_estimate_error < 2e-3,
+            "{}",
+            drive.max_estimate_error
+        );
+        assert_eq!(drive.trajectory.len(), drive.cycles);
+        // About the path's length at 0.25 m/s, one cycle per 50 ms fix.
+        let expected = report.plan.length / 0.25;
+        assert!(
+            (drive.duration - expected).abs() < 0.1 * expected,
+            "{}",
+            drive.duration
+        );
+        assert!(drive.driven_length > report.plan.length - 0.1);
+        assert_eq!(report.link.link, "in-process");
+        assert_eq!(report.link.fixes + report.link.dropouts, report.link.poses);
+        assert!(report.link.fixes > 0);
+        // Seeded: the same run twice is the same run.
+        let again = run_rover(&scenario, &RoverRunOptions::new(0.1, RoverLink::InProcess)).unwrap();
+        assert_eq!(again, report);
+    }
+
+    #[test]
+    fn the_simulated_server_is_driven_over_loopback_tcp() {
+        let report = run_rover(
+            &fig5_5(),
+            &RoverRunOptions::new(0.0, RoverLink::SimulatedServer),
+        )
+        .unwrap();
+        assert_eq!(report.plan.route_index, 0);
+        let server = report.link.server.expect("the server's side");
+        assert!(server.closed_by_client);
+        let goal = Point::new(4.0, 7.4);
+        let end = server.final_position.point();
+        assert!((end - goal).norm() < 0.1, "the robot ended at {end:?}");
+        // The client's trajectory is the robot's odometry, in the scenario's frame.
+        let last = report.drive.trajectory.last().unwrap().point();
+        assert!((last - end).norm() < 0.05, "{last:?} against {end:?}");
+        assert!(
+            report.drive.max_cross_track < 0.2,
+            "{}",
+            report.drive.max_cross_track
+        );
+        assert_eq!(
+            report.link.robot_identity,
+            ["SimRobot", "Pioneer", "p3dx-sim"]
+        );
+        assert_eq!(report.link.bad_frames + report.link.malformed_packets, 0);
+        assert!(report.link.frames >= report.link.poses);
+    }
+
+    #[test]
+    fn a_silent_robot_is_a_timeout_and_is_told_to_stop() {
+        let server = SimulatedRobotServer::start(ServerConfig {
+            sip_period: Duration::from_millis(5),
+            time_scale: 20.0,
+            max_duration: Duration::from_secs(20),
+            silent_after_sips: Some(10),
+            start: Pose::new(1.0, 0.8, 1.0),
+            ..ServerConfig::default()
+        })
+        .unwrap();
+        let mut options = RoverRunOptions::new(0.1, RoverLink::Tcp(server.address().to_string()));
+        options.link_config.timeout = Duration::from_millis(300);
+        let error = run_rover(&fig5_5(), &options).unwrap_err();
+        assert!(
+            matches!(&error, RoverRunError::Link(LinkError::Timeout { .. })),
+            "{error}"
+        );
+        assert!(
+            error.to_string().ends_with("the robot was told to stop"),
+            "{error}"
+        );
+        let seen = server.join();
+        assert_eq!(seen.sips_sent, 10);
+        // The drive command answering the last packet, then the stop.
+        assert!(
+            seen.commands_after_silence
+                .windows(2)
+                .any(|w| w == [Command::Vel(0), Command::RVel(0)]),
+            "{:?}",
+            seen.commands_after_silence
+        );
+    }
+
+    #[test]
+    fn nothing_at_the_address_is_a_connection_error() {
+        let address = std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .to_string();
+        let error = run_rover(
+            &fig5_5(),
+            &RoverRunOptions::new(0.0, RoverLink::Tcp(address.clone())),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(&error, RoverRunError::Connect { address: a, source: LinkError::Io(_) } if *a == address),
+            "{error}"
+        );
+    }
+}

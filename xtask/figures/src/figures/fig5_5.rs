@@ -1,0 +1,176 @@
+//! Fig. 5-5: the rover experiment of thesis sec. 5.2. ARSP on `scenarios/fig5-5.ron` with
+//! alpha = 0, 0.1 and 0.5 picks the short (high uncertainty), medium and long (low
+//! uncertainty) routes; each path is driven by the simulated rover through the simulated robot
+//! server over loopback TCP (the Pioneer protocol), as `uavplan rover --link sim` does.
+
+use std::path::PathBuf;
+
+use anyhow::{Context as _, Result, ensure};
+use uavplan::rover::{scenario_svg, scenario_svg_size};
+use uavplan_mission::{RoverLink, RoverRunOptions, RoverRunReport, Scenario, run_rover};
+
+use crate::{Context, Figure, FigureOutput, ReportRow, csv};
+
+/// The figure.
+pub(crate) struct Fig5_5;
+
+/// The thesis's alphas and the route each picks (sec. 5.2).
+const PANELS: [(f64, &str, &str); 3] = [
+    (0.0, "b", "short"),
+    (0.1, "c", "medium"),
+    (0.5, "d", "long"),
+];
+
+/// Pixels per panel across.
+const PANEL_WIDTH: f64 = 440.0;
+
+fn scenario_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/fig5-5.ron")
+}
+
+/// The name of a run's route: the distinct routes ARSP picks over alpha, by length.
+fn route_name(report: &RoverRunReport) -> String {
+    let plan = &report.plan;
+    match (plan.route_count, plan.route_index) {
+        (3, 0) => "short".to_owned(),
+        (3, 1) => "medium".to_owned(),
+        (3, 2) => "long".to_owned(),
+        (count, index) => format!("route {} of {count}", index + 1),
+    }
+}
+
+/// The four panels, two by two, as one SVG document.
+fn panels_svg(scenario: &Scenario, runs: &[RoverRunReport]) -> String {
+    let (w, h) = scenario_svg_size(scenario, PANEL_WIDTH);
+    let gap = 16.0;
+    let (width, height) = (2.0 * w + 3.0 * gap, 2.0 * h + 3.0 * gap + 28.0);
+    let mut svg = format!(
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><rect width="100%" height="100%" fill="#ffffff"/><text x="{gap}" y="22" font-family="sans-serif" font-size="16">Fig. 5-5: ARSP on the rover testbed (blue dashed: plan; black: driven over the simulated Pioneer link)</text>"##
+    );
+    let mut panels = vec![scenario_svg(
+        scenario,
+        None,
+        "(a) The scenario",
+        PANEL_WIDTH,
+    )];
+    for (run, (alpha, letter, _)) in runs.iter().zip(PANELS) {
+        let title = format!(
+            "({letter}) alpha = {alpha}: {} route, {:.2} m, variance {:.1}",
+            route_name(run),
+            run.plan.length,
+            run.plan.variance
+        );
+        panels.push(scenario_svg(scenario, Some(run), &title, PANEL_WIDTH));
+    }
+    for (index, panel) in panels.iter().enumerate() {
+        let (column, row) = ((index % 2) as f64, (index / 2) as f64);
+        let (x, y) = (gap + column * (w + gap), 28.0 + gap + row * (h + gap));
+        // A nested <svg> element is placed by its x and y attributes.
+        let body =
+            panel
+                .trim_end()
+                .replacen("<svg ", &format!(r#"<svg x="{x:.0}" y="{y:.0}" "#), 1);
+        svg.push_str(&body);
+    }
+    svg.push_str("</svg>\n");
+    svg
+}
+
+impl Figure for Fig5_5 {
+    fn id(&self) -> &'static str {
+        "fig5-5"
+    }
+
+    fn title(&self) -> &'static str {
+        "Fig. 5-5: the rover experiment, ARSP with alpha = 0, 0.1, 0.5"
+    }
+
+    fn run(&self, _ctx: &Context) -> Result<FigureOutput> {
+        // The drive runs in real time at 20 times the robot's (two to three seconds a run),
+        // so the quick run is the full run.
+        let scenario = Scenario::load(&scenario_path())?;
+        let mut runs = Vec::new();
+        for (alpha, _, _) in PANELS {
+            let options = RoverRunOptions::new(alpha, RoverLink::SimulatedServer);
+            let run = run_rover(&scenario, &options)
+                .with_context(|| format!("fig5-5: alpha = {alpha}"))?;
+            runs.push(run);
+        }
+        ensure!(
+            runs.iter()
+                .all(|r| r.link.server.is_some_and(|s| s.closed_by_client)),
+            "fig5-5: a simulated robot server was not closed by its client"
+        );
+        let svg = panels_svg(&scenario, &runs);
+        let csv = csv::to_string(
+            &[
+                "alpha",
+                "route",
+                "route_index",
+                "length_m",
+                "mean",
+                "variance",
+                "objective",
+                "regions",
+                "max_cross_track_m",
+                "mean_cross_track_m",
+                "distance_to_goal_m",
+                "drive_s",
+                "frames",
+            ],
+            runs.iter().map(|run| {
+                let regions: Vec<String> =
+                    run.plan.regions.iter().map(|r| r.id.to_string()).collect();
+                vec![
+                    run.plan.alpha.to_string(),
+                    route_name(run),
+                    run.plan.route_index.to_string(),
+                    format!("{:.4}", run.plan.length),
+                    format!("{:.4}", run.plan.mean),
+                    format!("{:.4}", run.plan.variance),
+                    format!("{:.4}", run.plan.objective),
+                    regions.join(" "),
+                    format!("{:.4}", run.drive.max_cross_track),
+                    format!("{:.4}", run.drive.mean_cross_track),
+                    format!("{:.4}", run.drive.distance_to_goal),
+                    format!("{:.1}", run.drive.duration),
+                    run.link.frames.to_string(),
+                ]
+            }),
+        );
+        let mut rows = Vec::new();
+        for (run, (alpha, letter, thesis_route)) in runs.iter().zip(PANELS) {
+            let ours = route_name(run);
+            let cell = format!(
+                "{ours}: {:.2} m, variance {:.2}, max cross-track {:.3} m",
+                run.plan.length, run.plan.variance, run.drive.max_cross_track
+            );
+            let why = if ours == thesis_route {
+                String::new()
+            } else {
+                format!("ARSP picked the {ours} route; the scenario's sigmas need retuning")
+            };
+            rows.push(ReportRow::new(
+                format!("Fig. 5-5({letter}) route at alpha = {alpha}"),
+                format!("{thesis_route} route"),
+                cell,
+                why,
+            ));
+        }
+        let worst = runs
+            .iter()
+            .map(|r| r.drive.max_cross_track)
+            .fold(0.0, f64::max);
+        rows.push(ReportRow::new(
+            "Fig. 5-5 drive",
+            "hardware: a Pioneer rover with the IPS and a Kalman filter",
+            format!(
+                "simulated Pioneer over loopback TCP, IPS model and Kalman filter; max \
+                 cross-track {worst:.3} m"
+            ),
+            "no rover hardware here: the simulated robot server speaks the same Pioneer \
+             protocol; the layout is our own (the thesis gives no coordinates)",
+        ));
+        Ok(FigureOutput { svg, csv, rows })
+    }
+}
