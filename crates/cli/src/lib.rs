@@ -13,6 +13,8 @@
 
 pub mod output;
 pub mod robust;
+pub mod rover;
+pub mod run;
 pub mod search;
 
 use std::ffi::OsString;
@@ -89,6 +91,12 @@ pub enum Command {
     RobustCompare(robust::RobustCompareArgs),
     /// Generate one of the thesis's random uncertain graphs (secs. 3.6.3, 3.7) as a graph file.
     GenGraph(robust::GenGraphArgs),
+    /// Plan with ARSP on a rover scenario and drive the rover along the path, simulated or
+    /// over a Pioneer link (thesis sec. 5.2, Fig. 5-5); with --out, draw the run.
+    Rover(rover::RoverArgs),
+    /// Fly a scenario through the mission loop: replan at every event (cost map, task
+    /// assignment, paths) and print the timeline; with --out, draw it.
+    Run(run::RunArgs),
 }
 
 /// Runs the command line on `args` (the first is the program name); errors go to stderr.
@@ -231,6 +239,8 @@ pub fn run(command: &Command) -> Result<ExitCode> {
             }
         }
         Command::GenGraph(args) => println!("{}", robust::gen_graph(args)?),
+        Command::Rover(args) => return rover::run(args),
+        Command::Run(args) => return run::run(args),
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -38,7 +38,10 @@
 mod costmap_input;
 mod load;
 mod locate;
+mod mission_run;
+mod picture;
 mod replay;
+mod rover_run;
 mod scenario;
 mod search_scenario;
 mod uncertainty;
@@ -46,11 +49,21 @@ mod validate;
 
 pub use load::{Format, ScenarioError, write_atomically};
 pub use locate::TextPosition;
+pub use mission_run::{
+    CostMapMode, LostVehicle, MissionEnd, MissionError, MissionOptions, MissionReport,
+    PlannedRoute, ReplanRecord, ReplanSeconds, Trajectory, UnassignedTarget, Visit, run_mission,
+};
+pub use picture::{timing_svg, trajectory_svg};
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};
+pub use rover_run::{
+    DEFAULT_MIN_TURN_RADIUS, LinkStats, PIONEER_SIP_PERIOD, RegionCrossing, RoverDrive, RoverLink,
+    RoverPlan, RoverRunError, RoverRunOptions, RoverRunReport, ServerStats, ServerTiming,
+    lab_positioning, plan_rover_route, run_rover,
+};
 pub use scenario::{
     AfterTarget, DEFAULT_VEHICLE_KIND, Event, Obstacle, Position, SamRisk, SamSite, Scenario,
     Target, TimeWindow, TimedEvent, UncertaintyRegion, Vehicle, World,
 };
 pub use search_scenario::{SearchPart, SearchProblem, SearchScenario, SearchScenarioError};
-pub use uncertainty::UncertaintyField;
+pub use uncertainty::{MAX_SIGMA, UncertaintyField};
 pub use validate::{EntityRef, Problem};

@@ -215,9 +215,8 @@ pub enum SamRisk {
 /// A region where the cost of travel is uncertain: a simple polygon and the standard
 /// deviation it adds per unit length of path inside it.
 ///
-/// An arc that runs a length `l` inside the region gains variance `sigma^2 * l` (independent
-/// increments; see `docs/scenario-format.md`, "Uncertainty"), so splitting an arc in two does
-/// not change its variance. Overlapping regions add their variances.
+/// An arc that runs a length `l` inside the region gains `sigma * l` of standard deviation
+/// (see [`crate::UncertaintyField`] and `docs/scenario-format.md`, "Uncertainty").
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct UncertaintyRegion {
@@ -225,8 +224,8 @@ pub struct UncertaintyRegion {
     pub id: u32,
     /// The polygon, its vertices in either orientation.
     pub vertices: Vec<Position>,
-    /// Standard deviation of cost per square-root unit length inside (`>= 0`): a length `l`
-    /// inside has variance `sigma^2 * l`.
+    /// Standard deviation of cost per unit length inside, in `[0, 1/sqrt(3)]`: a length `l`
+    /// inside has standard deviation `sigma * l`.
     pub sigma: f64,
 }
 

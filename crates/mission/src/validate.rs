@@ -460,10 +460,13 @@ impl Checker {
     }
 
     fn check_sigma(&mut self, entity: EntityRef, sigma: f64) {
-        if !(sigma.is_finite() && sigma >= 0.0) {
+        if !(sigma.is_finite() && (0.0..=crate::uncertainty::MAX_SIGMA).contains(&sigma)) {
             self.report(
                 entity,
-                format!("sigma must be finite and >= 0, not {sigma:?}"),
+                format!(
+                    "sigma must be finite and in [0, 0.57735] (1/sqrt(3): a uniform cost \
+                     around the length stays >= 0), not {sigma:?}"
+                ),
             );
         }
     }
@@ -935,7 +938,7 @@ mod tests {
         };
         check(
             &with(
-                "[(id: 7, position: (50.0, 50.0), radius: 5.0), (id: 8, position: (80.0, 50.0), radius: 5.0, risk: Risk(sigma: 1.0))]",
+                "[(id: 7, position: (50.0, 50.0), radius: 5.0), (id: 8, position: (80.0, 50.0), radius: 5.0, risk: Risk(sigma: 0.5))]",
                 "[(id: 1, vertices: [(0.0, 40.0), (10.0, 40.0), (10.0, 50.0)], sigma: 0.5)]",
             ),
             "",
@@ -943,15 +946,15 @@ mod tests {
         // A no-fly site covers target 2 and takes obstacle 1's id; a risk site covers nothing.
         check(
             &with(
-                "[(id: 1, position: (60.0, 82.0), radius: 4.0), (id: 1, position: (150.0, 50.0), radius: 0.0, risk: Risk(sigma: -1.0)), (id: 5, position: (50.0, 80.0), radius: 2.0, risk: Risk(sigma: 1.0))]",
+                "[(id: 1, position: (60.0, 82.0), radius: 4.0), (id: 1, position: (150.0, 50.0), radius: 0.0, risk: Risk(sigma: -1.0)), (id: 5, position: (50.0, 80.0), radius: 2.0, risk: Risk(sigma: 0.3))]",
                 "[(id: 1, vertices: [(0.0, 40.0), (10.0, 40.0), (10.0, 50.0)], sigma: NaN), (id: 1, vertices: [(0.0, 0.0), (1.0, 1.0), (2.0, 2.0)], sigma: 0.0)]",
             ),
             "SAM site 1: id 1 is an obstacle's too: no-fly SAM sites and obstacles share one id space\n\
              SAM site 1: duplicate id: the SAM site at index 0 has id 1 too\n\
              SAM site 1: position (150.0, 50.0) is outside the world (0.0, 0.0)-(100.0, 100.0)\n\
              SAM site 1: radius must be finite and > 0, not 0.0\n\
-             SAM site 1: sigma must be finite and >= 0, not -1.0\n\
-             uncertainty region 1: sigma must be finite and >= 0, not NaN\n\
+             SAM site 1: sigma must be finite and in [0, 0.57735] (1/sqrt(3): a uniform cost around the length stays >= 0), not -1.0\n\
+             uncertainty region 1: sigma must be finite and in [0, 0.57735] (1/sqrt(3): a uniform cost around the length stays >= 0), not NaN\n\
              uncertainty region 1: duplicate id: the uncertainty region at index 0 has id 1 too\n\
              uncertainty region 1: the polygon has zero area: all its vertices lie on one line",
         );

@@ -1,41 +1,15 @@
 //! Fig. 2-5(b): cost-map time per replan of the Fig. 2-4 scenario, rebuilt from scratch
-//! against updated incrementally (thesis sec. 2.3).
-
-use std::path::PathBuf;
+//! against updated incrementally (thesis sec. 2.3), measured in the mission loop, where each
+//! replan also sees every vehicle moved.
 
 use anyhow::{Context as _, Result};
-use uavplan_mission::{Replan, ReplayReport, Scenario, replay};
+use uavplan_mission::{CostMapMode, replay};
 
+use super::fig2_mission::{load_scenario, mean, ms, replan_label, timed_runs};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The figure.
 pub(crate) struct Fig2_5b;
-
-fn scenario_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/fig2-4.ron")
-}
-
-fn median(mut values: Vec<f64>) -> f64 {
-    values.sort_by(f64::total_cmp);
-    let n = values.len();
-    if n % 2 == 1 {
-        values[n / 2]
-    } else {
-        (values[n / 2 - 1] + values[n / 2]) / 2.0
-    }
-}
-
-/// Per replan: median scratch and incremental cost-map seconds over `reports`.
-fn medians(reports: &[ReplayReport]) -> Vec<(f64, f64)> {
-    let replans: Vec<Vec<Replan>> = reports.iter().map(ReplayReport::replans).collect();
-    (0..replans[0].len())
-        .map(|i| {
-            let scratch = median(replans.iter().map(|r| r[i].scratch.total()).collect());
-            let incremental = median(replans.iter().map(|r| r[i].incremental.total()).collect());
-            (scratch, incremental)
-        })
-        .collect()
-}
 
 impl Figure for Fig2_5b {
     fn id(&self) -> &'static str {
@@ -47,33 +21,43 @@ impl Figure for Fig2_5b {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        let path = scenario_path();
-        let scenario = Scenario::load(&path)?;
-        // Sub-millisecond phases are noisy: take the median of many replays, after one
-        // verified replay that proves the incremental map equals the rebuild at every step.
+        let scenario = load_scenario("fig2-4")?;
+        // One verified replay first: it proves that the incremental map equals the rebuild
+        // after every event.
         let verified = replay(&scenario, true).context("replaying fig2-4")?;
         anyhow::ensure!(
             verified.all_equal(),
             "incremental cost map differs from the rebuild"
         );
-        let repeats = if ctx.quick { 7 } else { 101 };
-        let reports = (0..repeats)
-            .map(|_| replay(&scenario, false))
-            .collect::<Result<Vec<_>, _>>()?;
-        let per_step = medians(&reports);
-        let replans = verified.replans();
-        let labels: Vec<String> = replans
-            .iter()
-            .enumerate()
-            .map(|(i, s)| format!("replan {} (t={})", i + 2, s.time))
+        // Sub-millisecond phases are noisy: the median of many missions.
+        let repeats = if ctx.quick { 5 } else { 31 };
+        let runs = timed_runs(
+            &scenario,
+            &[CostMapMode::Scratch, CostMapMode::Incremental],
+            repeats,
+        )?;
+        let ((report, scratch), (_, incremental)) = (&runs[0], &runs[1]);
+        // The first plan builds the map either way: only the second plan on is compared.
+        let compared = 1..scratch.len();
+        let labels: Vec<String> = compared
+            .clone()
+            .map(|i| replan_label(i, report.replans[i].time))
             .collect();
-        let ms = |s: f64| s * 1e3;
         let svg = chart::grouped_bar_chart(
             self.title(),
             &labels,
             &[
-                ("from scratch", per_step.iter().map(|s| ms(s.0)).collect()),
-                ("incremental", per_step.iter().map(|s| ms(s.1)).collect()),
+                (
+                    "from scratch",
+                    compared.clone().map(|i| ms(scratch[i].cost_map)).collect(),
+                ),
+                (
+                    "incremental",
+                    compared
+                        .clone()
+                        .map(|i| ms(incremental[i].cost_map))
+                        .collect(),
+                ),
             ],
             "cost-map time (ms)",
         )?;
@@ -86,40 +70,41 @@ impl Figure for Fig2_5b {
                 "incremental_ms",
                 "reduction_percent",
             ],
-            replans.iter().zip(&per_step).enumerate().map(
-                |(i, (step, &(scratch, incremental)))| {
-                    vec![
-                        (i + 2).to_string(),
-                        step.time.to_string(),
-                        step.events.join(" "),
-                        format!("{:.4}", ms(scratch)),
-                        format!("{:.4}", ms(incremental)),
-                        format!("{:.1}", 100.0 * (1.0 - incremental / scratch)),
-                    ]
-                },
-            ),
+            compared.clone().map(|i| {
+                let (scratch, incremental) = (scratch[i].cost_map, incremental[i].cost_map);
+                vec![
+                    (i + 1).to_string(),
+                    report.replans[i].time.to_string(),
+                    report.replans[i].trigger.clone(),
+                    format!("{:.4}", ms(scratch)),
+                    format!("{:.4}", ms(incremental)),
+                    format!("{:.1}", 100.0 * (1.0 - incremental / scratch)),
+                ]
+            }),
         );
-        let mean =
-            |f: fn(&(f64, f64)) -> f64| per_step.iter().map(f).sum::<f64>() / per_step.len() as f64;
-        let (scratch, incremental) = (mean(|s| s.0), mean(|s| s.1));
+        let scratch_mean = mean(compared.clone().map(|i| scratch[i].cost_map));
+        let incremental_mean = mean(compared.clone().map(|i| incremental[i].cost_map));
         let rows = vec![
             ReportRow::new(
-                "Fig. 2-5(b) cost-map time per replan, mean over replans 2-6",
+                format!(
+                    "Fig. 2-5(b) cost-map time per replan, mean over replans 2-{}",
+                    scratch.len()
+                ),
                 "1.6 s scratch -> 0.15 s incremental",
                 format!(
                     "{:.3} ms scratch -> {:.3} ms incremental",
-                    ms(scratch),
-                    ms(incremental)
+                    ms(scratch_mean),
+                    ms(incremental_mean)
                 ),
                 "a 2026 CPU and compiled Rust against MATLAB on a Pentium 4; compare the ratio",
             ),
             ReportRow::new(
                 "Fig. 2-5(b) cost-map time reduction",
                 "-90%",
-                format!("{:.0}%", -100.0 * (1.0 - incremental / scratch)),
-                "the thesis's replans also move every vehicle, which this replay (scenario \
-                 events only, until the mission loop lands) does not; and on 3 obstacles our \
-                 scratch build is already fast, so fixed costs weigh more",
+                format!("{:.0}%", -100.0 * (1.0 - incremental_mean / scratch_mean)),
+                "on 3 obstacles our scratch build is already fast, so the incremental \
+                 update's fixed costs (four moved vehicles at every replan, the map's repair) \
+                 weigh more",
             ),
         ];
         Ok(FigureOutput { svg, csv, rows })

@@ -1,0 +1,1018 @@
+//! The mission loop, the thesis's BRAIN (Fig. 1-1, Fig. 2-1): the team flies its plan in
+//! simulated time, the world changes, and every change asks for a replan: the cost map is
+//! updated (incrementally or from scratch, thesis sec. 2.2), RHTA reassigns the targets, and
+//! the path planner gives each vehicle its waypoints (the cost map's shortest paths, or ARSP's
+//! robust ones with an alpha, thesis sec. 3.5).
+//!
+//! What the loop decides where the thesis is silent (see `docs/mission.md`):
+//! - Replans happen at the start and at each moment at which scenario events fire (all the
+//!   events of one moment make one replan). A visit does not replan: RHTA's plan already
+//!   orders every reachable target, so the vehicle flies on to its next one.
+//! - A vehicle flies its waypoints at its speed; it visits a target when it gets there, once
+//!   the target's window is open and every target it must follow has been visited with the
+//!   gap; until then it loiters at the target. A vehicle that would get there after the
+//!   window closes skips it, and the target is reported as missed.
+//! - At a replan each vehicle is where it has flown to (the cost map sees a moved vehicle). A
+//!   vehicle strictly inside an obstacle that pops up is lost with it.
+//! - A visited target's "after" constraints are met: its followers get their gap as the
+//!   opening of their window. An "after" naming a target that is removed without a visit is
+//!   dropped; one naming a target that has not popped up yet keeps its follower out of the
+//!   plan until it does.
+//! - With an alpha, the distances that RHTA sees are ARSP's `mean + alpha * variance` (the
+//!   arc variances of [`UncertaintyField`]), and each leg is ARSP's path; the flight time is
+//!   still the path's length over the speed.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap, VecDeque};
+use std::time::Instant;
+
+use serde::Serialize;
+use uavplan_costmap::{CostMap, CostmapError, NodeKey, Scene, VisibilityGraph, WorldChange};
+use uavplan_geom::{Point, Polygon};
+use uavplan_rhta::{
+    Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, TargetSpec, VehicleSpec,
+};
+use uavplan_robust_path::{ArspTree, KeyedUncertainGraph, arsp};
+
+use crate::{Event, Position, Scenario, Target, UncertaintyField, Vehicle};
+
+/// How the cost map is brought up to date at a replan.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CostMapMode {
+    /// Update the visibility graph for each change and repair the affected rows of the cost
+    /// map (thesis sec. 2.2).
+    #[default]
+    Incremental,
+    /// Rebuild the visibility graph and run Dijkstra from every vehicle and target.
+    Scratch,
+}
+
+/// The parameters of a mission run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MissionOptions {
+    /// How the cost map is updated.
+    pub costmap: CostMapMode,
+    /// `None`: nominal shortest paths. `Some(alpha)`: ARSP with this alpha (`>= 0`).
+    pub alpha: Option<f64>,
+    /// The task assignment's parameters (horizon, discount, time limit).
+    pub rhta: RhtaOptions,
+}
+
+impl Default for MissionOptions {
+    fn default() -> Self {
+        MissionOptions {
+            costmap: CostMapMode::Incremental,
+            alpha: None,
+            rhta: RhtaOptions::default(),
+        }
+    }
+}
+
+/// Seconds spent in each phase of one replan.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct ReplanSeconds {
+    /// Building or updating the visibility graph.
+    pub visibility: f64,
+    /// The cost map's Dijkstra runs (or their refresh), or ARSP's trees.
+    pub dijkstra: f64,
+    /// RHTA.
+    pub assignment: f64,
+    /// Extracting each vehicle's waypoints.
+    pub paths: f64,
+}
+
+impl ReplanSeconds {
+    /// The whole replan.
+    pub fn total(&self) -> f64 {
+        self.visibility + self.dijkstra + self.assignment + self.paths
+    }
+
+    /// The cost map's part: visibility graph and Dijkstra (thesis Fig. 2-2).
+    pub fn cost_map(&self) -> f64 {
+        self.visibility + self.dijkstra
+    }
+}
+
+/// One vehicle's plan as a replan made it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlannedRoute {
+    /// The vehicle.
+    pub vehicle: u32,
+    /// Its targets, in visiting order.
+    pub targets: Vec<u32>,
+    /// RHTA's planned visit time of each target.
+    pub arrivals: Vec<f64>,
+    /// The waypoints, from the vehicle's position through every target.
+    pub waypoints: Vec<Position>,
+    /// The route's length.
+    pub length: f64,
+    /// The route's cost variance (0 without uncertainty regions).
+    pub variance: f64,
+}
+
+/// A target that a replan could not assign, or that the mission ended without visiting.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct UnassignedTarget {
+    /// The target.
+    pub target: u32,
+    /// Why, as a sentence fragment.
+    pub reason: String,
+}
+
+/// One replan.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReplanRecord {
+    /// Mission time.
+    pub time: f64,
+    /// What asked for it: `start`, or the labels of the events of that moment.
+    pub trigger: String,
+    /// Each live vehicle's targets, in order.
+    pub assignment: BTreeMap<u32, Vec<u32>>,
+    /// Each live vehicle's route.
+    pub routes: Vec<PlannedRoute>,
+    /// The targets left out, with why.
+    pub unassigned: Vec<UnassignedTarget>,
+    /// RHTA's total score.
+    pub score: f64,
+    /// Time of each phase.
+    pub seconds: ReplanSeconds,
+    /// RHTA's MILP solves.
+    pub solves: Vec<SolveRecord>,
+    /// Nodes and edges of the visibility graph.
+    pub graph_size: (usize, usize),
+}
+
+/// A target visited.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Visit {
+    /// The target.
+    pub target: u32,
+    /// The vehicle.
+    pub vehicle: u32,
+    /// Mission time of the visit.
+    pub time: f64,
+}
+
+/// A vehicle lost during the mission.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LostVehicle {
+    /// The vehicle.
+    pub vehicle: u32,
+    /// Mission time.
+    pub time: f64,
+    /// Why: a `VehicleLost` event, or the obstacle that popped up over it.
+    pub cause: String,
+}
+
+/// How the mission ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MissionEnd {
+    /// Every vehicle finished its plan and no event was left.
+    Complete,
+    /// The last vehicle was lost.
+    AllVehiclesLost,
+}
+
+/// Where a vehicle was, over the mission.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Trajectory {
+    /// The vehicle.
+    pub vehicle: u32,
+    /// `(time, position)` at the start, at every waypoint passed, at every replan, and at
+    /// the end (or its loss); straight flight in between.
+    pub points: Vec<(f64, Position)>,
+}
+
+/// Everything a mission run did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MissionReport {
+    /// The scenario's name.
+    pub scenario: String,
+    /// Every replan, in time order.
+    pub replans: Vec<ReplanRecord>,
+    /// Every visit, in time order.
+    pub visited: Vec<Visit>,
+    /// The targets never visited, with why.
+    pub unassigned: Vec<UnassignedTarget>,
+    /// The vehicles lost.
+    pub lost: Vec<LostVehicle>,
+    /// How it ended.
+    pub end: MissionEnd,
+    /// Mission time of the end: the last visit, event or loss.
+    pub end_time: f64,
+    /// Each vehicle's flight, by id.
+    pub trajectories: Vec<Trajectory>,
+}
+
+/// Why a mission could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum MissionError {
+    /// A polygon of the scenario is invalid (the scenario was not validated).
+    #[error("obstacle, SAM site or region {0}: {1}")]
+    Polygon(u32, uavplan_geom::PolygonError),
+    /// The cost map refused the world.
+    #[error("cost map: {0}")]
+    Costmap(#[from] CostmapError),
+    /// The task assignment refused the problem.
+    #[error("task assignment: {0}")]
+    Assignment(#[from] RhtaError),
+    /// The robust planner refused the graph.
+    #[error("robust path: {0}")]
+    Robust(String),
+    /// A parameter is out of range.
+    #[error("{0}")]
+    Options(String),
+}
+
+/// Slack on time comparisons (seconds): float sums of leg times may land a hair past a
+/// window's close.
+const TIME_SLACK: f64 = 1e-6;
+
+/// Flies `scenario` from the start to the end of its plan and events. Deterministic: the same
+/// scenario and options give the same replans, visits and trajectories (only the measured
+/// seconds differ).
+///
+/// ```
+/// use uavplan_mission::{MissionOptions, Scenario, run_mission};
+///
+/// let scenario = Scenario::from_ron_str(r#"(
+///   name: "two targets",
+///   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+///   vehicles: [(id: 1, position: (10.0, 5.0), speed: 1.0)],
+///   targets: [
+///     (id: 1, position: (50.0, 80.0), value: 100.0),
+///     (id: 2, position: (90.0, 80.0), value: 100.0),
+///   ],
+///   obstacles: [(id: 1, vertices: [(20.0, 20.0), (60.0, 20.0), (60.0, 40.0), (20.0, 40.0)])],
+///   events: [(time: 30.0, event: RemoveTarget(2))],
+/// )"#, "example.ron")?;
+/// let report = run_mission(&scenario, &MissionOptions::default())?;
+/// assert_eq!(report.replans.len(), 2);
+/// assert_eq!(report.replans[1].trigger, "RemoveTarget(2)");
+/// assert_eq!(report.visited.len(), 1);
+/// assert_eq!(report.visited[0].target, 1);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn run_mission(
+    scenario: &Scenario,
+    options: &MissionOptions,
+) -> Result<MissionReport, MissionError> {
+    if let Some(alpha) = options.alpha
+        && !(alpha.is_finite() && alpha >= 0.0)
+    {
+        return Err(MissionError::Options(format!(
+            "alpha must be finite and >= 0, not {alpha}"
+        )));
+    }
+    options.rhta.validate()?;
+    let mut mission = Mission::new(scenario, options)?;
+    mission.replan("start".to_owned())?;
+    mission.fly()?;
+    Ok(mission.finish())
+}
+
+/// A live vehicle and where its plan takes it.
+struct LiveVehicle {
+    spec: Vehicle,
+    position: Point,
+    /// The legs still to fly: each the waypoints to one target, the target last.
+    legs: VecDeque<Leg>,
+}
+
+struct Leg {
+    target: u32,
+    waypoints: VecDeque<Point>,
+}
+
+impl LiveVehicle {
+    /// The length still to fly on the current leg.
+    fn remaining_length(&self) -> f64 {
+        let Some(leg) = self.legs.front() else {
+            return 0.0;
+        };
+        let mut at = self.position;
+        let mut length = 0.0;
+        for &p in &leg.waypoints {
+            length += (p - at).norm();
+            at = p;
+        }
+        length
+    }
+
+    /// Flies from `from` to `to` (mission times) along the current leg, stopping at its
+    /// target; records each waypoint passed.
+    fn advance(&mut self, from: f64, to: f64, trajectory: &mut Vec<(f64, Position)>) {
+        let start = from.max(self.spec.available_at);
+        if to <= start {
+            return;
+        }
+        let Some(leg) = self.legs.front_mut() else {
+            return;
+        };
+        let mut budget = (to - start) * self.spec.speed;
+        let mut clock = start;
+        while let Some(&next) = leg.waypoints.front() {
+            let step = (next - self.position).norm();
+            if step <= budget {
+                budget -= step;
+                clock += step / self.spec.speed;
+                self.position = next;
+                leg.waypoints.pop_front();
+                trajectory.push((clock, position_of(next)));
+            } else {
+                self.position += (next - self.position) * (budget / step);
+                break;
+            }
+        }
+    }
+}
+
+fn position_of(p: Point) -> Position {
+    Position(p.x, p.y)
+}
+
+/// The cost map in use: nominal (the cost map's table) or robust (one ARSP tree per target).
+enum Costs {
+    Nominal(CostMap),
+    Robust {
+        graph: KeyedUncertainGraph,
+        trees: HashMap<NodeKey, ArspTree>,
+    },
+}
+
+impl Costs {
+    fn distance(&self, from: NodeKey, to: NodeKey) -> Option<f64> {
+        match self {
+            Costs::Nominal(costs) => costs.cost(from, to),
+            Costs::Robust { graph, trees } => trees.get(&to)?.objective(graph.node(from)?),
+        }
+    }
+
+    /// The waypoints from `from` to `to`, both ends included, with the length and variance.
+    fn route(
+        &self,
+        visibility: &VisibilityGraph,
+        from: NodeKey,
+        to: NodeKey,
+    ) -> Option<(Vec<Point>, f64, f64)> {
+        match self {
+            Costs::Nominal(costs) => {
+                let path = costs.path(visibility, from, to)?;
+                Some((path.waypoints, path.length, 0.0))
+            }
+            Costs::Robust { graph, trees } => {
+                let tree = trees.get(&to)?;
+                let origin = graph.node(from)?;
+                let path = tree.path_from(origin)?;
+                let waypoints: Vec<Point> = path
+                    .nodes()
+                    .iter()
+                    .map(|&n| {
+                        graph
+                            .graph
+                            .position(n)
+                            .expect("visibility nodes have positions")
+                    })
+                    .collect();
+                let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+                Some((waypoints, length, tree.variance(origin)?))
+            }
+        }
+    }
+}
+
+struct Mission<'a> {
+    scenario: &'a Scenario,
+    options: &'a MissionOptions,
+    field: UncertaintyField,
+    now: f64,
+    next_event: usize,
+    vehicles: BTreeMap<u32, LiveVehicle>,
+    targets: BTreeMap<u32, Target>,
+    obstacles: BTreeMap<u32, Polygon>,
+    /// Targets visited, with the time.
+    visit_times: BTreeMap<u32, f64>,
+    /// Targets that can no longer be visited (window missed), with why.
+    missed: BTreeMap<u32, String>,
+    /// The visibility graph and the costs on it; `None` until the first replan builds them.
+    planning: Option<(VisibilityGraph, Costs)>,
+    /// Changes the cost map has not seen yet (incremental mode).
+    pending: Vec<WorldChange>,
+    replans: Vec<ReplanRecord>,
+    visits: Vec<Visit>,
+    lost: Vec<LostVehicle>,
+    trajectories: BTreeMap<u32, Vec<(f64, Position)>>,
+}
+
+impl<'a> Mission<'a> {
+    fn new(scenario: &'a Scenario, options: &'a MissionOptions) -> Result<Self, MissionError> {
+        let scene = scenario
+            .initial_scene()
+            .map_err(|(id, e)| MissionError::Polygon(id, e))?;
+        let field = UncertaintyField::of_scenario(scenario)
+            .map_err(|(id, e)| MissionError::Polygon(id, e))?;
+        let vehicles = scenario
+            .vehicles
+            .iter()
+            .map(|v| {
+                let live = LiveVehicle {
+                    spec: v.clone(),
+                    position: v.position.point(),
+                    legs: VecDeque::new(),
+                };
+                (v.id, live)
+            })
+            .collect();
+        let trajectories = scenario
+            .vehicles
+            .iter()
+            .map(|v| (v.id, vec![(0.0, v.position)]))
+            .collect();
+        Ok(Mission {
+            scenario,
+            options,
+            field,
+            now: 0.0,
+            next_event: 0,
+            vehicles,
+            targets: scenario.targets.iter().map(|t| (t.id, t.clone())).collect(),
+            obstacles: scene.obstacles.into_iter().collect(),
+            visit_times: BTreeMap::new(),
+            missed: BTreeMap::new(),
+            planning: None,
+            pending: Vec::new(),
+            replans: Vec::new(),
+            visits: Vec::new(),
+            lost: Vec::new(),
+            trajectories,
+        })
+    }
+
+    fn scene(&self) -> Scene {
+        Scene {
+            vehicles: self
+                .vehicles
+                .iter()
+                .map(|(&id, v)| (id, v.position))
+                .collect(),
+            targets: self
+                .targets
+                .iter()
+                .map(|(&id, t)| (id, t.position.point()))
+                .collect(),
+            obstacles: self
+                .obstacles
+                .iter()
+                .map(|(&id, p)| (id, p.clone()))
+                .collect(),
+        }
+    }
+
+    /// The time at which each vehicle visits the target of its current leg, if it can
+    /// (`None`: it has no leg, or it waits for a target it must follow).
+    fn visit_time(&self, vehicle: &LiveVehicle) -> Option<f64> {
+        let leg = vehicle.legs.front()?;
+        let depart = self.now.max(vehicle.spec.available_at);
+        let mut time = depart + vehicle.remaining_length() / vehicle.spec.speed;
+        let target = self.targets.get(&leg.target)?;
+        if let Some(window) = target.window {
+            time = time.max(window.open);
+        }
+        for after in &target.after {
+            if let Some(&visited) = self.visit_times.get(&after.target) {
+                time = time.max(visited + after.gap);
+            } else if self.targets.contains_key(&after.target) {
+                return None;
+            }
+        }
+        Some(time)
+    }
+
+    fn fly(&mut self) -> Result<(), MissionError> {
+        loop {
+            if self.vehicles.is_empty() {
+                return Ok(());
+            }
+            let event_time = self.scenario.events.get(self.next_event).map(|e| e.time);
+            let visits: Vec<(u32, f64)> = self
+                .vehicles
+                .values()
+                .filter_map(|v| self.visit_time(v).map(|t| (v.spec.id, t)))
+                .collect();
+            let visit_time = visits.iter().map(|&(_, t)| t).min_by(f64::total_cmp);
+            let time = match (visit_time, event_time) {
+                (None, None) => return Ok(()),
+                (Some(v), Some(e)) => v.min(e),
+                (Some(t), None) | (None, Some(t)) => t,
+            };
+            self.advance_to(time.max(self.now));
+            if visit_time.is_some_and(|v| v <= time) {
+                for (vehicle, at) in visits {
+                    if at <= time {
+                        self.visit(vehicle);
+                    }
+                }
+            } else {
+                self.fire_events()?;
+            }
+        }
+    }
+
+    fn advance_to(&mut self, time: f64) {
+        for (id, vehicle) in &mut self.vehicles {
+            let trajectory = self
+                .trajectories
+                .get_mut(id)
+                .expect("every vehicle has one");
+            vehicle.advance(self.now, time, trajectory);
+        }
+        self.now = time;
+    }
+
+    /// The vehicle is at the target of its current leg, the target is ready: visits it
+    /// (or skips it if its window has closed).
+    fn visit(&mut self, vehicle_id: u32) {
+        let vehicle = self
+            .vehicles
+            .get_mut(&vehicle_id)
+            .expect("visiting vehicles are live");
+        let leg = vehicle
+            .legs
+            .pop_front()
+            .expect("a visiting vehicle has a leg");
+        let Some(target) = self.targets.remove(&leg.target) else {
+            return;
+        };
+        if let Some(window) = target.window
+            && self.now > window.close + TIME_SLACK
+        {
+            tracing::warn!(
+                target = target.id,
+                vehicle = vehicle_id,
+                time = self.now,
+                "the vehicle came after the target's window closed: the target is missed"
+            );
+            self.missed.insert(
+                target.id,
+                format!(
+                    "vehicle {vehicle_id} reached it at t={:.3}, after its window closed at {}",
+                    self.now, window.close
+                ),
+            );
+        } else {
+            self.visit_times.insert(target.id, self.now);
+            self.visits.push(Visit {
+                target: target.id,
+                vehicle: vehicle_id,
+                time: self.now,
+            });
+        }
+        self.pending.push(WorldChange::RemoveTarget(target.id));
+    }
+
+    /// Applies every event of the next event time, then replans.
+    fn fire_events(&mut self) -> Result<(), MissionError> {
+        let time = self.scenario.events[self.next_event].time;
+        let mut labels = Vec::new();
+        while let Some(timed) = self.scenario.events.get(self.next_event)
+            && timed.time == time
+        {
+            self.next_event += 1;
+            labels.push(timed.event.label());
+            self.apply(&timed.event)?;
+        }
+        if self.vehicles.is_empty() {
+            tracing::warn!(time, "every vehicle is lost: the mission ends");
+            return Ok(());
+        }
+        self.replan(labels.join(", "))
+    }
+
+    fn apply(&mut self, event: &Event) -> Result<(), MissionError> {
+        match event {
+            Event::PopUpObstacle(obstacle) => {
+                let polygon = obstacle
+                    .polygon()
+                    .map_err(|e| MissionError::Polygon(obstacle.id, e))?;
+                let covered: Vec<u32> = self
+                    .vehicles
+                    .iter()
+                    .filter(|(_, v)| polygon.contains_strictly(v.position))
+                    .map(|(&id, _)| id)
+                    .collect();
+                for id in covered {
+                    tracing::warn!(
+                        vehicle = id,
+                        obstacle = obstacle.id,
+                        "vehicle inside a popped-up obstacle is lost"
+                    );
+                    self.lose(
+                        id,
+                        format!("inside obstacle {} when it popped up", obstacle.id),
+                    );
+                }
+                self.obstacles.insert(obstacle.id, polygon.clone());
+                self.pending.push(WorldChange::PopUpObstacle {
+                    id: obstacle.id,
+                    polygon,
+                });
+            }
+            Event::RemoveObstacle(id) => {
+                if self.obstacles.remove(id).is_some() {
+                    self.pending.push(WorldChange::RemoveObstacle(*id));
+                }
+            }
+            Event::PopUpTarget(target) => {
+                if let std::collections::btree_map::Entry::Vacant(entry) =
+                    self.targets.entry(target.id)
+                {
+                    entry.insert(target.clone());
+                    self.pending.push(WorldChange::PopUpTarget {
+                        id: target.id,
+                        position: target.position.point(),
+                    });
+                }
+            }
+            Event::RemoveTarget(id) => {
+                if self.targets.remove(id).is_some() {
+                    self.pending.push(WorldChange::RemoveTarget(*id));
+                } else {
+                    tracing::debug!(target = id, "removed target was already visited or missed");
+                }
+            }
+            Event::VehicleLost(id) => {
+                if self.vehicles.contains_key(id) {
+                    tracing::info!(
+                        vehicle = id,
+                        time = self.now,
+                        "vehicle lost: its targets go back to the pool"
+                    );
+                    self.lose(*id, "VehicleLost event".to_owned());
+                }
+            }
+            Event::VehicleMoved { id, position } => {
+                if let Some(vehicle) = self.vehicles.get_mut(id) {
+                    vehicle.position = position.point();
+                    vehicle.legs.clear();
+                    if let Some(trajectory) = self.trajectories.get_mut(id) {
+                        trajectory.push((self.now, *position));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn lose(&mut self, id: u32, cause: String) {
+        if let Some(vehicle) = self.vehicles.remove(&id) {
+            if let Some(trajectory) = self.trajectories.get_mut(&id) {
+                trajectory.push((self.now, position_of(vehicle.position)));
+            }
+            self.lost.push(LostVehicle {
+                vehicle: id,
+                time: self.now,
+                cause,
+            });
+            self.pending.push(WorldChange::VehicleLost(id));
+        }
+    }
+
+    /// Brings the cost map up to date, assigns the targets and plans each vehicle's path.
+    fn replan(&mut self, trigger: String) -> Result<(), MissionError> {
+        let mut seconds = ReplanSeconds::default();
+        for (id, vehicle) in &self.vehicles {
+            if let Some(trajectory) = self.trajectories.get_mut(id)
+                && trajectory.last().is_none_or(|&(t, _)| t < self.now)
+            {
+                trajectory.push((self.now, position_of(vehicle.position)));
+            }
+        }
+        self.update_cost_map(&mut seconds)?;
+
+        let start = Instant::now();
+        let (problem, mut left_out) = self.problem()?;
+        let assignment = match uavplan_rhta::plan(&problem, &self.options.rhta) {
+            Ok(assignment) => assignment,
+            Err(error) => {
+                tracing::warn!(%error, "RHTA failed: falling back to the greedy assignment");
+                uavplan_rhta::greedy(&problem, &self.options.rhta)?
+            }
+        };
+        seconds.assignment = start.elapsed().as_secs_f64();
+
+        let start = Instant::now();
+        let routes = self.plan_routes(&assignment);
+        seconds.paths = start.elapsed().as_secs_f64();
+
+        left_out.extend(assignment.unassigned.iter().map(|u| UnassignedTarget {
+            target: u.id,
+            reason: u.reason.to_string(),
+        }));
+        left_out.sort_by_key(|u| u.target);
+        let record = ReplanRecord {
+            time: self.now,
+            trigger,
+            assignment: routes
+                .iter()
+                .map(|r| (r.vehicle, r.targets.clone()))
+                .collect(),
+            routes,
+            unassigned: left_out,
+            score: assignment.score,
+            seconds,
+            solves: assignment.solves.clone(),
+            graph_size: self.planning.as_ref().map_or((0, 0), |(graph, _)| {
+                (graph.node_count(), graph.edge_count())
+            }),
+        };
+        tracing::info!(
+            time = record.time,
+            trigger = %record.trigger,
+            seconds = record.seconds.total(),
+            "replanned"
+        );
+        self.replans.push(record);
+        Ok(())
+    }
+
+    fn update_cost_map(&mut self, seconds: &mut ReplanSeconds) -> Result<(), MissionError> {
+        let robust = self.options.alpha.is_some();
+        let planning = match self.planning.take() {
+            Some((mut graph, mut costs)) if self.options.costmap == CostMapMode::Incremental => {
+                // Every vehicle that has moved since the cost map last saw it.
+                for (&id, vehicle) in &self.vehicles {
+                    let known = graph
+                        .index(NodeKey::Vehicle(id))
+                        .and_then(|slot| graph.position(slot));
+                    if known.is_some_and(|p| p != vehicle.position) {
+                        self.pending.push(WorldChange::VehicleMoved {
+                            id,
+                            position: vehicle.position,
+                        });
+                    }
+                }
+                for change in std::mem::take(&mut self.pending) {
+                    let start = Instant::now();
+                    let delta = graph.apply(&change)?;
+                    seconds.visibility += start.elapsed().as_secs_f64();
+                    if let Costs::Nominal(costs) = &mut costs {
+                        let start = Instant::now();
+                        costs.refresh(&graph, &delta);
+                        seconds.dijkstra += start.elapsed().as_secs_f64();
+                    }
+                }
+                (graph, costs)
+            }
+            _ => {
+                // The first replan, or every replan from scratch.
+                self.pending.clear();
+                let scene = self.scene();
+                let start = Instant::now();
+                let graph = VisibilityGraph::build(&scene)?;
+                seconds.visibility = start.elapsed().as_secs_f64();
+                let start = Instant::now();
+                let costs = if robust {
+                    self.robust_costs(&graph)?
+                } else {
+                    Costs::Nominal(CostMap::compute(&graph))
+                };
+                seconds.dijkstra = start.elapsed().as_secs_f64();
+                self.planning = Some((graph, costs));
+                return Ok(());
+            }
+        };
+        let (graph, mut costs) = planning;
+        if robust {
+            let start = Instant::now();
+            costs = self.robust_costs(&graph)?;
+            seconds.dijkstra = start.elapsed().as_secs_f64();
+        }
+        self.planning = Some((graph, costs));
+        Ok(())
+    }
+
+    /// ARSP's trees, one rooted at each live target, on the graph made uncertain by the
+    /// scenario's regions.
+    fn robust_costs(&self, visibility: &VisibilityGraph) -> Result<Costs, MissionError> {
+        let alpha = self.options.alpha.unwrap_or(0.0);
+        let graph = self
+            .field
+            .uncertain_graph(visibility)
+            .map_err(|e| MissionError::Robust(e.to_string()))?;
+        let trees = self
+            .targets
+            .keys()
+            .map(|&id| {
+                let key = NodeKey::Target(id);
+                let goal = graph.node(key).expect("live targets are graph nodes");
+                arsp(&graph.graph, goal, alpha)
+                    .map(|tree| (key, tree))
+                    .map_err(|e| MissionError::Robust(e.to_string()))
+            })
+            .collect::<Result<_, _>>()?;
+        Ok(Costs::Robust { graph, trees })
+    }
+
+    /// The assignment problem of this moment, and the live targets kept out of it.
+    fn problem(&self) -> Result<(Problem, Vec<UnassignedTarget>), MissionError> {
+        let vehicles = self
+            .vehicles
+            .values()
+            .map(|v| VehicleSpec {
+                id: v.spec.id,
+                start: NodeKey::Vehicle(v.spec.id),
+                speed: v.spec.speed,
+                kind: v.spec.kind.clone(),
+                available_at: v.spec.available_at.max(self.now),
+            })
+            .collect();
+        let future: BTreeSet<u32> = self.scenario.events[self.next_event..]
+            .iter()
+            .filter_map(|e| match &e.event {
+                Event::PopUpTarget(t) => Some(t.id),
+                _ => None,
+            })
+            .collect();
+        let mut left_out = Vec::new();
+        let mut targets = Vec::new();
+        for target in self.targets.values() {
+            let waits_for = target
+                .after
+                .iter()
+                .find(|a| !self.targets.contains_key(&a.target) && future.contains(&a.target));
+            if let Some(after) = waits_for {
+                left_out.push(UnassignedTarget {
+                    target: target.id,
+                    reason: format!(
+                        "it must follow target {}, which is not found yet",
+                        after.target
+                    ),
+                });
+                continue;
+            }
+            targets.push(self.target_spec(target));
+        }
+        // Targets that must follow one left out are left out too.
+        let kept: BTreeSet<u32> = targets.iter().map(|t| t.id).collect();
+        for spec in &mut targets {
+            spec.after.retain(|a| kept.contains(&a.target));
+        }
+        let (_, costs) = self
+            .planning
+            .as_ref()
+            .expect("the cost map is built before planning");
+        let problem = Problem::new(vehicles, targets, |from, to| costs.distance(from, to))?;
+        Ok((problem, left_out))
+    }
+
+    /// A live target as RHTA sees it now: visited predecessors become the opening of its
+    /// window; removed ones are dropped.
+    fn target_spec(&self, target: &Target) -> TargetSpec {
+        let mut spec = TargetSpec::new(target.id, target.value);
+        spec.kinds = target.kinds.clone();
+        let mut open = target.window.map(|w| w.open);
+        let close = target.window.map_or(f64::MAX, |w| w.close);
+        for after in &target.after {
+            if let Some(&visited) = self.visit_times.get(&after.target) {
+                open = Some(open.unwrap_or(0.0).max(visited + after.gap));
+            } else if self.targets.contains_key(&after.target) {
+                spec.after.push(uavplan_rhta::AfterTarget {
+                    target: after.target,
+                    gap: after.gap,
+                });
+            }
+        }
+        spec.window = open.map(|open| uavplan_rhta::TimeWindow {
+            open,
+            close: close.max(open),
+        });
+        if target
+            .window
+            .is_some_and(|w| open.is_some_and(|o| o > w.close))
+        {
+            // The gap after a visited predecessor ends after the window: nothing can make it,
+            // and RHTA says so (its window is empty but for an instant past the close).
+            spec.window = Some(uavplan_rhta::TimeWindow {
+                open: open.unwrap_or(0.0),
+                close: open.unwrap_or(0.0),
+            });
+        }
+        spec
+    }
+
+    /// Each vehicle's legs from the assignment; records the routes.
+    fn plan_routes(&mut self, assignment: &Assignment) -> Vec<PlannedRoute> {
+        let plans: HashMap<u32, &uavplan_rhta::VehiclePlan> =
+            assignment.vehicles.iter().map(|p| (p.id, p)).collect();
+        let (graph, costs) = self
+            .planning
+            .as_ref()
+            .expect("the cost map is built before planning");
+        let mut routes = Vec::new();
+        for (&id, vehicle) in &mut self.vehicles {
+            vehicle.legs.clear();
+            let mut route = PlannedRoute {
+                vehicle: id,
+                targets: Vec::new(),
+                arrivals: Vec::new(),
+                waypoints: vec![position_of(vehicle.position)],
+                length: 0.0,
+                variance: 0.0,
+            };
+            let mut from = NodeKey::Vehicle(id);
+            if let Some(plan) = plans.get(&id) {
+                for (&target, &arrival) in plan.targets.iter().zip(&plan.arrivals) {
+                    let to = NodeKey::Target(target);
+                    let Some((waypoints, length, variance)) = costs.route(graph, from, to) else {
+                        tracing::warn!(
+                            vehicle = id,
+                            target,
+                            "no path to an assigned target: the rest of the plan is dropped"
+                        );
+                        break;
+                    };
+                    route.targets.push(target);
+                    route.arrivals.push(arrival);
+                    route.length += length;
+                    route.variance += variance;
+                    route
+                        .waypoints
+                        .extend(waypoints.iter().skip(1).map(|&p| position_of(p)));
+                    vehicle.legs.push_back(Leg {
+                        target,
+                        waypoints: waypoints.into_iter().skip(1).collect(),
+                    });
+                    from = to;
+                }
+            }
+            routes.push(route);
+        }
+        routes
+    }
+
+    fn finish(mut self) -> MissionReport {
+        let end = if self.vehicles.is_empty() && !self.lost.is_empty() {
+            MissionEnd::AllVehiclesLost
+        } else {
+            MissionEnd::Complete
+        };
+        let end_time = self
+            .visits
+            .iter()
+            .map(|v| v.time)
+            .chain(self.lost.iter().map(|l| l.time))
+            .chain(self.scenario.events.last().map(|e| e.time))
+            .fold(self.now, f64::max);
+        for (id, vehicle) in &self.vehicles {
+            if let Some(trajectory) = self.trajectories.get_mut(id)
+                && trajectory
+                    .last()
+                    .is_none_or(|&(_, p)| p != position_of(vehicle.position))
+            {
+                trajectory.push((self.now, position_of(vehicle.position)));
+            }
+        }
+        let last_reasons: BTreeMap<u32, String> = self
+            .replans
+            .last()
+            .map(|r| {
+                r.unassigned
+                    .iter()
+                    .map(|u| (u.target, u.reason.clone()))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let mut unassigned: Vec<UnassignedTarget> = self
+            .targets
+            .keys()
+            .map(|&id| UnassignedTarget {
+                target: id,
+                reason: last_reasons.get(&id).cloned().unwrap_or_else(|| match end {
+                    MissionEnd::AllVehiclesLost => "every vehicle was lost".to_owned(),
+                    MissionEnd::Complete => "no vehicle got to it".to_owned(),
+                }),
+            })
+            .collect();
+        unassigned.extend(
+            std::mem::take(&mut self.missed)
+                .into_iter()
+                .map(|(target, reason)| UnassignedTarget { target, reason }),
+        );
+        unassigned.sort_by_key(|u| u.target);
+        MissionReport {
+            scenario: self.scenario.name.clone(),
+            replans: self.replans,
+            visited: self.visits,
+            unassigned,
+            lost: self.lost,
+            end,
+            end_time,
+            trajectories: self
+                .trajectories
+                .into_iter()
+                .map(|(vehicle, points)| Trajectory { vehicle, points })
+                .collect(),
+        }
+    }
+}

@@ -1,0 +1,1055 @@
+//! SVG pictures of a mission run: the team's trajectories and plans at a replan or at the
+//! end (the panels of thesis Fig. 2-4), and the time of each replan's phases (Figs. 2-2, 2-5).
+//!
+//! The pictures are hand-written SVG strings, so the crate needs no drawing library; the
+//! caller writes them where it wants. They are deterministic: the same inputs give the same
+//! bytes, every coordinate written with two decimals.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+
+use crate::{Event, MissionEnd, MissionReport, Position, SamRisk, Scenario};
+
+/// The Okabe-Ito palette (readable by colour-blind readers); vehicles cycle through it.
+const PALETTE: [&str; 8] = [
+    "#0072b2", "#e69f00", "#009e73", "#cc79a7", "#d55e00", "#56b4e9", "#000000", "#b8a600",
+];
+
+/// The colour of each phase of a replan in [`timing_svg`], in [`PHASES`] order.
+const PHASE_COLOURS: [&str; 4] = ["#0072b2", "#56b4e9", "#e69f00", "#009e73"];
+
+/// The phases of a replan, in the order their bars are stacked (bottom first).
+const PHASES: [&str; 4] = ["visibility graph", "Dijkstra", "assignment (RHTA)", "paths"];
+
+/// The longer side of the world, in pixels.
+const PLOT_SIDE: f64 = 560.0;
+/// Room for the title above the world.
+const TITLE_ROOM: f64 = 48.0;
+/// Margin left and below the world.
+const MARGIN: f64 = 24.0;
+/// Width of the legend column right of the world.
+const LEGEND_WIDTH: f64 = 190.0;
+
+/// One panel of thesis Fig. 2-4: the world at replan `replan` of `report` (`Some(k)`, the
+/// k-th replan from 0) with every vehicle's flight so far and the routes that replan planned,
+/// or at the end of the mission (`None`) with the whole flights and no plans.
+///
+/// The panel shows the world rectangle; the obstacles standing at that time (the initial ones
+/// and those popped up, less those removed, by the scenario's events up to and including that
+/// time); the SAM sites (no-fly sites filled red, risk sites hatched) as the 16-sided polygons
+/// the planner uses; the uncertainty regions, shaded darker for a larger sigma; the targets
+/// (found and not visited: filled; visited: hollow grey; each with its id); each vehicle's
+/// flown trajectory in its colour with a square where it is; a cross where a vehicle was
+/// lost; for a replan, each planned route dashed in the vehicle's colour with its targets
+/// numbered in visiting order. `report` must come from `scenario`. A replan index past the
+/// last is drawn as the end of the mission.
+///
+/// ```
+/// use uavplan_mission::{MissionOptions, Scenario, run_mission, trajectory_svg};
+///
+/// let scenario = Scenario::from_ron_str(r#"(
+///   name: "one target",
+///   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+///   vehicles: [(id: 1, position: (10.0, 5.0), speed: 1.0)],
+///   targets: [(id: 1, position: (50.0, 80.0), value: 100.0)],
+/// )"#, "example.ron")?;
+/// let report = run_mission(&scenario, &MissionOptions::default())?;
+/// let svg = trajectory_svg(&scenario, &report, Some(0));
+/// assert!(svg.starts_with("<svg") && svg.contains("class=\"route\""));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn trajectory_svg(
+    scenario: &Scenario,
+    report: &MissionReport,
+    replan: Option<usize>,
+) -> String {
+    let record = replan.and_then(|k| report.replans.get(k).map(|r| (k, r)));
+    let time = record.map_or(report.end_time, |(_, r)| r.time);
+    let world = WorldAt::new(scenario, time);
+    let frame = Frame::new(scenario);
+    let colours = vehicle_colours(scenario, report);
+    let mut svg = String::new();
+
+    let (width, height) = (frame.width + LEGEND_WIDTH, frame.height);
+    let _ = writeln!(
+        svg,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" \
+         font-family=\"sans-serif\">",
+        num(width),
+        num(height),
+        num(width),
+        num(height)
+    );
+    svg.push_str(
+        "<defs><pattern id=\"uavplan-risk-hatch\" patternUnits=\"userSpaceOnUse\" width=\"8\" \
+         height=\"8\" patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" \
+         stroke=\"#d55e00\" stroke-width=\"2\"/></pattern></defs>\n",
+    );
+    let _ = writeln!(
+        svg,
+        "<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>",
+        num(width),
+        num(height)
+    );
+    let title = match record {
+        Some((k, r)) => format!(
+            "{}: replan {} at t = {:.1} s ({})",
+            scenario.name,
+            k + 1,
+            r.time,
+            r.trigger
+        ),
+        None => format!(
+            "{}: end of mission at t = {:.1} s ({})",
+            scenario.name,
+            report.end_time,
+            match report.end {
+                MissionEnd::Complete => "complete",
+                MissionEnd::AllVehiclesLost => "all vehicles lost",
+            }
+        ),
+    };
+    let _ = writeln!(
+        svg,
+        "<text class=\"title\" x=\"{}\" y=\"28\" font-size=\"16\">{}</text>",
+        num(MARGIN),
+        escape(&title)
+    );
+
+    // The world rectangle.
+    let (x0, y0) = frame.px(scenario.world.min);
+    let (x1, y1) = frame.px(scenario.world.max);
+    let _ = writeln!(
+        svg,
+        "<rect class=\"world\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#fbfbf8\" \
+         stroke=\"#444\" stroke-width=\"1\"/>",
+        num(x0),
+        num(y1),
+        num(x1 - x0),
+        num(y0 - y1)
+    );
+
+    draw_uncertainty(&mut svg, scenario, &frame);
+    draw_sam_sites(&mut svg, scenario, &world, &frame);
+    for vertices in world.obstacles.values() {
+        let _ = writeln!(
+            svg,
+            "<polygon class=\"obstacle\" points=\"{}\" fill=\"#9a9a9a\" stroke=\"#333\" \
+             stroke-width=\"1\"/>",
+            frame.points(vertices)
+        );
+    }
+
+    // The planned routes under the flown trajectories, so that a flown leg stays visible.
+    if let Some((_, record)) = record {
+        for route in &record.routes {
+            let colour = colours.get(&route.vehicle).copied().unwrap_or("#000000");
+            if route.waypoints.len() >= 2 {
+                let _ = writeln!(
+                    svg,
+                    "<polyline class=\"route\" data-vehicle=\"{}\" points=\"{}\" fill=\"none\" \
+                     stroke=\"{colour}\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>",
+                    route.vehicle,
+                    frame.points(&route.waypoints)
+                );
+            }
+            for (order, target) in route.targets.iter().enumerate() {
+                if let Some(&position) = world.seen_targets.get(target) {
+                    let (x, y) = frame.px(position);
+                    let _ = writeln!(
+                        svg,
+                        "<text class=\"order\" x=\"{}\" y=\"{}\" font-size=\"12\" \
+                         font-weight=\"bold\" fill=\"{colour}\">{}</text>",
+                        num(x - 14.0),
+                        num(y - 7.0),
+                        order + 1
+                    );
+                }
+            }
+        }
+    }
+
+    draw_targets(&mut svg, report, &world, &frame, time);
+    draw_vehicles(&mut svg, report, &colours, &frame, time);
+    draw_legend(&mut svg, scenario, &colours, &frame, record.is_some());
+    svg.push_str("</svg>\n");
+    svg
+}
+
+/// The timing plot of a mission run: one stacked bar per replan of its four phase times
+/// (visibility graph, Dijkstra, assignment, paths), with axes and a legend. Times are in
+/// milliseconds, or seconds when a replan takes a second or more.
+///
+/// ```
+/// use uavplan_mission::{MissionOptions, Scenario, run_mission, timing_svg};
+///
+/// let scenario = Scenario::from_ron_str(r#"(
+///   name: "one target",
+///   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+///   vehicles: [(id: 1, position: (10.0, 5.0), speed: 1.0)],
+///   targets: [(id: 1, position: (50.0, 80.0), value: 100.0)],
+/// )"#, "example.ron")?;
+/// let svg = timing_svg(&run_mission(&scenario, &MissionOptions::default())?);
+/// assert!(svg.starts_with("<svg") && svg.contains("Dijkstra"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn timing_svg(report: &MissionReport) -> String {
+    let phases: Vec<[f64; 4]> = report
+        .replans
+        .iter()
+        .map(|r| {
+            let s = &r.seconds;
+            [s.visibility, s.dijkstra, s.assignment, s.paths]
+                .map(|v| if v.is_finite() { v.max(0.0) } else { 0.0 })
+        })
+        .collect();
+    let longest = phases
+        .iter()
+        .map(|p| p.iter().sum::<f64>())
+        .fold(0.0, f64::max);
+    let (unit, per_second) = if longest >= 1.0 {
+        ("s", 1.0)
+    } else {
+        ("ms", 1e3)
+    };
+    let top = nice_ceiling(longest * per_second);
+    let (left, right, plot_top, plot_bottom) = (80.0, 220.0, 50.0, 60.0);
+    let slot = 56.0;
+    let plot_width = (slot * phases.len() as f64).max(240.0);
+    let plot_height = 300.0;
+    let width = left + plot_width + right;
+    let height = plot_top + plot_height + plot_bottom;
+    let y_of = |value: f64| plot_top + plot_height * (1.0 - value / top);
+
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" \
+         font-family=\"sans-serif\">",
+        num(width),
+        num(height),
+        num(width),
+        num(height)
+    );
+    let _ = writeln!(
+        svg,
+        "<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>",
+        num(width),
+        num(height)
+    );
+    let _ = writeln!(
+        svg,
+        "<text class=\"title\" x=\"{}\" y=\"28\" font-size=\"16\">{}: planning time per \
+         replan</text>",
+        num(left),
+        escape(&report.scenario)
+    );
+
+    // Axes, with five ticks on the time axis.
+    let _ = writeln!(
+        svg,
+        "<line x1=\"{l}\" y1=\"{t}\" x2=\"{l}\" y2=\"{b}\" stroke=\"#333\"/>\n<line x1=\"{l}\" \
+         y1=\"{b}\" x2=\"{r}\" y2=\"{b}\" stroke=\"#333\"/>",
+        l = num(left),
+        t = num(plot_top),
+        b = num(plot_top + plot_height),
+        r = num(left + plot_width)
+    );
+    for tick in 0..=5 {
+        let value = top * f64::from(tick) / 5.0;
+        let y = y_of(value);
+        let _ = writeln!(
+            svg,
+            "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#ddd\"/>\n<text x=\"{}\" \
+             y=\"{}\" font-size=\"12\" text-anchor=\"end\">{}</text>",
+            num(left),
+            num(left + plot_width),
+            num(left - 6.0),
+            num(y + 4.0),
+            tick_label(value),
+            y = num(y)
+        );
+    }
+    let _ = writeln!(
+        svg,
+        "<text class=\"axis\" x=\"18\" y=\"{}\" font-size=\"13\" text-anchor=\"middle\" \
+         transform=\"rotate(-90 18 {})\">planning time ({unit})</text>",
+        num(plot_top + plot_height / 2.0),
+        num(plot_top + plot_height / 2.0)
+    );
+    let _ = writeln!(
+        svg,
+        "<text class=\"axis\" x=\"{}\" y=\"{}\" font-size=\"13\" text-anchor=\"middle\">replan \
+         (mission time)</text>",
+        num(left + plot_width / 2.0),
+        num(height - 12.0)
+    );
+    if phases.is_empty() {
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" font-size=\"13\" text-anchor=\"middle\">no replans</text>",
+            num(left + plot_width / 2.0),
+            num(plot_top + plot_height / 2.0)
+        );
+    }
+
+    for (index, (record, times)) in report.replans.iter().zip(&phases).enumerate() {
+        let x = left + slot * index as f64 + slot * 0.2;
+        let _ = writeln!(
+            svg,
+            "<g class=\"replan\"><title>replan {} at t = {:.1} s: {}; total {} {unit}</title>",
+            index + 1,
+            record.time,
+            escape(&record.trigger),
+            tick_label(times.iter().sum::<f64>() * per_second)
+        );
+        let mut base = 0.0;
+        for (phase, &seconds) in times.iter().enumerate() {
+            let value = seconds * per_second;
+            let (y_top, y_bottom) = (y_of(base + value), y_of(base));
+            let _ = writeln!(
+                svg,
+                "<rect class=\"phase\" data-phase=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" \
+                 height=\"{}\" fill=\"{}\"/>",
+                PHASES[phase],
+                num(x),
+                num(y_top),
+                num(slot * 0.6),
+                num(y_bottom - y_top),
+                PHASE_COLOURS[phase]
+            );
+            base += value;
+        }
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\n<text \
+             x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"middle\">t={:.0}</text></g>",
+            num(x + slot * 0.3),
+            num(plot_top + plot_height + 16.0),
+            index + 1,
+            num(x + slot * 0.3),
+            num(plot_top + plot_height + 29.0),
+            record.time
+        );
+    }
+
+    // The legend, top phase first as the bars stack.
+    let legend_x = left + plot_width + 20.0;
+    for (row, phase) in (0..PHASES.len()).rev().enumerate() {
+        let y = plot_top + 10.0 + 22.0 * row as f64;
+        let _ = writeln!(
+            svg,
+            "<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"14\" fill=\"{}\"/>\n<text x=\"{}\" \
+             y=\"{}\" font-size=\"13\">{}</text>",
+            num(legend_x),
+            num(y),
+            PHASE_COLOURS[phase],
+            num(legend_x + 20.0),
+            num(y + 12.0),
+            PHASES[phase]
+        );
+    }
+    svg.push_str("</svg>\n");
+    svg
+}
+
+/// The world at one mission time, as the scenario's events have made it.
+struct WorldAt {
+    /// Obstacles standing, by id (no-fly SAM sites are not among them).
+    obstacles: BTreeMap<u32, Vec<Position>>,
+    /// Ids removed by a `RemoveObstacle` and not popped up again (lifts no-fly SAM sites).
+    removed_obstacles: BTreeSet<u32>,
+    /// Targets found and not removed by an event (visits are not events).
+    live_targets: BTreeSet<u32>,
+    /// The latest position of every target found so far.
+    seen_targets: BTreeMap<u32, Position>,
+}
+
+impl WorldAt {
+    /// The world after every event at or before `time` (the events of a replan's moment fire
+    /// before it).
+    fn new(scenario: &Scenario, time: f64) -> WorldAt {
+        let mut world = WorldAt {
+            obstacles: scenario
+                .obstacles
+                .iter()
+                .map(|o| (o.id, o.vertices.clone()))
+                .collect(),
+            removed_obstacles: BTreeSet::new(),
+            live_targets: scenario.targets.iter().map(|t| t.id).collect(),
+            seen_targets: scenario
+                .targets
+                .iter()
+                .map(|t| (t.id, t.position))
+                .collect(),
+        };
+        for timed in scenario.events.iter().filter(|e| e.time <= time) {
+            match &timed.event {
+                Event::PopUpObstacle(obstacle) => {
+                    world
+                        .obstacles
+                        .insert(obstacle.id, obstacle.vertices.clone());
+                    world.removed_obstacles.remove(&obstacle.id);
+                }
+                Event::RemoveObstacle(id) => {
+                    world.obstacles.remove(id);
+                    world.removed_obstacles.insert(*id);
+                }
+                Event::PopUpTarget(target) => {
+                    world.live_targets.insert(target.id);
+                    world.seen_targets.insert(target.id, target.position);
+                }
+                Event::RemoveTarget(id) => {
+                    world.live_targets.remove(id);
+                }
+                Event::VehicleLost(_) | Event::VehicleMoved { .. } => {}
+            }
+        }
+        world
+    }
+}
+
+/// World coordinates to pixels: the world scaled to fit [`PLOT_SIDE`], y pointing up.
+struct Frame {
+    min: Position,
+    max_y: f64,
+    scale: f64,
+    /// The width and height of the picture without the legend.
+    width: f64,
+    height: f64,
+}
+
+impl Frame {
+    fn new(scenario: &Scenario) -> Frame {
+        let (min, max) = (scenario.world.min, scenario.world.max);
+        let span = (max.0 - min.0).max(max.1 - min.1);
+        let scale = if span > 0.0 && span.is_finite() {
+            PLOT_SIDE / span
+        } else {
+            1.0
+        };
+        Frame {
+            min,
+            max_y: max.1,
+            scale,
+            width: 2.0 * MARGIN + (max.0 - min.0) * scale,
+            height: TITLE_ROOM + MARGIN + (max.1 - min.1) * scale,
+        }
+    }
+
+    fn px(&self, p: Position) -> (f64, f64) {
+        (
+            MARGIN + (p.0 - self.min.0) * self.scale,
+            TITLE_ROOM + (self.max_y - p.1) * self.scale,
+        )
+    }
+
+    /// An SVG `points` list.
+    fn points(&self, positions: &[Position]) -> String {
+        let mut text = String::new();
+        for (i, &p) in positions.iter().enumerate() {
+            let (x, y) = self.px(p);
+            if i > 0 {
+                text.push(' ');
+            }
+            let _ = write!(text, "{},{}", num(x), num(y));
+        }
+        text
+    }
+}
+
+/// Each vehicle's colour: the scenario's vehicles in id order, then any other in the report.
+fn vehicle_colours(scenario: &Scenario, report: &MissionReport) -> BTreeMap<u32, &'static str> {
+    let ids: BTreeSet<u32> = scenario
+        .vehicles
+        .iter()
+        .map(|v| v.id)
+        .chain(report.trajectories.iter().map(|t| t.vehicle))
+        .collect();
+    ids.into_iter()
+        .enumerate()
+        .map(|(i, id)| (id, PALETTE[i % PALETTE.len()]))
+        .collect()
+}
+
+fn draw_uncertainty(svg: &mut String, scenario: &Scenario, frame: &Frame) {
+    let strongest = scenario
+        .uncertainty_regions
+        .iter()
+        .map(|r| r.sigma)
+        .filter(|s| s.is_finite())
+        .fold(0.0, f64::max);
+    for region in &scenario.uncertainty_regions {
+        // Darker for a larger sigma: from 0.12 to 0.5 opacity.
+        let share = if strongest > 0.0 && region.sigma.is_finite() {
+            region.sigma / strongest
+        } else {
+            0.0
+        };
+        let _ = writeln!(
+            svg,
+            "<polygon class=\"uncertainty\" points=\"{}\" fill=\"#7b3294\" fill-opacity=\"{}\" \
+             stroke=\"#7b3294\" stroke-dasharray=\"5 3\" stroke-width=\"1\"/>",
+            frame.points(&region.vertices),
+            num(0.12 + 0.38 * share)
+        );
+        if let Some(centre) = centroid(&region.vertices) {
+            let (x, y) = frame.px(centre);
+            let _ = writeln!(
+                svg,
+                "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#4a1d5a\" \
+                 text-anchor=\"middle\">&#963;={}</text>",
+                num(x),
+                num(y + 4.0),
+                tick_label(region.sigma)
+            );
+        }
+    }
+}
+
+fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &Frame) {
+    for site in &scenario.sam_sites {
+        let points = frame.points(&site.vertices());
+        match site.risk {
+            SamRisk::NoFly => {
+                if world.removed_obstacles.contains(&site.id) {
+                    continue;
+                }
+                let _ = writeln!(
+                    svg,
+                    "<polygon class=\"sam-no-fly\" points=\"{points}\" fill=\"#d62728\" \
+                     fill-opacity=\"0.8\" stroke=\"#8b0000\" stroke-width=\"1\"/>"
+                );
+            }
+            SamRisk::Risk { sigma } => {
+                let _ = writeln!(
+                    svg,
+                    "<polygon class=\"sam-risk\" points=\"{points}\" fill=\"#d55e00\" \
+                     fill-opacity=\"0.15\" stroke=\"none\"/>\n<polygon points=\"{points}\" \
+                     fill=\"url(#uavplan-risk-hatch)\" fill-opacity=\"0.6\" stroke=\"#d55e00\" \
+                     stroke-width=\"1\"/>"
+                );
+                let (x, y) = frame.px(site.position);
+                let _ = writeln!(
+                    svg,
+                    "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#7a3500\" \
+                     text-anchor=\"middle\">&#963;={}</text>",
+                    num(x),
+                    num(y + 4.0),
+                    tick_label(sigma)
+                );
+            }
+        }
+    }
+}
+
+fn draw_targets(
+    svg: &mut String,
+    report: &MissionReport,
+    world: &WorldAt,
+    frame: &Frame,
+    time: f64,
+) {
+    let visited: BTreeSet<u32> = report
+        .visited
+        .iter()
+        .filter(|v| v.time <= time)
+        .map(|v| v.target)
+        .collect();
+    for (&id, &position) in &world.seen_targets {
+        let is_visited = visited.contains(&id);
+        if !is_visited && !world.live_targets.contains(&id) {
+            // Removed without a visit (or moved: it reappears under its new id).
+            continue;
+        }
+        let (x, y) = frame.px(position);
+        let (class, fill, stroke) = if is_visited {
+            ("target visited", "none", "#8c8c8c")
+        } else {
+            ("target", "#222", "#222")
+        };
+        let _ = writeln!(
+            svg,
+            "<circle class=\"{class}\" data-target=\"{id}\" cx=\"{}\" cy=\"{}\" r=\"5\" \
+             fill=\"{fill}\" stroke=\"{stroke}\" stroke-width=\"1.5\"/>\n<text x=\"{}\" y=\"{}\" \
+             font-size=\"11\" fill=\"{stroke}\">{id}</text>",
+            num(x),
+            num(y),
+            num(x + 7.0),
+            num(y + 12.0)
+        );
+    }
+}
+
+fn draw_vehicles(
+    svg: &mut String,
+    report: &MissionReport,
+    colours: &BTreeMap<u32, &'static str>,
+    frame: &Frame,
+    time: f64,
+) {
+    let lost: BTreeMap<u32, f64> = report
+        .lost
+        .iter()
+        .filter(|l| l.time <= time)
+        .map(|l| (l.vehicle, l.time))
+        .collect();
+    for trajectory in &report.trajectories {
+        let colour = colours
+            .get(&trajectory.vehicle)
+            .copied()
+            .unwrap_or("#000000");
+        let flown = flown_until(&trajectory.points, time);
+        let Some(&last) = flown.last() else {
+            continue;
+        };
+        if flown.len() >= 2 {
+            let _ = writeln!(
+                svg,
+                "<polyline class=\"flown\" data-vehicle=\"{}\" points=\"{}\" fill=\"none\" \
+                 stroke=\"{colour}\" stroke-width=\"2.5\" stroke-linejoin=\"round\"/>",
+                trajectory.vehicle,
+                frame.points(&flown)
+            );
+        }
+        let (x, y) = frame.px(last);
+        if lost.contains_key(&trajectory.vehicle) {
+            let _ = writeln!(
+                svg,
+                "<path class=\"lost\" data-vehicle=\"{}\" d=\"M{} {} L{} {} M{} {} L{} {}\" \
+                 stroke=\"{colour}\" stroke-width=\"3\"/>",
+                trajectory.vehicle,
+                num(x - 7.0),
+                num(y - 7.0),
+                num(x + 7.0),
+                num(y + 7.0),
+                num(x - 7.0),
+                num(y + 7.0),
+                num(x + 7.0),
+                num(y - 7.0)
+            );
+        } else {
+            let _ = writeln!(
+                svg,
+                "<rect class=\"vehicle\" data-vehicle=\"{}\" x=\"{}\" y=\"{}\" width=\"10\" \
+                 height=\"10\" fill=\"white\" stroke=\"{colour}\" stroke-width=\"2.5\"/>",
+                trajectory.vehicle,
+                num(x - 5.0),
+                num(y - 5.0)
+            );
+        }
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" font-size=\"11\" font-weight=\"bold\" fill=\"{colour}\">V{}\
+             </text>",
+            num(x + 8.0),
+            num(y - 6.0),
+            trajectory.vehicle
+        );
+    }
+}
+
+/// The points flown by `time`, ending where the vehicle is at `time` (straight flight between
+/// recorded points).
+fn flown_until(points: &[(f64, Position)], time: f64) -> Vec<Position> {
+    let mut flown: Vec<Position> = points
+        .iter()
+        .take_while(|(t, _)| *t <= time)
+        .map(|&(_, p)| p)
+        .collect();
+    let done = flown.len();
+    if done > 0
+        && let (Some(&(t0, p0)), Some(&(t1, p1))) = (points.get(done - 1), points.get(done))
+        && t1 > t0
+    {
+        let share = (time - t0) / (t1 - t0);
+        if share > 0.0 {
+            flown.push(Position(
+                p0.0 + (p1.0 - p0.0) * share,
+                p0.1 + (p1.1 - p0.1) * share,
+            ));
+        }
+    }
+    flown
+}
+
+/// A symbol of the legend.
+enum Symbol {
+    /// A line of this colour, dashed or solid.
+    Line(&'static str, bool),
+    /// A target marker, filled or hollow.
+    Dot(bool),
+    /// The cross of a lost vehicle.
+    Cross,
+    /// A rectangle with these paint attributes.
+    Swatch(&'static str),
+}
+
+impl Symbol {
+    /// The symbol's SVG, its left end at `x`, centred on `y`.
+    fn svg(&self, x: f64, y: f64) -> String {
+        match self {
+            Symbol::Line(colour, dashed) => format!(
+                "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" \
+                 stroke-width=\"2.5\"{}/>",
+                num(x),
+                num(x + 22.0),
+                if *dashed {
+                    " stroke-dasharray=\"6 4\""
+                } else {
+                    ""
+                },
+                y = num(y)
+            ),
+            Symbol::Dot(filled) => format!(
+                "<circle cx=\"{}\" cy=\"{}\" r=\"5\" {}/>",
+                num(x + 11.0),
+                num(y),
+                if *filled {
+                    "fill=\"#222\""
+                } else {
+                    "fill=\"none\" stroke=\"#8c8c8c\" stroke-width=\"1.5\""
+                }
+            ),
+            Symbol::Cross => format!(
+                "<path d=\"M{} {} L{} {} M{} {} L{} {}\" stroke=\"#444\" stroke-width=\"3\"/>",
+                num(x + 5.0),
+                num(y - 6.0),
+                num(x + 17.0),
+                num(y + 6.0),
+                num(x + 5.0),
+                num(y + 6.0),
+                num(x + 17.0),
+                num(y - 6.0)
+            ),
+            Symbol::Swatch(paint) => format!(
+                "<rect x=\"{}\" y=\"{}\" width=\"22\" height=\"12\" {paint}/>",
+                num(x),
+                num(y - 6.0)
+            ),
+        }
+    }
+}
+
+fn draw_legend(
+    svg: &mut String,
+    scenario: &Scenario,
+    colours: &BTreeMap<u32, &'static str>,
+    frame: &Frame,
+    planned: bool,
+) {
+    let mut entries: Vec<(Symbol, String)> = colours
+        .iter()
+        .map(|(&id, &colour)| (Symbol::Line(colour, false), format!("vehicle {id}, flown")))
+        .collect();
+    if planned {
+        entries.push((
+            Symbol::Line("#444", true),
+            "planned route (1, 2, ...)".to_owned(),
+        ));
+    }
+    entries.push((Symbol::Dot(true), "target".to_owned()));
+    entries.push((Symbol::Dot(false), "visited target".to_owned()));
+    entries.push((Symbol::Cross, "vehicle lost".to_owned()));
+    entries.push((
+        Symbol::Swatch("fill=\"#9a9a9a\" stroke=\"#333\""),
+        "obstacle".to_owned(),
+    ));
+    if scenario.sam_sites.iter().any(|s| s.is_no_fly()) {
+        entries.push((
+            Symbol::Swatch("fill=\"#d62728\" fill-opacity=\"0.8\""),
+            "SAM site, no-fly".to_owned(),
+        ));
+    }
+    if scenario.sam_sites.iter().any(|s| !s.is_no_fly()) {
+        entries.push((
+            Symbol::Swatch("fill=\"url(#uavplan-risk-hatch)\" stroke=\"#d55e00\""),
+            "SAM site, risk".to_owned(),
+        ));
+    }
+    if !scenario.uncertainty_regions.is_empty() {
+        entries.push((
+            Symbol::Swatch(
+                "fill=\"#7b3294\" fill-opacity=\"0.3\" stroke=\"#7b3294\" \
+                 stroke-dasharray=\"5 3\"",
+            ),
+            "uncertain region".to_owned(),
+        ));
+    }
+    let x = frame.width + 4.0;
+    for (row, (symbol, label)) in entries.iter().enumerate() {
+        let y = TITLE_ROOM + 8.0 + 20.0 * row as f64;
+        let _ = writeln!(
+            svg,
+            "{}\n<text x=\"{}\" y=\"{}\" font-size=\"12\">{}</text>",
+            symbol.svg(x, y),
+            num(x + 30.0),
+            num(y + 4.0),
+            escape(label)
+        );
+    }
+}
+
+/// The mean of a polygon's vertices (inside for the convex regions people draw).
+fn centroid(vertices: &[Position]) -> Option<Position> {
+    if vertices.is_empty() {
+        return None;
+    }
+    let n = vertices.len() as f64;
+    let (x, y) = vertices
+        .iter()
+        .fold((0.0, 0.0), |(x, y), p| (x + p.0, y + p.1));
+    Some(Position(x / n, y / n))
+}
+
+/// A coordinate with two decimals (never `-0.00`; a non-finite value as 0).
+fn num(value: f64) -> String {
+    if !value.is_finite() {
+        return "0".to_owned();
+    }
+    let text = format!("{value:.2}");
+    if text == "-0.00" {
+        "0.00".to_owned()
+    } else {
+        text
+    }
+}
+
+/// A value for a label: at most three decimals, without trailing zeros.
+fn tick_label(value: f64) -> String {
+    let text = num_with(value, 3);
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    match text {
+        "" | "-0" => "0".to_owned(),
+        text => text.to_owned(),
+    }
+}
+
+fn num_with(value: f64, decimals: usize) -> String {
+    if value.is_finite() {
+        format!("{value:.decimals$}")
+    } else {
+        "0".to_owned()
+    }
+}
+
+/// The smallest of 1, 2, 2.5, 5 times a power of ten at or above `value` (1 for 0).
+fn nice_ceiling(value: f64) -> f64 {
+    if !(value > 0.0 && value.is_finite()) {
+        return 1.0;
+    }
+    let power = 10f64.powf(value.log10().floor());
+    [1.0, 2.0, 2.5, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&ceiling| ceiling >= value)
+        .unwrap_or(10.0 * power)
+}
+
+/// Text safe inside an SVG element or attribute.
+fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Frame, escape, nice_ceiling, num, timing_svg, trajectory_svg};
+    use crate::{MissionOptions, MissionReport, Scenario, run_mission};
+
+    /// Two vehicles (the second slow, so that the first gets both targets), two targets
+    /// beyond an obstacle, every kind of area; vehicle 2 is lost at t=10 and an obstacle pops
+    /// up at t=30.
+    const SCENARIO: &str = r#"(
+      name: "picture test",
+      world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+      vehicles: [
+        (id: 1, position: (10.0, 5.0), speed: 1.0),
+        (id: 2, position: (90.0, 5.0), speed: 0.1),
+      ],
+      targets: [
+        (id: 1, position: (50.0, 80.0), value: 100.0),
+        (id: 2, position: (20.0, 90.0), value: 100.0),
+      ],
+      obstacles: [(id: 1, vertices: [(20.0, 20.0), (60.0, 20.0), (60.0, 40.0), (20.0, 40.0)])],
+      uncertainty_regions: [
+        (id: 1, vertices: [(70.0, 50.0), (90.0, 50.0), (90.0, 70.0), (70.0, 70.0)], sigma: 0.5),
+      ],
+      sam_sites: [
+        (id: 7, position: (85.0, 90.0), radius: 5.0),
+        (id: 8, position: (10.0, 60.0), radius: 4.0, risk: Risk(sigma: 0.4)),
+      ],
+      events: [
+        (time: 10.0, event: VehicleLost(2)),
+        (time: 30.0, event: PopUpObstacle((id: 9, vertices: [(70.0, 75.0), (80.0, 75.0), (80.0, 85.0)]))),
+      ],
+    )"#;
+
+    fn run(text: &str) -> (Scenario, MissionReport) {
+        let scenario = Scenario::from_ron_str(text, "picture.ron").unwrap();
+        let report = run_mission(&scenario, &MissionOptions::default()).unwrap();
+        (scenario, report)
+    }
+
+    /// Checks that every element is closed in order, and returns the element names seen.
+    fn assert_well_formed(svg: &str) -> Vec<String> {
+        assert!(svg.starts_with("<svg"), "{}", &svg[..svg.len().min(120)]);
+        assert!(svg.trim_end().ends_with("</svg>"));
+        let mut open: Vec<String> = Vec::new();
+        let mut names = Vec::new();
+        let mut rest = svg;
+        while let Some(start) = rest.find('<') {
+            let end = start + rest[start..].find('>').expect("every tag is closed by >");
+            let tag = &rest[start + 1..end];
+            assert!(!tag.contains('<'), "a `<` inside a tag: {tag}");
+            if let Some(name) = tag.strip_prefix('/') {
+                assert_eq!(open.pop().as_deref(), Some(name), "mismatched </{name}>");
+            } else {
+                let name = tag.split_whitespace().next().unwrap().trim_end_matches('/');
+                names.push(name.to_owned());
+                if !tag.ends_with('/') {
+                    open.push(name.to_owned());
+                }
+            }
+            let text = &rest[end + 1
+                ..rest[end + 1..]
+                    .find('<')
+                    .map_or(rest.len(), |n| end + 1 + n)];
+            assert!(
+                !text.contains('>') && !text.contains('&') || entities_only(text),
+                "{text}"
+            );
+            rest = &rest[end + 1..];
+        }
+        assert!(open.is_empty(), "unclosed: {open:?}");
+        assert_eq!(names.iter().filter(|n| *n == "svg").count(), 1);
+        names
+    }
+
+    /// Whether every `&` of `text` starts an entity.
+    fn entities_only(text: &str) -> bool {
+        text.match_indices('&').all(|(i, _)| {
+            let tail = &text[i..];
+            ["&amp;", "&lt;", "&gt;", "&quot;", "&apos;", "&#"]
+                .iter()
+                .any(|e| tail.starts_with(e))
+        }) && !text.contains('>')
+    }
+
+    #[test]
+    fn every_panel_and_the_timing_plot_are_well_formed() {
+        let (scenario, report) = run(SCENARIO);
+        for k in 0..report.replans.len() {
+            assert_well_formed(&trajectory_svg(&scenario, &report, Some(k)));
+        }
+        let end = assert_well_formed(&trajectory_svg(&scenario, &report, None));
+        assert!(end.iter().any(|n| n == "polyline"));
+        let timing = assert_well_formed(&timing_svg(&report));
+        assert_eq!(
+            timing.iter().filter(|n| *n == "rect").count(),
+            // Background, four phases per replan, four legend swatches.
+            1 + 4 * report.replans.len() + 4
+        );
+    }
+
+    #[test]
+    fn the_first_replan_shows_the_planned_route_numbered() {
+        let (scenario, report) = run(SCENARIO);
+        let svg = trajectory_svg(&scenario, &report, Some(0));
+        let route = &report.replans[0].routes[0];
+        assert_eq!(route.vehicle, 1);
+        assert_eq!(route.targets.len(), 2, "{route:?}");
+        let points = Frame::new(&scenario).points(&route.waypoints);
+        assert!(
+            svg.contains(&format!(
+                "<polyline class=\"route\" data-vehicle=\"1\" points=\"{points}\""
+            )),
+            "{svg}"
+        );
+        // The world is 100 m on 560 px: target 1 at (50, 80) is at pixel (304, 160).
+        assert!(points.contains("304.00,160.00"), "{points}");
+        assert!(svg.contains(">1</text>") && svg.contains(">2</text>"));
+        assert!(svg.contains("replan 1 at t = 0.0 s (start)"));
+        // The end of the mission plans nothing.
+        let end = trajectory_svg(&scenario, &report, None);
+        assert!(!end.contains("class=\"route\""));
+        assert!(end.contains("end of mission"));
+    }
+
+    #[test]
+    fn obstacles_targets_and_losses_follow_the_panel_time() {
+        let (scenario, report) = run(SCENARIO);
+        let times: Vec<f64> = report.replans.iter().map(|r| r.time).collect();
+        assert_eq!(times, [0.0, 10.0, 30.0]);
+        let start = trajectory_svg(&scenario, &report, Some(0));
+        let lost = trajectory_svg(&scenario, &report, Some(1));
+        let popped = trajectory_svg(&scenario, &report, Some(2));
+        let end = trajectory_svg(&scenario, &report, None);
+        let obstacles = |svg: &str| svg.matches("class=\"obstacle\"").count();
+        assert_eq!(
+            [&start, &lost, &popped, &end].map(|s| obstacles(s)),
+            [1, 1, 2, 2]
+        );
+        let crosses = |svg: &str| svg.matches("class=\"lost\" data-vehicle=\"2\"").count();
+        assert_eq!([&start, &lost, &end].map(|s| crosses(s)), [0, 1, 1]);
+        // Vehicle 1 visits both targets by the end: hollow there, filled at the start.
+        assert_eq!(report.visited.len(), 2, "{report:?}");
+        assert_eq!(start.matches("class=\"target visited\"").count(), 0);
+        assert_eq!(end.matches("class=\"target visited\"").count(), 2);
+        assert_eq!(end.matches("class=\"target\" ").count(), 0);
+        // Every kind of area is drawn.
+        for class in ["uncertainty", "sam-no-fly", "sam-risk", "world"] {
+            assert!(start.contains(&format!("class=\"{class}\"")), "{class}");
+        }
+    }
+
+    #[test]
+    fn the_pictures_are_deterministic() {
+        let (scenario, report) = run(SCENARIO);
+        let (_, again) = run(SCENARIO);
+        for k in [Some(0), Some(2), None] {
+            assert_eq!(
+                trajectory_svg(&scenario, &report, k),
+                trajectory_svg(&scenario, &again, k)
+            );
+        }
+        assert_eq!(timing_svg(&report), timing_svg(&report));
+    }
+
+    #[test]
+    fn names_and_triggers_are_escaped() {
+        let text = SCENARIO.replace("picture test", "a<b> & \\\"c\\\"");
+        let (scenario, report) = run(&text);
+        assert_eq!(scenario.name, "a<b> & \"c\"");
+        for svg in [
+            trajectory_svg(&scenario, &report, Some(0)),
+            timing_svg(&report),
+        ] {
+            assert!(svg.contains("a&lt;b&gt; &amp; &quot;c&quot;"), "{svg}");
+            assert!(!svg.contains("a<b>"));
+            assert_well_formed(&svg);
+        }
+        assert_eq!(escape("'&'"), "&apos;&amp;&apos;");
+    }
+
+    #[test]
+    fn numbers_are_fixed_precision_and_axes_round_up() {
+        assert_eq!(num(-0.0001), "0.00");
+        assert_eq!(num(1.0 / 3.0), "0.33");
+        assert_eq!(num(f64::NAN), "0");
+        assert_eq!(nice_ceiling(0.0), 1.0);
+        assert_eq!(nice_ceiling(3.2), 5.0);
+        assert_eq!(nice_ceiling(0.021), 0.025);
+        assert_eq!(nice_ceiling(10.0), 10.0);
+    }
+}

@@ -1,0 +1,462 @@
+//! The mission loop end to end: the shipped dynamic scenario, the fault cases of the issue
+//! (lost vehicles, all vehicles lost, unreachable targets, an obstacle over a vehicle), the
+//! timing and capability constraints at the flown visit times, robust planning, and a
+//! property test over random missions.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use proptest::prelude::*;
+use uavplan_mission::{
+    CostMapMode, MissionEnd, MissionOptions, MissionReport, Scenario, run_mission,
+};
+
+fn shipped(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(name);
+    Scenario::load(&path).unwrap()
+}
+
+fn parse(text: &str) -> Scenario {
+    Scenario::from_ron_str(text, "test.ron").unwrap()
+}
+
+fn run(scenario: &Scenario) -> MissionReport {
+    run_mission(scenario, &MissionOptions::default()).unwrap()
+}
+
+fn with_mode(scenario: &Scenario, costmap: CostMapMode) -> MissionReport {
+    let options = MissionOptions {
+        costmap,
+        ..MissionOptions::default()
+    };
+    run_mission(scenario, &options).unwrap()
+}
+
+/// What must not depend on the cost-map mode or on the run: everything but the seconds.
+fn plan_of(report: &MissionReport) -> String {
+    let mut text = String::new();
+    for replan in &report.replans {
+        text += &format!(
+            "{} {} {:?}\n",
+            replan.time, replan.trigger, replan.assignment
+        );
+    }
+    for visit in &report.visited {
+        text += &format!("{visit:?}\n");
+    }
+    text += &format!(
+        "{:?} {:?} {}\n",
+        report.unassigned, report.end, report.end_time
+    );
+    text
+}
+
+#[test]
+fn fig2_4_flies_the_thesis_story_the_same_way_incrementally_and_from_scratch() {
+    let scenario = shipped("fig2-4.ron");
+    let incremental = with_mode(&scenario, CostMapMode::Incremental);
+    let scratch = with_mode(&scenario, CostMapMode::Scratch);
+    assert_eq!(plan_of(&incremental), plan_of(&scratch));
+    assert_eq!(
+        plan_of(&incremental),
+        plan_of(&run(&scenario)),
+        "deterministic"
+    );
+
+    let triggers: Vec<&str> = incremental
+        .replans
+        .iter()
+        .map(|r| r.trigger.as_str())
+        .collect();
+    assert_eq!(
+        triggers,
+        [
+            "start",
+            "VehicleLost(2)",
+            "RemoveTarget(8), PopUpTarget(9), RemoveTarget(10), PopUpTarget(11)",
+            "PopUpTarget(14), PopUpTarget(15)",
+            "PopUpTarget(16)",
+            "PopUpTarget(17)",
+        ]
+    );
+    // Vehicle 2 is gone from every plan after it is lost; its targets went to others.
+    let before = &incremental.replans[0].assignment;
+    let after = &incremental.replans[1].assignment;
+    assert!(after.get(&2).is_none());
+    for target in &before[&2] {
+        assert!(after.values().any(|targets| targets.contains(target)));
+    }
+    // Every target that stays in the scenario is visited once; 8 and 10 moved away.
+    let mut visited: Vec<u32> = incremental.visited.iter().map(|v| v.target).collect();
+    visited.sort_unstable();
+    assert_eq!(
+        visited,
+        [1, 2, 3, 4, 5, 6, 7, 9, 11, 12, 13, 14, 15, 16, 17]
+    );
+    assert!(incremental.unassigned.is_empty());
+    assert_eq!(incremental.end, MissionEnd::Complete);
+    assert!(incremental.visited.iter().all(|v| v.vehicle != 2));
+}
+
+#[test]
+fn visits_follow_the_flight_at_the_vehicles_speed() {
+    let scenario = parse(
+        r#"(
+        name: "straight",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (0.0, 0.0), speed: 2.0)],
+        targets: [(id: 1, position: (30.0, 40.0), value: 10.0), (id: 2, position: (30.0, 100.0), value: 10.0)],
+    )"#,
+    );
+    let report = run(&scenario);
+    let times: Vec<(u32, f64)> = report.visited.iter().map(|v| (v.target, v.time)).collect();
+    assert_eq!(times, [(1, 25.0), (2, 55.0)]);
+    let trajectory = &report.trajectories[0].points;
+    assert_eq!(
+        trajectory.first().unwrap().1,
+        uavplan_mission::Position(0.0, 0.0)
+    );
+    assert_eq!(
+        trajectory.last().unwrap(),
+        &(55.0, uavplan_mission::Position(30.0, 100.0))
+    );
+}
+
+#[test]
+fn a_lost_vehicle_gives_its_targets_back_to_the_pool() {
+    let scenario = parse(
+        r#"(
+        name: "lost",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 0.0), speed: 1.0), (id: 2, position: (90.0, 0.0), speed: 1.0)],
+        targets: [(id: 1, position: (10.0, 50.0), value: 10.0), (id: 2, position: (90.0, 50.0), value: 10.0)],
+        events: [(time: 10.0, event: VehicleLost(2))],
+    )"#,
+    );
+    let report = run(&scenario);
+    assert_eq!(report.replans[0].assignment[&2], [2]);
+    assert_eq!(
+        report.replans[1].assignment.keys().collect::<Vec<_>>(),
+        [&1]
+    );
+    assert_eq!(report.visited.len(), 2);
+    assert!(report.visited.iter().all(|v| v.vehicle == 1));
+    assert_eq!(report.lost.len(), 1);
+    assert_eq!((report.lost[0].vehicle, report.lost[0].time), (2, 10.0));
+    // The lost vehicle's trajectory ends where it was lost, 10 m up.
+    let lost = report.trajectories.iter().find(|t| t.vehicle == 2).unwrap();
+    assert_eq!(
+        lost.points.last().unwrap(),
+        &(10.0, uavplan_mission::Position(90.0, 10.0))
+    );
+}
+
+#[test]
+fn losing_every_vehicle_ends_the_mission_with_a_report() {
+    let scenario = parse(
+        r#"(
+        name: "all lost",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 0.0), speed: 1.0)],
+        targets: [(id: 1, position: (10.0, 50.0), value: 10.0), (id: 2, position: (90.0, 50.0), value: 10.0)],
+        events: [(time: 10.0, event: VehicleLost(1)), (time: 20.0, event: RemoveTarget(2))],
+    )"#,
+    );
+    let report = run(&scenario);
+    assert_eq!(report.end, MissionEnd::AllVehiclesLost);
+    assert_eq!(report.end_time, 20.0);
+    assert!(report.visited.is_empty());
+    let unassigned: Vec<u32> = report.unassigned.iter().map(|u| u.target).collect();
+    assert_eq!(unassigned, [1, 2]);
+    assert_eq!(report.replans.len(), 1, "no replan without a vehicle");
+}
+
+#[test]
+fn an_unreachable_target_is_reported_unassigned_and_the_rest_is_flown() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../cli/tests/data/walled-in.ron"),
+    )
+    .unwrap();
+    let report = run(&parse(&text));
+    assert_eq!(report.visited.len(), 1);
+    assert_eq!(report.visited[0].target, 1);
+    assert_eq!(report.unassigned.len(), 1);
+    assert_eq!(report.unassigned[0].target, 2);
+    assert_eq!(
+        report.unassigned[0].reason,
+        "no allowed vehicle can reach it"
+    );
+}
+
+#[test]
+fn an_obstacle_that_pops_up_over_a_vehicle_takes_it() {
+    let scenario = parse(
+        r#"(
+        name: "covered",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 0.0), speed: 1.0), (id: 2, position: (90.0, 0.0), speed: 1.0)],
+        targets: [(id: 1, position: (10.0, 90.0), value: 10.0)],
+        events: [(time: 20.0, event: PopUpObstacle((id: 1, vertices: [(0.0, 15.0), (20.0, 15.0), (20.0, 30.0), (0.0, 30.0)])))],
+    )"#,
+    );
+    let report = run(&scenario);
+    assert_eq!(report.lost.len(), 1);
+    assert_eq!(report.lost[0].vehicle, 1);
+    assert_eq!(report.lost[0].cause, "inside obstacle 1 when it popped up");
+    assert_eq!(report.visited.len(), 1);
+    assert_eq!(report.visited[0].vehicle, 2);
+}
+
+#[test]
+fn windows_after_constraints_and_kinds_hold_at_the_flown_visits() {
+    let scenario = parse(
+        r#"(
+        name: "timing",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [
+            (id: 1, position: (0.0, 0.0), speed: 1.0),
+            (id: 2, position: (100.0, 0.0), speed: 1.0, kind: "strike"),
+        ],
+        targets: [
+            (id: 1, position: (0.0, 50.0), value: 10.0),
+            (id: 2, position: (100.0, 20.0), value: 10.0, kinds: ["strike"], after: [(target: 1, gap: 40.0)]),
+            (id: 3, position: (50.0, 50.0), value: 10.0, window: Some((open: 120.0, close: 400.0))),
+        ],
+    )"#,
+    );
+    let report = run(&scenario);
+    let at: BTreeMap<u32, (u32, f64)> = report
+        .visited
+        .iter()
+        .map(|v| (v.target, (v.vehicle, v.time)))
+        .collect();
+    assert_eq!(at.len(), 3);
+    // Target 2 waits for target 1 (visited at 50 s) plus 40 s, by the strike vehicle.
+    assert_eq!(at[&1].1, 50.0);
+    assert_eq!(at[&2], (2, 90.0));
+    assert!(at[&3].1 >= 120.0 && at[&3].1 <= 400.0);
+}
+
+#[test]
+fn a_visited_predecessor_opens_the_window_of_its_follower_at_a_replan() {
+    // Target 2 must wait 100 s after target 1; a replan after target 1's visit must carry
+    // the constraint as a window opening at 10 + 100.
+    let scenario = parse(
+        r#"(
+        name: "replan after visit",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (0.0, 0.0), speed: 1.0)],
+        targets: [
+            (id: 1, position: (0.0, 10.0), value: 10.0),
+            (id: 2, position: (0.0, 20.0), value: 10.0, after: [(target: 1, gap: 100.0)]),
+        ],
+        events: [(time: 30.0, event: PopUpTarget((id: 3, position: (50.0, 10.0), value: 1.0)))],
+    )"#,
+    );
+    let report = run(&scenario);
+    let target_2 = report.visited.iter().find(|v| v.target == 2).unwrap();
+    assert!(target_2.time >= 110.0, "{report:#?}");
+    assert_eq!(report.visited.len(), 3);
+}
+
+#[test]
+fn a_target_that_must_follow_one_not_found_yet_waits_for_it() {
+    let scenario = parse(
+        r#"(
+        name: "waits",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (0.0, 0.0), speed: 1.0)],
+        targets: [(id: 1, position: (0.0, 10.0), value: 10.0, after: [(target: 2, gap: 5.0)])],
+        events: [(time: 30.0, event: PopUpTarget((id: 2, position: (0.0, 40.0), value: 1.0)))],
+    )"#,
+    );
+    let report = run(&scenario);
+    assert!(report.replans[0].assignment[&1].is_empty());
+    assert_eq!(report.replans[0].unassigned[0].target, 1);
+    assert_eq!(
+        report.replans[0].unassigned[0].reason,
+        "it must follow target 2, which is not found yet"
+    );
+    let order: Vec<u32> = report.visited.iter().map(|v| v.target).collect();
+    assert_eq!(order, [2, 1]);
+}
+
+#[test]
+fn with_an_alpha_the_route_goes_around_the_uncertain_region() {
+    let scenario = parse(
+        r#"(
+        name: "robust",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (50.0, 0.0), speed: 1.0)],
+        targets: [(id: 1, position: (50.0, 100.0), value: 10.0)],
+        obstacles: [
+            (id: 1, vertices: [(0.0, 40.0), (30.0, 40.0), (30.0, 60.0), (0.0, 60.0)]),
+            (id: 2, vertices: [(40.0, 40.0), (64.0, 40.0), (64.0, 60.0), (40.0, 60.0)]),
+        ],
+        uncertainty_regions: [(id: 1, vertices: [(30.0, 30.0), (42.0, 30.0), (42.0, 70.0), (30.0, 70.0)], sigma: 0.5)],
+    )"#,
+    );
+    let nominal = run(&scenario);
+    let options = MissionOptions {
+        alpha: Some(1.0),
+        ..MissionOptions::default()
+    };
+    let robust = run_mission(&scenario, &options).unwrap();
+    let (n, r) = (&nominal.replans[0].routes[0], &robust.replans[0].routes[0]);
+    // Nominal: through the gap at x = 30..40 (inside the region). Robust: around obstacle 2.
+    assert!(n.length < r.length);
+    let uncertain = uavplan_mission::UncertaintyField::of_scenario(&scenario).unwrap();
+    let variance = |route: &uavplan_mission::PlannedRoute| -> f64 {
+        route
+            .waypoints
+            .windows(2)
+            .map(|w| uncertain.variance(w[0].point(), w[1].point()))
+            .sum()
+    };
+    assert!(variance(n) > 0.0);
+    assert_eq!(variance(r), 0.0);
+    assert_eq!(r.variance, 0.0);
+    assert!((variance(n) - n.variance).abs() < 1e-9 || n.variance == 0.0);
+    assert!(robust.visited[0].time > nominal.visited[0].time);
+}
+
+#[test]
+fn a_milp_that_hits_its_time_limit_still_gives_a_plan_and_the_loop_goes_on() {
+    let scenario = shipped("fig2-4.ron");
+    let options = MissionOptions {
+        rhta: uavplan_rhta::RhtaOptions {
+            time_limit: Some(std::time::Duration::from_nanos(1)),
+            ..uavplan_rhta::RhtaOptions::default()
+        },
+        ..MissionOptions::default()
+    };
+    let report = run_mission(&scenario, &options).unwrap();
+    assert_eq!(report.replans.len(), 6);
+    let statuses: Vec<&str> = report
+        .replans
+        .iter()
+        .flat_map(|r| r.solves.iter().map(|s| s.status.as_str()))
+        .collect();
+    assert!(
+        statuses.iter().any(|s| *s != "optimal"),
+        "a 1 ns limit stops some solve: {statuses:?}"
+    );
+    // Whatever the solver managed, every target left in the scenario is still flown to.
+    assert_eq!(report.visited.len(), 15);
+    assert_eq!(report.end, MissionEnd::Complete);
+}
+
+#[test]
+fn bad_options_are_errors() {
+    let scenario = shipped("tiny.ron");
+    let options = MissionOptions {
+        alpha: Some(-1.0),
+        ..MissionOptions::default()
+    };
+    let error = run_mission(&scenario, &options).unwrap_err();
+    assert_eq!(error.to_string(), "alpha must be finite and >= 0, not -1");
+}
+
+/// A random mission: up to 3 vehicles of two kinds, up to 5 targets with random windows,
+/// kinds and "after" constraints (only on lower ids, so no cycle), a square obstacle, and
+/// a few events.
+fn random_mission() -> impl Strategy<Value = String> {
+    let vehicle = (0.0..100.0f64, 0.5..2.0f64, any::<bool>());
+    let target = (
+        0.0..100.0f64,
+        55.0..100.0f64,
+        any::<bool>(),
+        prop::option::of((0.0..200.0f64, 0.0..400.0f64)),
+        prop::option::of((0usize..5, 0.0..60.0f64)),
+    );
+    (
+        prop::collection::vec(vehicle, 1..4),
+        prop::collection::vec(target, 1..6),
+        prop::option::of(0.0..200.0f64),
+    )
+        .prop_map(|(vehicles, targets, lose_at)| {
+            let vehicles: Vec<String> = vehicles
+                .iter()
+                .enumerate()
+                .map(|(i, (x, speed, strike))| {
+                    let kind = if *strike { r#", kind: "strike""# } else { "" };
+                    format!("(id: {}, position: ({x:?}, 0.0), speed: {speed:?}{kind})", i + 1)
+                })
+                .collect();
+            let targets: Vec<String> = targets
+                .iter()
+                .enumerate()
+                .map(|(i, (x, y, strike, window, after))| {
+                    let id = i + 1;
+                    let mut text = format!("(id: {id}, position: ({x:?}, {y:?}), value: 10.0");
+                    if *strike {
+                        text += r#", kinds: ["strike"]"#;
+                    }
+                    if let Some((open, length)) = window {
+                        text += &format!(", window: Some((open: {open:?}, close: {:?}))", open + length);
+                    }
+                    if let Some((before, gap)) = after
+                        && *before + 1 < id
+                    {
+                        text += &format!(", after: [(target: {}, gap: {gap:?})]", before + 1);
+                    }
+                    text + ")"
+                })
+                .collect();
+            let events = match lose_at {
+                Some(t) if vehicles.len() > 1 => format!("[(time: {t:?}, event: VehicleLost(1))]"),
+                _ => "[]".to_owned(),
+            };
+            format!(
+                r#"(name: "random", world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+                vehicles: [{}], targets: [{}],
+                obstacles: [(id: 1, vertices: [(35.0, 20.0), (65.0, 20.0), (65.0, 40.0), (35.0, 40.0)])],
+                events: {events})"#,
+                vehicles.join(", "),
+                targets.join(", ")
+            )
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Every flown visit meets its target's kinds, window and "after" gaps; no target is
+    /// visited twice; visits are in time order; the modes agree.
+    #[test]
+    fn every_flown_schedule_is_feasible(text in random_mission()) {
+        let scenario = parse(&text);
+        let report = run(&scenario);
+        let kinds: BTreeMap<u32, &str> =
+            scenario.vehicles.iter().map(|v| (v.id, v.kind.as_str())).collect();
+        let visits: BTreeMap<u32, (u32, f64)> =
+            report.visited.iter().map(|v| (v.target, (v.vehicle, v.time))).collect();
+        prop_assert_eq!(visits.len(), report.visited.len(), "a target visited twice");
+        prop_assert!(report.visited.windows(2).all(|w| w[0].time <= w[1].time));
+        for target in &scenario.targets {
+            let Some(&(vehicle, time)) = visits.get(&target.id) else { continue };
+            if !target.kinds.is_empty() {
+                prop_assert!(target.kinds.iter().any(|k| k == kinds[&vehicle]));
+            }
+            if let Some(window) = target.window {
+                prop_assert!(time >= window.open - 1e-6 && time <= window.close + 1e-6,
+                    "target {} at {} outside {:?}", target.id, time, window);
+            }
+            for after in &target.after {
+                if let Some(&(_, before)) = visits.get(&after.target) {
+                    prop_assert!(time >= before + after.gap - 1e-6);
+                } else {
+                    prop_assert!(false, "target {} visited before its predecessor {}", target.id, after.target);
+                }
+            }
+        }
+        // Everything not visited is reported, and nothing visited is.
+        for target in &scenario.targets {
+            let reported = report.unassigned.iter().any(|u| u.target == target.id);
+            prop_assert_eq!(reported, !visits.contains_key(&target.id));
+        }
+        prop_assert_eq!(plan_of(&report), plan_of(&with_mode(&scenario, CostMapMode::Scratch)));
+    }
+}
