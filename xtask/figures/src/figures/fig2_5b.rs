@@ -3,9 +3,9 @@
 //! replan also sees every vehicle moved.
 
 use anyhow::{Context as _, Result};
-use uavplan_mission::{CostMapMode, replay};
+use uavplan_mission::{CostMapMode, Replan, ReplayReport, replay};
 
-use super::fig2_mission::{load_scenario, mean, ms, replan_label, timed_runs};
+use super::fig2_mission::{load_scenario, mean, median, ms, replan_label, timed_runs};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The figure.
@@ -82,6 +82,19 @@ impl Figure for Fig2_5b {
                 ]
             }),
         );
+        // The same comparison on the scenario's events alone (no vehicle moves), replayed
+        // on the cost map without the rest of the loop.
+        let replays = (0..repeats)
+            .map(|_| replay(&scenario, false))
+            .collect::<Result<Vec<_>, _>>()?;
+        let steps: Vec<Vec<Replan>> = replays.iter().map(ReplayReport::replans).collect();
+        let replayed = |f: fn(&Replan) -> f64| {
+            mean((0..steps[0].len()).map(|i| median(steps.iter().map(|r| f(&r[i])).collect())))
+        };
+        let (replay_scratch, replay_incremental) = (
+            replayed(|r| r.scratch.total()),
+            replayed(|r| r.incremental.total()),
+        );
         let scratch_mean = mean(compared.clone().map(|i| scratch[i].cost_map));
         let incremental_mean = mean(compared.clone().map(|i| incremental[i].cost_map));
         let rows = vec![
@@ -105,6 +118,17 @@ impl Figure for Fig2_5b {
                 "on 3 obstacles our scratch build is already fast, so the incremental \
                  update's fixed costs (four moved vehicles at every replan, the map's repair) \
                  weigh more",
+            ),
+            ReportRow::new(
+                "Fig. 2-5(b) cost-map time reduction, scenario events only (no vehicle moves)",
+                "-90%",
+                format!(
+                    "{:.0}% ({:.3} ms -> {:.3} ms)",
+                    -100.0 * (1.0 - replay_incremental / replay_scratch),
+                    ms(replay_scratch),
+                    ms(replay_incremental)
+                ),
+                "the events alone touch few nodes; the moved vehicles are what the loop adds",
             ),
         ];
         Ok(FigureOutput { svg, csv, rows })

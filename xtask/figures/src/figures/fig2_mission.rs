@@ -57,6 +57,14 @@ pub(super) struct MedianSeconds {
 /// from other processes hits them alike. Returns, per mode, the first report and each
 /// replan's median times. Fails if two runs of one mode plan differently (the loop is
 /// deterministic but for the measured seconds).
+/// RHTA's horizon for a scenario: the thesis's m = 2, except on `fig5-4`, where some m = 2
+/// MILPs stop at their time limit (`docs/performance.md`, "Task assignment"), so that what
+/// HiGHS has found, and so the plan, would depend on the machine; m = 1 solves there to
+/// optimality.
+pub(super) fn horizon_for(scenario: &str) -> usize {
+    if scenario == "fig5-4" { 1 } else { 2 }
+}
+
 pub(super) fn timed_runs(
     scenario: &Scenario,
     modes: &[CostMapMode],
@@ -67,6 +75,7 @@ pub(super) fn timed_runs(
         for (mode, reports) in modes.iter().zip(&mut runs) {
             let options = MissionOptions {
                 costmap: *mode,
+                rhta: uavplan_rhta::RhtaOptions::with_horizon(horizon_for(&scenario.name)),
                 ..MissionOptions::default()
             };
             let report = run_mission(scenario, &options)
@@ -208,13 +217,19 @@ impl Figure for Fig2_2 {
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
         // The thesis measured the share before the incremental update existed: the cost map
         // rebuilt at every replan. We show that, and the incremental share beside it.
-        let repeats = if ctx.quick { 3 } else { 9 };
         let modes = [CostMapMode::Scratch, CostMapMode::Incremental];
         let mut table = Vec::new();
         let mut rows = Vec::new();
         let mut chart_data = None;
         for name in ["fig2-4", "city-40", "fig5-4"] {
             let scenario = load_scenario(name)?;
+            // A mission of the bigger scenarios takes seconds (RHTA's MILPs): fewer repeats.
+            let repeats = match (ctx.quick, name) {
+                (true, "fig2-4") => 3,
+                (true, _) => 1,
+                (false, "fig2-4") => 9,
+                (false, _) => 3,
+            };
             let runs = timed_runs(&scenario, &modes, repeats)?;
             let mut shares = Vec::new();
             for ((report, medians), mode) in runs.iter().zip(modes) {
