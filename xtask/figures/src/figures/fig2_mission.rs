@@ -53,10 +53,6 @@ pub(super) struct MedianSeconds {
     pub(super) total: f64,
 }
 
-/// Flies `scenario` `repeats` times in each of `modes`, the modes interleaved so that load
-/// from other processes hits them alike. Returns, per mode, the first report and each
-/// replan's median times. Fails if two runs of one mode plan differently (the loop is
-/// deterministic but for the measured seconds).
 /// RHTA's horizon for a scenario: the thesis's m = 2, except on `fig5-4`, where some m = 2
 /// MILPs stop at their time limit (`docs/performance.md`, "Task assignment"), so that what
 /// HiGHS has found, and so the plan, would depend on the machine; m = 1 solves there to
@@ -65,6 +61,10 @@ pub(super) fn horizon_for(scenario: &str) -> usize {
     if scenario == "fig5-4" { 1 } else { 2 }
 }
 
+/// Flies `scenario` `repeats` times in each of `modes`, the modes interleaved so that load
+/// from other processes hits them alike. Returns, per mode, the first report and each
+/// replan's median times. Fails if two runs of one mode plan differently (the loop is
+/// deterministic but for the measured seconds).
 pub(super) fn timed_runs(
     scenario: &Scenario,
     modes: &[CostMapMode],
@@ -277,7 +277,7 @@ impl Figure for Fig2_2 {
                 (
                     "about 50%",
                     "our cost map (exact visibility over convex corners, compiled Rust) takes \
-                     well under a millisecond on 3 obstacles, while RHTA's MILPs on HiGHS take \
+                     about a millisecond on 3 obstacles, while RHTA's MILPs on HiGHS take \
                      the rest; the thesis's MATLAB visibility graph was the slow part",
                 )
             } else {
