@@ -68,7 +68,7 @@ pub(crate) fn run(root: &Path, name: Option<&str>, criterion_args: &[String]) ->
     let mut results = collect(&criterion_dir, since)?;
     if let Some(name) = name {
         let prefix = format!("{name}-");
-        results.retain(|result| result.group.starts_with(&prefix));
+        results.retain(|result| result.group == name || result.group.starts_with(&prefix));
     }
     if results.is_empty() {
         bail!(

@@ -11,6 +11,7 @@
     reason = "a command line prints its results and its errors"
 )]
 
+pub mod assign;
 pub mod output;
 pub mod robust;
 pub mod rover;
@@ -94,6 +95,9 @@ pub enum Command {
     /// Plan with ARSP on a rover scenario and drive the rover along the path, simulated or
     /// over a Pioneer link (thesis sec. 5.2, Fig. 5-5); with --out, draw the run.
     Rover(rover::RoverArgs),
+    /// Assign the targets of a scenario's start to its vehicles with RHTA (or the exact
+    /// baseline) and print each vehicle's targets, arrival times, the score and every solve.
+    Assign(assign::AssignArgs),
     /// Fly a scenario through the mission loop: replan at every event (cost map, task
     /// assignment, paths) and print the timeline; with --out, draw it.
     Run(run::RunArgs),
@@ -136,8 +140,13 @@ fn graph_of(scenario: &Scenario, path: &Path) -> Result<VisibilityGraph> {
 }
 
 fn print_json(value: &impl serde::Serialize) -> Result<()> {
-    println!("{}", serde_json::to_string_pretty(value)?);
-    Ok(())
+    use std::io::Write as _;
+    let text = serde_json::to_string_pretty(value)?;
+    match writeln!(std::io::stdout().lock(), "{text}") {
+        // A reader that stops early (`| head`) is not an error of ours.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
+    }
 }
 
 /// Runs one command.
@@ -240,6 +249,7 @@ pub fn run(command: &Command) -> Result<ExitCode> {
         }
         Command::GenGraph(args) => println!("{}", robust::gen_graph(args)?),
         Command::Rover(args) => return rover::run(args),
+        Command::Assign(args) => return assign::run(args),
         Command::Run(args) => return run::run(args),
     }
     Ok(ExitCode::SUCCESS)

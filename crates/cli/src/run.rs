@@ -6,18 +6,16 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
 
-use anyhow::{Context, Result, bail};
+use crate::Format;
+use crate::assign::RhtaArgs;
+use anyhow::{Context, Result};
 use clap::ValueEnum;
 use serde::Serialize;
 use uavplan_mission::{
     CostMapMode, MissionEnd, MissionOptions, MissionReport, ReplanSeconds, UnassignedTarget, Visit,
     run_mission, timing_svg, trajectory_svg, write_atomically,
 };
-use uavplan_rhta::RhtaOptions;
-
-use crate::Format;
 
 /// How the cost map is updated at a replan.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -49,15 +47,9 @@ pub struct RunArgs {
     /// Plan robust paths with ARSP and this alpha (c + alpha sigma^2); nominal without.
     #[arg(long)]
     pub alpha: Option<f64>,
-    /// RHTA's horizon m: the most targets in one petal.
-    #[arg(long, default_value_t = RhtaOptions::default().horizon)]
-    pub horizon: usize,
-    /// RHTA's time discount lambda per second, in (0, 1].
-    #[arg(long, default_value_t = RhtaOptions::default().discount)]
-    pub discount: f64,
-    /// Time limit of each horizon's MILP, in seconds.
-    #[arg(long, default_value_t = 10.0)]
-    pub time_limit: f64,
+    /// Horizon, discount and time limit of the task assignment.
+    #[command(flatten)]
+    pub rhta: RhtaArgs,
     /// Write `replan-<k>.svg` (the team and its plans at each replan), `final.svg` and
     /// `timing.svg` into this directory.
     #[arg(long, value_name = "DIR")]
@@ -187,22 +179,12 @@ pub fn run_text(report: &MissionReport) -> String {
 
 /// Runs `uavplan run`.
 pub fn run(args: &RunArgs) -> Result<ExitCode> {
-    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
-        bail!(
-            "--time-limit must be a positive number of seconds, not {}",
-            args.time_limit
-        );
-    }
+    let rhta = args.rhta.options()?;
     let scenario = crate::load(&args.scenario)?;
     let options = MissionOptions {
         costmap: args.costmap.into(),
         alpha: args.alpha,
-        rhta: RhtaOptions {
-            horizon: args.horizon,
-            discount: args.discount,
-            time_limit: Some(Duration::from_secs_f64(args.time_limit)),
-            ..RhtaOptions::default()
-        },
+        rhta,
     };
     let report =
         run_mission(&scenario, &options).with_context(|| args.scenario.display().to_string())?;

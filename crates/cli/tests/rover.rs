@@ -1,28 +1,10 @@
 //! End-to-end tests of `uavplan rover`: a run over loopback TCP, the JSON and the picture,
 //! and the errors of a bad scenario, a bad `--link` and a robot that is not there.
 
+mod common;
+
+use common::*;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn uavplan(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
 
 fn scratch_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("uavplan-rover-{name}-{}", std::process::id()));

@@ -1,31 +1,11 @@
 //! End-to-end tests of `uavplan run`: the JSON contract on the shipped scenarios, the same
 //! plan either cost-map mode, the pictures of `--out`, and clear errors.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
+
+use common::*;
 
 use serde_json::Value;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn uavplan(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn json(output: &Output) -> Value {
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).unwrap()
-}
 
 /// The document without its measured seconds.
 fn without_seconds(mut doc: Value) -> Value {

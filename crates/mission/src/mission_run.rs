@@ -258,6 +258,48 @@ pub fn run_mission(
     scenario: &Scenario,
     options: &MissionOptions,
 ) -> Result<MissionReport, MissionError> {
+    check_options(options)?;
+    let mut mission = Mission::new(scenario, options)?;
+    mission.replan("start".to_owned())?;
+    mission.fly()?;
+    Ok(mission.finish())
+}
+
+/// The task assignment that [`run_mission`]'s first replan solves: the scenario's vehicles
+/// and initial targets on its initial cost map (ARSP's `mean + alpha * variance` with
+/// [`MissionOptions::alpha`]), and the targets kept out of it with the reason (those that
+/// must follow a target that pops up later). `uavplan assign` solves it with any
+/// [`RhtaOptions`].
+///
+/// ```
+/// use uavplan_mission::{MissionOptions, Scenario, start_assignment_problem};
+///
+/// let scenario = Scenario::from_ron_str(r#"(
+///   name: "two targets",
+///   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+///   vehicles: [(id: 1, position: (10.0, 5.0), speed: 1.0)],
+///   targets: [
+///     (id: 1, position: (50.0, 80.0), value: 100.0),
+///     (id: 2, position: (90.0, 80.0), value: 100.0),
+///   ],
+/// )"#, "example.ron")?;
+/// let (problem, left_out) = start_assignment_problem(&scenario, &MissionOptions::default())?;
+/// let assignment = uavplan_rhta::plan(&problem, &uavplan_rhta::RhtaOptions::default())?;
+/// assert_eq!(assignment.vehicles[0].targets, vec![1, 2]);
+/// assert!(left_out.is_empty());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn start_assignment_problem(
+    scenario: &Scenario,
+    options: &MissionOptions,
+) -> Result<(Problem, Vec<UnassignedTarget>), MissionError> {
+    check_options(options)?;
+    let mut mission = Mission::new(scenario, options)?;
+    mission.update_cost_map(&mut ReplanSeconds::default())?;
+    mission.problem()
+}
+
+fn check_options(options: &MissionOptions) -> Result<(), MissionError> {
     if let Some(alpha) = options.alpha
         && !(alpha.is_finite() && alpha >= 0.0)
     {
@@ -266,10 +308,7 @@ pub fn run_mission(
         )));
     }
     options.rhta.validate()?;
-    let mut mission = Mission::new(scenario, options)?;
-    mission.replan("start".to_owned())?;
-    mission.fly()?;
-    Ok(mission.finish())
+    Ok(())
 }
 
 /// A live vehicle and where its plan takes it.

@@ -1,7 +1,8 @@
 //! Criterion benchmarks of the task assignment: the full RHTA of `scenarios/fig2-4.ron`
 //! (4 vehicles, 17 targets, m = 2; goal < 0.2 s) and `scenarios/fig5-4.ron` (8 vehicles,
 //! 26 targets, timing constraints, m = 2; goal < 1 s), the first horizon's petal
-//! enumeration, and the exact baseline on a random 3-vehicle, 7-target instance.
+//! enumeration, and the exact baseline on a random 3-vehicle, 7-target instance with time
+//! windows.
 //!
 //! Group `rhta`, functions `plan_m2`, `petals_m2`, `exact`, parameter = instance. Every
 //! benchmark checks its answer (a feasible schedule, every servable target assigned, RHTA
@@ -13,7 +14,8 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
 use uavplan_rhta::{
-    PetalSet, Problem, RandomInstanceParams, RhtaOptions, exact, plan, random_instance, verify,
+    PetalSet, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, exact, plan,
+    random_instance, verify,
 };
 
 fn scenario(name: &str) -> Problem {
@@ -54,18 +56,26 @@ fn rhta(c: &mut Criterion) {
             b.iter(|| PetalSet::initial(black_box(p), &options).unwrap())
         });
     }
+    // Windows but no "after" constraints: with them the exact MILP needs many timing-cut
+    // rounds and may not finish (docs/rhta.md), and this check needs the proven optimum, so
+    // it runs without a time limit; only the timed runs below keep it.
     let small = random_instance(&RandomInstanceParams {
         vehicles: 3,
         targets: 7,
         obstacles: 5,
         kinds: 1,
         windows: 0.3,
-        after: 2,
+        after: 0,
         seed: 2004,
     })
     .problem()
     .unwrap();
-    let best = exact(&small, &options).unwrap();
+    let unlimited = RhtaOptions {
+        time_limit: None,
+        ..options
+    };
+    let best = exact(&small, &unlimited).unwrap();
+    assert!(best.solves.iter().all(|s| s.status == SolveStatus::Optimal));
     assert!(verify(&small, &best, options.discount).is_empty());
     assert!(plan(&small, &options).unwrap().score <= best.score * (1.0 + 1e-9));
     group.bench_with_input(BenchmarkId::new("exact", "random-3x7"), &small, |b, p| {

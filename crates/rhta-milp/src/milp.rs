@@ -21,7 +21,9 @@
 //! whenever those petals are chosen with it, because adding petals only adds constraints).
 //! The model's value is then an upper bound of the true value of every choice, exact on the
 //! ones evaluated; the rounds stop when the model's optimum is a choice already evaluated
-//! (or no better than the best one found), which is therefore optimal.
+//! (or no better than the best one found), which is therefore optimal. Loss cuts that need
+//! no evaluation ([`prior_loss_cuts`]) are there from the first round, and the arrival-time
+//! rows ([`TimingColumns`]) join once a choice has conflicted.
 
 use std::collections::BTreeSet;
 use std::time::{Duration, Instant};
@@ -45,14 +47,44 @@ pub(crate) struct HorizonChoice {
     pub(crate) gap: Option<f64>,
 }
 
-/// A loss cut: a petal of `group` (the petals of `vehicle` that begin with one prefix)
-/// loses at least `loss` when, from every group of `others`, some petal is chosen.
+/// A loss cut: each petal `q` of `group` (petals of `vehicle`, with a loss each) loses at
+/// least its loss when, from every group of `others`, some petal is chosen. Its row is
+///
+/// ```text
+/// L_v >= sum_{q in group} loss_q x_q + most (sum_{P in others} sum_{p in P} x_p - |others|)
+/// ```
+///
+/// with `most` the largest `loss_q`: with `q` and all of `others` chosen the right side is
+/// `loss_q`, and with any of them missing it is at most 0 (one petal per vehicle).
 #[derive(Clone, Debug)]
 struct LossCut {
     vehicle: usize,
-    group: Vec<usize>,
+    group: Vec<(usize, f64)>,
     others: Vec<Vec<usize>>,
-    loss: f64,
+}
+
+impl LossCut {
+    /// A cut of one loss for every petal of `group`: the form the evaluated rounds find.
+    fn uniform(vehicle: usize, group: Vec<usize>, others: Vec<Vec<usize>>, loss: f64) -> LossCut {
+        LossCut {
+            vehicle,
+            group: group.into_iter().map(|q| (q, loss)).collect(),
+            others,
+        }
+    }
+
+    /// The largest loss of the group.
+    fn most(&self) -> f64 {
+        self.group.iter().map(|&(_, loss)| loss).fold(0.0, f64::max)
+    }
+
+    /// The loss it charges petal `p`, if `p` is in its group.
+    fn loss_of(&self, p: usize) -> Option<f64> {
+        self.group
+            .iter()
+            .find(|&&(q, _)| q == p)
+            .map(|&(_, loss)| loss)
+    }
 }
 
 /// The petals of `petals.petals[chosen]`'s vehicle that begin with its first `length`
@@ -100,13 +132,16 @@ pub(crate) fn solve_horizon(
         .fold(0.0f64, f64::max)
         .max(f64::MIN_POSITIVE);
     let tolerance = 1e-9 * scale;
-    let mut loss_cuts: Vec<LossCut> = Vec::new();
+    let mut loss_cuts: Vec<LossCut> = prior_loss_cuts(problem, state, petals, options, tolerance);
     let mut conflict_cuts: Vec<Vec<Vec<usize>>> = Vec::new();
     let mut best: Option<(f64, Vec<usize>, Schedule)> = None;
     let mut warm: Option<Vec<usize>> = warm.map(<[usize]>::to_vec);
     let mut last_gap = None;
     let mut limited = false;
     let mut rounds = 0;
+    // The arrival-time rows cost HiGHS several times the plain model, and most horizons
+    // never meet a conflict, so they join only once a choice has conflicted.
+    let mut timing_rows = false;
     for round in 1..=options.max_cut_rounds {
         rounds = round;
         let remaining = match deadline {
@@ -130,6 +165,7 @@ pub(crate) fn solve_horizon(
             scale,
             options,
             remaining,
+            timing_rows,
         )?;
         last_gap = run.gap;
         let Some(values) = run.values else {
@@ -154,6 +190,7 @@ pub(crate) fn solve_horizon(
                     conflict_cuts.push(cut);
                     new_cut = true;
                 }
+                timing_rows = true;
             }
             Ok(schedule) => {
                 let true_value: f64 = chosen
@@ -164,15 +201,15 @@ pub(crate) fn solve_horizon(
                 for (c, &p) in chosen.iter().enumerate() {
                     let charged = charged_loss(&loss_cuts, p, &chosen);
                     if schedule.loss[c] > charged + tolerance {
-                        loss_cuts.push(LossCut {
-                            vehicle: petals.petals[p].vehicle,
-                            group: prefix_group(petals, p, schedule.losing_prefix[c]),
-                            others: schedule.depends_on[c]
+                        loss_cuts.push(LossCut::uniform(
+                            petals.petals[p].vehicle,
+                            prefix_group(petals, p, schedule.losing_prefix[c]),
+                            schedule.depends_on[c]
                                 .iter()
                                 .map(|&(o, length)| prefix_group(petals, chosen[o], length))
                                 .collect(),
-                            loss: schedule.loss[c],
-                        });
+                            schedule.loss[c],
+                        ));
                         new_cut = true;
                     }
                 }
@@ -215,11 +252,128 @@ pub(crate) fn solve_horizon(
     })
 }
 
+/// Feeding levels of the prior loss cuts: each "b after a" pair and vehicle gets up to
+/// this many cuts.
+const PRIOR_LEVELS: usize = 4;
+
+/// Loss cuts known before any round, one family per open "b after a" (gap `g`) and
+/// vehicle `v` that has petals through b: whenever a petal of another vehicle that reaches
+/// a no sooner than `τ` (on its own) is chosen, a is visited at `τ` or later (waiting only
+/// delays), so b at `τ + g` or later, and each petal `q` of `v` through b loses at least
+/// what that push costs b and the targets after it (each pushed to at least `τ + g` plus
+/// the travel from b, where that is later than its own arrival). `τ` runs over quantiles of
+/// the feeding petals' own arrivals at a.
+///
+/// These are valid loss cuts (lower bounds of the true loss, which is what every cut is),
+/// so the rounds stay exact; they only give HiGHS the waits between vehicles up front,
+/// which saves most of the rounds when strike petals wait for reconnaissance petals.
+fn prior_loss_cuts(
+    problem: &Problem,
+    state: &PlanState,
+    petals: &PetalSet,
+    options: &RhtaOptions,
+    tolerance: f64,
+) -> Vec<LossCut> {
+    let arrival_at = |p: usize, j: usize| {
+        let petal = &petals.petals[p];
+        petal
+            .targets
+            .iter()
+            .position(|&t| t == j)
+            .map(|i| petal.arrivals[i])
+    };
+    // The loss of petal q if it cannot reach its target at `position` before `earliest`:
+    // that target and every later one are pushed at least to `earliest` plus the travel
+    // from it (a loiter in the petal's own times may absorb some of the push).
+    let pushed_loss = |q: usize, position: usize, earliest: f64| {
+        let petal = &petals.petals[q];
+        let mut at = earliest;
+        let mut loss = 0.0;
+        for i in position..petal.targets.len() {
+            if i > position {
+                at += problem.target_travel(petal.vehicle, petal.targets[i - 1], petal.targets[i]);
+            }
+            let own = petal.arrivals[i];
+            if at <= own {
+                break;
+            }
+            loss += problem.targets[petal.targets[i]].value
+                * (options.discount.powf(own) - options.discount.powf(at));
+        }
+        loss
+    };
+    let mut cuts = Vec::new();
+    for b in 0..problem.targets.len() {
+        if !state.is_open(problem, b) {
+            continue;
+        }
+        for &(a, gap) in &problem.predecessors[b] {
+            if !state.is_open(problem, a) {
+                continue;
+            }
+            let feeding: Vec<(usize, usize, f64)> = (0..petals.len())
+                .filter_map(|r| arrival_at(r, a).map(|t| (r, petals.petals[r].vehicle, t)))
+                .collect();
+            for v in 0..problem.vehicles.len() {
+                let waiting: Vec<(usize, usize)> = (0..petals.len())
+                    .filter(|&q| petals.petals[q].vehicle == v)
+                    .filter_map(|q| {
+                        let petal = &petals.petals[q];
+                        petal.targets.iter().position(|&t| t == b).map(|i| (q, i))
+                    })
+                    .collect();
+                let others: Vec<(usize, f64)> = feeding
+                    .iter()
+                    .filter(|&&(_, u, _)| u != v)
+                    .map(|&(r, _, t)| (r, t))
+                    .collect();
+                if waiting.is_empty() || others.is_empty() {
+                    continue;
+                }
+                for tau in lower_quantiles(others.iter().map(|&(_, t)| t)) {
+                    let group: Vec<(usize, f64)> = waiting
+                        .iter()
+                        .map(|&(q, i)| (q, pushed_loss(q, i, tau + gap)))
+                        .filter(|&(_, loss)| loss > tolerance)
+                        .collect();
+                    if group.is_empty() {
+                        continue;
+                    }
+                    cuts.push(LossCut {
+                        vehicle: v,
+                        group,
+                        others: vec![
+                            others
+                                .iter()
+                                .filter(|&&(_, t)| t >= tau)
+                                .map(|&(r, _)| r)
+                                .collect(),
+                        ],
+                    });
+                }
+            }
+        }
+    }
+    cuts
+}
+
+/// Up to [`PRIOR_LEVELS`] distinct quantiles of `times`, from the smallest value up.
+fn lower_quantiles(times: impl Iterator<Item = f64>) -> Vec<f64> {
+    let mut sorted: Vec<f64> = times.collect();
+    sorted.sort_by(f64::total_cmp);
+    let last = sorted.len() - 1;
+    let mut levels: Vec<f64> = (0..PRIOR_LEVELS)
+        .map(|k| sorted[(k * last).div_ceil(PRIOR_LEVELS)])
+        .collect();
+    levels.dedup();
+    levels
+}
+
 /// The largest loss cut of petal `p` that applies to the choice `chosen`.
 fn charged_loss(cuts: &[LossCut], p: usize, chosen: &[usize]) -> f64 {
     cuts.iter()
-        .filter(|c| c.group.contains(&p) && holds_all(&c.others, chosen))
-        .map(|c| c.loss)
+        .filter(|c| holds_all(&c.others, chosen))
+        .filter_map(|c| c.loss_of(p))
         .fold(0.0, f64::max)
 }
 
@@ -243,6 +397,7 @@ fn run_highs(
     scale: f64,
     options: &RhtaOptions,
     time_limit: Option<Duration>,
+    timing_rows: bool,
 ) -> Result<Run, String> {
     let mut variables = ProblemVariables::new();
     let x: Vec<Variable> = (0..petals.len())
@@ -261,7 +416,7 @@ fn run_highs(
             let most = loss_cuts
                 .iter()
                 .filter(|c| c.vehicle == v)
-                .map(|c| c.loss / scale)
+                .map(|c| c.most() / scale)
                 .fold(0.0, f64::max);
             variables.add(variable().min(0.0).max(most))
         })
@@ -270,7 +425,9 @@ fn run_highs(
     for (&v, &l) in cut_vehicles.iter().zip(&charge) {
         charge_of[v] = Some(l);
     }
-    let timing = TimingColumns::new(problem, state, petals, &mut variables);
+    let timing = timing_rows
+        .then(|| TimingColumns::new(problem, state, petals, &mut variables))
+        .flatten();
     let mut objective = Expression::from(0.0);
     for (p, petal) in petals.petals.iter().enumerate() {
         objective += (petal.objective() / scale) * x[p];
@@ -311,12 +468,15 @@ fn run_highs(
         let Some(l) = charge_of[cut.vehicle] else {
             continue;
         };
-        let mut chosen_all = Expression::from(0.0);
-        for &o in cut.group.iter().chain(cut.others.iter().flatten()) {
-            chosen_all += x[o];
+        let most = cut.most() / scale;
+        let mut charged = Expression::from(0.0);
+        for &(q, loss) in &cut.group {
+            charged += (loss / scale) * x[q];
         }
-        let loss = cut.loss / scale;
-        constraints.push((l - loss * chosen_all).geq(-loss * cut.others.len() as f64));
+        for &o in cut.others.iter().flatten() {
+            charged += most * x[o];
+        }
+        constraints.push((l - charged).geq(-most * cut.others.len() as f64));
     }
     for cut in conflict_cuts {
         let mut all = Expression::from(0.0);
@@ -345,6 +505,12 @@ fn run_highs(
     highs_model
         .try_set_option("mip_abs_gap", 1e-7)
         .map_err(|e| format!("mip_abs_gap: {e:?}"))?;
+    // HiGHS's presolve finds little to remove in a set packing over petals and costs most of
+    // the solve: without it the first horizon of scenarios/fig5-4.ron takes 0.2 s instead of
+    // 0.5 s, and the exact baseline of a 5-vehicle, 12-target instance 2.5 s instead of 22 s.
+    highs_model
+        .try_set_option("presolve", "off")
+        .map_err(|e| format!("presolve: {e:?}"))?;
     if let Some(warm) = warm {
         let warm_petals: Vec<&crate::Petal> = warm.iter().map(|&p| &petals.petals[p]).collect();
         // The start's times are its earliest schedule; a choice without one is no start.

@@ -278,11 +278,59 @@ mod tests {
     }
 
     #[test]
+    fn a_wait_behind_a_wait_is_found_by_the_evaluated_rounds() {
+        // Target 4 must follow target 2 by 10 s, and target 2 follows target 1 by 60 s, so 4
+        // cannot be visited before t = 90, although vehicle 2 reaches 2 at t = 10 on its own.
+        // The prior cut of "4 after 2" only knows that own arrival (4 not before t = 20), so
+        // the MILP first gives vehicle 3 the order [4, 5]; its evaluation at the true times
+        // adds a loss cut, and the next round takes [5, 4].
+        let mut second = TargetSpec::new(2, 100.0);
+        second.after.push(AfterTarget {
+            target: 1,
+            gap: 60.0,
+        });
+        let mut third = TargetSpec::new(4, 100.0);
+        third.after.push(AfterTarget {
+            target: 2,
+            gap: 10.0,
+        });
+        let problem = plane_problem(
+            vec![
+                (VehicleSpec::new(1, 0.5), (0.0, 0.0)),
+                (vehicle(2), (50.0, 0.0)),
+                (vehicle(3), (100.0, 0.0)),
+            ],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 10.0)),
+                (second, (50.0, 10.0)),
+                (third, (100.0, 10.0)),
+                (TargetSpec::new(5, 100.0), (100.0, 60.0)),
+            ],
+        );
+        let options = RhtaOptions {
+            discount: 0.98,
+            ..RhtaOptions::default()
+        };
+        let best = exact(&problem, &options).unwrap();
+        assert!(verify(&problem, &best, options.discount).is_empty());
+        assert_eq!(best.vehicles[2].targets, vec![5, 4]);
+        assert!(best.solves[0].rounds > 1, "{:?}", best.solves);
+        let rhta = check(
+            &problem,
+            &RhtaOptions {
+                horizon: 4,
+                ..options
+            },
+        );
+        assert!((rhta.score - best.score).abs() <= 1e-9 * best.score);
+    }
+
+    #[test]
     fn waiting_for_another_vehicle_is_scored_at_the_true_arrival() {
         // Vehicle 2 can visit target 2 (worth more, but not before t = 80: 60 s after
         // vehicle 1 reaches target 1 at t = 20) then 3, or 3 then 2. At their own arrival
-        // times [2, 3] scores more; with the wait, [3, 2] does. Only the evaluated timing
-        // cut tells the MILP so.
+        // times [2, 3] scores more; with the wait, [3, 2] does. The prior loss cut of
+        // "2 after 1" tells the MILP so before any round.
         let mut gated = TargetSpec::new(2, 100.0);
         gated.after.push(AfterTarget {
             target: 1,
@@ -306,7 +354,7 @@ mod tests {
         let best = exact(&problem, &options).unwrap();
         assert!(verify(&problem, &best, options.discount).is_empty());
         assert_eq!(best.vehicles[1].targets, vec![3, 2]);
-        assert!(best.solves[0].rounds > 1, "{:?}", best.solves);
+        assert_eq!(best.solves[0].rounds, 1, "{:?}", best.solves);
         let rhta = check(
             &problem,
             &RhtaOptions {

@@ -22,6 +22,7 @@ mod fig4_moving;
 mod fig4_runs;
 mod fig4_static;
 mod fig5_5;
+mod rhta;
 mod table3_2;
 mod table3_3;
 
@@ -62,6 +63,8 @@ pub fn all() -> Vec<Box<dyn Figure>> {
         Box::new(fig4_moving::Fig4_17),
         Box::new(fig4_moving::Fig4_18),
         Box::new(fig5_5::Fig5_5),
+        Box::new(rhta::RhtaHorizon),
+        Box::new(rhta::RhtaScale),
     ]
 }
 

@@ -1,0 +1,193 @@
+//! `uavplan assign`: the task assignment of a scenario's start (thesis sec. 1.1.2), by RHTA
+//! or by the exact baseline, printed as each vehicle's targets and arrival times, the score,
+//! the targets left out and why, and a record of every MILP solve.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use anyhow::{Context, Result, bail};
+use serde::Serialize;
+use uavplan_mission::{MissionOptions, UnassignedTarget, start_assignment_problem};
+use uavplan_rhta::{Assignment, RhtaOptions, VehiclePlan};
+
+use crate::Format;
+
+/// The task-assignment parameters that `uavplan assign` and `uavplan run` share.
+#[derive(Debug, clap::Args)]
+pub struct RhtaArgs {
+    /// RHTA's horizon m: the most targets in one petal.
+    #[arg(long, default_value_t = RhtaOptions::default().horizon)]
+    pub horizon: usize,
+    /// RHTA's time discount lambda per second, in (0, 1].
+    #[arg(long, default_value_t = RhtaOptions::default().discount)]
+    pub discount: f64,
+    /// Time limit of each horizon's MILP, in seconds.
+    #[arg(long, default_value_t = 10.0)]
+    pub time_limit: f64,
+}
+
+impl RhtaArgs {
+    /// The options these arguments ask for; errors name the argument at fault.
+    pub fn options(&self) -> Result<RhtaOptions> {
+        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
+            bail!(
+                "--time-limit must be a positive number of seconds, not {}",
+                self.time_limit
+            );
+        }
+        if self.horizon == 0 {
+            bail!("--horizon must be at least 1");
+        }
+        if !(self.discount > 0.0 && self.discount <= 1.0) {
+            bail!("--discount must be in (0, 1], not {}", self.discount);
+        }
+        Ok(RhtaOptions {
+            horizon: self.horizon,
+            discount: self.discount,
+            time_limit: Some(Duration::from_secs_f64(self.time_limit)),
+            ..RhtaOptions::default()
+        })
+    }
+}
+
+/// The arguments of `uavplan assign`.
+#[derive(Debug, clap::Args)]
+pub struct AssignArgs {
+    /// The scenario (.ron or .json).
+    pub scenario: PathBuf,
+    /// Solve the exact full-permutation baseline instead of RHTA (small scenarios only;
+    /// --horizon is then ignored).
+    #[arg(long)]
+    pub exact: bool,
+    /// Horizon, discount and time limit.
+    #[command(flatten)]
+    pub rhta: RhtaArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t)]
+    pub format: Format,
+}
+
+/// The JSON document of an assignment.
+#[derive(Debug, Serialize)]
+pub struct AssignDoc<'a> {
+    /// Every vehicle with its targets in order and its arrival time at each.
+    pub vehicles: &'a [VehiclePlan],
+    /// Sum over the visits of `value * lambda^arrival`.
+    pub score: f64,
+    /// The ids of the targets not assigned.
+    pub unassigned: Vec<u32>,
+    /// Why each was not.
+    pub unassigned_reasons: Vec<UnassignedTarget>,
+    /// One record per MILP solve (one per horizon; one in all with --exact).
+    pub solves: Vec<SolveDoc>,
+}
+
+/// One solve in the JSON document.
+#[derive(Debug, Serialize)]
+pub struct SolveDoc {
+    /// Wall-clock seconds: petal enumeration and every MILP round.
+    pub seconds: f64,
+    /// `optimal`, `time_limit` or `fallback`.
+    pub status: &'static str,
+    /// MILP petal columns.
+    pub petals: usize,
+    /// MILP rounds (more than 1 when timing cuts were added).
+    pub rounds: usize,
+}
+
+/// The targets left out of `assignment`, with those kept out of the problem itself,
+/// sorted by id.
+pub fn left_out(assignment: &Assignment, kept_out: &[UnassignedTarget]) -> Vec<UnassignedTarget> {
+    let mut all: Vec<UnassignedTarget> = kept_out.to_vec();
+    all.extend(assignment.unassigned.iter().map(|u| UnassignedTarget {
+        target: u.id,
+        reason: u.reason.to_string(),
+    }));
+    all.sort_by_key(|u| u.target);
+    all
+}
+
+/// The document `--format json` prints.
+pub fn assign_document<'a>(
+    assignment: &'a Assignment,
+    kept_out: &[UnassignedTarget],
+) -> AssignDoc<'a> {
+    let reasons = left_out(assignment, kept_out);
+    AssignDoc {
+        vehicles: &assignment.vehicles,
+        score: assignment.score,
+        unassigned: reasons.iter().map(|u| u.target).collect(),
+        unassigned_reasons: reasons,
+        solves: assignment
+            .solves
+            .iter()
+            .map(|s| SolveDoc {
+                seconds: s.seconds,
+                status: s.status.as_str(),
+                petals: s.petals,
+                rounds: s.rounds,
+            })
+            .collect(),
+    }
+}
+
+/// The assignment for people.
+pub fn assign_text(assignment: &Assignment, kept_out: &[UnassignedTarget]) -> String {
+    let mut text = String::new();
+    for vehicle in &assignment.vehicles {
+        let visits: Vec<String> = vehicle
+            .targets
+            .iter()
+            .zip(&vehicle.arrivals)
+            .map(|(target, t)| format!("{target} at {t:.1}s"))
+            .collect();
+        let _ = writeln!(text, "vehicle {}: [{}]", vehicle.id, visits.join(", "));
+    }
+    let _ = writeln!(text, "score {:.3}", assignment.score);
+    for unassigned in left_out(assignment, kept_out) {
+        let _ = writeln!(
+            text,
+            "target {} unassigned: {}",
+            unassigned.target, unassigned.reason
+        );
+    }
+    let statuses: Vec<&str> = assignment
+        .solves
+        .iter()
+        .map(|s| s.status.as_str())
+        .collect();
+    let _ = writeln!(
+        text,
+        "{} solves in {:.3} s: {}",
+        assignment.solves.len(),
+        assignment.solve_seconds(),
+        statuses.join(", ")
+    );
+    text
+}
+
+/// Runs `uavplan assign`.
+pub fn run(args: &AssignArgs) -> Result<ExitCode> {
+    let rhta = args.rhta.options()?;
+    let scenario = crate::load(&args.scenario)?;
+    let context = || args.scenario.display().to_string();
+    let options = MissionOptions {
+        rhta,
+        ..MissionOptions::default()
+    };
+    let (problem, kept_out) =
+        start_assignment_problem(&scenario, &options).with_context(context)?;
+    let assignment = if args.exact {
+        uavplan_rhta::exact(&problem, &rhta)
+    } else {
+        uavplan_rhta::plan(&problem, &rhta)
+    }
+    .with_context(context)?;
+    match args.format {
+        Format::Json => crate::print_json(&assign_document(&assignment, &kept_out))?,
+        Format::Text => print!("{}", assign_text(&assignment, &kept_out)),
+    }
+    Ok(ExitCode::SUCCESS)
+}
