@@ -2,9 +2,11 @@
 //! scenario: the triggers, the assignments, the visits and what was left (never the measured
 //! seconds).
 //!
-//! The horizon is 1 because a snapshot must not depend on the machine: at m = 2 some of
-//! `fig5-4.ron`'s MILPs stop at their time limit (`docs/performance.md`), and what HiGHS has
-//! found by then depends on the machine's speed. At m = 1 every MILP is solved to optimality.
+//! A snapshot must not depend on the machine, so every MILP must be solved to optimality
+//! (the test fails otherwise), with a time limit no solve comes near. The horizon is 1 to keep
+//! these runs short in the unoptimised test build and the MILPs small (fewer ties between
+//! equally good choices); `uavplan run`'s default m = 2 is covered by the CLI tests and the
+//! figures.
 
 use serde_json::Value;
 use uavplan::run::run_document;

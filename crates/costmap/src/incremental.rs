@@ -40,6 +40,52 @@ impl VisibilityGraph {
         Ok(delta)
     }
 
+    /// Moves several vehicles at once (thesis sec. 2.2.3, each move): every moved node's
+    /// edges go, then all of them are joined to every node together, so one delta (and one
+    /// [`crate::CostMap::refresh`]) covers them all, and an edge between two moved vehicles
+    /// is tested once, at their new places. On error (an unknown vehicle, one listed twice, a
+    /// position inside an obstacle or not finite) the graph is unchanged.
+    ///
+    /// ```
+    /// use uavplan_costmap::{CostMap, NodeKey, Scene, VisibilityGraph};
+    /// use uavplan_geom::Point;
+    ///
+    /// let scene = Scene {
+    ///     vehicles: vec![(1, Point::new(0.0, 0.0)), (2, Point::new(10.0, 0.0))],
+    ///     targets: vec![(1, Point::new(5.0, 10.0))],
+    ///     obstacles: vec![],
+    /// };
+    /// let mut graph = VisibilityGraph::build(&scene)?;
+    /// let mut costs = CostMap::compute(&graph);
+    /// let delta = graph.move_vehicles(&[(1, Point::new(5.0, 0.0)), (2, Point::new(5.0, 5.0))])?;
+    /// costs.refresh(&graph, &delta);
+    /// assert_eq!(costs.cost(NodeKey::Vehicle(2), NodeKey::Target(1)), Some(5.0));
+    /// # Ok::<(), uavplan_costmap::CostmapError>(())
+    /// ```
+    pub fn move_vehicles(&mut self, moves: &[(u32, Point)]) -> Result<GraphDelta, CostmapError> {
+        let mut slots = Vec::with_capacity(moves.len());
+        for &(id, position) in moves {
+            let key = NodeKey::Vehicle(id);
+            let slot = self.index(key).ok_or(CostmapError::UnknownNode(key))?;
+            if slots.contains(&slot) {
+                return Err(CostmapError::DuplicateNode(key));
+            }
+            self.check_free(key, position)?;
+            slots.push(slot);
+        }
+        let mut delta = GraphDelta::default();
+        for (&slot, &(id, position)) in slots.iter().zip(moves) {
+            self.remove_edges_of(slot, &mut delta);
+            self.slots[slot as usize]
+                .as_mut()
+                .expect("live slot")
+                .position = position;
+            delta.moved_nodes.push((slot, NodeKey::Vehicle(id)));
+        }
+        self.join_to_all(&slots, &mut delta);
+        Ok(delta)
+    }
+
     fn pop_up_obstacle(
         &mut self,
         id: u32,

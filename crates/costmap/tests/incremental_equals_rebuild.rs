@@ -3,7 +3,7 @@
 //! cost map equals a full recomputation.
 
 use proptest::prelude::*;
-use rand::SeedableRng;
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use uavplan_costmap::random_scene::{RandomSceneParams, random_change, random_scene};
 use uavplan_costmap::{CostMap, Scene, VisibilityGraph, WorldChange};
@@ -151,5 +151,44 @@ proptest! {
                 },
             })
         });
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// Moving several vehicles at once gives the graph of a rebuild and, through one
+    /// refresh, the cost map of a full recomputation; a batch with a bad move changes
+    /// nothing.
+    #[test]
+    fn batched_vehicle_moves(seed in any::<u64>(), obstacles in 0usize..14, moved in 1usize..5) {
+        let params = RandomSceneParams { obstacles, vehicles: 4, targets: 5, seed };
+        let scene = random_scene(&params);
+        let mut graph = VisibilityGraph::build(&scene).expect("valid scene");
+        let mut costs = CostMap::compute(&graph);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xba7c);
+        // Free places to move to, drawn over the scene's extent.
+        let size = params.world_size();
+        let mut moves = Vec::new();
+        for &(id, _) in scene.vehicles.iter().take(moved) {
+            let position = loop {
+                let p = Point::new(rng.random_range(0.0..size), rng.random_range(0.0..size));
+                if scene.obstacles.iter().all(|(_, poly)| !poly.contains_strictly(p)) {
+                    break p;
+                }
+            };
+            moves.push((id, position));
+        }
+        let before = graph.edge_set();
+        // The same vehicle twice, or an unknown one: refused, nothing changed.
+        let (id, position) = moves[0];
+        prop_assert!(graph.move_vehicles(&[moves[0], (id, position)]).is_err());
+        prop_assert!(graph.move_vehicles(&[moves[0], (99_999, position)]).is_err());
+        prop_assert_eq!(graph.edge_set(), before);
+        let delta = graph.move_vehicles(&moves).expect("free places");
+        costs.refresh(&graph, &delta);
+        let rebuilt = VisibilityGraph::build(&graph.scene()).expect("scene stays valid");
+        prop_assert!(graph.same_as(&rebuilt), "batched moves differ from a rebuild");
+        prop_assert!(costs.agrees_with(&CostMap::compute(&graph)), "refreshed cost map differs");
     }
 }

@@ -25,17 +25,9 @@ fn load(name: &str) -> Scenario {
     Scenario::load(&path).expect("shipped scenarios load")
 }
 
-/// RHTA's horizon: the thesis's m = 2, except on `fig5-4`, where some m = 2 MILPs stop at
-/// their 10 s limit (`docs/performance.md`, "Task assignment"); m = 1 solves there to
-/// optimality, so both modes plan the same and the replan time is the planner's, not the limit.
-fn horizon(scenario: &Scenario) -> usize {
-    if scenario.name == "fig5-4" { 1 } else { 2 }
-}
-
 fn fly(scenario: &Scenario, costmap: CostMapMode) -> MissionReport {
     let options = MissionOptions {
         costmap,
-        rhta: uavplan_rhta::RhtaOptions::with_horizon(horizon(scenario)),
         ..MissionOptions::default()
     };
     run_mission(scenario, &options).expect("shipped scenarios fly")

@@ -26,7 +26,9 @@ use std::collections::{BTreeMap, BTreeSet, HashMap, VecDeque};
 use std::time::Instant;
 
 use serde::Serialize;
-use uavplan_costmap::{CostMap, CostmapError, NodeKey, Scene, VisibilityGraph, WorldChange};
+use uavplan_costmap::{
+    CostMap, CostmapError, GraphDelta, NodeKey, Scene, VisibilityGraph, WorldChange,
+};
 use uavplan_geom::{Point, Polygon};
 use uavplan_rhta::{
     Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, TargetSpec, VehicleSpec,
@@ -392,13 +394,20 @@ impl Costs {
     fn route(
         &self,
         visibility: &VisibilityGraph,
+        field: &UncertaintyField,
         from: NodeKey,
         to: NodeKey,
     ) -> Option<(Vec<Point>, f64, f64)> {
         match self {
             Costs::Nominal(costs) => {
                 let path = costs.path(visibility, from, to)?;
-                Some((path.waypoints, path.length, 0.0))
+                // The nominal path ignores the regions, but still crosses them.
+                let variance = path
+                    .waypoints
+                    .windows(2)
+                    .map(|w| field.variance(w[0], w[1]))
+                    .sum();
+                Some((path.waypoints, path.length, variance))
             }
             Costs::Robust { graph, trees } => {
                 let tree = trees.get(&to)?;
@@ -583,6 +592,13 @@ impl<'a> Mission<'a> {
         let Some(target) = self.targets.remove(&leg.target) else {
             return;
         };
+        // The flight there may end a rounding error short: the vehicle is at the target.
+        vehicle.position = target.position.point();
+        if let Some(trajectory) = self.trajectories.get_mut(&vehicle_id)
+            && trajectory.last().is_none_or(|&(_, p)| p != target.position)
+        {
+            trajectory.push((self.now, target.position));
+        }
         if let Some(window) = target.window
             && self.now > window.close + TIME_SLACK
         {
@@ -779,27 +795,36 @@ impl<'a> Mission<'a> {
         let robust = self.options.alpha.is_some();
         let planning = match self.planning.take() {
             Some((mut graph, mut costs)) if self.options.costmap == CostMapMode::Incremental => {
-                // Every vehicle that has moved since the cost map last saw it.
-                for (&id, vehicle) in &self.vehicles {
-                    let known = graph
-                        .index(NodeKey::Vehicle(id))
-                        .and_then(|slot| graph.position(slot));
-                    if known.is_some_and(|p| p != vehicle.position) {
-                        self.pending.push(WorldChange::VehicleMoved {
-                            id,
-                            position: vehicle.position,
-                        });
+                let mut refresh = |graph: &VisibilityGraph, delta: GraphDelta| {
+                    if let Costs::Nominal(costs) = &mut costs {
+                        let start = Instant::now();
+                        costs.refresh(graph, &delta);
+                        seconds.dijkstra += start.elapsed().as_secs_f64();
                     }
-                }
+                };
                 for change in std::mem::take(&mut self.pending) {
                     let start = Instant::now();
                     let delta = graph.apply(&change)?;
                     seconds.visibility += start.elapsed().as_secs_f64();
-                    if let Costs::Nominal(costs) = &mut costs {
-                        let start = Instant::now();
-                        costs.refresh(&graph, &delta);
-                        seconds.dijkstra += start.elapsed().as_secs_f64();
-                    }
+                    refresh(&graph, delta);
+                }
+                // Every vehicle that has moved since the cost map last saw it, in one update.
+                let moves: Vec<(u32, Point)> = self
+                    .vehicles
+                    .iter()
+                    .filter(|(id, vehicle)| {
+                        graph
+                            .index(NodeKey::Vehicle(**id))
+                            .and_then(|slot| graph.position(slot))
+                            .is_some_and(|p| p != vehicle.position)
+                    })
+                    .map(|(&id, vehicle)| (id, vehicle.position))
+                    .collect();
+                if !moves.is_empty() {
+                    let start = Instant::now();
+                    let delta = graph.move_vehicles(&moves)?;
+                    seconds.visibility += start.elapsed().as_secs_f64();
+                    refresh(&graph, delta);
                 }
                 (graph, costs)
             }
@@ -963,7 +988,9 @@ impl<'a> Mission<'a> {
             if let Some(plan) = plans.get(&id) {
                 for (&target, &arrival) in plan.targets.iter().zip(&plan.arrivals) {
                     let to = NodeKey::Target(target);
-                    let Some((waypoints, length, variance)) = costs.route(graph, from, to) else {
+                    let Some((waypoints, length, variance)) =
+                        costs.route(graph, &self.field, from, to)
+                    else {
                         tracing::warn!(
                             vehicle = id,
                             target,

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use proptest::prelude::*;
 use uavplan_mission::{
-    CostMapMode, MissionEnd, MissionOptions, MissionReport, Scenario, run_mission,
+    CostMapMode, Event, MissionEnd, MissionOptions, MissionReport, Position, Scenario, run_mission,
 };
 
 fn shipped(name: &str) -> Scenario {
@@ -459,4 +459,66 @@ proptest! {
         }
         prop_assert_eq!(plan_of(&report), plan_of(&with_mode(&scenario, CostMapMode::Scratch)));
     }
+}
+
+#[test]
+fn every_trajectory_passes_through_the_targets_its_vehicle_visits() {
+    for name in [
+        "fig2-4.ron",
+        "fig5-4.ron",
+        "tiny.ron",
+        "touching-obstacles.ron",
+    ] {
+        let scenario = shipped(name);
+        let report = run(&scenario);
+        let mut positions: BTreeMap<u32, Position> = scenario
+            .targets
+            .iter()
+            .map(|t| (t.id, t.position))
+            .collect();
+        for timed in &scenario.events {
+            if let Event::PopUpTarget(t) = &timed.event {
+                positions.insert(t.id, t.position);
+            }
+        }
+        assert!(!report.visited.is_empty(), "{name}");
+        for visit in &report.visited {
+            let trajectory = report
+                .trajectories
+                .iter()
+                .find(|t| t.vehicle == visit.vehicle)
+                .unwrap();
+            // At the target by the visit (it may loiter there first), not gone before it.
+            let points = &trajectory.points;
+            let there = (0..points.len()).any(|i| {
+                points[i].1 == positions[&visit.target]
+                    && points[i].0 <= visit.time
+                    && points.get(i + 1).is_none_or(|next| next.0 >= visit.time)
+            });
+            assert!(
+                there,
+                "{name}: vehicle {} visits target {} at t={} but its trajectory is not there \
+                 then",
+                visit.vehicle, visit.target, visit.time
+            );
+        }
+    }
+}
+
+#[test]
+fn nominal_routes_report_the_variance_of_the_regions_they_cross() {
+    // fig3-1: the short way crosses the high-risk region, the robust one goes around it.
+    let scenario = shipped("fig3-1.ron");
+    let nominal = run(&scenario);
+    let robust = run_mission(
+        &scenario,
+        &MissionOptions {
+            alpha: Some(1.0),
+            ..MissionOptions::default()
+        },
+    )
+    .unwrap();
+    let variance = |report: &MissionReport| report.replans[0].routes[0].variance;
+    assert!(variance(&nominal) > 1.0, "{}", variance(&nominal));
+    assert!(variance(&robust) < 1e-9, "{}", variance(&robust));
 }

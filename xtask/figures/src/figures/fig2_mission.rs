@@ -53,14 +53,6 @@ pub(super) struct MedianSeconds {
     pub(super) total: f64,
 }
 
-/// RHTA's horizon for a scenario: the thesis's m = 2, except on `fig5-4`, where some m = 2
-/// MILPs stop at their time limit (`docs/performance.md`, "Task assignment"), so that what
-/// HiGHS has found, and so the plan, would depend on the machine; m = 1 solves there to
-/// optimality.
-pub(super) fn horizon_for(scenario: &str) -> usize {
-    if scenario == "fig5-4" { 1 } else { 2 }
-}
-
 /// Flies `scenario` `repeats` times in each of `modes`, the modes interleaved so that load
 /// from other processes hits them alike. Returns, per mode, the first report and each
 /// replan's median times. Fails if two runs of one mode plan differently (the loop is
@@ -75,7 +67,7 @@ pub(super) fn timed_runs(
         for (mode, reports) in modes.iter().zip(&mut runs) {
             let options = MissionOptions {
                 costmap: *mode,
-                rhta: uavplan_rhta::RhtaOptions::with_horizon(horizon_for(&scenario.name)),
+                rhta: uavplan_rhta::RhtaOptions::default(),
                 ..MissionOptions::default()
             };
             let report = run_mission(scenario, &options)
