@@ -12,6 +12,7 @@
 )]
 
 pub mod assign;
+pub mod gui;
 pub mod output;
 pub mod robust;
 pub mod rover;
@@ -98,6 +99,9 @@ pub enum Command {
     /// Assign the targets of a scenario's start to its vehicles with RHTA (or the exact
     /// baseline) and print each vehicle's targets, arrival times, the score and every solve.
     Assign(assign::AssignArgs),
+    /// Serve the scenario GUI: design a scenario, fly it, inject events, watch the team
+    /// replan, in a browser (thesis sec. 5.1.3).
+    Gui(gui::GuiArgs),
     /// Fly a scenario through the mission loop: replan at every event (cost map, task
     /// assignment, paths) and print the timeline; with --out, draw it.
     Run(run::RunArgs),
@@ -250,6 +254,7 @@ pub fn run(command: &Command) -> Result<ExitCode> {
         Command::GenGraph(args) => println!("{}", robust::gen_graph(args)?),
         Command::Rover(args) => return rover::run(args),
         Command::Assign(args) => return assign::run(args),
+        Command::Gui(args) => return gui::run(args),
         Command::Run(args) => return run::run(args),
     }
     Ok(ExitCode::SUCCESS)

@@ -1,0 +1,780 @@
+// uavplan scenario GUI: design a scenario, fly it, inject events, watch the team replan.
+// A plain ES module with no dependencies; it talks only to the local server's JSON API.
+
+const NS = 'http://www.w3.org/2000/svg';
+const PALETTE = ['#1f77b4', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf',
+  '#e377c2', '#8c564b', '#bcbd22', '#393b79', '#7f7f7f'];
+// Tool name -> [button id, hint shown over the map].
+const TOOLS = {
+  select: ['tool-select', 'Click an entity to select it; drag a vehicle or target to move it.'],
+  vehicle: ['tool-vehicle', 'Click the map to add a vehicle.'],
+  target: ['tool-target', 'Click the map to add a target.'],
+  obstacle: ['tool-obstacle', 'Click to add vertices; double-click (or Finish polygon) to close the obstacle.'],
+  kill: ['kill-tool', 'Click a vehicle to lose it now.'],
+  'add-target': ['add-target-tool', 'Click the map to pop up a target now.'],
+  'add-obstacle': ['add-obstacle-tool', 'Click vertices; double-click (or Finish polygon) to pop up the obstacle now.'],
+  'remove-target': ['remove-target-tool', 'Click a target to remove it now.'],
+};
+const EVENT_TOOLS = ['kill', 'add-target', 'add-obstacle', 'remove-target'];
+const NAMES = { vehicle: 'Vehicle', target: 'Target', obstacle: 'Obstacle', sam: 'SAM site', region: 'Uncertainty region' };
+
+const $ = (id) => document.getElementById(id);
+const svg = $('map');
+
+const state = {
+  file: null, scenario: null,
+  tool: 'select', sel: null, pending: [], drag: null,
+  run: null, report: null,            // last /api/run response, and its report while a run exists
+  t: 0, endT: 0, playing: false, busy: false, raf: 0, last: null, speed: 20,
+  unit: 1, checkSeq: 0, note: null,
+  keys: { entities: null, plan: null },
+  vEls: new Map(), vpos: new Map(), tpos: new Map(),  // vehicle elements, drawn positions
+};
+
+// ---------- small helpers ----------
+
+function el(tag, attrs, parent) {
+  const e = document.createElementNS(NS, tag);
+  for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function html(tag, text, cls) {
+  const e = document.createElement(tag);
+  if (text !== undefined) e.textContent = text;
+  if (cls) e.className = cls;
+  return e;
+}
+
+const fmt = (x, d = 1) => Number(x).toFixed(d);
+const colour = (id) => PALETTE[(Math.max(1, id) - 1) % PALETTE.length];
+const maxId = (arr) => arr.reduce((m, x) => Math.max(m, x.id), 0);
+
+// The scenario's y grows upward; SVG's grows downward: flip inside the world rectangle.
+function fy(y) { const w = state.scenario.world; return w.min[1] + w.max[1] - y; }
+function pts(vs) { return vs.map((p) => `${p[0]},${fy(p[1])}`).join(' '); }
+
+// Screen point of a mouse event to world coordinates.
+function toWorld(e) {
+  const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(svg.getScreenCTM().inverse());
+  return [p.x, fy(p.y)];
+}
+
+// Rounds a clicked position to a sensible number of decimals for the world's size.
+function roundPos(p) {
+  const w = state.scenario.world;
+  const span = Math.max(w.max[0] - w.min[0], w.max[1] - w.min[1]);
+  const d = Math.max(0, Math.min(6, -Math.floor(Math.log10(span / 1000)))) || 0;
+  return p.map((v) => Number(v.toFixed(d)));
+}
+
+// The event's variant name and payload: {"VehicleLost": 3} -> ["VehicleLost", 3].
+function evKind(ev) { const k = Object.keys(ev.event)[0]; return [k, ev.event[k]]; }
+function evLabel(ev) { const [k, v] = evKind(ev); return `${k}(${typeof v === 'object' ? v.id : v})`; }
+
+// How many items of a time-sorted list have time <= t.
+function countUpTo(list, t) { let n = 0; while (n < list.length && list[n].time <= t) n++; return n; }
+
+function listOf(kind) {
+  const sc = state.scenario;
+  return { vehicle: sc.vehicles, target: sc.targets, obstacle: sc.obstacles, sam: sc.sam_sites,
+    region: sc.uncertainty_regions }[kind];
+}
+
+// The next free id; targets and obstacles count those that events pop up too.
+function nextId(kind) {
+  const sc = state.scenario;
+  const popped = (name) => sc.events.map((e) => e.event[name]).filter(Boolean);
+  if (kind === 'vehicle') return maxId(sc.vehicles) + 1;
+  if (kind === 'target') return Math.max(maxId(sc.targets), maxId(popped('PopUpTarget'))) + 1;
+  return Math.max(maxId(sc.obstacles), maxId(sc.sam_sites), maxId(popped('PopUpObstacle'))) + 1;
+}
+
+// The live targets and obstacles at time t (t < 0: the start, without any event).
+// targets: id -> {target, since}, `since` the time the current instance appeared.
+function liveAt(t) {
+  const sc = state.scenario;
+  const targets = new Map(sc.targets.map((x) => [x.id, { target: x, since: -Infinity }]));
+  const obstacles = new Map(sc.obstacles.map((x) => [x.id, x]));
+  const removed = new Set();
+  if (t >= 0) {
+    for (const ev of sc.events) {
+      if (ev.time > t) break;
+      const [k, v] = evKind(ev);
+      if (k === 'PopUpTarget') targets.set(v.id, { target: v, since: ev.time });
+      else if (k === 'RemoveTarget') targets.delete(v);
+      else if (k === 'PopUpObstacle') { obstacles.set(v.id, v); removed.delete(v.id); }
+      else if (k === 'RemoveObstacle') { obstacles.delete(v); removed.add(v); }
+    }
+  }
+  return { targets, obstacles, removed };
+}
+
+function lostAt(t) {
+  return new Set((state.report ? state.report.lost : []).filter((l) => l.time <= t).map((l) => l.vehicle));
+}
+
+// Linear interpolation in a trajectory's [time, [x, y]] points.
+function posAt(points, t) {
+  const n = points.length;
+  if (!n) return null;
+  if (t <= points[0][0]) return points[0][1];
+  if (t >= points[n - 1][0]) return points[n - 1][1];
+  let lo = 0, hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (points[mid][0] <= t) lo = mid; else hi = mid;
+  }
+  const [t0, p0] = points[lo], [t1, p1] = points[hi];
+  const f = t1 > t0 ? (t - t0) / (t1 - t0) : 1;
+  return [p0[0] + f * (p1[0] - p0[0]), p0[1] + f * (p1[1] - p0[1])];
+}
+
+// ---------- server ----------
+
+async function api(method, url, body) {
+  const opts = body === undefined ? { method }
+    : { method, headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) };
+  const res = await fetch(url, opts);
+  const data = await res.json().catch(() => null);
+  if (!res.ok) {
+    const err = new Error((data && data.error) || `HTTP ${res.status} ${res.statusText}`);
+    err.problems = (data && data.problems) || [];
+    throw err;
+  }
+  return data;
+}
+
+// Replaces the messages area with one message and an optional list of problems.
+function say(kind, text, problems) {
+  const box = $('messages');
+  box.replaceChildren();
+  if (state.note) { box.append(html('p', state.note, 'msg info')); state.note = null; }
+  box.append(html('p', text, `msg ${kind}`));
+  if (problems && problems.length) {
+    const ul = html('ul', undefined, 'problems');
+    for (const p of problems) ul.append(html('li', p));
+    box.append(ul);
+  }
+}
+
+async function check() {
+  const seq = ++state.checkSeq;
+  try {
+    const r = await api('POST', '/api/check', state.scenario);
+    if (seq !== state.checkSeq) return;  // a newer edit was checked meanwhile
+    if (r.ok) say('ok', 'Scenario is valid.');
+    else say('error', `${r.problems.length} problem(s):`, r.problems);
+  } catch (e) {
+    if (seq === state.checkSeq) say('error', `Check failed: ${e.message}`, e.problems);
+  }
+}
+
+async function loadList(selected) {
+  try {
+    const r = await api('GET', '/api/scenarios');
+    const sel = $('scenario-select');
+    sel.replaceChildren(new Option('— open a scenario —', ''));
+    for (const f of r.scenarios) sel.add(new Option(f, f));
+    sel.value = r.scenarios.includes(selected) ? selected : '';
+  } catch (e) {
+    say('error', `Cannot list scenarios: ${e.message}`, e.problems);
+  }
+}
+
+async function openFile(file) {
+  try {
+    const r = await api('GET', `/api/scenarios/${encodeURIComponent(file)}`);
+    setScenario(r.scenario, r.file || file);
+  } catch (e) {
+    say('error', `Cannot open ${file}: ${e.message}`, e.problems);
+  }
+}
+
+function blankScenario() {
+  return { name: 'untitled', world: { min: [0, 0], max: [100, 100] },
+    vehicles: [], targets: [], obstacles: [], events: [] };
+}
+
+function setScenario(sc, file) {
+  for (const k of ['vehicles', 'targets', 'obstacles', 'sam_sites', 'uncertainty_regions', 'events']) {
+    if (!Array.isArray(sc[k])) sc[k] = [];
+  }
+  dropRun();
+  Object.assign(state, { scenario: sc, file, sel: null, pending: [] });
+  $('save-name').value = file || 'untitled.ron';
+  $('scenario-name').value = sc.name;
+  renderScene(); renderEditor(); renderEventList(); check();
+}
+
+async function save() {
+  let name = $('save-name').value.trim();
+  if (!name) { say('error', 'Enter a file name to save as.'); return; }
+  name = name.replace(/\.(ron|json)$/i, '') + '.ron';  // the server saves .ron files only
+  try {
+    const r = await api('PUT', `/api/scenarios/${encodeURIComponent(name)}`, state.scenario);
+    state.file = (r && r.file) || name;
+    $('save-name').value = state.file;
+    await loadList(state.file);
+    say('ok', `Saved as ${state.file}.`);
+  } catch (e) {
+    say('error', `Save failed: ${e.message}`, e.problems);
+  }
+}
+
+// ---------- drawing ----------
+
+const layers = {};
+for (const name of ['static', 'entities', 'plans', 'vehicles', 'tlabels', 'vlabels', 'overlay']) {
+  layers[name] = el('g', { id: `layer-${name}`, class: `layer layer-${name}` }, svg);
+}
+
+// Rebuilds the whole map; used when the scenario or the report changes, never per frame.
+function renderScene() {
+  const sc = state.scenario, w = sc.world;
+  let dx = w.max[0] - w.min[0], dy = w.max[1] - w.min[1];
+  if (!(dx > 0 && dy > 0)) { dx = 100; dy = 100; }  // invalid world: the check reports it
+  state.unit = Math.max(dx, dy) / 100;
+  const pad = state.unit * 4;
+  svg.setAttribute('viewBox', `${w.min[0] - pad} ${w.min[1] - pad} ${dx + 2 * pad} ${dy + 2 * pad}`);
+  svg.setAttribute('font-size', fmt(state.unit * 2.8, 3));
+  layers.static.replaceChildren();
+  el('rect', { id: 'world', class: 'border', x: w.min[0], y: w.min[1], width: dx, height: dy }, layers.static);
+  for (const r of sc.uncertainty_regions) {
+    el('polygon', { id: `region-${r.id}`, class: 'region', 'data-kind': 'region', 'data-id': r.id,
+      points: pts(r.vertices) }, layers.static);
+  }
+  state.keys = { entities: null, plan: null };
+  layers.plans.replaceChildren();
+  if (!state.report) renderEntities(liveAt(-1), new Map());
+  renderVehicles();
+  renderOverlay();
+  if (state.report) updateRun(true);
+  else $('clock').textContent = 't = 0.0 s';
+  highlight();
+  const ne = sc.events.length;
+  $('stats').textContent = `${sc.vehicles.length} vehicles, ${sc.targets.length} targets, ` +
+    `${sc.obstacles.length} obstacles, ${ne} event${ne === 1 ? '' : 's'}`;
+}
+
+// SAM sites, obstacles and targets as live at some time; `visited`: target id -> visit time.
+function renderEntities(live, visited) {
+  const sc = state.scenario, u = state.unit, g = layers.entities;
+  g.replaceChildren(); layers.tlabels.replaceChildren(); state.tpos.clear();
+  for (const s of sc.sam_sites) {
+    if (live.removed.has(s.id)) continue;
+    const risk = s.risk && typeof s.risk === 'object' && s.risk.Risk;
+    el('circle', { id: `sam-${s.id}`, class: risk ? 'sam risk' : 'sam nofly', 'data-kind': 'sam',
+      'data-id': s.id, cx: s.position[0], cy: fy(s.position[1]), r: s.radius }, g);
+  }
+  for (const o of live.obstacles.values()) {
+    el('polygon', { id: `obstacle-${o.id}`, class: 'obstacle', 'data-kind': 'obstacle',
+      'data-id': o.id, points: pts(o.vertices) }, g);
+  }
+  for (const { target: tg, since } of live.targets.values()) {
+    const [x, y] = tg.position, Y = fy(y), r = u * 1.6;
+    const done = visited.has(tg.id) && visited.get(tg.id) >= since;
+    el('polygon', { id: `target-${tg.id}`, class: done ? 'target visited' : 'target',
+      'data-kind': 'target', 'data-id': tg.id,
+      points: `${x},${Y - r} ${x + r},${Y} ${x},${Y + r} ${x - r},${Y}` }, g);
+    const label = el('text', { x: x + r * 1.1, y: Y - r * 0.5, class: done ? 'label visited' : 'label' }, layers.tlabels);
+    label.textContent = `T${tg.id}`;
+    state.tpos.set(tg.id, tg.position);
+  }
+}
+
+function renderVehicles() {
+  layers.vehicles.replaceChildren(); layers.vlabels.replaceChildren();
+  state.vEls.clear(); state.vpos.clear();
+  const u = state.unit, c2 = 2.2 * u;
+  for (const v of state.scenario.vehicles) {
+    const g = el('g', { id: `vehicle-${v.id}`, class: 'vehicle', 'data-kind': 'vehicle', 'data-id': v.id }, layers.vehicles);
+    el('circle', { r: u * 1.8, style: `fill:${colour(v.id)}` }, g);
+    el('path', { class: 'cross', d: `M${-c2},${-c2}L${c2},${c2}M${-c2},${c2}L${c2},${-c2}` }, g);
+    const label = el('text', { class: 'label' }, layers.vlabels);
+    label.textContent = `V${v.id}`;
+    state.vEls.set(v.id, { g, label });
+    placeVehicle(v.id, v.position);
+  }
+}
+
+// Moves one vehicle marker: two setAttribute calls, cheap enough for every frame.
+function placeVehicle(id, p) {
+  const e = state.vEls.get(id);
+  if (!e) return;
+  const x = p[0], y = fy(p[1]);
+  e.g.setAttribute('transform', `translate(${x.toFixed(3)},${y.toFixed(3)})`);
+  e.label.setAttribute('x', (x + state.unit * 2.2).toFixed(3));
+  e.label.setAttribute('y', (y - state.unit * 1.6).toFixed(3));
+  state.vpos.set(id, p);
+}
+
+// The current plan of every live vehicle: its route polyline and numbered target order.
+function renderPlans(idx, lost) {
+  const g = layers.plans;
+  g.replaceChildren();
+  const r = state.report.replans[idx];
+  if (!r) return;
+  const live = liveAt(r.time), u = state.unit;
+  for (const route of r.routes) {
+    if (lost.has(route.vehicle)) continue;
+    const c = colour(route.vehicle);
+    el('polyline', { id: `plan-${route.vehicle}`, class: 'plan', 'data-kind': 'plan',
+      'data-id': route.vehicle, points: pts(route.waypoints), style: `stroke:${c}` }, g);
+    route.targets.forEach((tid, i) => {
+      const entry = live.targets.get(tid);
+      if (!entry) return;
+      const [x, y] = entry.target.position;
+      const n = el('text', { class: 'order', x: x - u * 3.2, y: fy(y) + u * 3, style: `fill:${c}` }, g);
+      n.textContent = String(i + 1);
+    });
+  }
+}
+
+function renderOverlay() {
+  const g = layers.overlay;
+  g.replaceChildren();
+  if (!state.pending.length || !state.scenario) return;
+  el('polyline', { class: 'pending', points: pts(state.pending) }, g);
+  for (const p of state.pending) el('circle', { class: 'vertex', cx: p[0], cy: fy(p[1]), r: state.unit * 0.6 }, g);
+}
+
+function highlight() {
+  for (const e of svg.querySelectorAll('.selected')) e.classList.remove('selected');
+  const s = state.sel;
+  const e = s && document.getElementById(`${s.kind}-${s.id}`);
+  if (e) e.classList.add('selected');
+}
+
+// ---------- the run ----------
+
+// Per frame: clock and vehicle positions; entities and plans only when they change.
+function updateRun(force) {
+  const rep = state.report;
+  if (!rep) return;
+  const t = state.t;
+  $('clock').textContent = `t = ${fmt(t)} s`;
+  for (const tr of rep.trajectories) { const p = posAt(tr.points, t); if (p) placeVehicle(tr.vehicle, p); }
+  const lost = lostAt(t);
+  const key = `${countUpTo(state.scenario.events, t)}|${countUpTo(rep.visited, t)}|${lost.size}`;
+  if (force || key !== state.keys.entities) {
+    state.keys.entities = key;
+    const visited = new Map(rep.visited.filter((v) => v.time <= t).map((v) => [v.target, v.time]));
+    renderEntities(liveAt(t), visited);
+    for (const [id, e] of state.vEls) e.g.classList.toggle('lost', lost.has(id));
+    highlight();
+  }
+  let idx = -1;
+  while (idx + 1 < rep.replans.length && rep.replans[idx + 1].time <= t) idx++;
+  const pkey = `${idx}|${lost.size}`;
+  if (force || pkey !== state.keys.plan) {
+    state.keys.plan = pkey;
+    renderPlans(idx, lost);
+    highlightTimeline(idx);
+  }
+}
+
+function renderTimeline() {
+  const ol = $('timeline');
+  ol.replaceChildren();
+  if (!state.report) return;
+  const ms = (x) => fmt((x || 0) * 1000, 1);
+  state.report.replans.forEach((r, i) => {
+    const li = Object.assign(html('li', undefined, 'replan'), { title: 'Click to jump to this replan' });
+    li.dataset.index = i;
+    const s = r.seconds || {};
+    li.append(html('div', `t = ${fmt(r.time)} s — ${r.trigger}`, 'trigger'),
+      html('div', `visibility ${ms(s.visibility)} · dijkstra ${ms(s.dijkstra)} · ` +
+        `assignment ${ms(s.assignment)} · paths ${ms(s.paths)} ms`, 'phases'));
+    li.addEventListener('click', () => { state.t = Math.min(r.time, state.endT); updateRun(); });
+    ol.append(li);
+  });
+}
+
+function highlightTimeline(idx) {
+  for (const li of $('timeline').children) {
+    const on = Number(li.dataset.index) === idx;
+    li.classList.toggle('current', on);
+    if (on) li.scrollIntoView({ block: 'nearest' });
+  }
+}
+
+// POST /api/run; keepT: continue from the current time (after an injected event).
+async function startRun(keepT) {
+  state.busy = true;
+  updateControls();
+  const alpha = $('robust').checked ? Number($('alpha').value) : null;
+  try {
+    const resp = await api('POST', '/api/run', { scenario: state.scenario, alpha, horizon: 2 });
+    const rep = resp.report;
+    Object.assign(state, { run: resp, report: rep });
+    const ends = rep.trajectories.map((tr) => (tr.points.length ? tr.points[tr.points.length - 1][0] : 0));
+    state.endT = Math.max(rep.end_time || 0, ...ends);
+    state.t = keepT ? Math.min(state.t, state.endT) : 0;
+    renderTimeline();
+    renderScene();  // draws the run at state.t
+    say('ok', `Run: ${rep.end} at t = ${fmt(rep.end_time)} s; ${rep.replans.length} replans, ` +
+      `${rep.visited.length} visits, ${rep.lost.length} lost, ${rep.unassigned.length} unassigned.`,
+      rep.unassigned.map((u) => `target ${u.target}: ${u.reason}`));
+    return true;
+  } catch (e) {
+    say('error', `Run failed: ${e.message}`, e.problems);
+    return false;
+  } finally {
+    Object.assign(state, { busy: false, last: null });
+    updateControls();
+  }
+}
+
+// Leaves run mode (the injected events stay in the scenario).
+function dropRun() {
+  pause();
+  Object.assign(state, { report: null, t: 0 });
+  $('timeline').replaceChildren();
+  $('clock').textContent = 't = 0.0 s';
+  layers.plans.replaceChildren();
+  updateControls();
+}
+
+function play() {
+  if (state.playing || !state.report) return;
+  Object.assign(state, { playing: true, last: null, raf: requestAnimationFrame(frame) });
+  updateControls();
+}
+
+function pause() {
+  state.playing = false;
+  cancelAnimationFrame(state.raf);
+  updateControls();
+}
+
+function frame(ts) {
+  if (!state.playing) return;
+  if (state.last !== null && !state.busy) {
+    const dt = Math.min(0.25, (ts - state.last) / 1000);  // a hidden tab must not jump ahead
+    state.t = Math.min(state.endT, state.t + dt * state.speed);
+  }
+  state.last = ts;
+  updateRun();
+  if (state.t >= state.endT && !state.busy) { pause(); return; }
+  state.raf = requestAnimationFrame(frame);
+}
+
+// Adds an event at the current time (0.1 s) and replays the mission with it.
+async function inject(event) {
+  if (!state.report || state.busy) return;
+  const time = Math.round(state.t * 10) / 10;
+  const evs = state.scenario.events, before = evs.slice();
+  const i = evs.findIndex((ev) => ev.time > time);  // after the events of the same time
+  evs.splice(i < 0 ? evs.length : i, 0, { time, event });
+  if (!(await startRun(true))) {
+    state.scenario.events = before;  // the server refused it: forget the event
+    updateRun(true);
+  }
+  renderEventList();
+}
+
+// ---------- design edits ----------
+
+// After every design edit: leave run mode, redraw, check.
+function afterEdit() {
+  discardRun();
+  renderScene(); renderEventList(); check();
+}
+
+function discardRun() {
+  if (state.report) { dropRun(); state.note = 'Run discarded: the scenario was edited.'; }
+}
+
+function select(hit) { state.sel = hit; highlight(); renderEditor(); }
+
+function deleteSelected() {
+  const s = state.sel, list = s && listOf(s.kind);
+  const i = list ? list.findIndex((x) => x.id === s.id) : -1;
+  if (i < 0) return;
+  list.splice(i, 1);
+  state.sel = null;
+  afterEdit(); renderEditor();
+}
+
+function addVertex(p) {
+  const last = state.pending[state.pending.length - 1];
+  // The second click of a double-click lands on the last vertex: ignore it.
+  if (last && Math.hypot(p[0] - last[0], p[1] - last[1]) < state.unit * 0.5) return;
+  state.pending.push(p);
+  renderOverlay(); updateControls();
+}
+
+function finishPolygon() {
+  const vs = state.pending;
+  if (vs.length < 3) { say('error', 'A polygon needs at least 3 vertices.'); return; }
+  state.pending = [];
+  renderOverlay(); updateControls();
+  const id = nextId('obstacle');
+  if (state.tool === 'add-obstacle') { inject({ PopUpObstacle: { id, vertices: vs } }); return; }
+  state.scenario.obstacles.push({ id, vertices: vs });
+  state.sel = { kind: 'obstacle', id };
+  afterEdit(); renderEditor();
+}
+
+// One labelled input of the editor; apply(value) returns false when it changed nothing.
+function field(box, name, value, apply, type = 'number') {
+  const label = html('label', undefined, 'row');
+  const input = Object.assign(document.createElement('input'), { id: `f-${name}`, type, value });
+  if (type === 'number') input.step = 'any';
+  input.addEventListener('change', () => { if (apply(input.value) !== false) afterEdit(); });
+  label.append(html('span', name), input);
+  box.append(label);
+}
+
+// The side panel's editor for the selected entity. Invalid values are kept, so that the
+// check shows what is wrong with them.
+function renderEditor() {
+  const box = $('editor');
+  box.replaceChildren();
+  const s = state.sel;
+  if (!s) { box.append(html('p', 'Nothing selected.', 'muted')); return; }
+  box.append(html('h3', `${NAMES[s.kind] || s.kind} ${s.id}`));
+  const list = listOf(s.kind);
+  const ent = list && list.find((x) => x.id === s.id);
+  if (!ent) { box.append(html('p', 'Added by an event: not editable here.', 'muted')); return; }
+  const num = Number;
+  if (ent.position) {
+    field(box, 'x', ent.position[0], (v) => { ent.position[0] = num(v); });
+    field(box, 'y', ent.position[1], (v) => { ent.position[1] = num(v); });
+  }
+  if (s.kind === 'vehicle') {
+    field(box, 'speed', ent.speed, (v) => { ent.speed = num(v); });
+    field(box, 'kind', ent.kind ?? 'uav', (v) => { ent.kind = v.trim(); }, 'text');
+    field(box, 'available_at', ent.available_at ?? 0, (v) => { ent.available_at = num(v); });
+  } else if (s.kind === 'target') {
+    field(box, 'value', ent.value, (v) => { ent.value = num(v); });
+    field(box, 'kinds', (ent.kinds || []).join(', '), (v) => {
+      ent.kinds = v.split(',').map((k) => k.trim()).filter(Boolean);
+    }, 'text');
+    const win = ent.window || null;
+    const setWindow = () => {
+      const open = $('f-window-open').value.trim(), close = $('f-window-close').value.trim();
+      if (open === '' && close === '') { ent.window = null; return true; }
+      if (close === '') { say('error', 'A window needs a close time (leave both empty for none).'); return false; }
+      ent.window = { open: open === '' ? 0 : num(open), close: num(close) };
+      return true;
+    };
+    field(box, 'window-open', win ? win.open : '', setWindow);
+    field(box, 'window-close', win ? win.close : '', setWindow);
+    if (ent.after && ent.after.length) {
+      box.append(html('p', 'after: ' + ent.after.map((a) => `T${a.target} +${a.gap} s`).join(', '), 'muted'));
+    }
+  } else if (s.kind === 'sam') {
+    field(box, 'radius', ent.radius, (v) => { ent.radius = num(v); });
+  } else if (s.kind === 'region') {
+    field(box, 'sigma', ent.sigma, (v) => { ent.sigma = num(v); });
+  } else if (s.kind === 'obstacle') {
+    box.append(html('p', `${ent.vertices.length} vertices`, 'muted'));
+  }
+  box.append(Object.assign(html('button', 'Delete', 'danger'),
+    { id: 'delete-entity', type: 'button', onclick: deleteSelected }));
+}
+
+function renderEventList() {
+  const ol = $('events');
+  ol.replaceChildren();
+  state.scenario.events.forEach((ev, i) => {
+    const li = html('li', `t = ${fmt(ev.time)} s — ${evLabel(ev)} `, 'event');
+    li.append(Object.assign(html('button', '✕', 'small'),
+      { type: 'button', title: 'Delete this event', onclick: () => removeEvent(i) }));
+    ol.append(li);
+  });
+}
+
+async function removeEvent(i) {
+  if (state.busy) return;
+  state.scenario.events.splice(i, 1);
+  if (state.report) { await startRun(true); renderEventList(); } else afterEdit();
+}
+
+// ---------- tools and map input ----------
+
+function setTool(name) {
+  state.tool = name;
+  state.pending = [];
+  renderOverlay();
+  for (const [k, [id]] of Object.entries(TOOLS)) {
+    $(id).classList.toggle('active', k === name);
+    $(id).setAttribute('aria-pressed', String(k === name));
+  }
+  $('hint').textContent = TOOLS[name][1];
+  svg.dataset.tool = name;
+  updateControls();
+}
+
+function updateControls() {
+  const running = !!state.report, play = state.playing, busy = state.busy;
+  for (const t of ['vehicle', 'target', 'obstacle']) $(TOOLS[t][0]).disabled = play;
+  for (const t of EVENT_TOOLS) $(TOOLS[t][0]).disabled = !running || busy;
+  $('run').disabled = busy || play;
+  $('pause').disabled = !play;
+  $('step').disabled = busy;
+  $('stop').disabled = !running;
+  $('export-run').disabled = !state.run;
+  $('finish-polygon').disabled = state.pending.length < 3;
+  $('alpha').disabled = !$('robust').checked;
+  $('editor').disabled = play;
+  document.body.classList.toggle('running', running);
+  document.body.classList.toggle('busy', busy);
+  if ($(TOOLS[state.tool][0]).disabled && !(busy && EVENT_TOOLS.includes(state.tool))) setTool('select');
+}
+
+// The entity under a pointer event: its element, or else the nearest vehicle or target marker.
+function pick(e, kinds) {
+  const hit = e.target.closest ? e.target.closest('[data-kind]') : null;
+  if (hit && kinds.includes(hit.dataset.kind)) return { kind: hit.dataset.kind, id: Number(hit.dataset.id) };
+  const p = toWorld(e);
+  let best = null, bd = 3 * state.unit;
+  const near = (kind, map) => {
+    if (!kinds.includes(kind)) return;
+    for (const [id, q] of map) {
+      const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
+      if (d < bd) { bd = d; best = { kind, id }; }
+    }
+  };
+  near('vehicle', state.vpos);
+  near('target', state.tpos);
+  return best;
+}
+
+svg.addEventListener('pointerdown', (e) => {
+  if (state.tool !== 'select' || e.button !== 0 || !state.scenario) return;
+  const hit = pick(e, ['vehicle', 'target', 'obstacle', 'sam', 'region']);
+  select(hit);
+  if (hit && (hit.kind === 'vehicle' || hit.kind === 'target') && !state.playing) {
+    state.drag = { ...hit, start: toWorld(e), moved: false };
+    svg.setPointerCapture(e.pointerId);
+  }
+});
+
+svg.addEventListener('pointermove', (e) => {
+  const d = state.drag;
+  if (!d) return;
+  const p = toWorld(e);
+  if (!d.moved && Math.hypot(p[0] - d.start[0], p[1] - d.start[1]) < state.unit * 0.5) return;
+  const ent = listOf(d.kind).find((x) => x.id === d.id);
+  if (!ent) { state.drag = null; return; }  // popped up by an event: not draggable
+  if (!d.moved) {
+    d.moved = true;
+    if (state.report) { discardRun(); renderScene(); }
+  }
+  ent.position = roundPos(p);
+  if (d.kind === 'vehicle') placeVehicle(d.id, ent.position);
+  else { renderEntities(liveAt(-1), new Map()); highlight(); }
+});
+
+svg.addEventListener('pointerup', (e) => {
+  const d = state.drag;
+  if (!d) return;
+  state.drag = null;
+  if (svg.hasPointerCapture(e.pointerId)) svg.releasePointerCapture(e.pointerId);
+  if (d.moved) { afterEdit(); renderEditor(); }
+});
+
+svg.addEventListener('click', (e) => {
+  const tool = state.tool;
+  if (tool === 'select' || !state.scenario || e.button !== 0) return;
+  const p = roundPos(toWorld(e));
+  if (tool === 'vehicle' || tool === 'target') {
+    if (state.playing) return;
+    const id = nextId(tool);
+    if (tool === 'vehicle') state.scenario.vehicles.push({ id, position: p, speed: 1.0 });
+    else state.scenario.targets.push({ id, position: p, value: 100 });
+    state.sel = { kind: tool, id };
+    afterEdit(); renderEditor();
+  } else if (tool === 'obstacle' || tool === 'add-obstacle') {
+    addVertex(p);
+  } else if (tool === 'kill') {
+    const hit = pick(e, ['vehicle']);
+    if (!hit) return;
+    if (lostAt(state.t).has(hit.id)) { say('error', `Vehicle ${hit.id} is already lost.`); return; }
+    inject({ VehicleLost: hit.id });
+  } else if (tool === 'add-target') {
+    inject({ PopUpTarget: { id: nextId('target'), position: p, value: 100 } });
+  } else if (tool === 'remove-target') {
+    const hit = pick(e, ['target']);
+    if (!hit) return;
+    const v = state.report.visited.find((x) => x.target === hit.id && x.time <= state.t);
+    if (v) { say('error', `Target ${hit.id} was already visited at t = ${fmt(v.time)} s.`); return; }
+    inject({ RemoveTarget: hit.id });
+  }
+});
+
+svg.addEventListener('dblclick', (e) => {
+  if (state.tool === 'obstacle' || state.tool === 'add-obstacle') { e.preventDefault(); finishPolygon(); }
+});
+
+document.addEventListener('keydown', (e) => {
+  if (e.target.closest && e.target.closest('input, select, textarea')) return;
+  if (e.key === 'Escape') { state.pending = []; renderOverlay(); updateControls(); }
+  else if (e.key === 'Enter' && state.pending.length) finishPolygon();
+  else if ((e.key === 'Delete' || e.key === 'Backspace') && state.sel && !state.playing) deleteSelected();
+});
+
+// ---------- export ----------
+
+function download(name, obj) {
+  const blob = new Blob([JSON.stringify(obj, null, 2)], { type: 'application/json' });
+  const a = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+function baseName() {
+  const n = $('save-name').value.trim() || state.scenario.name || 'scenario';
+  return n.replace(/\.(ron|json)$/i, '');
+}
+
+// ---------- wiring ----------
+
+for (const [name, [id]] of Object.entries(TOOLS)) $(id).addEventListener('click', () => setTool(name));
+$('finish-polygon').addEventListener('click', finishPolygon);
+$('scenario-select').addEventListener('change', (e) => { if (e.target.value) openFile(e.target.value); });
+$('new').addEventListener('click', () => { $('scenario-select').value = ''; setScenario(blankScenario(), null); });
+$('save').addEventListener('click', save);
+$('scenario-name').addEventListener('change', (e) => { state.scenario.name = e.target.value; check(); });
+
+$('run').addEventListener('click', async () => {
+  if (state.busy) return;
+  if (!state.report) { if (!(await startRun(false))) return; }
+  else if (state.t >= state.endT) state.t = 0;
+  play();
+});
+$('pause').addEventListener('click', pause);
+$('step').addEventListener('click', async () => {
+  if (state.busy) return;
+  pause();
+  if (!state.report && !(await startRun(false))) return;
+  state.t = Math.min(state.endT, state.t + 5);
+  updateRun();
+});
+$('stop').addEventListener('click', () => { dropRun(); renderScene(); say('info', 'Back to design mode.'); });
+$('speed').addEventListener('change', (e) => { state.speed = Number(e.target.value); });
+
+function alphaChanged() {
+  $('alpha-value').textContent = fmt($('alpha').value);
+  updateControls();
+  if (state.report && !state.busy) startRun(true);  // replay the run with the new planner
+}
+$('alpha').addEventListener('input', () => { $('alpha-value').textContent = fmt($('alpha').value); });
+$('alpha').addEventListener('change', alphaChanged);
+$('robust').addEventListener('change', alphaChanged);
+
+$('export-scenario').addEventListener('click', () => download(`${baseName()}.json`, state.scenario));
+$('export-run').addEventListener('click', () => { if (state.run) download(`${baseName()}-run.json`, state.run); });
+
+// Start with a blank scenario and the list of the server's scenarios.
+state.speed = Number($('speed').value);
+$('alpha-value').textContent = fmt($('alpha').value);
+setScenario(blankScenario(), null);
+setTool('select');
+loadList(null);

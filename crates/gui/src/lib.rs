@@ -1,0 +1,335 @@
+//! The scenario GUI of thesis sec. 5.1.3 as a local web application: a page where a user
+//! opens or designs a scenario, flies it through the mission loop, kills vehicles and adds
+//! targets or obstacles while it runs, and watches every vehicle's plan change.
+//!
+//! The server is stateless: the page holds the scenario being designed (with the events the
+//! user injected) and asks the server to check it, save it, or fly it. A run is
+//! [`uavplan_mission::run_mission`] from the start, so the page's run is the one
+//! `uavplan run` flies on the exported scenario. Planning runs on tokio's blocking pool, off
+//! the async threads, and several pages may be open at once: runs share nothing, and a save
+//! replaces its file atomically.
+//!
+//! Files: the server reads and writes scenarios only inside the folder it was given. A name
+//! is a plain file name ending in `.ron` (letters, digits, `-`, `_`, `.`); anything else,
+//! `..`, and a symbolic link are refused.
+//!
+//! | route | what |
+//! | --- | --- |
+//! | `GET /` , `/app.js`, `/style.css` | the page (built into the binary) |
+//! | `GET /api/scenarios` | `{"scenarios": [file, ...]}` |
+//! | `GET /api/scenarios/{file}` | `{"file": file, "scenario": SCENARIO}` |
+//! | `PUT /api/scenarios/{file}` | body `SCENARIO`: validated, then saved as RON; `{"file": file}` |
+//! | `POST /api/check` | body `SCENARIO`: `{"ok": bool, "problems": [message, ...]}` |
+//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M}`: `{"report": REPORT}` |
+//!
+//! `SCENARIO` is the JSON form of [`uavplan_mission::Scenario`] (`docs/scenario-format.md`),
+//! `REPORT` of [`uavplan_mission::MissionReport`]. Errors are `{"error": message}` (with
+//! `"problems"` for an invalid scenario) and status 400 (bad request), 403 (a link), 404
+//! (no such file) or 413 (a body over [`BODY_LIMIT`]).
+//!
+//! ```no_run
+//! # async fn serve() -> Result<(), Box<dyn std::error::Error>> {
+//! let app = uavplan_gui::router(std::path::Path::new("scenarios"))?;
+//! let listener = tokio::net::TcpListener::bind("127.0.0.1:8080").await?;
+//! axum::serve(listener, app).await?;
+//! # Ok(())
+//! # }
+//! ```
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
+use axum::extract::{DefaultBodyLimit, Path as UrlPath, State};
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::{Json, Router};
+use serde::{Deserialize, Serialize};
+use uavplan_mission::{MissionOptions, MissionReport, Scenario, ScenarioError, run_mission};
+use uavplan_rhta::RhtaOptions;
+
+/// The largest request body the server reads, in bytes (1 MiB: the largest shipped
+/// scenario is about 10 KiB).
+pub const BODY_LIMIT: usize = 1 << 20;
+
+const INDEX_HTML: &str = include_str!("../assets/index.html");
+const APP_JS: &str = include_str!("../assets/app.js");
+const STYLE_CSS: &str = include_str!("../assets/style.css");
+
+/// Why the server cannot start.
+#[derive(Debug, thiserror::Error)]
+pub enum GuiError {
+    /// The scenario folder is missing or not a folder.
+    #[error("{}: not a folder of scenarios", .0.display())]
+    NotAFolder(PathBuf),
+}
+
+/// The page and its API over the scenarios in `dir`.
+///
+/// Errors: `dir` is not a folder.
+pub fn router(dir: &Path) -> Result<Router, GuiError> {
+    let dir = dir
+        .canonicalize()
+        .ok()
+        .filter(|d| d.is_dir())
+        .ok_or_else(|| GuiError::NotAFolder(dir.to_owned()))?;
+    let state = Arc::new(Folder { dir });
+    Ok(Router::new()
+        .route(
+            "/",
+            get(|| async { page(INDEX_HTML, "text/html; charset=utf-8") }),
+        )
+        .route("/app.js", get(|| async { page(APP_JS, "text/javascript") }))
+        .route("/style.css", get(|| async { page(STYLE_CSS, "text/css") }))
+        .route("/api/scenarios", get(list))
+        .route("/api/scenarios/{file}", get(open).put(save))
+        .route("/api/check", post(check))
+        .route("/api/run", post(run))
+        .layer(DefaultBodyLimit::max(BODY_LIMIT))
+        .with_state(state))
+}
+
+fn page(body: &'static str, content_type: &'static str) -> Response {
+    ([(header::CONTENT_TYPE, content_type)], body).into_response()
+}
+
+/// The folder the server may read and write.
+struct Folder {
+    dir: PathBuf,
+}
+
+impl Folder {
+    /// The path of scenario `file` in the folder, if `file` is a plain scenario name that
+    /// is not a link.
+    fn resolve(&self, file: &str) -> Result<PathBuf, ApiError> {
+        let plain = file.len() > ".ron".len()
+            && file.len() <= 128
+            && file.ends_with(".ron")
+            && !file.starts_with('.')
+            && !file.contains("..")
+            && file
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+        if !plain {
+            return Err(ApiError::new(
+                StatusCode::BAD_REQUEST,
+                format!(
+                    "`{file}` is not a scenario name: a file name in the scenario folder, of \
+                     letters, digits, '-', '_' and '.', ending in .ron"
+                ),
+            ));
+        }
+        let path = self.dir.join(file);
+        if std::fs::symlink_metadata(&path).is_ok_and(|m| m.file_type().is_symlink()) {
+            return Err(ApiError::new(
+                StatusCode::FORBIDDEN,
+                format!("{file} is a link; the server follows no links out of its folder"),
+            ));
+        }
+        Ok(path)
+    }
+}
+
+/// An error response: `{"error": message, "problems": [...]}`.
+#[derive(Debug)]
+struct ApiError {
+    status: StatusCode,
+    error: String,
+    problems: Option<Vec<String>>,
+}
+
+impl ApiError {
+    fn new(status: StatusCode, error: impl Into<String>) -> ApiError {
+        ApiError {
+            status,
+            error: error.into(),
+            problems: None,
+        }
+    }
+
+    /// A scenario that does not parse or does not validate.
+    fn scenario(error: ScenarioError) -> ApiError {
+        let problems = match &error {
+            ScenarioError::Invalid { problems, .. } => {
+                Some(problems.iter().map(|p| p.to_string()).collect())
+            }
+            _ => None,
+        };
+        ApiError {
+            status: StatusCode::BAD_REQUEST,
+            error: error.to_string(),
+            problems,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct ErrorBody<'a> {
+    error: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    problems: Option<&'a [String]>,
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        let body = ErrorBody {
+            error: &self.error,
+            problems: self.problems.as_deref(),
+        };
+        (self.status, Json(body)).into_response()
+    }
+}
+
+/// The request body as text, with the body-size and encoding errors as JSON errors.
+fn body_text(body: Result<Bytes, BytesRejection>) -> Result<String, ApiError> {
+    let bytes = body.map_err(|rejection| {
+        let status = rejection.status();
+        let error = if status == StatusCode::PAYLOAD_TOO_LARGE {
+            format!("the request body is over the limit of {BODY_LIMIT} bytes")
+        } else {
+            rejection.body_text()
+        };
+        ApiError::new(status, error)
+    })?;
+    String::from_utf8(bytes.to_vec())
+        .map_err(|_| ApiError::new(StatusCode::BAD_REQUEST, "the request body is not UTF-8"))
+}
+
+/// A scenario from JSON text, validated; errors name `origin`, the line and the column.
+fn parse_scenario(text: &str, origin: &str) -> Result<Scenario, ApiError> {
+    Scenario::from_json_str(text, origin).map_err(ApiError::scenario)
+}
+
+#[derive(Serialize)]
+struct ListBody {
+    scenarios: Vec<String>,
+}
+
+async fn list(State(folder): State<Arc<Folder>>) -> Result<Json<ListBody>, ApiError> {
+    let entries = std::fs::read_dir(&folder.dir).map_err(|e| {
+        ApiError::new(
+            StatusCode::INTERNAL_SERVER_ERROR,
+            format!("cannot read the scenario folder: {e}"),
+        )
+    })?;
+    let mut scenarios: Vec<String> = entries
+        .filter_map(Result::ok)
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|name| folder.resolve(name).is_ok())
+        .collect();
+    scenarios.sort();
+    Ok(Json(ListBody { scenarios }))
+}
+
+#[derive(Serialize)]
+struct OpenBody {
+    file: String,
+    scenario: Scenario,
+}
+
+async fn open(
+    State(folder): State<Arc<Folder>>,
+    UrlPath(file): UrlPath<String>,
+) -> Result<Json<OpenBody>, ApiError> {
+    let path = folder.resolve(&file)?;
+    if !path.is_file() {
+        return Err(ApiError::new(
+            StatusCode::NOT_FOUND,
+            format!("no scenario {file} in the folder"),
+        ));
+    }
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, format!("{file}: {e}")))?;
+    let scenario = Scenario::from_ron_str(&text, &file).map_err(ApiError::scenario)?;
+    Ok(Json(OpenBody { file, scenario }))
+}
+
+#[derive(Serialize)]
+struct SavedBody {
+    file: String,
+}
+
+async fn save(
+    State(folder): State<Arc<Folder>>,
+    UrlPath(file): UrlPath<String>,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Json<SavedBody>, ApiError> {
+    let path = folder.resolve(&file)?;
+    let scenario = parse_scenario(&body_text(body)?, "request body")?;
+    scenario
+        .save(&path)
+        .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, format!("{file}: {e}")))?;
+    tracing::info!(%file, "scenario saved");
+    Ok(Json(SavedBody { file }))
+}
+
+#[derive(Serialize)]
+struct CheckBody {
+    ok: bool,
+    problems: Vec<String>,
+}
+
+async fn check(body: Result<Bytes, BytesRejection>) -> Result<Json<CheckBody>, ApiError> {
+    match parse_scenario(&body_text(body)?, "request body") {
+        Ok(_) => Ok(Json(CheckBody {
+            ok: true,
+            problems: Vec::new(),
+        })),
+        Err(ApiError {
+            problems: Some(problems),
+            ..
+        }) => Ok(Json(CheckBody {
+            ok: false,
+            problems,
+        })),
+        Err(other) => Err(other),
+    }
+}
+
+/// The body of `POST /api/run`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RunRequest {
+    scenario: serde_json::Value,
+    #[serde(default)]
+    alpha: Option<f64>,
+    #[serde(default = "default_horizon")]
+    horizon: usize,
+}
+
+fn default_horizon() -> usize {
+    RhtaOptions::default().horizon
+}
+
+#[derive(Serialize)]
+struct RunBody {
+    report: MissionReport,
+}
+
+async fn run(body: Result<Bytes, BytesRejection>) -> Result<Json<RunBody>, ApiError> {
+    let text = body_text(body)?;
+    let request: RunRequest = serde_json::from_str(&text)
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, format!("request body: {e}")))?;
+    let scenario = parse_scenario(&request.scenario.to_string(), "request body: scenario")?;
+    let options = MissionOptions {
+        alpha: request.alpha,
+        rhta: RhtaOptions {
+            horizon: request.horizon,
+            ..RhtaOptions::default()
+        },
+        ..MissionOptions::default()
+    };
+    let report = tokio::task::spawn_blocking(move || run_mission(&scenario, &options))
+        .await
+        .map_err(|e| {
+            ApiError::new(
+                StatusCode::INTERNAL_SERVER_ERROR,
+                format!("the planner stopped: {e}"),
+            )
+        })?
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, e.to_string()))?;
+    Ok(Json(RunBody { report }))
+}

@@ -1,0 +1,407 @@
+//! Every endpoint of the GUI server, with good and bad requests, driven in process through
+//! the router (no socket).
+
+use std::path::{Path, PathBuf};
+
+use axum::Router;
+use axum::body::Body;
+use axum::http::{Method, Request, StatusCode, header};
+use http_body_util::BodyExt;
+use serde_json::{Value, json};
+use tower::ServiceExt;
+use uavplan_mission::Scenario;
+
+/// A fresh folder holding copies of the shipped scenarios.
+fn folder(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("uavplan-gui-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    for file in ["fig2-4.ron", "tiny.ron", "fig5-4.ron"] {
+        std::fs::copy(shipped.join(file), dir.join(file)).unwrap();
+    }
+    dir
+}
+
+fn app(dir: &Path) -> Router {
+    uavplan_gui::router(dir).unwrap()
+}
+
+/// Sends a request; returns the status, the content type and the body.
+async fn send(
+    app: &Router,
+    method: Method,
+    uri: &str,
+    body: Option<String>,
+) -> (StatusCode, String, String) {
+    let request = Request::builder()
+        .method(method)
+        .uri(uri)
+        .header(header::CONTENT_TYPE, "application/json")
+        .body(body.map_or_else(Body::empty, Body::from))
+        .unwrap();
+    let response = app.clone().oneshot(request).await.unwrap();
+    let status = response.status();
+    let content_type = response
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .map(|v| v.to_str().unwrap().to_owned())
+        .unwrap_or_default();
+    let bytes = response.into_body().collect().await.unwrap().to_bytes();
+    (
+        status,
+        content_type,
+        String::from_utf8(bytes.to_vec()).unwrap(),
+    )
+}
+
+async fn send_json(
+    app: &Router,
+    method: Method,
+    uri: &str,
+    body: Option<Value>,
+) -> (StatusCode, Value) {
+    let (status, content_type, text) = send(app, method, uri, body.map(|b| b.to_string())).await;
+    assert_eq!(content_type, "application/json", "{uri}: {text}");
+    (status, serde_json::from_str(&text).unwrap())
+}
+
+fn scenario_json(dir: &Path, file: &str) -> Value {
+    serde_json::to_value(Scenario::load(&dir.join(file)).unwrap()).unwrap()
+}
+
+#[tokio::test]
+async fn the_page_and_its_assets_are_served() {
+    let dir = folder("page");
+    let app = app(&dir);
+    let (status, content_type, body) = send(&app, Method::GET, "/", None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert!(content_type.starts_with("text/html"));
+    assert!(body.contains("/app.js"), "{body}");
+    let (status, content_type, _) = send(&app, Method::GET, "/app.js", None).await;
+    assert_eq!(
+        (status, content_type.as_str()),
+        (StatusCode::OK, "text/javascript")
+    );
+    let (status, content_type, _) = send(&app, Method::GET, "/style.css", None).await;
+    assert_eq!(
+        (status, content_type.as_str()),
+        (StatusCode::OK, "text/css")
+    );
+}
+
+#[tokio::test]
+async fn the_folder_is_listed_and_a_scenario_opens() {
+    let dir = folder("list");
+    std::fs::write(dir.join("notes.txt"), "not a scenario").unwrap();
+    let app = app(&dir);
+    let (status, body) = send_json(&app, Method::GET, "/api/scenarios", None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(
+        body,
+        json!({"scenarios": ["fig2-4.ron", "fig5-4.ron", "tiny.ron"]})
+    );
+    let (status, body) = send_json(&app, Method::GET, "/api/scenarios/fig2-4.ron", None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(body["file"], "fig2-4.ron");
+    assert_eq!(body["scenario"], scenario_json(&dir, "fig2-4.ron"));
+}
+
+#[tokio::test]
+async fn the_state_the_page_draws_fig2_4_from() {
+    let dir = folder("snapshot");
+    let (_, body) = send_json(&app(&dir), Method::GET, "/api/scenarios/fig2-4.ron", None).await;
+    insta::assert_json_snapshot!("fig2-4-page-state", body);
+}
+
+#[tokio::test]
+async fn names_outside_the_folder_and_links_are_refused() {
+    let dir = folder("paths");
+    let outside = dir.with_extension("outside.ron");
+    std::fs::copy(dir.join("tiny.ron"), &outside).unwrap();
+    std::os::unix::fs::symlink(&outside, dir.join("link.ron")).unwrap();
+    let app = app(&dir);
+    for (uri, status, message) in [
+        (
+            "/api/scenarios/..%2Ftiny.ron",
+            StatusCode::BAD_REQUEST,
+            "is not a scenario name",
+        ),
+        (
+            "/api/scenarios/%2Fetc%2Fpasswd",
+            StatusCode::BAD_REQUEST,
+            "is not a scenario name",
+        ),
+        (
+            "/api/scenarios/..",
+            StatusCode::BAD_REQUEST,
+            "is not a scenario name",
+        ),
+        (
+            "/api/scenarios/notes.txt",
+            StatusCode::BAD_REQUEST,
+            "is not a scenario name",
+        ),
+        (
+            "/api/scenarios/.hidden.ron",
+            StatusCode::BAD_REQUEST,
+            "is not a scenario name",
+        ),
+        (
+            "/api/scenarios/link.ron",
+            StatusCode::FORBIDDEN,
+            "is a link",
+        ),
+        (
+            "/api/scenarios/missing.ron",
+            StatusCode::NOT_FOUND,
+            "no scenario missing.ron",
+        ),
+    ] {
+        let (got, body) = send_json(&app, Method::GET, uri, None).await;
+        assert_eq!(got, status, "{uri}: {body}");
+        assert!(
+            body["error"].as_str().unwrap().contains(message),
+            "{uri}: {body}"
+        );
+        if status != StatusCode::NOT_FOUND {
+            let tiny = scenario_json(&dir, "tiny.ron");
+            let (got, _) = send_json(&app, Method::PUT, uri, Some(tiny)).await;
+            assert_eq!(got, status, "PUT {uri}");
+        }
+    }
+    // The link is not listed, and nothing was written through it.
+    let (_, body) = send_json(&app, Method::GET, "/api/scenarios", None).await;
+    assert!(
+        !body["scenarios"]
+            .as_array()
+            .unwrap()
+            .contains(&json!("link.ron"))
+    );
+    assert_eq!(
+        std::fs::read_to_string(&outside).unwrap(),
+        std::fs::read_to_string(dir.join("tiny.ron")).unwrap()
+    );
+}
+
+#[tokio::test]
+async fn a_saved_scenario_reads_back_and_passes_the_check() {
+    let dir = folder("save");
+    let app = app(&dir);
+    let mut scenario = scenario_json(&dir, "tiny.ron");
+    scenario["name"] = json!("tiny, edited");
+    scenario["targets"][0]["value"] = json!(250.0);
+    let (status, body) = send_json(
+        &app,
+        Method::PUT,
+        "/api/scenarios/edited.ron",
+        Some(scenario.clone()),
+    )
+    .await;
+    assert_eq!(
+        (status, body),
+        (StatusCode::OK, json!({"file": "edited.ron"}))
+    );
+    let saved = Scenario::load(&dir.join("edited.ron")).expect("a saved file passes the check");
+    assert_eq!(serde_json::to_value(&saved).unwrap(), scenario);
+    let (_, body) = send_json(&app, Method::GET, "/api/scenarios/edited.ron", None).await;
+    assert_eq!(body["scenario"], scenario);
+}
+
+#[tokio::test]
+async fn invalid_scenarios_are_refused_with_the_checks_messages_and_nothing_is_written() {
+    let dir = folder("invalid");
+    let app = app(&dir);
+    let mut scenario = scenario_json(&dir, "tiny.ron");
+    // Target 1 inside the obstacle (7..13 x 7..13).
+    scenario["targets"][0]["position"] = json!([10.0, 10.0]);
+    let (status, check) = send_json(&app, Method::POST, "/api/check", Some(scenario.clone())).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(check["ok"], false);
+    let problems = check["problems"].as_array().unwrap();
+    assert_eq!(problems.len(), 1, "{check}");
+    assert!(
+        problems[0].as_str().unwrap().starts_with("target 1: "),
+        "{check}"
+    );
+    let (status, body) = send_json(
+        &app,
+        Method::PUT,
+        "/api/scenarios/bad.ron",
+        Some(scenario.clone()),
+    )
+    .await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert_eq!(body["problems"], check["problems"]);
+    assert!(!dir.join("bad.ron").exists());
+    let before = std::fs::read_to_string(dir.join("tiny.ron")).unwrap();
+    let (status, _) = send_json(&app, Method::PUT, "/api/scenarios/tiny.ron", Some(scenario)).await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("tiny.ron")).unwrap(),
+        before
+    );
+    // A good scenario checks clean.
+    let good = scenario_json(&dir, "tiny.ron");
+    let (_, check) = send_json(&app, Method::POST, "/api/check", Some(good)).await;
+    assert_eq!(check, json!({"ok": true, "problems": []}));
+}
+
+#[tokio::test]
+async fn malformed_and_oversized_bodies_are_json_errors() {
+    let dir = folder("malformed");
+    let app = app(&dir);
+    let (status, content_type, text) = send(
+        &app,
+        Method::POST,
+        "/api/check",
+        Some("{\"name\": ".to_owned()),
+    )
+    .await;
+    assert_eq!(
+        (status, content_type.as_str()),
+        (StatusCode::BAD_REQUEST, "application/json")
+    );
+    let body: Value = serde_json::from_str(&text).unwrap();
+    assert!(
+        body["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("request body:1:"),
+        "{body}"
+    );
+    let huge = format!("{{\"name\": \"{}\"}}", "x".repeat(uavplan_gui::BODY_LIMIT));
+    let (status, content_type, text) = send(&app, Method::POST, "/api/check", Some(huge)).await;
+    assert_eq!(
+        (status, content_type.as_str()),
+        (StatusCode::PAYLOAD_TOO_LARGE, "application/json")
+    );
+    assert!(text.contains("over the limit"), "{text}");
+    let (status, body) =
+        send_json(&app, Method::POST, "/api/run", Some(json!({"scenery": 1}))).await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert!(
+        body["error"]
+            .as_str()
+            .unwrap()
+            .contains("unknown field `scenery`"),
+        "{body}"
+    );
+}
+
+#[tokio::test]
+async fn a_run_flies_the_scenario_and_an_injected_kill_replans() {
+    let dir = folder("run");
+    let app = app(&dir);
+    let scenario = scenario_json(&dir, "fig2-4.ron");
+    let (status, body) = send_json(
+        &app,
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario.clone(), "alpha": null, "horizon": 2})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    let replans = body["report"]["replans"].as_array().unwrap();
+    assert_eq!(replans[0]["trigger"], "start");
+    assert_eq!(replans[1]["trigger"], "VehicleLost(2)");
+    assert!(
+        !body["report"]["trajectories"]
+            .as_array()
+            .unwrap()
+            .is_empty()
+    );
+    // The page kills vehicle 1 at t = 50 by adding the event and flying again.
+    let mut killed = scenario;
+    let events = killed["events"].as_array_mut().unwrap();
+    let at = events
+        .iter()
+        .position(|e| e["time"].as_f64().unwrap() > 50.0)
+        .unwrap();
+    events.insert(at, json!({"time": 50.0, "event": {"VehicleLost": 1}}));
+    let (status, body) = send_json(
+        &app,
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": killed})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    let replan = body["report"]["replans"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["time"] == 50.0)
+        .expect("a replan at the kill");
+    assert_eq!(
+        (replan["time"].as_f64(), replan["trigger"].as_str()),
+        (Some(50.0), Some("VehicleLost(1)"))
+    );
+    assert!(replan["assignment"].get("1").is_none(), "{replan}");
+    assert!(
+        replan["routes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|r| r["vehicle"] != 1)
+    );
+}
+
+#[tokio::test]
+async fn runs_at_once_do_not_disturb_each_other() {
+    let dir = folder("parallel");
+    let app = app(&dir);
+    let request = |file: &str| Some(json!({"scenario": scenario_json(&dir, file)}));
+    let plan = |body: Value| -> Vec<Value> {
+        body["report"]["replans"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r["assignment"].clone())
+            .collect()
+    };
+    let alone = plan(
+        send_json(&app, Method::POST, "/api/run", request("fig2-4.ron"))
+            .await
+            .1,
+    );
+    let (a, b, c) = tokio::join!(
+        send_json(&app, Method::POST, "/api/run", request("fig2-4.ron")),
+        send_json(&app, Method::POST, "/api/run", request("tiny.ron")),
+        send_json(&app, Method::POST, "/api/run", request("fig2-4.ron")),
+    );
+    assert_eq!(b.0, StatusCode::OK);
+    assert_eq!(plan(a.1), alone);
+    assert_eq!(plan(c.1), alone);
+}
+
+#[tokio::test]
+async fn a_run_of_an_invalid_scenario_says_what_is_wrong() {
+    let dir = folder("badrun");
+    let mut scenario = scenario_json(&dir, "tiny.ron");
+    scenario["vehicles"][0]["speed"] = json!(-1.0);
+    let (status, body) = send_json(
+        &app(&dir),
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert!(
+        body["problems"][0]
+            .as_str()
+            .unwrap()
+            .starts_with("vehicle 1: "),
+        "{body}"
+    );
+}
+
+#[test]
+fn a_missing_folder_is_an_error() {
+    let error = uavplan_gui::router(Path::new("/nonexistent/scenarios")).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        "/nonexistent/scenarios: not a folder of scenarios"
+    );
+}
