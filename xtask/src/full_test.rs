@@ -1,5 +1,7 @@
-//! `cargo xtask test`: what CI runs, step by step (prerequisites, every test, the doc tests,
-//! tidy, and the quick figure reproduction), stopping at the first step that fails.
+//! `cargo xtask test`: what CI runs, step by step (prerequisites, every test, the doc tests
+//! and tidy), stopping at the first step that fails. The quick figure reproduction is one of
+//! the tests (`xtask/figures/tests/quick_reproduction.rs`): run as its own `cargo run`, it
+//! would resolve the build dependencies' features differently and build HiGHS again.
 
 use std::path::Path;
 
@@ -28,7 +30,7 @@ fn steps(root: &Path) -> Vec<Step<'_>> {
     vec![
         Step {
             name: "prereqs",
-            action: Box::new(prereqs::run),
+            action: Box::new(|| prereqs::run(prereqs::Need::Tests)),
         },
         cargo_step(
             root,
@@ -44,22 +46,6 @@ fn steps(root: &Path) -> Vec<Step<'_>> {
             name: "tidy",
             action: Box::new(move || tidy::run(root)),
         },
-        // The dev profile, not release: it reuses the dependencies the test step just built
-        // (HiGHS among them, a long C++ build), and dependencies are optimised in dev too
-        // (`[profile.dev.package."*"]` in the root manifest), so the quick runs stay fast.
-        cargo_step(
-            root,
-            "reproduce-figures --quick",
-            &[
-                "run",
-                "-p",
-                "xtask-figures",
-                "--",
-                "--quick",
-                "--out",
-                "target/figures-quick",
-            ],
-        ),
     ]
 }
 
@@ -92,7 +78,6 @@ mod tests {
                 "cargo test --workspace --all-targets",
                 "cargo test --workspace --doc",
                 "tidy",
-                "reproduce-figures --quick",
             ]
         );
     }

@@ -30,10 +30,10 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Task {
-    /// Check for cmake, a C++ compiler and libclang; install the missing ones with apt-get when
-    /// running as root, otherwise print the command to run and fail.
+    /// Check for cmake, a C++ compiler, libclang, chromium and chromedriver; install the missing
+    /// ones with apt-get when running as root, otherwise print the command to run and fail.
     Prereqs,
-    /// What CI runs: prereqs, every test, the doc tests, tidy, and the quick figure reproduction.
+    /// What CI runs: prereqs, every test (the quick figure reproduction among them), the doc tests and tidy.
     Test,
     /// Check the crate layering, the `//!` header of every source file, and that no test is
     /// `#[ignore]`d.
@@ -68,7 +68,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let root = command::workspace_root();
     let result = match cli.task {
-        Task::Prereqs => prereqs::run().map(|()| ExitCode::SUCCESS),
+        Task::Prereqs => prereqs::run(prereqs::Need::Tests).map(|()| ExitCode::SUCCESS),
         Task::Test => full_test::run(&root).map(|()| ExitCode::SUCCESS),
         Task::Tidy => tidy::run(&root).map(|()| ExitCode::SUCCESS),
         Task::Bench {

@@ -1,6 +1,7 @@
-//! `cargo xtask prereqs`: finds the system tools the build needs (cmake, a C++ compiler and
-//! libclang, for the HiGHS solver and its bindgen bindings) and installs the missing ones with
-//! apt-get when running as root.
+//! `cargo xtask prereqs`: finds the system tools the build and the tests need (cmake, a C++
+//! compiler and libclang, for the HiGHS solver and its bindgen bindings; Chromium and
+//! chromedriver, for the GUI's browser tests in `crates/gui/tests/browser.rs`) and installs the
+//! missing ones with apt-get when running as root.
 
 use std::ffi::OsString;
 use std::fmt;
@@ -18,10 +19,18 @@ pub(crate) enum Prereq {
     Cmake,
     CxxCompiler,
     Libclang,
+    Chromium,
+    Chromedriver,
 }
 
 impl Prereq {
-    const ALL: [Self; 3] = [Self::Cmake, Self::CxxCompiler, Self::Libclang];
+    const ALL: [Self; 5] = [
+        Self::Cmake,
+        Self::CxxCompiler,
+        Self::Libclang,
+        Self::Chromium,
+        Self::Chromedriver,
+    ];
 
     /// The Debian package that provides it.
     fn apt_package(self) -> &'static str {
@@ -29,6 +38,8 @@ impl Prereq {
             Self::Cmake => "cmake",
             Self::CxxCompiler => "g++",
             Self::Libclang => "libclang-dev",
+            Self::Chromium => "chromium",
+            Self::Chromedriver => "chromium-driver",
         }
     }
 }
@@ -39,9 +50,34 @@ impl fmt::Display for Prereq {
             Self::Cmake => "cmake",
             Self::CxxCompiler => "C++ compiler (c++, g++ or clang++)",
             Self::Libclang => "libclang (libclang-dev)",
+            Self::Chromium => "chromium (for the GUI's browser tests)",
+            Self::Chromedriver => "chromedriver (chromium-driver, for the GUI's browser tests)",
         })
     }
 }
+
+/// What the prerequisites are checked for: the build needs the HiGHS tools only, the tests
+/// the browser tools too.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Need {
+    /// `cargo xtask reproduce-figures`: cmake, a C++ compiler and libclang.
+    Build,
+    /// `cargo xtask test` and `cargo xtask prereqs`: all of them.
+    Tests,
+}
+
+impl Need {
+    fn prereqs(self) -> &'static [Prereq] {
+        match self {
+            Need::Build => &Prereq::ALL[..3],
+            Need::Tests => &Prereq::ALL,
+        }
+    }
+}
+
+/// The names of the Chromium executable, as `crates/gui/tests/browser.rs` looks for it:
+/// Debian's `chromium`, then the `chromium-browser` of other distributions.
+const CHROMIUM_NAMES: &[&str] = &["chromium", "chromium-browser"];
 
 /// Where each prerequisite was found, if it was.
 #[derive(Debug, Default)]
@@ -49,6 +85,8 @@ struct Findings {
     cmake: Option<PathBuf>,
     cxx_compiler: Option<PathBuf>,
     libclang: Option<PathBuf>,
+    chromium: Option<PathBuf>,
+    chromedriver: Option<PathBuf>,
 }
 
 impl Findings {
@@ -60,6 +98,8 @@ impl Findings {
             cmake: find_program(&["cmake"], path.as_ref()),
             cxx_compiler: find_program(&["c++", "g++", "clang++"], path.as_ref()),
             libclang: find_libclang(libclang_path, &system_library_dirs()),
+            chromium: find_program(CHROMIUM_NAMES, path.as_ref()),
+            chromedriver: find_program(&["chromedriver"], path.as_ref()),
         }
     }
 
@@ -68,18 +108,21 @@ impl Findings {
             Prereq::Cmake => self.cmake.as_deref(),
             Prereq::CxxCompiler => self.cxx_compiler.as_deref(),
             Prereq::Libclang => self.libclang.as_deref(),
+            Prereq::Chromium => self.chromium.as_deref(),
+            Prereq::Chromedriver => self.chromedriver.as_deref(),
         }
     }
 
-    fn missing(&self) -> Vec<Prereq> {
-        Prereq::ALL
-            .into_iter()
+    fn missing(&self, need: Need) -> Vec<Prereq> {
+        need.prereqs()
+            .iter()
+            .copied()
             .filter(|&prereq| self.location(prereq).is_none())
             .collect()
     }
 
-    fn print(&self) {
-        for prereq in Prereq::ALL {
+    fn print(&self, need: Need) {
+        for &prereq in need.prereqs() {
             match self.location(prereq) {
                 Some(location) => println!("prereqs: found {prereq}: {}", location.display()),
                 None => println!("prereqs: MISSING {prereq}"),
@@ -121,11 +164,11 @@ fn plan(missing: &[Prereq], is_root: bool, has_apt_get: bool) -> Plan {
     }
 }
 
-/// Checks the prerequisites and installs the missing ones when it can.
-pub(crate) fn run() -> Result<()> {
+/// Checks the prerequisites of `need` and installs the missing ones when it can.
+pub(crate) fn run(need: Need) -> Result<()> {
     let findings = Findings::of_this_machine();
-    findings.print();
-    let missing = findings.missing();
+    findings.print(need);
+    let missing = findings.missing(need);
     let has_apt_get = find_program(&["apt-get"], std::env::var_os("PATH").as_ref()).is_some();
     match plan(&missing, is_root(), has_apt_get) {
         Plan::NothingToDo => {
@@ -149,9 +192,9 @@ pub(crate) fn run() -> Result<()> {
             )?;
 
             let after = Findings::of_this_machine();
-            let still_missing = after.missing();
+            let still_missing = after.missing(need);
             if !still_missing.is_empty() {
-                after.print();
+                after.print(need);
                 let names: Vec<String> = still_missing.iter().map(ToString::to_string).collect();
                 bail!("still missing after apt-get install: {}", names.join(", "));
             }
@@ -356,6 +399,62 @@ mod tests {
         ));
     }
 
+    #[test]
+    fn the_browser_tools_are_installed_from_debian_packages() {
+        assert_eq!(
+            plan(&[Prereq::Chromium, Prereq::Chromedriver], true, true),
+            Plan::AptInstall(vec!["chromium", "chromium-driver"])
+        );
+        assert_eq!(
+            plan(&[Prereq::Chromedriver], false, true),
+            Plan::AskUser {
+                packages: vec!["chromium-driver"],
+                why: "not running as root"
+            }
+        );
+    }
+
+    #[test]
+    fn missing_lists_every_prerequisite_not_found_in_order() {
+        let build_tools_only = Findings {
+            cmake: Some(PathBuf::from("/usr/bin/cmake")),
+            cxx_compiler: Some(PathBuf::from("/usr/bin/c++")),
+            libclang: Some(PathBuf::from("/usr/lib/libclang.so")),
+            ..Findings::default()
+        };
+        assert_eq!(
+            build_tools_only.missing(Need::Tests),
+            vec![Prereq::Chromium, Prereq::Chromedriver]
+        );
+        // The build alone does not need the browser.
+        assert_eq!(build_tools_only.missing(Need::Build), vec![]);
+        let browser_only = Findings {
+            chromium: Some(PathBuf::from("/usr/bin/chromium")),
+            chromedriver: Some(PathBuf::from("/usr/bin/chromedriver")),
+            ..Findings::default()
+        };
+        assert_eq!(
+            browser_only.missing(Need::Tests),
+            vec![Prereq::Cmake, Prereq::CxxCompiler, Prereq::Libclang]
+        );
+        assert_eq!(
+            browser_only.missing(Need::Build),
+            vec![Prereq::Cmake, Prereq::CxxCompiler, Prereq::Libclang]
+        );
+        assert_eq!(
+            Findings::default().missing(Need::Tests),
+            Prereq::ALL.to_vec()
+        );
+    }
+
+    #[test]
+    fn every_prerequisite_has_its_own_package() {
+        let mut packages: Vec<&str> = Prereq::ALL.iter().map(|p| p.apt_package()).collect();
+        packages.sort_unstable();
+        packages.dedup();
+        assert_eq!(packages.len(), Prereq::ALL.len());
+    }
+
     fn scratch_dir(name: &str) -> PathBuf {
         let dir = std::env::temp_dir().join(format!("xtask-prereqs-{name}-{}", std::process::id()));
         let _ = fs::remove_dir_all(&dir);
@@ -374,6 +473,23 @@ mod tests {
         fs::set_permissions(&plain, fs::Permissions::from_mode(0o755)).unwrap();
         assert_eq!(find_program(&["c++", "g++"], Some(&path_var)), Some(plain));
         assert_eq!(find_program(&["g++"], None), None);
+        fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn chromium_is_found_under_either_name() {
+        use std::os::unix::fs::PermissionsExt as _;
+        let dir = scratch_dir("chromium");
+        let path_var = OsString::from(dir.as_os_str());
+        assert_eq!(find_program(CHROMIUM_NAMES, Some(&path_var)), None);
+        let browser = dir.join("chromium-browser");
+        fs::write(&browser, "").unwrap();
+        fs::set_permissions(&browser, fs::Permissions::from_mode(0o755)).unwrap();
+        assert_eq!(find_program(CHROMIUM_NAMES, Some(&path_var)), Some(browser));
+        let debian = dir.join("chromium");
+        fs::write(&debian, "").unwrap();
+        fs::set_permissions(&debian, fs::Permissions::from_mode(0o755)).unwrap();
+        assert_eq!(find_program(CHROMIUM_NAMES, Some(&path_var)), Some(debian));
         fs::remove_dir_all(dir).unwrap();
     }
 

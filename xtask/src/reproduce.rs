@@ -10,7 +10,7 @@ use crate::{command, prereqs};
 
 /// Regenerates the figures into `out` (relative to the workspace root unless absolute).
 pub(crate) fn run(root: &Path, quick: bool, only: Option<&str>, out: &Path) -> Result<ExitCode> {
-    prereqs::run()?;
+    prereqs::run(prereqs::Need::Build)?;
     let mut figures = command::cargo();
     figures
         .current_dir(root)

@@ -10,13 +10,40 @@ use crate::dijkstra::{NO_NODE, ShortestPathTree};
 use crate::parallel::{map_slice, map_slice_mut};
 use crate::{GraphDelta, NodeIndex, NodeKey, VisibilityGraph};
 
-/// Shortest-path trees from every vehicle and target over a [`VisibilityGraph`].
+/// Shortest-path trees over a [`VisibilityGraph`], rooted at every vehicle and target
+/// ([`CostMap::compute`]) or at every target only ([`CostMap::to_targets`]).
 ///
 /// The map belongs to one graph: pass that graph, and the deltas of its updates in order,
 /// to [`CostMap::refresh`], [`CostMap::path`] and [`CostMap::table`].
 #[derive(Clone, Debug, Default)]
 pub struct CostMap {
+    roots: Roots,
     trees: BTreeMap<NodeKey, ShortestPathTree>,
+    /// Every vehicle and target of the graph, rooted or not, with its slot.
+    terminals: BTreeMap<NodeKey, NodeIndex>,
+}
+
+/// Which vehicles and targets a [`CostMap`] grows its shortest-path trees from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Roots {
+    /// Every vehicle and every target: a cost between any two of them, read from the tree
+    /// of the first.
+    #[default]
+    Terminals,
+    /// Every target only: a cost from any vehicle or target *to a target*, read from the
+    /// target's tree (the graph is undirected, so it is the same length). This is all a task
+    /// assigner needs, and a moved vehicle then costs no Dijkstra at all: only its own label
+    /// in each tree is recomputed.
+    Targets,
+}
+
+impl Roots {
+    fn roots(self, key: NodeKey) -> bool {
+        match self {
+            Roots::Terminals => key.is_terminal(),
+            Roots::Targets => matches!(key, NodeKey::Target(_)),
+        }
+    }
 }
 
 /// How much work a [`CostMap::refresh`] did.
@@ -26,7 +53,8 @@ pub struct RefreshStats {
     pub recomputed: usize,
     /// Rows repaired in place.
     pub repaired: usize,
-    /// Labels reset and recomputed in the repaired rows (nodes below a lost tree edge).
+    /// Labels reset and recomputed in the repaired rows: the nodes below a lost tree edge,
+    /// and the vehicles and targets whose own edges changed.
     pub relabelled: usize,
     /// Rows dropped with their source.
     pub dropped: usize,
@@ -55,59 +83,112 @@ pub struct CostTable {
 }
 
 impl CostMap {
-    /// Dijkstra from every vehicle and target, in parallel.
+    /// Dijkstra from every vehicle and target, in parallel ([`Roots::Terminals`]).
     pub fn compute(graph: &VisibilityGraph) -> CostMap {
-        let sources: Vec<(NodeKey, NodeIndex)> = graph
+        CostMap::with_roots(graph, Roots::Terminals)
+    }
+
+    /// Dijkstra from every target only, in parallel ([`Roots::Targets`]): costs and paths
+    /// from any vehicle or target to a target.
+    ///
+    /// ```
+    /// use uavplan_costmap::{CostMap, NodeKey, Scene, VisibilityGraph};
+    /// use uavplan_geom::Point;
+    ///
+    /// let scene = Scene {
+    ///     vehicles: vec![(1, Point::new(0.0, 0.0))],
+    ///     targets: vec![(1, Point::new(3.0, 4.0)), (2, Point::new(3.0, 0.0))],
+    ///     obstacles: vec![],
+    /// };
+    /// let graph = VisibilityGraph::build(&scene)?;
+    /// let costs = CostMap::to_targets(&graph);
+    /// assert_eq!(costs.cost(NodeKey::Vehicle(1), NodeKey::Target(1)), Some(5.0));
+    /// assert_eq!(costs.cost(NodeKey::Target(2), NodeKey::Target(1)), Some(4.0));
+    /// // No tree grows from the vehicle, so nothing leads to it.
+    /// assert_eq!(costs.cost(NodeKey::Target(1), NodeKey::Vehicle(1)), None);
+    /// # Ok::<(), uavplan_costmap::CostmapError>(())
+    /// ```
+    pub fn to_targets(graph: &VisibilityGraph) -> CostMap {
+        CostMap::with_roots(graph, Roots::Targets)
+    }
+
+    /// Dijkstra from every node that `roots` roots, in parallel.
+    pub fn with_roots(graph: &VisibilityGraph, roots: Roots) -> CostMap {
+        let terminals: BTreeMap<NodeKey, NodeIndex> = graph
             .nodes()
             .into_iter()
             .filter(|n| n.0.is_terminal())
             .map(|n| (n.0, n.1))
+            .collect();
+        let sources: Vec<(NodeKey, NodeIndex)> = terminals
+            .iter()
+            .filter(|(key, _)| roots.roots(**key))
+            .map(|(&key, &slot)| (key, slot))
             .collect();
         let work = sources.len() * graph.slot_capacity();
         let trees = map_slice(&sources, work, |&(key, slot)| {
             (key, ShortestPathTree::compute(graph, slot))
         });
         CostMap {
+            roots,
             trees: trees.into_iter().collect(),
+            terminals,
         }
+    }
+
+    /// The nodes this map grows its trees from.
+    pub fn roots(&self) -> Roots {
+        self.roots
     }
 
     /// Repairs the map after `graph` was updated by the change that returned `delta`.
     ///
     /// Thesis sec. 2.3 reruns every Dijkstra; here a row is recomputed only when its source
-    /// is new or moved. Every other row is repaired in place, in two steps that together
+    /// is new or moved. Every other row is repaired in place, in three steps that together
     /// leave every label exact:
-    /// 1. the nodes below a tree edge that went are relabelled from their neighbours outside
-    ///    those subtrees, by a Dijkstra over the relabelled nodes only (labels elsewhere stay
-    ///    exact: their tree paths are intact, and removing edges never shortens a path);
-    /// 2. every added edge that improves a label seeds a Dijkstra that spreads the
-    ///    improvement as far as it reaches.
+    /// 1. the nodes below a tree edge between corners (or the source) that went are
+    ///    relabelled from their neighbours outside those subtrees, by a Dijkstra over the
+    ///    relabelled nodes only (labels elsewhere stay exact: their tree paths are intact,
+    ///    and removing edges never shortens a path);
+    /// 2. every added edge between corners (or the source) that improves a label seeds a
+    ///    Dijkstra that spreads the improvement as far as it reaches;
+    /// 3. a vehicle or target other than the source is a leaf of every tree (paths never
+    ///    pass through it), so a changed edge at one changes its own label only: it is
+    ///    recomputed from its neighbours' labels, now exact, with no search at all. A moved
+    ///    vehicle costs only this in a [`Roots::Targets`] map.
     pub fn refresh(&mut self, graph: &VisibilityGraph, delta: &GraphDelta) -> RefreshStats {
         let mut stats = RefreshStats::default();
         for (_, key) in &delta.removed_nodes {
+            self.terminals.remove(key);
             if self.trees.remove(key).is_some() {
                 stats.dropped += 1;
             }
         }
-        let removed: HashSet<NodeIndex> = delta.removed_nodes.iter().map(|n| n.0).collect();
+        for &(slot, key) in &delta.added_nodes {
+            if key.is_terminal() {
+                self.terminals.insert(key, slot);
+            }
+        }
+        let roots = self.roots;
         let fresh: Vec<(NodeKey, NodeIndex)> = delta
             .added_nodes
             .iter()
             .chain(&delta.moved_nodes)
-            .filter(|n| n.1.is_terminal())
+            .filter(|n| roots.roots(n.1))
             .map(|&(slot, key)| (key, slot))
             .collect();
         let fresh_keys: HashSet<NodeKey> = fresh.iter().map(|f| f.0).collect();
         let capacity = graph.slot_capacity();
+        let changes = Changes::of(graph, delta);
         let mut kept: Vec<&mut ShortestPathTree> = self
             .trees
             .iter_mut()
             .filter(|(key, _)| !fresh_keys.contains(key))
             .map(|(_, tree)| tree)
             .collect();
-        let work = kept.len() * capacity;
+        let work = kept.len() * changes.work();
         let relabelled = map_slice_mut(&mut kept, work, |tree| {
-            repair(tree, graph, delta, &removed, capacity)
+            repair(tree, graph, &changes, capacity)
         });
         stats.repaired = relabelled.len();
         stats.relabelled = relabelled.into_iter().sum();
@@ -121,14 +202,24 @@ impl CostMap {
 
     /// The vehicles and targets, in canonical order.
     pub fn terminals(&self) -> Vec<NodeKey> {
-        self.trees.keys().copied().collect()
+        self.terminals.keys().copied().collect()
     }
 
-    /// The shortest-path length from `from` to `to`; `None` when either is unknown or `to`
-    /// cannot be reached.
+    /// The tree a cost from `from` to `to` is read from, and the slot to read it at: the
+    /// tree of `from` in a [`Roots::Terminals`] map, the tree of `to` in a
+    /// [`Roots::Targets`] map.
+    fn row(&self, from: NodeKey, to: NodeKey) -> Option<(&ShortestPathTree, NodeIndex)> {
+        match self.roots {
+            Roots::Terminals => Some((self.trees.get(&from)?, *self.terminals.get(&to)?)),
+            Roots::Targets => Some((self.trees.get(&to)?, *self.terminals.get(&from)?)),
+        }
+    }
+
+    /// The shortest-path length from `from` to `to`; `None` when either is unknown, when
+    /// no tree gives it (to a vehicle in a [`Roots::Targets`] map), or when `to` cannot be
+    /// reached.
     pub fn cost(&self, from: NodeKey, to: NodeKey) -> Option<f64> {
-        let tree = self.trees.get(&from)?;
-        let slot = *self.trees.get(&to).map(|t| &t.source)?;
+        let (tree, slot) = self.row(from, to)?;
         let d = tree.distance[slot as usize];
         d.is_finite().then_some(d)
     }
@@ -141,8 +232,9 @@ impl CostMap {
         to: NodeKey,
     ) -> Option<TerminalPath> {
         let length = self.cost(from, to)?;
-        let tree = &self.trees[&from];
-        let mut slot = self.trees[&to].source;
+        let (tree, end) = self.row(from, to)?;
+        // The tree path from its source to `end`, walked back from `end`.
+        let mut slot = end;
         let mut slots = vec![slot];
         while slot != tree.source {
             slot = tree.predecessor[slot as usize];
@@ -151,7 +243,10 @@ impl CostMap {
             }
             slots.push(slot);
         }
-        slots.reverse();
+        // From `to`'s tree the walk already runs from `from` to `to`.
+        if self.roots == Roots::Terminals {
+            slots.reverse();
+        }
         Some(TerminalPath {
             length,
             nodes: slots.iter().filter_map(|&s| graph.key(s)).collect(),
@@ -159,7 +254,8 @@ impl CostMap {
         })
     }
 
-    /// The whole map as a table.
+    /// The whole map as a table (in a [`Roots::Targets`] map, every cost to a vehicle is
+    /// `None`).
     pub fn table(&self, graph: &VisibilityGraph) -> CostTable {
         let nodes = self.terminals();
         let cost = nodes
@@ -178,11 +274,13 @@ impl CostMap {
         CostTable { nodes, cost, paths }
     }
 
-    /// Whether both maps have the same rows and every cost agrees to a relative `1e-12`
+    /// Whether both maps have the same roots and terminals and every cost agrees to a
+    /// relative `1e-12`
     /// (two equally short paths may sum their lengths in another order).
     pub fn agrees_with(&self, other: &CostMap) -> bool {
         let keys = self.terminals();
-        keys == other.terminals()
+        self.roots == other.roots
+            && keys == other.terminals()
             && keys.iter().all(|&a| {
                 keys.iter()
                     .all(|&b| match (self.cost(a, b), other.cost(a, b)) {
@@ -196,31 +294,122 @@ impl CostMap {
     }
 }
 
-/// Repairs one tree in place; returns how many labels it reset.
+/// A delta as the repair of every kept tree reads it, sorted once for all of them.
+struct Changes {
+    /// Slots of the removed nodes.
+    removed: HashSet<NodeIndex>,
+    /// Live vehicles and targets whose every edge is new (moved, or added): a leaf of every
+    /// repaired tree, relabelled from scratch there.
+    renewed: Vec<NodeIndex>,
+    /// The removed and added edges without a renewed end. An edge at a renewed leaf changes
+    /// no other label: a path never passes through the leaf.
+    removed_edges: Vec<(NodeIndex, NodeIndex)>,
+    added_edges: Vec<(NodeIndex, NodeIndex)>,
+    /// By slot: whether it holds a corner (a node every path may pass through).
+    is_corner: Vec<bool>,
+}
+
+impl Changes {
+    fn of(graph: &VisibilityGraph, delta: &GraphDelta) -> Changes {
+        let capacity = graph.slot_capacity();
+        let mut is_renewed = vec![false; capacity];
+        let renewed: Vec<NodeIndex> = delta
+            .moved_nodes
+            .iter()
+            .chain(&delta.added_nodes)
+            .filter(|n| n.1.is_terminal())
+            .map(|n| n.0)
+            .collect();
+        for &slot in &renewed {
+            is_renewed[slot as usize] = true;
+        }
+        // Slots as they were before the update can lie beyond the new capacity only for
+        // removed nodes, which are never renewed.
+        let untouched = |&&(a, b): &&(NodeIndex, NodeIndex)| {
+            !is_renewed.get(a as usize).copied().unwrap_or(false)
+                && !is_renewed.get(b as usize).copied().unwrap_or(false)
+        };
+        Changes {
+            removed: delta.removed_nodes.iter().map(|n| n.0).collect(),
+            renewed,
+            removed_edges: delta
+                .removed_edges
+                .iter()
+                .filter(untouched)
+                .copied()
+                .collect(),
+            added_edges: delta
+                .added_edges
+                .iter()
+                .filter(untouched)
+                .copied()
+                .collect(),
+            is_corner: (0..capacity as NodeIndex)
+                .map(|slot| graph.key(slot).is_some_and(|key| !key.is_terminal()))
+                .collect(),
+        }
+    }
+
+    /// A measure of the work of one tree's repair, for the choice of threads.
+    fn work(&self) -> usize {
+        self.removed.len()
+            + 64 * self.renewed.len()
+            + self.removed_edges.len()
+            + self.added_edges.len()
+    }
+}
+
+/// Repairs one tree in place (the three steps of [`CostMap::refresh`]); returns how many
+/// labels it reset.
 fn repair(
     tree: &mut ShortestPathTree,
     graph: &VisibilityGraph,
-    delta: &GraphDelta,
-    removed: &HashSet<NodeIndex>,
+    changes: &Changes,
     capacity: usize,
 ) -> usize {
     tree.resize(capacity);
+    for &slot in &changes.removed {
+        tree.clear(slot);
+    }
+    let source = tree.source;
+    // A live vehicle or target other than the source: a leaf of this tree.
+    let leaf =
+        |slot: NodeIndex| slot != source && graph.key(slot).is_some_and(|key| key.is_terminal());
+    let mut leaves = changes.renewed.clone();
     let mut cut = Vec::new();
-    for &(a, b) in &delta.removed_edges {
+    for &(a, b) in &changes.removed_edges {
         for (parent, child) in [(a, b), (b, a)] {
-            if tree.predecessor[child as usize] == parent && !removed.contains(&child) {
+            if tree.predecessor[child as usize] != parent || changes.removed.contains(&child) {
+                continue;
+            }
+            if leaf(child) {
+                leaves.push(child);
+            } else {
                 cut.push(child);
             }
         }
     }
-    for &slot in removed {
-        tree.clear(slot);
+    let mut inner_added = Vec::with_capacity(changes.added_edges.len());
+    for &(a, b) in &changes.added_edges {
+        match (leaf(a), leaf(b)) {
+            (false, false) => inner_added.push((a, b)),
+            // A new edge into a leaf matters only from a node a path passes through.
+            (true, false) => leaves.push(a),
+            (false, true) => leaves.push(b),
+            (true, true) => {}
+        }
     }
-    let relabelled = if cut.is_empty() {
+    let mut relabelled = if cut.is_empty() {
         0
     } else {
         tree.reattach_subtrees(graph, &cut)
     };
-    tree.relax_added_edges(graph, &delta.added_edges);
+    tree.relax_added_edges(graph, &inner_added);
+    leaves.sort_unstable();
+    leaves.dedup();
+    for &slot in &leaves {
+        tree.relabel_leaf(graph, &changes.is_corner, slot);
+    }
+    relabelled += leaves.len();
     relabelled
 }

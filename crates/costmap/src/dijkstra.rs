@@ -174,6 +174,31 @@ impl ShortestPathTree {
         members.len()
     }
 
+    /// Recomputes the label of `slot`, a vehicle or target other than the source, from its
+    /// neighbours' labels. A path never passes through such a node, so Dijkstra's label
+    /// there is the same minimum, over the neighbours a path passes through, of their
+    /// (final) labels plus the edge: with exact labels at those neighbours it is exact.
+    /// `is_corner[s]` tells whether slot `s` holds a corner, as [`Self::passes_through`]
+    /// would find it (computed once for every tree a refresh repairs).
+    pub(crate) fn relabel_leaf(
+        &mut self,
+        graph: &VisibilityGraph,
+        is_corner: &[bool],
+        slot: NodeIndex,
+    ) {
+        self.clear(slot);
+        for &(from, length) in graph.neighbours(slot) {
+            if from != self.source && !is_corner[from as usize] {
+                continue;
+            }
+            let candidate = self.distance[from as usize] + length;
+            if candidate < self.distance[slot as usize] {
+                self.distance[slot as usize] = candidate;
+                self.predecessor[slot as usize] = from;
+            }
+        }
+    }
+
     /// Lowers labels after edges were added: every added edge that improves an end's label
     /// seeds a Dijkstra that spreads the improvement (incremental shortest paths for edge
     /// insertion).

@@ -218,6 +218,32 @@ impl VisibilityGraph {
         }
     }
 
+    /// Removes every edge at any of `slots`, recording each once; each other node's list is
+    /// filtered once, however many of `slots` it sees.
+    pub(crate) fn remove_edges_of_all(&mut self, slots: &[NodeIndex], delta: &mut GraphDelta) {
+        let mut listed = vec![false; self.adjacency.len()];
+        for &slot in slots {
+            listed[slot as usize] = true;
+        }
+        let mut seen_by = Vec::new();
+        for &slot in slots {
+            for (other, _) in std::mem::take(&mut self.adjacency[slot as usize]) {
+                if !listed[other as usize] {
+                    delta.removed_edges.push((slot, other));
+                    seen_by.push(other);
+                } else if slot < other {
+                    // Between two of `slots`: recorded from the smaller slot.
+                    delta.removed_edges.push((slot, other));
+                }
+            }
+        }
+        seen_by.sort_unstable();
+        seen_by.dedup();
+        for other in seen_by {
+            self.adjacency[other as usize].retain(|&(n, _)| !listed[n as usize]);
+        }
+    }
+
     /// Adds an undirected edge (the caller knows it is absent).
     pub(crate) fn add_edge(&mut self, a: NodeIndex, b: NodeIndex) {
         let length = (self.node(a).position - self.node(b).position).norm();

@@ -74,8 +74,8 @@ impl VisibilityGraph {
             slots.push(slot);
         }
         let mut delta = GraphDelta::default();
+        self.remove_edges_of_all(&slots, &mut delta);
         for (&slot, &(id, position)) in slots.iter().zip(moves) {
-            self.remove_edges_of(slot, &mut delta);
             self.slots[slot as usize]
                 .as_mut()
                 .expect("live slot")

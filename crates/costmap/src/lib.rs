@@ -3,7 +3,8 @@
 //! The cost map is what the task assigner reads: for every ordered pair of vehicles and
 //! targets, the length of the shortest obstacle-avoiding path and its waypoints. It is computed
 //! in two phases, as in the thesis (sec. 2.2): a [`VisibilityGraph`] over vehicles, targets and
-//! obstacle corners, then Dijkstra from every vehicle and target ([`CostMap`]).
+//! obstacle corners, then Dijkstra from every vehicle and target ([`CostMap::compute`]), or
+//! from every target only, which is all a task assigner reads ([`CostMap::to_targets`]).
 //!
 //! Both phases are incremental. [`VisibilityGraph::apply`] updates the graph for one
 //! [`WorldChange`] (the six events of sec. 2.1) touching only what sec. 2.2 says the event
@@ -60,7 +61,7 @@ mod parallel;
 pub mod random_scene;
 mod scene;
 
-pub use costmap::{CostMap, CostTable, RefreshStats, TerminalPath};
+pub use costmap::{CostMap, CostTable, RefreshStats, Roots, TerminalPath};
 pub use error::CostmapError;
 pub use graph::{GraphDelta, VisibilityGraph};
 pub use node::{NodeIndex, NodeKey};

@@ -6,7 +6,7 @@ use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use uavplan_costmap::random_scene::{RandomSceneParams, random_change, random_scene};
-use uavplan_costmap::{CostMap, Scene, VisibilityGraph, WorldChange};
+use uavplan_costmap::{CostMap, NodeKey, Scene, VisibilityGraph, WorldChange};
 use uavplan_geom::{Point, Polygon};
 
 /// Applies `changes` one by one and checks every invariant after each.
@@ -18,6 +18,7 @@ fn check_sequence(scene: &Scene, changes: impl Fn(&VisibilityGraph, usize) -> Op
         "fast builder differs from the oracle"
     );
     let mut costs = CostMap::compute(&graph);
+    let mut to_targets = CostMap::to_targets(&graph);
     let mut step = 0;
     while let Some(change) = changes(&graph, step) {
         step += 1;
@@ -31,6 +32,7 @@ fn check_sequence(scene: &Scene, changes: impl Fn(&VisibilityGraph, usize) -> Op
             }
         };
         costs.refresh(&graph, &delta);
+        to_targets.refresh(&graph, &delta);
         let current = graph.scene();
         let rebuilt = VisibilityGraph::build(&current).expect("scene stays valid");
         assert!(
@@ -50,6 +52,46 @@ fn check_sequence(scene: &Scene, changes: impl Fn(&VisibilityGraph, usize) -> Op
             costs.agrees_with(&full),
             "after {change:?}: refreshed cost map differs"
         );
+        assert!(
+            to_targets.agrees_with(&CostMap::to_targets(&graph)),
+            "after {change:?}: refreshed map to the targets differs"
+        );
+        check_to_targets(&graph, &to_targets, &full);
+    }
+}
+
+/// A map to the targets gives every cost to a target that the full map gives (the graph is
+/// undirected), no cost to a vehicle, and paths from the start to the target of that length.
+fn check_to_targets(graph: &VisibilityGraph, to_targets: &CostMap, full: &CostMap) {
+    for from in full.terminals() {
+        for to in full.terminals() {
+            let ours = to_targets.cost(from, to);
+            if matches!(to, NodeKey::Vehicle(_)) {
+                assert_eq!(
+                    ours, None,
+                    "{from} to {to}: a map to the targets has no tree there"
+                );
+                continue;
+            }
+            match (ours, full.cost(from, to)) {
+                (None, None) => {}
+                (Some(x), Some(y)) => assert!(
+                    (x - y).abs() <= 1e-12 * x.max(y).max(1.0),
+                    "{from} to {to}: {x} against {y}"
+                ),
+                (x, y) => panic!("{from} to {to}: {x:?} against {y:?}"),
+            }
+            if let Some(path) = to_targets.path(graph, from, to) {
+                assert_eq!(path.nodes.first(), Some(&from));
+                assert_eq!(path.nodes.last(), Some(&to));
+                let length: f64 = path
+                    .waypoints
+                    .windows(2)
+                    .map(|w| (w[1] - w[0]).norm())
+                    .sum();
+                assert!((length - path.length).abs() <= 1e-9 * path.length.max(1.0));
+            }
+        }
     }
 }
 
@@ -166,6 +208,7 @@ proptest! {
         let scene = random_scene(&params);
         let mut graph = VisibilityGraph::build(&scene).expect("valid scene");
         let mut costs = CostMap::compute(&graph);
+        let mut to_targets = CostMap::to_targets(&graph);
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xba7c);
         // Free places to move to, drawn over the scene's extent.
         let size = params.world_size();
@@ -187,8 +230,15 @@ proptest! {
         prop_assert_eq!(graph.edge_set(), before);
         let delta = graph.move_vehicles(&moves).expect("free places");
         costs.refresh(&graph, &delta);
+        let stats = to_targets.refresh(&graph, &delta);
         let rebuilt = VisibilityGraph::build(&graph.scene()).expect("scene stays valid");
         prop_assert!(graph.same_as(&rebuilt), "batched moves differ from a rebuild");
         prop_assert!(costs.agrees_with(&CostMap::compute(&graph)), "refreshed cost map differs");
+        // Moved vehicles cost a map to the targets no Dijkstra: only relabels.
+        prop_assert_eq!(stats.recomputed, 0);
+        prop_assert!(
+            to_targets.agrees_with(&CostMap::to_targets(&graph)),
+            "refreshed map to the targets differs"
+        );
     }
 }

@@ -326,7 +326,8 @@ function renderPlans(idx, lost) {
       const entry = live.targets.get(tid);
       if (!entry) return;
       const [x, y] = entry.target.position;
-      const n = el('text', { class: 'order', x: x - u * 3.2, y: fy(y) + u * 3, style: `fill:${c}` }, g);
+      const n = el('text', { class: 'order', 'data-vehicle': route.vehicle, 'data-target': tid,
+        x: x - u * 3.2, y: fy(y) + u * 3, style: `fill:${c}` }, g);
       n.textContent = String(i + 1);
     });
   }
@@ -384,7 +385,10 @@ function renderTimeline() {
     const li = Object.assign(html('li', undefined, 'replan'), { title: 'Click to jump to this replan' });
     li.dataset.index = i;
     const s = r.seconds || {};
+    const plans = r.routes.map((rt) => `V${rt.vehicle}: ${rt.targets.map((t) => `T${t}`).join(' ') || '—'}`);
+    if (r.unassigned.length) plans.push(`unassigned: ${r.unassigned.map((x) => `T${x.target}`).join(' ')}`);
     li.append(html('div', `t = ${fmt(r.time)} s — ${r.trigger}`, 'trigger'),
+      html('div', plans.join(' · '), 'assignment'),
       html('div', `visibility ${ms(s.visibility)} · dijkstra ${ms(s.dijkstra)} · ` +
         `assignment ${ms(s.assignment)} · paths ${ms(s.paths)} ms`, 'phases'));
     li.addEventListener('click', () => { state.t = Math.min(r.time, state.endT); updateRun(); });
@@ -427,10 +431,11 @@ async function startRun(keepT) {
   }
 }
 
-// Leaves run mode (the injected events stay in the scenario).
+// Leaves run mode (the injected events stay in the scenario). The run goes too, so that
+// Export run never exports a run of another scenario or of an older version of this one.
 function dropRun() {
   pause();
-  Object.assign(state, { report: null, t: 0 });
+  Object.assign(state, { run: null, report: null, t: 0 });
   $('timeline').replaceChildren();
   $('clock').textContent = 't = 0.0 s';
   layers.plans.replaceChildren();
@@ -461,10 +466,11 @@ function frame(ts) {
   state.raf = requestAnimationFrame(frame);
 }
 
-// Adds an event at the current time (0.1 s) and replays the mission with it.
+// Adds an event at the current time (rounded down to 0.1 s, so that it has happened by the
+// time shown) and replays the mission with it.
 async function inject(event) {
   if (!state.report || state.busy) return;
-  const time = Math.round(state.t * 10) / 10;
+  const time = Math.floor(state.t * 10) / 10;
   const evs = state.scenario.events, before = evs.slice();
   const i = evs.findIndex((ev) => ev.time > time);  // after the events of the same time
   evs.splice(i < 0 ? evs.length : i, 0, { time, event });

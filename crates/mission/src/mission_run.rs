@@ -839,7 +839,7 @@ impl<'a> Mission<'a> {
                 let costs = if robust {
                     self.robust_costs(&graph)?
                 } else {
-                    Costs::Nominal(CostMap::compute(&graph))
+                    Costs::Nominal(CostMap::to_targets(&graph))
                 };
                 seconds.dijkstra = start.elapsed().as_secs_f64();
                 self.planning = Some((graph, costs));
