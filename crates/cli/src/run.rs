@@ -172,6 +172,7 @@ pub fn run_text(report: &MissionReport) -> String {
     let end = match report.end {
         MissionEnd::Complete => "complete",
         MissionEnd::AllVehiclesLost => "every vehicle lost",
+        MissionEnd::InFlight => "in flight",
     };
     let _ = writeln!(text, "end: {end} at t={:.1}s", report.end_time);
     text

@@ -26,6 +26,7 @@ const state = {
   tool: 'select', sel: null, pending: [], drag: null,
   run: null, report: null,            // last /api/run response, and its report while a run exists
   t: 0, endT: 0, playing: false, busy: false, raf: 0, last: null, speed: 20,
+  runSeq: 0, rest: false,             // the latest run asked for; its rest still being planned
   unit: 1, checkSeq: 0, note: null,
   keys: { entities: null, plan: null },
   vEls: new Map(), vpos: new Map(), tpos: new Map(),  // vehicle elements, drawn positions
@@ -404,24 +405,20 @@ function highlightTimeline(idx) {
   }
 }
 
-// POST /api/run; keepT: continue from the current time (after an injected event).
-async function startRun(keepT) {
-  state.busy = true;
+// POST /api/run in two parts: first the run up to `until` (the current time after an injected
+// event, 0 for a new run), shown at once, then the whole run, which the server resumes from the
+// states it kept. The clock plays on meanwhile, up to where the first part ends.
+// keepT: continue from the current time.
+async function startRun(keepT, until = keepT ? state.t : 0) {
+  const seq = ++state.runSeq;
+  Object.assign(state, { busy: true, rest: false });
   updateControls();
   const alpha = $('robust').checked ? Number($('alpha').value) : null;
+  const request = { scenario: state.scenario, alpha, horizon: 2 };
+  let first;
   try {
-    const resp = await api('POST', '/api/run', { scenario: state.scenario, alpha, horizon: 2 });
-    const rep = resp.report;
-    Object.assign(state, { run: resp, report: rep });
-    const ends = rep.trajectories.map((tr) => (tr.points.length ? tr.points[tr.points.length - 1][0] : 0));
-    state.endT = Math.max(rep.end_time || 0, ...ends);
-    state.t = keepT ? Math.min(state.t, state.endT) : 0;
-    renderTimeline();
-    renderScene();  // draws the run at state.t
-    say('ok', `Run: ${rep.end} at t = ${fmt(rep.end_time)} s; ${rep.replans.length} replans, ` +
-      `${rep.visited.length} visits, ${rep.lost.length} lost, ${rep.unassigned.length} unassigned.`,
-      rep.unassigned.map((u) => `target ${u.target}: ${u.reason}`));
-    return true;
+    first = await api('POST', '/api/run', { ...request, until });
+    showRun(first, keepT);
   } catch (e) {
     say('error', `Run failed: ${e.message}`, e.problems);
     return false;
@@ -429,13 +426,41 @@ async function startRun(keepT) {
     Object.assign(state, { busy: false, last: null });
     updateControls();
   }
+  if (first.report.end === 'in_flight') {
+    state.rest = true;
+    updateControls();
+    api('POST', '/api/run', request)
+      .then((whole) => { if (seq === state.runSeq && state.report) showRun(whole, true); })
+      .catch((e) => { if (seq === state.runSeq) say('error', `Run failed: ${e.message}`, e.problems); })
+      .finally(() => { if (seq === state.runSeq) { state.rest = false; updateControls(); } });
+  }
+  return true;
+}
+
+// Shows a /api/run response: the timeline, the map at the clock, the summary.
+function showRun(resp, keepT) {
+  const rep = resp.report;
+  Object.assign(state, { run: resp, report: rep });
+  const ends = rep.trajectories.map((tr) => (tr.points.length ? tr.points[tr.points.length - 1][0] : 0));
+  state.endT = Math.max(rep.end_time || 0, ...ends);
+  state.t = keepT ? Math.min(state.t, state.endT) : 0;
+  renderTimeline();
+  renderScene();  // draws the run at state.t
+  if (rep.end === 'in_flight') {
+    say('info', `Run: ${rep.replans.length} replans to t = ${fmt(rep.end_time)} s; planning the rest...`);
+    return;
+  }
+  say('ok', `Run: ${rep.end} at t = ${fmt(rep.end_time)} s; ${rep.replans.length} replans, ` +
+    `${rep.visited.length} visits, ${rep.lost.length} lost, ${rep.unassigned.length} unassigned.`,
+    rep.unassigned.map((u) => `target ${u.target}: ${u.reason}`));
 }
 
 // Leaves run mode (the injected events stay in the scenario). The run goes too, so that
 // Export run never exports a run of another scenario or of an older version of this one.
 function dropRun() {
   pause();
-  Object.assign(state, { run: null, report: null, t: 0 });
+  state.runSeq++;  // a run still being planned is forgotten
+  Object.assign(state, { run: null, report: null, t: 0, rest: false });
   $('timeline').replaceChildren();
   $('clock').textContent = 't = 0.0 s';
   layers.plans.replaceChildren();
@@ -462,7 +487,7 @@ function frame(ts) {
   }
   state.last = ts;
   updateRun();
-  if (state.t >= state.endT && !state.busy) { pause(); return; }
+  if (state.t >= state.endT && !state.busy && !state.rest) { pause(); return; }
   state.raf = requestAnimationFrame(frame);
 }
 
@@ -474,7 +499,7 @@ async function inject(event) {
   const evs = state.scenario.events, before = evs.slice();
   const i = evs.findIndex((ev) => ev.time > time);  // after the events of the same time
   evs.splice(i < 0 ? evs.length : i, 0, { time, event });
-  if (!(await startRun(true))) {
+  if (!(await startRun(true, time))) {
     state.scenario.events = before;  // the server refused it: forget the event
     updateRun(true);
   }
@@ -623,12 +648,13 @@ function updateControls() {
   $('pause').disabled = !play;
   $('step').disabled = busy;
   $('stop').disabled = !running;
-  $('export-run').disabled = !state.run;
+  $('export-run').disabled = !state.run || state.rest;
   $('finish-polygon').disabled = state.pending.length < 3;
   $('alpha').disabled = !$('robust').checked;
   $('editor').disabled = play;
   document.body.classList.toggle('running', running);
   document.body.classList.toggle('busy', busy);
+  document.body.classList.toggle('planning', state.rest);  // the rest of a run on its way
   if ($(TOOLS[state.tool][0]).disabled && !(busy && EVENT_TOOLS.includes(state.tool))) setTool('select');
 }
 

@@ -2,12 +2,15 @@
 //! opens or designs a scenario, flies it through the mission loop, kills vehicles and adds
 //! targets or obstacles while it runs, and watches every vehicle's plan change.
 //!
-//! The server is stateless: the page holds the scenario being designed (with the events the
-//! user injected) and asks the server to check it, save it, or fly it. A run is
-//! [`uavplan_mission::run_mission`] from the start, so the page's run is the one
-//! `uavplan run` flies on the exported scenario. Planning runs on tokio's blocking pool, off
-//! the async threads, and several pages may be open at once: runs share nothing, and a save
-//! replaces its file atomically.
+//! The page holds the scenario being designed (with the events the user injected) and asks
+//! the server to check it, save it, or fly it. A run is the mission loop's run of that
+//! scenario, so the page's run is the one `uavplan run` flies on the exported scenario. The
+//! server keeps its recent flights, state by state: a run asked for again with one more event
+//! (a vehicle killed at t = 300 s) resumes from the moment before that event, and `until`
+//! answers with the run up to a time only, so that the page shows the replan an event
+//! triggers without waiting for the rest of the mission. Planning runs on tokio's blocking
+//! pool, off the async threads; several pages may be open at once (a kept state is only
+//! ever cloned), and a save replaces its file atomically.
 //!
 //! Files: the server reads and writes scenarios only inside the folder it was given. A name
 //! is a plain file name ending in `.ron` (letters, digits, `-`, `_`, `.`); anything else,
@@ -20,7 +23,7 @@
 //! | `GET /api/scenarios/{file}` | `{"file": file, "scenario": SCENARIO}` |
 //! | `PUT /api/scenarios/{file}` | body `SCENARIO`: validated, then saved as RON; `{"file": file}` |
 //! | `POST /api/check` | body `SCENARIO`: `{"ok": bool, "problems": [message, ...]}` |
-//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M}`: `{"report": REPORT}` |
+//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M, "until": T or null}`: `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` stopped it |
 //!
 //! `SCENARIO` is the JSON form of [`uavplan_mission::Scenario`] (`docs/scenario-format.md`),
 //! `REPORT` of [`uavplan_mission::MissionReport`]. Errors are `{"error": message}` (with
@@ -36,18 +39,22 @@
 //! # }
 //! ```
 
+mod flights;
+
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
-use axum::extract::{DefaultBodyLimit, Path as UrlPath, State};
+use axum::extract::{DefaultBodyLimit, FromRef, Path as UrlPath, State};
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
-use uavplan_mission::{MissionOptions, MissionReport, Scenario, ScenarioError, run_mission};
+use uavplan_mission::{MissionOptions, MissionReport, Scenario, ScenarioError};
+
+use crate::flights::Flights;
 use uavplan_rhta::RhtaOptions;
 
 /// The largest request body the server reads, in bytes (1 MiB: the largest shipped
@@ -75,7 +82,10 @@ pub fn router(dir: &Path) -> Result<Router, GuiError> {
         .ok()
         .filter(|d| d.is_dir())
         .ok_or_else(|| GuiError::NotAFolder(dir.to_owned()))?;
-    let state = Arc::new(Folder { dir });
+    let state = AppState {
+        folder: Arc::new(Folder { dir }),
+        flights: Arc::new(Flights::default()),
+    };
     Ok(Router::new()
         .route(
             "/",
@@ -93,6 +103,25 @@ pub fn router(dir: &Path) -> Result<Router, GuiError> {
 
 fn page(body: &'static str, content_type: &'static str) -> Response {
     ([(header::CONTENT_TYPE, content_type)], body).into_response()
+}
+
+/// What the handlers share: the folder, and the flights kept.
+#[derive(Clone)]
+struct AppState {
+    folder: Arc<Folder>,
+    flights: Arc<Flights>,
+}
+
+impl FromRef<AppState> for Arc<Folder> {
+    fn from_ref(state: &AppState) -> Self {
+        Arc::clone(&state.folder)
+    }
+}
+
+impl FromRef<AppState> for Arc<Flights> {
+    fn from_ref(state: &AppState) -> Self {
+        Arc::clone(&state.flights)
+    }
 }
 
 /// The folder the server may read and write.
@@ -298,6 +327,10 @@ struct RunRequest {
     alpha: Option<f64>,
     #[serde(default = "default_horizon")]
     horizon: usize,
+    /// Fly only through the moments at or before this time (a number of seconds; read
+    /// apart so that a wrong one is named).
+    #[serde(default)]
+    until: Option<serde_json::Value>,
 }
 
 fn default_horizon() -> usize {
@@ -309,7 +342,10 @@ struct RunBody {
     report: MissionReport,
 }
 
-async fn run(body: Result<Bytes, BytesRejection>) -> Result<Json<RunBody>, ApiError> {
+async fn run(
+    State(flights): State<Arc<Flights>>,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Json<RunBody>, ApiError> {
     let text = body_text(body)?;
     let request: RunRequest = serde_json::from_str(&text)
         .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, format!("request body: {e}")))?;
@@ -322,7 +358,16 @@ async fn run(body: Result<Bytes, BytesRejection>) -> Result<Json<RunBody>, ApiEr
         },
         ..MissionOptions::default()
     };
-    let report = tokio::task::spawn_blocking(move || run_mission(&scenario, &options))
+    let until = match request.until {
+        None | Some(serde_json::Value::Null) => None,
+        Some(value) => Some(value.as_f64().ok_or_else(|| {
+            ApiError::new(
+                StatusCode::BAD_REQUEST,
+                format!("request body: until must be a time in seconds, not {value}"),
+            )
+        })?),
+    };
+    let report = tokio::task::spawn_blocking(move || flights.fly(&scenario, &options, until))
         .await
         .map_err(|e| {
             ApiError::new(

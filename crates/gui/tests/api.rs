@@ -347,6 +347,83 @@ async fn a_run_flies_the_scenario_and_an_injected_kill_replans() {
     );
 }
 
+/// The page's two requests after a kill: the run up to the kill (`until`), in flight, then
+/// the whole run, the same as a fresh server flies it.
+#[tokio::test]
+async fn until_answers_with_the_run_up_to_a_time() {
+    let dir = folder("until");
+    let app = app(&dir);
+    let mut scenario = scenario_json(&dir, "fig2-4.ron");
+    let (_, whole_before) = send_json(
+        &app,
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario.clone()})),
+    )
+    .await;
+    assert_eq!(whole_before["report"]["end"], "complete");
+    let events = scenario["events"].as_array_mut().unwrap();
+    let at = events
+        .iter()
+        .position(|e| e["time"].as_f64().unwrap() > 50.0)
+        .unwrap();
+    events.insert(at, json!({"time": 50.0, "event": {"VehicleLost": 1}}));
+    let (status, partial) = send_json(
+        &app,
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario.clone(), "until": 50.0})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{partial}");
+    let report = &partial["report"];
+    assert_eq!(report["end"], "in_flight");
+    assert_eq!(report["end_time"], 50.0);
+    let replans = report["replans"].as_array().unwrap();
+    assert_eq!(replans.last().unwrap()["trigger"], "VehicleLost(1)");
+    assert!(replans.iter().all(|r| r["time"].as_f64().unwrap() <= 50.0));
+
+    let (_, whole) = send_json(
+        &app,
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario.clone()})),
+    )
+    .await;
+    let (_, fresh) = send_json(
+        &self::app(&folder("until-fresh")),
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario})),
+    )
+    .await;
+    let plan = |body: &Value| -> Vec<Value> {
+        body["report"]["replans"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| json!([r["time"], r["trigger"], r["assignment"], r["routes"]]))
+            .collect()
+    };
+    assert_eq!(whole["report"]["end"], "complete");
+    assert_eq!(plan(&whole), plan(&fresh));
+    assert_eq!(
+        whole["report"]["trajectories"],
+        fresh["report"]["trajectories"]
+    );
+    assert_eq!(whole["report"]["visited"], fresh["report"]["visited"]);
+
+    let (status, body) = send_json(
+        &app,
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario_json(&dir, "tiny.ron"), "until": "soon"})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::BAD_REQUEST, "{body}");
+    assert!(body["error"].as_str().unwrap().contains("until"), "{body}");
+}
+
 #[tokio::test]
 async fn runs_at_once_do_not_disturb_each_other() {
     let dir = folder("parallel");

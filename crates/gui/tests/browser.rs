@@ -181,6 +181,16 @@ impl Page {
 
     /// Polls `script` until it returns something other than `null` or `false`, and returns
     /// that; panics naming `what` (with the page's messages) after [`TIMEOUT`].
+    /// Waits until the page has the whole run: after an event it first shows the run up to
+    /// the event, and marks the body `planning` until the rest arrives.
+    async fn wait_for_the_whole_run(&self) {
+        self.wait_for(
+            "the rest of the run",
+            "return !document.body.classList.contains('planning');",
+        )
+        .await;
+    }
+
     async fn wait_for(&self, what: &str, script: &str) -> Value {
         let deadline = Instant::now() + TIMEOUT;
         loop {
@@ -492,6 +502,8 @@ async fn kill_a_vehicle_on_the_map(page: &Page, replans_before: usize) -> usize 
              && document.getElementById('vehicle-3').classList.contains('lost');",
     )
     .await;
+    // The page shows the run up to the kill first, then the whole run once it is planned.
+    page.wait_for_the_whole_run().await;
     let replans = page.replan_count().await;
     assert!(
         replans > replans_before,
@@ -527,6 +539,7 @@ async fn add_a_target_on_the_map(page: &Page, replans_before: usize) {
              && document.querySelector('#map text.order[data-target=\"18\"]');",
     )
     .await;
+    page.wait_for_the_whole_run().await;
     let replans = page.replan_count().await;
     assert!(
         replans > replans_before,

@@ -51,8 +51,8 @@ pub use load::{Format, ScenarioError, write_atomically};
 pub use locate::TextPosition;
 pub use mission_run::{
     CostMapMode, LostVehicle, MissionEnd, MissionError, MissionOptions, MissionReport,
-    PlannedRoute, ReplanRecord, ReplanSeconds, Trajectory, UnassignedTarget, Visit, run_mission,
-    start_assignment_problem,
+    MissionState, PlannedRoute, ReplanRecord, ReplanSeconds, Trajectory, UnassignedTarget, Visit,
+    run_mission, start_assignment_problem,
 };
 pub use picture::{timing_svg, trajectory_svg};
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};

@@ -35,7 +35,7 @@ use uavplan_rhta::{
 };
 use uavplan_robust_path::{ArspTree, KeyedUncertainGraph, arsp};
 
-use crate::{Event, Position, Scenario, Target, UncertaintyField, Vehicle};
+use crate::{Event, Position, Scenario, Target, TimedEvent, UncertaintyField, Vehicle};
 
 /// How the cost map is brought up to date at a replan.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
@@ -174,6 +174,8 @@ pub enum MissionEnd {
     Complete,
     /// The last vehicle was lost.
     AllVehiclesLost,
+    /// Not ended: the report of a [`MissionState`] still in flight, up to its clock.
+    InFlight,
 }
 
 /// Where a vehicle was, over the mission.
@@ -260,11 +262,162 @@ pub fn run_mission(
     scenario: &Scenario,
     options: &MissionOptions,
 ) -> Result<MissionReport, MissionError> {
-    check_options(options)?;
-    let mut mission = Mission::new(scenario, options)?;
-    mission.replan("start".to_owned())?;
-    mission.fly()?;
-    Ok(mission.finish())
+    let mut mission = MissionState::start(scenario, options)?;
+    while mission.step()? {}
+    Ok(mission.mission.finish(MissionEnd::Complete))
+}
+
+/// A mission in flight, one moment at a time: what [`run_mission`] flies to the end. It can be
+/// cloned, to fly another future from the same moment, and the events it has not fired yet can
+/// be replaced: a user changing the world while it flies, as the GUI does. Flying a state to
+/// the end gives what [`run_mission`] gives for its scenario with the events it ended with.
+///
+/// ```
+/// use uavplan_mission::{Event, MissionOptions, MissionState, Scenario, TimedEvent, run_mission};
+///
+/// let mut scenario = Scenario::from_ron_str(r#"(
+///   name: "two vehicles",
+///   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+///   vehicles: [
+///     (id: 1, position: (10.0, 5.0), speed: 1.0),
+///     (id: 2, position: (90.0, 5.0), speed: 1.0),
+///   ],
+///   targets: [
+///     (id: 1, position: (10.0, 80.0), value: 100.0),
+///     (id: 2, position: (90.0, 80.0), value: 100.0),
+///   ],
+/// )"#, "example.ron")?;
+/// let options = MissionOptions::default();
+/// let mut mission = MissionState::start(&scenario, &options)?;
+/// assert_eq!(mission.replans().len(), 1);
+///
+/// // While it flies, vehicle 2 is lost at t = 20: vehicle 1 takes both targets.
+/// let mut events = mission.scenario().events.clone();
+/// events.push(TimedEvent { time: 20.0, event: Event::VehicleLost(2) });
+/// mission.set_events(events.clone())?;
+/// while mission.step()? {}
+/// let report = mission.report();
+/// assert_eq!(report.replans[1].trigger, "VehicleLost(2)");
+/// assert_eq!(report.visited.len(), 2);
+///
+/// scenario.events = events;
+/// let whole = run_mission(&scenario, &options)?;
+/// assert_eq!(whole.visited, report.visited);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone)]
+pub struct MissionState {
+    mission: Mission,
+    /// Whether the last [`MissionState::step`] found nothing left to fly.
+    over: bool,
+}
+
+impl MissionState {
+    /// The mission at time 0, after its start replan.
+    pub fn start(
+        scenario: &Scenario,
+        options: &MissionOptions,
+    ) -> Result<MissionState, MissionError> {
+        check_options(options)?;
+        let mut mission = Mission::new(scenario.clone(), *options)?;
+        mission.replan("start".to_owned())?;
+        Ok(MissionState {
+            mission,
+            over: false,
+        })
+    }
+
+    /// Flies to the next moment (the next visits, or the next events), handles it and
+    /// replans; `false`, and nothing done, when nothing is left to fly.
+    pub fn step(&mut self) -> Result<bool, MissionError> {
+        if !self.over && !self.mission.step()? {
+            self.over = true;
+        }
+        Ok(!self.over)
+    }
+
+    /// The time of the moment the next [`MissionState::step`] flies to; `None` when
+    /// nothing is left to fly.
+    pub fn next_moment(&self) -> Option<f64> {
+        if self.over {
+            return None;
+        }
+        self.mission.next_moment().map(|moment| moment.time)
+    }
+
+    /// The mission time.
+    pub fn now(&self) -> f64 {
+        self.mission.now
+    }
+
+    /// Every replan so far, in time order.
+    pub fn replans(&self) -> &[ReplanRecord] {
+        &self.mission.replans
+    }
+
+    /// The scenario as flown, with the events set last.
+    pub fn scenario(&self) -> &Scenario {
+        &self.mission.scenario
+    }
+
+    /// How many of the scenario's events have fired.
+    pub fn fired_events(&self) -> usize {
+        self.mission.next_event
+    }
+
+    /// Replaces the scenario's events. The ones already fired must stay, first and unchanged;
+    /// the others must be in time order and not before [`MissionState::now`]. On error
+    /// nothing changes.
+    pub fn set_events(&mut self, events: Vec<TimedEvent>) -> Result<(), MissionError> {
+        let fired = self.mission.next_event;
+        if events.get(..fired) != Some(&self.mission.scenario.events[..fired]) {
+            return Err(MissionError::Options(format!(
+                "the {fired} events fired by t = {} cannot change",
+                self.now()
+            )));
+        }
+        if let Some(early) = events[fired..].iter().find(|e| e.time < self.now()) {
+            return Err(MissionError::Options(format!(
+                "event {} at t = {} is before the mission time {}",
+                early.event.label(),
+                early.time,
+                self.now()
+            )));
+        }
+        if events.windows(2).any(|w| w[1].time < w[0].time) {
+            return Err(MissionError::Options(
+                "events must be in non-decreasing time order".to_owned(),
+            ));
+        }
+        self.mission.scenario.events = events;
+        self.over = false;
+        Ok(())
+    }
+
+    /// Adds one event, after the scenario's events of its time; as [`MissionState::set_events`],
+    /// it may not be before [`MissionState::now`].
+    pub fn add_event(&mut self, event: TimedEvent) -> Result<(), MissionError> {
+        let mut events = self.mission.scenario.events.clone();
+        let at = events.partition_point(|e| e.time <= event.time);
+        events.insert(at, event);
+        self.set_events(events)
+    }
+
+    /// The vehicles still flying, by id.
+    pub fn live_vehicles(&self) -> Vec<u32> {
+        self.mission.vehicles.keys().copied().collect()
+    }
+
+    /// The report of what was flown: [`MissionEnd::InFlight`], ending now, until
+    /// [`MissionState::step`] has found nothing left to fly.
+    pub fn report(&self) -> MissionReport {
+        let end = if self.over {
+            MissionEnd::Complete
+        } else {
+            MissionEnd::InFlight
+        };
+        self.mission.clone().finish(end)
+    }
 }
 
 /// The task assignment that [`run_mission`]'s first replan solves: the scenario's vehicles
@@ -296,7 +449,7 @@ pub fn start_assignment_problem(
     options: &MissionOptions,
 ) -> Result<(Problem, Vec<UnassignedTarget>), MissionError> {
     check_options(options)?;
-    let mut mission = Mission::new(scenario, options)?;
+    let mut mission = Mission::new(scenario.clone(), *options)?;
     mission.update_cost_map(&mut ReplanSeconds::default())?;
     mission.problem()
 }
@@ -314,6 +467,7 @@ fn check_options(options: &MissionOptions) -> Result<(), MissionError> {
 }
 
 /// A live vehicle and where its plan takes it.
+#[derive(Clone)]
 struct LiveVehicle {
     spec: Vehicle,
     position: Point,
@@ -321,6 +475,7 @@ struct LiveVehicle {
     legs: VecDeque<Leg>,
 }
 
+#[derive(Clone)]
 struct Leg {
     target: u32,
     waypoints: VecDeque<Point>,
@@ -374,6 +529,7 @@ fn position_of(p: Point) -> Position {
 }
 
 /// The cost map in use: nominal (the cost map's table) or robust (one ARSP tree per target).
+#[derive(Clone)]
 enum Costs {
     Nominal(CostMap),
     Robust {
@@ -430,9 +586,20 @@ impl Costs {
     }
 }
 
-struct Mission<'a> {
-    scenario: &'a Scenario,
-    options: &'a MissionOptions,
+/// The next moment of a flight: when, and the vehicles' visit times.
+struct Moment {
+    time: f64,
+    /// Each vehicle that can visit the target of its current leg, with when.
+    visits: Vec<(u32, f64)>,
+    /// The earliest of those.
+    first_visit: Option<f64>,
+}
+
+#[derive(Clone)]
+struct Mission {
+    /// The scenario as flown: its events are the ones [`MissionState::set_events`] set last.
+    scenario: Scenario,
+    options: MissionOptions,
     field: UncertaintyField,
     now: f64,
     next_event: usize,
@@ -453,12 +620,12 @@ struct Mission<'a> {
     trajectories: BTreeMap<u32, Vec<(f64, Position)>>,
 }
 
-impl<'a> Mission<'a> {
-    fn new(scenario: &'a Scenario, options: &'a MissionOptions) -> Result<Self, MissionError> {
+impl Mission {
+    fn new(scenario: Scenario, options: MissionOptions) -> Result<Self, MissionError> {
         let scene = scenario
             .initial_scene()
             .map_err(|(id, e)| MissionError::Polygon(id, e))?;
-        let field = UncertaintyField::of_scenario(scenario)
+        let field = UncertaintyField::of_scenario(&scenario)
             .map_err(|(id, e)| MissionError::Polygon(id, e))?;
         let vehicles = scenario
             .vehicles
@@ -477,6 +644,7 @@ impl<'a> Mission<'a> {
             .iter()
             .map(|v| (v.id, vec![(0.0, v.position)]))
             .collect();
+        let targets = scenario.targets.iter().map(|t| (t.id, t.clone())).collect();
         Ok(Mission {
             scenario,
             options,
@@ -484,7 +652,7 @@ impl<'a> Mission<'a> {
             now: 0.0,
             next_event: 0,
             vehicles,
-            targets: scenario.targets.iter().map(|t| (t.id, t.clone())).collect(),
+            targets,
             obstacles: scene.obstacles.into_iter().collect(),
             visit_times: BTreeMap::new(),
             missed: BTreeMap::new(),
@@ -537,34 +705,52 @@ impl<'a> Mission<'a> {
         Some(time)
     }
 
-    fn fly(&mut self) -> Result<(), MissionError> {
-        loop {
-            if self.vehicles.is_empty() {
-                return Ok(());
-            }
-            let event_time = self.scenario.events.get(self.next_event).map(|e| e.time);
-            let visits: Vec<(u32, f64)> = self
-                .vehicles
-                .values()
-                .filter_map(|v| self.visit_time(v).map(|t| (v.spec.id, t)))
-                .collect();
-            let visit_time = visits.iter().map(|&(_, t)| t).min_by(f64::total_cmp);
-            let time = match (visit_time, event_time) {
-                (None, None) => return Ok(()),
-                (Some(v), Some(e)) => v.min(e),
-                (Some(t), None) | (None, Some(t)) => t,
-            };
-            self.advance_to(time.max(self.now));
-            if visit_time.is_some_and(|v| v <= time) {
-                for (vehicle, at) in visits {
-                    if at <= time {
-                        self.visit(vehicle);
-                    }
+    /// Flies to the next moment (the next visits, or the next events) and handles it, with
+    /// its replan; `false` when there is none (every vehicle lost, or nothing left to do).
+    fn step(&mut self) -> Result<bool, MissionError> {
+        let Some(Moment {
+            time,
+            visits,
+            first_visit: visit_time,
+        }) = self.next_moment()
+        else {
+            return Ok(false);
+        };
+        self.advance_to(time.max(self.now));
+        if visit_time.is_some_and(|v| v <= time) {
+            for (vehicle, at) in visits {
+                if at <= time {
+                    self.visit(vehicle);
                 }
-            } else {
-                self.fire_events()?;
             }
+        } else {
+            self.fire_events()?;
         }
+        Ok(true)
+    }
+
+    /// The next moment; `None` when nothing is left to fly.
+    fn next_moment(&self) -> Option<Moment> {
+        if self.vehicles.is_empty() {
+            return None;
+        }
+        let event_time = self.scenario.events.get(self.next_event).map(|e| e.time);
+        let visits: Vec<(u32, f64)> = self
+            .vehicles
+            .values()
+            .filter_map(|v| self.visit_time(v).map(|t| (v.spec.id, t)))
+            .collect();
+        let visit_time = visits.iter().map(|&(_, t)| t).min_by(f64::total_cmp);
+        let time = match (visit_time, event_time) {
+            (None, None) => return None,
+            (Some(v), Some(e)) => v.min(e),
+            (Some(t), None) | (None, Some(t)) => t,
+        };
+        Some(Moment {
+            time: time.max(self.now),
+            visits,
+            first_visit: visit_time,
+        })
     }
 
     fn advance_to(&mut self, time: f64) {
@@ -633,9 +819,10 @@ impl<'a> Mission<'a> {
         while let Some(timed) = self.scenario.events.get(self.next_event)
             && timed.time == time
         {
+            let event = timed.event.clone();
             self.next_event += 1;
-            labels.push(timed.event.label());
-            self.apply(&timed.event)?;
+            labels.push(event.label());
+            self.apply(&event)?;
         }
         if self.vehicles.is_empty() {
             tracing::warn!(time, "every vehicle is lost: the mission ends");
@@ -1017,18 +1204,26 @@ impl<'a> Mission<'a> {
         routes
     }
 
-    fn finish(mut self) -> MissionReport {
-        let end = if self.vehicles.is_empty() && !self.lost.is_empty() {
+    /// The report of what was flown. `over`: how it ended if nothing is left to fly
+    /// ([`MissionEnd::Complete`] unless every vehicle was lost); [`MissionEnd::InFlight`]
+    /// for the report of a mission still in flight, which ends now.
+    fn finish(mut self, over: MissionEnd) -> MissionReport {
+        let end = if over == MissionEnd::InFlight {
+            MissionEnd::InFlight
+        } else if self.vehicles.is_empty() && !self.lost.is_empty() {
             MissionEnd::AllVehiclesLost
         } else {
             MissionEnd::Complete
         };
+        let last_event = (end != MissionEnd::InFlight)
+            .then(|| self.scenario.events.last().map(|e| e.time))
+            .flatten();
         let end_time = self
             .visits
             .iter()
             .map(|v| v.time)
             .chain(self.lost.iter().map(|l| l.time))
-            .chain(self.scenario.events.last().map(|e| e.time))
+            .chain(last_event)
             .fold(self.now, f64::max);
         for (id, vehicle) in &self.vehicles {
             if let Some(trajectory) = self.trajectories.get_mut(id)
@@ -1057,6 +1252,7 @@ impl<'a> Mission<'a> {
                 reason: last_reasons.get(&id).cloned().unwrap_or_else(|| match end {
                     MissionEnd::AllVehiclesLost => "every vehicle was lost".to_owned(),
                     MissionEnd::Complete => "no vehicle got to it".to_owned(),
+                    MissionEnd::InFlight => "not visited yet".to_owned(),
                 }),
             })
             .collect();

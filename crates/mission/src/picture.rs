@@ -106,6 +106,7 @@ pub fn trajectory_svg(
             match report.end {
                 MissionEnd::Complete => "complete",
                 MissionEnd::AllVehiclesLost => "all vehicles lost",
+                MissionEnd::InFlight => "in flight",
             }
         ),
     };

@@ -1,0 +1,235 @@
+//! The flights the server keeps, so that a run the page asks for again with one more event
+//! (a vehicle killed at t = 300 s) resumes from the moment before that event instead of
+//! flying the mission from the start: a mission is deterministic, and a [`MissionState`]
+//! flown on with new events is the run of the scenario that had them from the start
+//! (`crates/mission/tests/mission_state.rs`).
+
+use std::collections::VecDeque;
+use std::sync::{Arc, Mutex, PoisonError};
+
+use uavplan_mission::{
+    MissionError, MissionOptions, MissionReport, MissionState, Scenario, TimedEvent,
+};
+
+/// How many flights are kept (the most recently used).
+const KEPT: usize = 8;
+
+/// Recent flights, shared by every page the server serves.
+#[derive(Default)]
+pub(crate) struct Flights {
+    kept: Mutex<VecDeque<Flight>>,
+}
+
+/// One flight: the scenario and options it flew (all but the events, as a key), its events,
+/// and its state at the start and after each moment it flew.
+struct Flight {
+    key: String,
+    events: Vec<TimedEvent>,
+    states: Vec<Arc<MissionState>>,
+}
+
+impl Flights {
+    /// Flies `scenario` to its end, or with `until` only through the moments at or before
+    /// that time (the report then ends there, in flight), from the latest kept state that
+    /// this run shares with a kept flight.
+    pub(crate) fn fly(
+        &self,
+        scenario: &Scenario,
+        options: &MissionOptions,
+        until: Option<f64>,
+    ) -> Result<MissionReport, MissionError> {
+        let key = flight_key(scenario, options);
+        let mut states = self.shared_states(&key, &scenario.events);
+        let mut state = match states.last() {
+            Some(kept) => {
+                let mut state = MissionState::clone(kept);
+                state.set_events(scenario.events.clone())?;
+                state
+            }
+            None => {
+                let state = MissionState::start(scenario, options)?;
+                states.push(Arc::new(state.clone()));
+                state
+            }
+        };
+        loop {
+            match state.next_moment() {
+                Some(time) if until.is_some_and(|until| time > until) => break,
+                Some(_) => {
+                    state.step()?;
+                    states.push(Arc::new(state.clone()));
+                }
+                None => {
+                    // Marks the state as over, so that its report is complete.
+                    state.step()?;
+                    break;
+                }
+            }
+        }
+        let report = state.report();
+        self.keep(Flight {
+            key,
+            events: scenario.events.clone(),
+            states,
+        });
+        Ok(report)
+    }
+
+    /// The kept states a run of these events can resume from: those of the kept flight with
+    /// the same key up to the last moment before the first event where the two differ (the
+    /// start state always, whatever the events).
+    fn shared_states(&self, key: &str, events: &[TimedEvent]) -> Vec<Arc<MissionState>> {
+        let mut kept = self.kept.lock().unwrap_or_else(PoisonError::into_inner);
+        let Some(index) = kept.iter().position(|flight| flight.key == key) else {
+            return Vec::new();
+        };
+        // The most recently used flight goes first, so that it is the last one dropped.
+        let flight = kept.remove(index).expect("found above");
+        let same = flight
+            .events
+            .iter()
+            .zip(events)
+            .take_while(|(a, b)| a == b)
+            .count();
+        let first_difference = [flight.events.get(same), events.get(same)]
+            .into_iter()
+            .flatten()
+            .map(|e| e.time)
+            .fold(f64::INFINITY, f64::min);
+        let usable = flight
+            .states
+            .iter()
+            .enumerate()
+            .take_while(|(i, state)| {
+                *i == 0 || (state.fired_events() <= same && state.now() < first_difference)
+            })
+            .count();
+        let states = flight.states[..usable].to_vec();
+        kept.push_front(flight);
+        states
+    }
+
+    fn keep(&self, flight: Flight) {
+        let mut kept = self.kept.lock().unwrap_or_else(PoisonError::into_inner);
+        kept.retain(|other| other.key != flight.key || other.events != flight.events);
+        kept.push_front(flight);
+        kept.truncate(KEPT);
+    }
+}
+
+/// What a flight depends on besides its events.
+fn flight_key(scenario: &Scenario, options: &MissionOptions) -> String {
+    let without_events = Scenario {
+        events: Vec::new(),
+        ..scenario.clone()
+    };
+    let world = serde_json::to_string(&without_events).expect("a scenario serializes");
+    format!("{options:?} {world}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use uavplan_mission::{Event, run_mission};
+
+    fn scenario() -> Scenario {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/fig2-4.ron");
+        Scenario::load(&path).unwrap()
+    }
+
+    /// Everything but the measured seconds.
+    fn plan_of(report: &MissionReport) -> String {
+        let replans: Vec<_> = report
+            .replans
+            .iter()
+            .map(|r| {
+                (
+                    r.time,
+                    r.trigger.clone(),
+                    r.assignment.clone(),
+                    r.routes.clone(),
+                )
+            })
+            .collect();
+        format!(
+            "{replans:?}\n{:?}\n{:?}\n{:?} {}\n{:?}",
+            report.visited, report.unassigned, report.end, report.end_time, report.trajectories
+        )
+    }
+
+    #[test]
+    fn a_run_with_one_more_event_resumes_and_equals_a_fresh_run() {
+        let flights = Flights::default();
+        let options = MissionOptions::default();
+        let mut scenario = scenario();
+        let first = flights.fly(&scenario, &options, None).unwrap();
+        assert_eq!(
+            plan_of(&first),
+            plan_of(&run_mission(&scenario, &options).unwrap())
+        );
+
+        // Kill vehicle 1 at t = 100: only the states before t = 100 are shared.
+        let at = scenario.events.partition_point(|e| e.time <= 100.0);
+        scenario.events.insert(
+            at,
+            TimedEvent {
+                time: 100.0,
+                event: Event::VehicleLost(1),
+            },
+        );
+        let key = flight_key(&scenario, &options);
+        let shared = flights.shared_states(&key, &scenario.events);
+        assert!(shared.len() > 1, "the moments before t = 100 are shared");
+        assert!(shared.iter().all(|s| s.now() < 100.0));
+
+        // In two parts, as the page asks: up to the kill, then the rest.
+        let partial = flights.fly(&scenario, &options, Some(100.0)).unwrap();
+        assert_eq!(partial.end, uavplan_mission::MissionEnd::InFlight);
+        assert_eq!(partial.replans.last().unwrap().trigger, "VehicleLost(1)");
+        assert_eq!(partial.end_time, 100.0);
+        let rest = flights.fly(&scenario, &options, None).unwrap();
+        assert_eq!(
+            plan_of(&rest),
+            plan_of(&run_mission(&scenario, &options).unwrap())
+        );
+    }
+
+    #[test]
+    fn flights_with_other_options_or_worlds_share_only_nothing() {
+        let flights = Flights::default();
+        let scenario = scenario();
+        let options = MissionOptions::default();
+        flights.fly(&scenario, &options, Some(0.0)).unwrap();
+        let same = flights.shared_states(&flight_key(&scenario, &options), &scenario.events);
+        assert_eq!(same.len(), 1, "the start state");
+        let robust = MissionOptions {
+            alpha: Some(1.0),
+            ..options
+        };
+        assert!(
+            flights
+                .shared_states(&flight_key(&scenario, &robust), &scenario.events)
+                .is_empty()
+        );
+        let mut moved = scenario.clone();
+        moved.vehicles[0].speed *= 2.0;
+        assert!(
+            flights
+                .shared_states(&flight_key(&moved, &options), &moved.events)
+                .is_empty()
+        );
+    }
+
+    #[test]
+    fn only_the_most_recent_flights_are_kept() {
+        let flights = Flights::default();
+        let options = MissionOptions::default();
+        let mut scenario = scenario();
+        for i in 0..KEPT + 2 {
+            scenario.name = format!("copy {i}");
+            flights.fly(&scenario, &options, Some(0.0)).unwrap();
+        }
+        assert_eq!(flights.kept.lock().unwrap().len(), KEPT);
+    }
+}

@@ -1,0 +1,142 @@
+//! A mission flown step by step ([`MissionState`]) is the mission [`run_mission`] flies: to
+//! the end as it is, and with an event set while it flies (from a clone taken at any moment)
+//! as the scenario that had the event from the start.
+
+use std::path::Path;
+
+use uavplan_mission::{
+    Event, MissionEnd, MissionOptions, MissionReport, MissionState, Scenario, TimedEvent,
+    run_mission,
+};
+
+fn shipped(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(name);
+    Scenario::load(&path).unwrap()
+}
+
+/// Everything but the measured seconds.
+fn plan_of(report: &MissionReport) -> String {
+    let mut text = String::new();
+    for replan in &report.replans {
+        text += &format!(
+            "{} {} {:?} {:?}\n",
+            replan.time, replan.trigger, replan.assignment, replan.routes
+        );
+    }
+    text += &format!(
+        "{:?}\n{:?}\n{:?} {:?} {}\n{:?}\n",
+        report.visited,
+        report.lost,
+        report.unassigned,
+        report.end,
+        report.end_time,
+        report.trajectories
+    );
+    text
+}
+
+fn fly_to_end(mut mission: MissionState) -> MissionReport {
+    while mission.step().unwrap() {}
+    mission.report()
+}
+
+#[test]
+fn stepping_to_the_end_is_run_mission() {
+    for name in ["fig2-4.ron", "all-events.ron"] {
+        let scenario = shipped(name);
+        let options = MissionOptions::default();
+        let mut mission = MissionState::start(&scenario, &options).unwrap();
+        assert_eq!(mission.report().end, MissionEnd::InFlight);
+        // Each step flies to the moment announced before it.
+        while let Some(next) = mission.next_moment() {
+            assert!(mission.step().unwrap());
+            assert_eq!(mission.now(), next);
+        }
+        assert!(!mission.step().unwrap());
+        let stepped = mission.report();
+        assert_eq!(
+            plan_of(&stepped),
+            plan_of(&run_mission(&scenario, &options).unwrap()),
+            "{name}"
+        );
+    }
+}
+
+/// At every moment of fig2-4, a clone of the state is given one more event (the first live
+/// vehicle lost a second later) and flown to the end: the same as flying the scenario that
+/// had the event from the start. The original flies on unchanged.
+#[test]
+fn an_event_set_in_flight_flies_as_if_it_had_been_there_from_the_start() {
+    let scenario = shipped("fig2-4.ron");
+    let options = MissionOptions::default();
+    let mut mission = MissionState::start(&scenario, &options).unwrap();
+    let mut tried = 0;
+    loop {
+        if let Some(&vehicle) = mission.live_vehicles().first() {
+            let time = mission.now() + 1.0;
+            let mut changed = mission.clone();
+            changed
+                .add_event(TimedEvent {
+                    time,
+                    event: Event::VehicleLost(vehicle),
+                })
+                .unwrap();
+            let mut whole = scenario.clone();
+            whole.events = changed.scenario().events.clone();
+            assert_eq!(
+                plan_of(&fly_to_end(changed)),
+                plan_of(&run_mission(&whole, &options).unwrap()),
+                "vehicle {vehicle} lost at t = {time}"
+            );
+            tried += 1;
+        }
+        if !mission.step().unwrap() {
+            break;
+        }
+    }
+    assert!(tried >= 5, "fig2-4 has several moments ({tried})");
+    assert_eq!(
+        plan_of(&mission.report()),
+        plan_of(&run_mission(&scenario, &options).unwrap())
+    );
+}
+
+#[test]
+fn fired_events_cannot_change_and_new_ones_cannot_be_in_the_past() {
+    let scenario = shipped("fig2-4.ron");
+    let mut mission = MissionState::start(&scenario, &MissionOptions::default()).unwrap();
+    while mission.fired_events() == 0 {
+        assert!(mission.step().unwrap());
+    }
+    let fired = mission.fired_events();
+    let now = mission.now();
+
+    let mut rewritten = mission.scenario().events.clone();
+    rewritten[0].time += 0.5;
+    let error = mission.set_events(rewritten).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        format!("the {fired} events fired by t = {now} cannot change")
+    );
+
+    let mut past = mission.scenario().events.clone();
+    past.insert(
+        fired,
+        TimedEvent {
+            time: now - 1.0,
+            event: Event::RemoveTarget(1),
+        },
+    );
+    let error = mission.set_events(past).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        format!(
+            "event RemoveTarget(1) at t = {} is before the mission time {now}",
+            now - 1.0
+        )
+    );
+    // Nothing changed.
+    assert_eq!(mission.scenario().events, scenario.events);
+}
