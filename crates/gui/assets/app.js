@@ -10,12 +10,17 @@ const TOOLS = {
   vehicle: ['tool-vehicle', 'Click the map to add a vehicle.'],
   target: ['tool-target', 'Click the map to add a target.'],
   obstacle: ['tool-obstacle', 'Click to add vertices; double-click (or Finish polygon) to close the obstacle.'],
+  sam: ['tool-sam', 'Click the map to add a SAM site (a no-fly disc: set its radius and risk in the panel).'],
+  region: ['tool-region', 'Click to add vertices; double-click (or Finish polygon) to close the uncertainty region.'],
   kill: ['kill-tool', 'Click a vehicle to lose it now.'],
   'add-target': ['add-target-tool', 'Click the map to pop up a target now.'],
   'add-obstacle': ['add-obstacle-tool', 'Click vertices; double-click (or Finish polygon) to pop up the obstacle now.'],
   'remove-target': ['remove-target-tool', 'Click a target to remove it now.'],
+  'remove-obstacle': ['remove-obstacle-tool', 'Click an obstacle (or a no-fly SAM site) to remove it now.'],
 };
-const EVENT_TOOLS = ['kill', 'add-target', 'add-obstacle', 'remove-target'];
+const DESIGN_TOOLS = ['vehicle', 'target', 'obstacle', 'sam', 'region'];
+const POLYGON_TOOLS = ['obstacle', 'region', 'add-obstacle'];
+const EVENT_TOOLS = ['kill', 'add-target', 'add-obstacle', 'remove-target', 'remove-obstacle'];
 const NAMES = { vehicle: 'Vehicle', target: 'Target', obstacle: 'Obstacle', sam: 'SAM site', region: 'Uncertainty region' };
 
 const $ = (id) => document.getElementById(id);
@@ -89,6 +94,8 @@ function nextId(kind) {
   const popped = (name) => sc.events.map((e) => e.event[name]).filter(Boolean);
   if (kind === 'vehicle') return maxId(sc.vehicles) + 1;
   if (kind === 'target') return Math.max(maxId(sc.targets), maxId(popped('PopUpTarget'))) + 1;
+  if (kind === 'region') return maxId(sc.uncertainty_regions) + 1;
+  // Obstacles and SAM sites share one id space (RemoveObstacle lifts a no-fly site).
   return Math.max(maxId(sc.obstacles), maxId(sc.sam_sites), maxId(popped('PopUpObstacle'))) + 1;
 }
 
@@ -206,7 +213,18 @@ function setScenario(sc, file) {
   Object.assign(state, { scenario: sc, file, sel: null, pending: [] });
   $('save-name').value = file || 'untitled.ron';
   $('scenario-name').value = sc.name;
+  renderWorldFields();
   renderScene(); renderEditor(); renderEventList(); check();
+}
+
+// The world rectangle's corners, edited like an entity; the map is redrawn to the new world.
+function renderWorldFields() {
+  const box = $('world-fields'), w = state.scenario.world;
+  box.replaceChildren();
+  for (const [name, corner, axis] of [['world-min-x', 'min', 0], ['world-min-y', 'min', 1],
+    ['world-max-x', 'max', 0], ['world-max-y', 'max', 1]]) {
+    field(box, name, w[corner][axis], (v) => { w[corner][axis] = Number(v); });
+  }
 }
 
 async function save() {
@@ -542,6 +560,13 @@ function finishPolygon() {
   if (vs.length < 3) { say('error', 'A polygon needs at least 3 vertices.'); return; }
   state.pending = [];
   renderOverlay(); updateControls();
+  if (state.tool === 'region') {
+    const id = nextId('region');
+    state.scenario.uncertainty_regions.push({ id, vertices: vs, sigma: 0.2 });
+    state.sel = { kind: 'region', id };
+    afterEdit(); renderEditor();
+    return;
+  }
   const id = nextId('obstacle');
   if (state.tool === 'add-obstacle') { inject({ PopUpObstacle: { id, vertices: vs } }); return; }
   state.scenario.obstacles.push({ id, vertices: vs });
@@ -594,11 +619,26 @@ function renderEditor() {
     };
     field(box, 'window-open', win ? win.open : '', setWindow);
     field(box, 'window-close', win ? win.close : '', setWindow);
-    if (ent.after && ent.after.length) {
-      box.append(html('p', 'after: ' + ent.after.map((a) => `T${a.target} +${a.gap} s`).join(', '), 'muted'));
-    }
+    // "2+5, 3": after target 2 by at least 5 s, and after target 3.
+    const afterText = (ent.after || []).map((a) => (a.gap ? `${a.target}+${a.gap}` : `${a.target}`)).join(', ');
+    field(box, 'after', afterText, (v) => {
+      const parts = v.split(',').map((x) => x.trim()).filter(Boolean);
+      const after = parts.map((x) => x.match(/^T?(\d+)\s*(?:\+\s*([0-9.]+))?$/));
+      const bad = parts.find((x, i) => !after[i]);
+      if (bad !== undefined) {
+        say('error', `after: "${bad}" is not a target id with an optional +gap (like 2+5).`);
+        return false;
+      }
+      ent.after = after.map((m) => ({ target: Number(m[1]), gap: m[2] ? Number(m[2]) : 0 }));
+      return true;
+    }, 'text');
   } else if (s.kind === 'sam') {
     field(box, 'radius', ent.radius, (v) => { ent.radius = num(v); });
+    // Empty: a no-fly disc; a number: crossing it is a risk with this sigma.
+    const risk = ent.risk && ent.risk.Risk ? ent.risk.Risk.sigma : '';
+    field(box, 'risk-sigma', risk, (v) => {
+      ent.risk = v.trim() === '' ? 'NoFly' : { Risk: { sigma: num(v) } };
+    }, 'text');
   } else if (s.kind === 'region') {
     field(box, 'sigma', ent.sigma, (v) => { ent.sigma = num(v); });
   } else if (s.kind === 'obstacle') {
@@ -642,7 +682,7 @@ function setTool(name) {
 
 function updateControls() {
   const running = !!state.report, play = state.playing, busy = state.busy;
-  for (const t of ['vehicle', 'target', 'obstacle']) $(TOOLS[t][0]).disabled = play;
+  for (const t of DESIGN_TOOLS) $(TOOLS[t][0]).disabled = play;
   for (const t of EVENT_TOOLS) $(TOOLS[t][0]).disabled = !running || busy;
   $('run').disabled = busy || play;
   $('pause').disabled = !play;
@@ -721,7 +761,14 @@ svg.addEventListener('click', (e) => {
     else state.scenario.targets.push({ id, position: p, value: 100 });
     state.sel = { kind: tool, id };
     afterEdit(); renderEditor();
-  } else if (tool === 'obstacle' || tool === 'add-obstacle') {
+  } else if (tool === 'sam') {
+    if (state.playing) return;
+    const w = state.scenario.world, id = nextId('sam');
+    const radius = Math.round(Math.max(1e-3, (w.max[0] - w.min[0]) / 20) * 100) / 100;
+    state.scenario.sam_sites.push({ id, position: p, radius });
+    state.sel = { kind: 'sam', id };
+    afterEdit(); renderEditor();
+  } else if (POLYGON_TOOLS.includes(tool)) {
     addVertex(p);
   } else if (tool === 'kill') {
     const hit = pick(e, ['vehicle']);
@@ -736,11 +783,25 @@ svg.addEventListener('click', (e) => {
     const v = state.report.visited.find((x) => x.target === hit.id && x.time <= state.t);
     if (v) { say('error', `Target ${hit.id} was already visited at t = ${fmt(v.time)} s.`); return; }
     inject({ RemoveTarget: hit.id });
+  } else if (tool === 'remove-obstacle') {
+    const hit = pick(e, ['obstacle', 'sam']);
+    if (!hit) return;
+    const site = hit.kind === 'sam' && state.scenario.sam_sites.find((x) => x.id === hit.id);
+    if (site && site.risk && site.risk.Risk) {
+      say('error', `SAM site ${hit.id} is a risk region, not an obstacle: nothing to remove.`);
+      return;
+    }
+    const live = liveAt(state.t);
+    if (live.removed.has(hit.id) || (!site && !live.obstacles.has(hit.id))) {
+      say('error', `Obstacle ${hit.id} is already gone.`);
+      return;
+    }
+    inject({ RemoveObstacle: hit.id });
   }
 });
 
 svg.addEventListener('dblclick', (e) => {
-  if (state.tool === 'obstacle' || state.tool === 'add-obstacle') { e.preventDefault(); finishPolygon(); }
+  if (POLYGON_TOOLS.includes(state.tool)) { e.preventDefault(); finishPolygon(); }
 });
 
 document.addEventListener('keydown', (e) => {

@@ -630,7 +630,8 @@ async fn save_reload_and_reopen(page: &Page, dir: &Path) {
 }
 
 /// A blank scenario built with the design tools (a vehicle, a target, an obstacle closed with a
-/// double click), checked, flown; then another scenario opened.
+/// double click, a SAM site, an uncertainty region), checked, flown; then another scenario
+/// opened.
 async fn design_a_scenario_from_scratch(page: &Page) {
     page.click("#new").await;
     page.wait_for(
@@ -648,12 +649,46 @@ async fn design_a_scenario_from_scratch(page: &Page) {
         page.click_world(x, y).await;
     }
     page.double_click_world(40.0, 60.0).await;
+    // A SAM site (it shares the obstacles' ids) and an uncertainty region closed the same way.
+    page.click("#tool-sam").await;
+    page.click_world(80.0, 20.0).await;
+    page.click("#tool-region").await;
+    for (x, y) in [(10.0, 70.0), (30.0, 70.0), (30.0, 90.0)] {
+        page.click_world(x, y).await;
+    }
+    page.double_click_world(10.0, 90.0).await;
     page.wait_for(
         "the designed scenario, checked",
-        "return document.getElementById('stats').textContent
-                 === '1 vehicles, 1 targets, 1 obstacles, 0 events'
+        "return document.getElementById('stats').textContent.startsWith('1 vehicles, 1 targets, 1 obstacles')
              && document.getElementById('obstacle-1').getAttribute('points').split(' ').length === 4
+             && document.getElementById('sam-2')
+             && document.getElementById('region-1').getAttribute('points').split(' ').length === 4
              && document.getElementById('messages').textContent.includes('Scenario is valid.');",
+    )
+    .await;
+    // The target's "after" field: a target the scenario never has is refused by the check,
+    // with the check's message; clearing it makes the scenario valid again.
+    page.click("#tool-select").await;
+    page.click("#target-1").await;
+    page.js("const input = document.getElementById('f-after');
+         input.value = '9+5';
+         input.dispatchEvent(new Event('change'));
+         return null;")
+        .await;
+    page.wait_for(
+        "the check to refuse an after constraint on a missing target",
+        "return document.getElementById('messages').textContent
+             .includes('comes after target 9, which the scenario never has');",
+    )
+    .await;
+    page.js("const input = document.getElementById('f-after');
+         input.value = '';
+         input.dispatchEvent(new Event('change'));
+         return null;")
+        .await;
+    page.wait_for(
+        "the scenario valid again",
+        "return document.getElementById('messages').textContent.includes('Scenario is valid.');",
     )
     .await;
     page.click("#run").await;
