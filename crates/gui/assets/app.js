@@ -31,7 +31,7 @@ const state = {
   tool: 'select', sel: null, pending: [], drag: null,
   run: null, report: null,            // last /api/run response, and its report while a run exists
   t: 0, endT: 0, playing: false, busy: false, raf: 0, last: null, speed: 20,
-  runSeq: 0, rest: false,             // the latest run asked for; its rest still being planned
+  runSeq: 0, rest: false, abort: null,  // the latest run asked for; its rest still coming; its fetch
   unit: 1, checkSeq: 0, note: null,
   keys: { entities: null, plan: null },
   vEls: new Map(), vpos: new Map(), tpos: new Map(),  // vehicle elements, drawn positions
@@ -423,33 +423,74 @@ function highlightTimeline(idx) {
   }
 }
 
-// POST /api/run in two parts: first the run up to `until` (the current time after an injected
-// event, 0 for a new run), shown at once, then the whole run, which the server resumes from the
-// states it kept. The clock plays on meanwhile, up to where the first part ends.
-// keepT: continue from the current time.
+// The server-sent events of a streamed response, as {event, data} with data parsed as JSON.
+async function* sseEvents(res) {
+  const reader = res.body.pipeThrough(new TextDecoderStream()).getReader();
+  let buffer = '';
+  for (;;) {
+    const { value, done } = await reader.read();
+    if (done) return;
+    buffer += value;
+    let end;
+    while ((end = buffer.indexOf('\n\n')) >= 0) {
+      const block = buffer.slice(0, end);
+      buffer = buffer.slice(end + 2);
+      let event = 'message', data = '';
+      for (const line of block.split('\n')) {
+        if (line.startsWith('event:')) event = line.slice(6).trim();
+        else if (line.startsWith('data:')) data += line.slice(5).replace(/^ /, '');
+      }
+      yield { event, data: JSON.parse(data) };
+    }
+  }
+}
+
+// POST /api/run as a stream: the server sends the run up to `until` (the current time after
+// an injected event, 0 for a new run) at once, then the run so far as it flies, and the whole
+// run last; each replaces the one shown. The clock plays on up to the end of what has come.
+// keepT: continue from the current time. Resolves when the first part is shown.
 async function startRun(keepT, until = keepT ? state.t : 0) {
   const seq = ++state.runSeq;
-  Object.assign(state, { busy: true, rest: false });
+  if (state.abort) state.abort.abort();  // the run still streaming is not wanted any more
+  const abort = new AbortController();
+  Object.assign(state, { busy: true, rest: false, abort });
   updateControls();
   const alpha = $('robust').checked ? Number($('alpha').value) : null;
-  const request = { scenario: state.scenario, alpha, horizon: 2 };
-  let first;
+  const request = { scenario: state.scenario, alpha, horizon: 2, until, stream: true };
+  const failed = (data) => Object.assign(new Error(data.error), { problems: data.problems || [] });
+  let events;
   try {
-    first = await api('POST', '/api/run', { ...request, until });
-    showRun(first, keepT);
+    const res = await fetch('/api/run', {
+      method: 'POST', headers: { 'Content-Type': 'application/json' },
+      body: JSON.stringify(request), signal: abort.signal,
+    });
+    if (!res.ok) {
+      const data = await res.json().catch(() => ({ error: `HTTP ${res.status} ${res.statusText}` }));
+      throw failed(data);
+    }
+    events = sseEvents(res);
+    const first = await events.next();
+    if (first.done) throw new Error('the server ended the run without a report');
+    if (first.value.event === 'error') throw failed(first.value.data);
+    if (seq !== state.runSeq) return false;
+    showRun(first.value.data, keepT);
+    state.rest = first.value.data.report.end === 'in_flight';
   } catch (e) {
-    say('error', `Run failed: ${e.message}`, e.problems);
+    if (e.name !== 'AbortError' && seq === state.runSeq) say('error', `Run failed: ${e.message}`, e.problems);
     return false;
   } finally {
-    Object.assign(state, { busy: false, last: null });
+    if (seq === state.runSeq) Object.assign(state, { busy: false, last: null });
     updateControls();
   }
-  if (first.report.end === 'in_flight') {
-    state.rest = true;
-    updateControls();
-    api('POST', '/api/run', request)
-      .then((whole) => { if (seq === state.runSeq && state.report) showRun(whole, true); })
-      .catch((e) => { if (seq === state.runSeq) say('error', `Run failed: ${e.message}`, e.problems); })
+  if (state.rest) {
+    (async () => {
+      for await (const { event, data } of events) {
+        if (seq !== state.runSeq || !state.report) return;
+        if (event === 'error') throw failed(data);
+        showRun(data, true);
+      }
+    })()
+      .catch((e) => { if (e.name !== 'AbortError' && seq === state.runSeq) say('error', `Run failed: ${e.message}`, e.problems); })
       .finally(() => { if (seq === state.runSeq) { state.rest = false; updateControls(); } });
   }
   return true;
@@ -478,6 +519,7 @@ function showRun(resp, keepT) {
 function dropRun() {
   pause();
   state.runSeq++;  // a run still being planned is forgotten
+  if (state.abort) state.abort.abort();
   Object.assign(state, { run: null, report: null, t: 0, rest: false });
   $('timeline').replaceChildren();
   $('clock').textContent = 't = 0.0 s';

@@ -5,6 +5,7 @@
 //! (`crates/mission/tests/mission_state.rs`).
 
 use std::collections::VecDeque;
+use std::ops::ControlFlow;
 use std::sync::{Arc, Mutex, PoisonError};
 
 use uavplan_mission::{
@@ -38,6 +39,24 @@ impl Flights {
         options: &MissionOptions,
         until: Option<f64>,
     ) -> Result<MissionReport, MissionError> {
+        self.fly_watched(scenario, options, |state| {
+            if until.is_some_and(|until| state.next_moment().is_some_and(|time| time > until)) {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        })
+    }
+
+    /// Flies `scenario` as [`Flights::fly`] does, showing `watch` the state before each
+    /// moment (and once at the end); the flight stops where `watch` breaks. Returns the
+    /// report of where it stopped.
+    pub(crate) fn fly_watched(
+        &self,
+        scenario: &Scenario,
+        options: &MissionOptions,
+        mut watch: impl FnMut(&MissionState) -> ControlFlow<()>,
+    ) -> Result<MissionReport, MissionError> {
         let key = flight_key(scenario, options);
         let mut states = self.shared_states(&key, &scenario.events);
         let mut state = match states.last() {
@@ -52,19 +71,14 @@ impl Flights {
                 state
             }
         };
-        loop {
-            match state.next_moment() {
-                Some(time) if until.is_some_and(|until| time > until) => break,
-                Some(_) => {
-                    state.step()?;
-                    states.push(Arc::new(state.clone()));
-                }
-                None => {
-                    // Marks the state as over, so that its report is complete.
-                    state.step()?;
-                    break;
-                }
+        while watch(&state).is_continue() {
+            if state.next_moment().is_none() {
+                // Marks the state as over, so that its report is complete.
+                state.step()?;
+                break;
             }
+            state.step()?;
+            states.push(Arc::new(state.clone()));
         }
         let report = state.report();
         self.keep(Flight {

@@ -6,9 +6,10 @@
 //! the server to check it, save it, or fly it. A run is the mission loop's run of that
 //! scenario, so the page's run is the one `uavplan run` flies on the exported scenario. The
 //! server keeps its recent flights, state by state: a run asked for again with one more event
-//! (a vehicle killed at t = 300 s) resumes from the moment before that event, and `until`
-//! answers with the run up to a time only, so that the page shows the replan an event
-//! triggers without waiting for the rest of the mission. Planning runs on tokio's blocking
+//! (a vehicle killed at t = 300 s) resumes from the moment before that event. The page asks
+//! for a run as server-sent events: the run up to `until` as soon as it is flown, so that the
+//! page shows the replan an event triggers without waiting for the rest of the mission, then
+//! the run so far as it flies, then the whole run. Planning runs on tokio's blocking
 //! pool, off the async threads; several pages may be open at once (a kept state is only
 //! ever cloned), and a save replaces its file atomically.
 //!
@@ -23,7 +24,7 @@
 //! | `GET /api/scenarios/{file}` | `{"file": file, "scenario": SCENARIO}` |
 //! | `PUT /api/scenarios/{file}` | body `SCENARIO`: validated, then saved as RON; `{"file": file}` |
 //! | `POST /api/check` | body `SCENARIO`: `{"ok": bool, "problems": [message, ...]}` |
-//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M, "until": T or null}`: `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` stopped it |
+//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M, "until": T or null, "stream": bool}`: `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` stopped it; with `"stream": true`, server-sent `report` events instead, the run so far as it flies (the first at `until`), the whole run last |
 //!
 //! `SCENARIO` is the JSON form of [`uavplan_mission::Scenario`] (`docs/scenario-format.md`),
 //! `REPORT` of [`uavplan_mission::MissionReport`]. Errors are `{"error": message}` (with
@@ -41,13 +42,17 @@
 
 mod flights;
 
+use std::convert::Infallible;
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::extract::{DefaultBodyLimit, FromRef, Path as UrlPath, State};
 use axum::http::{StatusCode, header};
+use axum::response::sse::{Event, Sse};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
@@ -328,10 +333,16 @@ struct RunRequest {
     #[serde(default = "default_horizon")]
     horizon: usize,
     /// Fly only through the moments at or before this time (a number of seconds; read
-    /// apart so that a wrong one is named).
+    /// apart so that a wrong one is named). With `stream`, the first report is sent there.
     #[serde(default)]
     until: Option<serde_json::Value>,
+    /// Answer with server-sent events: the run so far as it flies, then the whole run.
+    #[serde(default)]
+    stream: bool,
 }
+
+/// How often a streamed run sends the run so far, after its first report.
+const PROGRESS_EVERY: Duration = Duration::from_millis(250);
 
 fn default_horizon() -> usize {
     RhtaOptions::default().horizon
@@ -345,7 +356,7 @@ struct RunBody {
 async fn run(
     State(flights): State<Arc<Flights>>,
     body: Result<Bytes, BytesRejection>,
-) -> Result<Json<RunBody>, ApiError> {
+) -> Result<Response, ApiError> {
     let text = body_text(body)?;
     let request: RunRequest = serde_json::from_str(&text)
         .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, format!("request body: {e}")))?;
@@ -367,6 +378,9 @@ async fn run(
             )
         })?),
     };
+    if request.stream {
+        return Ok(stream_run(flights, scenario, options, until).into_response());
+    }
     let report = tokio::task::spawn_blocking(move || flights.fly(&scenario, &options, until))
         .await
         .map_err(|e| {
@@ -376,5 +390,62 @@ async fn run(
             )
         })?
         .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, e.to_string()))?;
-    Ok(Json(RunBody { report }))
+    Ok(Json(RunBody { report }).into_response())
+}
+
+/// A run as server-sent events, flown on the blocking pool: `report` events with the body of
+/// a plain run, the first when the flight passes `until` (or after the start replan), then
+/// the run so far every [`PROGRESS_EVERY`], and the whole run last; or one `error` event
+/// (`{"error": message}`). A page that goes away stops the flight (what was flown is kept).
+fn stream_run(
+    flights: Arc<Flights>,
+    scenario: Scenario,
+    options: MissionOptions,
+    until: Option<f64>,
+) -> Sse<impl futures_util::Stream<Item = Result<Event, Infallible>>> {
+    let (sender, receiver) = tokio::sync::mpsc::channel::<Event>(2);
+    tokio::task::spawn_blocking(move || {
+        let send = |report: MissionReport| {
+            let event = Event::default()
+                .event("report")
+                .json_data(RunBody { report })
+                .expect("a report serializes");
+            sender.blocking_send(event).is_ok()
+        };
+        let mut last_sent: Option<Instant> = None;
+        let flown = flights.fly_watched(&scenario, &options, |state| {
+            let Some(next) = state.next_moment() else {
+                // The end: its report is sent below.
+                return ControlFlow::Continue(());
+            };
+            let due = match last_sent {
+                None => until.is_none_or(|until| next > until),
+                Some(sent) => sent.elapsed() >= PROGRESS_EVERY,
+            };
+            if due {
+                if !send(state.report()) {
+                    return ControlFlow::Break(());
+                }
+                last_sent = Some(Instant::now());
+            }
+            ControlFlow::Continue(())
+        });
+        match flown {
+            Ok(report) => {
+                send(report);
+            }
+            Err(error) => {
+                let event = Event::default()
+                    .event("error")
+                    .json_data(serde_json::json!({ "error": error.to_string() }))
+                    .expect("an error serializes");
+                let _gone = sender.blocking_send(event);
+            }
+        }
+    });
+    let events = futures_util::stream::unfold(receiver, |mut receiver| async move {
+        let event = receiver.recv().await?;
+        Some((Ok(event), receiver))
+    });
+    Sse::new(events)
 }

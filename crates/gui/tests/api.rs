@@ -70,6 +70,31 @@ fn scenario_json(dir: &Path, file: &str) -> Value {
     serde_json::to_value(Scenario::load(&dir.join(file)).unwrap()).unwrap()
 }
 
+/// fig2-4 as the page sends it after killing vehicle 1 at t = 50 s.
+fn with_vehicle_1_lost_at_50(mut scenario: Value) -> Value {
+    let events = scenario["events"].as_array_mut().unwrap();
+    let at = events
+        .iter()
+        .position(|e| e["time"].as_f64().unwrap() > 50.0)
+        .unwrap();
+    events.insert(at, json!({"time": 50.0, "event": {"VehicleLost": 1}}));
+    scenario
+}
+
+/// The body of a plain run of `scenario` on a server of its own (nothing kept), over a
+/// folder named `name`.
+async fn fresh_run(scenario: Value, name: &str) -> Value {
+    let (status, body) = send_json(
+        &app(&folder(name)),
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    body
+}
+
 #[tokio::test]
 async fn the_page_and_its_assets_are_served() {
     let dir = folder("page");
@@ -312,13 +337,7 @@ async fn a_run_flies_the_scenario_and_an_injected_kill_replans() {
             .is_empty()
     );
     // The page kills vehicle 1 at t = 50 by adding the event and flying again.
-    let mut killed = scenario;
-    let events = killed["events"].as_array_mut().unwrap();
-    let at = events
-        .iter()
-        .position(|e| e["time"].as_f64().unwrap() > 50.0)
-        .unwrap();
-    events.insert(at, json!({"time": 50.0, "event": {"VehicleLost": 1}}));
+    let killed = with_vehicle_1_lost_at_50(scenario);
     let (status, body) = send_json(
         &app,
         Method::POST,
@@ -353,7 +372,7 @@ async fn a_run_flies_the_scenario_and_an_injected_kill_replans() {
 async fn until_answers_with_the_run_up_to_a_time() {
     let dir = folder("until");
     let app = app(&dir);
-    let mut scenario = scenario_json(&dir, "fig2-4.ron");
+    let scenario = scenario_json(&dir, "fig2-4.ron");
     let (_, whole_before) = send_json(
         &app,
         Method::POST,
@@ -362,12 +381,7 @@ async fn until_answers_with_the_run_up_to_a_time() {
     )
     .await;
     assert_eq!(whole_before["report"]["end"], "complete");
-    let events = scenario["events"].as_array_mut().unwrap();
-    let at = events
-        .iter()
-        .position(|e| e["time"].as_f64().unwrap() > 50.0)
-        .unwrap();
-    events.insert(at, json!({"time": 50.0, "event": {"VehicleLost": 1}}));
+    let scenario = with_vehicle_1_lost_at_50(scenario);
     let (status, partial) = send_json(
         &app,
         Method::POST,
@@ -390,13 +404,7 @@ async fn until_answers_with_the_run_up_to_a_time() {
         Some(json!({"scenario": scenario.clone()})),
     )
     .await;
-    let (_, fresh) = send_json(
-        &self::app(&folder("until-fresh")),
-        Method::POST,
-        "/api/run",
-        Some(json!({"scenario": scenario})),
-    )
-    .await;
+    let fresh = fresh_run(scenario, "until-fresh").await;
     let plan = |body: &Value| -> Vec<Value> {
         body["report"]["replans"]
             .as_array()
@@ -422,6 +430,56 @@ async fn until_answers_with_the_run_up_to_a_time() {
     .await;
     assert_eq!(status, StatusCode::BAD_REQUEST, "{body}");
     assert!(body["error"].as_str().unwrap().contains("until"), "{body}");
+}
+
+/// `"stream": true`: server-sent `report` events, the first at `until` (in flight, with the
+/// kill's replan), the last the whole run, the same as a plain run's.
+#[tokio::test]
+async fn a_streamed_run_sends_the_run_so_far_then_the_whole_run() {
+    let dir = folder("stream");
+    let app = app(&dir);
+    let scenario = with_vehicle_1_lost_at_50(scenario_json(&dir, "fig2-4.ron"));
+    let body = json!({"scenario": scenario.clone(), "until": 50.0, "stream": true});
+    let (status, content_type, text) =
+        send(&app, Method::POST, "/api/run", Some(body.to_string())).await;
+    assert_eq!(status, StatusCode::OK, "{text}");
+    assert_eq!(content_type, "text/event-stream");
+    let reports: Vec<Value> = text
+        .split("\n\n")
+        .filter(|block| !block.trim().is_empty())
+        .map(|block| {
+            assert!(block.starts_with("event: report\n"), "{block}");
+            let data = block
+                .lines()
+                .find_map(|l| l.strip_prefix("data: "))
+                .unwrap();
+            serde_json::from_str(data).unwrap()
+        })
+        .collect();
+    assert!(reports.len() >= 2, "{} reports", reports.len());
+    let first = &reports[0]["report"];
+    assert_eq!(first["end"], "in_flight");
+    assert_eq!(
+        first["replans"].as_array().unwrap().last().unwrap()["trigger"],
+        "VehicleLost(1)"
+    );
+    let last = &reports[reports.len() - 1]["report"];
+    assert_eq!(last["end"], "complete");
+    let plain = fresh_run(scenario, "stream-plain").await;
+    assert_eq!(last["visited"], plain["report"]["visited"]);
+    assert_eq!(last["trajectories"], plain["report"]["trajectories"]);
+
+    // A scenario the check refuses is refused before any stream starts.
+    let mut bad = scenario_json(&dir, "tiny.ron");
+    bad["events"] = json!([{"time": 1.0, "event": {"RemoveTarget": 99}}]);
+    let body = json!({"scenario": bad, "stream": true});
+    let (status, content_type, text) =
+        send(&app, Method::POST, "/api/run", Some(body.to_string())).await;
+    assert_eq!(
+        (status, content_type.as_str()),
+        (StatusCode::BAD_REQUEST, "application/json"),
+        "{text}"
+    );
 }
 
 #[tokio::test]
