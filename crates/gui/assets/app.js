@@ -498,6 +498,14 @@ async function startRun(keepT, until = keepT ? state.t : 0) {
 
 // Shows a /api/run response: the timeline, the map at the clock, the summary.
 function showRun(resp, keepT) {
+  const started = performance.now();
+  try { drawRun(resp, keepT); } finally {
+    const timings = window.uavplanTimings;
+    timings.maxRedrawMs = Math.max(timings.maxRedrawMs, performance.now() - started);
+  }
+}
+
+function drawRun(resp, keepT) {
   const rep = resp.report;
   Object.assign(state, { run: resp, report: rep });
   const ends = rep.trajectories.map((tr) => (tr.points.length ? tr.points[tr.points.length - 1][0] : 0));
@@ -539,14 +547,25 @@ function pause() {
   updateControls();
 }
 
+// The page's own work per animation frame, and the time from an injected event to its replan
+// on the map, for a person or the browser test to read (docs/gui.md).
+// Each report's redraw (`showRun`) is work on the same thread: `maxRedrawMs`.
+window.uavplanTimings = { frames: 0, maxFrameMs: 0, framesOver50: 0, totalFrameMs: 0, replanMs: [], maxRedrawMs: 0 };
+
 function frame(ts) {
   if (!state.playing) return;
+  const started = performance.now();
   if (state.last !== null && !state.busy) {
     const dt = Math.min(0.25, (ts - state.last) / 1000);  // a hidden tab must not jump ahead
     state.t = Math.min(state.endT, state.t + dt * state.speed);
   }
   state.last = ts;
   updateRun();
+  const work = performance.now() - started, timings = window.uavplanTimings;
+  Object.assign(timings, {
+    frames: timings.frames + 1, maxFrameMs: Math.max(timings.maxFrameMs, work),
+    framesOver50: timings.framesOver50 + (work > 50 ? 1 : 0), totalFrameMs: timings.totalFrameMs + work,
+  });
   if (state.t >= state.endT && !state.busy && !state.rest) { pause(); return; }
   state.raf = requestAnimationFrame(frame);
 }
@@ -559,7 +578,10 @@ async function inject(event) {
   const evs = state.scenario.events, before = evs.slice();
   const i = evs.findIndex((ev) => ev.time > time);  // after the events of the same time
   evs.splice(i < 0 ? evs.length : i, 0, { time, event });
-  if (!(await startRun(true, time))) {
+  const clicked = performance.now();
+  const shown = await startRun(true, time);
+  if (shown) window.uavplanTimings.replanMs.push(performance.now() - clicked);
+  if (!shown) {
     state.scenario.events = before;  // the server refused it: forget the event
     updateRun(true);
   }

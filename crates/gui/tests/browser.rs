@@ -417,6 +417,7 @@ async fn a_session_on_fig2_4_in_a_real_browser() {
         add_a_target_on_the_map(&page, replans_killed).await;
         save_reload_and_reopen(&page, &folder).await;
         design_a_scenario_from_scratch(&page).await;
+        time_fig5_4(&page).await;
         the_error_collector_sees_an_uncaught_error(&page).await;
     })
     .await;
@@ -711,6 +712,52 @@ async fn design_a_scenario_from_scratch(page: &Page) {
         "Export run is enabled with no run of tiny.ron"
     );
     page.assert_no_errors("opening tiny.ron").await;
+}
+
+/// fig5-4 at 100x with its 8 vehicles moving, and vehicle 1 killed on the map: writes what
+/// the page measured of itself (`window.uavplanTimings`: its work per frame, and the time from
+/// the kill's click to its replan on the map) to `target/browser-screenshots/fig5-4-timings.json`
+/// and prints it. A measurement for a person to read (this test's server is a debug build),
+/// not an assertion on time.
+async fn time_fig5_4(page: &Page) {
+    page.open_scenario("fig5-4.ron").await;
+    page.js(
+        "const speed = document.getElementById('speed');
+         speed.value = '100';
+         speed.dispatchEvent(new Event('change'));
+         window.uavplanTimings = { frames: 0, maxFrameMs: 0, framesOver50: 0, totalFrameMs: 0, replanMs: [], maxRedrawMs: 0 };
+         return null;",
+    )
+    .await;
+    page.click("#run").await;
+    page.wait_for(
+        "fig5-4 planned and 120 frames played",
+        "return !document.body.classList.contains('planning')
+             && window.uavplanTimings.frames >= 120;",
+    )
+    .await;
+    page.click("#kill-tool").await;
+    page.click("#vehicle-1").await;
+    page.wait_for(
+        "the replan of vehicle 1's loss on fig5-4",
+        "return [...document.querySelectorAll('#timeline li.replan .trigger')]
+                 .some((e) => e.textContent.endsWith('VehicleLost(1)'))
+             && !document.getElementById('plan-1');",
+    )
+    .await;
+    page.wait_for_the_whole_run().await;
+    page.screenshot("07-fig5-4-vehicle-1-lost").await;
+    let timings = page.js("return window.uavplanTimings;").await;
+    assert_eq!(
+        timings["replanMs"].as_array().map(Vec::len),
+        Some(1),
+        "one kill timed: {timings}"
+    );
+    let text = serde_json::to_string_pretty(&timings).unwrap();
+    std::fs::write(page.shots.join("fig5-4-timings.json"), &text).unwrap();
+    println!("fig5-4 in the page: {text}");
+    page.click("#pause").await;
+    page.assert_no_errors("fig5-4 at 100x").await;
 }
 
 /// The assertions that the page raised no error mean something only if an error is seen. The
