@@ -755,7 +755,13 @@ async fn time_fig5_4(page: &Page) {
     );
     let text = serde_json::to_string_pretty(&timings).unwrap();
     std::fs::write(page.shots.join("fig5-4-timings.json"), &text).unwrap();
-    println!("fig5-4 in the page: {text}");
+    #[expect(
+        clippy::print_stdout,
+        reason = "the measurement is for a person to read"
+    )]
+    {
+        println!("fig5-4 in the page: {text}");
+    }
     page.click("#pause").await;
     page.assert_no_errors("fig5-4 at 100x").await;
 }
