@@ -339,6 +339,11 @@ function renderPlans(idx, lost) {
   for (const route of r.routes) {
     if (lost.has(route.vehicle)) continue;
     const c = colour(route.vehicle);
+    // Robust planning: the nominal paths of the same plan, dashed, under the robust ones.
+    if (route.nominal_waypoints) {
+      el('polyline', { id: `nominal-${route.vehicle}`, class: 'plan nominal',
+        points: pts(route.nominal_waypoints), style: `stroke:${c}` }, g);
+    }
     el('polyline', { id: `plan-${route.vehicle}`, class: 'plan', 'data-kind': 'plan',
       'data-id': route.vehicle, points: pts(route.waypoints), style: `stroke:${c}` }, g);
     route.targets.forEach((tid, i) => {

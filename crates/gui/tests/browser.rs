@@ -418,6 +418,7 @@ async fn a_session_on_fig2_4_in_a_real_browser() {
         save_reload_and_reopen(&page, &folder).await;
         design_a_scenario_from_scratch(&page).await;
         time_fig5_4(&page).await;
+        robust_beside_nominal(&page).await;
         the_error_collector_sees_an_uncaught_error(&page).await;
     })
     .await;
@@ -764,6 +765,26 @@ async fn time_fig5_4(page: &Page) {
     }
     page.click("#pause").await;
     page.assert_no_errors("fig5-4 at 100x").await;
+}
+
+/// fig3-1 with robust planning on: the robust plan goes around the high-risk region and the
+/// nominal path of the same plan, drawn beside it, goes through.
+async fn robust_beside_nominal(page: &Page) {
+    page.open_scenario("fig3-1.ron").await;
+    page.click("#robust").await;
+    page.click("#run").await;
+    page.wait_for(
+        "the robust plan of fig3-1 with its nominal twin",
+        "const robust = document.getElementById('plan-1');
+         const nominal = document.getElementById('nominal-1');
+         return !document.body.classList.contains('planning') && robust && nominal
+             && robust.getAttribute('points') !== nominal.getAttribute('points');",
+    )
+    .await;
+    page.click("#pause").await;
+    page.screenshot("08-fig3-1-robust-and-nominal").await;
+    page.click("#robust").await;
+    page.assert_no_errors("robust planning on fig3-1").await;
 }
 
 /// The assertions that the page raised no error mean something only if an error is seen. The

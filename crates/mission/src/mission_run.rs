@@ -110,6 +110,11 @@ pub struct PlannedRoute {
     pub length: f64,
     /// The route's cost variance (0 without uncertainty regions).
     pub variance: f64,
+    /// With robust planning ([`MissionOptions::alpha`]): the nominal waypoints through the
+    /// same targets in the same order (each leg the shortest path, regions ignored), to show
+    /// beside the robust ones; absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nominal_waypoints: Option<Vec<Position>>,
 }
 
 /// A target that a replan could not assign, or that the mission ended without visiting.
@@ -1160,6 +1165,8 @@ impl Mission {
             .planning
             .as_ref()
             .expect("the cost map is built before planning");
+        // Robust planning shows the nominal paths of the same plan beside its own.
+        let nominal = matches!(costs, Costs::Robust { .. }).then(|| CostMap::to_targets(graph));
         let mut routes = Vec::new();
         for (&id, vehicle) in &mut self.vehicles {
             vehicle.legs.clear();
@@ -1170,6 +1177,9 @@ impl Mission {
                 waypoints: vec![position_of(vehicle.position)],
                 length: 0.0,
                 variance: 0.0,
+                nominal_waypoints: nominal
+                    .as_ref()
+                    .map(|_| vec![position_of(vehicle.position)]),
             };
             let mut from = NodeKey::Vehicle(id);
             if let Some(plan) = plans.get(&id) {
@@ -1192,6 +1202,12 @@ impl Mission {
                     route
                         .waypoints
                         .extend(waypoints.iter().skip(1).map(|&p| position_of(p)));
+                    if let (Some(nominal), Some(shown)) = (&nominal, &mut route.nominal_waypoints) {
+                        // The robust path exists, so the nominal one does (same graph).
+                        if let Some(path) = nominal.path(graph, from, to) {
+                            shown.extend(path.waypoints.iter().skip(1).map(|&p| position_of(p)));
+                        }
+                    }
                     vehicle.legs.push_back(Leg {
                         target,
                         waypoints: waypoints.into_iter().skip(1).collect(),

@@ -505,11 +505,10 @@ fn every_trajectory_passes_through_the_targets_its_vehicle_visits() {
     }
 }
 
-#[test]
-fn nominal_routes_report_the_variance_of_the_regions_they_cross() {
-    // fig3-1: the short way crosses the high-risk region, the robust one goes around it.
+/// fig3-1 flown nominally and robustly (alpha = 1): the short way crosses the high-risk
+/// region, the robust one goes around it.
+fn fig3_1_nominal_and_robust() -> (MissionReport, MissionReport) {
     let scenario = shipped("fig3-1.ron");
-    let nominal = run(&scenario);
     let robust = run_mission(
         &scenario,
         &MissionOptions {
@@ -518,7 +517,34 @@ fn nominal_routes_report_the_variance_of_the_regions_they_cross() {
         },
     )
     .unwrap();
+    (run(&scenario), robust)
+}
+
+#[test]
+fn nominal_routes_report_the_variance_of_the_regions_they_cross() {
+    let (nominal, robust) = fig3_1_nominal_and_robust();
     let variance = |report: &MissionReport| report.replans[0].routes[0].variance;
     assert!(variance(&nominal) > 1.0, "{}", variance(&nominal));
     assert!(variance(&robust) < 1e-9, "{}", variance(&robust));
+}
+
+#[test]
+fn robust_routes_carry_the_nominal_paths_of_the_same_plan() {
+    // The robust route goes around the region, its nominal twin through it.
+    let (nominal, robust) = fig3_1_nominal_and_robust();
+    assert!(
+        nominal
+            .replans
+            .iter()
+            .flat_map(|r| &r.routes)
+            .all(|route| route.nominal_waypoints.is_none())
+    );
+    let route = &robust.replans[0].routes[0];
+    let twin = route.nominal_waypoints.as_ref().expect("a nominal twin");
+    assert_eq!(twin.first(), route.waypoints.first());
+    assert_eq!(twin.last(), route.waypoints.last());
+    assert_ne!(twin, &route.waypoints);
+    // The same plan's nominal paths, when the nominal plan is the same, are its paths.
+    assert_eq!(nominal.replans[0].routes[0].targets, route.targets);
+    assert_eq!(twin, &nominal.replans[0].routes[0].waypoints);
 }
