@@ -141,16 +141,19 @@ function posAt(points, t) {
 
 // ---------- server ----------
 
+// The error of a failed request: the server's message and problems, or the HTTP status.
+function apiError(data, res) {
+  const err = new Error((data && data.error) || `HTTP ${res.status} ${res.statusText}`);
+  err.problems = (data && data.problems) || [];
+  return err;
+}
+
 async function api(method, url, body) {
   const opts = body === undefined ? { method }
     : { method, headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) };
   const res = await fetch(url, opts);
   const data = await res.json().catch(() => null);
-  if (!res.ok) {
-    const err = new Error((data && data.error) || `HTTP ${res.status} ${res.statusText}`);
-    err.problems = (data && data.problems) || [];
-    throw err;
-  }
+  if (!res.ok) throw apiError(data, res);
   return data;
 }
 
@@ -462,21 +465,17 @@ async function startRun(keepT, until = keepT ? state.t : 0) {
   updateControls();
   const alpha = $('robust').checked ? Number($('alpha').value) : null;
   const request = { scenario: state.scenario, alpha, horizon: 2, until, stream: true };
-  const failed = (data) => Object.assign(new Error(data.error), { problems: data.problems || [] });
-  let events;
+  let events, res;
   try {
-    const res = await fetch('/api/run', {
+    res = await fetch('/api/run', {
       method: 'POST', headers: { 'Content-Type': 'application/json' },
       body: JSON.stringify(request), signal: abort.signal,
     });
-    if (!res.ok) {
-      const data = await res.json().catch(() => ({ error: `HTTP ${res.status} ${res.statusText}` }));
-      throw failed(data);
-    }
+    if (!res.ok) throw apiError(await res.json().catch(() => null), res);
     events = sseEvents(res);
     const first = await events.next();
     if (first.done) throw new Error('the server ended the run without a report');
-    if (first.value.event === 'error') throw failed(first.value.data);
+    if (first.value.event === 'error') throw apiError(first.value.data, res);
     if (seq !== state.runSeq) return false;
     showRun(first.value.data, keepT);
     state.rest = first.value.data.report.end === 'in_flight';
@@ -491,7 +490,7 @@ async function startRun(keepT, until = keepT ? state.t : 0) {
     (async () => {
       for await (const { event, data } of events) {
         if (seq !== state.runSeq || !state.report) return;
-        if (event === 'error') throw failed(data);
+        if (event === 'error') throw apiError(data, res);
         showRun(data, true);
       }
     })()

@@ -58,9 +58,9 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
 use uavplan_mission::{MissionOptions, MissionReport, Scenario, ScenarioError};
+use uavplan_rhta::RhtaOptions;
 
 use crate::flights::Flights;
-use uavplan_rhta::RhtaOptions;
 
 /// The largest request body the server reads, in bytes (1 MiB: the largest shipped
 /// scenario is about 10 KiB).

@@ -262,6 +262,27 @@ impl Page {
         self.clicks_at_world(x, y, 1).await;
     }
 
+    /// Draws a polygon with `tool`: a click at each corner, a double click at the last.
+    async fn polygon(&self, tool: &str, corners: &[(f64, f64)]) {
+        self.click(tool).await;
+        let (&(x, y), first) = corners.split_last().expect("corners");
+        for &(cx, cy) in first {
+            self.click_world(cx, cy).await;
+        }
+        self.double_click_world(x, y).await;
+    }
+
+    /// Types `value` into the input `id` of the side panel and lets the page take it.
+    async fn set_field(&self, id: &str, value: &str) {
+        self.js(&format!(
+            "const input = document.getElementById({id:?});
+             input.value = {value:?};
+             input.dispatchEvent(new Event('change'));
+             return null;"
+        ))
+        .await;
+    }
+
     /// A real double click on the map at world point `(x, y)`.
     async fn double_click_world(&self, x: f64, y: f64) {
         self.clicks_at_world(x, y, 2).await;
@@ -646,19 +667,19 @@ async fn design_a_scenario_from_scratch(page: &Page) {
     page.click_world(20.0, 10.0).await;
     page.click("#tool-target").await;
     page.click_world(80.0, 80.0).await;
-    page.click("#tool-obstacle").await;
-    for (x, y) in [(40.0, 40.0), (60.0, 40.0), (60.0, 60.0)] {
-        page.click_world(x, y).await;
-    }
-    page.double_click_world(40.0, 60.0).await;
+    page.polygon(
+        "#tool-obstacle",
+        &[(40.0, 40.0), (60.0, 40.0), (60.0, 60.0), (40.0, 60.0)],
+    )
+    .await;
     // A SAM site (it shares the obstacles' ids) and an uncertainty region closed the same way.
     page.click("#tool-sam").await;
     page.click_world(80.0, 20.0).await;
-    page.click("#tool-region").await;
-    for (x, y) in [(10.0, 70.0), (30.0, 70.0), (30.0, 90.0)] {
-        page.click_world(x, y).await;
-    }
-    page.double_click_world(10.0, 90.0).await;
+    page.polygon(
+        "#tool-region",
+        &[(10.0, 70.0), (30.0, 70.0), (30.0, 90.0), (10.0, 90.0)],
+    )
+    .await;
     page.wait_for(
         "the designed scenario, checked",
         "return document.getElementById('stats').textContent.startsWith('1 vehicles, 1 targets, 1 obstacles')
@@ -672,22 +693,14 @@ async fn design_a_scenario_from_scratch(page: &Page) {
     // with the check's message; clearing it makes the scenario valid again.
     page.click("#tool-select").await;
     page.click("#target-1").await;
-    page.js("const input = document.getElementById('f-after');
-         input.value = '9+5';
-         input.dispatchEvent(new Event('change'));
-         return null;")
-        .await;
+    page.set_field("f-after", "9+5").await;
     page.wait_for(
         "the check to refuse an after constraint on a missing target",
         "return document.getElementById('messages').textContent
              .includes('comes after target 9, which the scenario never has');",
     )
     .await;
-    page.js("const input = document.getElementById('f-after');
-         input.value = '';
-         input.dispatchEvent(new Event('change'));
-         return null;")
-        .await;
+    page.set_field("f-after", "").await;
     page.wait_for(
         "the scenario valid again",
         "return document.getElementById('messages').textContent.includes('Scenario is valid.');",

@@ -269,7 +269,7 @@ pub fn run_mission(
 ) -> Result<MissionReport, MissionError> {
     let mut mission = MissionState::start(scenario, options)?;
     while mission.step()? {}
-    Ok(mission.mission.finish(MissionEnd::Complete))
+    Ok(mission.report())
 }
 
 /// A mission in flight, one moment at a time: what [`run_mission`] flies to the end. It can be
@@ -416,12 +416,7 @@ impl MissionState {
     /// The report of what was flown: [`MissionEnd::InFlight`], ending now, until
     /// [`MissionState::step`] has found nothing left to fly.
     pub fn report(&self) -> MissionReport {
-        let end = if self.over {
-            MissionEnd::Complete
-        } else {
-            MissionEnd::InFlight
-        };
-        self.mission.clone().finish(end)
+        self.mission.report(self.over)
     }
 }
 
@@ -1220,18 +1215,17 @@ impl Mission {
         routes
     }
 
-    /// The report of what was flown. `over`: how it ended if nothing is left to fly
-    /// ([`MissionEnd::Complete`] unless every vehicle was lost); [`MissionEnd::InFlight`]
-    /// for the report of a mission still in flight, which ends now.
-    fn finish(mut self, over: MissionEnd) -> MissionReport {
-        let end = if over == MissionEnd::InFlight {
+    /// The report of what was flown: how it ended if `over` (nothing left to fly), else
+    /// [`MissionEnd::InFlight`], ending now. Clones only what the report holds.
+    fn report(&self, over: bool) -> MissionReport {
+        let end = if !over {
             MissionEnd::InFlight
         } else if self.vehicles.is_empty() && !self.lost.is_empty() {
             MissionEnd::AllVehiclesLost
         } else {
             MissionEnd::Complete
         };
-        let last_event = (end != MissionEnd::InFlight)
+        let last_event = over
             .then(|| self.scenario.events.last().map(|e| e.time))
             .flatten();
         let end_time = self
@@ -1241,22 +1235,28 @@ impl Mission {
             .chain(self.lost.iter().map(|l| l.time))
             .chain(last_event)
             .fold(self.now, f64::max);
-        for (id, vehicle) in &self.vehicles {
-            if let Some(trajectory) = self.trajectories.get_mut(id)
-                && trajectory
-                    .last()
-                    .is_none_or(|&(_, p)| p != position_of(vehicle.position))
-            {
-                trajectory.push((self.now, position_of(vehicle.position)));
-            }
-        }
-        let last_reasons: BTreeMap<u32, String> = self
+        let trajectories = self
+            .trajectories
+            .iter()
+            .map(|(&vehicle, points)| {
+                let mut points = points.clone();
+                // A live vehicle's flight ends where it is now.
+                if let Some(live) = self.vehicles.get(&vehicle) {
+                    let here = position_of(live.position);
+                    if points.last().is_none_or(|&(_, p)| p != here) {
+                        points.push((self.now, here));
+                    }
+                }
+                Trajectory { vehicle, points }
+            })
+            .collect();
+        let last_reasons: BTreeMap<u32, &str> = self
             .replans
             .last()
             .map(|r| {
                 r.unassigned
                     .iter()
-                    .map(|u| (u.target, u.reason.clone()))
+                    .map(|u| (u.target, u.reason.as_str()))
                     .collect()
             })
             .unwrap_or_default();
@@ -1265,32 +1265,37 @@ impl Mission {
             .keys()
             .map(|&id| UnassignedTarget {
                 target: id,
-                reason: last_reasons.get(&id).cloned().unwrap_or_else(|| match end {
-                    MissionEnd::AllVehiclesLost => "every vehicle was lost".to_owned(),
-                    MissionEnd::Complete => "no vehicle got to it".to_owned(),
-                    MissionEnd::InFlight => "not visited yet".to_owned(),
-                }),
+                reason: last_reasons.get(&id).map_or_else(
+                    || {
+                        match end {
+                            MissionEnd::AllVehiclesLost => "every vehicle was lost",
+                            MissionEnd::Complete => "no vehicle got to it",
+                            MissionEnd::InFlight => "not visited yet",
+                        }
+                        .to_owned()
+                    },
+                    |&reason| reason.to_owned(),
+                ),
             })
+            .chain(
+                self.missed
+                    .iter()
+                    .map(|(&target, reason)| UnassignedTarget {
+                        target,
+                        reason: reason.clone(),
+                    }),
+            )
             .collect();
-        unassigned.extend(
-            std::mem::take(&mut self.missed)
-                .into_iter()
-                .map(|(target, reason)| UnassignedTarget { target, reason }),
-        );
         unassigned.sort_by_key(|u| u.target);
         MissionReport {
             scenario: self.scenario.name.clone(),
-            replans: self.replans,
-            visited: self.visits,
+            replans: self.replans.clone(),
+            visited: self.visits.clone(),
             unassigned,
-            lost: self.lost,
+            lost: self.lost.clone(),
             end,
             end_time,
-            trajectories: self
-                .trajectories
-                .into_iter()
-                .map(|(vehicle, points)| Trajectory { vehicle, points })
-                .collect(),
+            trajectories,
         }
     }
 }
