@@ -12,16 +12,18 @@ impl VisibilityGraph {
     /// Builds the graph of `scene` from scratch.
     ///
     /// Every pair of nodes is considered, in parallel (rayon); the tangency test discards most
-    /// pairs at the cost of two orientation tests, and the visibility test of the rest visits
-    /// only the obstacles whose boxes the segment crosses, nearest first (a bounding-volume
-    /// hierarchy), stopping at the first that blocks.
+    /// pairs at the cost of two orientation tests. The rest are tested from the view of their
+    /// first node ([`uavplan_geom::View`], made once per node), which settles most obstacles
+    /// with a few comparisons and skips the convex obstacles of corner ends (an edge tangent
+    /// at a corner of a convex obstacle cannot enter it).
     pub fn build(scene: &Scene) -> Result<VisibilityGraph, CostmapError> {
         let mut graph = VisibilityGraph::with_nodes(scene)?;
         let n = graph.slots.len() as NodeIndex;
         let pairs = (n as usize) * (n as usize) / 2;
         let edges = flat_map_range(n, pairs, |a| {
             let graph = &graph;
-            ((a + 1)..n).filter_map(move |b| graph.edge_allowed(a, b).then_some((a, b)))
+            let view = graph.obstacles.view_from(graph.node(a).position);
+            ((a + 1)..n).filter_map(move |b| graph.edge_allowed_in(&view, a, b).then_some((a, b)))
         });
         for (a, b) in edges {
             graph.add_edge(a, b);
@@ -81,11 +83,7 @@ impl VisibilityGraph {
             graph.check_free(key, position)?;
         }
         for (key, position) in terminals {
-            graph.insert_node(Node {
-                key,
-                position,
-                beside: None,
-            });
+            graph.insert_node(Node::terminal(key, position));
         }
         let corners: Vec<Node> = graph
             .polygons
@@ -95,6 +93,7 @@ impl VisibilityGraph {
         for corner in corners {
             graph.insert_node(corner);
         }
+        graph.index_corners();
         Ok(graph)
     }
 }

@@ -301,8 +301,8 @@ struct Changes {
     /// Live vehicles and targets whose every edge is new (moved, or added): a leaf of every
     /// repaired tree, relabelled from scratch there.
     renewed: Vec<NodeIndex>,
-    /// The removed and added edges without a renewed end. An edge at a renewed leaf changes
-    /// no other label: a path never passes through the leaf.
+    /// The removed and added edges without a renewed or removed vehicle or target at an
+    /// end. An edge at such a leaf changes no other label: a path never passes through it.
     removed_edges: Vec<(NodeIndex, NodeIndex)>,
     added_edges: Vec<(NodeIndex, NodeIndex)>,
     /// By slot: whether it holds a corner (a node every path may pass through).
@@ -323,12 +323,24 @@ impl Changes {
         for &slot in &renewed {
             is_renewed[slot as usize] = true;
         }
+        // A removed vehicle or target was a leaf of every kept tree (its own tree is
+        // dropped), so its edges carried no other node's label either.
+        let mut is_removed_leaf = vec![false; capacity];
+        for &(slot, key) in &delta.removed_nodes {
+            if key.is_terminal()
+                && let Some(flag) = is_removed_leaf.get_mut(slot as usize)
+            {
+                *flag = true;
+            }
+        }
         // Slots as they were before the update can lie beyond the new capacity only for
         // removed nodes, which are never renewed.
-        let untouched = |&&(a, b): &&(NodeIndex, NodeIndex)| {
-            !is_renewed.get(a as usize).copied().unwrap_or(false)
-                && !is_renewed.get(b as usize).copied().unwrap_or(false)
+        let leaf_end = |slot: NodeIndex| {
+            let slot = slot as usize;
+            is_renewed.get(slot).copied().unwrap_or(false)
+                || is_removed_leaf.get(slot).copied().unwrap_or(false)
         };
+        let untouched = |&&(a, b): &&(NodeIndex, NodeIndex)| !leaf_end(a) && !leaf_end(b);
         Changes {
             removed: delta.removed_nodes.iter().map(|n| n.0).collect(),
             renewed,

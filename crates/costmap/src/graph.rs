@@ -2,7 +2,7 @@
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
-use uavplan_geom::{Obstacles, Orientation, Point, Polygon, orientation};
+use uavplan_geom::{Obstacles, Orientation, Point, Polygon, View, orientation};
 
 use crate::{CostmapError, NodeIndex, NodeKey, Scene};
 
@@ -13,6 +13,22 @@ pub(crate) struct Node {
     pub(crate) position: Point,
     /// For a corner: the previous and next vertex of its polygon (counter-clockwise).
     pub(crate) beside: Option<(Point, Point)>,
+    /// For a corner of a convex obstacle: the obstacle's index in the spatial index
+    /// ([`VisibilityGraph::index_corners`]). An edge tangent at the corner cannot enter
+    /// that obstacle, so its visibility test skips it.
+    pub(crate) convex_obstacle: Option<usize>,
+}
+
+impl Node {
+    /// A vehicle or target.
+    pub(crate) fn terminal(key: NodeKey, position: Point) -> Node {
+        Node {
+            key,
+            position,
+            beside: None,
+            convex_obstacle: None,
+        }
+    }
 }
 
 /// The visibility graph over vehicles, targets and convex obstacle corners.
@@ -200,22 +216,13 @@ impl VisibilityGraph {
         slot
     }
 
-    /// Removes a node and its edges, recording them.
-    pub(crate) fn remove_node(&mut self, slot: NodeIndex, delta: &mut GraphDelta) {
-        self.remove_edges_of(slot, delta);
+    /// Frees the slot of a node whose edges are already gone, recording the removal.
+    pub(crate) fn drop_node(&mut self, slot: NodeIndex, delta: &mut GraphDelta) {
+        debug_assert!(self.adjacency[slot as usize].is_empty());
         let node = self.slots[slot as usize].take().expect("live slot");
         self.index_of.remove(&node.key);
         self.free_slots.push(slot);
         delta.removed_nodes.push((slot, node.key));
-    }
-
-    /// Removes every edge at `slot`, recording them.
-    pub(crate) fn remove_edges_of(&mut self, slot: NodeIndex, delta: &mut GraphDelta) {
-        let list = std::mem::take(&mut self.adjacency[slot as usize]);
-        for (other, _) in list {
-            self.adjacency[other as usize].retain(|&(n, _)| n != slot);
-            delta.removed_edges.push((slot, other));
-        }
     }
 
     /// Removes every edge at any of `slots`, recording each once; each other node's list is
@@ -251,9 +258,31 @@ impl VisibilityGraph {
         self.adjacency[b as usize].push((a, length));
     }
 
-    /// Rebuilds the spatial index after the obstacle set changed.
+    /// Rebuilds the spatial index after the obstacle set changed, and indexes the corners
+    /// in it.
     pub(crate) fn reindex_obstacles(&mut self) {
         self.obstacles = Obstacles::new(self.polygons.values().cloned().collect());
+        self.index_corners();
+    }
+
+    /// Sets every corner's [`Node::convex_obstacle`] from the spatial index, whose order is
+    /// the obstacles' ids.
+    pub(crate) fn index_corners(&mut self) {
+        let index_of: HashMap<u32, usize> = self
+            .polygons
+            .keys()
+            .enumerate()
+            .map(|(index, &id)| (id, index))
+            .collect();
+        let obstacles = &self.obstacles;
+        for node in self.slots.iter_mut().flatten() {
+            if let NodeKey::Corner { obstacle, .. } = node.key {
+                node.convex_obstacle = index_of
+                    .get(&obstacle)
+                    .copied()
+                    .filter(|&index| obstacles.is_convex(index));
+            }
+        }
     }
 
     /// The id of obstacle number `index` of the spatial index.
@@ -293,6 +322,20 @@ impl VisibilityGraph {
             && tangent(nb, na.position)
             && self.obstacles.is_visible(na.position, nb.position)
     }
+
+    /// [`Self::edge_allowed`], with the visibility test from `view`, the view from `a`.
+    /// The test skips the convex obstacles of corner ends: the edge is tangent there.
+    pub(crate) fn edge_allowed_in(&self, view: &View, a: NodeIndex, b: NodeIndex) -> bool {
+        let (na, nb) = (self.node(a), self.node(b));
+        if !(tangent(na, nb.position) && tangent(nb, na.position)) {
+            return false;
+        }
+        match (na.convex_obstacle, nb.convex_obstacle) {
+            (None, None) => view.sees(nb.position, &[]),
+            (Some(i), None) | (None, Some(i)) => view.sees(nb.position, &[i]),
+            (Some(i), Some(j)) => view.sees(nb.position, &[i, j]),
+        }
+    }
 }
 
 /// Whether an edge from `node` to `other` is tangent at `node`: always for a vehicle or
@@ -322,5 +365,7 @@ pub(crate) fn corner_nodes(id: u32, polygon: &Polygon) -> impl Iterator<Item = N
         },
         position: polygon.vertex(i),
         beside: Some(polygon.neighbours(i)),
+        // Set by `VisibilityGraph::index_corners` once the obstacle is indexed.
+        convex_obstacle: None,
     })
 }

@@ -1,6 +1,6 @@
 //! Incremental update of the visibility graph for the six events of thesis sec. 2.2.
 
-use uavplan_geom::{Point, Polygon, segment_enters_interior};
+use uavplan_geom::{Point, Polygon, View, segment_enters_interior};
 
 use crate::graph::{Node, corner_nodes};
 use crate::parallel::flat_map_range;
@@ -28,23 +28,20 @@ impl VisibilityGraph {
                 self.pop_up_terminal(NodeKey::Target(*id), *position, &mut delta)?
             }
             WorldChange::RemoveTarget(id) => {
-                self.remove_terminal(NodeKey::Target(*id), &mut delta)?
+                delta = self.update_terminals(&[NodeKey::Target(*id)], &[])?
             }
             WorldChange::VehicleLost(id) => {
-                self.remove_terminal(NodeKey::Vehicle(*id), &mut delta)?
+                delta = self.update_terminals(&[NodeKey::Vehicle(*id)], &[])?
             }
             WorldChange::VehicleMoved { id, position } => {
-                self.move_vehicle(*id, *position, &mut delta)?
+                delta = self.update_terminals(&[], &[(*id, *position)])?
             }
         }
         Ok(delta)
     }
 
-    /// Moves several vehicles at once (thesis sec. 2.2.3, each move): every moved node's
-    /// edges go, then all of them are joined to every node together, so one delta (and one
-    /// [`crate::CostMap::refresh`]) covers them all, and an edge between two moved vehicles
-    /// is tested once, at their new places. On error (an unknown vehicle, one listed twice, a
-    /// position inside an obstacle or not finite) the graph is unchanged.
+    /// Moves several vehicles at once: [`VisibilityGraph::update_terminals`] with nothing
+    /// removed. An edge between two moved vehicles is tested once, at their new places.
     ///
     /// ```
     /// use uavplan_costmap::{CostMap, NodeKey, Scene, VisibilityGraph};
@@ -63,8 +60,58 @@ impl VisibilityGraph {
     /// # Ok::<(), uavplan_costmap::CostmapError>(())
     /// ```
     pub fn move_vehicles(&mut self, moves: &[(u32, Point)]) -> Result<GraphDelta, CostmapError> {
-        let mut slots = Vec::with_capacity(moves.len());
-        for &(id, position) in moves {
+        self.update_terminals(&[], moves)
+    }
+
+    /// Removes vehicles and targets and moves vehicles, in one update: what a replan sees
+    /// after a flight, with the targets visited and the vehicles lost on the way, and every
+    /// other vehicle somewhere else (thesis sec. 2.2.2 and 2.2.3, each change). The edges of
+    /// all of them go in one pass over their neighbours' lists, then the moved vehicles are
+    /// joined to every node together, so one delta (and one [`crate::CostMap::refresh`])
+    /// covers the lot.
+    ///
+    /// On error (a key that is no live vehicle or target, a vehicle moved that is unknown or
+    /// removed too, one listed twice, a position inside an obstacle or not finite) the graph
+    /// is unchanged.
+    ///
+    /// ```
+    /// use uavplan_costmap::{CostMap, NodeKey, Scene, VisibilityGraph};
+    /// use uavplan_geom::Point;
+    ///
+    /// let scene = Scene {
+    ///     vehicles: vec![(1, Point::new(0.0, 0.0)), (2, Point::new(10.0, 0.0))],
+    ///     targets: vec![(1, Point::new(5.0, 10.0)), (2, Point::new(5.0, 5.0))],
+    ///     obstacles: vec![],
+    /// };
+    /// let mut graph = VisibilityGraph::build(&scene)?;
+    /// let mut costs = CostMap::to_targets(&graph);
+    /// // Vehicle 1 flew to target 2 and visited it; vehicle 2 was lost.
+    /// let delta = graph.update_terminals(
+    ///     &[NodeKey::Target(2), NodeKey::Vehicle(2)],
+    ///     &[(1, Point::new(5.0, 5.0))],
+    /// )?;
+    /// costs.refresh(&graph, &delta);
+    /// assert_eq!(costs.cost(NodeKey::Vehicle(1), NodeKey::Target(1)), Some(5.0));
+    /// assert_eq!(costs.terminals(), [NodeKey::Vehicle(1), NodeKey::Target(1)]);
+    /// # Ok::<(), uavplan_costmap::CostmapError>(())
+    /// ```
+    pub fn update_terminals(
+        &mut self,
+        removed: &[NodeKey],
+        moved: &[(u32, Point)],
+    ) -> Result<GraphDelta, CostmapError> {
+        let mut slots = Vec::with_capacity(removed.len() + moved.len());
+        for &key in removed {
+            let slot = self
+                .index(key)
+                .filter(|_| key.is_terminal())
+                .ok_or(CostmapError::UnknownNode(key))?;
+            if slots.contains(&slot) {
+                return Err(CostmapError::DuplicateNode(key));
+            }
+            slots.push(slot);
+        }
+        for &(id, position) in moved {
             let key = NodeKey::Vehicle(id);
             let slot = self.index(key).ok_or(CostmapError::UnknownNode(key))?;
             if slots.contains(&slot) {
@@ -75,14 +122,18 @@ impl VisibilityGraph {
         }
         let mut delta = GraphDelta::default();
         self.remove_edges_of_all(&slots, &mut delta);
-        for (&slot, &(id, position)) in slots.iter().zip(moves) {
+        let (gone, moving) = slots.split_at(removed.len());
+        for &slot in gone {
+            self.drop_node(slot, &mut delta);
+        }
+        for (&slot, &(id, position)) in moving.iter().zip(moved) {
             self.slots[slot as usize]
                 .as_mut()
                 .expect("live slot")
                 .position = position;
             delta.moved_nodes.push((slot, NodeKey::Vehicle(id)));
         }
-        self.join_to_all(&slots, &mut delta);
+        self.join_to_all(moving, &mut delta);
         Ok(delta)
     }
 
@@ -132,7 +183,6 @@ impl VisibilityGraph {
             delta.removed_edges.push((a, b));
         }
         self.polygons.insert(id, polygon.clone());
-        self.reindex_obstacles();
         let corners: Vec<Node> = corner_nodes(id, polygon).collect();
         let new_slots: Vec<NodeIndex> = corners
             .into_iter()
@@ -143,6 +193,8 @@ impl VisibilityGraph {
                 slot
             })
             .collect();
+        // After the corners are in, so that they are indexed too.
+        self.reindex_obstacles();
         self.join_to_all(&new_slots, delta);
         Ok(())
     }
@@ -159,8 +211,9 @@ impl VisibilityGraph {
                 })
             })
             .collect();
+        self.remove_edges_of_all(&corners, delta);
         for slot in corners {
-            self.remove_node(slot, delta);
+            self.drop_node(slot, delta);
         }
         self.reindex_obstacles();
         // Only pairs whose segment entered the removed obstacle can become visible. Pairs
@@ -216,41 +269,8 @@ impl VisibilityGraph {
             return Err(CostmapError::DuplicateNode(key));
         }
         self.check_free(key, position)?;
-        let slot = self.insert_node(Node {
-            key,
-            position,
-            beside: None,
-        });
+        let slot = self.insert_node(Node::terminal(key, position));
         delta.added_nodes.push((slot, key));
-        self.join_to_all(&[slot], delta);
-        Ok(())
-    }
-
-    fn remove_terminal(
-        &mut self,
-        key: NodeKey,
-        delta: &mut GraphDelta,
-    ) -> Result<(), CostmapError> {
-        let slot = self.index(key).ok_or(CostmapError::UnknownNode(key))?;
-        self.remove_node(slot, delta);
-        Ok(())
-    }
-
-    fn move_vehicle(
-        &mut self,
-        id: u32,
-        position: Point,
-        delta: &mut GraphDelta,
-    ) -> Result<(), CostmapError> {
-        let key = NodeKey::Vehicle(id);
-        let slot = self.index(key).ok_or(CostmapError::UnknownNode(key))?;
-        self.check_free(key, position)?;
-        self.remove_edges_of(slot, delta);
-        self.slots[slot as usize]
-            .as_mut()
-            .expect("live slot")
-            .position = position;
-        delta.moved_nodes.push((slot, key));
         self.join_to_all(&[slot], delta);
         Ok(())
     }
@@ -260,15 +280,21 @@ impl VisibilityGraph {
     fn join_to_all(&mut self, new: &[NodeIndex], delta: &mut GraphDelta) {
         let capacity = self.slots.len() as NodeIndex;
         let graph = &*self;
+        // Each new node tests every other from its own viewpoint (see `uavplan_geom::View`).
+        let views: Vec<View> = new
+            .iter()
+            .map(|&a| graph.obstacles.view_from(graph.node(a).position))
+            .collect();
         let work = new.len() * capacity as usize;
         let edges: Vec<(NodeIndex, NodeIndex)> = flat_map_range(capacity, work, |b| {
+            let views = &views;
             new.iter().enumerate().filter_map(move |(k, &a)| {
                 // Among the new nodes, each pair once: the earlier one joins the later.
                 let new_before = new[..=k].contains(&b);
                 (b != a
                     && !new_before
                     && graph.slots[b as usize].is_some()
-                    && graph.edge_allowed(a, b))
+                    && graph.edge_allowed_in(&views[k], a, b))
                 .then_some((a, b))
             })
         });

@@ -8,8 +8,9 @@
 //!
 //! Both phases are incremental. [`VisibilityGraph::apply`] updates the graph for one
 //! [`WorldChange`] (the six events of sec. 2.1) touching only what sec. 2.2 says the event
-//! touches, and returns the [`GraphDelta`]; [`CostMap::refresh`] then repairs only the
-//! Dijkstra rows the delta can affect. After any sequence of changes both equal a rebuild
+//! touches, and returns the [`GraphDelta`]; [`VisibilityGraph::update_terminals`] does the
+//! same for a replan's batch of visited targets, lost vehicles and moved vehicles in one
+//! pass. [`CostMap::refresh`] then repairs only the Dijkstra rows the delta can affect. After any sequence of changes both equal a rebuild
 //! from scratch (property-tested).
 //!
 //! Two choices, both allowed by SPEC "Chapter 2", make the graph smaller than the thesis's

@@ -199,11 +199,17 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
-    /// Moving several vehicles at once gives the graph of a rebuild and, through one
-    /// refresh, the cost map of a full recomputation; a batch with a bad move changes
-    /// nothing.
+    /// Removing targets and a vehicle and moving other vehicles, all in one update, gives
+    /// the graph of a rebuild and, through one refresh, the cost maps of a full
+    /// recomputation; a batch with a bad entry changes nothing.
     #[test]
-    fn batched_vehicle_moves(seed in any::<u64>(), obstacles in 0usize..14, moved in 1usize..5) {
+    fn batched_terminal_updates(
+        seed in any::<u64>(),
+        obstacles in 0usize..14,
+        moved in 1usize..4,
+        visited in 0usize..4,
+        lose_one in any::<bool>(),
+    ) {
         let params = RandomSceneParams { obstacles, vehicles: 4, targets: 5, seed };
         let scene = random_scene(&params);
         let mut graph = VisibilityGraph::build(&scene).expect("valid scene");
@@ -222,20 +228,31 @@ proptest! {
             };
             moves.push((id, position));
         }
+        let mut removed: Vec<NodeKey> =
+            scene.targets.iter().take(visited).map(|t| NodeKey::Target(t.0)).collect();
+        if lose_one {
+            removed.push(NodeKey::Vehicle(scene.vehicles[3].0));
+        }
         let before = graph.edge_set();
-        // The same vehicle twice, or an unknown one: refused, nothing changed.
+        // The same vehicle twice, an unknown one, a vehicle both lost and moved, a corner
+        // removed as if it were a terminal: refused, nothing changed.
         let (id, position) = moves[0];
-        prop_assert!(graph.move_vehicles(&[moves[0], (id, position)]).is_err());
-        prop_assert!(graph.move_vehicles(&[moves[0], (99_999, position)]).is_err());
+        prop_assert!(graph.update_terminals(&removed, &[moves[0], (id, position)]).is_err());
+        prop_assert!(graph.update_terminals(&removed, &[moves[0], (99_999, position)]).is_err());
+        prop_assert!(graph.update_terminals(&[NodeKey::Vehicle(id)], &moves).is_err());
+        if let Some(corner) = graph.nodes().into_iter().map(|n| n.0).find(|key| !key.is_terminal()) {
+            prop_assert!(graph.update_terminals(&[corner], &moves).is_err());
+        }
         prop_assert_eq!(graph.edge_set(), before);
-        let delta = graph.move_vehicles(&moves).expect("free places");
+        let delta = graph.update_terminals(&removed, &moves).expect("free places");
         costs.refresh(&graph, &delta);
         let stats = to_targets.refresh(&graph, &delta);
         let rebuilt = VisibilityGraph::build(&graph.scene()).expect("scene stays valid");
-        prop_assert!(graph.same_as(&rebuilt), "batched moves differ from a rebuild");
+        prop_assert!(graph.same_as(&rebuilt), "batched update differs from a rebuild");
         prop_assert!(costs.agrees_with(&CostMap::compute(&graph)), "refreshed cost map differs");
-        // Moved vehicles cost a map to the targets no Dijkstra: only relabels.
+        // Moved and removed vehicles and targets cost a map to the targets no Dijkstra.
         prop_assert_eq!(stats.recomputed, 0);
+        prop_assert_eq!(stats.dropped, visited);
         prop_assert!(
             to_targets.agrees_with(&CostMap::to_targets(&graph)),
             "refreshed map to the targets differs"

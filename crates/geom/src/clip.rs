@@ -64,19 +64,11 @@ impl Polygon {
 
 #[cfg(test)]
 mod tests {
-    use crate::{Point, Polygon};
+    use crate::test_shapes::{p, poly as polygon};
     use proptest::prelude::*;
-
-    fn polygon(points: &[(f64, f64)]) -> Polygon {
-        Polygon::new(points.iter().map(|&(x, y)| Point::new(x, y)).collect()).unwrap()
-    }
 
     fn assert_close(found: f64, expected: f64) {
         assert!((found - expected).abs() < 1e-12, "{found} != {expected}");
-    }
-
-    fn p(x: f64, y: f64) -> Point {
-        Point::new(x, y)
     }
 
     #[test]

@@ -3,9 +3,11 @@
 //!
 //! Every predicate here is *exact*: orientation tests use Shewchuk's adaptive-precision
 //! `orient2d` (the [`robust`] crate), so no tolerance is needed to decide whether a segment
-//! touches a corner, runs along an edge or crosses an interior. The only inexact step is
-//! broad-phase culling, which is conservative by construction (see [`aabb::BROAD_PHASE_MARGIN`]):
-//! it may keep an obstacle it could have culled, never the reverse.
+//! touches a corner, runs along an edge or crosses an interior. The only inexact steps are
+//! culling, conservative by construction: broad-phase boxes (see [`aabb::BROAD_PHASE_MARGIN`])
+//! may keep an obstacle they could have culled, never the reverse, and a [`View`] settles a
+//! test by slopes only with a margin far above their rounding, leaving the rest to the exact
+//! predicate.
 //!
 //! ```
 //! use uavplan_geom::{Obstacles, Point, Polygon};
@@ -29,6 +31,9 @@ pub mod clip;
 pub mod obstacles;
 pub mod polygon;
 pub mod predicates;
+#[cfg(test)]
+mod test_shapes;
+pub mod view;
 pub mod visibility;
 
 pub use aabb::Aabb;
@@ -36,6 +41,7 @@ pub use bvh::Bvh;
 pub use obstacles::Obstacles;
 pub use polygon::{PointLocation, Polygon, PolygonError};
 pub use predicates::{Orientation, orientation};
+pub use view::View;
 pub use visibility::segment_enters_interior;
 
 /// A point of the plane, in world units (metres in the thesis's scenarios).

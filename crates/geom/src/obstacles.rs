@@ -9,6 +9,8 @@ use crate::{Bvh, Point, Polygon, segment_enters_interior};
 #[derive(Clone, Debug, Default)]
 pub struct Obstacles {
     polygons: Vec<Polygon>,
+    /// By index: whether the polygon is convex.
+    convex: Vec<bool>,
     bvh: Bvh,
 }
 
@@ -17,7 +19,17 @@ impl Obstacles {
     pub fn new(polygons: Vec<Polygon>) -> Obstacles {
         let boxes: Vec<_> = polygons.iter().map(Polygon::aabb).collect();
         let bvh = Bvh::new(&boxes);
-        Obstacles { polygons, bvh }
+        let convex = polygons.iter().map(Polygon::is_convex).collect();
+        Obstacles {
+            polygons,
+            convex,
+            bvh,
+        }
+    }
+
+    /// Whether obstacle `index` is convex.
+    pub fn is_convex(&self, index: usize) -> bool {
+        self.convex[index]
     }
 
     /// The polygons, in index order.
@@ -43,9 +55,14 @@ impl Obstacles {
 
     /// An obstacle whose interior the segment `p-q` passes through, nearer ones tried first.
     pub fn first_blocker(&self, p: Point, q: Point) -> Option<usize> {
+        self.first_blocker_but(p, q, &[])
+    }
+
+    /// [`Obstacles::first_blocker`], testing no obstacle whose index is in `skip`.
+    pub(crate) fn first_blocker_but(&self, p: Point, q: Point, skip: &[usize]) -> Option<usize> {
         let mut blocker = None;
         self.bvh.any_along_segment(p, q, |i| {
-            if segment_enters_interior(p, q, &self.polygons[i]) {
+            if !skip.contains(&i) && segment_enters_interior(p, q, &self.polygons[i]) {
                 blocker = Some(i);
                 true
             } else {

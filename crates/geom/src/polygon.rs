@@ -198,6 +198,14 @@ impl Polygon {
         orientation(prev, self.vertices[i], next) == Orientation::CounterClockwise
     }
 
+    /// Whether the polygon is convex: no vertex is reflex (straight vertices allowed).
+    pub fn is_convex(&self) -> bool {
+        (0..self.len()).all(|i| {
+            let (prev, next) = self.neighbours(i);
+            orientation(prev, self.vertices[i], next) != Orientation::Clockwise
+        })
+    }
+
     /// Stored indices of the convex corners.
     pub fn convex_corners(&self) -> impl Iterator<Item = usize> + '_ {
         (0..self.len()).filter(|&i| self.is_convex_corner(i))

@@ -90,10 +90,7 @@ pub fn on_closed_collinear(a: Point, b: Point, c: Point) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn p(x: f64, y: f64) -> Point {
-        Point::new(x, y)
-    }
+    use crate::test_shapes::p;
 
     #[test]
     fn orientation_is_exact_near_degeneracy() {

@@ -62,14 +62,7 @@ fn endpoint_enters(from: Point, towards: Point, polygon: &Polygon) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn p(x: f64, y: f64) -> Point {
-        Point::new(x, y)
-    }
-
-    fn poly(points: &[(f64, f64)]) -> Polygon {
-        Polygon::new(points.iter().map(|&(x, y)| p(x, y)).collect()).unwrap()
-    }
+    use crate::test_shapes::{p, poly, u_shape};
 
     /// One case: segment, polygon, expected "enters the interior".
     fn check(polygon: &Polygon, a: (f64, f64), b: (f64, f64), enters: bool) {
@@ -105,17 +98,7 @@ mod tests {
 
     #[test]
     fn reflex_vertex_cases() {
-        // A U shape opening upwards; (1, 1) and (2, 1) are reflex.
-        let u = poly(&[
-            (0., 0.),
-            (3., 0.),
-            (3., 2.),
-            (2., 2.),
-            (2., 1.),
-            (1., 1.),
-            (1., 2.),
-            (0., 2.),
-        ]);
+        let u = u_shape();
         check(&u, (1., 2.), (2., 2.), false); // across the open mouth
         check(&u, (1., 1.), (2., 1.), false); // along the floor of the notch
         check(&u, (0., 1.), (3., 1.), true); // through both arms

@@ -123,6 +123,29 @@ proptest! {
         }
     }
 
+    /// A view answers every test exactly as the plain test does, from integer points,
+    /// corners and points on edges (the degenerate cases the margins must hand on), and
+    /// from points at awkward fractions.
+    #[test]
+    fn a_view_agrees_with_the_plain_test(
+        polygons in scene(),
+        seeds in prop::collection::vec((-2i32..42, -2i32..42), 2..8),
+        fractions in prop::collection::vec((-20.0f64..440.0, -20.0f64..440.0), 0..4),
+    ) {
+        let obstacles = Obstacles::new(polygons.clone());
+        let mut points = probes(&polygons, &seeds);
+        for polygon in &polygons {
+            points.extend(polygon.edges().map(|(a, b)| Point::from((a.coords + b.coords) / 2.0)));
+        }
+        points.extend(fractions.iter().map(|&(x, y)| Point::new(x / 10.0, y / 10.0)));
+        for &a in &points {
+            let view = obstacles.view_from(a);
+            for &b in &points {
+                prop_assert_eq!(view.sees(b, &[]), obstacles.is_visible(a, b), "{:?} -> {:?}", a, b);
+            }
+        }
+    }
+
     #[test]
     fn points_of_one_convex_edge_see_each_other(
         polygon in convex_polygon(),

@@ -45,7 +45,8 @@ pub enum CostMapMode {
     /// map (thesis sec. 2.2).
     #[default]
     Incremental,
-    /// Rebuild the visibility graph and run Dijkstra from every vehicle and target.
+    /// Rebuild the visibility graph and run Dijkstra from every target (the same map the
+    /// incremental mode keeps, `CostMap::to_targets`), or with `--alpha` ARSP's trees.
     Scratch,
 }
 
@@ -989,13 +990,29 @@ impl Mission {
                         seconds.dijkstra += start.elapsed().as_secs_f64();
                     }
                 };
+                // Visits and losses are gathered into one update, with the moves after
+                // the last other change; any other change is applied in its turn.
+                let mut removed = Vec::new();
                 for change in std::mem::take(&mut self.pending) {
-                    let start = Instant::now();
-                    let delta = graph.apply(&change)?;
-                    seconds.visibility += start.elapsed().as_secs_f64();
-                    refresh(&graph, delta);
+                    match change {
+                        WorldChange::RemoveTarget(id) => removed.push(NodeKey::Target(id)),
+                        WorldChange::VehicleLost(id) => removed.push(NodeKey::Vehicle(id)),
+                        change => {
+                            if !removed.is_empty() {
+                                let start = Instant::now();
+                                let delta = graph.update_terminals(&removed, &[])?;
+                                seconds.visibility += start.elapsed().as_secs_f64();
+                                refresh(&graph, delta);
+                                removed.clear();
+                            }
+                            let start = Instant::now();
+                            let delta = graph.apply(&change)?;
+                            seconds.visibility += start.elapsed().as_secs_f64();
+                            refresh(&graph, delta);
+                        }
+                    }
                 }
-                // Every vehicle that has moved since the cost map last saw it, in one update.
+                // Every vehicle that has moved since the cost map last saw it.
                 let moves: Vec<(u32, Point)> = self
                     .vehicles
                     .iter()
@@ -1007,9 +1024,9 @@ impl Mission {
                     })
                     .map(|(&id, vehicle)| (id, vehicle.position))
                     .collect();
-                if !moves.is_empty() {
+                if !removed.is_empty() || !moves.is_empty() {
                     let start = Instant::now();
-                    let delta = graph.move_vehicles(&moves)?;
+                    let delta = graph.update_terminals(&removed, &moves)?;
                     seconds.visibility += start.elapsed().as_secs_f64();
                     refresh(&graph, delta);
                 }
