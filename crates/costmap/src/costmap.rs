@@ -305,8 +305,6 @@ struct Changes {
     /// end. An edge at such a leaf changes no other label: a path never passes through it.
     removed_edges: Vec<(NodeIndex, NodeIndex)>,
     added_edges: Vec<(NodeIndex, NodeIndex)>,
-    /// By slot: whether it holds a corner (a node every path may pass through).
-    is_corner: Vec<bool>,
 }
 
 impl Changes {
@@ -355,9 +353,6 @@ impl Changes {
                 .iter()
                 .filter(untouched)
                 .copied()
-                .collect(),
-            is_corner: (0..capacity as NodeIndex)
-                .map(|slot| graph.key(slot).is_some_and(|key| !key.is_terminal()))
                 .collect(),
         }
     }
@@ -420,7 +415,7 @@ fn repair(
     leaves.sort_unstable();
     leaves.dedup();
     for &slot in &leaves {
-        tree.relabel_leaf(graph, &changes.is_corner, slot);
+        tree.relabel_leaf(graph, slot);
     }
     relabelled += leaves.len();
     relabelled

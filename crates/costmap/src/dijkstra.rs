@@ -64,7 +64,7 @@ impl ShortestPathTree {
 
     /// Whether the search may continue through `slot`: corners, and the source itself.
     pub(crate) fn passes_through(&self, graph: &VisibilityGraph, slot: NodeIndex) -> bool {
-        slot == self.source || graph.key(slot).is_some_and(|k| !k.is_terminal())
+        slot == self.source || graph.is_corner(slot)
     }
 
     /// Settles the nodes reachable from the seeded entries, lowering labels only. With labels
@@ -178,17 +178,10 @@ impl ShortestPathTree {
     /// neighbours' labels. A path never passes through such a node, so Dijkstra's label
     /// there is the same minimum, over the neighbours a path passes through, of their
     /// (final) labels plus the edge: with exact labels at those neighbours it is exact.
-    /// `is_corner[s]` tells whether slot `s` holds a corner, as [`Self::passes_through`]
-    /// would find it (computed once for every tree a refresh repairs).
-    pub(crate) fn relabel_leaf(
-        &mut self,
-        graph: &VisibilityGraph,
-        is_corner: &[bool],
-        slot: NodeIndex,
-    ) {
+    pub(crate) fn relabel_leaf(&mut self, graph: &VisibilityGraph, slot: NodeIndex) {
         self.clear(slot);
         for &(from, length) in graph.neighbours(slot) {
-            if from != self.source && !is_corner[from as usize] {
+            if !self.passes_through(graph, from) {
                 continue;
             }
             let candidate = self.distance[from as usize] + length;

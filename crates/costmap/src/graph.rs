@@ -41,6 +41,9 @@ pub struct VisibilityGraph {
     pub(crate) slots: Vec<Option<Node>>,
     pub(crate) free_slots: Vec<NodeIndex>,
     pub(crate) adjacency: Vec<Vec<(NodeIndex, f64)>>,
+    /// By slot: whether it holds a corner, the only nodes a path passes through (besides its
+    /// start). Kept beside `slots` so that Dijkstra reads a byte, not a node.
+    pub(crate) corner: Vec<bool>,
     pub(crate) index_of: HashMap<NodeKey, NodeIndex>,
     /// Obstacles by id (the source of truth), and the spatial index over them.
     pub(crate) polygons: BTreeMap<u32, Polygon>,
@@ -188,6 +191,11 @@ impl VisibilityGraph {
         &self.polygons
     }
 
+    /// Whether `slot` holds a corner.
+    pub(crate) fn is_corner(&self, slot: NodeIndex) -> bool {
+        self.corner.get(slot as usize).copied().unwrap_or(false)
+    }
+
     pub(crate) fn slot(&self, slot: NodeIndex) -> Option<&Node> {
         self.slots.get(slot as usize).and_then(Option::as_ref)
     }
@@ -201,14 +209,17 @@ impl VisibilityGraph {
     /// Places a node in a free slot (or a new one) without edges.
     pub(crate) fn insert_node(&mut self, node: Node) -> NodeIndex {
         let key = node.key;
+        let corner = !key.is_terminal();
         let slot = match self.free_slots.pop() {
             Some(slot) => {
                 self.slots[slot as usize] = Some(node);
+                self.corner[slot as usize] = corner;
                 slot
             }
             None => {
                 self.slots.push(Some(node));
                 self.adjacency.push(Vec::new());
+                self.corner.push(corner);
                 (self.slots.len() - 1) as NodeIndex
             }
         };
@@ -220,6 +231,7 @@ impl VisibilityGraph {
     pub(crate) fn drop_node(&mut self, slot: NodeIndex, delta: &mut GraphDelta) {
         debug_assert!(self.adjacency[slot as usize].is_empty());
         let node = self.slots[slot as usize].take().expect("live slot");
+        self.corner[slot as usize] = false;
         self.index_of.remove(&node.key);
         self.free_slots.push(slot);
         delta.removed_nodes.push((slot, node.key));

@@ -23,6 +23,7 @@
 //!   still the path's length over the speed.
 
 use std::collections::{BTreeMap, BTreeSet, HashMap, VecDeque};
+use std::sync::Arc;
 use std::time::Instant;
 
 use serde::Serialize;
@@ -612,7 +613,9 @@ struct Mission {
     /// Targets that can no longer be visited (window missed), with why.
     missed: BTreeMap<u32, String>,
     /// The visibility graph and the costs on it; `None` until the first replan builds them.
-    planning: Option<(VisibilityGraph, Costs)>,
+    /// Shared between the clones of a state (the GUI keeps one per moment) until a replan
+    /// changes them.
+    planning: Option<Arc<(VisibilityGraph, Costs)>>,
     /// Changes the cost map has not seen yet (incremental mode).
     pending: Vec<WorldChange>,
     replans: Vec<ReplanRecord>,
@@ -965,7 +968,7 @@ impl Mission {
             score: assignment.score,
             seconds,
             solves: assignment.solves.clone(),
-            graph_size: self.planning.as_ref().map_or((0, 0), |(graph, _)| {
+            graph_size: self.planning.as_deref().map_or((0, 0), |(graph, _)| {
                 (graph.node_count(), graph.edge_count())
             }),
         };
@@ -981,7 +984,7 @@ impl Mission {
 
     fn update_cost_map(&mut self, seconds: &mut ReplanSeconds) -> Result<(), MissionError> {
         let robust = self.options.alpha.is_some();
-        let planning = match self.planning.take() {
+        let planning = match self.planning.take().map(Arc::unwrap_or_clone) {
             Some((mut graph, mut costs)) if self.options.costmap == CostMapMode::Incremental => {
                 let mut refresh = |graph: &VisibilityGraph, delta: GraphDelta| {
                     if let Costs::Nominal(costs) = &mut costs {
@@ -1046,7 +1049,7 @@ impl Mission {
                     Costs::Nominal(CostMap::to_targets(&graph))
                 };
                 seconds.dijkstra = start.elapsed().as_secs_f64();
-                self.planning = Some((graph, costs));
+                self.planning = Some(Arc::new((graph, costs)));
                 return Ok(());
             }
         };
@@ -1056,7 +1059,7 @@ impl Mission {
             costs = self.robust_costs(&graph)?;
             seconds.dijkstra = start.elapsed().as_secs_f64();
         }
-        self.planning = Some((graph, costs));
+        self.planning = Some(Arc::new((graph, costs)));
         Ok(())
     }
 
@@ -1128,7 +1131,7 @@ impl Mission {
         }
         let (_, costs) = self
             .planning
-            .as_ref()
+            .as_deref()
             .expect("the cost map is built before planning");
         let problem = Problem::new(vehicles, targets, |from, to| costs.distance(from, to))?;
         Ok((problem, left_out))
@@ -1175,7 +1178,7 @@ impl Mission {
             assignment.vehicles.iter().map(|p| (p.id, p)).collect();
         let (graph, costs) = self
             .planning
-            .as_ref()
+            .as_deref()
             .expect("the cost map is built before planning");
         // Robust planning shows the nominal paths of the same plan beside its own.
         let nominal = matches!(costs, Costs::Robust { .. }).then(|| CostMap::to_targets(graph));
