@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use uavplan_geom::segment_enters_interior;
 
-use crate::graph::{Node, corner_nodes, tangent};
+use crate::graph::{Node, corner_nodes, tangent_at_both};
 use crate::parallel::flat_map_range;
 use crate::{CostmapError, NodeIndex, NodeKey, Scene, VisibilityGraph};
 
@@ -43,7 +43,7 @@ impl VisibilityGraph {
                     .polygons
                     .values()
                     .all(|polygon| !segment_enters_interior(na.position, nb.position, polygon));
-                if visible && tangent(na, nb.position) && tangent(nb, na.position) {
+                if visible && tangent_at_both(na, nb) {
                     graph.add_edge(a, b);
                 }
             }

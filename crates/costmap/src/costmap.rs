@@ -310,7 +310,9 @@ struct Changes {
 impl Changes {
     fn of(graph: &VisibilityGraph, delta: &GraphDelta) -> Changes {
         let capacity = graph.slot_capacity();
-        let mut is_renewed = vec![false; capacity];
+        // The leaves whose edges carry no other node's label: the renewed ones, and the
+        // removed vehicles and targets (leaves of every kept tree; their own trees go).
+        let mut is_leaf_end = vec![false; capacity];
         let renewed: Vec<NodeIndex> = delta
             .moved_nodes
             .iter()
@@ -318,26 +320,15 @@ impl Changes {
             .filter(|n| n.1.is_terminal())
             .map(|n| n.0)
             .collect();
-        for &slot in &renewed {
-            is_renewed[slot as usize] = true;
-        }
-        // A removed vehicle or target was a leaf of every kept tree (its own tree is
-        // dropped), so its edges carried no other node's label either.
-        let mut is_removed_leaf = vec![false; capacity];
-        for &(slot, key) in &delta.removed_nodes {
-            if key.is_terminal()
-                && let Some(flag) = is_removed_leaf.get_mut(slot as usize)
-            {
+        let removed_leaves = delta.removed_nodes.iter().filter(|n| n.1.is_terminal());
+        for slot in renewed.iter().copied().chain(removed_leaves.map(|n| n.0)) {
+            if let Some(flag) = is_leaf_end.get_mut(slot as usize) {
                 *flag = true;
             }
         }
         // Slots as they were before the update can lie beyond the new capacity only for
-        // removed nodes, which are never renewed.
-        let leaf_end = |slot: NodeIndex| {
-            let slot = slot as usize;
-            is_renewed.get(slot).copied().unwrap_or(false)
-                || is_removed_leaf.get(slot).copied().unwrap_or(false)
-        };
+        // removed nodes.
+        let leaf_end = |slot: NodeIndex| is_leaf_end.get(slot as usize).copied().unwrap_or(false);
         let untouched = |&&(a, b): &&(NodeIndex, NodeIndex)| !leaf_end(a) && !leaf_end(b);
         Changes {
             removed: delta.removed_nodes.iter().map(|n| n.0).collect(),

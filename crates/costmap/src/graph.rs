@@ -330,16 +330,14 @@ impl VisibilityGraph {
     /// incremental and scratch graphs agree by construction of the rule.
     pub(crate) fn edge_allowed(&self, a: NodeIndex, b: NodeIndex) -> bool {
         let (na, nb) = (self.node(a), self.node(b));
-        tangent(na, nb.position)
-            && tangent(nb, na.position)
-            && self.obstacles.is_visible(na.position, nb.position)
+        tangent_at_both(na, nb) && self.obstacles.is_visible(na.position, nb.position)
     }
 
     /// [`Self::edge_allowed`], with the visibility test from `view`, the view from `a`.
     /// The test skips the convex obstacles of corner ends: the edge is tangent there.
     pub(crate) fn edge_allowed_in(&self, view: &View, a: NodeIndex, b: NodeIndex) -> bool {
         let (na, nb) = (self.node(a), self.node(b));
-        if !(tangent(na, nb.position) && tangent(nb, na.position)) {
+        if !tangent_at_both(na, nb) {
             return false;
         }
         match (na.convex_obstacle, nb.convex_obstacle) {
@@ -348,6 +346,11 @@ impl VisibilityGraph {
             (Some(i), Some(j)) => view.sees(nb.position, &[i, j]),
         }
     }
+}
+
+/// Whether an edge between `a` and `b` is tangent at both ends.
+pub(crate) fn tangent_at_both(a: &Node, b: &Node) -> bool {
+    tangent(a, b.position) && tangent(b, a.position)
 }
 
 /// Whether an edge from `node` to `other` is tangent at `node`: always for a vehicle or

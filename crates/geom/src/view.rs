@@ -44,17 +44,17 @@ pub const MAX_CONES: usize = 48;
 pub struct View<'a> {
     obstacles: &'a Obstacles,
     from: Point,
-    /// One per obstacle, in index order; none when there are more than [`MAX_CONES`].
-    cones: Vec<Cone>,
+    /// One per obstacle, in index order (`None` when the viewpoint lies in the obstacle's
+    /// closed bounding box: every segment that may cross the box is tested exactly); none at
+    /// all when there are more than [`MAX_CONES`] obstacles.
+    cones: Vec<Option<Cone>>,
 }
 
 /// An obstacle as the viewpoint sees it.
 #[derive(Clone, Copy, Debug)]
 struct Cone {
-    /// The separating axis: 0 for x, 1 for y; `None` when the viewpoint lies in the
-    /// obstacle's closed bounding box (every segment that may cross the box is tested
-    /// exactly).
-    axis: Option<usize>,
+    /// The separating axis: 0 for x, 1 for y.
+    axis: usize,
     /// `+1` when the obstacle lies on the side of larger coordinates along the axis.
     sign: f64,
     /// The signed coordinate (`sign * x` or `sign * y`) of the box's near and far faces.
@@ -128,7 +128,10 @@ impl View<'_> {
         }
         let d = q - self.from;
         for (index, cone) in self.cones.iter().enumerate() {
-            match cone.verdict(q, d) {
+            let verdict = cone
+                .as_ref()
+                .map_or(Verdict::Unsure, |cone| cone.verdict(q, d));
+            match verdict {
                 Verdict::Clear => {}
                 Verdict::Blocked => {
                     if !skip.contains(&index) {
@@ -149,7 +152,8 @@ impl View<'_> {
 }
 
 impl Cone {
-    fn of(polygon: &Polygon, convex: bool, from: Point) -> Cone {
+    /// The cone of `polygon` from `from`; `None` when `from` lies in its closed box.
+    fn of(polygon: &Polygon, convex: bool, from: Point) -> Option<Cone> {
         let aabb = polygon.aabb();
         // The separating axis with the widest gap, for the best-conditioned slopes.
         let gaps = [
@@ -162,17 +166,7 @@ impl Cone {
             .into_iter()
             .filter(|g| g.0 > 0.0)
             .max_by(|a, b| a.0.total_cmp(&b.0));
-        let Some((_, axis, sign, near, far)) = widest else {
-            return Cone {
-                axis: None,
-                sign: 1.0,
-                near: 0.0,
-                far: 0.0,
-                slope_min: 0.0,
-                slope_max: 0.0,
-                convex: false,
-            };
-        };
+        let (_, axis, sign, near, far) = widest?;
         let mut slope_min = f64::INFINITY;
         let mut slope_max = f64::NEG_INFINITY;
         for &v in polygon.vertices() {
@@ -181,21 +175,19 @@ impl Cone {
             slope_min = slope_min.min(slope);
             slope_max = slope_max.max(slope);
         }
-        Cone {
-            axis: Some(axis),
+        Some(Cone {
+            axis,
             sign,
             near: sign * near,
             far: sign * far,
             slope_min,
             slope_max,
             convex,
-        }
+        })
     }
 
     fn verdict(&self, q: Point, d: Vector) -> Verdict {
-        let Some(axis) = self.axis else {
-            return Verdict::Unsure;
-        };
+        let axis = self.axis;
         let coordinate = self.sign * q[axis];
         if coordinate <= self.near {
             return Verdict::Clear;

@@ -624,6 +624,25 @@ struct Mission {
     trajectories: BTreeMap<u32, Vec<(f64, Position)>>,
 }
 
+/// One incremental update of the graph, timed as visibility, then the refresh of the nominal
+/// costs after it, timed as Dijkstra (robust costs are recomputed after all the updates).
+fn timed_update(
+    graph: &mut VisibilityGraph,
+    costs: &mut Costs,
+    seconds: &mut ReplanSeconds,
+    update: impl FnOnce(&mut VisibilityGraph) -> Result<GraphDelta, CostmapError>,
+) -> Result<(), MissionError> {
+    let start = Instant::now();
+    let delta = update(graph)?;
+    seconds.visibility += start.elapsed().as_secs_f64();
+    if let Costs::Nominal(costs) = costs {
+        let start = Instant::now();
+        costs.refresh(graph, &delta);
+        seconds.dijkstra += start.elapsed().as_secs_f64();
+    }
+    Ok(())
+}
+
 impl Mission {
     fn new(scenario: Scenario, options: MissionOptions) -> Result<Self, MissionError> {
         let scene = scenario
@@ -986,13 +1005,6 @@ impl Mission {
         let robust = self.options.alpha.is_some();
         let planning = match self.planning.take().map(Arc::unwrap_or_clone) {
             Some((mut graph, mut costs)) if self.options.costmap == CostMapMode::Incremental => {
-                let mut refresh = |graph: &VisibilityGraph, delta: GraphDelta| {
-                    if let Costs::Nominal(costs) = &mut costs {
-                        let start = Instant::now();
-                        costs.refresh(graph, &delta);
-                        seconds.dijkstra += start.elapsed().as_secs_f64();
-                    }
-                };
                 // Visits and losses are gathered into one update, with the moves after
                 // the last other change; any other change is applied in its turn.
                 let mut removed = Vec::new();
@@ -1002,16 +1014,14 @@ impl Mission {
                         WorldChange::VehicleLost(id) => removed.push(NodeKey::Vehicle(id)),
                         change => {
                             if !removed.is_empty() {
-                                let start = Instant::now();
-                                let delta = graph.update_terminals(&removed, &[])?;
-                                seconds.visibility += start.elapsed().as_secs_f64();
-                                refresh(&graph, delta);
+                                timed_update(&mut graph, &mut costs, seconds, |graph| {
+                                    graph.update_terminals(&removed, &[])
+                                })?;
                                 removed.clear();
                             }
-                            let start = Instant::now();
-                            let delta = graph.apply(&change)?;
-                            seconds.visibility += start.elapsed().as_secs_f64();
-                            refresh(&graph, delta);
+                            timed_update(&mut graph, &mut costs, seconds, |graph| {
+                                graph.apply(&change)
+                            })?;
                         }
                     }
                 }
@@ -1028,10 +1038,9 @@ impl Mission {
                     .map(|(&id, vehicle)| (id, vehicle.position))
                     .collect();
                 if !removed.is_empty() || !moves.is_empty() {
-                    let start = Instant::now();
-                    let delta = graph.update_terminals(&removed, &moves)?;
-                    seconds.visibility += start.elapsed().as_secs_f64();
-                    refresh(&graph, delta);
+                    timed_update(&mut graph, &mut costs, seconds, |graph| {
+                        graph.update_terminals(&removed, &moves)
+                    })?;
                 }
                 (graph, costs)
             }
