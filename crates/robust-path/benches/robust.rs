@@ -8,7 +8,8 @@
 //! count.
 //! Every benchmark checks its answer once before it is timed.
 
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
 use uavplan_robust_path::generators::{Thesis36Params, thesis_3_6};
@@ -25,6 +26,23 @@ const GAMMA: f64 = 8.0;
 
 fn problem(nodes: usize) -> RobustProblem {
     thesis_3_6(&Thesis36Params::new(nodes, SEED)).expect("valid parameters")
+}
+
+/// A group for the slower planners: 10 samples, 0.5 s of warm-up, 3 s of measurement.
+fn slow_group<'a>(c: &'a mut Criterion, name: &str) -> BenchmarkGroup<'a, WallTime> {
+    let mut group = c.benchmark_group(name);
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(3));
+    group
+}
+
+/// Times ARSP with [`ALPHA`] on `problem`, the baseline every group is read against.
+fn bench_arsp(group: &mut BenchmarkGroup<'_, WallTime>, nodes: usize, problem: &RobustProblem) {
+    group.bench_with_input(BenchmarkId::new("arsp", nodes), problem, |b, p| {
+        b.iter(|| arsp(black_box(p.graph()), p.goal(), ALPHA).unwrap())
+    });
 }
 
 fn arsp_against_dijkstra(c: &mut Criterion) {
@@ -50,19 +68,13 @@ fn arsp_against_dijkstra(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::new("dijkstra", nodes), &problem, |b, p| {
             b.iter(|| nominal_tree(black_box(p.graph()), p.goal()).unwrap())
         });
-        group.bench_with_input(BenchmarkId::new("arsp", nodes), &problem, |b, p| {
-            b.iter(|| arsp(black_box(p.graph()), p.goal(), ALPHA).unwrap())
-        });
+        bench_arsp(&mut group, nodes, &problem);
     }
     group.finish();
 }
 
 fn bertsimas_sim_at_200(c: &mut Criterion) {
-    let mut group = c.benchmark_group("robust-bertsimas_sim");
-    group
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3));
+    let mut group = slow_group(c, "robust-bertsimas_sim");
     let nodes = 200;
     let problem = problem(nodes);
     let (graph, origin, goal) = (problem.graph(), problem.origin(), problem.goal());
@@ -90,18 +102,12 @@ fn bertsimas_sim_at_200(c: &mut Criterion) {
     group.bench_with_input(BenchmarkId::new("pruned", nodes), &problem, |b, p| {
         b.iter(|| bertsimas_sim_pruned(black_box(p.graph()), p.origin(), p.goal(), GAMMA).unwrap())
     });
-    group.bench_with_input(BenchmarkId::new("arsp", nodes), &problem, |b, p| {
-        b.iter(|| arsp(black_box(p.graph()), p.goal(), ALPHA).unwrap())
-    });
+    bench_arsp(&mut group, nodes, &problem);
     group.finish();
 }
 
 fn rdsp_small(c: &mut Criterion) {
-    let mut group = c.benchmark_group("robust-rdsp");
-    group
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3));
+    let mut group = slow_group(c, "robust-rdsp");
     let options = MilpOptions::default();
     for nodes in [50, 110, 200] {
         let problem = problem(nodes);
@@ -115,19 +121,13 @@ fn rdsp_small(c: &mut Criterion) {
             b.iter(|| rdsp(black_box(p.graph()), p.origin(), p.goal(), &options).unwrap())
         });
         // ARSP on the same graph, for the RDSP / ARSP ratio the thesis quotes.
-        group.bench_with_input(BenchmarkId::new("arsp", nodes), &problem, |b, p| {
-            b.iter(|| arsp(black_box(p.graph()), p.goal(), ALPHA).unwrap())
-        });
+        bench_arsp(&mut group, nodes, &problem);
     }
     group.finish();
 }
 
 fn monte_carlo_at_200(c: &mut Criterion) {
-    let mut group = c.benchmark_group("robust-monte_carlo");
-    group
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3));
+    let mut group = slow_group(c, "robust-monte_carlo");
     let nodes = 200;
     let problem = problem(nodes);
     let (graph, origin, goal) = (problem.graph(), problem.origin(), problem.goal());

@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::dijkstra::single_pair;
-use crate::{Path, PlanError, UncertainGraph};
+use crate::{Path, PlanError, UncertainArc, UncertainGraph};
 
 /// The Bertsimas-Sim answer for one origin, goal and Gamma.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -65,9 +65,20 @@ pub fn bertsimas_sim(
     goal: usize,
     gamma: f64,
 ) -> Result<Option<BertsimasSimRoute>, PlanError> {
+    solve_thresholds(graph, origin, goal, gamma, full_thresholds(graph))
+}
+
+/// The thresholds of the full sequence of sec. 3.6.2: every arc's deviation, then 0 (neither
+/// sorted nor made distinct).
+pub(crate) fn full_thresholds(graph: &UncertainGraph) -> Vec<f64> {
     let mut thresholds: Vec<f64> = graph.arcs().iter().map(|a| a.deviation()).collect();
     thresholds.push(0.0);
-    solve_thresholds(graph, origin, goal, gamma, thresholds)
+    thresholds
+}
+
+/// The weight of `arc` in the subproblem of threshold `d_m`: `c_l + max(d - d_m, 0)`.
+pub(crate) fn subproblem_weight(arc: &UncertainArc, threshold: f64) -> f64 {
+    arc.lower() + (arc.deviation() - threshold).max(0.0)
 }
 
 /// Solves the subproblem of every threshold (sorted, made distinct) and keeps the best.
@@ -78,8 +89,7 @@ pub(crate) fn solve_thresholds(
     gamma: f64,
     mut thresholds: Vec<f64>,
 ) -> Result<Option<BertsimasSimRoute>, PlanError> {
-    PlanError::check_node("origin", origin, graph.node_count())?;
-    PlanError::check_node("goal", goal, graph.node_count())?;
+    PlanError::check_ends(origin, goal, graph.node_count())?;
     PlanError::check_non_negative("gamma", gamma)?;
     if !graph.connects(origin, goal) {
         return Ok(None);
@@ -91,14 +101,13 @@ pub(crate) fn solve_thresholds(
         .par_iter()
         .map(|&threshold| {
             let path = single_pair(graph, origin, goal, |e| {
-                let arc = &arcs[e.arc as usize];
-                arc.lower() + (arc.deviation() - threshold).max(0.0)
+                subproblem_weight(&arcs[e.arc as usize], threshold)
             })?;
             Ok(path.map(|path| {
                 let cost: f64 = path
                     .arcs()
                     .iter()
-                    .map(|&a| arcs[a].lower() + (arcs[a].deviation() - threshold).max(0.0))
+                    .map(|&a| subproblem_weight(&arcs[a], threshold))
                     .sum();
                 (gamma * threshold + cost, path)
             }))

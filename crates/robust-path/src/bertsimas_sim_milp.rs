@@ -15,8 +15,8 @@
 //! `x_ij + x_ji <= 1`): the uncertain items are the arcs as given, as in
 //! [`crate::bertsimas_sim`].
 
-use crate::milp::{MilpModel, flow_constraints, model_arcs, path_in_support, solve};
-use crate::{MilpOptions, MilpRoute, MilpStatus, Path, PlanError, UncertainGraph, robust_cost};
+use crate::milp::PathMilp;
+use crate::{MilpOptions, MilpRoute, PlanError, UncertainGraph, robust_cost};
 
 /// The Bertsimas-Sim robust path from the compact MILP on HiGHS. The route's objective is
 /// [`robust_cost`] of its path.
@@ -30,70 +30,37 @@ pub fn bertsimas_sim_milp(
     gamma: f64,
     options: &MilpOptions,
 ) -> Result<MilpRoute, PlanError> {
-    PlanError::check_node("origin", origin, graph.node_count())?;
-    PlanError::check_node("goal", goal, graph.node_count())?;
+    PlanError::check_ends(origin, goal, graph.node_count())?;
     PlanError::check_non_negative("gamma", gamma)?;
-    if !graph.connects(origin, goal) {
-        return Ok(MilpRoute::no_path());
+    if let Some(route) = MilpRoute::without_model(graph, origin, goal) {
+        return Ok(route);
     }
-    if origin == goal {
-        return Ok(MilpRoute {
-            status: MilpStatus::Optimal,
-            path: Some(Path::from_parts(vec![origin], vec![])),
-            objective: Some(0.0),
-            gap: Some(0.0),
-        });
-    }
-    let arcs = model_arcs(graph, origin, goal);
-    let mut model = MilpModel::new();
-    let (flow, flow_columns): (Vec<_>, Vec<_>) = arcs.iter().map(|_| model.binary()).unzip();
-    let (theta, _) = model.continuous(0.0, f64::INFINITY);
-    model.objective += gamma * theta;
-    for (k, arc) in arcs.iter().enumerate() {
-        let data = graph.arc(arc.arc);
-        model.objective += data.lower() * flow[k];
-        let mut used = good_lp::Expression::from(flow[k]);
-        match arc.reverse {
-            // The item row is written once, at the first direction of the arc.
-            Some(r) if r < k => continue,
-            Some(r) => {
-                used += flow[r];
-                model.constraints.push((flow[k] + flow[r]).leq(1.0));
-            }
-            None => {}
+    let mut milp = PathMilp::new(graph, origin, goal);
+    let (theta, _) = milp.model.continuous(0.0, f64::INFINITY);
+    milp.model.objective += gamma * theta;
+    for k in 0..milp.arcs.len() {
+        let data = graph.arc(milp.arcs[k].arc);
+        milp.model.objective += data.lower() * milp.flow[k];
+        let used = milp.used_either_way(k);
+        // The item row is written once, at the first direction of the arc.
+        if milp.arcs[k].reverse.is_some_and(|r| r < k) {
+            continue;
         }
-        let (protection, _) = model.continuous(0.0, f64::INFINITY);
-        model.objective += protection;
-        model
+        let (protection, _) = milp.model.continuous(0.0, f64::INFINITY);
+        milp.model.objective += protection;
+        milp.model
             .constraints
             .push((protection + theta).geq(data.deviation() * used));
     }
-    model
-        .constraints
-        .extend(flow_constraints(graph, &arcs, &flow, origin, goal));
-    let run = solve("Bertsimas-Sim", model, options)?;
-    let path = match &run.values {
-        Some(values) => Some(
-            path_in_support(graph, &arcs, values, &flow_columns, origin, goal).ok_or_else(
-                || PlanError::Solver {
-                    model: "Bertsimas-Sim",
-                    message: "the solution's arcs do not join origin and goal".into(),
-                },
-            )?,
-        ),
-        None => None,
-    };
-    Ok(MilpRoute {
-        status: run.status,
-        objective: path.as_ref().map(|p| robust_cost(graph, p, gamma)),
-        gap: path.as_ref().and(run.gap),
-        path,
+    milp.solve("Bertsimas-Sim", graph, options, |path| {
+        robust_cost(graph, path, gamma)
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::MilpStatus;
     use crate::bertsimas_sim;
 
     #[test]

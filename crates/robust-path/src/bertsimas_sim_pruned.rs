@@ -35,6 +35,7 @@
 
 use rayon::prelude::*;
 
+use crate::bertsimas_sim::{full_thresholds, subproblem_weight};
 use crate::dijkstra::{distances_from, guided_single_pair_within, single_pair};
 use crate::lee_kwon::lee_kwon_thresholds;
 use crate::{BertsimasSimRoute, Path, PlanError, UncertainArc, UncertainGraph, robust_cost};
@@ -91,8 +92,7 @@ pub fn bertsimas_sim_pruned(
     goal: usize,
     gamma: f64,
 ) -> Result<Option<BertsimasSimRoute>, PlanError> {
-    PlanError::check_node("origin", origin, graph.node_count())?;
-    PlanError::check_node("goal", goal, graph.node_count())?;
+    PlanError::check_ends(origin, goal, graph.node_count())?;
     PlanError::check_non_negative("gamma", gamma)?;
     if !graph.connects(origin, goal) {
         return Ok(None);
@@ -101,9 +101,7 @@ pub fn bertsimas_sim_pruned(
     let mut thresholds: Vec<f64> = if gamma.fract() == 0.0 {
         lee_kwon_thresholds(graph, gamma)
     } else {
-        let mut all: Vec<f64> = arcs.iter().map(|a| a.deviation()).collect();
-        all.push(0.0);
-        all
+        full_thresholds(graph)
     };
     thresholds.sort_by(f64::total_cmp);
     thresholds.dedup();
@@ -145,8 +143,7 @@ pub fn bertsimas_sim_pruned(
         .map(|&k| {
             let t = thresholds[k];
             distances_from(graph, origin, |e| {
-                let arc = &arcs[e.arc as usize];
-                arc.lower() + (arc.deviation() - t).max(0.0)
+                subproblem_weight(&arcs[e.arc as usize], t)
             })
         })
         .collect::<Result<_, _>>()?;
@@ -184,10 +181,7 @@ pub fn bertsimas_sim_pruned(
                     origin,
                     goal,
                     limit,
-                    |e| {
-                        let arc = &arcs[e.arc as usize];
-                        arc.lower() + (arc.deviation() - t).max(0.0)
-                    },
+                    |e| subproblem_weight(&arcs[e.arc as usize], t),
                     |node| potential[node],
                 )?;
                 Ok(match found {

@@ -237,6 +237,16 @@ where
     })
 }
 
+/// [`search`] towards `goal` for the tree alone, no labels carried along it.
+fn tree_to_goal(
+    graph: &UncertainGraph,
+    goal: usize,
+    stop: Stop,
+    weight: impl Fn(&Neighbour) -> f64,
+) -> Result<ShortestPathTree, PlanError> {
+    search(graph, goal, Direction::TowardsRoot, stop, weight, |_, _| {})
+}
+
 /// Dijkstra towards `goal` with any non-negative weight of the arcs.
 ///
 /// Errors: the goal is not a node; a weight is negative or NaN (naming the arc).
@@ -247,28 +257,14 @@ pub fn shortest_path_tree(
 ) -> Result<ShortestPathTree, PlanError> {
     PlanError::check_node("goal", goal, graph.node_count())?;
     let arcs = graph.arcs();
-    search(
-        graph,
-        goal,
-        Direction::TowardsRoot,
-        Stop::NEVER,
-        |e| weight(&arcs[e.arc as usize]),
-        |_, _| {},
-    )
+    tree_to_goal(graph, goal, Stop::NEVER, |e| weight(&arcs[e.arc as usize]))
 }
 
 /// The nominal shortest-path tree: Dijkstra towards `goal` on mean costs (ARSP with
 /// alpha = 0, without the M and V labels).
 pub fn nominal_tree(graph: &UncertainGraph, goal: usize) -> Result<ShortestPathTree, PlanError> {
     PlanError::check_node("goal", goal, graph.node_count())?;
-    search(
-        graph,
-        goal,
-        Direction::TowardsRoot,
-        Stop::NEVER,
-        |e| e.mean,
-        |_, _| {},
-    )
+    tree_to_goal(graph, goal, Stop::NEVER, |e| e.mean)
 }
 
 /// The nominal shortest path from `origin` to `goal` (mean costs); None when the goal cannot
@@ -289,16 +285,8 @@ pub(crate) fn single_pair(
     goal: usize,
     weight: impl Fn(&Neighbour) -> f64,
 ) -> Result<Option<Path>, PlanError> {
-    PlanError::check_node("origin", origin, graph.node_count())?;
-    PlanError::check_node("goal", goal, graph.node_count())?;
-    let tree = search(
-        graph,
-        goal,
-        Direction::TowardsRoot,
-        Stop::at(origin),
-        weight,
-        |_, _| {},
-    )?;
+    PlanError::check_ends(origin, goal, graph.node_count())?;
+    let tree = tree_to_goal(graph, goal, Stop::at(origin), weight)?;
     Ok(tree.path_from(origin))
 }
 
@@ -359,14 +347,7 @@ pub(crate) fn single_pair_distance(
     goal: usize,
     weight: impl Fn(&Neighbour) -> f64,
 ) -> Result<Option<f64>, PlanError> {
-    let tree = search(
-        graph,
-        goal,
-        Direction::TowardsRoot,
-        Stop::at(origin),
-        weight,
-        |_, _| {},
-    )?;
+    let tree = tree_to_goal(graph, goal, Stop::at(origin), weight)?;
     Ok(tree.distance(origin))
 }
 

@@ -224,6 +224,16 @@ pub enum PlanError {
 }
 
 impl PlanError {
+    /// Checks that `origin`, then `goal`, are nodes of a graph with `node_count` nodes.
+    pub(crate) fn check_ends(
+        origin: usize,
+        goal: usize,
+        node_count: usize,
+    ) -> Result<(), PlanError> {
+        PlanError::check_node("origin", origin, node_count)?;
+        PlanError::check_node("goal", goal, node_count)
+    }
+
     /// Checks that `node` is a node of a graph with `node_count` nodes.
     pub(crate) fn check_node(
         role: &'static str,

@@ -9,7 +9,7 @@ use crate::GraphError;
 /// `sqrt(12)`: a uniform variable on `[l, u]` has standard deviation `(u - l) / sqrt(12)`.
 const SQRT_12: f64 = 3.464_101_615_137_754_6;
 /// `sqrt(3)`: the half-width of a uniform variable is `sqrt(3)` times its standard deviation.
-const SQRT_3: f64 = 1.732_050_807_568_877_2;
+pub(crate) const SQRT_3: f64 = 1.732_050_807_568_877_2;
 
 /// How an arc's uncertain cost was given.
 ///
@@ -250,15 +250,9 @@ impl UncertainGraph {
         directed: bool,
         arcs: &[(usize, usize, f64, f64)],
     ) -> Result<UncertainGraph, GraphError> {
-        let arcs = arcs
-            .iter()
-            .map(|&(from, to, lower, upper)| ArcInput {
-                from,
-                to,
-                cost: ArcCost::Interval { lower, upper },
-            })
-            .collect();
-        UncertainGraph::new(vec![None; node_count], directed, arcs)
+        UncertainGraph::without_positions(node_count, directed, arcs, |lower, upper| {
+            ArcCost::Interval { lower, upper }
+        })
     }
 
     /// A graph without positions whose arcs are `(from, to, mean, sigma)` moments.
@@ -267,12 +261,24 @@ impl UncertainGraph {
         directed: bool,
         arcs: &[(usize, usize, f64, f64)],
     ) -> Result<UncertainGraph, GraphError> {
+        UncertainGraph::without_positions(node_count, directed, arcs, |mean, sigma| {
+            ArcCost::Moments { mean, sigma }
+        })
+    }
+
+    /// A graph without positions whose arcs are `(from, to, a, b)`, costed `cost(a, b)`.
+    fn without_positions(
+        node_count: usize,
+        directed: bool,
+        arcs: &[(usize, usize, f64, f64)],
+        cost: impl Fn(f64, f64) -> ArcCost,
+    ) -> Result<UncertainGraph, GraphError> {
         let arcs = arcs
             .iter()
-            .map(|&(from, to, mean, sigma)| ArcInput {
+            .map(|&(from, to, a, b)| ArcInput {
                 from,
                 to,
-                cost: ArcCost::Moments { mean, sigma },
+                cost: cost(a, b),
             })
             .collect();
         UncertainGraph::new(vec![None; node_count], directed, arcs)

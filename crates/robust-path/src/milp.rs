@@ -72,6 +72,25 @@ impl MilpRoute {
             gap: None,
         }
     }
+
+    /// The route when no MILP is needed: [`MilpRoute::no_path`] when `origin` does not reach
+    /// `goal`, the empty path (optimal, objective and gap 0) when they are the same node;
+    /// None when a model must be solved.
+    pub(crate) fn without_model(
+        graph: &UncertainGraph,
+        origin: usize,
+        goal: usize,
+    ) -> Option<MilpRoute> {
+        if !graph.connects(origin, goal) {
+            return Some(MilpRoute::no_path());
+        }
+        (origin == goal).then(|| MilpRoute {
+            status: MilpStatus::Optimal,
+            path: Some(Path::from_parts(vec![origin], vec![])),
+            objective: Some(0.0),
+            gap: Some(0.0),
+        })
+    }
 }
 
 /// One direction of travel of an arc in a MILP.
@@ -88,7 +107,7 @@ pub(crate) struct ModelArc {
 /// The arcs a path MILP needs: both directions of every arc between useful nodes (those
 /// reachable from the origin that reach the goal, the only nodes an origin-goal path or a
 /// scenario's shortest path can visit).
-pub(crate) fn model_arcs(graph: &UncertainGraph, origin: usize, goal: usize) -> Vec<ModelArc> {
+fn model_arcs(graph: &UncertainGraph, origin: usize, goal: usize) -> Vec<ModelArc> {
     let useful = graph.useful_nodes(origin, goal);
     let mut arcs = Vec::new();
     for (index, arc) in graph.arcs().iter().enumerate() {
@@ -116,7 +135,7 @@ pub(crate) fn model_arcs(graph: &UncertainGraph, origin: usize, goal: usize) -> 
 }
 
 /// Flow conservation: one unit leaves `origin` and reaches `goal` along `flow`.
-pub(crate) fn flow_constraints(
+fn flow_constraints(
     graph: &UncertainGraph,
     arcs: &[ModelArc],
     flow: &[Variable],
@@ -149,7 +168,7 @@ pub(crate) fn flow_constraints(
 }
 
 /// A simple origin-goal path inside the arcs whose flow is (rounded) 1.
-pub(crate) fn path_in_support(
+fn path_in_support(
     graph: &UncertainGraph,
     arcs: &[ModelArc],
     values: &[f64],
@@ -190,6 +209,89 @@ pub(crate) fn path_in_support(
     nodes.reverse();
     path_arcs.reverse();
     Some(Path::from_parts(nodes, path_arcs))
+}
+
+/// An origin-goal path MILP being built: the [`model_arcs`] and one binary flow variable per
+/// model arc, to which a planner adds its own variables, objective terms and rows before
+/// [`PathMilp::solve`] adds flow conservation and runs HiGHS.
+pub(crate) struct PathMilp {
+    /// The directions of travel the model has.
+    pub(crate) arcs: Vec<ModelArc>,
+    /// `flow[k]`: whether the path takes model arc `k`.
+    pub(crate) flow: Vec<Variable>,
+    /// The column of each `flow` variable.
+    flow_columns: Vec<usize>,
+    /// The model, the flow variables already in it.
+    pub(crate) model: MilpModel,
+    origin: usize,
+    goal: usize,
+}
+
+impl PathMilp {
+    /// The flow model of the `origin`-`goal` paths of `graph`.
+    pub(crate) fn new(graph: &UncertainGraph, origin: usize, goal: usize) -> PathMilp {
+        let arcs = model_arcs(graph, origin, goal);
+        let mut model = MilpModel::new();
+        let (flow, flow_columns) = arcs.iter().map(|_| model.binary()).unzip();
+        PathMilp {
+            arcs,
+            flow,
+            flow_columns,
+            model,
+            origin,
+            goal,
+        }
+    }
+
+    /// Whether the path uses the arc of model arc `k` either way: `flow[k]`, plus the flow of
+    /// the other direction for an undirected arc. At the first of the two directions this
+    /// also adds the row `flow[k] + flow[reverse] <= 1`, since a path travels an edge at most
+    /// once.
+    pub(crate) fn used_either_way(&mut self, k: usize) -> Expression {
+        let mut used = Expression::from(self.flow[k]);
+        if let Some(r) = self.arcs[k].reverse {
+            used += self.flow[r];
+            if r > k {
+                self.model
+                    .constraints
+                    .push((self.flow[k] + self.flow[r]).leq(1.0));
+            }
+        }
+        used
+    }
+
+    /// Adds flow conservation, solves on HiGHS with the limits of `options` (`name` names the
+    /// model in errors) and reads the path off the flow. The route's objective is
+    /// `criterion` of that path, its gap HiGHS's.
+    pub(crate) fn solve(
+        mut self,
+        name: &'static str,
+        graph: &UncertainGraph,
+        options: &MilpOptions,
+        criterion: impl Fn(&Path) -> f64,
+    ) -> Result<MilpRoute, PlanError> {
+        let (origin, goal) = (self.origin, self.goal);
+        self.model.constraints.extend(flow_constraints(
+            graph, &self.arcs, &self.flow, origin, goal,
+        ));
+        let run = solve(name, self.model, options)?;
+        let path = match &run.values {
+            Some(values) => Some(
+                path_in_support(graph, &self.arcs, values, &self.flow_columns, origin, goal)
+                    .ok_or_else(|| PlanError::Solver {
+                        model: name,
+                        message: "the solution's arcs do not join origin and goal".into(),
+                    })?,
+            ),
+            None => None,
+        };
+        Ok(MilpRoute {
+            status: run.status,
+            objective: path.as_ref().map(criterion),
+            gap: path.as_ref().and(run.gap),
+            path,
+        })
+    }
 }
 
 /// A model ready for HiGHS: variables in creation order, objective to minimise, rows.

@@ -24,8 +24,8 @@
 //! at upper costs (true in every scenario), which keeps the relaxation tight.
 
 use crate::dijkstra::{distances_from, single_pair_distance};
-use crate::milp::{MilpModel, flow_constraints, model_arcs, path_in_support, solve};
-use crate::{MilpOptions, MilpRoute, MilpStatus, Path, PlanError, UncertainGraph};
+use crate::milp::PathMilp;
+use crate::{MilpOptions, MilpRoute, Path, PlanError, UncertainGraph};
 
 /// The maximum regret of `path` over all interval scenarios: its upper cost minus the
 /// shortest origin-goal length when its arcs are at upper cost and all others at lower cost.
@@ -66,75 +66,40 @@ pub fn rdsp(
     goal: usize,
     options: &MilpOptions,
 ) -> Result<MilpRoute, PlanError> {
-    PlanError::check_node("origin", origin, graph.node_count())?;
-    PlanError::check_node("goal", goal, graph.node_count())?;
-    if !graph.connects(origin, goal) {
-        return Ok(MilpRoute::no_path());
+    PlanError::check_ends(origin, goal, graph.node_count())?;
+    if let Some(route) = MilpRoute::without_model(graph, origin, goal) {
+        return Ok(route);
     }
-    if origin == goal {
-        return Ok(MilpRoute {
-            status: MilpStatus::Optimal,
-            path: Some(Path::from_parts(vec![origin], vec![])),
-            objective: Some(0.0),
-            gap: Some(0.0),
-        });
-    }
-    let arcs = model_arcs(graph, origin, goal);
     let bound = distances_from(graph, origin, |e| graph.arc(e.arc as usize).upper())?;
-    let mut model = MilpModel::new();
-    let (flow, flow_columns): (Vec<_>, Vec<_>) = arcs.iter().map(|_| model.binary()).unzip();
+    let mut milp = PathMilp::new(graph, origin, goal);
     let mut distance = vec![None; graph.node_count()];
-    for arc in &arcs {
+    for arc in &milp.arcs {
         for node in [arc.from, arc.to] {
             if distance[node].is_none() {
                 let max = if node == origin { 0.0 } else { bound[node] };
-                distance[node] = Some(model.continuous(0.0, max).0);
+                distance[node] = Some(milp.model.continuous(0.0, max).0);
             }
         }
     }
     let x = |node: usize| distance[node].expect("every model node has a distance variable");
-    for (k, arc) in arcs.iter().enumerate() {
+    for k in 0..milp.arcs.len() {
+        let arc = milp.arcs[k];
         let data = graph.arc(arc.arc);
-        model.objective += data.upper() * flow[k];
+        milp.model.objective += data.upper() * milp.flow[k];
         // The scenario value of the arc: upper when the path uses it either way.
-        let mut used = good_lp::Expression::from(flow[k]);
-        if let Some(r) = arc.reverse {
-            used += flow[r];
-            if r > k {
-                model.constraints.push((flow[k] + flow[r]).leq(1.0));
-            }
-        }
-        model
+        let used = milp.used_either_way(k);
+        milp.model
             .constraints
             .push((x(arc.to) - x(arc.from) - data.deviation() * used).leq(data.lower()));
     }
-    model.objective -= x(goal);
-    model
-        .constraints
-        .extend(flow_constraints(graph, &arcs, &flow, origin, goal));
-    let run = solve("RDSP", model, options)?;
-    let path = match &run.values {
-        Some(values) => Some(
-            path_in_support(graph, &arcs, values, &flow_columns, origin, goal).ok_or_else(
-                || PlanError::Solver {
-                    model: "RDSP",
-                    message: "the solution's arcs do not join origin and goal".into(),
-                },
-            )?,
-        ),
-        None => None,
-    };
-    Ok(MilpRoute {
-        status: run.status,
-        objective: path.as_ref().map(|p| robust_deviation(graph, p)),
-        gap: path.as_ref().and(run.gap),
-        path,
-    })
+    milp.model.objective -= x(goal);
+    milp.solve("RDSP", graph, options, |path| robust_deviation(graph, path))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::MilpStatus;
 
     /// A risky short route (0-1-3), a safe long one (0-2-3), and a cross arc 1-2.
     fn graph(directed: bool) -> UncertainGraph {

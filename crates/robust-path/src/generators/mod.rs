@@ -6,6 +6,7 @@ mod connect;
 mod fig_3_3;
 mod thesis_3_6;
 mod thesis_3_7;
+mod unit_square;
 
 pub use connect::{segment_meets_box, spanning_tree_plus_shortest_pairs};
 pub use fig_3_3::{FIG_3_3_CROSSOVER_SIGMA, fig_3_3};

@@ -2,12 +2,12 @@
 //! from their length (in the thesis's cost unit, [`THESIS_3_6_COST_PER_LENGTH`]) up to ten
 //! times it inside a region of high uncertainty.
 
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::RngExt;
 use uavplan_geom::{Aabb, Point};
 
-use super::connect::{segment_meets_box, spanning_tree_plus_shortest_pairs};
-use crate::{ArcCost, ArcInput, PlanError, RobustProblem, UncertainGraph};
+use super::connect::segment_meets_box;
+use super::unit_square::{check_node_count, unit_square_problem};
+use crate::{ArcCost, PlanError, RobustProblem};
 
 /// Table 3.1: node count and mean arc count of the thesis's random graphs.
 pub const TABLE_3_1: [(usize, usize); 6] = [
@@ -96,8 +96,8 @@ impl Thesis36Params {
 ///   uniform in the unit square. (The thesis does not place the origin and goal; opposite
 ///   corners make every path cross the square, as in sec. 3.7.)
 /// - Arcs, undirected: the Euclidean minimum spanning tree, then the shortest other pairs
-///   until `arcs` (see [`spanning_tree_plus_shortest_pairs`]), so the graph is connected and
-///   the count is exact.
+///   until `arcs` (see [`super::spanning_tree_plus_shortest_pairs`]), so the graph is
+///   connected and the count is exact.
 /// - Costs: lower = `cost_per_length` * length (see [`THESIS_3_6_COST_PER_LENGTH`] for why
 ///   the thesis's unit is not the plain length); upper = gamma * lower with gamma uniform on
 ///   [1, 10] for an arc that meets the [`high_uncertainty_region`] and on [1, 3] elsewhere
@@ -105,14 +105,7 @@ impl Thesis36Params {
 ///
 /// Errors: fewer than 2 nodes; `cost_per_length` not positive and finite.
 pub fn thesis_3_6(params: &Thesis36Params) -> Result<RobustProblem, PlanError> {
-    let n = params.nodes;
-    if n < 2 {
-        return Err(PlanError::InvalidParameter {
-            name: "nodes",
-            value: n as f64,
-            requirement: "at least 2",
-        });
-    }
+    check_node_count(params.nodes)?;
     if !(params.cost_per_length.is_finite() && params.cost_per_length > 0.0) {
         return Err(PlanError::InvalidParameter {
             name: "cost_per_length",
@@ -120,36 +113,25 @@ pub fn thesis_3_6(params: &Thesis36Params) -> Result<RobustProblem, PlanError> {
             requirement: "finite and > 0",
         });
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
-    let mut points = vec![Point::new(0.0, 0.0)];
-    for _ in 1..n - 1 {
-        points.push(Point::new(rng.random::<f64>(), rng.random::<f64>()));
-    }
-    points.push(Point::new(1.0, 1.0));
     let region = high_uncertainty_region();
-    let arcs = spanning_tree_plus_shortest_pairs(&points, params.arcs)
-        .into_iter()
-        .map(|(from, to)| {
-            let lower = params.cost_per_length * (points[from] - points[to]).norm();
-            let spread = if segment_meets_box(points[from], points[to], region) {
+    Ok(unit_square_problem(
+        params.nodes,
+        params.arcs,
+        params.seed,
+        |rng, from, to| {
+            let lower = params.cost_per_length * (from - to).norm();
+            let spread = if segment_meets_box(from, to, region) {
                 10.0
             } else {
                 3.0
             };
             let gamma = rng.random_range(1.0..=spread);
-            ArcInput {
-                from,
-                to,
-                cost: ArcCost::Interval {
-                    lower,
-                    upper: gamma * lower,
-                },
+            ArcCost::Interval {
+                lower,
+                upper: gamma * lower,
             }
-        })
-        .collect();
-    let graph = UncertainGraph::new(points.into_iter().map(Some).collect(), false, arcs)
-        .expect("generated costs are valid");
-    Ok(RobustProblem::new(graph, 0, n - 1).expect("origin and goal are nodes"))
+        },
+    ))
 }
 
 #[cfg(test)]

@@ -1,15 +1,13 @@
 //! The 250-node example of thesis sec. 3.7: travel times of about 0.19 on every arc, ten
 //! times the usual uncertainty on the arcs through a few regions.
 
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::RngExt;
 use uavplan_geom::{Aabb, Point};
 
-use super::connect::{segment_meets_box, spanning_tree_plus_shortest_pairs};
-use crate::{ArcCost, ArcInput, PlanError, RobustProblem, UncertainGraph};
-
-/// `sqrt(3)`: half-width over standard deviation of a uniform variable.
-const SQRT_3: f64 = 1.732_050_807_568_877_2;
+use super::connect::segment_meets_box;
+use super::unit_square::{check_node_count, unit_square_problem};
+use crate::graph::SQRT_3;
+use crate::{ArcCost, PlanError, RobustProblem};
 
 /// What [`thesis_3_7`] generates. [`Thesis37Params::thesis`] gives the thesis's numbers.
 #[derive(Clone, Debug, PartialEq)]
@@ -83,14 +81,7 @@ impl Thesis37Params {
 ///
 /// Errors: fewer than 2 nodes; a cost parameter negative or not finite.
 pub fn thesis_3_7(params: &Thesis37Params) -> Result<RobustProblem, PlanError> {
-    let n = params.nodes;
-    if n < 2 {
-        return Err(PlanError::InvalidParameter {
-            name: "nodes",
-            value: n as f64,
-            requirement: "at least 2",
-        });
-    }
+    check_node_count(params.nodes)?;
     for (name, value) in [
         ("mean_centre", params.mean_centre),
         ("mean_half_width", params.mean_half_width),
@@ -100,38 +91,27 @@ pub fn thesis_3_7(params: &Thesis37Params) -> Result<RobustProblem, PlanError> {
     ] {
         PlanError::check_non_negative(name, value)?;
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
-    let mut points = vec![Point::new(0.0, 0.0)];
-    for _ in 1..n - 1 {
-        points.push(Point::new(rng.random::<f64>(), rng.random::<f64>()));
-    }
-    points.push(Point::new(1.0, 1.0));
-    let arcs = spanning_tree_plus_shortest_pairs(&points, params.arcs)
-        .into_iter()
-        .map(|(from, to)| {
+    Ok(unit_square_problem(
+        params.nodes,
+        params.arcs,
+        params.seed,
+        |rng, from, to| {
             let uncertain = params
                 .regions
                 .iter()
-                .any(|&r| segment_meets_box(points[from], points[to], r));
+                .any(|&r| segment_meets_box(from, to, r));
             let mean =
                 params.mean_centre + params.mean_half_width * (2.0 * rng.random::<f64>() - 1.0);
             let mut sigma = params.sigma * (1.0 + params.sigma_extra * rng.random::<f64>());
             if uncertain {
                 sigma *= params.uncertain_factor;
             }
-            ArcInput {
-                from,
-                to,
-                cost: ArcCost::Moments {
-                    mean: mean.max(SQRT_3 * sigma),
-                    sigma,
-                },
+            ArcCost::Moments {
+                mean: mean.max(SQRT_3 * sigma),
+                sigma,
             }
-        })
-        .collect();
-    let graph = UncertainGraph::new(points.into_iter().map(Some).collect(), false, arcs)
-        .expect("generated costs are valid");
-    Ok(RobustProblem::new(graph, 0, n - 1).expect("origin and goal are nodes"))
+        },
+    ))
 }
 
 #[cfg(test)]
