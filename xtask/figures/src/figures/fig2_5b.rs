@@ -5,7 +5,8 @@
 use anyhow::{Context as _, Result};
 use uavplan_mission::{CostMapMode, Replan, ReplayReport, replay};
 
-use super::fig2_mission::{load_scenario, mean, median, ms, replan_label, timed_runs};
+use super::fig2_mission::{load_scenario, ms, replan_label, timed_runs};
+use super::statistics::{mean, median};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The figure.

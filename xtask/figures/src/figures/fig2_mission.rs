@@ -12,6 +12,7 @@ use uavplan_mission::{
     trajectory_svg, write_atomically,
 };
 
+use super::statistics::{mean, median};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 2-2: the cost map's share of the planning time.
@@ -27,19 +28,6 @@ pub(super) fn load_scenario(name: &str) -> Result<Scenario> {
         .join("../../scenarios")
         .join(format!("{name}.ron"));
     Scenario::load(&path).with_context(|| format!("loading {}", path.display()))
-}
-
-pub(super) fn median(mut values: Vec<f64>) -> f64 {
-    values.sort_by(f64::total_cmp);
-    let n = values.len();
-    if n == 0 {
-        return f64::NAN;
-    }
-    if n % 2 == 1 {
-        values[n / 2]
-    } else {
-        0.5 * (values[n / 2 - 1] + values[n / 2])
-    }
 }
 
 /// One replan's times: the median of each phase, of the cost map and of the whole, over runs.
@@ -115,13 +103,6 @@ pub(super) fn timed_runs(
 
 pub(super) fn ms(seconds: f64) -> f64 {
     seconds * 1e3
-}
-
-pub(super) fn mean(values: impl IntoIterator<Item = f64>) -> f64 {
-    let (sum, n) = values
-        .into_iter()
-        .fold((0.0, 0usize), |(sum, n), v| (sum + v, n + 1));
-    sum / n as f64
 }
 
 /// A replan's label on a chart's x axis.
@@ -638,13 +619,7 @@ impl Figure for Fig2_5a {
 
 #[cfg(test)]
 mod tests {
-    use super::{median, panel_grid, root_dimension};
-
-    #[test]
-    fn medians_of_odd_and_even_counts() {
-        assert_eq!(median(vec![3.0, 1.0, 2.0]), 2.0);
-        assert_eq!(median(vec![4.0, 1.0, 2.0, 3.0]), 2.5);
-    }
+    use super::{panel_grid, root_dimension};
 
     #[test]
     fn panels_are_nested_in_a_grid_with_their_captions() {

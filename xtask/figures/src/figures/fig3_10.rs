@@ -7,7 +7,8 @@ use anyhow::Result;
 use uavplan_robust_path::generators::{Thesis36Params, thesis_3_6};
 use uavplan_robust_path::{arsp, nominal_tree};
 
-use super::table3_2::{ALPHA, Summary, interleaved_medians, median};
+use super::statistics::{Summary, median};
+use super::table3_2::{ALPHA, interleaved_medians};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 3-10.

@@ -6,7 +6,7 @@ use anyhow::{Result, anyhow};
 use uavplan_robust_path::generators::{Thesis36Params, thesis_3_6};
 use uavplan_robust_path::{arsp_for_beta, performance_index};
 
-use super::table3_2::Summary;
+use super::statistics::Summary;
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 3-6.

@@ -5,7 +5,8 @@
 
 use anyhow::{Result, ensure};
 
-use super::table3_2::{Experiment, Planner, experiment, median};
+use super::statistics::median;
+use super::table3_2::{Experiment, Planner, experiment};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 3-9.

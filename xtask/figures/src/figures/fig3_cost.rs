@@ -4,14 +4,16 @@
 
 use anyhow::Result;
 
-use super::table3_2::{Planner, Summary, change_chart, change_row, experiment, thesis_change};
+use super::figure_label;
+use super::table3_2::{
+    Planner, change_chart, change_row, experiment, nominal_cost_summaries, thesis_change,
+};
 use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
 /// One cost-distribution figure: its id, title and graph size.
 pub(crate) struct CostFigure {
     id: &'static str,
     title: &'static str,
-    label: &'static str,
     nodes: usize,
 }
 
@@ -20,42 +22,36 @@ impl CostFigure {
     pub(crate) const FIG_3_7: CostFigure = CostFigure {
         id: "fig3-7",
         title: "Fig. 3-7: cost change from nominal, 110 nodes (ARSP, RDSP, Bertsimas-Sim)",
-        label: "Fig. 3-7",
         nodes: 110,
     };
     /// Fig. 3-8: 200 nodes.
     pub(crate) const FIG_3_8: CostFigure = CostFigure {
         id: "fig3-8",
         title: "Fig. 3-8: cost change from nominal, 200 nodes (ARSP, RDSP, Bertsimas-Sim)",
-        label: "Fig. 3-8",
         nodes: 200,
     };
     /// Fig. 3-14: 50 nodes.
     pub(crate) const FIG_3_14: CostFigure = CostFigure {
         id: "fig3-14",
         title: "Fig. 3-14: cost change from nominal, 50 nodes (ARSP, RDSP, Bertsimas-Sim)",
-        label: "Fig. 3-14",
         nodes: 50,
     };
     /// Fig. 3-15: 80 nodes.
     pub(crate) const FIG_3_15: CostFigure = CostFigure {
         id: "fig3-15",
         title: "Fig. 3-15: cost change from nominal, 80 nodes (ARSP, RDSP, Bertsimas-Sim)",
-        label: "Fig. 3-15",
         nodes: 80,
     };
     /// Fig. 3-16: 140 nodes.
     pub(crate) const FIG_3_16: CostFigure = CostFigure {
         id: "fig3-16",
         title: "Fig. 3-16: cost change from nominal, 140 nodes (ARSP, RDSP, Bertsimas-Sim)",
-        label: "Fig. 3-16",
         nodes: 140,
     };
     /// Fig. 3-17: 170 nodes.
     pub(crate) const FIG_3_17: CostFigure = CostFigure {
         id: "fig3-17",
         title: "Fig. 3-17: cost change from nominal, 170 nodes (ARSP, RDSP, Bertsimas-Sim)",
-        label: "Fig. 3-17",
         nodes: 170,
     };
 }
@@ -115,18 +111,12 @@ impl Figure for CostFigure {
                 "plotted, not printed".to_owned()
             }
         };
-        let nominal_means: Vec<f64> = runs
-            .iter()
-            .map(|r| r.outcomes[&Planner::Nominal].mean)
-            .collect();
-        let nominal_sds: Vec<f64> = runs
-            .iter()
-            .map(|r| r.outcomes[&Planner::Nominal].sd)
-            .collect();
+        let label = figure_label(self.title);
+        let (means, sds) = nominal_cost_summaries(&runs);
         let mut rows = vec![ReportRow::new(
             format!(
-                "{} nominal mean and sd of path cost, {} nodes",
-                self.label, self.nodes
+                "{label} nominal mean and sd of path cost, {} nodes",
+                self.nodes
             ),
             if self.nodes == 200 {
                 "mean 3.53-4.39, sd 0.08-0.24"
@@ -135,20 +125,14 @@ impl Figure for CostFigure {
             },
             format!(
                 "mean {:.3} [{:.3}, {:.3}], sd {:.4} [{:.4}, {:.4}]",
-                Summary::of(&nominal_means).mean,
-                Summary::of(&nominal_means).min,
-                Summary::of(&nominal_means).max,
-                Summary::of(&nominal_sds).mean,
-                Summary::of(&nominal_sds).min,
-                Summary::of(&nominal_sds).max,
+                means.mean, means.min, means.max, sds.mean, sds.min, sds.max,
             ),
             note.clone(),
         )];
-        for planner in [Planner::Arsp, Planner::Rdsp, Planner::BertsimasSim] {
+        for planner in Planner::ROBUST {
             rows.push(change_row(
                 &format!(
-                    "{} {} change from nominal, {} nodes",
-                    self.label,
+                    "{label} {} change from nominal, {} nodes",
                     planner.name(),
                     self.nodes
                 ),

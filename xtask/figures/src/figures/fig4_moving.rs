@@ -6,7 +6,8 @@
 use anyhow::Result;
 use uavplan_search_track::{PlannerKind, StepRecord};
 
-use super::fig4_runs::{Runs, Spread, curve_figure, describe, runs, stride, thinned};
+use super::fig4_runs::{Spread, TreeAgainstRandom, describe, runs, stride, thinned};
+use super::figure_label;
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 4-13.
@@ -25,27 +26,15 @@ pub(crate) struct Fig4_18;
 const THREE_MOVING: &str = "fig4-11";
 const FOUR_MOVING: &str = "fig4-18";
 
-fn quick_note(ctx: &Context) -> &'static str {
-    if ctx.quick {
-        "quick run: 4 seeds, 200 steps, not comparable; "
-    } else {
-        ""
-    }
-}
-
 /// The second half of a run, where the thesis reads its steady state.
 fn second_half(records: &[StepRecord]) -> &[StepRecord] {
     &records[records.len() / 2..]
 }
 
-/// Per seed, the mean (level) and the standard deviation over time (oscillation) of the
-/// mean uncertainty in the second half of the run.
-fn settling(runs: &Runs) -> (Spread, Spread) {
-    let level =
-        runs.per_seed(|r| Spread::of(second_half(r).iter().map(|s| s.mean_uncertainty)).mean);
-    let oscillation =
-        runs.per_seed(|r| Spread::of(second_half(r).iter().map(|s| s.mean_uncertainty)).sd);
-    (level, oscillation)
+/// The spread over time of one seed's mean uncertainty in the second half of its run: its
+/// mean is where the run settles (the level), its sd how much it oscillates.
+fn settling(records: &[StepRecord]) -> Spread {
+    Spread::of(second_half(records).iter().map(|s| s.mean_uncertainty))
 }
 
 /// The uncertainty figure of a moving-target scenario and its settling rows.
@@ -55,35 +44,22 @@ fn uncertainty_figure(
     thesis_level: &str,
     ctx: &Context,
 ) -> Result<FigureOutput> {
-    let tree = runs(name, PlannerKind::Tree, ctx)?;
-    let random = runs(name, PlannerKind::Random, ctx)?;
-    let (svg, csv) = curve_figure(
-        title,
-        "mean uncertainty (%)",
-        &tree,
-        &random,
-        |r| r.mean_uncertainty,
-        100.0,
-    )?;
-    let (tree_level, tree_oscillation) = settling(&tree);
-    let (random_level, random_oscillation) = settling(&random);
-    let figure = title.split(':').next().unwrap_or(title);
+    let both = TreeAgainstRandom::of(name, ctx)?;
+    let (svg, csv) =
+        both.curve_figure(title, "mean uncertainty (%)", |r| r.mean_uncertainty, 100.0)?;
+    let figure = figure_label(title);
     let rows = vec![
         ReportRow::new(
             format!(
                 "{figure} steady-state mean uncertainty (second half), tree (random); over {} seeds",
-                tree.seeds()
+                both.tree.seeds()
             ),
             thesis_level.to_owned(),
-            format!(
-                "{} ({})",
-                describe(tree_level, 100.0, 1, "%"),
-                describe(random_level, 100.0, 1, "%")
-            ),
+            both.describe_per_seed(|r| settling(r).mean, 100.0, 1, "%"),
             format!(
                 "{}the spreading model of an untracked target (rate 0.05 towards P = 0.7 over a fan \
                  of at most 15 cells) is ours: the thesis gives its shape, not its size",
-                quick_note(ctx)
+                both.tree.quick_note(ctx)
             ),
         ),
         ReportRow::new(
@@ -91,11 +67,7 @@ fn uncertainty_figure(
                 "{figure} oscillation: sd over time of the uncertainty (second half), tree (random)"
             ),
             "tree settles, random oscillates with large amplitude",
-            format!(
-                "{} ({})",
-                describe(tree_oscillation, 100.0, 1, " pts"),
-                describe(random_oscillation, 100.0, 1, " pts")
-            ),
+            both.describe_per_seed(|r| settling(r).sd, 100.0, 1, " pts"),
             "",
         ),
     ];
@@ -153,39 +125,24 @@ impl Figure for Fig4_14 {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        let tree = runs(THREE_MOVING, PlannerKind::Tree, ctx)?;
-        let random = runs(THREE_MOVING, PlannerKind::Random, ctx)?;
-        let (svg, csv) = curve_figure(
-            self.title(),
-            "targets found",
-            &tree,
-            &random,
-            |r| r.found as f64,
-            1.0,
-        )?;
-        let all = tree.targets;
-        let when = |runs: &Runs| runs.per_seed(|r| first_step(r, |s| s.found == all));
-        let found = |runs: &Runs| runs.per_seed(|r| r.last().map_or(0.0, |s| s.found as f64));
+        let both = TreeAgainstRandom::of(THREE_MOVING, ctx)?;
+        let (svg, csv) =
+            both.curve_figure(self.title(), "targets found", |r| r.found as f64, 1.0)?;
+        let all = both.tree.targets;
+        let when = |r: &[StepRecord]| first_step(r, |s| s.found == all);
+        let found = |r: &[StepRecord]| r.last().map_or(0.0, |s| s.found as f64);
         let rows = vec![
             ReportRow::new(
                 format!("Fig. 4-14 targets found at the end, of {all}, tree (random)"),
                 "all (random: all, later)",
-                format!(
-                    "{} ({})",
-                    describe(found(&tree), 1.0, 1, ""),
-                    describe(found(&random), 1.0, 1, "")
-                ),
-                quick_note(ctx),
+                both.describe_per_seed(found, 1.0, 1, ""),
+                both.tree.quick_note(ctx),
             ),
             ReportRow::new(
                 "Fig. 4-14 step at which every target is found (run length if never), tree (random)",
                 "about 500 (random: later)",
-                format!(
-                    "{} ({})",
-                    describe(when(&tree), 1.0, 0, ""),
-                    describe(when(&random), 1.0, 0, "")
-                ),
-                quick_note(ctx),
+                both.describe_per_seed(when, 1.0, 0, ""),
+                both.tree.quick_note(ctx),
             ),
         ];
         Ok(FigureOutput { svg, csv, rows })
@@ -202,32 +159,24 @@ impl Figure for Fig4_15 {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        let tree = runs(THREE_MOVING, PlannerKind::Tree, ctx)?;
-        let random = runs(THREE_MOVING, PlannerKind::Random, ctx)?;
-        let (svg, csv) = curve_figure(
+        let both = TreeAgainstRandom::of(THREE_MOVING, ctx)?;
+        let (svg, csv) = both.curve_figure(
             self.title(),
             "static targets classified",
-            &tree,
-            &random,
             |r| r.classified_static as f64,
             1.0,
         )?;
-        let statics = tree.static_targets;
-        let when =
-            |runs: &Runs| runs.per_seed(|r| first_step(r, |s| s.classified_static >= statics));
+        let statics = both.tree.static_targets;
+        let when = |r: &[StepRecord]| first_step(r, |s| s.classified_static >= statics);
         let rows = vec![ReportRow::new(
             format!(
                 "Fig. 4-15 step at which all {statics} static targets are classified (run length if never), tree (random)"
             ),
             "earlier for the tree (curve only)",
-            format!(
-                "{} ({})",
-                describe(when(&tree), 1.0, 0, ""),
-                describe(when(&random), 1.0, 0, "")
-            ),
+            both.describe_per_seed(when, 1.0, 0, ""),
             format!(
                 "{}a moving target seen only while it turns back at a road's end can be classified static",
-                quick_note(ctx)
+                both.tree.quick_note(ctx)
             ),
         )];
         Ok(FigureOutput { svg, csv, rows })
@@ -269,7 +218,7 @@ fn tracking_figure(title: &str, planner: PlannerKind, ctx: &Context) -> Result<F
     );
     let share =
         all.per_seed(|r| r.iter().filter(|s| s.tracked > 0).count() as f64 / r.len() as f64);
-    let figure = title.split(':').next().unwrap_or(title);
+    let figure = figure_label(title);
     let rows = vec![ReportRow::new(
         format!(
             "{figure} share of steps with a target under track, over {} seeds",
@@ -277,7 +226,7 @@ fn tracking_figure(title: &str, planner: PlannerKind, ctx: &Context) -> Result<F
         ),
         "tree: frequent after step 300; random: rare, long gaps (curve only)",
         describe(share, 100.0, 1, "%"),
-        quick_note(ctx),
+        all.quick_note(ctx),
     )];
     Ok(FigureOutput { svg, csv, rows })
 }

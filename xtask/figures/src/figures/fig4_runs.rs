@@ -129,6 +129,24 @@ impl Runs {
     pub(crate) fn seeds(&self) -> usize {
         self.records.len()
     }
+
+    /// The steps of each seed's run (its records but the start).
+    pub(crate) fn steps(&self) -> usize {
+        self.records[0].len() - 1
+    }
+
+    /// The note that opens a quick run's report rows, or nothing.
+    pub(crate) fn quick_note(&self, ctx: &Context) -> String {
+        if ctx.quick {
+            format!(
+                "quick run: {} seeds, {} steps, not comparable; ",
+                self.seeds(),
+                self.steps()
+            )
+        } else {
+            String::new()
+        }
+    }
 }
 
 /// Every `stride`-th point of a per-step curve, and the last, as (step, value).
@@ -147,70 +165,102 @@ pub(crate) fn stride(steps: usize) -> usize {
     (steps / 100).max(1)
 }
 
-/// A chart and CSV of `value` against the step for tree and random runs: the mean over seeds
-/// and the band of the smallest and largest seed, each `scale`d (100 for percent).
-pub(crate) fn curve_figure(
-    title: &str,
-    y_label: &str,
-    tree: &Runs,
-    random: &Runs,
-    value: impl Fn(&StepRecord) -> f64 + Copy,
-    scale: f64,
-) -> Result<(String, String)> {
-    let tree_curve = tree.per_step(value);
-    let random_curve = random.per_step(value);
-    let stride = stride(tree_curve.len());
-    let line = |curve: &[Spread], pick: fn(&Spread) -> f64| {
-        let values: Vec<f64> = curve.iter().map(|s| scale * pick(s)).collect();
-        thinned(&values, stride)
-    };
-    let seeds = tree.seeds();
-    let svg = crate::chart::line_chart(
-        title,
-        "step",
-        y_label,
-        &[
-            (
-                format!("tree, mean of {seeds} seeds"),
-                line(&tree_curve, |s| s.mean),
-            ),
-            ("tree, min".to_owned(), line(&tree_curve, |s| s.min)),
-            ("tree, max".to_owned(), line(&tree_curve, |s| s.max)),
-            (
-                format!("random, mean of {seeds} seeds"),
-                line(&random_curve, |s| s.mean),
-            ),
-            ("random, min".to_owned(), line(&random_curve, |s| s.min)),
-            ("random, max".to_owned(), line(&random_curve, |s| s.max)),
-        ],
-    )?;
-    let csv = crate::csv::to_string(
-        &[
+/// The tree planner's and random search's runs of one scenario: what every comparison figure
+/// of ch. 4 plots and reports side by side.
+pub(crate) struct TreeAgainstRandom {
+    pub(crate) tree: Arc<Runs>,
+    pub(crate) random: Arc<Runs>,
+}
+
+impl TreeAgainstRandom {
+    /// Both planners' runs of scenario `name` (cached).
+    pub(crate) fn of(name: &'static str, ctx: &Context) -> Result<TreeAgainstRandom> {
+        Ok(TreeAgainstRandom {
+            tree: runs(name, PlannerKind::Tree, ctx)?,
+            random: runs(name, PlannerKind::Random, ctx)?,
+        })
+    }
+
+    /// A chart and CSV of `value` against the step for both planners: the mean over seeds and
+    /// the band of the smallest and largest seed, each `scale`d (100 for percent).
+    pub(crate) fn curve_figure(
+        &self,
+        title: &str,
+        y_label: &str,
+        value: impl Fn(&StepRecord) -> f64 + Copy,
+        scale: f64,
+    ) -> Result<(String, String)> {
+        let tree_curve = self.tree.per_step(value);
+        let random_curve = self.random.per_step(value);
+        let stride = stride(tree_curve.len());
+        let line = |curve: &[Spread], pick: fn(&Spread) -> f64| {
+            let values: Vec<f64> = curve.iter().map(|s| scale * pick(s)).collect();
+            thinned(&values, stride)
+        };
+        let seeds = self.tree.seeds();
+        let svg = crate::chart::line_chart(
+            title,
             "step",
-            "tree_mean",
-            "tree_sd",
-            "tree_min",
-            "tree_max",
-            "random_mean",
-            "random_sd",
-            "random_min",
-            "random_max",
-        ],
-        tree_curve
-            .iter()
-            .zip(&random_curve)
-            .enumerate()
-            .map(|(k, (t, r))| {
-                let mut row = vec![k.to_string()];
-                for s in [t, r] {
-                    for v in [s.mean, s.sd, s.min, s.max] {
-                        row.push(format!("{:.4}", scale * v));
+            y_label,
+            &[
+                (
+                    format!("tree, mean of {seeds} seeds"),
+                    line(&tree_curve, |s| s.mean),
+                ),
+                ("tree, min".to_owned(), line(&tree_curve, |s| s.min)),
+                ("tree, max".to_owned(), line(&tree_curve, |s| s.max)),
+                (
+                    format!("random, mean of {seeds} seeds"),
+                    line(&random_curve, |s| s.mean),
+                ),
+                ("random, min".to_owned(), line(&random_curve, |s| s.min)),
+                ("random, max".to_owned(), line(&random_curve, |s| s.max)),
+            ],
+        )?;
+        let csv = crate::csv::to_string(
+            &[
+                "step",
+                "tree_mean",
+                "tree_sd",
+                "tree_min",
+                "tree_max",
+                "random_mean",
+                "random_sd",
+                "random_min",
+                "random_max",
+            ],
+            tree_curve
+                .iter()
+                .zip(&random_curve)
+                .enumerate()
+                .map(|(k, (t, r))| {
+                    let mut row = vec![k.to_string()];
+                    for s in [t, r] {
+                        for v in [s.mean, s.sd, s.min, s.max] {
+                            row.push(format!("{:.4}", scale * v));
+                        }
                     }
-                }
-                row
-            }),
-    );
-    Ok((svg, csv))
+                    row
+                }),
+        );
+        Ok((svg, csv))
+    }
+
+    /// `tree (random)`: the spread over seeds of `value` of each seed's whole record, for the
+    /// tree planner and in brackets for random search, as [`describe`] writes them.
+    pub(crate) fn describe_per_seed(
+        &self,
+        value: impl Fn(&[StepRecord]) -> f64 + Copy,
+        scale: f64,
+        digits: usize,
+        unit: &str,
+    ) -> String {
+        format!(
+            "{} ({})",
+            describe(self.tree.per_seed(value), scale, digits, unit),
+            describe(self.random.per_seed(value), scale, digits, unit)
+        )
+    }
 }
 
 /// `mean +- sd [min, max]` of a spread, each `scale`d, with `digits` decimals and `unit`.

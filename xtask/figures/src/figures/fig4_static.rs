@@ -2,9 +2,9 @@
 //! static scenario, tree planner against random search, over many seeds.
 
 use anyhow::Result;
-use uavplan_search_track::PlannerKind;
+use uavplan_search_track::StepRecord;
 
-use super::fig4_runs::{curve_figure, describe, runs};
+use super::fig4_runs::{Runs, TreeAgainstRandom};
 use crate::{Context, Figure, FigureOutput, ReportRow};
 
 /// Fig. 4-7.
@@ -14,14 +14,6 @@ pub(crate) struct Fig4_7;
 pub(crate) struct Fig4_8;
 
 const SCENARIO: &str = "fig4-5";
-
-fn quick_note(ctx: &Context) -> &'static str {
-    if ctx.quick {
-        "quick run: 4 seeds, 100 steps, not comparable; "
-    } else {
-        ""
-    }
-}
 
 impl Figure for Fig4_7 {
     fn id(&self) -> &'static str {
@@ -33,35 +25,27 @@ impl Figure for Fig4_7 {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        let tree = runs(SCENARIO, PlannerKind::Tree, ctx)?;
-        let random = runs(SCENARIO, PlannerKind::Random, ctx)?;
-        let (svg, csv) = curve_figure(
+        let both = TreeAgainstRandom::of(SCENARIO, ctx)?;
+        let tree = &both.tree;
+        let (svg, csv) = both.curve_figure(
             self.title(),
             "mean uncertainty (%)",
-            &tree,
-            &random,
             |r| r.mean_uncertainty,
             100.0,
         )?;
-        let end =
-            |r: &[uavplan_search_track::StepRecord]| r.last().map_or(0.0, |s| s.mean_uncertainty);
-        let (tree_end, random_end) = (tree.per_seed(end), random.per_seed(end));
-        let steps = tree.records[0].len() - 1;
+        let end = |r: &[StepRecord]| r.last().map_or(0.0, |s| s.mean_uncertainty);
         let rows = vec![ReportRow::new(
             format!(
-                "Fig. 4-7 mean uncertainty after {steps} steps, tree (random); mean +- sd [min, max] over {} seeds",
+                "Fig. 4-7 mean uncertainty after {} steps, tree (random); mean +- sd [min, max] over {} seeds",
+                tree.steps(),
                 tree.seeds()
             ),
             "7.5% (random 23%), one run",
-            format!(
-                "{} ({})",
-                describe(tree_end, 100.0, 1, "%"),
-                describe(random_end, 100.0, 1, "%")
-            ),
+            both.describe_per_seed(end, 100.0, 1, "%"),
             format!(
                 "{}the footprint width (18 cells) is ours, calibrated so that random search lands near the thesis's 23%; \
                  the tree's remaining gap is the overlap of a 3-step horizon",
-                quick_note(ctx)
+                tree.quick_note(ctx)
             ),
         )];
         Ok(FigureOutput { svg, csv, rows })
@@ -78,41 +62,30 @@ impl Figure for Fig4_8 {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        let tree = runs(SCENARIO, PlannerKind::Tree, ctx)?;
-        let random = runs(SCENARIO, PlannerKind::Random, ctx)?;
-        let (svg, csv) = curve_figure(
-            self.title(),
-            "targets found",
-            &tree,
-            &random,
-            |r| r.found as f64,
-            1.0,
-        )?;
-        let found =
-            |r: &[uavplan_search_track::StepRecord]| r.last().map_or(0.0, |s| s.found as f64);
+        let both = TreeAgainstRandom::of(SCENARIO, ctx)?;
+        let (tree, random) = (&both.tree, &both.random);
+        let (svg, csv) =
+            both.curve_figure(self.title(), "targets found", |r| r.found as f64, 1.0)?;
+        let found = |r: &[StepRecord]| r.last().map_or(0.0, |s| s.found as f64);
         let all = tree.targets as f64;
-        let all_found = |runs: &super::fig4_runs::Runs| {
+        let all_found = |runs: &Runs| {
             runs.records
                 .iter()
                 .filter(|r| r.last().is_some_and(|s| s.found as f64 == all))
                 .count()
         };
-        let steps = tree.records[0].len() - 1;
         let rows = vec![
             ReportRow::new(
                 format!(
-                    "Fig. 4-8 targets found after {steps} steps of {}, tree (random)",
+                    "Fig. 4-8 targets found after {} steps of {}, tree (random)",
+                    tree.steps(),
                     tree.targets
                 ),
                 "8 (random 6), one run",
-                format!(
-                    "{} ({})",
-                    describe(tree.per_seed(found), 1.0, 1, ""),
-                    describe(random.per_seed(found), 1.0, 1, "")
-                ),
+                both.describe_per_seed(found, 1.0, 1, ""),
                 format!(
                     "{}a target read as a miss three times in a row can be passed over",
-                    quick_note(ctx)
+                    tree.quick_note(ctx)
                 ),
             ),
             ReportRow::new(
@@ -120,9 +93,9 @@ impl Figure for Fig4_8 {
                 "-",
                 format!(
                     "{} of {} ({} of {})",
-                    all_found(&tree),
+                    all_found(tree),
                     tree.seeds(),
-                    all_found(&random),
+                    all_found(random),
                     random.seeds()
                 ),
                 "",

@@ -22,9 +22,17 @@ mod fig4_moving;
 mod fig4_runs;
 mod fig4_static;
 mod fig5_5;
+mod per_mode;
 mod rhta;
+mod statistics;
 mod table3_2;
 mod table3_3;
+
+/// The label a figure's title opens with, before its colon: "Fig. 4-13" of "Fig. 4-13: mean
+/// uncertainty ...", for report rows that name the figure.
+fn figure_label(title: &str) -> &str {
+    title.split(':').next().unwrap_or(title)
+}
 
 /// Every reproduced figure, in report order.
 pub fn all() -> Vec<Box<dyn Figure>> {

@@ -3,18 +3,18 @@
 //! for m = 1..4 on random instances, and `rhta-scale`, RHTA's solve time against the
 //! problem's size up to the Fig. 5-4 scenario.
 
-use std::path::Path;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context as _, Result, ensure};
 use rayon::prelude::*;
-use uavplan_mission::{MissionOptions, Scenario, start_assignment_problem};
+use uavplan_mission::{MissionOptions, start_assignment_problem};
 use uavplan_rhta::{
     Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, exact, plan,
     random_instance,
 };
 
-use super::table3_2::{Summary, median};
+use super::fig2_mission::load_scenario;
+use super::statistics::{mean, median};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The horizons compared.
@@ -36,10 +36,6 @@ fn timed<T>(f: impl FnOnce() -> Result<T>) -> Result<(T, f64)> {
     let start = Instant::now();
     let value = f()?;
     Ok((value, start.elapsed().as_secs_f64()))
-}
-
-fn mean(values: &[f64]) -> f64 {
-    Summary::of(values).mean
 }
 
 /// `rhta-horizon`.
@@ -129,7 +125,10 @@ impl Figure for RhtaHorizon {
             self.title(),
             &labels,
             &[
-                ("mean", losses.iter().map(|l| mean(l)).collect()),
+                (
+                    "mean",
+                    losses.iter().map(|l| mean(l.iter().copied())).collect(),
+                ),
                 (
                     "worst",
                     losses
@@ -183,7 +182,7 @@ impl Figure for RhtaHorizon {
                 },
                 format!(
                     "mean {:.2}%, worst {:.2}%, median solve {:.1} ms",
-                    mean(&losses[k]),
+                    mean(losses[k].iter().copied()),
                     losses[k].iter().copied().fold(0.0, f64::max),
                     1e3 * median(times[k].clone())
                 ),
@@ -241,12 +240,9 @@ fn scale_row(instance: String, problem: &Problem, timing: bool) -> Result<ScaleR
 
 /// The start problem of a shipped scenario.
 fn scenario_problem(name: &str) -> Result<Problem> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios")
-        .join(format!("{name}.ron"));
-    let scenario = Scenario::load(&path)?;
+    let scenario = load_scenario(name)?;
     let (problem, _) = start_assignment_problem(&scenario, &MissionOptions::default())
-        .with_context(|| path.display().to_string())?;
+        .with_context(|| format!("the start problem of scenarios/{name}.ron"))?;
     Ok(problem)
 }
 

@@ -6,7 +6,7 @@
 
 use std::collections::HashMap;
 use std::hint::black_box;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Result, anyhow};
@@ -16,6 +16,8 @@ use uavplan_robust_path::{
     evaluate_paths, nominal_path, nominal_tree, rdsp,
 };
 
+use super::per_mode::PerMode;
+use super::statistics::{Summary, median};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The thesis's alpha and Gamma (sec. 3.6.3).
@@ -42,6 +44,9 @@ impl Planner {
         Planner::Rdsp,
         Planner::BertsimasSim,
     ];
+
+    /// The robust planners, each compared against nominal Dijkstra.
+    pub(crate) const ROBUST: [Planner; 3] = [Planner::Arsp, Planner::Rdsp, Planner::BertsimasSim];
 
     pub(crate) fn name(self) -> &'static str {
         match self {
@@ -177,31 +182,11 @@ pub(crate) fn interleaved_medians(
     Ok(samples.into_iter().map(median).collect())
 }
 
-/// The median of some values (NaN for none).
-pub(crate) fn median(mut values: Vec<f64>) -> f64 {
-    values.sort_by(f64::total_cmp);
-    let n = values.len();
-    match n {
-        0 => f64::NAN,
-        _ if n % 2 == 1 => values[n / 2],
-        _ => 0.5 * (values[n / 2 - 1] + values[n / 2]),
-    }
-}
-
 /// The experiment for this mode, computed on first use and shared by every figure of the
 /// process.
 pub(crate) fn experiment(quick: bool) -> Result<Arc<Experiment>> {
-    static CACHE: OnceLock<Mutex<HashMap<bool, Arc<Experiment>>>> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    let mut cache = cache
-        .lock()
-        .map_err(|_| anyhow!("the experiment cache was poisoned by a panic"))?;
-    if let Some(found) = cache.get(&quick) {
-        return Ok(Arc::clone(found));
-    }
-    let computed = Arc::new(run_experiment(quick)?);
-    cache.insert(quick, Arc::clone(&computed));
-    Ok(computed)
+    static EXPERIMENT: PerMode<Experiment> = PerMode::new("experiment");
+    EXPERIMENT.get_or_compute(quick, || run_experiment(quick))
 }
 
 fn run_experiment(quick: bool) -> Result<Experiment> {
@@ -321,57 +306,6 @@ fn run_experiment(quick: bool) -> Result<Experiment> {
         rdsp_max_nodes,
         runs,
     })
-}
-
-/// Mean, standard deviation (n - 1) and range of some values.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Summary {
-    pub(crate) count: usize,
-    pub(crate) mean: f64,
-    pub(crate) sd: f64,
-    pub(crate) min: f64,
-    pub(crate) max: f64,
-}
-
-impl Summary {
-    /// The summary of `values` (all NaN when empty).
-    pub(crate) fn of(values: &[f64]) -> Summary {
-        let count = values.len();
-        let mean = values.iter().sum::<f64>() / count as f64;
-        let sd = if count > 1 {
-            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (count - 1) as f64).sqrt()
-        } else {
-            0.0
-        };
-        let min = values.iter().copied().fold(f64::INFINITY, f64::min);
-        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        if count == 0 {
-            let nan = f64::NAN;
-            return Summary {
-                count,
-                mean: nan,
-                sd: nan,
-                min: nan,
-                max: nan,
-            };
-        }
-        Summary {
-            count,
-            mean,
-            sd,
-            min,
-            max,
-        }
-    }
-
-    /// `mean +- sd [min, max] (n = count)` with `decimals` decimals and a unit.
-    pub(crate) fn describe(&self, decimals: usize, unit: &str) -> String {
-        let d = decimals;
-        format!(
-            "{:+.d$}{unit} +- {:.d$} [{:+.d$}, {:+.d$}] (n = {})",
-            self.mean, self.sd, self.min, self.max, self.count
-        )
-    }
 }
 
 /// Table 3.1.
@@ -524,15 +458,7 @@ impl Figure for Table3_2 {
 
         let note = experiment.quick_note();
         let mut rows = Vec::new();
-        let nominal_means: Vec<f64> = runs
-            .iter()
-            .map(|r| r.outcomes[&Planner::Nominal].mean)
-            .collect();
-        let nominal_sds: Vec<f64> = runs
-            .iter()
-            .map(|r| r.outcomes[&Planner::Nominal].sd)
-            .collect();
-        let (m, s) = (Summary::of(&nominal_means), Summary::of(&nominal_sds));
+        let (m, s) = nominal_cost_summaries(&runs);
         rows.push(ReportRow::new(
             "Table 3.2 nominal path: mean cost, sd of cost (range over graphs)",
             "mean 3.53-4.39, sd 0.08-0.24 (8 graphs)",
@@ -542,7 +468,7 @@ impl Figure for Table3_2 {
             ),
             format!("{note}{COST_SCALE_WHY}"),
         ));
-        for planner in [Planner::Arsp, Planner::Rdsp, Planner::BertsimasSim] {
+        for planner in Planner::ROBUST {
             rows.push(change_row(
                 &format!(
                     "Table 3.2 {} change from nominal, 200 nodes",
@@ -620,6 +546,18 @@ fn change_why(planner: Planner) -> &'static str {
     }
 }
 
+/// The summaries over `runs` of the nominal path's Monte Carlo mean and sd of cost.
+pub(crate) fn nominal_cost_summaries(runs: &[&GraphRun]) -> (Summary, Summary) {
+    let of = |pick: fn(&Outcome) -> f64| -> Summary {
+        let values: Vec<f64> = runs
+            .iter()
+            .map(|r| pick(&r.outcomes[&Planner::Nominal]))
+            .collect();
+        Summary::of(&values)
+    };
+    (of(|o| o.mean), of(|o| o.sd))
+}
+
 /// A report row of one robust planner's change from nominal over `runs`, beside Table 3.2's
 /// averages.
 pub(crate) fn change_row(
@@ -658,7 +596,7 @@ pub(crate) fn change_row(
 pub(crate) fn change_chart(title: &str, runs: &[&GraphRun]) -> Result<String> {
     let mut labels = Vec::new();
     let (mut average, mut least, mut largest) = (Vec::new(), Vec::new(), Vec::new());
-    for planner in [Planner::Arsp, Planner::Rdsp, Planner::BertsimasSim] {
+    for planner in Planner::ROBUST {
         let changes: Vec<(f64, f64)> = runs.iter().filter_map(|r| r.change(planner)).collect();
         if changes.is_empty() {
             continue;
@@ -692,16 +630,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn summary_of_known_values() {
-        let s = Summary::of(&[1.0, 2.0, 3.0, 6.0]);
-        assert_eq!((s.count, s.mean, s.min, s.max), (4, 3.0, 1.0, 6.0));
-        assert!((s.sd - (14.0_f64 / 3.0).sqrt()).abs() < 1e-12);
-        assert_eq!(s.describe(1, "%"), "+3.0% +- 2.2 [+1.0, +6.0] (n = 4)");
-        assert_eq!(Summary::of(&[5.0]).sd, 0.0);
-        assert!(Summary::of(&[]).mean.is_nan());
-    }
-
-    #[test]
     fn thesis_averages_are_those_of_table_3_2_rows() {
         // Table 3.2's ARSP sd column: its mean is the -8.92% the text quotes.
         let arsp_sd = [-27.44, -8.47, -13.35, -1.96, 0.0, -11.41, -8.72, 0.0];
@@ -729,8 +657,5 @@ mod tests {
         .unwrap();
         assert_eq!((a, b), (12, 12));
         assert!(seconds.len() == 2 && seconds.iter().all(|&s| s >= 0.0));
-        assert_eq!(median(vec![3.0, 1.0, 2.0]), 2.0);
-        assert_eq!(median(vec![4.0, 1.0, 3.0, 2.0]), 2.5);
-        assert!(median(Vec::new()).is_nan());
     }
 }

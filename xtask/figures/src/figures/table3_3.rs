@@ -2,8 +2,7 @@
 //! evaluated under 2000 realizations: Table 3.3, Fig. 3-12 (mean against variance of the
 //! solutions) and Fig. 3-13 (the distribution of their costs). Computed once per process.
 
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::Arc;
 
 use anyhow::{Result, anyhow};
 use uavplan_robust_path::generators::{Thesis37Params, thesis_3_7};
@@ -11,7 +10,8 @@ use uavplan_robust_path::{
     CostDistribution, Path, PathStats, THESIS_SAMPLES, arsp, evaluate_paths, path_stats,
 };
 
-use super::table3_2::Summary;
+use super::per_mode::PerMode;
+use super::statistics::Summary;
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The alpha grid: [0, 50] in steps of 1/8, which holds the thesis's 1.125, 4.5 and 5.625.
@@ -101,26 +101,17 @@ fn sweep(seed: u64, samples: usize) -> Result<Sweep> {
 
 /// The sweeps of this mode: the shown graph first, then the others of the spread.
 fn sweeps(quick: bool) -> Result<Arc<Vec<Sweep>>> {
-    static CACHE: OnceLock<Mutex<HashMap<bool, Arc<Vec<Sweep>>>>> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    let mut cache = cache
-        .lock()
-        .map_err(|_| anyhow!("the sweep cache was poisoned by a panic"))?;
-    if let Some(found) = cache.get(&quick) {
-        return Ok(Arc::clone(found));
-    }
-    let (graphs, samples) = if quick {
-        (2, 500)
-    } else {
-        (32, THESIS_SAMPLES)
-    };
-    let computed = Arc::new(
+    static SWEEPS: PerMode<Vec<Sweep>> = PerMode::new("sweep");
+    SWEEPS.get_or_compute(quick, || {
+        let (graphs, samples) = if quick {
+            (2, 500)
+        } else {
+            (32, THESIS_SAMPLES)
+        };
         (0..graphs)
             .map(|k| sweep(SHOWN_SEED + k as u64, samples))
-            .collect::<Result<Vec<_>>>()?,
-    );
-    cache.insert(quick, Arc::clone(&computed));
-    Ok(computed)
+            .collect()
+    })
 }
 
 fn quick_note(ctx: &Context) -> &'static str {

@@ -1,0 +1,100 @@
+//! The statistics the figures report over graphs, instances and repeated timings: the mean,
+//! the median, and [`Summary`] (mean, sample standard deviation and range). The ch. 4 figures'
+//! spread over seeds, with the population sd, is `fig4_runs::Spread`.
+
+/// The mean of some values (NaN for none).
+pub(crate) fn mean(values: impl IntoIterator<Item = f64>) -> f64 {
+    let values: Vec<f64> = values.into_iter().collect();
+    values.iter().sum::<f64>() / values.len() as f64
+}
+
+/// The median of some values (NaN for none).
+pub(crate) fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => values[n / 2],
+        _ => 0.5 * (values[n / 2 - 1] + values[n / 2]),
+    }
+}
+
+/// Mean, standard deviation (n - 1) and range of some values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Summary {
+    pub(crate) count: usize,
+    pub(crate) mean: f64,
+    pub(crate) sd: f64,
+    pub(crate) min: f64,
+    pub(crate) max: f64,
+}
+
+impl Summary {
+    /// The summary of `values` (all NaN when empty).
+    pub(crate) fn of(values: &[f64]) -> Summary {
+        let count = values.len();
+        let mean = mean(values.iter().copied());
+        let sd = if count > 1 {
+            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (count - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+        let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if count == 0 {
+            let nan = f64::NAN;
+            return Summary {
+                count,
+                mean: nan,
+                sd: nan,
+                min: nan,
+                max: nan,
+            };
+        }
+        Summary {
+            count,
+            mean,
+            sd,
+            min,
+            max,
+        }
+    }
+
+    /// `mean +- sd [min, max] (n = count)` with `decimals` decimals and a unit.
+    pub(crate) fn describe(&self, decimals: usize, unit: &str) -> String {
+        let d = decimals;
+        format!(
+            "{:+.d$}{unit} +- {:.d$} [{:+.d$}, {:+.d$}] (n = {})",
+            self.mean, self.sd, self.min, self.max, self.count
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_of_known_values() {
+        let s = Summary::of(&[1.0, 2.0, 3.0, 6.0]);
+        assert_eq!((s.count, s.mean, s.min, s.max), (4, 3.0, 1.0, 6.0));
+        assert!((s.sd - (14.0_f64 / 3.0).sqrt()).abs() < 1e-12);
+        assert_eq!(s.describe(1, "%"), "+3.0% +- 2.2 [+1.0, +6.0] (n = 4)");
+        assert_eq!(Summary::of(&[5.0]).sd, 0.0);
+        assert!(Summary::of(&[]).mean.is_nan());
+    }
+
+    #[test]
+    fn medians_of_odd_and_even_counts() {
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(vec![4.0, 1.0, 2.0, 3.0]), 2.5);
+        assert_eq!(median(vec![4.0, 1.0, 3.0, 2.0]), 2.5);
+        assert!(median(Vec::new()).is_nan());
+    }
+
+    #[test]
+    fn mean_of_known_values() {
+        assert_eq!(mean([1.0, 2.0, 6.0]), 3.0);
+        assert!(mean([]).is_nan());
+    }
+}
