@@ -80,9 +80,7 @@ impl ShortestPathTree {
             }
             for &(next, length) in graph.neighbours(slot) {
                 let candidate = distance + length;
-                if candidate < self.distance[next as usize] {
-                    self.distance[next as usize] = candidate;
-                    self.predecessor[next as usize] = slot;
+                if self.lower(next, slot, candidate) {
                     heap.push(Entry {
                         distance: candidate,
                         slot: next,
@@ -90,6 +88,18 @@ impl ShortestPathTree {
                 }
             }
         }
+    }
+
+    /// Lowers the label of `to` to `distance`, reached from `from`, if that is shorter;
+    /// whether it did.
+    #[inline]
+    fn lower(&mut self, to: NodeIndex, from: NodeIndex, distance: f64) -> bool {
+        let shorter = distance < self.distance[to as usize];
+        if shorter {
+            self.distance[to as usize] = distance;
+            self.predecessor[to as usize] = from;
+        }
+        shorter
     }
 
     /// Grows the arrays to the graph's slot capacity (new slots unreachable).
@@ -157,11 +167,7 @@ impl ShortestPathTree {
                 if affected[from as usize] || !self.passes_through(graph, from) {
                     continue;
                 }
-                let candidate = self.distance[from as usize] + length;
-                if candidate < self.distance[x as usize] {
-                    self.distance[x as usize] = candidate;
-                    self.predecessor[x as usize] = from;
-                }
+                self.lower(x, from, self.distance[from as usize] + length);
             }
             if self.distance[x as usize].is_finite() {
                 seeds.push(Entry {
@@ -184,11 +190,7 @@ impl ShortestPathTree {
             if !self.passes_through(graph, from) {
                 continue;
             }
-            let candidate = self.distance[from as usize] + length;
-            if candidate < self.distance[slot as usize] {
-                self.distance[slot as usize] = candidate;
-                self.predecessor[slot as usize] = from;
-            }
+            self.lower(slot, from, self.distance[from as usize] + length);
         }
     }
 
@@ -212,9 +214,7 @@ impl ShortestPathTree {
                 // The same expression as the stored edge length, so the same double.
                 let length = (p - q).norm();
                 let candidate = self.distance[from as usize] + length;
-                if candidate < self.distance[to as usize] {
-                    self.distance[to as usize] = candidate;
-                    self.predecessor[to as usize] = from;
+                if self.lower(to, from, candidate) {
                     seeds.push(Entry {
                         distance: candidate,
                         slot: to,

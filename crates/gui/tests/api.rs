@@ -480,6 +480,28 @@ async fn a_streamed_run_sends_the_run_so_far_then_the_whole_run() {
         (StatusCode::BAD_REQUEST, "application/json"),
         "{text}"
     );
+
+    // A run that cannot fly once the stream has started sends one `error` event.
+    let body = json!({"scenario": scenario_json(&dir, "tiny.ron"), "alpha": -1.0, "stream": true});
+    let (status, content_type, text) =
+        send(&app, Method::POST, "/api/run", Some(body.to_string())).await;
+    assert_eq!(status, StatusCode::OK, "{text}");
+    assert_eq!(content_type, "text/event-stream");
+    let blocks: Vec<&str> = text
+        .split("\n\n")
+        .filter(|block| !block.trim().is_empty())
+        .collect();
+    assert_eq!(blocks.len(), 1, "{text}");
+    assert!(blocks[0].starts_with("event: error\n"), "{text}");
+    let data = blocks[0]
+        .lines()
+        .find_map(|l| l.strip_prefix("data: "))
+        .unwrap();
+    let error: Value = serde_json::from_str(data).unwrap();
+    assert_eq!(
+        error["error"], "alpha must be finite and >= 0, not -1",
+        "{text}"
+    );
 }
 
 #[tokio::test]

@@ -4,6 +4,7 @@
 use crate::locate::TextPosition;
 use crate::scenario::Scenario;
 use crate::validate::{EntityRef, Problem};
+use serde::de::DeserializeOwned;
 use std::fmt;
 use std::io::{self, Write as _};
 use std::path::{Path, PathBuf};
@@ -151,12 +152,14 @@ impl<P: Located> fmt::Display for InvalidDisplay<'_, P> {
 impl Scenario {
     /// Reads and validates the scenario in `path`, as RON or JSON by its extension.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-        let format = Format::from_path(path).ok_or_else(|| ScenarioError::UnknownFormat {
-            file: path.to_owned(),
-        })?;
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
-            file: path.to_owned(),
-            source,
+        let (text, format) = read_text(path).map_err(|failure| match failure {
+            ReadFailure::UnknownFormat => ScenarioError::UnknownFormat {
+                file: path.to_owned(),
+            },
+            ReadFailure::Read(source) => ScenarioError::Read {
+                file: path.to_owned(),
+                source,
+            },
         })?;
         Scenario::parse(&text, format, path)
     }
@@ -174,27 +177,14 @@ impl Scenario {
 
     /// Parses and validates a scenario in `format`; `origin` names it in errors.
     pub fn parse(text: &str, format: Format, origin: &Path) -> Result<Scenario, ScenarioError> {
-        let parse_error = |line, column, message| ScenarioError::Parse {
-            file: origin.to_owned(),
-            format,
-            line,
-            column,
-            message,
-        };
-        let scenario: Scenario = match format {
-            Format::Ron => ron::from_str(text).map_err(|error| {
-                let start = error.span.start;
-                parse_error(start.line, start.col, error.code.to_string())
-            })?,
-            Format::Json => serde_json::from_str(text).map_err(|error| {
-                let (line, column) = (error.line(), error.column());
-                // serde_json appends the position to its message; we put it in front.
-                let message = error.to_string();
-                let suffix = format!(" at line {line} column {column}");
-                let message = message.strip_suffix(&suffix).unwrap_or(&message).to_owned();
-                parse_error(line, column.max(1), message)
-            })?,
-        };
+        let scenario: Scenario =
+            deserialize(text, format).map_err(|error| ScenarioError::Parse {
+                file: origin.to_owned(),
+                format,
+                line: error.line,
+                column: error.column,
+                message: error.message,
+            })?;
         scenario
             .validate()
             .map_err(|problems| ScenarioError::Invalid {
@@ -248,6 +238,56 @@ impl Scenario {
             file: path.to_owned(),
             source,
         })
+    }
+}
+
+/// Why a file's text could not be had ([`read_text`]).
+pub(crate) enum ReadFailure {
+    /// The extension is neither `.ron` nor `.json`.
+    UnknownFormat,
+    /// The file could not be read.
+    Read(io::Error),
+}
+
+/// The text of `path` and its format, by the extension (checked before the file is read).
+pub(crate) fn read_text(path: &Path) -> Result<(String, Format), ReadFailure> {
+    let format = Format::from_path(path).ok_or(ReadFailure::UnknownFormat)?;
+    let text = std::fs::read_to_string(path).map_err(ReadFailure::Read)?;
+    Ok((text, format))
+}
+
+/// Where and why a text is not a value of the type it was read as ([`deserialize`]).
+pub(crate) struct SyntaxError {
+    /// Line of the fault, from 1.
+    pub(crate) line: usize,
+    /// Column of the fault, from 1.
+    pub(crate) column: usize,
+    /// The parser's message, without a position.
+    pub(crate) message: String,
+}
+
+/// Deserializes `text` as `format`, with the position of the fault on error.
+pub(crate) fn deserialize<T: DeserializeOwned>(
+    text: &str,
+    format: Format,
+) -> Result<T, SyntaxError> {
+    match format {
+        Format::Ron => ron::from_str(text).map_err(|error| SyntaxError {
+            line: error.span.start.line,
+            column: error.span.start.col,
+            message: error.code.to_string(),
+        }),
+        Format::Json => serde_json::from_str(text).map_err(|error| {
+            let (line, column) = (error.line(), error.column());
+            // serde_json appends the position to its message; we put it in front.
+            let message = error.to_string();
+            let suffix = format!(" at line {line} column {column}");
+            SyntaxError {
+                line,
+                column: column.max(1),
+                message: message.strip_suffix(&suffix).unwrap_or(&message).to_owned(),
+            }
+        }),
     }
 }
 

@@ -71,15 +71,7 @@ pub fn trajectory_svg(
     let mut svg = String::new();
 
     let (width, height) = (frame.width + LEGEND_WIDTH, frame.height);
-    let _ = writeln!(
-        svg,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" \
-         font-family=\"sans-serif\">",
-        num(width),
-        num(height),
-        num(width),
-        num(height)
-    );
+    open_svg(&mut svg, width, height);
     svg.push_str(
         "<defs><pattern id=\"uavplan-risk-hatch\" patternUnits=\"userSpaceOnUse\" width=\"8\" \
          height=\"8\" patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" \
@@ -223,15 +215,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
     let y_of = |value: f64| plot_top + plot_height * (1.0 - value / top);
 
     let mut svg = String::new();
-    let _ = writeln!(
-        svg,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" \
-         font-family=\"sans-serif\">",
-        num(width),
-        num(height),
-        num(width),
-        num(height)
-    );
+    open_svg(&mut svg, width, height);
     let _ = writeln!(
         svg,
         "<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>",
@@ -801,6 +785,19 @@ fn centroid(vertices: &[Position]) -> Option<Position> {
         .iter()
         .fold((0.0, 0.0), |(x, y), p| (x + p.0, y + p.1));
     Some(Position(x / n, y / n))
+}
+
+/// Starts an SVG document of `width` by `height` pixels (its `<svg>` element, left open).
+fn open_svg(svg: &mut String, width: f64, height: f64) {
+    let _ = writeln!(
+        svg,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" \
+         font-family=\"sans-serif\">",
+        num(width),
+        num(height),
+        num(width),
+        num(height)
+    );
 }
 
 /// A coordinate with two decimals (never `-0.00`; a non-finite value as 0).

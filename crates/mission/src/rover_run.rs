@@ -29,8 +29,8 @@ use uavplan_costmap::{CostmapError, NodeKey, VisibilityGraph};
 use uavplan_geom::{Point, PolygonError, Vector};
 use uavplan_robust_path::{ArspRoute, GraphError, PlanError, UncertainGraph, arsp, arsp_route};
 use uavplan_rover_hw::{
-    DriveReport, FollowerParams, KalmanFilter, KalmanParams, LinkConfig, LinkError, ParameterError,
-    PathFollower, PioneerLink, Pose, PositioningParams, PositioningSensor, Rover, ServerConfig,
+    DriveReport, FollowerParams, KalmanParams, LinkConfig, LinkError, ParameterError, PathFollower,
+    PioneerLink, Pose, PositionTracker, PositioningParams, PositioningSensor, Rover, ServerConfig,
     SimulatedRobotServer, SimulatedRover, Transmitter, Vehicle, VehicleParams, drive_path,
     wrap_angle,
 };
@@ -513,12 +513,8 @@ struct TrackedLink<'a, L: Rover> {
     link: &'a mut L,
     start: Pose,
     origin: Option<Pose>,
-    sensor: PositioningSensor,
-    filter: KalmanFilter,
+    tracker: PositionTracker,
     period: f64,
-    since_fix: f64,
-    fixes: u64,
-    dropouts: u64,
     truth: Vec<Point>,
 }
 
@@ -546,20 +542,8 @@ impl<L: Rover> Rover for TrackedLink<'_, L> {
         let odometry = self.link.read_pose()?;
         let truth = self.scenario_pose(odometry);
         self.truth.push(truth.position);
-        self.since_fix += self.period;
-        match self.sensor.measure(truth.position) {
-            Ok(fix) => {
-                self.filter.predict(self.since_fix);
-                self.filter.update(fix);
-                self.since_fix = 0.0;
-                self.fixes += 1;
-            }
-            Err(_) => self.dropouts += 1,
-        }
-        let mut predicted = self.filter.clone();
-        predicted.predict(self.since_fix);
         Ok(Pose {
-            position: predicted.position(),
+            position: self.tracker.observe(truth.position, self.period),
             heading: truth.heading,
         })
     }
@@ -705,21 +689,16 @@ fn drive_link(
         source,
     };
     let mut link = PioneerLink::connect_tcp(address, options.link_config).map_err(connect_error)?;
-    let filter = KalmanFilter::new(KalmanParams::rover(), start.position)?;
     let mut tracked = TrackedLink {
         link: &mut link,
         start,
         origin: None,
-        sensor,
-        filter,
+        tracker: PositionTracker::new(sensor, KalmanParams::rover(), start.position)?,
         period: options.link_period,
-        since_fix: 0.0,
-        fixes: 0,
-        dropouts: 0,
         truth: Vec::new(),
     };
     let report = drive_path(&mut tracked, follower, budget).map_err(RoverRunError::Link)?;
-    let (fixes, dropouts) = (tracked.fixes, tracked.dropouts);
+    let (fixes, dropouts) = tracked.tracker.fix_counts();
     let truth = std::mem::take(&mut tracked.truth);
     let decoder = link.decoder_stats();
     let stats = LinkStats {

@@ -30,7 +30,7 @@
 //! # Ok::<(), uavplan_mission::SearchScenarioError>(())
 //! ```
 
-use crate::load::{Format, InvalidDisplay};
+use crate::load::{Format, InvalidDisplay, ReadFailure, deserialize, read_text};
 use crate::locate::TextPosition;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -189,12 +189,14 @@ impl SearchScenario {
 
     /// Reads and validates the search scenario in `path`, as RON or JSON by its extension.
     pub fn load(path: &Path) -> Result<SearchScenario, SearchScenarioError> {
-        let format = Format::from_path(path).ok_or_else(|| SearchScenarioError::UnknownFormat {
-            file: path.to_owned(),
-        })?;
-        let text = std::fs::read_to_string(path).map_err(|source| SearchScenarioError::Read {
-            file: path.to_owned(),
-            source,
+        let (text, format) = read_text(path).map_err(|failure| match failure {
+            ReadFailure::UnknownFormat => SearchScenarioError::UnknownFormat {
+                file: path.to_owned(),
+            },
+            ReadFailure::Read(source) => SearchScenarioError::Read {
+                file: path.to_owned(),
+                source,
+            },
         })?;
         SearchScenario::parse(&text, format, path)
     }
@@ -213,25 +215,13 @@ impl SearchScenario {
         format: Format,
         origin: &Path,
     ) -> Result<SearchScenario, SearchScenarioError> {
-        let parse_error = |line, column, message| SearchScenarioError::Parse {
-            file: origin.to_owned(),
-            line,
-            column,
-            message,
-        };
-        let scenario: SearchScenario = match format {
-            Format::Ron => ron::from_str(text).map_err(|error| {
-                let start = error.span.start;
-                parse_error(start.line, start.col, error.code.to_string())
-            })?,
-            Format::Json => serde_json::from_str(text).map_err(|error| {
-                let (line, column) = (error.line(), error.column());
-                let message = error.to_string();
-                let suffix = format!(" at line {line} column {column}");
-                let message = message.strip_suffix(&suffix).unwrap_or(&message).to_owned();
-                parse_error(line, column.max(1), message)
-            })?,
-        };
+        let scenario: SearchScenario =
+            deserialize(text, format).map_err(|error| SearchScenarioError::Parse {
+                file: origin.to_owned(),
+                line: error.line,
+                column: error.column,
+                message: error.message,
+            })?;
         scenario
             .validate()
             .map_err(|problems| SearchScenarioError::Invalid {

@@ -3,10 +3,10 @@
 
 use std::time::Instant;
 
-use crate::milp::solve_horizon;
+use crate::milp::{fallback_record, solve_horizon};
 use crate::petal::enumerate;
 use crate::state::PlanState;
-use crate::{Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, SolveStatus};
+use crate::{Assignment, Problem, RhtaError, RhtaOptions};
 
 /// The optimal assignment of `problem`: the horizon MILP with petals as long as the number
 /// of servable targets and no cost-to-go, so its optimum is the best plan of all
@@ -15,7 +15,7 @@ use crate::{Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, SolveStatu
 /// Only small instances are practical: dominance keeps one order per target set, except
 /// for sets through targets with "after" constraints, and [`RhtaOptions::max_petals`] caps
 /// the enumeration. HiGHS failing falls back to [`crate::greedy`] with a `tracing::warn!`
-/// and a [`SolveStatus::Fallback`] record.
+/// and a [`SolveStatus::Fallback`](crate::SolveStatus::Fallback) record.
 ///
 /// Errors: invalid options; [`RhtaError::TooManyPetals`].
 pub fn exact(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
@@ -57,24 +57,12 @@ pub fn exact(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rht
                     .collect();
                 state.commit(problem, &visits);
             }
-            SolveRecord {
-                seconds: started.elapsed().as_secs_f64(),
-                status: choice.status,
-                petals: petals.len(),
-                rounds: choice.rounds,
-                gap: choice.gap,
-            }
+            choice.record(petals.len(), started)
         }
         Err(why) => {
             tracing::warn!("exact task assignment MILP failed ({why}); falling back to greedy");
             crate::greedy::greedy_until_done(problem, &mut state, options.discount);
-            SolveRecord {
-                seconds: started.elapsed().as_secs_f64(),
-                status: SolveStatus::Fallback,
-                petals: petals.len(),
-                rounds: 0,
-                gap: None,
-            }
+            fallback_record(petals.len(), started)
         }
     };
     Ok(crate::rhta::assemble(

@@ -35,7 +35,7 @@ use highs::{HighsModelStatus, HighsSolutionStatus};
 
 use crate::schedule::{Schedule, earliest_schedule};
 use crate::state::PlanState;
-use crate::{PetalSet, Problem, RhtaOptions, SolveStatus};
+use crate::{PetalSet, Problem, RhtaOptions, SolveRecord, SolveStatus};
 
 /// The solved horizon: the chosen petals (indices into the set) and their true schedule.
 #[derive(Clone, Debug)]
@@ -45,6 +45,31 @@ pub(crate) struct HorizonChoice {
     pub(crate) status: SolveStatus,
     pub(crate) rounds: usize,
     pub(crate) gap: Option<f64>,
+}
+
+impl HorizonChoice {
+    /// The record of a horizon solved with this choice from `petals` columns, begun at
+    /// `started`.
+    pub(crate) fn record(&self, petals: usize, started: Instant) -> SolveRecord {
+        SolveRecord {
+            seconds: started.elapsed().as_secs_f64(),
+            status: self.status,
+            petals,
+            rounds: self.rounds,
+            gap: self.gap,
+        }
+    }
+}
+
+/// The record of a horizon whose MILP failed, begun at `started`: it fell back.
+pub(crate) fn fallback_record(petals: usize, started: Instant) -> SolveRecord {
+    SolveRecord {
+        seconds: started.elapsed().as_secs_f64(),
+        status: SolveStatus::Fallback,
+        petals,
+        rounds: 0,
+        gap: None,
+    }
 }
 
 /// A loss cut: each petal `q` of `group` (petals of `vehicle`, with a loss each) loses at
@@ -274,14 +299,13 @@ fn prior_loss_cuts(
     options: &RhtaOptions,
     tolerance: f64,
 ) -> Vec<LossCut> {
-    let arrival_at = |p: usize, j: usize| {
-        let petal = &petals.petals[p];
-        petal
-            .targets
-            .iter()
-            .position(|&t| t == j)
-            .map(|i| petal.arrivals[i])
-    };
+    // Where each target is visited: (petal, position in it), petals in order.
+    let mut visits_of: Vec<Vec<(usize, usize)>> = vec![Vec::new(); problem.targets.len()];
+    for (p, petal) in petals.petals.iter().enumerate() {
+        for (i, &t) in petal.targets.iter().enumerate() {
+            visits_of[t].push((p, i));
+        }
+    }
     // The loss of petal q if it cannot reach its target at `position` before `earliest`:
     // that target and every later one are pushed at least to `earliest` plus the travel
     // from it (a loiter in the petal's own times may absorb some of the push).
@@ -311,16 +335,18 @@ fn prior_loss_cuts(
             if !state.is_open(problem, a) {
                 continue;
             }
-            let feeding: Vec<(usize, usize, f64)> = (0..petals.len())
-                .filter_map(|r| arrival_at(r, a).map(|t| (r, petals.petals[r].vehicle, t)))
+            let feeding: Vec<(usize, usize, f64)> = visits_of[a]
+                .iter()
+                .map(|&(r, i)| {
+                    let petal = &petals.petals[r];
+                    (r, petal.vehicle, petal.arrivals[i])
+                })
                 .collect();
             for v in 0..problem.vehicles.len() {
-                let waiting: Vec<(usize, usize)> = (0..petals.len())
-                    .filter(|&q| petals.petals[q].vehicle == v)
-                    .filter_map(|q| {
-                        let petal = &petals.petals[q];
-                        petal.targets.iter().position(|&t| t == b).map(|i| (q, i))
-                    })
+                let waiting: Vec<(usize, usize)> = visits_of[b]
+                    .iter()
+                    .copied()
+                    .filter(|&(q, _)| petals.petals[q].vehicle == v)
                     .collect();
                 let others: Vec<(usize, f64)> = feeding
                     .iter()

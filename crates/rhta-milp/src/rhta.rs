@@ -3,11 +3,11 @@
 
 use std::time::Instant;
 
-use crate::milp::solve_horizon;
+use crate::milp::{fallback_record, solve_horizon};
 use crate::petal::enumerate;
 use crate::state::PlanState;
 use crate::{
-    Assignment, PetalSet, Problem, RhtaError, RhtaOptions, SolveRecord, SolveStatus, Unassigned,
+    Assignment, PetalSet, Problem, RhtaError, RhtaOptions, SolveRecord, Unassigned,
     UnassignedReason, VehiclePlan,
 };
 
@@ -21,7 +21,8 @@ type Remainder = Vec<Vec<(usize, f64)>>;
 /// commits the first target of every chosen petal at its scheduled arrival and advances
 /// those vehicles. The loop ends when no vehicle can visit any open target. HiGHS failing is
 /// not an error: that horizon falls back to the previous remaining plan or a greedy round,
-/// with a `tracing::warn!`, and its record says [`SolveStatus::Fallback`].
+/// with a `tracing::warn!`, and its record says
+/// [`SolveStatus::Fallback`](crate::SolveStatus::Fallback).
 ///
 /// Errors: invalid options; [`RhtaError::TooManyPetals`].
 pub fn plan(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
@@ -51,13 +52,7 @@ pub fn plan(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rhta
                             .zip(times[1..].iter().copied())
                             .collect();
                     }
-                    SolveRecord {
-                        seconds: started.elapsed().as_secs_f64(),
-                        status: choice.status,
-                        petals: petals.len(),
-                        rounds: choice.rounds,
-                        gap: choice.gap,
-                    }
+                    choice.record(petals.len(), started)
                 }
                 Err(why) => {
                     let planned = remainder.iter().any(|r| !r.is_empty());
@@ -80,13 +75,7 @@ pub fn plan(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rhta
                     } else {
                         visits = crate::greedy::greedy_round(problem, &state, options.discount);
                     }
-                    SolveRecord {
-                        seconds: started.elapsed().as_secs_f64(),
-                        status: SolveStatus::Fallback,
-                        petals: petals.len(),
-                        rounds: 0,
-                        gap: None,
-                    }
+                    fallback_record(petals.len(), started)
                 }
             };
         solves.push(record);
@@ -174,6 +163,7 @@ mod tests {
     use std::time::Duration;
 
     use super::*;
+    use crate::SolveStatus;
     use crate::testing::plane_problem;
     use crate::{AfterTarget, TargetSpec, TimeWindow, VehicleSpec, exact, verify};
 

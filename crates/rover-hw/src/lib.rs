@@ -16,6 +16,7 @@ pub mod positioning;
 pub mod protocol;
 pub mod rover;
 pub mod sim_server;
+pub mod tracker;
 pub mod vehicle;
 
 pub use error::{LinkError, PacketError, ParameterError};
@@ -28,4 +29,5 @@ pub use positioning::{
 };
 pub use rover::{DriveReport, Rover, SimulatedRover, drive_path};
 pub use sim_server::{ServerConfig, ServerReport, SimulatedRobotServer};
+pub use tracker::PositionTracker;
 pub use vehicle::{DriveCommand, Pose, Vehicle, VehicleParams, integrate_arc, wrap_angle};

@@ -5,6 +5,7 @@ use crate::error::{LinkError, ParameterError};
 use crate::follower::PathFollower;
 use crate::kalman::{KalmanFilter, KalmanParams};
 use crate::positioning::PositioningSensor;
+use crate::tracker::PositionTracker;
 use crate::vehicle::{DriveCommand, Pose, Vehicle};
 
 /// A rover a controller can drive: the simulated one or a real robot over a link.
@@ -31,12 +32,8 @@ pub trait Rover {
 #[derive(Clone, Debug)]
 pub struct SimulatedRover {
     vehicle: Vehicle,
-    sensor: PositioningSensor,
-    filter: KalmanFilter,
+    tracker: PositionTracker,
     command: DriveCommand,
-    since_fix: f64,
-    fixes: u64,
-    dropouts: u64,
 }
 
 impl SimulatedRover {
@@ -47,15 +44,11 @@ impl SimulatedRover {
         sensor: PositioningSensor,
         filter: KalmanParams,
     ) -> Result<Self, ParameterError> {
-        let filter = KalmanFilter::new(filter, vehicle.pose().position)?;
+        let tracker = PositionTracker::new(sensor, filter, vehicle.pose().position)?;
         Ok(Self {
             vehicle,
-            sensor,
-            filter,
+            tracker,
             command: DriveCommand::STOP,
-            since_fix: 0.0,
-            fixes: 0,
-            dropouts: 0,
         })
     }
 
@@ -66,12 +59,12 @@ impl SimulatedRover {
 
     /// The filter.
     pub fn filter(&self) -> &KalmanFilter {
-        &self.filter
+        self.tracker.filter()
     }
 
     /// Fixes received and lost so far.
     pub fn fix_counts(&self) -> (u64, u64) {
-        (self.fixes, self.dropouts)
+        self.tracker.fix_counts()
     }
 }
 
@@ -88,25 +81,11 @@ impl Rover for SimulatedRover {
     }
 
     fn read_pose(&mut self) -> Result<Pose, LinkError> {
-        let period = self.sensor.params().period;
+        let period = self.tracker.sensor().params().period;
         self.vehicle.step(self.command, period);
-        self.since_fix += period;
-        match self.sensor.measure(self.vehicle.pose().position) {
-            Ok(fix) => {
-                // Predict over the whole gap since the last fix: one prediction per fix keeps
-                // the filter's time step equal to the one its process noise was sized for.
-                self.filter.predict(self.since_fix);
-                self.filter.update(fix);
-                self.since_fix = 0.0;
-                self.fixes += 1;
-            }
-            Err(_) => self.dropouts += 1,
-        }
-        // Between fixes the position is the filter's prediction from its last update.
-        let mut predicted = self.filter.clone();
-        predicted.predict(self.since_fix);
+        let position = self.tracker.observe(self.vehicle.pose().position, period);
         Ok(Pose {
-            position: predicted.position(),
+            position,
             heading: self.vehicle.pose().heading,
         })
     }
