@@ -41,18 +41,18 @@ pub fn bertsimas_sim_milp(
     for k in 0..milp.arcs.len() {
         let data = graph.arc(milp.arcs[k].arc);
         milp.model.objective += data.lower() * milp.flow[k];
-        let used = milp.used_either_way(k);
         // The item row is written once, at the first direction of the arc.
         if milp.arcs[k].reverse.is_some_and(|r| r < k) {
             continue;
         }
+        let used = milp.used_either_way(k);
         let (protection, _) = milp.model.continuous(0.0, f64::INFINITY);
         milp.model.objective += protection;
         milp.model
             .constraints
             .push((protection + theta).geq(data.deviation() * used));
     }
-    milp.solve("Bertsimas-Sim", graph, options, |path| {
+    milp.solve("Bertsimas-Sim", options, |path| {
         robust_cost(graph, path, gamma)
     })
 }

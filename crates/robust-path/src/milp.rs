@@ -214,7 +214,9 @@ fn path_in_support(
 /// An origin-goal path MILP being built: the [`model_arcs`] and one binary flow variable per
 /// model arc, to which a planner adds its own variables, objective terms and rows before
 /// [`PathMilp::solve`] adds flow conservation and runs HiGHS.
-pub(crate) struct PathMilp {
+pub(crate) struct PathMilp<'g> {
+    /// The graph the paths run in.
+    graph: &'g UncertainGraph,
     /// The directions of travel the model has.
     pub(crate) arcs: Vec<ModelArc>,
     /// `flow[k]`: whether the path takes model arc `k`.
@@ -227,13 +229,14 @@ pub(crate) struct PathMilp {
     goal: usize,
 }
 
-impl PathMilp {
+impl<'g> PathMilp<'g> {
     /// The flow model of the `origin`-`goal` paths of `graph`.
-    pub(crate) fn new(graph: &UncertainGraph, origin: usize, goal: usize) -> PathMilp {
+    pub(crate) fn new(graph: &'g UncertainGraph, origin: usize, goal: usize) -> PathMilp<'g> {
         let arcs = model_arcs(graph, origin, goal);
         let mut model = MilpModel::new();
         let (flow, flow_columns) = arcs.iter().map(|_| model.binary()).unzip();
         PathMilp {
+            graph,
             arcs,
             flow,
             flow_columns,
@@ -266,11 +269,10 @@ impl PathMilp {
     pub(crate) fn solve(
         mut self,
         name: &'static str,
-        graph: &UncertainGraph,
         options: &MilpOptions,
         criterion: impl Fn(&Path) -> f64,
     ) -> Result<MilpRoute, PlanError> {
-        let (origin, goal) = (self.origin, self.goal);
+        let (graph, origin, goal) = (self.graph, self.origin, self.goal);
         self.model.constraints.extend(flow_constraints(
             graph, &self.arcs, &self.flow, origin, goal,
         ));

@@ -93,7 +93,7 @@ pub fn rdsp(
             .push((x(arc.to) - x(arc.from) - data.deviation() * used).leq(data.lower()));
     }
     milp.model.objective -= x(goal);
-    milp.solve("RDSP", graph, options, |path| robust_deviation(graph, path))
+    milp.solve("RDSP", options, |path| robust_deviation(graph, path))
 }
 
 #[cfg(test)]

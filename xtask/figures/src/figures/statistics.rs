@@ -33,14 +33,6 @@ impl Summary {
     /// The summary of `values` (all NaN when empty).
     pub(crate) fn of(values: &[f64]) -> Summary {
         let count = values.len();
-        let mean = mean(values.iter().copied());
-        let sd = if count > 1 {
-            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (count - 1) as f64).sqrt()
-        } else {
-            0.0
-        };
-        let min = values.iter().copied().fold(f64::INFINITY, f64::min);
-        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         if count == 0 {
             let nan = f64::NAN;
             return Summary {
@@ -51,6 +43,14 @@ impl Summary {
                 max: nan,
             };
         }
+        let mean = mean(values.iter().copied());
+        let sd = if count > 1 {
+            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (count - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+        let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         Summary {
             count,
             mean,
