@@ -246,7 +246,9 @@ impl VisibilityGraph {
         }
         let mut seen_by = Vec::new();
         for &slot in slots {
-            for (other, _) in std::mem::take(&mut self.adjacency[slot as usize]) {
+            // Emptied in place, keeping its capacity for the edges a moved vehicle gets back.
+            let mut list = std::mem::take(&mut self.adjacency[slot as usize]);
+            for &(other, _) in &list {
                 if !listed[other as usize] {
                     delta.removed_edges.push((slot, other));
                     seen_by.push(other);
@@ -255,6 +257,8 @@ impl VisibilityGraph {
                     delta.removed_edges.push((slot, other));
                 }
             }
+            list.clear();
+            self.adjacency[slot as usize] = list;
         }
         seen_by.sort_unstable();
         seen_by.dedup();

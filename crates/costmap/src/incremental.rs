@@ -285,18 +285,24 @@ impl VisibilityGraph {
             .iter()
             .map(|&a| graph.obstacles.view_from(graph.node(a).position))
             .collect();
+        // By slot: its place in `new`, or `usize::MAX` for a node that is not new. Among the
+        // new nodes each pair is tested once: the earlier one joins the later.
+        let mut rank = vec![usize::MAX; capacity as usize];
+        for (k, &a) in new.iter().enumerate() {
+            rank[a as usize] = k;
+        }
         let work = new.len() * capacity as usize;
         let edges: Vec<(NodeIndex, NodeIndex)> = flat_map_range(capacity, work, |b| {
             let views = &views;
-            new.iter().enumerate().filter_map(move |(k, &a)| {
-                // Among the new nodes, each pair once: the earlier one joins the later.
-                let new_before = new[..=k].contains(&b);
-                (b != a
-                    && !new_before
-                    && graph.slots[b as usize].is_some()
-                    && graph.edge_allowed_in(&views[k], a, b))
-                .then_some((a, b))
-            })
+            let joiners = if graph.slots[b as usize].is_some() {
+                rank[b as usize]
+            } else {
+                0
+            };
+            new.iter()
+                .zip(views)
+                .take(joiners)
+                .filter_map(move |(&a, view)| graph.edge_allowed_in(view, a, b).then_some((a, b)))
         });
         for &(a, b) in &edges {
             self.add_edge(a, b);

@@ -28,6 +28,7 @@ impl Orientation {
 ///
 /// Uses adaptive-precision arithmetic, so the answer is the true sign of the determinant
 /// of the input doubles: no tolerance is involved.
+#[inline]
 pub fn orientation(a: Point, b: Point, c: Point) -> Orientation {
     let det = robust::orient2d(coord(a), coord(b), coord(c));
     if det > 0.0 {
@@ -39,6 +40,7 @@ pub fn orientation(a: Point, b: Point, c: Point) -> Orientation {
     }
 }
 
+#[inline]
 fn coord(p: Point) -> robust::Coord<f64> {
     robust::Coord { x: p.x, y: p.y }
 }

@@ -26,11 +26,18 @@ pub fn segment_enters_interior(p: Point, q: Point, polygon: &Polygon) -> bool {
     }
     let vertices = polygon.vertices();
     let n = vertices.len();
+    // The side of each vertex of the line `p-q`, each computed once: the side of an edge's
+    // end is the side of the next edge's start.
+    let first_side = orientation(p, q, vertices[0]);
+    let mut side_a = first_side;
     for i in 0..n {
         let a = vertices[i];
         let b = vertices[(i + 1) % n];
-        let side_a = orientation(p, q, a);
-        let side_b = orientation(p, q, b);
+        let side_b = if i + 1 == n {
+            first_side
+        } else {
+            orientation(p, q, b)
+        };
         if side_a.sign() * side_b.sign() < 0 {
             let side_p = orientation(a, b, p);
             let side_q = orientation(a, b, q);
@@ -45,6 +52,7 @@ pub fn segment_enters_interior(p: Point, q: Point, polygon: &Polygon) -> bool {
         {
             return true;
         }
+        side_a = side_b;
     }
     endpoint_enters(p, q, polygon) || endpoint_enters(q, p, polygon)
 }
