@@ -537,6 +537,7 @@ fn run_highs(
     highs_model
         .try_set_option("presolve", "off")
         .map_err(|e| format!("presolve: {e:?}"))?;
+    let mut warm_started = false;
     if let Some(warm) = warm {
         let warm_petals: Vec<&crate::Petal> = warm.iter().map(|&p| &petals.petals[p]).collect();
         // The start's times are its earliest schedule; a choice without one is no start.
@@ -560,10 +561,23 @@ fn run_highs(
                 }
             }
             // A start HiGHS refuses only costs it the head start.
-            if let Err(e) = highs_model.try_set_solution(Some(&start), None, None, None) {
-                tracing::debug!("HiGHS refused the warm start: {e:?}");
+            match highs_model.try_set_solution(Some(&start), None, None, None) {
+                Ok(()) => warm_started = true,
+                Err(e) => tracing::debug!("HiGHS refused the warm start: {e:?}"),
             }
         }
+    }
+    // HiGHS's feasibility jump is a search for a first incumbent, run before the branch and
+    // bound; a warm start is one already, as long as the rows added since it was chosen
+    // allow it (when they do not, HiGHS drops the start, and only speed is at stake). `cargo bench -p uavplan-rhta --bench
+    // rhta`, one run each: with it always on, `plan_m2` of fig2-4 took 37.4 ms and of fig5-4
+    // 335 ms; off after an accepted start, 22.0 ms and 306 ms. Off everywhere, fig2-4 took
+    // 19.0 ms but fig5-4 359 ms: on fig5-4's first horizon (3,276 columns, no start) the
+    // heuristic pays for itself.
+    if warm_started {
+        highs_model
+            .try_set_option("mip_heuristic_run_feasibility_jump", false)
+            .map_err(|e| format!("mip_heuristic_run_feasibility_jump: {e:?}"))?;
     }
     let solved = highs_model.try_solve().map_err(|e| format!("{e:?}"))?;
     let status = match solved.status() {

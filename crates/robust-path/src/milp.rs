@@ -373,6 +373,13 @@ pub(crate) fn solve(
     highs_model
         .try_set_option("mip_rel_gap", options.relative_gap)
         .map_err(|e| solver_error(format!("mip_rel_gap: {e:?}")))?;
+    // HiGHS's feasibility jump (a search for a first incumbent before the branch and bound)
+    // does not pay for itself on these path models. `cargo bench -p uavplan-robust-path
+    // --bench robust -- robust-rdsp/rdsp`, with it and without: 28.4 and 20.5 ms at 50
+    // nodes, 242 and 242 ms at 110, 562 and 471 ms at 200.
+    highs_model
+        .try_set_option("mip_heuristic_run_feasibility_jump", false)
+        .map_err(|e| solver_error(format!("mip_heuristic_run_feasibility_jump: {e:?}")))?;
     let solved = highs_model
         .try_solve()
         .map_err(|e| solver_error(format!("{e:?}")))?;
