@@ -294,6 +294,8 @@ impl VisibilityGraph {
         let work = new.len() * capacity as usize;
         let edges: Vec<(NodeIndex, NodeIndex)> = flat_map_range(capacity, work, |b| {
             let views = &views;
+            // How many of `new` join `b`: all for an old node, the earlier ones for a new
+            // node, none for a free slot.
             let joiners = if graph.slots[b as usize].is_some() {
                 rank[b as usize]
             } else {

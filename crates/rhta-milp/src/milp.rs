@@ -569,11 +569,11 @@ fn run_highs(
     }
     // HiGHS's feasibility jump is a search for a first incumbent, run before the branch and
     // bound; a warm start is one already, as long as the rows added since it was chosen
-    // allow it (when they do not, HiGHS drops the start, and only speed is at stake). `cargo bench -p uavplan-rhta --bench
-    // rhta`, one run each: with it always on, `plan_m2` of fig2-4 took 37.4 ms and of fig5-4
-    // 335 ms; off after an accepted start, 22.0 ms and 306 ms. Off everywhere, fig2-4 took
-    // 19.0 ms but fig5-4 359 ms: on fig5-4's first horizon (3,276 columns, no start) the
-    // heuristic pays for itself.
+    // allow it (when they do not, the start is of no use, and only speed is at stake).
+    // `cargo bench -p uavplan-rhta --bench rhta`, one run each: with it always on,
+    // `plan_m2` of fig2-4 took 37.4 ms and of fig5-4 335 ms; off after an accepted start,
+    // 22.0 ms and 306 ms. Off everywhere, fig2-4 took 19.0 ms but fig5-4 359 ms: on
+    // fig5-4's first horizon (3,276 columns, no start) the heuristic pays for itself.
     if warm_started {
         highs_model
             .try_set_option("mip_heuristic_run_feasibility_jump", false)
