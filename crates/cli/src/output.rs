@@ -129,7 +129,7 @@ pub fn visgraph_text(graph: &VisibilityGraph) -> String {
         let mut neighbours: Vec<NodeKey> = graph
             .neighbours(*slot)
             .iter()
-            .filter_map(|&(n, _)| graph.key(n))
+            .filter_map(|edge| graph.key(edge.to))
             .collect();
         neighbours.sort_unstable();
         let list: Vec<String> = neighbours.into_iter().map(short).collect();

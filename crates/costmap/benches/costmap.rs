@@ -92,7 +92,11 @@ fn events(c: &mut Criterion) {
             group.bench_function(BenchmarkId::new("incremental", n), |b| {
                 b.iter_batched(
                     || graph.clone(),
-                    |mut g| g.apply(black_box(&change)).unwrap(),
+                    // The updated graph is returned, so that its drop is not timed.
+                    |mut g| {
+                        let delta = g.apply(black_box(&change)).unwrap();
+                        (g, delta)
+                    },
                     BatchSize::LargeInput,
                 )
             });
@@ -102,7 +106,10 @@ fn events(c: &mut Criterion) {
             group.bench_function(BenchmarkId::new("refresh", n), |b| {
                 b.iter_batched(
                     || costs.clone(),
-                    |mut map| map.refresh(black_box(&updated), black_box(&delta)),
+                    |mut map| {
+                        let stats = map.refresh(black_box(&updated), black_box(&delta));
+                        (map, stats)
+                    },
                     BatchSize::LargeInput,
                 )
             });

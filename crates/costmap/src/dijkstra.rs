@@ -4,7 +4,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use crate::{NodeIndex, VisibilityGraph};
+use crate::{Edge, NodeIndex, VisibilityGraph};
 
 /// Marks "no predecessor".
 pub(crate) const NO_NODE: NodeIndex = NodeIndex::MAX;
@@ -78,12 +78,12 @@ impl ShortestPathTree {
             if !self.passes_through(graph, slot) {
                 continue;
             }
-            for &(next, length) in graph.neighbours(slot) {
-                let candidate = distance + length;
-                if self.lower(next, slot, candidate) {
+            for edge in graph.neighbours(slot) {
+                let candidate = distance + edge.length;
+                if self.lower(edge.to, slot, candidate) {
                     heap.push(Entry {
                         distance: candidate,
-                        slot: next,
+                        slot: edge.to,
                     });
                 }
             }
@@ -163,7 +163,7 @@ impl ShortestPathTree {
         }
         let mut seeds = Vec::new();
         for &x in &members {
-            for &(from, length) in graph.neighbours(x) {
+            for &Edge { to: from, length, .. } in graph.neighbours(x) {
                 if affected[from as usize] || !self.passes_through(graph, from) {
                     continue;
                 }
@@ -186,7 +186,7 @@ impl ShortestPathTree {
     /// (final) labels plus the edge: with exact labels at those neighbours it is exact.
     pub(crate) fn relabel_leaf(&mut self, graph: &VisibilityGraph, slot: NodeIndex) {
         self.clear(slot);
-        for &(from, length) in graph.neighbours(slot) {
+        for &Edge { to: from, length, .. } in graph.neighbours(slot) {
             if !self.passes_through(graph, from) {
                 continue;
             }

@@ -31,6 +31,18 @@ impl Node {
     }
 }
 
+/// An edge as the list of one of its ends holds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Edge {
+    /// The node at the other end.
+    pub to: NodeIndex,
+    /// Its length (the same double in both ends' lists).
+    pub length: f64,
+    /// The place of the same edge in the list of `to`, so that removing an edge costs O(1),
+    /// not a search of the other end's list.
+    pub(crate) twin: u32,
+}
+
 /// The visibility graph over vehicles, targets and convex obstacle corners.
 ///
 /// An edge joins two nodes that see each other (the segment between them crosses no
@@ -40,7 +52,9 @@ impl Node {
 pub struct VisibilityGraph {
     pub(crate) slots: Vec<Option<Node>>,
     pub(crate) free_slots: Vec<NodeIndex>,
-    pub(crate) adjacency: Vec<Vec<(NodeIndex, f64)>>,
+    /// By slot: its edges, in no particular order (a removal moves the list's last edge
+    /// into the freed place).
+    pub(crate) adjacency: Vec<Vec<Edge>>,
     /// By slot: whether it holds a corner, the only nodes a path passes through (besides its
     /// start). Kept beside `slots` so that Dijkstra reads a byte, not a node.
     pub(crate) corner: Vec<bool>,
@@ -135,8 +149,8 @@ impl VisibilityGraph {
         self.slot(slot).map(|n| n.position)
     }
 
-    /// The neighbours of `slot` and the edge lengths (empty for a dead slot).
-    pub fn neighbours(&self, slot: NodeIndex) -> &[(NodeIndex, f64)] {
+    /// The edges of `slot`: its neighbours and the edge lengths (empty for a dead slot).
+    pub fn neighbours(&self, slot: NodeIndex) -> &[Edge] {
         self.adjacency
             .get(slot as usize)
             .map_or(&[][..], Vec::as_slice)
@@ -161,11 +175,11 @@ impl VisibilityGraph {
             let Some(a) = self.key(i as NodeIndex) else {
                 continue;
             };
-            for &(j, length) in list {
-                if let Some(b) = self.key(j)
+            for edge in list {
+                if let Some(b) = self.key(edge.to)
                     && a < b
                 {
-                    edges.push((a, b, length));
+                    edges.push((a, b, edge.length));
                 }
             }
         }
@@ -237,41 +251,57 @@ impl VisibilityGraph {
         delta.removed_nodes.push((slot, node.key));
     }
 
-    /// Removes every edge at any of `slots`, recording each once; each other node's list is
-    /// filtered once, however many of `slots` it sees.
+    /// Removes every edge at any of `slots`, recording each once: O(1) an edge, whatever
+    /// the length of the other end's list.
     pub(crate) fn remove_edges_of_all(&mut self, slots: &[NodeIndex], delta: &mut GraphDelta) {
-        let mut listed = vec![false; self.adjacency.len()];
         for &slot in slots {
-            listed[slot as usize] = true;
-        }
-        let mut seen_by = Vec::new();
-        for &slot in slots {
-            // Emptied in place, keeping its capacity for the edges a moved vehicle gets back.
-            let mut list = std::mem::take(&mut self.adjacency[slot as usize]);
-            for &(other, _) in &list {
-                if !listed[other as usize] {
-                    delta.removed_edges.push((slot, other));
-                    seen_by.push(other);
-                } else if slot < other {
-                    // Between two of `slots`: recorded from the smaller slot.
-                    delta.removed_edges.push((slot, other));
-                }
+            // Emptied from its end, so that it keeps its capacity for the edges a moved
+            // vehicle gets back. An edge between two of `slots` goes (and is recorded) with
+            // the first of them.
+            while let Some(edge) = self.adjacency[slot as usize].pop() {
+                self.unlink(edge.to, edge.twin);
+                delta.removed_edges.push((slot, edge.to));
             }
-            list.clear();
-            self.adjacency[slot as usize] = list;
         }
-        seen_by.sort_unstable();
-        seen_by.dedup();
-        for other in seen_by {
-            self.adjacency[other as usize].retain(|&(n, _)| !listed[n as usize]);
+    }
+
+    /// Removes the edge between `a` and `b` (the caller knows it is present).
+    pub(crate) fn remove_edge(&mut self, a: NodeIndex, b: NodeIndex) {
+        let place = self.adjacency[a as usize]
+            .iter()
+            .position(|edge| edge.to == b)
+            .expect("the edge is present");
+        let twin = self.adjacency[a as usize][place].twin;
+        self.unlink(b, twin);
+        self.unlink(a, place as u32);
+    }
+
+    /// Takes the edge at `place` out of `slot`'s list, moving the list's last edge into its
+    /// place and telling that edge's twin where it now is. The twin of the edge taken out is
+    /// the caller's to remove.
+    fn unlink(&mut self, slot: NodeIndex, place: u32) {
+        let list = &mut self.adjacency[slot as usize];
+        list.swap_remove(place as usize);
+        if let Some(&moved) = list.get(place as usize) {
+            self.adjacency[moved.to as usize][moved.twin as usize].twin = place;
         }
     }
 
     /// Adds an undirected edge (the caller knows it is absent).
     pub(crate) fn add_edge(&mut self, a: NodeIndex, b: NodeIndex) {
         let length = (self.node(a).position - self.node(b).position).norm();
-        self.adjacency[a as usize].push((b, length));
-        self.adjacency[b as usize].push((a, length));
+        let place_in_a = self.adjacency[a as usize].len() as u32;
+        let place_in_b = self.adjacency[b as usize].len() as u32;
+        self.adjacency[a as usize].push(Edge {
+            to: b,
+            length,
+            twin: place_in_b,
+        });
+        self.adjacency[b as usize].push(Edge {
+            to: a,
+            length,
+            twin: place_in_a,
+        });
     }
 
     /// Rebuilds the spatial index after the obstacle set changed, and indexes the corners

@@ -2,7 +2,7 @@
 
 use uavplan_geom::{Point, Polygon, View, segment_enters_interior};
 
-use crate::graph::{Node, corner_nodes};
+use crate::graph::{Edge, Node, corner_nodes};
 use crate::parallel::flat_map_range;
 use crate::{CostmapError, GraphDelta, NodeIndex, NodeKey, VisibilityGraph, WorldChange};
 
@@ -168,8 +168,8 @@ impl VisibilityGraph {
                 graph
                     .neighbours(a)
                     .iter()
-                    .filter(move |&&(b, _)| a < b)
-                    .filter_map(move |&(b, _)| {
+                    .filter(move |edge| a < edge.to)
+                    .filter_map(move |&Edge { to: b, .. }| {
                         let (pa, pb) = (pa?, graph.node(b).position);
                         (inflated.may_intersect_segment(pa, pb)
                             && segment_enters_interior(pa, pb, polygon))
@@ -178,8 +178,7 @@ impl VisibilityGraph {
             },
         );
         for &(a, b) in &blocked {
-            self.adjacency[a as usize].retain(|&(n, _)| n != b);
-            self.adjacency[b as usize].retain(|&(n, _)| n != a);
+            self.remove_edge(a, b);
             delta.removed_edges.push((a, b));
         }
         self.polygons.insert(id, polygon.clone());
@@ -404,6 +403,33 @@ mod tests {
             assert!(delta.added_edges.contains(&(v1.min(t2), v1.max(t2))));
             assert_eq!(graph.edge_count(), 6);
         });
+    }
+
+    /// Every edge's twin is the same edge seen from its other end, after every change of
+    /// a long random sequence (removals move edges within their lists).
+    #[test]
+    fn every_edge_knows_its_twin_after_any_changes() {
+        use crate::random_scene::{RandomSceneParams, random_change, random_scene};
+        use rand::SeedableRng;
+        let mut graph =
+            VisibilityGraph::build(&random_scene(&RandomSceneParams::benchmark(12, 7))).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut next_id = 1_000;
+        let mut removed = 0;
+        for _ in 0..200 {
+            let change = random_change(&graph, &mut rng, &mut next_id);
+            if let Ok(delta) = graph.apply(&change) {
+                removed += delta.removed_edges.len();
+            }
+            for (a, list) in graph.adjacency.iter().enumerate() {
+                for edge in list {
+                    let twin = graph.adjacency[edge.to as usize][edge.twin as usize];
+                    assert_eq!(twin.to, a as NodeIndex, "after {change:?}");
+                    assert_eq!(twin.length, edge.length);
+                }
+            }
+        }
+        assert!(removed > 1_000, "the sequence removed only {removed} edges");
     }
 
     #[test]

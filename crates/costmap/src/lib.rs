@@ -64,6 +64,6 @@ mod scene;
 
 pub use costmap::{CostMap, CostTable, RefreshStats, Roots, TerminalPath};
 pub use error::CostmapError;
-pub use graph::{GraphDelta, VisibilityGraph};
+pub use graph::{Edge, GraphDelta, VisibilityGraph};
 pub use node::{NodeIndex, NodeKey};
 pub use scene::{Scene, WorldChange};
