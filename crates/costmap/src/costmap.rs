@@ -54,7 +54,7 @@ pub struct RefreshStats {
     /// Rows repaired in place.
     pub repaired: usize,
     /// Labels reset and recomputed in the repaired rows: the nodes below a lost tree edge,
-    /// and the vehicles and targets whose own edges changed.
+    /// and the vehicles and targets that moved or lost their own tree edge.
     pub relabelled: usize,
     /// Rows dropped with their source.
     pub dropped: usize,
@@ -153,9 +153,10 @@ impl CostMap {
     /// 2. every added edge between corners (or the source) that improves a label seeds a
     ///    Dijkstra that spreads the improvement as far as it reaches;
     /// 3. a vehicle or target other than the source is a leaf of every tree (paths never
-    ///    pass through it), so a changed edge at one changes its own label only: it is
-    ///    recomputed from its neighbours' labels, now exact, with no search at all. A moved
-    ///    vehicle costs only this in a [`Roots::Targets`] map.
+    ///    pass through it), so a changed edge at one changes its own label only, with no
+    ///    search at all: a new edge lowers it if it is shorter (O(1)); a lost tree edge, or
+    ///    a move, has it recomputed from its neighbours' labels, now exact. A moved vehicle
+    ///    costs only this in a [`Roots::Targets`] map.
     pub fn refresh(&mut self, graph: &VisibilityGraph, delta: &GraphDelta) -> RefreshStats {
         let mut stats = RefreshStats::default();
         for (_, key) in &delta.removed_nodes {
@@ -297,7 +298,11 @@ impl CostMap {
 /// A delta as the repair of every kept tree reads it, sorted once for all of them.
 struct Changes {
     /// Slots of the removed nodes.
-    removed: HashSet<NodeIndex>,
+    removed: Vec<NodeIndex>,
+    /// By slot: whether it held a removed node.
+    is_removed: Vec<bool>,
+    /// By slot: whether it holds a live vehicle or target, a leaf of every tree but its own.
+    terminal: Vec<bool>,
     /// Live vehicles and targets whose every edge is new (moved, or added): a leaf of every
     /// repaired tree, relabelled from scratch there.
     renewed: Vec<NodeIndex>,
@@ -330,8 +335,19 @@ impl Changes {
         // removed nodes.
         let leaf_end = |slot: NodeIndex| is_leaf_end.get(slot as usize).copied().unwrap_or(false);
         let untouched = |&&(a, b): &&(NodeIndex, NodeIndex)| !leaf_end(a) && !leaf_end(b);
+        let removed: Vec<NodeIndex> = delta.removed_nodes.iter().map(|n| n.0).collect();
+        let mut is_removed = vec![false; capacity];
+        for &slot in &removed {
+            if let Some(flag) = is_removed.get_mut(slot as usize) {
+                *flag = true;
+            }
+        }
         Changes {
-            removed: delta.removed_nodes.iter().map(|n| n.0).collect(),
+            removed,
+            is_removed,
+            terminal: (0..capacity as NodeIndex)
+                .map(|slot| graph.key(slot).is_some_and(|key| key.is_terminal()))
+                .collect(),
             renewed,
             removed_edges: delta
                 .removed_edges
@@ -371,13 +387,13 @@ fn repair(
     }
     let source = tree.source;
     // A live vehicle or target other than the source: a leaf of this tree.
-    let leaf =
-        |slot: NodeIndex| slot != source && graph.key(slot).is_some_and(|key| key.is_terminal());
+    let flag = |flags: &[bool], slot: NodeIndex| flags.get(slot as usize).copied().unwrap_or(false);
+    let leaf = |slot: NodeIndex| slot != source && flag(&changes.terminal, slot);
     let mut leaves = changes.renewed.clone();
     let mut cut = Vec::new();
     for &(a, b) in &changes.removed_edges {
         for (parent, child) in [(a, b), (b, a)] {
-            if tree.predecessor[child as usize] != parent || changes.removed.contains(&child) {
+            if tree.predecessor[child as usize] != parent || flag(&changes.is_removed, child) {
                 continue;
             }
             if leaf(child) {
@@ -388,12 +404,14 @@ fn repair(
         }
     }
     let mut inner_added = Vec::with_capacity(changes.added_edges.len());
+    // New edges into a leaf, from the node a path passes through to the leaf.
+    let mut into_leaves = Vec::new();
     for &(a, b) in &changes.added_edges {
         match (leaf(a), leaf(b)) {
             (false, false) => inner_added.push((a, b)),
-            // A new edge into a leaf matters only from a node a path passes through.
-            (true, false) => leaves.push(a),
-            (false, true) => leaves.push(b),
+            (true, false) => into_leaves.push((b, a)),
+            (false, true) => into_leaves.push((a, b)),
+            // A path passes through neither end.
             (true, true) => {}
         }
     }
@@ -408,6 +426,10 @@ fn repair(
     for &slot in &leaves {
         tree.relabel_leaf(graph, slot);
     }
+    // Every other leaf's label is exact over its old edges (the steps above lowered it
+    // wherever a label it reads from went down, and reset it wherever its tree edge's
+    // end was cut off), so a new edge can only lower it.
+    tree.lower_through(graph, &into_leaves);
     relabelled += leaves.len();
     relabelled
 }

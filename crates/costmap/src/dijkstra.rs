@@ -194,6 +194,23 @@ impl ShortestPathTree {
         }
     }
 
+    /// Lowers the label of each `to` along the new edge from `from`, a node a path passes
+    /// through, if that is shorter. Nothing spreads: each `to` is a leaf.
+    pub(crate) fn lower_through(
+        &mut self,
+        graph: &VisibilityGraph,
+        edges: &[(NodeIndex, NodeIndex)],
+    ) {
+        for &(from, to) in edges {
+            let (Some(p), Some(q)) = (graph.position(from), graph.position(to)) else {
+                continue;
+            };
+            // The same expression as the stored edge length, so the same double.
+            let length = (p - q).norm();
+            self.lower(to, from, self.distance[from as usize] + length);
+        }
+    }
+
     /// Lowers labels after edges were added: every added edge that improves an end's label
     /// seeds a Dijkstra that spreads the improvement (incremental shortest paths for edge
     /// insertion).
