@@ -180,7 +180,7 @@ impl CostMap {
             .collect();
         let fresh_keys: HashSet<NodeKey> = fresh.iter().map(|f| f.0).collect();
         let capacity = graph.slot_capacity();
-        let changes = Changes::of(graph, delta);
+        let changes = Changes::of(graph, delta, self.terminals.values().copied());
         let mut kept: Vec<&mut ShortestPathTree> = self
             .trees
             .iter_mut()
@@ -313,7 +313,12 @@ struct Changes {
 }
 
 impl Changes {
-    fn of(graph: &VisibilityGraph, delta: &GraphDelta) -> Changes {
+    /// The changes of `delta`, with `terminals` the slots of the live vehicles and targets.
+    fn of(
+        graph: &VisibilityGraph,
+        delta: &GraphDelta,
+        terminals: impl Iterator<Item = NodeIndex>,
+    ) -> Changes {
         let capacity = graph.slot_capacity();
         // The leaves whose edges carry no other node's label: the renewed ones, and the
         // removed vehicles and targets (leaves of every kept tree; their own trees go).
@@ -342,12 +347,14 @@ impl Changes {
                 *flag = true;
             }
         }
+        let mut terminal = vec![false; capacity];
+        for slot in terminals {
+            terminal[slot as usize] = true;
+        }
         Changes {
             removed,
             is_removed,
-            terminal: (0..capacity as NodeIndex)
-                .map(|slot| graph.key(slot).is_some_and(|key| key.is_terminal()))
-                .collect(),
+            terminal,
             renewed,
             removed_edges: delta
                 .removed_edges
