@@ -4,7 +4,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use crate::{Edge, NodeIndex, VisibilityGraph};
+use crate::{NodeIndex, VisibilityGraph};
 
 /// Marks "no predecessor".
 pub(crate) const NO_NODE: NodeIndex = NodeIndex::MAX;
@@ -163,11 +163,12 @@ impl ShortestPathTree {
         }
         let mut seeds = Vec::new();
         for &x in &members {
-            for &Edge { to: from, length, .. } in graph.neighbours(x) {
+            for edge in graph.neighbours(x) {
+                let from = edge.to;
                 if affected[from as usize] || !self.passes_through(graph, from) {
                     continue;
                 }
-                self.lower(x, from, self.distance[from as usize] + length);
+                self.lower(x, from, self.distance[from as usize] + edge.length);
             }
             if self.distance[x as usize].is_finite() {
                 seeds.push(Entry {
@@ -186,11 +187,11 @@ impl ShortestPathTree {
     /// (final) labels plus the edge: with exact labels at those neighbours it is exact.
     pub(crate) fn relabel_leaf(&mut self, graph: &VisibilityGraph, slot: NodeIndex) {
         self.clear(slot);
-        for &Edge { to: from, length, .. } in graph.neighbours(slot) {
-            if !self.passes_through(graph, from) {
+        for edge in graph.neighbours(slot) {
+            if !self.passes_through(graph, edge.to) {
                 continue;
             }
-            self.lower(slot, from, self.distance[from as usize] + length);
+            self.lower(slot, edge.to, self.distance[edge.to as usize] + edge.length);
         }
     }
 
