@@ -393,8 +393,8 @@ fn repair(
         tree.clear(slot);
     }
     let source = tree.source;
-    // A live vehicle or target other than the source: a leaf of this tree.
     let flag = |flags: &[bool], slot: NodeIndex| flags.get(slot as usize).copied().unwrap_or(false);
+    // A live vehicle or target other than the source: a leaf of this tree.
     let leaf = |slot: NodeIndex| slot != source && flag(&changes.terminal, slot);
     let mut leaves = changes.renewed.clone();
     let mut cut = Vec::new();
