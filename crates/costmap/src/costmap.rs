@@ -295,14 +295,35 @@ impl CostMap {
     }
 }
 
+/// A set of slots, as a flag by slot.
+struct SlotFlags(Vec<bool>);
+
+impl SlotFlags {
+    /// The set of `slots`, for a graph of `capacity` slots. Slots as they were before an
+    /// update can lie beyond the graph's capacity only for removed nodes; they are left out.
+    fn of(capacity: usize, slots: impl IntoIterator<Item = NodeIndex>) -> SlotFlags {
+        let mut flags = vec![false; capacity];
+        for slot in slots {
+            if let Some(flag) = flags.get_mut(slot as usize) {
+                *flag = true;
+            }
+        }
+        SlotFlags(flags)
+    }
+
+    fn has(&self, slot: NodeIndex) -> bool {
+        self.0.get(slot as usize).copied().unwrap_or(false)
+    }
+}
+
 /// A delta as the repair of every kept tree reads it, sorted once for all of them.
 struct Changes {
     /// Slots of the removed nodes.
     removed: Vec<NodeIndex>,
-    /// By slot: whether it held a removed node.
-    is_removed: Vec<bool>,
-    /// By slot: whether it holds a live vehicle or target, a leaf of every tree but its own.
-    terminal: Vec<bool>,
+    /// The slots that held a removed node.
+    is_removed: SlotFlags,
+    /// The slots of the live vehicles and targets, a leaf of every tree but its own.
+    terminal: SlotFlags,
     /// Live vehicles and targets whose every edge is new (moved, or added): a leaf of every
     /// repaired tree, relabelled from scratch there.
     renewed: Vec<NodeIndex>,
@@ -320,9 +341,6 @@ impl Changes {
         terminals: impl Iterator<Item = NodeIndex>,
     ) -> Changes {
         let capacity = graph.slot_capacity();
-        // The leaves whose edges carry no other node's label: the renewed ones, and the
-        // removed vehicles and targets (leaves of every kept tree; their own trees go).
-        let mut is_leaf_end = vec![false; capacity];
         let renewed: Vec<NodeIndex> = delta
             .moved_nodes
             .iter()
@@ -330,31 +348,19 @@ impl Changes {
             .filter(|n| n.1.is_terminal())
             .map(|n| n.0)
             .collect();
+        // The leaves whose edges carry no other node's label: the renewed ones, and the
+        // removed vehicles and targets (leaves of every kept tree; their own trees go).
         let removed_leaves = delta.removed_nodes.iter().filter(|n| n.1.is_terminal());
-        for slot in renewed.iter().copied().chain(removed_leaves.map(|n| n.0)) {
-            if let Some(flag) = is_leaf_end.get_mut(slot as usize) {
-                *flag = true;
-            }
-        }
-        // Slots as they were before the update can lie beyond the new capacity only for
-        // removed nodes.
-        let leaf_end = |slot: NodeIndex| is_leaf_end.get(slot as usize).copied().unwrap_or(false);
-        let untouched = |&&(a, b): &&(NodeIndex, NodeIndex)| !leaf_end(a) && !leaf_end(b);
+        let leaf_ends = SlotFlags::of(
+            capacity,
+            renewed.iter().copied().chain(removed_leaves.map(|n| n.0)),
+        );
+        let untouched = |&&(a, b): &&(NodeIndex, NodeIndex)| !leaf_ends.has(a) && !leaf_ends.has(b);
         let removed: Vec<NodeIndex> = delta.removed_nodes.iter().map(|n| n.0).collect();
-        let mut is_removed = vec![false; capacity];
-        for &slot in &removed {
-            if let Some(flag) = is_removed.get_mut(slot as usize) {
-                *flag = true;
-            }
-        }
-        let mut terminal = vec![false; capacity];
-        for slot in terminals {
-            terminal[slot as usize] = true;
-        }
         Changes {
+            is_removed: SlotFlags::of(capacity, removed.iter().copied()),
+            terminal: SlotFlags::of(capacity, terminals),
             removed,
-            is_removed,
-            terminal,
             renewed,
             removed_edges: delta
                 .removed_edges
@@ -393,14 +399,13 @@ fn repair(
         tree.clear(slot);
     }
     let source = tree.source;
-    let flag = |flags: &[bool], slot: NodeIndex| flags.get(slot as usize).copied().unwrap_or(false);
     // A live vehicle or target other than the source: a leaf of this tree.
-    let leaf = |slot: NodeIndex| slot != source && flag(&changes.terminal, slot);
+    let leaf = |slot: NodeIndex| slot != source && changes.terminal.has(slot);
     let mut leaves = changes.renewed.clone();
     let mut cut = Vec::new();
     for &(a, b) in &changes.removed_edges {
         for (parent, child) in [(a, b), (b, a)] {
-            if tree.predecessor[child as usize] != parent || flag(&changes.is_removed, child) {
+            if tree.predecessor[child as usize] != parent || changes.is_removed.has(child) {
                 continue;
             }
             if leaf(child) {

@@ -203,12 +203,9 @@ impl ShortestPathTree {
         edges: &[(NodeIndex, NodeIndex)],
     ) {
         for &(from, to) in edges {
-            let (Some(p), Some(q)) = (graph.position(from), graph.position(to)) else {
-                continue;
-            };
-            // The same expression as the stored edge length, so the same double.
-            let length = (p - q).norm();
-            self.lower(to, from, self.distance[from as usize] + length);
+            if let Some(length) = graph.length(from, to) {
+                self.lower(to, from, self.distance[from as usize] + length);
+            }
         }
     }
 
@@ -226,11 +223,9 @@ impl ShortestPathTree {
                 if !self.passes_through(graph, from) {
                     continue;
                 }
-                let (Some(p), Some(q)) = (graph.position(from), graph.position(to)) else {
+                let Some(length) = graph.length(from, to) else {
                     continue;
                 };
-                // The same expression as the stored edge length, so the same double.
-                let length = (p - q).norm();
                 let candidate = self.distance[from as usize] + length;
                 if self.lower(to, from, candidate) {
                     seeds.push(Entry {

@@ -287,9 +287,15 @@ impl VisibilityGraph {
         }
     }
 
+    /// The length of the segment between two live slots: the double an edge between them
+    /// stores, whichever end comes first (a difference negated is exact).
+    pub(crate) fn length(&self, a: NodeIndex, b: NodeIndex) -> Option<f64> {
+        Some((self.position(a)? - self.position(b)?).norm())
+    }
+
     /// Adds an undirected edge (the caller knows it is absent).
     pub(crate) fn add_edge(&mut self, a: NodeIndex, b: NodeIndex) {
-        let length = (self.node(a).position - self.node(b).position).norm();
+        let length = self.length(a, b).expect("both ends are live");
         let place_in_a = self.adjacency[a as usize].len() as u32;
         let place_in_b = self.adjacency[b as usize].len() as u32;
         self.adjacency[a as usize].push(Edge {
