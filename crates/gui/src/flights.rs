@@ -152,26 +152,6 @@ mod tests {
         Scenario::load(&path).unwrap()
     }
 
-    /// Everything but the measured seconds.
-    fn plan_of(report: &MissionReport) -> String {
-        let replans: Vec<_> = report
-            .replans
-            .iter()
-            .map(|r| {
-                (
-                    r.time,
-                    r.trigger.clone(),
-                    r.assignment.clone(),
-                    r.routes.clone(),
-                )
-            })
-            .collect();
-        format!(
-            "{replans:?}\n{:?}\n{:?}\n{:?} {}\n{:?}",
-            report.visited, report.unassigned, report.end, report.end_time, report.trajectories
-        )
-    }
-
     #[test]
     fn a_run_with_one_more_event_resumes_and_equals_a_fresh_run() {
         let flights = Flights::default();
@@ -179,8 +159,8 @@ mod tests {
         let mut scenario = scenario();
         let first = flights.fly(&scenario, &options, None).unwrap();
         assert_eq!(
-            plan_of(&first),
-            plan_of(&run_mission(&scenario, &options).unwrap())
+            first.untimed(),
+            run_mission(&scenario, &options).unwrap().untimed()
         );
 
         // Kill vehicle 1 at t = 100: only the states before t = 100 are shared.
@@ -204,8 +184,8 @@ mod tests {
         assert_eq!(partial.end_time, 100.0);
         let rest = flights.fly(&scenario, &options, None).unwrap();
         assert_eq!(
-            plan_of(&rest),
-            plan_of(&run_mission(&scenario, &options).unwrap())
+            rest.untimed(),
+            run_mission(&scenario, &options).unwrap().untimed()
         );
     }
 

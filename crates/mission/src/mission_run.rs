@@ -216,6 +216,35 @@ pub struct MissionReport {
     pub trajectories: Vec<Trajectory>,
 }
 
+impl MissionReport {
+    /// The report with every measured second set to zero (each replan's phases and each of
+    /// RHTA's solves): what the same scenario and options must give again, in either
+    /// cost-map mode.
+    ///
+    /// ```
+    /// # use uavplan_mission::{CostMapMode, MissionOptions, Scenario, run_mission};
+    /// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/tiny.ron");
+    /// let scenario = Scenario::load(path.as_ref())?;
+    /// let incremental = run_mission(&scenario, &MissionOptions::default())?;
+    /// let scratch = run_mission(
+    ///     &scenario,
+    ///     &MissionOptions { costmap: CostMapMode::Scratch, ..MissionOptions::default() },
+    /// )?;
+    /// assert_eq!(incremental.untimed(), scratch.untimed());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn untimed(&self) -> MissionReport {
+        let mut report = self.clone();
+        for replan in &mut report.replans {
+            replan.seconds = ReplanSeconds::default();
+            for solve in &mut replan.solves {
+                solve.seconds = 0.0;
+            }
+        }
+        report
+    }
+}
+
 /// Why a mission could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum MissionError {

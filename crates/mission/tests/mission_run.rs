@@ -6,17 +6,13 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+mod common;
+
+use common::shipped;
 use proptest::prelude::*;
 use uavplan_mission::{
     CostMapMode, Event, MissionEnd, MissionOptions, MissionReport, Position, Scenario, run_mission,
 };
-
-fn shipped(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios")
-        .join(name);
-    Scenario::load(&path).unwrap()
-}
 
 fn parse(text: &str) -> Scenario {
     Scenario::from_ron_str(text, "test.ron").unwrap()
@@ -34,34 +30,15 @@ fn with_mode(scenario: &Scenario, costmap: CostMapMode) -> MissionReport {
     run_mission(scenario, &options).unwrap()
 }
 
-/// What must not depend on the cost-map mode or on the run: everything but the seconds.
-fn plan_of(report: &MissionReport) -> String {
-    let mut text = String::new();
-    for replan in &report.replans {
-        text += &format!(
-            "{} {} {:?}\n",
-            replan.time, replan.trigger, replan.assignment
-        );
-    }
-    for visit in &report.visited {
-        text += &format!("{visit:?}\n");
-    }
-    text += &format!(
-        "{:?} {:?} {}\n",
-        report.unassigned, report.end, report.end_time
-    );
-    text
-}
-
 #[test]
 fn fig2_4_flies_the_thesis_story_the_same_way_incrementally_and_from_scratch() {
     let scenario = shipped("fig2-4.ron");
     let incremental = with_mode(&scenario, CostMapMode::Incremental);
     let scratch = with_mode(&scenario, CostMapMode::Scratch);
-    assert_eq!(plan_of(&incremental), plan_of(&scratch));
+    assert_eq!(incremental.untimed(), scratch.untimed());
     assert_eq!(
-        plan_of(&incremental),
-        plan_of(&run(&scenario)),
+        incremental.untimed(),
+        run(&scenario).untimed(),
         "deterministic"
     );
 
@@ -457,7 +434,7 @@ proptest! {
             let reported = report.unassigned.iter().any(|u| u.target == target.id);
             prop_assert_eq!(reported, !visits.contains_key(&target.id));
         }
-        prop_assert_eq!(plan_of(&report), plan_of(&with_mode(&scenario, CostMapMode::Scratch)));
+        prop_assert_eq!(report.untimed(), with_mode(&scenario, CostMapMode::Scratch).untimed());
     }
 }
 

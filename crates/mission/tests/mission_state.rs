@@ -2,40 +2,12 @@
 //! the end as it is, and with an event set while it flies (from a clone taken at any moment)
 //! as the scenario that had the event from the start.
 
-use std::path::Path;
+mod common;
 
+use common::shipped;
 use uavplan_mission::{
-    Event, MissionEnd, MissionOptions, MissionReport, MissionState, Scenario, TimedEvent,
-    run_mission,
+    Event, MissionEnd, MissionOptions, MissionReport, MissionState, TimedEvent, run_mission,
 };
-
-fn shipped(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios")
-        .join(name);
-    Scenario::load(&path).unwrap()
-}
-
-/// Everything but the measured seconds.
-fn plan_of(report: &MissionReport) -> String {
-    let mut text = String::new();
-    for replan in &report.replans {
-        text += &format!(
-            "{} {} {:?} {:?}\n",
-            replan.time, replan.trigger, replan.assignment, replan.routes
-        );
-    }
-    text += &format!(
-        "{:?}\n{:?}\n{:?} {:?} {}\n{:?}\n",
-        report.visited,
-        report.lost,
-        report.unassigned,
-        report.end,
-        report.end_time,
-        report.trajectories
-    );
-    text
-}
 
 fn fly_to_end(mut mission: MissionState) -> MissionReport {
     while mission.step().unwrap() {}
@@ -57,8 +29,8 @@ fn stepping_to_the_end_is_run_mission() {
         assert!(!mission.step().unwrap());
         let stepped = mission.report();
         assert_eq!(
-            plan_of(&stepped),
-            plan_of(&run_mission(&scenario, &options).unwrap()),
+            stepped.untimed(),
+            run_mission(&scenario, &options).unwrap().untimed(),
             "{name}"
         );
     }
@@ -86,8 +58,8 @@ fn an_event_set_in_flight_flies_as_if_it_had_been_there_from_the_start() {
             let mut whole = scenario.clone();
             whole.events = changed.scenario().events.clone();
             assert_eq!(
-                plan_of(&fly_to_end(changed)),
-                plan_of(&run_mission(&whole, &options).unwrap()),
+                fly_to_end(changed).untimed(),
+                run_mission(&whole, &options).unwrap().untimed(),
                 "vehicle {vehicle} lost at t = {time}"
             );
             tried += 1;
@@ -98,8 +70,8 @@ fn an_event_set_in_flight_flies_as_if_it_had_been_there_from_the_start() {
     }
     assert!(tried >= 5, "fig2-4 has several moments ({tried})");
     assert_eq!(
-        plan_of(&mission.report()),
-        plan_of(&run_mission(&scenario, &options).unwrap())
+        mission.report().untimed(),
+        run_mission(&scenario, &options).unwrap().untimed()
     );
 }
 

@@ -6,8 +6,9 @@
 use anyhow::Result;
 use uavplan_search_track::{PlannerKind, StepRecord};
 
-use super::fig4_runs::{Spread, TreeAgainstRandom, describe, runs, stride, thinned};
+use super::fig4_runs::{TreeAgainstRandom, describe, runs, stride, thinned};
 use super::figure_label;
+use super::statistics::Summary;
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 4-13.
@@ -33,8 +34,12 @@ fn second_half(records: &[StepRecord]) -> &[StepRecord] {
 
 /// The spread over time of one seed's mean uncertainty in the second half of its run: its
 /// mean is where the run settles (the level), its sd how much it oscillates.
-fn settling(records: &[StepRecord]) -> Spread {
-    Spread::of(second_half(records).iter().map(|s| s.mean_uncertainty))
+fn settling(records: &[StepRecord]) -> Summary {
+    let uncertainty: Vec<f64> = second_half(records)
+        .iter()
+        .map(|s| s.mean_uncertainty)
+        .collect();
+    Summary::of(&uncertainty)
 }
 
 /// The uncertainty figure of a moving-target scenario and its settling rows.

@@ -11,6 +11,7 @@ use rayon::prelude::*;
 use uavplan_mission::SearchScenario;
 use uavplan_search_track::{PlannerKind, SearchSimulation, StepRecord};
 
+use super::statistics::Summary;
 use crate::Context;
 
 /// Seeds of a full run (the issue asks for at least 20) and of a quick one.
@@ -87,42 +88,22 @@ pub(crate) fn runs(name: &'static str, planner: PlannerKind, ctx: &Context) -> R
     Ok(runs)
 }
 
-/// Mean, standard deviation, minimum and maximum.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Spread {
-    pub(crate) mean: f64,
-    pub(crate) sd: f64,
-    pub(crate) min: f64,
-    pub(crate) max: f64,
-}
-
-impl Spread {
-    pub(crate) fn of(values: impl IntoIterator<Item = f64>) -> Spread {
-        let values: Vec<f64> = values.into_iter().collect();
-        let n = values.len().max(1) as f64;
-        let mean = values.iter().sum::<f64>() / n;
-        let variance = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
-        Spread {
-            mean,
-            sd: variance.sqrt(),
-            min: values.iter().copied().fold(f64::INFINITY, f64::min),
-            max: values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        }
-    }
-}
-
 impl Runs {
     /// The spread over seeds of `value` at every step.
-    pub(crate) fn per_step(&self, value: impl Fn(&StepRecord) -> f64) -> Vec<Spread> {
+    pub(crate) fn per_step(&self, value: impl Fn(&StepRecord) -> f64) -> Vec<Summary> {
         let steps = self.records[0].len();
         (0..steps)
-            .map(|k| Spread::of(self.records.iter().map(|r| value(&r[k]))))
+            .map(|k| {
+                let values: Vec<f64> = self.records.iter().map(|r| value(&r[k])).collect();
+                Summary::of(&values)
+            })
             .collect()
     }
 
     /// The spread over seeds of `value` of each seed's whole record.
-    pub(crate) fn per_seed(&self, value: impl Fn(&[StepRecord]) -> f64) -> Spread {
-        Spread::of(self.records.iter().map(|r| value(r)))
+    pub(crate) fn per_seed(&self, value: impl Fn(&[StepRecord]) -> f64) -> Summary {
+        let values: Vec<f64> = self.records.iter().map(|r| value(r)).collect();
+        Summary::of(&values)
     }
 
     /// The number of seeds.
@@ -193,7 +174,7 @@ impl TreeAgainstRandom {
         let tree_curve = self.tree.per_step(value);
         let random_curve = self.random.per_step(value);
         let stride = stride(tree_curve.len());
-        let line = |curve: &[Spread], pick: fn(&Spread) -> f64| {
+        let line = |curve: &[Summary], pick: fn(&Summary) -> f64| {
             let values: Vec<f64> = curve.iter().map(|s| scale * pick(s)).collect();
             thinned(&values, stride)
         };
@@ -264,7 +245,7 @@ impl TreeAgainstRandom {
 }
 
 /// `mean +- sd [min, max]` of a spread, each `scale`d, with `digits` decimals and `unit`.
-pub(crate) fn describe(spread: Spread, scale: f64, digits: usize, unit: &str) -> String {
+pub(crate) fn describe(spread: Summary, scale: f64, digits: usize, unit: &str) -> String {
     format!(
         "{:.digits$}{unit} +- {:.digits$} [{:.digits$}, {:.digits$}]",
         scale * spread.mean,

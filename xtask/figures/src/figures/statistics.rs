@@ -1,6 +1,6 @@
 //! The statistics the figures report over graphs, instances and repeated timings: the mean,
-//! the median, and [`Summary`] (mean, sample standard deviation and range). The ch. 4 figures'
-//! spread over seeds, with the population sd, is `fig4_runs::Spread`.
+//! the median, and [`Summary`] (mean, sample standard deviation and range), which is also
+//! the ch. 4 figures' spread over seeds.
 
 /// The mean of some values (NaN for none).
 pub(crate) fn mean(values: impl IntoIterator<Item = f64>) -> f64 {
