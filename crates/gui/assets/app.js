@@ -35,6 +35,7 @@ const state = {
   unit: 1, checkSeq: 0, note: null,
   keys: { entities: null, plan: null },
   vEls: new Map(), vpos: new Map(), tpos: new Map(),  // vehicle elements, drawn positions
+  tlabelBoxes: [],  // where the target labels are, as labelBox gives them
 };
 
 // ---------- small helpers ----------
@@ -247,6 +248,9 @@ async function save() {
 
 // ---------- drawing ----------
 
+// The map's font size, in map units (a hundredth of the world's larger side).
+const LABEL_EM = 2.8;
+
 const layers = {};
 for (const name of ['static', 'entities', 'plans', 'vehicles', 'tlabels', 'vlabels', 'overlay']) {
   layers[name] = el('g', { id: `layer-${name}`, class: `layer layer-${name}` }, svg);
@@ -260,7 +264,7 @@ function renderScene() {
   state.unit = Math.max(dx, dy) / 100;
   const pad = state.unit * 4;
   svg.setAttribute('viewBox', `${w.min[0] - pad} ${w.min[1] - pad} ${dx + 2 * pad} ${dy + 2 * pad}`);
-  svg.setAttribute('font-size', fmt(state.unit * 2.8, 3));
+  svg.setAttribute('font-size', fmt(state.unit * LABEL_EM, 3));
   layers.static.replaceChildren();
   el('rect', { id: 'world', class: 'border', x: w.min[0], y: w.min[1], width: dx, height: dy }, layers.static);
   for (const r of sc.uncertainty_regions) {
@@ -283,7 +287,7 @@ function renderScene() {
 // SAM sites, obstacles and targets as live at some time; `visited`: target id -> visit time.
 function renderEntities(live, visited) {
   const sc = state.scenario, u = state.unit, g = layers.entities;
-  g.replaceChildren(); layers.tlabels.replaceChildren(); state.tpos.clear();
+  g.replaceChildren(); layers.tlabels.replaceChildren(); state.tpos.clear(); state.tlabelBoxes = [];
   for (const s of sc.sam_sites) {
     if (live.removed.has(s.id)) continue;
     const risk = s.risk && typeof s.risk === 'object' && s.risk.Risk;
@@ -300,9 +304,11 @@ function renderEntities(live, visited) {
     el('polygon', { id: `target-${tg.id}`, class: done ? 'target visited' : 'target',
       'data-kind': 'target', 'data-id': tg.id,
       points: `${x},${Y - r} ${x + r},${Y} ${x},${Y + r} ${x - r},${Y}` }, g);
-    const label = el('text', { x: x + r * 1.1, y: Y - r * 0.5, class: done ? 'label visited' : 'label' }, layers.tlabels);
-    label.textContent = `T${tg.id}`;
+    const lx = x + r * 1.1, ly = Y - r * 0.5, text = `T${tg.id}`;
+    const label = el('text', { x: lx, y: ly, class: done ? 'label visited' : 'label' }, layers.tlabels);
+    label.textContent = text;
     state.tpos.set(tg.id, tg.position);
+    state.tlabelBoxes.push(labelBox(lx, ly, text.length, 'start'));
   }
 }
 
@@ -321,15 +327,34 @@ function renderVehicles() {
   }
 }
 
-// Moves one vehicle marker: two setAttribute calls, cheap enough for every frame.
+// Moves one vehicle marker: a few setAttribute calls, cheap enough for every frame. The label
+// goes to the marker's upper left, or to its upper right when a target's label is on the left
+// and not on the right, so a vehicle at or beside a target leaves both names readable.
 function placeVehicle(id, p) {
   const e = state.vEls.get(id);
   if (!e) return;
-  const x = p[0], y = fy(p[1]);
+  const x = p[0], y = fy(p[1]), u = state.unit;
   e.g.setAttribute('transform', `translate(${x.toFixed(3)},${y.toFixed(3)})`);
-  e.label.setAttribute('x', (x + state.unit * 2.2).toFixed(3));
-  e.label.setAttribute('y', (y - state.unit * 1.6).toFixed(3));
+  const n = e.label.textContent.length, ly = y - u * 1.6;
+  const free = (lx, anchor) => !state.tlabelBoxes.some((b) => overlap(b, labelBox(lx, ly, n, anchor)));
+  const left = free(x - u * 2.2, 'end') || !free(x + u * 2.2, 'start');
+  e.label.setAttribute('x', (left ? x - u * 2.2 : x + u * 2.2).toFixed(3));
+  e.label.setAttribute('y', ly.toFixed(3));
+  e.label.setAttribute('text-anchor', left ? 'end' : 'start');
   state.vpos.set(id, p);
+}
+
+// The box [left, top, right, bottom] of a map label of `chars` characters at (x, y) (its
+// baseline), estimated from the font size: the labels are short ids, and measuring them
+// (getBBox) every frame would cost a layout.
+function labelBox(x, y, chars, anchor) {
+  const em = LABEL_EM * state.unit, w = 0.62 * em * chars;
+  const l = anchor === 'end' ? x - w : x;
+  return [l, y - em, l + w, y];
+}
+
+function overlap(a, b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
 }
 
 // The current plan of every live vehicle: its route polyline and numbered target order.
