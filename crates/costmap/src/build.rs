@@ -1,8 +1,6 @@
 //! Building the visibility graph from scratch: the fast builder and the plain oracle.
 
-use std::collections::BTreeMap;
-
-use uavplan_geom::segment_enters_interior;
+use uavplan_geom::{Obstacles, Polygon, segment_enters_interior};
 
 use crate::graph::{Node, corner_nodes, tangent_at_both};
 use crate::parallel::flat_map_range;
@@ -40,8 +38,9 @@ impl VisibilityGraph {
             for b in (a + 1)..n {
                 let (na, nb) = (graph.node(a), graph.node(b));
                 let visible = graph
-                    .polygons
-                    .values()
+                    .obstacles
+                    .polygons()
+                    .iter()
                     .all(|polygon| !segment_enters_interior(na.position, nb.position, polygon));
                 if visible && tangent_at_both(na, nb) {
                     graph.add_edge(a, b);
@@ -54,14 +53,14 @@ impl VisibilityGraph {
     /// A graph holding the scene's obstacles and nodes, without edges; validates the scene.
     fn with_nodes(scene: &Scene) -> Result<VisibilityGraph, CostmapError> {
         let mut graph = VisibilityGraph::default();
-        let mut polygons = BTreeMap::new();
-        for (id, polygon) in &scene.obstacles {
-            if polygons.insert(*id, polygon.clone()).is_some() {
-                return Err(CostmapError::DuplicateObstacle(*id));
-            }
+        let mut by_id: Vec<&(u32, Polygon)> = scene.obstacles.iter().collect();
+        by_id.sort_by_key(|(id, _)| *id);
+        if let Some(pair) = by_id.windows(2).find(|pair| pair[0].0 == pair[1].0) {
+            return Err(CostmapError::DuplicateObstacle(pair[0].0));
         }
-        graph.polygons = polygons;
-        graph.reindex_obstacles();
+        graph.obstacle_ids = by_id.iter().map(|(id, _)| *id).collect();
+        graph.obstacles =
+            Obstacles::new(by_id.iter().map(|(_, polygon)| polygon.clone()).collect());
         let mut terminals: Vec<(NodeKey, uavplan_geom::Point)> = scene
             .vehicles
             .iter()
@@ -86,9 +85,8 @@ impl VisibilityGraph {
             graph.insert_node(Node::terminal(key, position));
         }
         let corners: Vec<Node> = graph
-            .polygons
-            .iter()
-            .flat_map(|(&id, polygon)| corner_nodes(id, polygon))
+            .polygons()
+            .flat_map(|(id, polygon)| corner_nodes(id, polygon))
             .collect();
         for corner in corners {
             graph.insert_node(corner);

@@ -1,6 +1,6 @@
 //! The visibility graph: its nodes, edges and the edge rule shared by every builder.
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeSet, HashMap};
 
 use uavplan_geom::{Obstacles, Orientation, Point, Polygon, View, orientation};
 
@@ -59,8 +59,9 @@ pub struct VisibilityGraph {
     /// start). Kept beside `slots` so that Dijkstra reads a byte, not a node.
     pub(crate) corner: Vec<bool>,
     pub(crate) index_of: HashMap<NodeKey, NodeIndex>,
-    /// Obstacles by id (the source of truth), and the spatial index over them.
-    pub(crate) polygons: BTreeMap<u32, Polygon>,
+    /// The obstacles' ids, ascending: `obstacle_ids[i]` is obstacle `i` of `obstacles`.
+    pub(crate) obstacle_ids: Vec<u32>,
+    /// The obstacles, in the order of their ids, with the spatial index over them.
     pub(crate) obstacles: Obstacles,
 }
 
@@ -112,9 +113,8 @@ impl VisibilityGraph {
             vehicles,
             targets,
             obstacles: self
-                .polygons
-                .iter()
-                .map(|(&id, p)| (id, p.clone()))
+                .polygons()
+                .map(|(id, polygon)| (id, polygon.clone()))
                 .collect(),
         }
     }
@@ -200,9 +200,17 @@ impl VisibilityGraph {
         positions(self) == positions(other) && self.edges() == other.edges()
     }
 
-    /// The obstacles by id.
-    pub fn polygons(&self) -> &BTreeMap<u32, Polygon> {
-        &self.polygons
+    /// The obstacles with their ids, by id.
+    pub fn polygons(&self) -> impl ExactSizeIterator<Item = (u32, &Polygon)> {
+        self.obstacle_ids
+            .iter()
+            .copied()
+            .zip(self.obstacles.polygons())
+    }
+
+    /// Where obstacle `id` is in the spatial index, or where it would go (`Err`).
+    pub(crate) fn obstacle_index(&self, id: u32) -> Result<usize, usize> {
+        self.obstacle_ids.binary_search(&id)
     }
 
     /// Whether `slot` holds a corner.
@@ -310,40 +318,18 @@ impl VisibilityGraph {
         });
     }
 
-    /// Rebuilds the spatial index after the obstacle set changed, and indexes the corners
-    /// in it.
-    pub(crate) fn reindex_obstacles(&mut self) {
-        self.obstacles = Obstacles::new(self.polygons.values().cloned().collect());
-        self.index_corners();
-    }
-
-    /// Sets every corner's [`Node::convex_obstacle`] from the spatial index, whose order is
-    /// the obstacles' ids.
+    /// Sets every corner's [`Node::convex_obstacle`] from the spatial index: after the
+    /// obstacle set changed, as the later obstacles' indices moved.
     pub(crate) fn index_corners(&mut self) {
-        let index_of: HashMap<u32, usize> = self
-            .polygons
-            .keys()
-            .enumerate()
-            .map(|(index, &id)| (id, index))
-            .collect();
-        let obstacles = &self.obstacles;
+        let (ids, obstacles) = (&self.obstacle_ids, &self.obstacles);
         for node in self.slots.iter_mut().flatten() {
             if let NodeKey::Corner { obstacle, .. } = node.key {
-                node.convex_obstacle = index_of
-                    .get(&obstacle)
-                    .copied()
+                node.convex_obstacle = ids
+                    .binary_search(&obstacle)
+                    .ok()
                     .filter(|&index| obstacles.is_convex(index));
             }
         }
-    }
-
-    /// The id of obstacle number `index` of the spatial index.
-    pub(crate) fn obstacle_id(&self, index: usize) -> u32 {
-        *self
-            .polygons
-            .keys()
-            .nth(index)
-            .expect("spatial index and obstacle map agree")
     }
 
     /// Fails when `position` lies strictly inside an obstacle.
@@ -360,7 +346,7 @@ impl VisibilityGraph {
                 node,
                 x: position.x,
                 y: position.y,
-                obstacle: self.obstacle_id(index),
+                obstacle: self.obstacle_ids[index],
             });
         }
         Ok(())

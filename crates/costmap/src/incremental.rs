@@ -143,9 +143,9 @@ impl VisibilityGraph {
         polygon: &Polygon,
         delta: &mut GraphDelta,
     ) -> Result<(), CostmapError> {
-        if self.polygons.contains_key(&id) {
+        let Err(index) = self.obstacle_index(id) else {
             return Err(CostmapError::DuplicateObstacle(id));
-        }
+        };
         // A vehicle or target strictly inside the new obstacle is an input error.
         for node in self.slots.iter().flatten() {
             if node.key.is_terminal() && polygon.contains_strictly(node.position) {
@@ -181,7 +181,8 @@ impl VisibilityGraph {
             self.remove_edge(a, b);
             delta.removed_edges.push((a, b));
         }
-        self.polygons.insert(id, polygon.clone());
+        self.obstacle_ids.insert(index, id);
+        self.obstacles.insert(index, polygon.clone());
         let corners: Vec<Node> = corner_nodes(id, polygon).collect();
         let new_slots: Vec<NodeIndex> = corners
             .into_iter()
@@ -193,16 +194,16 @@ impl VisibilityGraph {
             })
             .collect();
         // After the corners are in, so that they are indexed too.
-        self.reindex_obstacles();
+        self.index_corners();
         self.join_to_all(&new_slots, delta);
         Ok(())
     }
 
     fn remove_obstacle(&mut self, id: u32, delta: &mut GraphDelta) -> Result<(), CostmapError> {
-        let Some(polygon) = self.polygons.remove(&id) else {
+        let Ok(index) = self.obstacle_index(id) else {
             return Err(CostmapError::UnknownObstacle(id));
         };
-        let corners: Vec<NodeIndex> = (0..polygon.len() as u32)
+        let corners: Vec<NodeIndex> = (0..self.obstacles.polygons()[index].len() as u32)
             .filter_map(|vertex| {
                 self.index(NodeKey::Corner {
                     obstacle: id,
@@ -214,7 +215,9 @@ impl VisibilityGraph {
         for slot in corners {
             self.drop_node(slot, delta);
         }
-        self.reindex_obstacles();
+        self.obstacle_ids.remove(index);
+        let polygon = self.obstacles.remove(index);
+        self.index_corners();
         // Only pairs whose segment entered the removed obstacle can become visible. Pairs
         // already joined stay joined: removing an obstacle never blocks anything.
         let inflated = polygon.aabb().inflated();

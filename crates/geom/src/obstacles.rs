@@ -17,14 +17,41 @@ pub struct Obstacles {
 impl Obstacles {
     /// Indexes `polygons`.
     pub fn new(polygons: Vec<Polygon>) -> Obstacles {
-        let boxes: Vec<_> = polygons.iter().map(Polygon::aabb).collect();
-        let bvh = Bvh::new(&boxes);
         let convex = polygons.iter().map(Polygon::is_convex).collect();
-        Obstacles {
+        let mut obstacles = Obstacles {
             polygons,
             convex,
-            bvh,
-        }
+            bvh: Bvh::default(),
+        };
+        obstacles.rebuild_bvh();
+        obstacles
+    }
+
+    /// Inserts `polygon` as obstacle number `index`, shifting the later ones up by one, and
+    /// re-indexes: the other polygons are kept, not copied.
+    ///
+    /// # Panics
+    /// If `index > self.len()`.
+    pub fn insert(&mut self, index: usize, polygon: Polygon) {
+        self.convex.insert(index, polygon.is_convex());
+        self.polygons.insert(index, polygon);
+        self.rebuild_bvh();
+    }
+
+    /// Removes obstacle number `index`, shifting the later ones down by one, and re-indexes.
+    ///
+    /// # Panics
+    /// If `index >= self.len()`.
+    pub fn remove(&mut self, index: usize) -> Polygon {
+        self.convex.remove(index);
+        let polygon = self.polygons.remove(index);
+        self.rebuild_bvh();
+        polygon
+    }
+
+    fn rebuild_bvh(&mut self) {
+        let boxes: Vec<_> = self.polygons.iter().map(Polygon::aabb).collect();
+        self.bvh = Bvh::new(&boxes);
     }
 
     /// Whether obstacle `index` is convex.
@@ -115,6 +142,54 @@ mod tests {
                     .all(|poly| !segment_enters_interior(a, b, poly));
                 assert_eq!(obstacles.is_visible(a, b), brute, "{a:?} {b:?}");
             }
+        }
+    }
+
+    #[test]
+    fn inserting_and_removing_answers_as_a_fresh_index() {
+        let mut polygons: Vec<Polygon> = (0..6)
+            .map(|i| square((i % 3) as f64 * 3.0, (i / 3) as f64 * 3.0, 1.5))
+            .collect();
+        let mut obstacles = Obstacles::new(polygons.clone());
+        let triangle = Polygon::new(vec![
+            Point::new(1.0, 1.0),
+            Point::new(4.0, 2.0),
+            Point::new(2.0, 5.0),
+        ])
+        .unwrap();
+        let l_shape = Polygon::new(vec![
+            Point::new(7.0, 7.0),
+            Point::new(9.0, 7.0),
+            Point::new(9.0, 8.0),
+            Point::new(8.0, 8.0),
+            Point::new(8.0, 9.0),
+            Point::new(7.0, 9.0),
+        ])
+        .unwrap();
+        let probes: Vec<Point> = (0..20)
+            .map(|i| Point::new((i * 7 % 11) as f64 - 0.25, (i * 5 % 11) as f64))
+            .collect();
+        let same = |obstacles: &Obstacles, polygons: &[Polygon]| {
+            let fresh = Obstacles::new(polygons.to_vec());
+            assert_eq!(obstacles.polygons(), fresh.polygons());
+            for index in 0..polygons.len() {
+                assert_eq!(obstacles.is_convex(index), fresh.is_convex(index));
+            }
+            for &a in &probes {
+                assert_eq!(obstacles.containing(a), fresh.containing(a));
+                for &b in &probes {
+                    assert_eq!(obstacles.first_blocker(a, b), fresh.first_blocker(a, b));
+                }
+            }
+        };
+        for (index, polygon) in [(2, triangle), (7, l_shape)] {
+            obstacles.insert(index, polygon.clone());
+            polygons.insert(index, polygon);
+            same(&obstacles, &polygons);
+        }
+        for index in [0, 6, 3] {
+            assert_eq!(obstacles.remove(index), polygons.remove(index));
+            same(&obstacles, &polygons);
         }
     }
 
