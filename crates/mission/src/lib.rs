@@ -1,6 +1,6 @@
 //! The BRAIN of uavplan; for now its scenario model (the types a scenario file is made of,
 //! loading and saving them as RON or JSON, and their validation) and the replay of a
-//! scenario's events on the cost map ([`replay`]).
+//! scenario's events on the cost map ([`replay()`]).
 //!
 //! A scenario is the world rectangle, the team, the targets and obstacles known at the
 //! start, and a timeline of events (thesis sec. 2.1-2.3). `docs/scenario-format.md` describes

@@ -14,7 +14,7 @@ pub struct Assignment {
     pub score: f64,
     /// Every target not visited, in input order, with the reason.
     pub unassigned: Vec<Unassigned>,
-    /// One record per horizon (one in all for [`crate::exact`]).
+    /// One record per horizon (one in all for [`crate::exact()`]).
     pub solves: Vec<SolveRecord>,
 }
 

@@ -78,7 +78,7 @@ pub enum RhtaError {
         /// What it must be.
         requirement: &'static str,
     },
-    /// The cost map refused a generated scene (see [`crate::random_instance`]).
+    /// The cost map refused a generated scene (see [`crate::random_instance()`]).
     #[error("the scene was refused by the cost map: {0}")]
     Scene(String),
     /// Petal enumeration would exceed the limit (a horizon too long for the instance; the

@@ -14,7 +14,7 @@ use crate::{Assignment, Problem, RhtaError, RhtaOptions};
 ///
 /// Only small instances are practical: dominance keeps one order per target set, except
 /// for sets through targets with "after" constraints, and [`RhtaOptions::max_petals`] caps
-/// the enumeration. HiGHS failing falls back to [`crate::greedy`] with a `tracing::warn!`
+/// the enumeration. HiGHS failing falls back to [`crate::greedy()`] with a `tracing::warn!`
 /// and a [`SolveStatus::Fallback`](crate::SolveStatus::Fallback) record.
 ///
 /// Errors: invalid options; [`RhtaError::TooManyPetals`].

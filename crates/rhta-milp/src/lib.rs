@@ -1,6 +1,6 @@
 //! Receding Horizon Task Assignment (RHTA) on HiGHS: which vehicle visits which targets, in
 //! which order, with vehicle capabilities, time windows and "after" constraints (thesis
-//! sec. 1.1.2, its ref. [15]; SPEC "Task assignment (RHTA)"; `docs/rhta.md`).
+//! sec. 1.1.2, its ref. \[15\]; SPEC "Task assignment (RHTA)"; `docs/rhta.md`).
 //!
 //! A [`Problem`] is built from the cost map of thesis ch. 2 ([`Problem::from_cost_map`])
 //! and plain entity specs ([`VehicleSpec`], [`TargetSpec`]). A *petal* ([`Petal`]) is an
@@ -8,9 +8,9 @@
 //! arrival times. [`plan`] runs RHTA: per horizon one MILP picks a petal per vehicle (the
 //! empty one allowed), each target at most once, timing constraints enforced exactly
 //! (loitering allowed); the first target of each chosen petal is committed, the vehicles
-//! move there, and the loop repeats until no reachable target is left. [`exact`] is the
-//! full-permutation baseline, [`greedy`] the fallback, [`verify`] an independent checker
-//! of any schedule, and [`random_instance`] a seeded generator.
+//! move there, and the loop repeats until no reachable target is left. [`exact()`] is the
+//! full-permutation baseline, [`greedy()`] the fallback, [`verify()`] an independent checker
+//! of any schedule, and [`random_instance()`] a seeded generator.
 //!
 //! Every MILP has a time limit; a limit returns the best choice found
 //! ([`SolveStatus::TimeLimit`]), and a failing HiGHS falls back to a greedy choice with a

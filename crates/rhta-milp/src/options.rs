@@ -4,10 +4,10 @@ use std::time::Duration;
 
 use crate::RhtaError;
 
-/// Parameters of [`crate::plan`] and [`crate::exact`].
+/// Parameters of [`crate::plan`] and [`crate::exact()`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RhtaOptions {
-    /// The horizon m: the most targets in one petal (`>= 1`; [`crate::exact`] ignores it).
+    /// The horizon m: the most targets in one petal (`>= 1`; [`crate::exact()`] ignores it).
     /// Default 2, the thesis's recommended trade-off (sec. 1.1.2).
     pub horizon: usize,
     /// The time discount lambda in (0, 1]: a visit at time `t` seconds scores

@@ -78,7 +78,7 @@ pub fn choose_alpha(
     }))
 }
 
-/// ARSP for confidence `beta`: [`choose_alpha`], then [`arsp`] with that alpha. Returns the
+/// ARSP for confidence `beta`: [`choose_alpha`], then [`arsp()`] with that alpha. Returns the
 /// choice and the route; None when there is no path.
 pub fn arsp_for_beta(
     graph: &UncertainGraph,

@@ -13,7 +13,7 @@
 //!
 //! Both directions of an undirected arc share its `p` (the row reads `x_ij + x_ji`, with
 //! `x_ij + x_ji <= 1`): the uncertain items are the arcs as given, as in
-//! [`crate::bertsimas_sim`].
+//! [`crate::bertsimas_sim()`].
 
 use crate::milp::PathMilp;
 use crate::{MilpOptions, MilpRoute, PlanError, UncertainGraph, robust_cost};

@@ -1,5 +1,5 @@
 //! Bertsimas-Sim with bounds: the subproblems of [`crate::bertsimas_sim_lee_kwon`] (or of
-//! [`crate::bertsimas_sim`] for a fractional Gamma), solved only where they could beat the
+//! [`crate::bertsimas_sim()`] for a fractional Gamma), solved only where they could beat the
 //! best `G` found so far. Same objective, a fraction of the work.
 //!
 //! With thresholds `t_0 < t_1 < ... < t_K`, `G(t) = Gamma t + SP(t)` and `SP(t)` the shortest
@@ -80,7 +80,7 @@ impl Known {
 }
 
 /// Bertsimas-Sim with bound pruning (see the module docs): the objective of
-/// [`crate::bertsimas_sim`] (to rounding), from the Lee-Kwon sequence when Gamma is an
+/// [`crate::bertsimas_sim()`] (to rounding), from the Lee-Kwon sequence when Gamma is an
 /// integer and from every distinct deviation otherwise. `subproblems` counts the searches
 /// started, the three before the first round (lower-cost distances, the two bounding paths)
 /// included. None when there is no path.

@@ -43,7 +43,7 @@ pub(crate) fn lee_kwon_thresholds(graph: &UncertainGraph, gamma: f64) -> Vec<f64
 }
 
 /// Bertsimas-Sim through the reduced sequence of Lee and Kwon: the same objective as
-/// [`crate::bertsimas_sim`] from about half the subproblems (see the module docs for why).
+/// [`crate::bertsimas_sim()`] from about half the subproblems (see the module docs for why).
 /// The path may differ from `bertsimas_sim`'s when several paths share the objective.
 ///
 /// Errors: unknown origin or goal; `gamma` not a non-negative integer (the reduction needs

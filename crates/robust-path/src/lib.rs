@@ -4,16 +4,16 @@
 //! deviation that go with it (uniform costs, SPEC "Chapter 3"). On it:
 //!
 //! - [`nominal_path`]: Dijkstra on mean costs;
-//! - [`arsp`]: the Approximate Robust Shortest Path of sec. 3.5, Dijkstra on
+//! - [`arsp()`]: the Approximate Robust Shortest Path of sec. 3.5, Dijkstra on
 //!   `c-bar + alpha sigma^2` from the goal, with every node's successor, `D`, `M` and `V`;
 //!   [`minimum_variance_path`] (eq. 3.8), [`alpha_from_beta`] (eq. 3.11) and
 //!   [`arsp_for_beta`], which turns a confidence `beta` into an alpha;
-//! - [`bertsimas_sim`]: the robust path with budget Gamma of sec. 3.6.2, one Dijkstra per
+//! - [`bertsimas_sim()`]: the robust path with budget Gamma of sec. 3.6.2, one Dijkstra per
 //!   distinct deviation in parallel, with [`bertsimas_sim_lee_kwon`] (about half the
-//!   subproblems, same objective), [`bertsimas_sim_pruned`] (the same objective from about a
-//!   tenth of them, by exact bounds and A*) and [`bertsimas_sim_milp`] (the robust
+//!   subproblems, same objective), [`bertsimas_sim_pruned()`] (the same objective from about a
+//!   tenth of them, by exact bounds and A*) and [`bertsimas_sim_milp()`] (the robust
 //!   counterpart on HiGHS) beside it;
-//! - [`rdsp`]: the minimax-regret path of sec. 3.6.1 (eq. 3.12) on HiGHS, with a time limit
+//! - [`rdsp()`]: the minimax-regret path of sec. 3.6.1 (eq. 3.12) on HiGHS, with a time limit
 //!   and a [`MilpStatus`];
 //! - [`evaluate_paths`]: seeded, parallel Monte Carlo of path costs (sec. 3.6.3);
 //! - [`generators`]: the thesis's random graphs (sec. 3.6.3, with costs in the unit of its

@@ -3,7 +3,7 @@
 //!
 //! For interval costs the regret of a path `P` is largest in the scenario that puts the arcs
 //! of `P` at their upper cost and every other arc at its lower cost (Karasan et al., the
-//! thesis's ref. [11]), so
+//! thesis's ref. \[11\]), so
 //! `regret(P) = c_u(P) - (shortest path length in that scenario)`.
 //!
 //! Eq. 3.12 over directed arcs `(i, j)`, `y` the path and `x_i` the shortest distance from

@@ -1,5 +1,5 @@
 //! The uncertainty of a cell, U(x, y, k) in [0, 1]: the thesis's quadratic form (eq. 4.3) or
-//! the Shannon entropy of ref. [35] (eq. 4.4), and the map of it.
+//! the Shannon entropy of ref. \[35\] (eq. 4.4), and the map of it.
 
 use crate::probability_map::{ProbabilityMap, bayes_update, detection_probability};
 use serde::{Deserialize, Serialize};

@@ -1,6 +1,6 @@
 //! Seeded generators of the thesis's test graphs: the random graphs of sec. 3.6.3
-//! ([`thesis_3_6`]), the 250-node example of sec. 3.7 ([`thesis_3_7`]) and the 3-node example
-//! of Fig. 3-3 ([`fig_3_3`]).
+//! ([`thesis_3_6()`]), the 250-node example of sec. 3.7 ([`thesis_3_7()`]) and the 3-node example
+//! of Fig. 3-3 ([`fig_3_3()`]).
 
 mod connect;
 mod fig_3_3;

@@ -70,7 +70,7 @@ impl Thesis37Params {
 ///
 /// - Nodes: the origin, node 0, at (0, 0); the goal, the last node, at (1, 1); the others
 ///   uniform in the unit square.
-/// - Arcs, undirected: the same connection rule as [`super::thesis_3_6`].
+/// - Arcs, undirected: the same connection rule as [`super::thesis_3_6()`].
 /// - Costs, as moments: the mean is uniform on `mean_centre -+ mean_half_width`, whatever the
 ///   arc's length (it is a travel time); sigma is `sigma (1 + u)`, times `uncertain_factor`
 ///   for an arc meeting a region. The thesis's numbers allow a uniform cost to dip below zero

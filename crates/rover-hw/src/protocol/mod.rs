@@ -5,7 +5,7 @@
 //! Written from the public facts of the Pioneer operations manuals (no code copied):
 //! - a packet is `0xFA 0xFB`, a byte count, the payload, and a 2-byte checksum; the count
 //!   is the payload's length plus 2 (the checksum) and must be less than 201;
-//! - the checksum ([`checksum`]) sums the payload as successive big-endian 16-bit words
+//! - the checksum ([`checksum()`]) sums the payload as successive big-endian 16-bit words
 //!   into 16 bits, XORs in an odd last byte, and is sent high byte first;
 //! - a client command payload is the command number and an optional argument, introduced
 //!   by a type byte: `0x3B` a positive integer, `0x1B` a negative integer (both followed by
