@@ -4,13 +4,15 @@
 use std::path::{Path as FilePath, PathBuf};
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result, anyhow, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
+use uavplan_mission::TextPosition;
 use uavplan_robust_path::generators::{Thesis36Params, Thesis37Params, thesis_3_6, thesis_3_7};
 use uavplan_robust_path::{
-    MilpOptions, MilpStatus, Path, RobustProblem, UncertainGraph, arsp_for_beta, arsp_route,
-    bertsimas_sim_pruned, evaluate_paths, nominal_path, path_stats, rdsp,
+    FilePart, GraphError, MilpOptions, MilpStatus, Path, RobustProblem, UncertainGraph,
+    arsp_for_beta, arsp_route, bertsimas_sim_pruned, evaluate_paths, nominal_path, path_stats,
+    rdsp,
 };
 
 use crate::Format;
@@ -100,7 +102,9 @@ pub struct GenGraphArgs {
     pub format: GraphFormat,
 }
 
-/// Reads a graph file, choosing the parser by extension; errors name the file.
+/// Reads a graph file, choosing the parser by extension. Errors name the file and, where
+/// they are about one part of it (a syntax error, an arc, a node, the origin or goal), the
+/// line and column of that part: `graph.json:12:5: arc 3 (2 -> 3): lower 3 is above upper 1`.
 pub fn load_graph(path: &FilePath) -> Result<RobustProblem> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("{}: cannot read", path.display()))?;
@@ -116,7 +120,27 @@ pub fn load_graph(path: &FilePath) -> Result<RobustProblem> {
             path.display()
         ),
     };
-    parsed.with_context(|| path.display().to_string())
+    parsed.map_err(|error| {
+        let file = path.display();
+        if let GraphError::Parse {
+            line,
+            column,
+            message,
+            ..
+        } = &error
+        {
+            return anyhow!("{file}:{line}:{column}: {message}");
+        }
+        let position = error.file_part().and_then(|part| match part {
+            FilePart::Arc(index) => TextPosition::of_element(&text, "arcs", index),
+            FilePart::Node(index) => TextPosition::of_element(&text, "nodes", index),
+            FilePart::Field(field) => TextPosition::of_field(&text, field),
+        });
+        match position {
+            Some(position) => anyhow!("{file}:{position}: {error}"),
+            None => anyhow!("{file}: {error}"),
+        }
+    })
 }
 
 /// A route as `robust-path` prints it.

@@ -212,13 +212,14 @@ fn robust_commands_on_a_generated_graph() {
     let bad = dir.join("bad.json");
     std::fs::write(
         &bad,
-        r#"{"nodes":[[0,0],[1,0]],"arcs":[{"from":0,"to":1,"lower":2,"upper":1}],"origin":0,"goal":1}"#,
+        "{\"nodes\": [[0, 0], [1, 0]],\n \"arcs\": [\n  {\"from\": 0, \"to\": 1, \"lower\": 1, \"upper\": 2},\n  {\"from\": 0, \"to\": 1, \"lower\": 2, \"upper\": 1}\n ],\n \"origin\": 0, \"goal\": 1}",
     )
     .unwrap();
     let out = uavplan(&["robust-path", bad.to_str().unwrap(), "--alpha", "1"]);
     assert_eq!(out.status.code(), Some(1));
+    // The file, the line and column of the arc at fault, and the arc.
     assert!(
-        stderr(&out).contains("arc 0 (0 -> 1): lower 2 is above upper 1"),
+        stderr(&out).contains("bad.json:4:3: arc 1 (0 -> 1): lower 2 is above upper 1"),
         "{}",
         stderr(&out)
     );

@@ -154,6 +154,51 @@ pub enum GraphError {
     },
 }
 
+/// The part of a graph file (`docs/robust-graph-format.md`) that a [`GraphError`] is about,
+/// for a caller that holds the text and wants to point at a line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FilePart {
+    /// Element `i` (from 0) of the `arcs` list.
+    Arc(usize),
+    /// Element `i` (from 0) of the `nodes` list.
+    Node(usize),
+    /// A top-level field: `origin`, `goal` or `node_count`.
+    Field(&'static str),
+}
+
+impl GraphError {
+    /// Which part of the file the error is about, when it is about one part. `None` for a
+    /// parse error (which carries its own line and column), a write error, and a file that
+    /// gives neither `nodes` nor `node_count`.
+    ///
+    /// ```
+    /// use uavplan_robust_path::{FilePart, RobustProblem};
+    ///
+    /// let text = r#"{"node_count": 2, "origin": 0, "goal": 1,
+    ///                "arcs": [{"from": 0, "to": 1, "lower": 2, "upper": 1}]}"#;
+    /// let error = RobustProblem::from_json_str(text).unwrap_err();
+    /// assert_eq!(error.file_part(), Some(FilePart::Arc(0)));
+    /// ```
+    pub fn file_part(&self) -> Option<FilePart> {
+        match *self {
+            GraphError::UnknownNode { arc, .. }
+            | GraphError::SelfLoop { arc, .. }
+            | GraphError::NonFinite { arc, .. }
+            | GraphError::Negative { arc, .. }
+            | GraphError::LowerAboveUpper { arc, .. }
+            | GraphError::UniformBelowZero { arc, .. }
+            | GraphError::ArcCostFields { arc, .. } => Some(FilePart::Arc(arc)),
+            GraphError::NonFinitePosition { node, .. } => Some(FilePart::Node(node)),
+            GraphError::UnknownEndpoint { role, .. } => Some(FilePart::Field(role)),
+            // Both were given: point at the second way of giving the nodes.
+            GraphError::NodeFields { found: "both" } => Some(FilePart::Field("node_count")),
+            GraphError::NodeFields { .. } | GraphError::Parse { .. } | GraphError::Write { .. } => {
+                None
+            }
+        }
+    }
+}
+
 /// Why a planner could not run on the given query.
 ///
 /// "No path between origin and goal" is not an error: planners return `None` (or a status)

@@ -206,6 +206,7 @@ impl ArcRecord {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::FilePart;
 
     fn check_json(text: &str, expect: Result<(usize, usize), &str>) {
         match (RobustProblem::from_json_str(text), expect) {
@@ -271,6 +272,57 @@ mod tests {
                  `lower`, `upper`, `mean`, `sigma`",
             ),
         );
+    }
+
+    #[test]
+    fn every_refusal_of_a_file_says_which_part_it_is_about() {
+        let arcs =
+            |arcs: &str| format!(r#"{{"node_count":3,"arcs":[{arcs}],"origin":0,"goal":1}}"#);
+        let ok = r#"{"from":0,"to":1,"lower":1,"upper":2}"#;
+        for (bad, why) in [
+            (r#"{"from":0,"to":7,"lower":1,"upper":2}"#, "unknown node"),
+            (r#"{"from":2,"to":2,"lower":1,"upper":2}"#, "self-loop"),
+            (r#"{"from":0,"to":1,"lower":-1,"upper":2}"#, "negative"),
+            (
+                r#"{"from":0,"to":1,"lower":3,"upper":2}"#,
+                "lower above upper",
+            ),
+            (
+                r#"{"from":0,"to":1,"mean":1,"sigma":1}"#,
+                "uniform below zero",
+            ),
+            (r#"{"from":0,"to":1,"lower":1}"#, "cost fields"),
+        ] {
+            let error =
+                RobustProblem::from_json_str(&arcs(&format!("{ok},{ok},{bad}"))).unwrap_err();
+            assert_eq!(error.file_part(), Some(FilePart::Arc(2)), "{why}: {error}");
+        }
+        let error = RobustProblem::from_ron_str(
+            "(nodes: [(0.0, 0.0), (1.0, 0.0), (inf, 0.0)], origin: 0, goal: 1, arcs: [])",
+        )
+        .unwrap_err();
+        assert_eq!(error.file_part(), Some(FilePart::Node(2)), "{error}");
+        let error =
+            RobustProblem::from_json_str(r#"{"node_count":2,"arcs":[],"origin":4,"goal":1}"#)
+                .unwrap_err();
+        assert_eq!(
+            error.file_part(),
+            Some(FilePart::Field("origin")),
+            "{error}"
+        );
+        let error = RobustProblem::from_json_str(
+            r#"{"nodes":[[0,0]],"node_count":1,"arcs":[],"origin":0,"goal":0}"#,
+        )
+        .unwrap_err();
+        assert_eq!(
+            error.file_part(),
+            Some(FilePart::Field("node_count")),
+            "{error}"
+        );
+        for text in [r#"{"arcs":[],"origin":0,"goal":0}"#, "{"] {
+            let error = RobustProblem::from_json_str(text).unwrap_err();
+            assert_eq!(error.file_part(), None, "{error}");
+        }
     }
 
     #[test]

@@ -75,7 +75,7 @@ pub use bertsimas_sim::{BertsimasSimRoute, bertsimas_sim, robust_cost};
 pub use bertsimas_sim_milp::bertsimas_sim_milp;
 pub use bertsimas_sim_pruned::bertsimas_sim_pruned;
 pub use dijkstra::{ShortestPathTree, Step, nominal_path, nominal_tree, shortest_path_tree};
-pub use error::{GraphError, PlanError};
+pub use error::{FilePart, GraphError, PlanError};
 pub use graph::{ArcCost, ArcInput, UncertainArc, UncertainGraph};
 pub use lee_kwon::bertsimas_sim_lee_kwon;
 pub use milp::{MilpOptions, MilpRoute, MilpStatus};
