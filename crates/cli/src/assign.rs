@@ -21,10 +21,10 @@ pub struct RhtaArgs {
     #[arg(long, default_value_t = RhtaOptions::default().horizon)]
     pub horizon: usize,
     /// RHTA's time discount lambda per second, in (0, 1].
-    #[arg(long, default_value_t = RhtaOptions::default().discount)]
+    #[arg(long, default_value_t = RhtaOptions::default().discount, allow_negative_numbers = true)]
     pub discount: f64,
     /// Time limit of each horizon's MILP, in seconds.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
     pub time_limit: f64,
 }
 

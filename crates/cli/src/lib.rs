@@ -124,10 +124,30 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     match run(&cli.command) {
         Ok(code) => code,
         Err(error) => {
-            eprintln!("error: {error:#}");
+            eprintln!("error: {}", error_text(&error));
             ExitCode::FAILURE
         }
     }
+}
+
+/// The error and its causes joined by `": "`, as anyhow's `{:#}` writes them, but without a
+/// cause whose text the one before already ends with: an error that shows its source in its
+/// own message (`rover parameters: {0}`) and also gives it as its `source()` would otherwise
+/// be read twice.
+fn error_text(error: &anyhow::Error) -> String {
+    let mut text = String::new();
+    let mut parent = String::new();
+    for cause in error.chain() {
+        let message = cause.to_string();
+        if parent.is_empty() || !parent.ends_with(&message) {
+            if !text.is_empty() {
+                text.push_str(": ");
+            }
+            text.push_str(&message);
+        }
+        parent = message;
+    }
+    text
 }
 
 fn load(path: &Path) -> Result<Scenario> {

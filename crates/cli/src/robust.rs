@@ -23,10 +23,15 @@ pub struct RobustPathArgs {
     /// The graph file (.json or .ron).
     pub graph: PathBuf,
     /// Weight on variance: ARSP minimises mean + alpha * variance (sec. 3.5).
-    #[arg(long, conflicts_with = "beta", required_unless_present = "beta")]
+    #[arg(
+        long,
+        conflicts_with = "beta",
+        required_unless_present = "beta",
+        allow_negative_numbers = true
+    )]
     pub alpha: Option<f64>,
     /// Confidence weight: alpha is chosen for mean + beta * sigma by eq. 3.11.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub beta: Option<f64>,
     /// Origin node (default: the file's origin).
     #[arg(long)]
@@ -45,10 +50,10 @@ pub struct RobustCompareArgs {
     /// The graph file (.json or .ron).
     pub graph: PathBuf,
     /// ARSP's weight on variance (the thesis's sec. 3.6.3: 3).
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = 3.0, allow_negative_numbers = true)]
     pub alpha: f64,
     /// Bertsimas-Sim's budget of deviating arcs (the thesis: 8).
-    #[arg(long, default_value_t = 8.0)]
+    #[arg(long, default_value_t = 8.0, allow_negative_numbers = true)]
     pub gamma: f64,
     /// Monte Carlo realizations (the thesis: 2000).
     #[arg(long, default_value_t = 2000)]
@@ -57,7 +62,7 @@ pub struct RobustCompareArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// RDSP's time limit in seconds.
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
     pub time_limit: f64,
     /// Output format.
     #[arg(long, value_enum, default_value_t)]
@@ -241,6 +246,12 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
 
 /// Runs `robust-compare`.
 pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
+    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
+        bail!(
+            "--time-limit must be a positive number of seconds, not {}",
+            args.time_limit
+        );
+    }
     let problem = load_graph(&args.graph)?;
     let (origin, goal) = (problem.origin(), problem.goal());
     let graph: &UncertainGraph = problem.graph();

@@ -35,10 +35,20 @@ pub struct RoverArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// The rover's minimum turning radius, metres.
-    #[arg(long, default_value_t = DEFAULT_MIN_TURN_RADIUS, value_name = "METRES")]
+    #[arg(
+        long,
+        default_value_t = DEFAULT_MIN_TURN_RADIUS,
+        value_name = "METRES",
+        allow_negative_numbers = true
+    )]
     pub turn_radius: f64,
     /// How long to wait for the robot (connection, handshake, each pose), seconds.
-    #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        value_name = "SECONDS",
+        allow_negative_numbers = true
+    )]
     pub timeout: f64,
     /// Write a picture of the run, `rover.svg`, into this directory.
     #[arg(long, value_name = "DIR")]

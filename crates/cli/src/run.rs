@@ -45,7 +45,7 @@ pub struct RunArgs {
     #[arg(long, value_enum, default_value_t)]
     pub costmap: CostMapArg,
     /// Plan robust paths with ARSP and this alpha (c + alpha sigma^2); nominal without.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub alpha: Option<f64>,
     /// Horizon, discount and time limit of the task assignment.
     #[command(flatten)]

@@ -209,6 +209,31 @@ fn robust_commands_on_a_generated_graph() {
     }
     assert_eq!(doc["algorithms"]["rdsp"]["status"], "optimal");
 
+    // Negative numbers are values (refused with a reason, not taken for flags); a bad time
+    // limit is refused before any planner runs.
+    for (args, expected) in [
+        (
+            &["robust-path", graph, "--alpha", "-1"][..],
+            "alpha is -1, but it must be finite and >= 0",
+        ),
+        (
+            &["robust-compare", graph, "--time-limit", "-1"][..],
+            "--time-limit must be a positive number of seconds, not -1",
+        ),
+        (
+            &["robust-compare", graph, "--time-limit", "NaN"][..],
+            "--time-limit must be a positive number of seconds, not NaN",
+        ),
+    ] {
+        let out = uavplan(args);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains(expected),
+            "{args:?}: {}",
+            stderr(&out)
+        );
+    }
+
     let bad = dir.join("bad.json");
     std::fs::write(
         &bad,

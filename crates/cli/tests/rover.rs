@@ -124,6 +124,28 @@ fn a_bad_link_is_a_usage_error() {
 }
 
 #[test]
+fn a_bad_rover_parameter_is_named_once() {
+    // A negative number is the option's value, not an unknown flag; the refusal names the
+    // file and the parameter, and says it once (the error shows its source in its message).
+    let output = uavplan(&[
+        "rover",
+        "scenarios/fig5-5.ron",
+        "--alpha",
+        "1",
+        "--turn-radius",
+        "-1",
+        "--link",
+        "in-process",
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    assert_eq!(
+        stderr(&output),
+        "error: scenarios/fig5-5.ron: rover parameters: min_turn_radius must be positive and \
+         finite, got -1\n"
+    );
+}
+
+#[test]
 fn no_robot_at_the_address_is_a_connection_error() {
     // A port where nothing listens: bound, then closed.
     let address = std::net::TcpListener::bind("127.0.0.1:0")
