@@ -5,7 +5,6 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -31,12 +30,7 @@ pub struct RhtaArgs {
 impl RhtaArgs {
     /// The options these arguments ask for; errors name the argument at fault.
     pub fn options(&self) -> Result<RhtaOptions> {
-        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
-            bail!(
-                "--time-limit must be a positive number of seconds, not {}",
-                self.time_limit
-            );
-        }
+        let time_limit = crate::seconds_option("time-limit", self.time_limit)?;
         if self.horizon == 0 {
             bail!("--horizon must be at least 1");
         }
@@ -46,7 +40,7 @@ impl RhtaArgs {
         Ok(RhtaOptions {
             horizon: self.horizon,
             discount: self.discount,
-            time_limit: Some(Duration::from_secs_f64(self.time_limit)),
+            time_limit: Some(time_limit),
             ..RhtaOptions::default()
         })
     }

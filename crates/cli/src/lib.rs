@@ -22,8 +22,9 @@ pub mod search;
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::Duration;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, anyhow, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use uavplan_costmap::{CostMap, VisibilityGraph};
 use uavplan_mission::Scenario;
@@ -128,6 +129,16 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// The value of option `--{option}`, a number of seconds, as a duration: refused with the
+/// option's name unless it is positive and finite and a [`Duration`] can hold it.
+fn seconds_option(option: &str, seconds: f64) -> Result<Duration> {
+    if !(seconds.is_finite() && seconds > 0.0) {
+        bail!("--{option} must be a positive number of seconds, not {seconds}");
+    }
+    Duration::try_from_secs_f64(seconds)
+        .map_err(|_| anyhow!("--{option} is {seconds:e} seconds, more than a duration holds"))
 }
 
 /// The error and its causes joined by `": "`, as anyhow's `{:#}` writes them, but without a

@@ -5,14 +5,15 @@ use std::path::{Path as FilePath, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
+use clap::builder::TypedValueParser as _;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use uavplan_mission::TextPosition;
 use uavplan_robust_path::generators::{Thesis36Params, Thesis37Params, thesis_3_6, thesis_3_7};
 use uavplan_robust_path::{
-    FilePart, GraphError, MilpOptions, MilpStatus, Path, RobustProblem, UncertainGraph,
-    arsp_for_beta, arsp_route, bertsimas_sim_pruned, evaluate_paths, nominal_path, path_stats,
-    rdsp,
+    FilePart, GraphError, MAX_SAMPLES, MilpOptions, MilpStatus, Path, RobustProblem,
+    UncertainGraph, arsp_for_beta, arsp_route, bertsimas_sim_pruned, evaluate_paths, nominal_path,
+    path_stats, rdsp,
 };
 
 use crate::Format;
@@ -55,8 +56,12 @@ pub struct RobustCompareArgs {
     /// Bertsimas-Sim's budget of deviating arcs (the thesis: 8).
     #[arg(long, default_value_t = 8.0, allow_negative_numbers = true)]
     pub gamma: f64,
-    /// Monte Carlo realizations (the thesis: 2000).
-    #[arg(long, default_value_t = 2000)]
+    /// Monte Carlo realizations (the thesis: 2000; at most 10^8).
+    #[arg(
+        long,
+        default_value_t = 2000,
+        value_parser = clap::value_parser!(u64).range(1..=MAX_SAMPLES as u64).map(|n| n as usize)
+    )]
     pub samples: usize,
     /// Seed of the realizations.
     #[arg(long, default_value_t = 0)]
@@ -246,12 +251,7 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
 
 /// Runs `robust-compare`.
 pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
-    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
-        bail!(
-            "--time-limit must be a positive number of seconds, not {}",
-            args.time_limit
-        );
-    }
+    let time_limit = crate::seconds_option("time-limit", args.time_limit)?;
     let problem = load_graph(&args.graph)?;
     let (origin, goal) = (problem.origin(), problem.goal());
     let graph: &UncertainGraph = problem.graph();
@@ -263,7 +263,7 @@ pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
     let (bs, t_bs) = timed(|| bertsimas_sim_pruned(graph, origin, goal, args.gamma));
     let bs = bs.with_context(context)?;
     let options = MilpOptions {
-        time_limit: Some(std::time::Duration::from_secs_f64(args.time_limit)),
+        time_limit: Some(time_limit),
         ..MilpOptions::default()
     };
     let (rd, t_rd) = timed(|| rdsp(graph, origin, goal, &options));

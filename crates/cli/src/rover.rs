@@ -7,7 +7,6 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
 
 use anyhow::{Context, Result};
 use serde::Serialize;
@@ -359,15 +358,11 @@ pub fn scenario_svg(
 pub fn run(args: &RoverArgs) -> Result<ExitCode> {
     // The scenario error already names the file, line and column.
     let scenario = Scenario::load(&args.scenario)?;
-    anyhow::ensure!(
-        args.timeout.is_finite() && args.timeout > 0.0,
-        "--timeout must be a positive number of seconds, got {}",
-        args.timeout
-    );
+    let timeout = crate::seconds_option("timeout", args.timeout)?;
     let mut options = RoverRunOptions::new(args.alpha, args.link.clone());
     options.seed = args.seed;
     options.min_turn_radius = args.turn_radius;
-    options.link_config.timeout = Duration::from_secs_f64(args.timeout);
+    options.link_config.timeout = timeout;
     let report =
         run_rover(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
     if let Some(directory) = &args.out {

@@ -224,6 +224,10 @@ fn robust_commands_on_a_generated_graph() {
             &["robust-compare", graph, "--time-limit", "NaN"][..],
             "--time-limit must be a positive number of seconds, not NaN",
         ),
+        (
+            &["robust-compare", graph, "--time-limit", "1e300"][..],
+            "--time-limit is 1e300 seconds, more than a duration holds",
+        ),
     ] {
         let out = uavplan(args);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {}", stderr(&out));
@@ -233,6 +237,14 @@ fn robust_commands_on_a_generated_graph() {
             stderr(&out)
         );
     }
+    // Realizations the evaluation could not hold are a usage error.
+    let out = uavplan(&["robust-compare", graph, "--samples", "4294967296"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("4294967296 is not in 1..=100000000"),
+        "{}",
+        stderr(&out)
+    );
 
     let bad = dir.join("bad.json");
     std::fs::write(

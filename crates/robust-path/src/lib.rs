@@ -80,8 +80,8 @@ pub use graph::{ArcCost, ArcInput, UncertainArc, UncertainGraph};
 pub use lee_kwon::bertsimas_sim_lee_kwon;
 pub use milp::{MilpOptions, MilpRoute, MilpStatus};
 pub use monte_carlo::{
-    CostDistribution, Histogram, REALIZATIONS_PER_CHUNK, THESIS_SAMPLES, evaluate_path,
-    evaluate_paths,
+    CostDistribution, Histogram, MAX_SAMPLES, REALIZATIONS_PER_CHUNK, THESIS_SAMPLES,
+    evaluate_path, evaluate_paths,
 };
 pub use path::{Path, PathStats, path_stats, performance_index};
 pub use problem::RobustProblem;

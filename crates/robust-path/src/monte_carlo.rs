@@ -20,6 +20,10 @@ pub const REALIZATIONS_PER_CHUNK: usize = 64;
 /// The thesis's number of realizations (sec. 3.6.3).
 pub const THESIS_SAMPLES: usize = 2000;
 
+/// The most realizations [`evaluate_paths`] draws: every path's cost in every realization is
+/// kept (for the quantiles), 0.8 GB per path at this count.
+pub const MAX_SAMPLES: usize = 100_000_000;
+
 /// The distribution of one path's cost over the realizations.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CostDistribution {
@@ -135,7 +139,7 @@ impl CostDistribution {
 /// Evaluates every path of `paths` under the same `samples` realizations drawn from `seed`.
 /// Returns one distribution per path, in order.
 ///
-/// Errors: `samples` is 0.
+/// Errors: `samples` is 0 or above [`MAX_SAMPLES`].
 ///
 /// # Panics
 /// If a path names an arc `graph` does not have.
@@ -145,11 +149,11 @@ pub fn evaluate_paths(
     samples: usize,
     seed: u64,
 ) -> Result<Vec<CostDistribution>, PlanError> {
-    if samples == 0 {
+    if !(1..=MAX_SAMPLES).contains(&samples) {
         return Err(PlanError::InvalidParameter {
             name: "samples",
-            value: 0.0,
-            requirement: "at least 1",
+            value: samples as f64,
+            requirement: "in 1..=100000000 (MAX_SAMPLES)",
         });
     }
     let chunks = samples.div_ceil(REALIZATIONS_PER_CHUNK);
@@ -272,9 +276,16 @@ mod tests {
         assert_eq!(h.counts, vec![2, 3]);
         let h = d.histogram_over(3, 2.0, 4.0);
         assert_eq!((h.below, h.counts.clone(), h.above), (1, vec![1, 1, 1], 1));
-        assert_eq!(
-            evaluate_paths(&graph(), &[], 0, 1).unwrap_err().to_string(),
-            "samples is 0, but it must be at least 1"
-        );
+        for samples in [0, MAX_SAMPLES + 1, usize::MAX] {
+            assert_eq!(
+                evaluate_paths(&graph(), &[], samples, 1)
+                    .unwrap_err()
+                    .to_string(),
+                format!(
+                    "samples is {}, but it must be in 1..=100000000 (MAX_SAMPLES)",
+                    samples as f64
+                )
+            );
+        }
     }
 }
