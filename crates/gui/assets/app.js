@@ -248,8 +248,10 @@ async function save() {
 
 // ---------- drawing ----------
 
-// The map's font size, in map units (a hundredth of the world's larger side).
+// The map's font size and a vehicle marker's radius, in map units (a hundredth of the
+// world's larger side).
 const LABEL_EM = 2.8;
+const VEHICLE_RADIUS = 1.8;
 
 const layers = {};
 for (const name of ['static', 'entities', 'plans', 'vehicles', 'tlabels', 'vlabels', 'overlay']) {
@@ -318,7 +320,7 @@ function renderVehicles() {
   const u = state.unit, c2 = 2.2 * u;
   for (const v of state.scenario.vehicles) {
     const g = el('g', { id: `vehicle-${v.id}`, class: 'vehicle', 'data-kind': 'vehicle', 'data-id': v.id }, layers.vehicles);
-    el('circle', { r: u * 1.8, style: `fill:${colour(v.id)}` }, g);
+    el('circle', { r: u * VEHICLE_RADIUS, style: `fill:${colour(v.id)}` }, g);
     el('path', { class: 'cross', d: `M${-c2},${-c2}L${c2},${c2}M${-c2},${c2}L${c2},${-c2}` }, g);
     const label = el('text', { class: 'label' }, layers.vlabels);
     label.textContent = `V${v.id}`;
@@ -327,21 +329,35 @@ function renderVehicles() {
   }
 }
 
-// Moves one vehicle marker: a few setAttribute calls, cheap enough for every frame. The label
-// goes to the marker's upper left, or to its upper right when a target's label is on the left
-// and not on the right, so a vehicle at or beside a target leaves both names readable.
+// Moves one vehicle marker: a few setAttribute calls and box tests, cheap enough for every
+// frame. The label takes the first free place of: upper left, upper right, lower left, lower
+// right of the marker, where free means over no target's label and no other vehicle's
+// marker or label (upper left when none is free). So a vehicle at or beside a target, or
+// beside another vehicle, leaves every name readable.
 function placeVehicle(id, p) {
   const e = state.vEls.get(id);
   if (!e) return;
   const x = p[0], y = fy(p[1]), u = state.unit;
   e.g.setAttribute('transform', `translate(${x.toFixed(3)},${y.toFixed(3)})`);
-  const n = e.label.textContent.length, ly = y - u * 1.6;
-  const free = (lx, anchor) => !state.tlabelBoxes.some((b) => overlap(b, labelBox(lx, ly, n, anchor)));
-  const left = free(x - u * 2.2, 'end') || !free(x + u * 2.2, 'start');
-  e.label.setAttribute('x', (left ? x - u * 2.2 : x + u * 2.2).toFixed(3));
-  e.label.setAttribute('y', ly.toFixed(3));
-  e.label.setAttribute('text-anchor', left ? 'end' : 'start');
   state.vpos.set(id, p);
+  const taken = [...state.tlabelBoxes];
+  for (const [other, q] of state.vpos) {
+    if (other === id) continue;
+    const ox = q[0], oy = fy(q[1]), r = VEHICLE_RADIUS * u;
+    taken.push([ox - r, oy - r, ox + r, oy + r]);
+    const placed = state.vEls.get(other);
+    if (placed && placed.box) taken.push(placed.box);
+  }
+  const n = e.label.textContent.length, dx = 2.2 * u, above = y - 1.6 * u;
+  const below = y + 1.6 * u + LABEL_EM * u;
+  const spots = [[x - dx, above, 'end'], [x + dx, above, 'start'], [x - dx, below, 'end'],
+    [x + dx, below, 'start']];
+  const [lx, ly, anchor] = spots.find(([sx, sy, a]) =>
+    !taken.some((b) => overlap(b, labelBox(sx, sy, n, a)))) || spots[0];
+  e.label.setAttribute('x', lx.toFixed(3));
+  e.label.setAttribute('y', ly.toFixed(3));
+  e.label.setAttribute('text-anchor', anchor);
+  e.box = labelBox(lx, ly, n, anchor);
 }
 
 // The box [left, top, right, bottom] of a map label of `chars` characters at (x, y) (its
