@@ -131,24 +131,34 @@ pub fn load_graph(path: &FilePath) -> Result<RobustProblem> {
         ),
     };
     parsed.map_err(|error| {
+        // A syntax error carries its position; any other error about one part of the file
+        // is found in the text.
+        let (position, message) = match &error {
+            GraphError::Parse {
+                line,
+                column,
+                message,
+                ..
+            } => (
+                Some(TextPosition {
+                    line: *line,
+                    column: *column,
+                }),
+                message.clone(),
+            ),
+            _ => (
+                error.file_part().and_then(|part| match part {
+                    FilePart::Arc(index) => TextPosition::of_element(&text, "arcs", index),
+                    FilePart::Node(index) => TextPosition::of_element(&text, "nodes", index),
+                    FilePart::Field(field) => TextPosition::of_field(&text, field),
+                }),
+                error.to_string(),
+            ),
+        };
         let file = path.display();
-        if let GraphError::Parse {
-            line,
-            column,
-            message,
-            ..
-        } = &error
-        {
-            return anyhow!("{file}:{line}:{column}: {message}");
-        }
-        let position = error.file_part().and_then(|part| match part {
-            FilePart::Arc(index) => TextPosition::of_element(&text, "arcs", index),
-            FilePart::Node(index) => TextPosition::of_element(&text, "nodes", index),
-            FilePart::Field(field) => TextPosition::of_field(&text, field),
-        });
         match position {
-            Some(position) => anyhow!("{file}:{position}: {error}"),
-            None => anyhow!("{file}: {error}"),
+            Some(position) => anyhow!("{file}:{position}: {message}"),
+            None => anyhow!("{file}: {message}"),
         }
     })
 }

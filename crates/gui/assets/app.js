@@ -340,20 +340,19 @@ function placeVehicle(id, p) {
   const x = p[0], y = fy(p[1]), u = state.unit;
   e.g.setAttribute('transform', `translate(${x.toFixed(3)},${y.toFixed(3)})`);
   state.vpos.set(id, p);
-  const taken = [...state.tlabelBoxes];
-  for (const [other, q] of state.vpos) {
-    if (other === id) continue;
-    const ox = q[0], oy = fy(q[1]), r = VEHICLE_RADIUS * u;
-    taken.push([ox - r, oy - r, ox + r, oy + r]);
-    const placed = state.vEls.get(other);
-    if (placed && placed.box) taken.push(placed.box);
-  }
+  const r = VEHICLE_RADIUS * u;
+  const free = (box) => !state.tlabelBoxes.some((b) => overlap(b, box)) &&
+    ![...state.vpos].some(([other, q]) => {
+      if (other === id) return false;
+      const ox = q[0], oy = fy(q[1]), placed = state.vEls.get(other);
+      return overlap([ox - r, oy - r, ox + r, oy + r], box) ||
+        (placed && placed.box && overlap(placed.box, box));
+    });
   const n = e.label.textContent.length, dx = 2.2 * u, above = y - 1.6 * u;
   const below = y + 1.6 * u + LABEL_EM * u;
   const spots = [[x - dx, above, 'end'], [x + dx, above, 'start'], [x - dx, below, 'end'],
     [x + dx, below, 'start']];
-  const [lx, ly, anchor] = spots.find(([sx, sy, a]) =>
-    !taken.some((b) => overlap(b, labelBox(sx, sy, n, a)))) || spots[0];
+  const [lx, ly, anchor] = spots.find(([sx, sy, a]) => free(labelBox(sx, sy, n, a))) || spots[0];
   e.label.setAttribute('x', lx.toFixed(3));
   e.label.setAttribute('y', ly.toFixed(3));
   e.label.setAttribute('text-anchor', anchor);
