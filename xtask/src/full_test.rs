@@ -4,6 +4,7 @@
 //! would resolve the build dependencies' features differently and build HiGHS again.
 
 use std::path::Path;
+use std::time::Instant;
 
 use anyhow::{Context as _, Result};
 
@@ -53,19 +54,46 @@ fn steps(root: &Path) -> Vec<Step<'_>> {
 pub(crate) fn run(root: &Path) -> Result<()> {
     let steps = steps(root);
     let count = steps.len();
+    let start = Instant::now();
     for (index, step) in steps.iter().enumerate() {
         println!();
         println!("==> [{}/{count}] {}", index + 1, step.name);
+        let step_start = Instant::now();
         (step.action)().with_context(|| format!("step `{}` failed", step.name))?;
+        println!(
+            "==> [{}/{count}] {} passed in {}",
+            index + 1,
+            step.name,
+            minutes_and_seconds(step_start.elapsed().as_secs())
+        );
     }
     println!();
-    println!("==> all {count} steps passed");
+    println!(
+        "==> all {count} steps passed in {}",
+        minutes_and_seconds(start.elapsed().as_secs())
+    );
     Ok(())
+}
+
+/// `754` as `12 min 34 s`: how long a step took, read at a glance.
+fn minutes_and_seconds(seconds: u64) -> String {
+    match seconds / 60 {
+        0 => format!("{seconds} s"),
+        minutes => format!("{minutes} min {} s", seconds % 60),
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn durations_read_in_minutes_and_seconds() {
+        assert_eq!(minutes_and_seconds(0), "0 s");
+        assert_eq!(minutes_and_seconds(59), "59 s");
+        assert_eq!(minutes_and_seconds(60), "1 min 0 s");
+        assert_eq!(minutes_and_seconds(754), "12 min 34 s");
+    }
 
     #[test]
     fn steps_are_in_ci_order() {
