@@ -1,5 +1,6 @@
 //! `cargo xtask tidy`: the workspace's house rules as checks that read the tree: crate layering
-//! (SPEC.md "Layers"), the `//!` header of every source file, and no `#[ignore]`d test.
+//! (SPEC.md "Layers"), the `//!` header of every source file, no `#[ignore]`d test, and no
+//! error that shows its cause both in its message and as its `source()`.
 //!
 //! Each check reports every offender, not just the first. The same checks run as `#[test]`s of
 //! this crate, so `cargo test --workspace` enforces them too.
@@ -44,10 +45,11 @@ type Check = fn(&Path) -> Result<Vec<Problem>>;
 
 /// Runs every check on the tree at `root` and fails when any finds a problem.
 pub(crate) fn run(root: &Path) -> Result<()> {
-    let checks: [(&str, Check); 3] = [
+    let checks: [(&str, Check); 4] = [
         ("layering", layering_problems),
         ("headers", header_problems),
         ("no #[ignore]", ignore_problems),
+        ("error causes once", error_cause_problems),
     ];
     let mut total = 0;
     for (name, check) in checks {
@@ -453,25 +455,137 @@ fn check_no_ignore(path: &Path, text: &str) -> Vec<Problem> {
 
 /// The header check on the tree at `root`.
 pub(crate) fn header_problems(root: &Path) -> Result<Vec<Problem>> {
-    let mut problems = Vec::new();
-    for relative in source_files(root)? {
-        let text = read_source(root, &relative)?;
-        problems.extend(check_header(&relative, &text));
-    }
-    Ok(problems)
+    source_file_problems(root, Files::All, |path, text| {
+        check_header(path, text).into_iter().collect()
+    })
 }
 
 /// The `#[ignore]` check on the tree at `root`.
 pub(crate) fn ignore_problems(root: &Path) -> Result<Vec<Problem>> {
+    source_file_problems(root, Files::ButTidy, check_no_ignore)
+}
+
+/// Which source files a check reads.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Files {
+    All,
+    /// All but this file, whose tests hold offenders on purpose.
+    ButTidy,
+}
+
+/// `check` run on the source files of the tree at `root`, with their paths relative to it.
+fn source_file_problems(
+    root: &Path,
+    files: Files,
+    check: impl Fn(&Path, &str) -> Vec<Problem>,
+) -> Result<Vec<Problem>> {
     let mut problems = Vec::new();
     for relative in source_files(root)? {
-        if relative == Path::new(TIDY_SELF) {
+        if files == Files::ButTidy && relative == Path::new(TIDY_SELF) {
             continue;
         }
         let text = read_source(root, &relative)?;
-        problems.extend(check_no_ignore(&relative, &text));
+        problems.extend(check(&relative, &text));
     }
     Ok(problems)
+}
+
+/// The error-cause check of one file: a `thiserror` variant whose cause is its `source()`
+/// (`#[from]`, `#[source]` or a field named `source`) must not also write that cause in its
+/// message, or whoever prints the error with its chain (the CLI does) reads the cause twice.
+/// Either the message names the cause and the variant gives no source (a `From` by hand), or
+/// the message leaves it out, or the variant is `#[error(transparent)]`.
+fn check_error_causes(path: &Path, text: &str) -> Vec<Problem> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut problems = Vec::new();
+    let mut index = 0;
+    while index < lines.len() {
+        let Some(start) = lines[index].find("#[error(") else {
+            index += 1;
+            continue;
+        };
+        let attribute_line = index;
+        // The attribute, which may span lines, up to its closing `)]`.
+        let mut attribute = lines[index][start..].to_owned();
+        while !attribute.contains(")]") && index + 1 < lines.len() {
+            index += 1;
+            attribute.push_str(lines[index]);
+        }
+        // The variant, without its fields' doc comments: up to the next variant's attribute
+        // or the end of the enum.
+        let mut variant = String::new();
+        index += 1;
+        while index < lines.len() {
+            let line = lines[index].trim_start();
+            if line.starts_with("#[error(") || line == "}" {
+                break;
+            }
+            if !line.starts_with("//") {
+                variant.push_str(line);
+                variant.push('\n');
+            }
+            index += 1;
+        }
+        if let Some(field) = source_field(&variant)
+            && (attribute.contains(&format!("{{{field}}}"))
+                || attribute.contains(&format!("{{{field}:"))
+                || attribute.contains(&format!(".{field}")))
+        {
+            problems.push(Problem::new(
+                path,
+                Some(attribute_line + 1),
+                format!(
+                    "the message writes `{field}`, which is also the variant's `source()`: \
+                     the cause would be read twice; drop it from the message, or write the \
+                     `From` by hand and give no source"
+                ),
+            ));
+        }
+    }
+    problems
+}
+
+/// The field a `thiserror` variant gives as its `source()`: `0` for a tuple variant's
+/// `#[from]` or `#[source]` field, else the named field marked so or called `source`.
+fn source_field(variant: &str) -> Option<String> {
+    let marked = ["#[from]", "#[source]"];
+    if let Some(open) = variant.find('(')
+        && variant[..open]
+            .chars()
+            .all(|c| c.is_alphanumeric() || c == '_')
+    {
+        let fields = &variant[open + 1..];
+        return marked
+            .iter()
+            .any(|mark| fields.trim_start().starts_with(mark))
+            .then(|| "0".to_owned());
+    }
+    let mut after_mark = false;
+    for line in variant.lines() {
+        let line = line.trim();
+        if marked.iter().any(|mark| line.starts_with(mark)) {
+            after_mark = true;
+        }
+        let declaration = marked.iter().fold(line, |rest, mark| {
+            rest.trim_start_matches(mark).trim_start()
+        });
+        let Some((name, _)) = declaration.split_once(':') else {
+            continue;
+        };
+        let name = name.trim().trim_start_matches("pub ").trim();
+        if !name.is_empty()
+            && name.chars().all(|c| c.is_alphanumeric() || c == '_')
+            && (after_mark || name == "source")
+        {
+            return Some(name.to_owned());
+        }
+    }
+    None
+}
+
+/// The error-cause check on the tree at `root`.
+pub(crate) fn error_cause_problems(root: &Path) -> Result<Vec<Problem>> {
+    source_file_problems(root, Files::ButTidy, check_error_causes)
 }
 
 fn read_source(root: &Path, relative: &Path) -> Result<String> {
@@ -773,5 +887,81 @@ mod tests {
     #[test]
     fn real_tree_has_no_ignored_tests() {
         assert_tidy(ignore_problems(&real_root()), "no #[ignore]");
+    }
+
+    #[test]
+    fn real_tree_shows_each_error_cause_once() {
+        assert_tidy(error_cause_problems(&real_root()), "error causes once");
+    }
+
+    fn cause_lines(text: &str) -> Vec<Option<usize>> {
+        check_error_causes(Path::new("e.rs"), text)
+            .into_iter()
+            .map(|problem| problem.line)
+            .collect()
+    }
+
+    #[test]
+    fn a_cause_in_the_message_and_the_source_is_found() {
+        let text = r#"
+pub enum E {
+    /// From.
+    #[error("cost map: {0}")]
+    Costmap(#[from] CostmapError),
+    /// Named source.
+    #[error("obstacle {id}: {source}")]
+    Obstacle {
+        /// The obstacle (or a SAM site): a doc comment with a colon.
+        id: u32,
+        /// What is wrong.
+        source: PolygonError,
+    },
+    /// Marked field, message over two lines.
+    #[error(
+        "link at {address}: {why:?}"
+    )]
+    Link {
+        address: String,
+        #[source]
+        why: LinkError,
+    },
+    /// Positional argument.
+    #[error("read: {}", .0)]
+    Read(#[source] io::Error),
+}
+"#;
+        assert_eq!(cause_lines(text), [Some(4), Some(7), Some(15), Some(24)]);
+    }
+
+    #[test]
+    fn a_cause_in_one_place_only_passes() {
+        let text = r#"
+pub enum E {
+    /// Message only: no source.
+    #[error("cost map: {0}")]
+    Costmap(CostmapError),
+    /// Source only.
+    #[error("{}: cannot read the file", file.display())]
+    Read {
+        file: PathBuf,
+        source: io::Error,
+    },
+    /// Transparent.
+    #[error(transparent)]
+    Graph(#[from] GraphError),
+    /// A field in the message that is not the source.
+    #[error("obstacle {id} is invalid")]
+    Obstacle {
+        /// The obstacle: its id.
+        id: u32,
+        #[source]
+        error: PolygonError,
+    },
+    /// Tuple with two fields, the message the first.
+    #[error("obstacle {0}: {1}")]
+    Polygon(u32, PolygonError),
+}
+"#;
+        assert_eq!(cause_lines(text), Vec::<Option<usize>>::new());
     }
 }

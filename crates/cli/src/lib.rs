@@ -125,7 +125,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     match run(&cli.command) {
         Ok(code) => code,
         Err(error) => {
-            eprintln!("error: {}", error_text(&error));
+            eprintln!("error: {error:#}");
             ExitCode::FAILURE
         }
     }
@@ -139,26 +139,6 @@ fn seconds_option(option: &str, seconds: f64) -> Result<Duration> {
     }
     Duration::try_from_secs_f64(seconds)
         .map_err(|_| anyhow!("--{option} is {seconds:e} seconds, more than a duration holds"))
-}
-
-/// The error and its causes joined by `": "`, as anyhow's `{:#}` writes them, but without a
-/// cause whose text the one before already ends with: an error that shows its source in its
-/// own message (`rover parameters: {0}`) and also gives it as its `source()` would otherwise
-/// be read twice.
-fn error_text(error: &anyhow::Error) -> String {
-    let mut text = String::new();
-    let mut parent = String::new();
-    for cause in error.chain() {
-        let message = cause.to_string();
-        if parent.is_empty() || !parent.ends_with(&message) {
-            if !text.is_empty() {
-                text.push_str(": ");
-            }
-            text.push_str(&message);
-        }
-        parent = message;
-    }
-    text
 }
 
 fn load(path: &Path) -> Result<Scenario> {

@@ -253,16 +253,30 @@ pub enum MissionError {
     Polygon(u32, uavplan_geom::PolygonError),
     /// The cost map refused the world.
     #[error("cost map: {0}")]
-    Costmap(#[from] CostmapError),
+    Costmap(CostmapError),
     /// The task assignment refused the problem.
     #[error("task assignment: {0}")]
-    Assignment(#[from] RhtaError),
+    Assignment(RhtaError),
     /// The robust planner refused the graph.
     #[error("robust path: {0}")]
     Robust(String),
     /// A parameter is out of range.
     #[error("{0}")]
     Options(String),
+}
+
+// The causes are in the messages, so they are not also `source()` (the CLI would print them
+// twice): hence `From` by hand, not `#[from]`.
+impl From<CostmapError> for MissionError {
+    fn from(error: CostmapError) -> Self {
+        Self::Costmap(error)
+    }
+}
+
+impl From<RhtaError> for MissionError {
+    fn from(error: RhtaError) -> Self {
+        Self::Assignment(error)
+    }
 }
 
 /// Slack on time comparisons (seconds): float sums of leg times may land a hair past a

@@ -110,7 +110,7 @@ pub enum ReplayError {
     #[error("obstacle {0}: {1}")]
     Polygon(u32, uavplan_geom::PolygonError),
     /// The cost map refused the scenario or an event.
-    #[error("{0}")]
+    #[error(transparent)]
     Costmap(#[from] CostmapError),
 }
 

@@ -143,30 +143,30 @@ pub enum RoverRunError {
     #[error("alpha is {0}, but it must be finite and >= 0")]
     InvalidAlpha(f64),
     /// An obstacle's polygon is invalid.
-    #[error("obstacle {id}: {source}")]
+    #[error("obstacle {id}: {error}")]
     Obstacle {
         /// The obstacle (or no-fly SAM site).
         id: u32,
         /// What is wrong with it.
-        source: PolygonError,
+        error: PolygonError,
     },
     /// An uncertainty region's polygon is invalid.
-    #[error("uncertainty region {id}: {source}")]
+    #[error("uncertainty region {id}: {error}")]
     Region {
         /// The region (or risk SAM site).
         id: u32,
         /// What is wrong with it.
-        source: PolygonError,
+        error: PolygonError,
     },
     /// The visibility graph could not be built.
     #[error("visibility graph: {0}")]
-    Visibility(#[from] CostmapError),
+    Visibility(CostmapError),
     /// The uncertain graph could not be built.
     #[error("uncertain graph: {0}")]
-    UncertainGraph(#[from] GraphError),
+    UncertainGraph(GraphError),
     /// ARSP refused its input.
     #[error("ARSP: {0}")]
-    Plan(#[from] PlanError),
+    Plan(PlanError),
     /// The goal cannot be reached from the start.
     #[error("no path from vehicle {vehicle} to target {target}")]
     NoPath {
@@ -177,17 +177,17 @@ pub enum RoverRunError {
     },
     /// A rover, sensor, filter or follower parameter is invalid.
     #[error("rover parameters: {0}")]
-    Parameter(#[from] ParameterError),
+    Parameter(ParameterError),
     /// The simulated robot server could not start.
     #[error("cannot start the simulated robot server: {0}")]
     Server(std::io::Error),
     /// The link could not be opened (no connection, or no handshake).
-    #[error("cannot connect to the robot at {address}: {source}")]
+    #[error("cannot connect to the robot at {address}: {error}")]
     Connect {
         /// Where.
         address: String,
         /// Why.
-        source: LinkError,
+        error: LinkError,
     },
     /// The link failed during the drive (a silent robot is a timeout, and it was told to
     /// stop).
@@ -203,6 +203,32 @@ pub enum RoverRunError {
         /// Distance from the last position to the goal, metres.
         distance: f64,
     },
+}
+
+// The causes are in the messages, so they are not also `source()` (the CLI would print them
+// twice): hence `From` by hand, not `#[from]`.
+impl From<CostmapError> for RoverRunError {
+    fn from(error: CostmapError) -> Self {
+        Self::Visibility(error)
+    }
+}
+
+impl From<GraphError> for RoverRunError {
+    fn from(error: GraphError) -> Self {
+        Self::UncertainGraph(error)
+    }
+}
+
+impl From<PlanError> for RoverRunError {
+    fn from(error: PlanError) -> Self {
+        Self::Plan(error)
+    }
+}
+
+impl From<ParameterError> for RoverRunError {
+    fn from(error: ParameterError) -> Self {
+        Self::Parameter(error)
+    }
 }
 
 /// How much of a path lies in one uncertainty region.
@@ -367,10 +393,10 @@ struct Planning {
 fn planning(scenario: &Scenario, ends: &Ends) -> Result<Planning, RoverRunError> {
     let scene = scenario
         .initial_scene()
-        .map_err(|(id, source)| RoverRunError::Obstacle { id, source })?;
+        .map_err(|(id, error)| RoverRunError::Obstacle { id, error })?;
     let visibility = VisibilityGraph::build(&scene)?;
     let field = UncertaintyField::of_scenario(scenario)
-        .map_err(|(id, source)| RoverRunError::Region { id, source })?;
+        .map_err(|(id, error)| RoverRunError::Region { id, error })?;
     let keyed = field.uncertain_graph(&visibility)?;
     let node = |key| keyed.node(key);
     let no_path = RoverRunError::NoPath {
@@ -684,9 +710,9 @@ fn drive_link(
     budget: usize,
     goal: Point,
 ) -> Result<(RoverDrive, LinkStats), RoverRunError> {
-    let connect_error = |source| RoverRunError::Connect {
+    let connect_error = |error| RoverRunError::Connect {
         address: address.to_owned(),
-        source,
+        error,
     };
     let mut link = PioneerLink::connect_tcp(address, options.link_config).map_err(connect_error)?;
     let mut tracked = TrackedLink {
@@ -930,7 +956,7 @@ mod tests {
         )
         .unwrap_err();
         assert!(
-            matches!(&error, RoverRunError::Connect { address: a, source: LinkError::Io(_) } if *a == address),
+            matches!(&error, RoverRunError::Connect { address: a, error: LinkError::Io(_) } if *a == address),
             "{error}"
         );
     }

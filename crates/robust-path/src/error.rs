@@ -126,12 +126,12 @@ pub enum GraphError {
         /// The cost fields present, e.g. `lower, mean` or `none`.
         found: String,
     },
-    /// A file gives both or neither of `nodes` and `node_count`.
-    #[error("give either \"nodes\" (a list of [x, y]) or \"node_count\"; found {found}")]
-    NodeFields {
-        /// What was found, e.g. `both` or `neither`.
-        found: &'static str,
-    },
+    /// A file gives both `nodes` and `node_count`.
+    #[error("give either \"nodes\" (a list of [x, y]) or \"node_count\"; found both")]
+    BothNodeFields,
+    /// A file gives neither `nodes` nor `node_count`.
+    #[error("give either \"nodes\" (a list of [x, y]) or \"node_count\"; found neither")]
+    NoNodeFields,
     /// A file is not valid JSON or RON, or does not have the format's shape.
     #[error("{format} line {line}, column {column}: {message}")]
     Parse {
@@ -191,10 +191,8 @@ impl GraphError {
             GraphError::NonFinitePosition { node, .. } => Some(FilePart::Node(node)),
             GraphError::UnknownEndpoint { role, .. } => Some(FilePart::Field(role)),
             // Both were given: point at the second way of giving the nodes.
-            GraphError::NodeFields { found: "both" } => Some(FilePart::Field("node_count")),
-            GraphError::NodeFields { .. } | GraphError::Parse { .. } | GraphError::Write { .. } => {
-                None
-            }
+            GraphError::BothNodeFields => Some(FilePart::Field("node_count")),
+            GraphError::NoNodeFields | GraphError::Parse { .. } | GraphError::Write { .. } => None,
         }
     }
 }

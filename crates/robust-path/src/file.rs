@@ -107,8 +107,8 @@ impl GraphFile {
                 .map(|[x, y]| Some(Point::new(x, y)))
                 .collect(),
             (None, Some(count)) => vec![None; count],
-            (Some(_), Some(_)) => return Err(GraphError::NodeFields { found: "both" }),
-            (None, None) => return Err(GraphError::NodeFields { found: "neither" }),
+            (Some(_), Some(_)) => return Err(GraphError::BothNodeFields),
+            (None, None) => return Err(GraphError::NoNodeFields),
         };
         let arcs = self
             .arcs

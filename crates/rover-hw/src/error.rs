@@ -150,10 +150,7 @@ pub enum LinkError {
     },
     /// The byte stream failed.
     #[error("robot link i/o failed: {0}")]
-    Io(#[from] std::io::Error),
-    /// A command could not be encoded.
-    #[error("cannot encode a command: {0}")]
-    Encode(#[from] PacketError),
+    Io(std::io::Error),
     /// A drive command had a non-finite speed or turn rate.
     #[error("drive command is not finite: speed {speed}, turn rate {turn_rate}")]
     NonFiniteCommand {

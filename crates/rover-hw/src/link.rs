@@ -87,11 +87,13 @@ impl PioneerLink<TcpStream> {
     /// [`LinkError::ConnectTimeout`] rather than a hang.
     pub fn connect_tcp(address: impl ToSocketAddrs, config: LinkConfig) -> Result<Self, LinkError> {
         let mut last_error = None;
-        for candidate in address.to_socket_addrs()? {
+        for candidate in address.to_socket_addrs().map_err(LinkError::Io)? {
             match TcpStream::connect_timeout(&candidate, config.timeout) {
                 Ok(stream) => {
-                    stream.set_read_timeout(Some(config.poll))?;
-                    stream.set_nodelay(true)?;
+                    stream
+                        .set_read_timeout(Some(config.poll))
+                        .map_err(LinkError::Io)?;
+                    stream.set_nodelay(true).map_err(LinkError::Io)?;
                     return Self::connect(stream, config);
                 }
                 Err(e) if matches!(e.kind(), ErrorKind::TimedOut | ErrorKind::WouldBlock) => {
@@ -173,8 +175,10 @@ impl<S: Read + Write> PioneerLink<S> {
 
     /// Sends one command.
     pub fn send_command(&mut self, command: Command) -> Result<(), LinkError> {
-        self.stream.write_all(&command.encode())?;
-        self.stream.flush()?;
+        self.stream
+            .write_all(&command.encode())
+            .map_err(LinkError::Io)?;
+        self.stream.flush().map_err(LinkError::Io)?;
         self.last_sent = Instant::now();
         Ok(())
     }
