@@ -527,9 +527,7 @@ fn check_error_causes(path: &Path, text: &str) -> Vec<Problem> {
             index += 1;
         }
         if let Some(field) = source_field(&variant)
-            && (attribute.contains(&format!("{{{field}}}"))
-                || attribute.contains(&format!("{{{field}:"))
-                || attribute.contains(&format!(".{field}")))
+            && message_writes(&attribute, &field)
         {
             problems.push(Problem::new(
                 path,
@@ -545,8 +543,40 @@ fn check_error_causes(path: &Path, text: &str) -> Vec<Problem> {
     problems
 }
 
-/// The field a `thiserror` variant gives as its `source()`: `0` for a tuple variant's
-/// `#[from]` or `#[source]` field, else the named field marked so or called `source`.
+/// Whether an `#[error(...)]` attribute writes `field`: as `{field}` or `{field:...}` in its
+/// format string, or as `.field` among the arguments after it (where a `.0` is not a
+/// precision).
+fn message_writes(attribute: &str, field: &str) -> bool {
+    let (format, arguments) = match attribute.find('"') {
+        Some(open) => {
+            let rest = &attribute[open + 1..];
+            let mut escaped = false;
+            let close = rest
+                .char_indices()
+                .find(|&(_, c)| {
+                    let closes = c == '"' && !escaped;
+                    escaped = c == '\\' && !escaped;
+                    closes
+                })
+                .map_or(rest.len(), |(at, _)| at);
+            (&rest[..close], &rest[(close + 1).min(rest.len())..])
+        }
+        None => ("", attribute),
+    };
+    let is_identifier = |c: char| c.is_alphanumeric() || c == '_';
+    format.contains(&format!("{{{field}}}"))
+        || format.contains(&format!("{{{field}:"))
+        || arguments
+            .match_indices(&format!(".{field}"))
+            .any(|(at, found)| {
+                let before = arguments[..at].chars().next_back();
+                let after = arguments[at + found.len()..].chars().next();
+                !before.is_some_and(is_identifier) && !after.is_some_and(is_identifier)
+            })
+}
+
+/// The field a `thiserror` variant gives as its `source()`: for a tuple variant, the index of
+/// its `#[from]` or `#[source]` field; else the named field marked so or called `source`.
 fn source_field(variant: &str) -> Option<String> {
     let marked = ["#[from]", "#[source]"];
     if let Some(open) = variant.find('(')
@@ -554,11 +584,23 @@ fn source_field(variant: &str) -> Option<String> {
             .chars()
             .all(|c| c.is_alphanumeric() || c == '_')
     {
+        // Count the fields before the mark: commas outside any `<>`, `()` or `[]`.
         let fields = &variant[open + 1..];
-        return marked
-            .iter()
-            .any(|mark| fields.trim_start().starts_with(mark))
-            .then(|| "0".to_owned());
+        let (mut depth, mut index) = (0_i32, 0_usize);
+        for (at, c) in fields.char_indices() {
+            if depth == 0 && marked.iter().any(|mark| fields[at..].starts_with(mark)) {
+                return Some(index.to_string());
+            }
+            match c {
+                '<' | '(' | '[' => depth += 1,
+                '>' | ']' => depth -= 1,
+                ')' if depth == 0 => return None,
+                ')' => depth -= 1,
+                ',' if depth == 0 => index += 1,
+                _ => {}
+            }
+        }
+        return None;
     }
     let mut after_mark = false;
     for line in variant.lines() {
@@ -928,9 +970,18 @@ pub enum E {
     /// Positional argument.
     #[error("read: {}", .0)]
     Read(#[source] io::Error),
+    /// The source is the second field.
+    #[error("obstacle {0}: {1}")]
+    Polygon(u32, #[source] PolygonError),
+    /// The source is the second field, after a type with a comma.
+    #[error("{1}")]
+    Map(HashMap<u32, f64>, #[source] io::Error),
 }
 "#;
-        assert_eq!(cause_lines(text), [Some(4), Some(7), Some(15), Some(24)]);
+        assert_eq!(
+            cause_lines(text),
+            [Some(4), Some(7), Some(15), Some(24), Some(27), Some(30)]
+        );
     }
 
     #[test]
@@ -960,6 +1011,9 @@ pub enum E {
     /// Tuple with two fields, the message the first.
     #[error("obstacle {0}: {1}")]
     Polygon(u32, PolygonError),
+    /// The source second, the message the first, with a precision.
+    #[error("{0:.0} m: cannot read {}", .10)]
+    Far(f64, #[source] io::Error, HashMap<u32, f64>),
 }
 "#;
         assert_eq!(cause_lines(text), Vec::<Option<usize>>::new());
