@@ -341,13 +341,16 @@ function placeVehicle(id, p) {
   e.g.setAttribute('transform', `translate(${x.toFixed(3)},${y.toFixed(3)})`);
   state.vpos.set(id, p);
   const r = VEHICLE_RADIUS * u;
-  const free = (box) => !state.tlabelBoxes.some((b) => overlap(b, box)) &&
-    ![...state.vpos].some(([other, q]) => {
-      if (other === id) return false;
+  const free = (box) => {
+    if (state.tlabelBoxes.some((b) => overlap(b, box))) return false;
+    for (const [other, q] of state.vpos) {
+      if (other === id) continue;
       const ox = q[0], oy = fy(q[1]), placed = state.vEls.get(other);
-      return overlap([ox - r, oy - r, ox + r, oy + r], box) ||
-        (placed && placed.box && overlap(placed.box, box));
-    });
+      if (overlap([ox - r, oy - r, ox + r, oy + r], box) ||
+        (placed && placed.box && overlap(placed.box, box))) return false;
+    }
+    return true;
+  };
   const n = e.label.textContent.length, dx = 2.2 * u, above = y - 1.6 * u;
   const below = y + 1.6 * u + LABEL_EM * u;
   const spots = [[x - dx, above, 'end'], [x + dx, above, 'start'], [x - dx, below, 'end'],

@@ -35,6 +35,19 @@
 //! # Ok::<(), ScenarioError>(())
 //! ```
 
+/// `From` impls that wrap each cause in its variant. The errors of this crate write their
+/// causes in their messages, so a variant must not also give its cause as `source()` (whoever
+/// prints the chain would read it twice), which thiserror's `#[from]` would do.
+macro_rules! from_causes {
+    ($error:ty { $($variant:ident($cause:ty)),+ $(,)? }) => {
+        $(impl From<$cause> for $error {
+            fn from(cause: $cause) -> Self {
+                Self::$variant(cause)
+            }
+        })+
+    };
+}
+
 mod costmap_input;
 mod load;
 mod locate;

@@ -265,19 +265,10 @@ pub enum MissionError {
     Options(String),
 }
 
-// The causes are in the messages, so they are not also `source()` (the CLI would print them
-// twice): hence `From` by hand, not `#[from]`.
-impl From<CostmapError> for MissionError {
-    fn from(error: CostmapError) -> Self {
-        Self::Costmap(error)
-    }
-}
-
-impl From<RhtaError> for MissionError {
-    fn from(error: RhtaError) -> Self {
-        Self::Assignment(error)
-    }
-}
+from_causes!(MissionError {
+    Costmap(CostmapError),
+    Assignment(RhtaError),
+});
 
 /// Slack on time comparisons (seconds): float sums of leg times may land a hair past a
 /// window's close.

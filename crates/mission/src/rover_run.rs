@@ -205,31 +205,12 @@ pub enum RoverRunError {
     },
 }
 
-// The causes are in the messages, so they are not also `source()` (the CLI would print them
-// twice): hence `From` by hand, not `#[from]`.
-impl From<CostmapError> for RoverRunError {
-    fn from(error: CostmapError) -> Self {
-        Self::Visibility(error)
-    }
-}
-
-impl From<GraphError> for RoverRunError {
-    fn from(error: GraphError) -> Self {
-        Self::UncertainGraph(error)
-    }
-}
-
-impl From<PlanError> for RoverRunError {
-    fn from(error: PlanError) -> Self {
-        Self::Plan(error)
-    }
-}
-
-impl From<ParameterError> for RoverRunError {
-    fn from(error: ParameterError) -> Self {
-        Self::Parameter(error)
-    }
-}
+from_causes!(RoverRunError {
+    Visibility(CostmapError),
+    UncertainGraph(GraphError),
+    Plan(PlanError),
+    Parameter(ParameterError),
+});
 
 /// How much of a path lies in one uncertainty region.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
