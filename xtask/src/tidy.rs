@@ -1,6 +1,8 @@
 //! `cargo xtask tidy`: the workspace's house rules as checks that read the tree: crate layering
-//! (SPEC.md "Layers"), the `//!` header of every source file, no `#[ignore]`d test, and no
-//! error that shows its cause both in its message and as its `source()`.
+//! (SPEC.md "Layers"), the `//!` header of every source file, no `#[ignore]`d test, no error
+//! that shows its cause both in its message and as its `source()`, and no error message that
+//! writes a float plainly (`{}` prints `1e300` as 301 digits; `uavplan_geom::ShortNumber`
+//! does not).
 //!
 //! Each check reports every offender, not just the first. The same checks run as `#[test]`s of
 //! this crate, so `cargo test --workspace` enforces them too.
@@ -45,11 +47,12 @@ type Check = fn(&Path) -> Result<Vec<Problem>>;
 
 /// Runs every check on the tree at `root` and fails when any finds a problem.
 pub(crate) fn run(root: &Path) -> Result<()> {
-    let checks: [(&str, Check); 4] = [
+    let checks: [(&str, Check); 5] = [
         ("layering", layering_problems),
         ("headers", header_problems),
         ("no #[ignore]", ignore_problems),
         ("error causes once", error_cause_problems),
+        ("floats in messages", float_format_problems),
     ];
     let mut total = 0;
     for (name, check) in checks {
@@ -490,29 +493,33 @@ fn source_file_problems(
     Ok(problems)
 }
 
-/// The error-cause check of one file: a `thiserror` variant whose cause is its `source()`
-/// (`#[from]`, `#[source]` or a field named `source`) must not also write that cause in its
-/// message, or whoever prints the error with its chain (the CLI does) reads the cause twice.
-/// Either the message names the cause and the variant gives no source (a `From` by hand), or
-/// the message leaves it out, or the variant is `#[error(transparent)]`.
-fn check_error_causes(path: &Path, text: &str) -> Vec<Problem> {
+/// One `thiserror` variant: its `#[error(...)]` attribute and what follows it.
+struct ErrorVariant {
+    /// The attribute's first line, from 1.
+    line: usize,
+    /// The attribute, its lines joined, up to its closing `)]`.
+    attribute: String,
+    /// The variant's name and fields, without their doc comments: up to the next variant's
+    /// attribute or the end of the enum.
+    variant: String,
+}
+
+/// Every `#[error(...)]` variant of a file's text, in order.
+fn error_variants(text: &str) -> Vec<ErrorVariant> {
     let lines: Vec<&str> = text.lines().collect();
-    let mut problems = Vec::new();
+    let mut variants = Vec::new();
     let mut index = 0;
     while index < lines.len() {
         let Some(start) = lines[index].find("#[error(") else {
             index += 1;
             continue;
         };
-        let attribute_line = index;
-        // The attribute, which may span lines, up to its closing `)]`.
+        let line = index + 1;
         let mut attribute = lines[index][start..].to_owned();
         while !attribute.contains(")]") && index + 1 < lines.len() {
             index += 1;
             attribute.push_str(lines[index]);
         }
-        // The variant, without its fields' doc comments: up to the next variant's attribute
-        // or the end of the enum.
         let mut variant = String::new();
         index += 1;
         while index < lines.len() {
@@ -526,28 +533,82 @@ fn check_error_causes(path: &Path, text: &str) -> Vec<Problem> {
             }
             index += 1;
         }
-        if let Some(field) = source_field(&variant)
-            && message_writes(&attribute, &field)
-        {
-            problems.push(Problem::new(
-                path,
-                Some(attribute_line + 1),
-                format!(
-                    "the message writes `{field}`, which is also the variant's `source()`: \
-                     the cause would be read twice; drop it from the message, or write the \
-                     `From` by hand and give no source"
-                ),
-            ));
+        variants.push(ErrorVariant {
+            line,
+            attribute,
+            variant,
+        });
+    }
+    variants
+}
+
+/// The error-cause check of one file: a `thiserror` variant whose cause is its `source()`
+/// (`#[from]`, `#[source]` or a field named `source`) must not also write that cause in its
+/// message, or whoever prints the error with its chain (the CLI does) reads the cause twice.
+/// Either the message names the cause and the variant gives no source (a `From` by hand), or
+/// the message leaves it out, or the variant is `#[error(transparent)]`.
+fn check_error_causes(path: &Path, text: &str) -> Vec<Problem> {
+    error_variants(text)
+        .into_iter()
+        .filter_map(|error| {
+            let field = source_field(&error.variant)?;
+            message_writes(&error.attribute, &field).then(|| {
+                Problem::new(
+                    path,
+                    Some(error.line),
+                    format!(
+                        "the message writes `{field}`, which is also the variant's `source()`: \
+                         the cause would be read twice; drop it from the message, or write the \
+                         `From` by hand and give no source"
+                    ),
+                )
+            })
+        })
+        .collect()
+}
+
+/// The float check of one file: a `thiserror` message writes a float field through
+/// `uavplan_geom::ShortNumber` (an argument such as `ShortNumber(*.value)`), with `{:?}` or
+/// with an exponent, not plainly: `{}` prints `1e300` as 301 digits, and the value at fault
+/// in a message is often an absurd one. A precision (`{:.3}`) passes: it is chosen for a
+/// measured number, whose size the program bounds.
+fn check_float_formats(path: &Path, text: &str) -> Vec<Problem> {
+    let mut problems = Vec::new();
+    for error in error_variants(text) {
+        let (format, arguments) = split_attribute(&error.attribute);
+        let arguments = top_level_items(arguments);
+        let mut positional = 0;
+        for (name, spec) in placeholders(format) {
+            let field = if name.is_empty() {
+                positional += 1;
+                match arguments.get(positional - 1) {
+                    Some(argument) => argument.trim().trim_start_matches('.').to_owned(),
+                    None => continue,
+                }
+            } else {
+                name.to_owned()
+            };
+            let readable = spec.ends_with(['?', 'e', 'E']) || spec.contains('.');
+            if !readable && float_fields(&error.variant).contains(&field) {
+                problems.push(Problem::new(
+                    path,
+                    Some(error.line),
+                    format!(
+                        "the message writes the float `{field}` as {{{name}{}{spec}}}: a huge \
+                         value would print in full; write `ShortNumber(*.{field})` or `:?`",
+                        if spec.is_empty() { "" } else { ":" }
+                    ),
+                ));
+            }
         }
     }
     problems
 }
 
-/// Whether an `#[error(...)]` attribute writes `field`: as `{field}` or `{field:...}` in its
-/// format string, or as `.field` among the arguments after it (where a `.0` is not a
-/// precision).
-fn message_writes(attribute: &str, field: &str) -> bool {
-    let (format, arguments) = match attribute.find('"') {
+/// An `#[error(...)]` attribute's format string and the arguments after it (with their
+/// leading comma).
+fn split_attribute(attribute: &str) -> (&str, &str) {
+    match attribute.find('"') {
         Some(open) => {
             let rest = &attribute[open + 1..];
             let mut escaped = false;
@@ -562,7 +623,84 @@ fn message_writes(attribute: &str, field: &str) -> bool {
             (&rest[..close], &rest[(close + 1).min(rest.len())..])
         }
         None => ("", attribute),
+    }
+}
+
+/// The placeholders of a format string, as (argument name, format spec): `{}` is `("", "")`,
+/// `{x:?}` is `("x", "?")`; `{{` is no placeholder.
+fn placeholders(format: &str) -> Vec<(&str, &str)> {
+    let mut found = Vec::new();
+    let mut rest = format;
+    while let Some(open) = rest.find('{') {
+        if rest[open + 1..].starts_with('{') {
+            rest = &rest[open + 2..];
+            continue;
+        }
+        let Some(close) = rest[open..].find('}') else {
+            break;
+        };
+        let inside = &rest[open + 1..open + close];
+        found.push(inside.split_once(':').unwrap_or((inside, "")));
+        rest = &rest[open + close + 1..];
+    }
+    found
+}
+
+/// The items of a comma-separated list, split at the commas outside any `<>`, `()`, `[]` or
+/// `{}`, up to a closing bracket at the top level. Empty items (a leading comma) are dropped.
+fn top_level_items(list: &str) -> Vec<&str> {
+    let (mut items, mut depth, mut start) = (Vec::new(), 0_i32, 0);
+    for (at, c) in list.char_indices() {
+        match c {
+            '<' | '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' if depth == 0 => {
+                items.push(&list[start..at]);
+                start = list.len();
+                break;
+            }
+            '>' | ')' | ']' | '}' => depth -= 1,
+            ',' if depth == 0 => {
+                items.push(&list[start..at]);
+                start = at + 1;
+            }
+            _ => {}
+        }
+    }
+    if start < list.len() {
+        items.push(&list[start..]);
+    }
+    items.retain(|item| !item.trim().is_empty());
+    items
+}
+
+/// The fields of a variant whose type is `f64` or `f32`: a tuple variant's by index, else by
+/// name.
+fn float_fields(variant: &str) -> Vec<String> {
+    let Some(open) = variant.find(['(', '{']) else {
+        return Vec::new();
     };
+    let tuple = variant[open..].starts_with('(');
+    top_level_items(&variant[open + 1..])
+        .into_iter()
+        .enumerate()
+        .filter_map(|(index, field)| {
+            // Past the field's attributes (`#[source]`), if any.
+            let field = field.rsplit(']').next().unwrap_or(field);
+            if tuple {
+                return matches!(field.trim(), "f64" | "f32").then(|| index.to_string());
+            }
+            let (name, ty) = field.split_once(':')?;
+            let name = name.trim().trim_start_matches("pub ").trim();
+            matches!(ty.trim(), "f64" | "f32").then(|| name.to_owned())
+        })
+        .collect()
+}
+
+/// Whether an `#[error(...)]` attribute writes `field`: as `{field}` or `{field:...}` in its
+/// format string, or as `.field` among the arguments after it (where a `.0` is not a
+/// precision).
+fn message_writes(attribute: &str, field: &str) -> bool {
+    let (format, arguments) = split_attribute(attribute);
     let is_identifier = |c: char| c.is_alphanumeric() || c == '_';
     format.contains(&format!("{{{field}}}"))
         || format.contains(&format!("{{{field}:"))
@@ -584,23 +722,14 @@ fn source_field(variant: &str) -> Option<String> {
             .chars()
             .all(|c| c.is_alphanumeric() || c == '_')
     {
-        // Count the fields before the mark: commas outside any `<>`, `()` or `[]`.
-        let fields = &variant[open + 1..];
-        let (mut depth, mut index) = (0_i32, 0_usize);
-        for (at, c) in fields.char_indices() {
-            if depth == 0 && marked.iter().any(|mark| fields[at..].starts_with(mark)) {
-                return Some(index.to_string());
-            }
-            match c {
-                '<' | '(' | '[' => depth += 1,
-                '>' | ']' => depth -= 1,
-                ')' if depth == 0 => return None,
-                ')' => depth -= 1,
-                ',' if depth == 0 => index += 1,
-                _ => {}
-            }
-        }
-        return None;
+        return top_level_items(&variant[open + 1..])
+            .iter()
+            .position(|field| {
+                marked
+                    .iter()
+                    .any(|mark| field.trim_start().starts_with(mark))
+            })
+            .map(|index| index.to_string());
     }
     let mut after_mark = false;
     for line in variant.lines() {
@@ -628,6 +757,11 @@ fn source_field(variant: &str) -> Option<String> {
 /// The error-cause check on the tree at `root`.
 pub(crate) fn error_cause_problems(root: &Path) -> Result<Vec<Problem>> {
     source_file_problems(root, Files::ButTidy, check_error_causes)
+}
+
+/// The float check on the tree at `root`.
+pub(crate) fn float_format_problems(root: &Path) -> Result<Vec<Problem>> {
+    source_file_problems(root, Files::ButTidy, check_float_formats)
 }
 
 fn read_source(root: &Path, relative: &Path) -> Result<String> {
@@ -1017,5 +1151,69 @@ pub enum E {
 }
 "#;
         assert_eq!(cause_lines(text), Vec::<Option<usize>>::new());
+    }
+
+    #[test]
+    fn real_tree_writes_floats_readably() {
+        assert_tidy(float_format_problems(&real_root()), "floats in messages");
+    }
+
+    fn float_lines(text: &str) -> Vec<Option<usize>> {
+        check_float_formats(Path::new("e.rs"), text)
+            .into_iter()
+            .map(|problem| problem.line)
+            .collect()
+    }
+
+    #[test]
+    fn a_float_written_plainly_is_found() {
+        let text = r#"
+pub enum E {
+    /// Named, plain.
+    #[error("alpha is {alpha}, but it must be >= 0")]
+    Alpha { alpha: f64 },
+    /// Tuple, with a width.
+    #[error("speed {0:>8} of vehicle {1}")]
+    Speed(f64, u32),
+    /// Positional argument, the second field.
+    #[error("vehicle {}: radius {}", .0, .1)]
+    Radius(u32, f32),
+    /// Over lines, the second of two floats.
+    #[error(
+        "window {open:?}..{close}"
+    )]
+    Window {
+        /// Opens.
+        open: f64,
+        /// Closes.
+        pub close: f64,
+    },
+}
+"#;
+        assert_eq!(float_lines(text), [Some(4), Some(7), Some(10), Some(13)]);
+    }
+
+    #[test]
+    fn a_float_written_with_debug_or_an_exponent_passes() {
+        let text = r#"
+pub enum E {
+    /// Debug.
+    #[error("alpha is {alpha:?}, but it must be >= 0 (given {given})")]
+    Alpha { alpha: f64, given: String },
+    /// Exponent, and an integer written plainly.
+    #[error("speed {0:e} of vehicle {1}, {{literal}}")]
+    Speed(f64, u32),
+    /// A precision.
+    #[error("stopped {distance:.3} m away")]
+    Stopped { distance: f64 },
+    /// Positional argument with Debug; the plain one is the integer.
+    #[error("vehicle {}: radius {:?}", .0, .1)]
+    Radius(u32, f32),
+    /// A float that is the source's, not the message's.
+    #[error("cannot read {}", path.display())]
+    Read { path: PathBuf, at: f64 },
+}
+"#;
+        assert_eq!(float_lines(text), Vec::<Option<usize>>::new());
     }
 }

@@ -27,6 +27,7 @@ use std::time::Duration;
 use anyhow::{Context, Result, anyhow, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use uavplan_costmap::{CostMap, VisibilityGraph};
+use uavplan_geom::ShortNumber;
 use uavplan_mission::Scenario;
 
 /// Robust multi-UAV planning: scenarios, visibility graphs and cost maps.
@@ -135,7 +136,10 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
 /// option's name unless it is positive and finite and a [`Duration`] can hold it.
 fn seconds_option(option: &str, seconds: f64) -> Result<Duration> {
     if !(seconds.is_finite() && seconds > 0.0) {
-        bail!("--{option} must be a positive number of seconds, not {seconds}");
+        bail!(
+            "--{option} must be a positive number of seconds, not {}",
+            ShortNumber(seconds)
+        );
     }
     Duration::try_from_secs_f64(seconds)
         .map_err(|_| anyhow!("--{option} is {seconds:e} seconds, more than a duration holds"))

@@ -117,13 +117,16 @@ fn bad_input_is_a_clear_error() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("scenarios/no-such.ron"), "{stderr}");
 
-    let output = uavplan(&["run", "scenarios/tiny.ron", "--alpha=-2"]);
-    assert_eq!(output.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(
-        stderr.contains("alpha must be finite and >= 0, not -2"),
-        "{stderr}"
-    );
+    // The value at fault is written short: -2 as -2, and -1e300 not as 301 digits.
+    for (alpha, shown) in [("-2", "-2\n"), ("-1e300", "-1e300\n")] {
+        let output = uavplan(&["run", "scenarios/tiny.ron", &format!("--alpha={alpha}")]);
+        assert_eq!(output.status.code(), Some(1));
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(
+            stderr.ends_with(&format!("alpha must be finite and >= 0, not {shown}")),
+            "{stderr}"
+        );
+    }
 
     let output = uavplan(&["run", "scenarios/tiny.ron", "--horizon", "0"]);
     assert_eq!(output.status.code(), Some(1));

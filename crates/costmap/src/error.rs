@@ -1,6 +1,7 @@
 //! Errors of the cost map: changes that do not fit the current scene.
 
 use crate::NodeKey;
+use uavplan_geom::ShortNumber;
 
 /// Why a scene or a change was refused. The graph is left unchanged.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -18,7 +19,7 @@ pub enum CostmapError {
     #[error("{0} is not in the scene")]
     UnknownNode(NodeKey),
     /// A vehicle or target would lie strictly inside an obstacle.
-    #[error("{node} at ({x}, {y}) lies inside obstacle {obstacle}")]
+    #[error("{node} at ({}, {}) lies inside obstacle {obstacle}", ShortNumber(*.x), ShortNumber(*.y))]
     InsideObstacle {
         /// The vehicle or target.
         node: NodeKey,
@@ -30,7 +31,7 @@ pub enum CostmapError {
         obstacle: u32,
     },
     /// A coordinate is NaN or infinite.
-    #[error("{node} has a non-finite position ({x}, {y})")]
+    #[error("{node} has a non-finite position ({}, {})", ShortNumber(*.x), ShortNumber(*.y))]
     NonFinite {
         /// The vehicle or target.
         node: NodeKey,

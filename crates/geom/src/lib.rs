@@ -28,6 +28,7 @@
 pub mod aabb;
 pub mod bvh;
 pub mod clip;
+pub mod number;
 pub mod obstacles;
 pub mod polygon;
 pub mod predicates;
@@ -38,6 +39,7 @@ pub mod visibility;
 
 pub use aabb::Aabb;
 pub use bvh::Bvh;
+pub use number::ShortNumber;
 pub use obstacles::Obstacles;
 pub use polygon::{PointLocation, Polygon, PolygonError};
 pub use predicates::{Orientation, orientation};

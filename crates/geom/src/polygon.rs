@@ -3,7 +3,7 @@
 use crate::predicates::{
     Orientation, on_closed_collinear, orientation, segments_intersect, strictly_between_collinear,
 };
-use crate::{Aabb, Point};
+use crate::{Aabb, Point, ShortNumber};
 
 /// Why a list of vertices is not a valid obstacle polygon.
 ///
@@ -18,7 +18,7 @@ pub enum PolygonError {
         count: usize,
     },
     /// A coordinate is NaN or infinite.
-    #[error("vertex {vertex} has a non-finite coordinate ({x}, {y})")]
+    #[error("vertex {vertex} has a non-finite coordinate ({}, {})", ShortNumber(*.x), ShortNumber(*.y))]
     NonFinite {
         /// The vertex at fault.
         vertex: usize,

@@ -30,7 +30,7 @@ use serde::Serialize;
 use uavplan_costmap::{
     CostMap, CostmapError, GraphDelta, NodeKey, Scene, VisibilityGraph, WorldChange,
 };
-use uavplan_geom::{Point, Polygon};
+use uavplan_geom::{Point, Polygon, ShortNumber};
 use uavplan_rhta::{
     Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, TargetSpec, VehicleSpec,
 };
@@ -495,7 +495,8 @@ fn check_options(options: &MissionOptions) -> Result<(), MissionError> {
         && !(alpha.is_finite() && alpha >= 0.0)
     {
         return Err(MissionError::Options(format!(
-            "alpha must be finite and >= 0, not {alpha}"
+            "alpha must be finite and >= 0, not {}",
+            ShortNumber(alpha)
         )));
     }
     options.rhta.validate()?;
@@ -855,7 +856,8 @@ impl Mission {
                 target.id,
                 format!(
                     "vehicle {vehicle_id} reached it at t={:.3}, after its window closed at {}",
-                    self.now, window.close
+                    self.now,
+                    ShortNumber(window.close)
                 ),
             );
         } else {

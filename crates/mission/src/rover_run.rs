@@ -26,7 +26,7 @@ use std::time::Duration;
 
 use serde::Serialize;
 use uavplan_costmap::{CostmapError, NodeKey, VisibilityGraph};
-use uavplan_geom::{Point, PolygonError, Vector};
+use uavplan_geom::{Point, PolygonError, ShortNumber, Vector};
 use uavplan_robust_path::{ArspRoute, GraphError, PlanError, UncertainGraph, arsp, arsp_route};
 use uavplan_rover_hw::{
     DriveReport, FollowerParams, KalmanParams, LinkConfig, LinkError, ParameterError, PathFollower,
@@ -140,7 +140,7 @@ pub enum RoverRunError {
     #[error("the rover experiment needs exactly one target (the goal); the scenario has {0}")]
     TargetCount(usize),
     /// Alpha is negative or not finite.
-    #[error("alpha is {0}, but it must be finite and >= 0")]
+    #[error("alpha is {}, but it must be finite and >= 0", ShortNumber(*.0))]
     InvalidAlpha(f64),
     /// An obstacle's polygon is invalid.
     #[error("obstacle {id}: {error}")]

@@ -5,7 +5,7 @@ use crate::locate::TextPosition;
 use crate::scenario::{Event, Position, SamRisk, SamSite, Scenario, Target, World};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
-use uavplan_geom::Polygon;
+use uavplan_geom::{Polygon, ShortNumber};
 
 /// The part of a scenario that a [`Problem`] is about.
 ///
@@ -68,7 +68,9 @@ impl fmt::Display for EntityRef {
             EntityRef::Obstacle { id, .. } => write!(f, "obstacle {id}"),
             EntityRef::SamSite { id, .. } => write!(f, "SAM site {id}"),
             EntityRef::UncertaintyRegion { id, .. } => write!(f, "uncertainty region {id}"),
-            EntityRef::Event { index, time } => write!(f, "event {index} at t={time}"),
+            EntityRef::Event { index, time } => {
+                write!(f, "event {index} at t={}", ShortNumber(*time))
+            }
         }
     }
 }
@@ -266,8 +268,9 @@ impl Checker {
                     self.report(
                         entity,
                         format!(
-                            "comes after event {previous_index} at t={previous_time}: \
-                             events must be in non-decreasing time order"
+                            "comes after event {previous_index} at t={}: \
+                             events must be in non-decreasing time order",
+                            ShortNumber(previous_time)
                         ),
                     );
                     order_reported = true;
@@ -1045,6 +1048,11 @@ mod tests {
         check_events(
             "[(time: NaN, event: VehicleLost(1))]",
             "event 0 at t=NaN: time must be finite and >= 0, not NaN",
+        );
+        // A huge time is written short, not as 301 digits.
+        check_events(
+            "[(time: -1e300, event: VehicleLost(1))]",
+            "event 0 at t=-1e300: time must be finite and >= 0, not -1e300",
         );
         // Equal times are in order; only the first event out of order is named.
         check_events(

@@ -2,6 +2,7 @@
 
 use thiserror::Error;
 use uavplan_costmap::NodeKey;
+use uavplan_geom::ShortNumber;
 
 /// An error of this crate. Each names the entity or parameter at fault.
 ///
@@ -18,7 +19,7 @@ pub enum RhtaError {
     #[error("target {0} is given twice")]
     DuplicateTarget(u32),
     /// A vehicle field has a value outside its range.
-    #[error("vehicle {id}: {field} = {value} is invalid ({requirement})")]
+    #[error("vehicle {id}: {field} = {} is invalid ({requirement})", ShortNumber(*.value))]
     InvalidVehicle {
         /// The vehicle.
         id: u32,
@@ -30,7 +31,7 @@ pub enum RhtaError {
         requirement: &'static str,
     },
     /// A target field has a value outside its range.
-    #[error("target {id}: {field} = {value} is invalid ({requirement})")]
+    #[error("target {id}: {field} = {} is invalid ({requirement})", ShortNumber(*.value))]
     InvalidTarget {
         /// The target.
         id: u32,
@@ -42,7 +43,7 @@ pub enum RhtaError {
         requirement: &'static str,
     },
     /// A target's time window closes before it opens.
-    #[error("target {id}: its window closes at {close} before it opens at {open}")]
+    #[error("target {id}: its window closes at {} before it opens at {}", ShortNumber(*.close), ShortNumber(*.open))]
     EmptyWindow {
         /// The target.
         id: u32,
@@ -69,7 +70,7 @@ pub enum RhtaError {
     #[error("{0} is not in the cost map")]
     NotInCostMap(NodeKey),
     /// A planner parameter is out of range.
-    #[error("{name} = {value} is invalid ({requirement})")]
+    #[error("{name} = {} is invalid ({requirement})", ShortNumber(*.value))]
     InvalidParameter {
         /// The parameter.
         name: &'static str,

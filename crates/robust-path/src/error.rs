@@ -3,6 +3,8 @@
 //! Every error names the thing at fault: the arc's index in the input list and its end nodes,
 //! the node, the parameter, or the position of a parse error.
 
+use uavplan_geom::ShortNumber;
+
 /// Why a graph, a problem or a graph file was refused.
 ///
 /// Arcs are named by their 0-based index in the input list (`arcs` of a file) and their
@@ -28,7 +30,7 @@ pub enum GraphError {
         node: usize,
     },
     /// A cost number is NaN or infinite.
-    #[error("arc {arc} ({from} -> {to}): {quantity} is {value}, not a finite number")]
+    #[error("arc {arc} ({from} -> {to}): {quantity} is {}, not a finite number", ShortNumber(*.value))]
     NonFinite {
         /// The arc's index.
         arc: usize,
@@ -43,7 +45,7 @@ pub enum GraphError {
         value: f64,
     },
     /// A cost number that must not be negative is.
-    #[error("arc {arc} ({from} -> {to}): {quantity} is {value}, but it must not be negative")]
+    #[error("arc {arc} ({from} -> {to}): {quantity} is {}, but it must not be negative", ShortNumber(*.value))]
     Negative {
         /// The arc's index.
         arc: usize,
@@ -57,7 +59,7 @@ pub enum GraphError {
         value: f64,
     },
     /// An interval whose lower end is above its upper end.
-    #[error("arc {arc} ({from} -> {to}): lower {lower} is above upper {upper}")]
+    #[error("arc {arc} ({from} -> {to}): lower {} is above upper {}", ShortNumber(*.lower), ShortNumber(*.upper))]
     LowerAboveUpper {
         /// The arc's index.
         arc: usize,
@@ -72,8 +74,8 @@ pub enum GraphError {
     },
     /// Moments whose uniform interval `mean -+ sqrt(3) sigma` goes below zero.
     #[error(
-        "arc {arc} ({from} -> {to}): mean {mean} and sigma {sigma} give the uniform interval \
-         [{lower}, {upper}], which goes below zero; arc costs must not be negative"
+        "arc {arc} ({from} -> {to}): mean {} and sigma {} give the uniform interval \
+         [{}, {}], which goes below zero; arc costs must not be negative", ShortNumber(*.mean), ShortNumber(*.sigma), ShortNumber(*.lower), ShortNumber(*.upper)
     )]
     UniformBelowZero {
         /// The arc's index.
@@ -92,7 +94,7 @@ pub enum GraphError {
         upper: f64,
     },
     /// A node coordinate is NaN or infinite.
-    #[error("node {node} has a non-finite position ({x}, {y})")]
+    #[error("node {node} has a non-finite position ({}, {})", ShortNumber(*.x), ShortNumber(*.y))]
     NonFinitePosition {
         /// The node.
         node: usize,
@@ -215,7 +217,7 @@ pub enum PlanError {
         node_count: usize,
     },
     /// A parameter is out of its range.
-    #[error("{name} is {value}, but it must be {requirement}")]
+    #[error("{name} is {}, but it must be {requirement}", ShortNumber(*.value))]
     InvalidParameter {
         /// The parameter: `alpha`, `beta`, `gamma`, `samples`, ...
         name: &'static str,
@@ -225,7 +227,7 @@ pub enum PlanError {
         requirement: &'static str,
     },
     /// A weight function gave a negative or NaN weight, which Dijkstra cannot use.
-    #[error("arc {arc} ({from} -> {to}) has weight {weight}; Dijkstra needs weights >= 0")]
+    #[error("arc {arc} ({from} -> {to}) has weight {}; Dijkstra needs weights >= 0", ShortNumber(*.weight))]
     InvalidWeight {
         /// The arc's index.
         arc: usize,

@@ -276,15 +276,16 @@ mod tests {
         assert_eq!(h.counts, vec![2, 3]);
         let h = d.histogram_over(3, 2.0, 4.0);
         assert_eq!((h.below, h.counts.clone(), h.above), (1, vec![1, 1, 1], 1));
-        for samples in [0, MAX_SAMPLES + 1, usize::MAX] {
+        for (samples, shown) in [
+            (0, "0"),
+            (MAX_SAMPLES + 1, "100000001"),
+            (usize::MAX, "1.8446744073709552e19"),
+        ] {
             assert_eq!(
                 evaluate_paths(&graph(), &[], samples, 1)
                     .unwrap_err()
                     .to_string(),
-                format!(
-                    "samples is {}, but it must be in 1..=100000000 (MAX_SAMPLES)",
-                    samples as f64
-                )
+                format!("samples is {shown}, but it must be in 1..=100000000 (MAX_SAMPLES)")
             );
         }
     }

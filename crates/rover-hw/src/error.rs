@@ -2,11 +2,13 @@
 
 use std::time::Duration;
 
+use uavplan_geom::ShortNumber;
+
 /// A model, sensor, filter or follower parameter that cannot be used.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ParameterError {
     /// A parameter that must be positive and finite is not.
-    #[error("{name} must be positive and finite, got {value}")]
+    #[error("{name} must be positive and finite, got {}", ShortNumber(*.value))]
     NotPositive {
         /// The parameter's name, as its field is spelled.
         name: &'static str,
@@ -14,7 +16,7 @@ pub enum ParameterError {
         value: f64,
     },
     /// A parameter that must be finite (and may be zero or negative) is not.
-    #[error("{name} must be finite, got {value}")]
+    #[error("{name} must be finite, got {}", ShortNumber(*.value))]
     NotFinite {
         /// The parameter's name, as its field is spelled.
         name: &'static str,
@@ -22,7 +24,7 @@ pub enum ParameterError {
         value: f64,
     },
     /// A probability outside `[0, 1]`.
-    #[error("{name} must lie in [0, 1], got {value}")]
+    #[error("{name} must lie in [0, 1], got {}", ShortNumber(*.value))]
     NotAProbability {
         /// The parameter's name, as its field is spelled.
         name: &'static str,
@@ -152,7 +154,7 @@ pub enum LinkError {
     #[error("robot link i/o failed: {0}")]
     Io(std::io::Error),
     /// A drive command had a non-finite speed or turn rate.
-    #[error("drive command is not finite: speed {speed}, turn rate {turn_rate}")]
+    #[error("drive command is not finite: speed {}, turn rate {}", ShortNumber(*.speed), ShortNumber(*.turn_rate))]
     NonFiniteCommand {
         /// The commanded speed in m/s.
         speed: f64,
