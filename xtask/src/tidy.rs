@@ -575,6 +575,10 @@ fn check_error_causes(path: &Path, text: &str) -> Vec<Problem> {
 fn check_float_formats(path: &Path, text: &str) -> Vec<Problem> {
     let mut problems = Vec::new();
     for error in error_variants(text) {
+        let floats = float_fields(&error.variant);
+        if floats.is_empty() {
+            continue;
+        }
         let (format, arguments) = split_attribute(&error.attribute);
         let arguments = top_level_items(arguments);
         let mut positional = 0;
@@ -589,7 +593,7 @@ fn check_float_formats(path: &Path, text: &str) -> Vec<Problem> {
                 name.to_owned()
             };
             let readable = spec.ends_with(['?', 'e', 'E']) || spec.contains('.');
-            if !readable && float_fields(&error.variant).contains(&field) {
+            if !readable && floats.contains(&field) {
                 problems.push(Problem::new(
                     path,
                     Some(error.line),

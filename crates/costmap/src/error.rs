@@ -19,7 +19,11 @@ pub enum CostmapError {
     #[error("{0} is not in the scene")]
     UnknownNode(NodeKey),
     /// A vehicle or target would lie strictly inside an obstacle.
-    #[error("{node} at ({}, {}) lies inside obstacle {obstacle}", ShortNumber(*.x), ShortNumber(*.y))]
+    #[error(
+        "{node} at ({}, {}) lies inside obstacle {obstacle}",
+        ShortNumber(*.x),
+        ShortNumber(*.y)
+    )]
     InsideObstacle {
         /// The vehicle or target.
         node: NodeKey,

@@ -18,7 +18,11 @@ pub enum PolygonError {
         count: usize,
     },
     /// A coordinate is NaN or infinite.
-    #[error("vertex {vertex} has a non-finite coordinate ({}, {})", ShortNumber(*.x), ShortNumber(*.y))]
+    #[error(
+        "vertex {vertex} has a non-finite coordinate ({}, {})",
+        ShortNumber(*.x),
+        ShortNumber(*.y)
+    )]
     NonFinite {
         /// The vertex at fault.
         vertex: usize,

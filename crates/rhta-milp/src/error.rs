@@ -43,7 +43,11 @@ pub enum RhtaError {
         requirement: &'static str,
     },
     /// A target's time window closes before it opens.
-    #[error("target {id}: its window closes at {} before it opens at {}", ShortNumber(*.close), ShortNumber(*.open))]
+    #[error(
+        "target {id}: its window closes at {} before it opens at {}",
+        ShortNumber(*.close),
+        ShortNumber(*.open)
+    )]
     EmptyWindow {
         /// The target.
         id: u32,

@@ -30,7 +30,10 @@ pub enum GraphError {
         node: usize,
     },
     /// A cost number is NaN or infinite.
-    #[error("arc {arc} ({from} -> {to}): {quantity} is {}, not a finite number", ShortNumber(*.value))]
+    #[error(
+        "arc {arc} ({from} -> {to}): {quantity} is {}, not a finite number",
+        ShortNumber(*.value)
+    )]
     NonFinite {
         /// The arc's index.
         arc: usize,
@@ -45,7 +48,10 @@ pub enum GraphError {
         value: f64,
     },
     /// A cost number that must not be negative is.
-    #[error("arc {arc} ({from} -> {to}): {quantity} is {}, but it must not be negative", ShortNumber(*.value))]
+    #[error(
+        "arc {arc} ({from} -> {to}): {quantity} is {}, but it must not be negative",
+        ShortNumber(*.value)
+    )]
     Negative {
         /// The arc's index.
         arc: usize,
@@ -59,7 +65,11 @@ pub enum GraphError {
         value: f64,
     },
     /// An interval whose lower end is above its upper end.
-    #[error("arc {arc} ({from} -> {to}): lower {} is above upper {}", ShortNumber(*.lower), ShortNumber(*.upper))]
+    #[error(
+        "arc {arc} ({from} -> {to}): lower {} is above upper {}",
+        ShortNumber(*.lower),
+        ShortNumber(*.upper)
+    )]
     LowerAboveUpper {
         /// The arc's index.
         arc: usize,
@@ -75,7 +85,11 @@ pub enum GraphError {
     /// Moments whose uniform interval `mean -+ sqrt(3) sigma` goes below zero.
     #[error(
         "arc {arc} ({from} -> {to}): mean {} and sigma {} give the uniform interval \
-         [{}, {}], which goes below zero; arc costs must not be negative", ShortNumber(*.mean), ShortNumber(*.sigma), ShortNumber(*.lower), ShortNumber(*.upper)
+         [{}, {}], which goes below zero; arc costs must not be negative",
+        ShortNumber(*.mean),
+        ShortNumber(*.sigma),
+        ShortNumber(*.lower),
+        ShortNumber(*.upper)
     )]
     UniformBelowZero {
         /// The arc's index.
@@ -227,7 +241,10 @@ pub enum PlanError {
         requirement: &'static str,
     },
     /// A weight function gave a negative or NaN weight, which Dijkstra cannot use.
-    #[error("arc {arc} ({from} -> {to}) has weight {}; Dijkstra needs weights >= 0", ShortNumber(*.weight))]
+    #[error(
+        "arc {arc} ({from} -> {to}) has weight {}; Dijkstra needs weights >= 0",
+        ShortNumber(*.weight)
+    )]
     InvalidWeight {
         /// The arc's index.
         arc: usize,

@@ -154,7 +154,11 @@ pub enum LinkError {
     #[error("robot link i/o failed: {0}")]
     Io(std::io::Error),
     /// A drive command had a non-finite speed or turn rate.
-    #[error("drive command is not finite: speed {}, turn rate {}", ShortNumber(*.speed), ShortNumber(*.turn_rate))]
+    #[error(
+        "drive command is not finite: speed {}, turn rate {}",
+        ShortNumber(*.speed),
+        ShortNumber(*.turn_rate)
+    )]
     NonFiniteCommand {
         /// The commanded speed in m/s.
         speed: f64,
