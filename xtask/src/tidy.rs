@@ -1074,11 +1074,16 @@ mod tests {
         assert_tidy(error_cause_problems(&real_root()), "error causes once");
     }
 
-    fn cause_lines(text: &str) -> Vec<Option<usize>> {
-        check_error_causes(Path::new("e.rs"), text)
+    /// The lines `check` reports on `text`, in order.
+    fn problem_lines(check: fn(&Path, &str) -> Vec<Problem>, text: &str) -> Vec<Option<usize>> {
+        check(Path::new("e.rs"), text)
             .into_iter()
             .map(|problem| problem.line)
             .collect()
+    }
+
+    fn cause_lines(text: &str) -> Vec<Option<usize>> {
+        problem_lines(check_error_causes, text)
     }
 
     #[test]
@@ -1163,10 +1168,7 @@ pub enum E {
     }
 
     fn float_lines(text: &str) -> Vec<Option<usize>> {
-        check_float_formats(Path::new("e.rs"), text)
-            .into_iter()
-            .map(|problem| problem.line)
-            .collect()
+        problem_lines(check_float_formats, text)
     }
 
     #[test]
