@@ -1,5 +1,5 @@
-//! `cargo xtask test`: what CI runs, step by step (prerequisites, every test, the doc tests
-//! and tidy), stopping at the first step that fails. The quick figure reproduction is one of
+//! `cargo xtask test`: what CI runs, step by step (prerequisites, every test, the doc tests,
+//! the docs built with warnings as errors, and tidy), stopping at the first step that fails. The quick figure reproduction is one of
 //! the tests (`xtask/figures/tests/quick_reproduction.rs`): run as its own `cargo run`, it
 //! would resolve the build dependencies' features differently and build HiGHS again.
 
@@ -17,11 +17,20 @@ struct Step<'a> {
 }
 
 fn cargo_step<'a>(root: &'a Path, name: &'static str, args: &'static [&'static str]) -> Step<'a> {
+    cargo_step_with_env(root, name, args, &[])
+}
+
+fn cargo_step_with_env<'a>(
+    root: &'a Path,
+    name: &'static str,
+    args: &'static [&'static str],
+    env: &'static [(&'static str, &'static str)],
+) -> Step<'a> {
     Step {
         name,
         action: Box::new(move || {
             let mut cargo = command::cargo();
-            cargo.current_dir(root).args(args);
+            cargo.current_dir(root).args(args).envs(env.iter().copied());
             command::run(&mut cargo)
         }),
     }
@@ -42,6 +51,26 @@ fn steps(root: &Path) -> Vec<Step<'_>> {
             root,
             "cargo test --workspace --doc",
             &["test", "--workspace", "--doc"],
+        ),
+        // A broken intra-doc link or a malformed doc comment fails here, not in a reader's
+        // browser. The examples are among the targets so that the dev-dependencies count in
+        // feature resolution as in the steps above: otherwise `syn` is built with fewer
+        // features, and so bindgen and HiGHS's build script again (8 minutes). `--bin xtask`:
+        // the one binary without a library of its name (`--bins` would write the other
+        // binaries' pages over their libraries').
+        cargo_step_with_env(
+            root,
+            "cargo doc --workspace --no-deps",
+            &[
+                "doc",
+                "--workspace",
+                "--no-deps",
+                "--lib",
+                "--examples",
+                "--bin",
+                "xtask",
+            ],
+            &[("RUSTDOCFLAGS", "-D warnings")],
         ),
         Step {
             name: "tidy",
@@ -105,6 +134,7 @@ mod tests {
                 "prereqs",
                 "cargo test --workspace --all-targets",
                 "cargo test --workspace --doc",
+                "cargo doc --workspace --no-deps",
                 "tidy",
             ]
         );

@@ -168,19 +168,36 @@ fn print_json(value: &impl serde::Serialize) -> Result<()> {
     }
 }
 
+/// What a scenario holds, as `uavplan check` names it: `3 vehicles, 1 target, 0 obstacles,
+/// 2 SAM sites, 2 events` (SAM sites and uncertainty regions only when it has some).
+fn contents(scenario: &Scenario) -> String {
+    let count =
+        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    let mut parts = vec![
+        count(scenario.vehicles.len(), "vehicle", "vehicles"),
+        count(scenario.targets.len(), "target", "targets"),
+        count(scenario.obstacles.len(), "obstacle", "obstacles"),
+    ];
+    if !scenario.sam_sites.is_empty() {
+        parts.push(count(scenario.sam_sites.len(), "SAM site", "SAM sites"));
+    }
+    if !scenario.uncertainty_regions.is_empty() {
+        parts.push(count(
+            scenario.uncertainty_regions.len(),
+            "uncertainty region",
+            "uncertainty regions",
+        ));
+    }
+    parts.push(count(scenario.events.len(), "event", "events"));
+    parts.join(", ")
+}
+
 /// Runs one command.
 pub fn run(command: &Command) -> Result<ExitCode> {
     match command {
         Command::Check { scenario: path } => {
             let scenario = load(path)?;
-            println!(
-                "{}: ok ({} vehicles, {} targets, {} obstacles, {} events)",
-                path.display(),
-                scenario.vehicles.len(),
-                scenario.targets.len(),
-                scenario.obstacles.len(),
-                scenario.events.len()
-            );
+            println!("{}: ok ({})", path.display(), contents(&scenario));
         }
         Command::Visgraph {
             scenario: path,

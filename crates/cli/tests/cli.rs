@@ -43,6 +43,25 @@ fn every_command_works_on_every_shipped_scenario() {
 }
 
 #[test]
+fn check_names_what_a_scenario_holds_in_words() {
+    for (scenario, contents) in [
+        ("tiny", "1 vehicle, 2 targets, 1 obstacle, 0 events"),
+        (
+            "fig3-1",
+            "1 vehicle, 1 target, 2 obstacles, 1 uncertainty region, 0 events",
+        ),
+        (
+            "fig5-4",
+            "8 vehicles, 26 targets, 5 obstacles, 4 SAM sites, 2 events",
+        ),
+    ] {
+        let path = format!("scenarios/{scenario}.ron");
+        let check = uavplan(&["check", &path]);
+        assert_eq!(stdout(&check), format!("{path}: ok ({contents})\n"));
+    }
+}
+
+#[test]
 fn visgraph_json_has_the_documented_shape() {
     let out = uavplan(&["visgraph", "scenarios/tiny.ron", "--format", "json"]);
     let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
