@@ -36,6 +36,7 @@ const state = {
   keys: { entities: null, plan: null },
   vEls: new Map(), vpos: new Map(), tpos: new Map(),  // vehicle elements, drawn positions
   tlabelBoxes: [],  // where the target labels are, as labelBox gives them
+  tmarkBoxes: [],  // where the target markers are, as boxes of the same form
 };
 
 // ---------- small helpers ----------
@@ -281,15 +282,28 @@ function renderScene() {
   if (state.report) updateRun(true);
   else $('clock').textContent = 't = 0.0 s';
   highlight();
-  const ne = sc.events.length;
-  $('stats').textContent = `${sc.vehicles.length} vehicles, ${sc.targets.length} targets, ` +
-    `${sc.obstacles.length} obstacles, ${ne} event${ne === 1 ? '' : 's'}`;
+  $('stats').textContent = contents(sc);
+}
+
+// What a scenario holds, in the words of `uavplan check`: `1 vehicle, 3 targets, 0 obstacles,
+// 2 SAM sites, 4 events` (SAM sites and uncertainty regions only when there are some).
+function contents(sc) {
+  const count = (n, one) => `${n} ${n === 1 ? one : `${one}s`}`;
+  const parts = [count(sc.vehicles.length, 'vehicle'), count(sc.targets.length, 'target'),
+    count(sc.obstacles.length, 'obstacle')];
+  if (sc.sam_sites.length) parts.push(count(sc.sam_sites.length, 'SAM site'));
+  if (sc.uncertainty_regions.length) {
+    parts.push(count(sc.uncertainty_regions.length, 'uncertainty region'));
+  }
+  parts.push(count(sc.events.length, 'event'));
+  return parts.join(', ');
 }
 
 // SAM sites, obstacles and targets as live at some time; `visited`: target id -> visit time.
 function renderEntities(live, visited) {
   const sc = state.scenario, u = state.unit, g = layers.entities;
   g.replaceChildren(); layers.tlabels.replaceChildren(); state.tpos.clear(); state.tlabelBoxes = [];
+  state.tmarkBoxes = [];
   for (const s of sc.sam_sites) {
     if (live.removed.has(s.id)) continue;
     const risk = s.risk && typeof s.risk === 'object' && s.risk.Risk;
@@ -311,6 +325,7 @@ function renderEntities(live, visited) {
     label.textContent = text;
     state.tpos.set(tg.id, tg.position);
     state.tlabelBoxes.push(labelBox(lx, ly, text.length, 'start'));
+    state.tmarkBoxes.push([x - r, Y - r, x + r, Y + r]);
   }
 }
 
@@ -331,9 +346,9 @@ function renderVehicles() {
 
 // Moves one vehicle marker: a few setAttribute calls and box tests, cheap enough for every
 // frame. The label takes the first free place of: upper left, upper right, lower left, lower
-// right of the marker, where free means over no target's label and no other vehicle's
-// marker or label (upper left when none is free). So a vehicle at or beside a target, or
-// beside another vehicle, leaves every name readable.
+// right of the marker, where free means over no target's label or marker and no other
+// vehicle's marker or label (upper left when none is free). So a vehicle at or beside a
+// target, or beside another vehicle, leaves every name readable.
 function placeVehicle(id, p) {
   const e = state.vEls.get(id);
   if (!e) return;
@@ -343,6 +358,7 @@ function placeVehicle(id, p) {
   const r = VEHICLE_RADIUS * u;
   const free = (box) => {
     if (state.tlabelBoxes.some((b) => overlap(b, box))) return false;
+    if (state.tmarkBoxes.some((b) => overlap(b, box))) return false;
     for (const [other, q] of state.vpos) {
       if (other === id) continue;
       const ox = q[0], oy = fy(q[1]), placed = state.vEls.get(other);
@@ -376,12 +392,26 @@ function overlap(a, b) {
 }
 
 // The current plan of every live vehicle: its route polyline and numbered target order.
+// A target's number takes the first free place of: lower left, lower right, upper left,
+// below the target, where free means over no target's name or marker and no other number
+// (lower left when none is free), so numbers in a tight cluster of targets stay readable.
 function renderPlans(idx, lost) {
   const g = layers.plans;
   g.replaceChildren();
   const r = state.report.replans[idx];
   if (!r) return;
   const live = liveAt(r.time), u = state.unit;
+  const taken = state.tlabelBoxes.concat(state.tmarkBoxes);
+  const place = (x, y, chars) => {
+    const spots = [[x - 1.7 * u, y + 3 * u, 'end'], [x + 1.7 * u, y + 3 * u, 'start'],
+      [x - 1.7 * u, y - 1.2 * u, 'end'], [x, y + 5 * u, 'middle']];
+    const boxOf = ([sx, sy, anchor]) => anchor === 'middle'
+      ? labelBox(sx - 0.31 * LABEL_EM * u * chars, sy, chars, 'start')
+      : labelBox(sx, sy, chars, anchor);
+    const spot = spots.find((s) => !taken.some((b) => overlap(b, boxOf(s)))) || spots[0];
+    taken.push(boxOf(spot));
+    return spot;
+  };
   for (const route of r.routes) {
     if (lost.has(route.vehicle)) continue;
     const c = colour(route.vehicle);
@@ -395,10 +425,11 @@ function renderPlans(idx, lost) {
     route.targets.forEach((tid, i) => {
       const entry = live.targets.get(tid);
       if (!entry) return;
-      const [x, y] = entry.target.position;
+      const [x, y] = entry.target.position, text = String(i + 1);
+      const [nx, ny, anchor] = place(x, fy(y), text.length);
       const n = el('text', { class: 'order', 'data-vehicle': route.vehicle, 'data-target': tid,
-        x: x - u * 3.2, y: fy(y) + u * 3, style: `fill:${c}` }, g);
-      n.textContent = String(i + 1);
+        x: fmt(nx, 3), y: fmt(ny, 3), 'text-anchor': anchor, style: `fill:${c}` }, g);
+      n.textContent = text;
     });
   }
 }

@@ -682,11 +682,27 @@ async fn design_a_scenario_from_scratch(page: &Page) {
     .await;
     page.wait_for(
         "the designed scenario, checked",
-        "return document.getElementById('stats').textContent.startsWith('1 vehicles, 1 targets, 1 obstacles')
+        "return document.getElementById('stats').textContent
+             === '1 vehicle, 1 target, 1 obstacle, 1 SAM site, 1 uncertainty region, 0 events'
              && document.getElementById('obstacle-1').getAttribute('points').split(' ').length === 4
              && document.getElementById('sam-2')
              && document.getElementById('region-1').getAttribute('points').split(' ').length === 4
              && document.getElementById('messages').textContent.includes('Scenario is valid.');",
+    )
+    .await;
+    // A vehicle just below and right of the target: its name's first place (upper left)
+    // would cover the target's marker, so it goes to the next free one.
+    page.click("#tool-vehicle").await;
+    page.click_world(81.5, 78.5).await;
+    page.wait_for(
+        "vehicle 2's name clear of target 1's marker and name",
+        "const text = (s) => [...document.querySelectorAll('#map text.label')]
+             .find((t) => t.textContent === s);
+         const hit = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width
+             && a.y < b.y + b.height && b.y < a.y + a.height;
+         const name = text('V2'), marker = document.getElementById('target-1');
+         return !!name && !!marker && !hit(name.getBBox(), marker.getBBox())
+             && !hit(name.getBBox(), text('T1').getBBox());",
     )
     .await;
     // The target's "after" field: a target the scenario never has is refused by the check,
@@ -706,6 +722,9 @@ async fn design_a_scenario_from_scratch(page: &Page) {
         "return document.getElementById('messages').textContent.includes('Scenario is valid.');",
     )
     .await;
+    // A second target just below and left of the first, where the first's number would go.
+    page.click("#tool-target").await;
+    page.click_world(76.5, 76.5).await;
     page.click("#run").await;
     page.wait_for(
         "the designed scenario's run",
@@ -714,6 +733,22 @@ async fn design_a_scenario_from_scratch(page: &Page) {
              && !document.getElementById('export-run').disabled;",
     )
     .await;
+    let clear = page
+        .js(
+            "const hit = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width
+                 && a.y < b.y + b.height && b.y < a.y + a.height;
+             const boxes = (css) => [...document.querySelectorAll(css)].map((e) => e.getBBox());
+             const numbers = boxes('#map text.order');
+             const others = boxes('#map polygon.target').concat(boxes('#layer-tlabels text'));
+             return [numbers.length, numbers.every((n, i) => others.every((o) => !hit(n, o))
+                 && numbers.every((m, j) => i === j || !hit(n, m)))];",
+        )
+        .await;
+    assert_eq!(
+        clear,
+        serde_json::json!([2, true]),
+        "[the targets' numbers, whether they are clear of the targets, their names and each other]"
+    );
     page.click("#pause").await;
     page.screenshot("06-designed-and-flown").await;
     page.assert_no_errors("designing a scenario").await;
