@@ -1,7 +1,8 @@
 //! `cargo xtask test`: what CI runs, step by step (prerequisites, every test, the doc tests,
-//! the docs built with warnings as errors, and tidy), stopping at the first step that fails. The quick figure reproduction is one of
-//! the tests (`xtask/figures/tests/quick_reproduction.rs`): run as its own `cargo run`, it
-//! would resolve the build dependencies' features differently and build HiGHS again.
+//! the docs built with warnings as errors, and tidy), stopping at the first step that fails.
+//! The quick figure reproduction is one of the tests
+//! (`xtask/figures/tests/quick_reproduction.rs`): run as its own `cargo run`, it would resolve
+//! the build dependencies' features differently and build HiGHS again.
 
 use std::path::Path;
 use std::time::Instant;
