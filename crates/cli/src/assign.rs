@@ -154,8 +154,8 @@ pub fn assign_text(assignment: &Assignment, kept_out: &[UnassignedTarget]) -> St
         .collect();
     let _ = writeln!(
         text,
-        "{} solves in {:.3} s: {}",
-        assignment.solves.len(),
+        "{} in {:.3} s: {}",
+        crate::output::count(assignment.solves.len(), "solve"),
         assignment.solve_seconds(),
         statuses.join(", ")
     );

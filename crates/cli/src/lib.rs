@@ -171,24 +171,22 @@ fn print_json(value: &impl serde::Serialize) -> Result<()> {
 /// What a scenario holds, as `uavplan check` names it: `3 vehicles, 1 target, 0 obstacles,
 /// 2 SAM sites, 2 events` (SAM sites and uncertainty regions only when it has some).
 fn contents(scenario: &Scenario) -> String {
-    let count =
-        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    use output::count;
     let mut parts = vec![
-        count(scenario.vehicles.len(), "vehicle", "vehicles"),
-        count(scenario.targets.len(), "target", "targets"),
-        count(scenario.obstacles.len(), "obstacle", "obstacles"),
+        count(scenario.vehicles.len(), "vehicle"),
+        count(scenario.targets.len(), "target"),
+        count(scenario.obstacles.len(), "obstacle"),
     ];
     if !scenario.sam_sites.is_empty() {
-        parts.push(count(scenario.sam_sites.len(), "SAM site", "SAM sites"));
+        parts.push(count(scenario.sam_sites.len(), "SAM site"));
     }
     if !scenario.uncertainty_regions.is_empty() {
         parts.push(count(
             scenario.uncertainty_regions.len(),
             "uncertainty region",
-            "uncertainty regions",
         ));
     }
-    parts.push(count(scenario.events.len(), "event", "events"));
+    parts.push(count(scenario.events.len(), "event"));
     parts.join(", ")
 }
 

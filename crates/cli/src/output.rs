@@ -111,19 +111,34 @@ fn short(key: NodeKey) -> String {
     }
 }
 
+/// `n` and the noun, plural unless `n` is 1: `count(1, "vehicle")` is `1 vehicle`, `count(0,
+/// "SAM site")` is `0 SAM sites`, `count(2, "fix")` is `2 fixes`. The nouns the binary counts
+/// are regular: `es` after s, x, ch and sh, else `s`.
+pub(crate) fn count(n: impl std::fmt::Display, noun: &str) -> String {
+    let n = n.to_string();
+    if n == "1" {
+        return format!("1 {noun}");
+    }
+    let sibilant = ["s", "x", "ch", "sh"].iter().any(|end| noun.ends_with(end));
+    format!("{n} {noun}{}", if sibilant { "es" } else { "s" })
+}
+
 /// The visibility graph for people: counts, then each node's neighbours.
 pub fn visgraph_text(graph: &VisibilityGraph) -> String {
     let nodes = graph.nodes();
-    let count = |f: fn(&NodeKey) -> bool| nodes.iter().filter(|n| f(&n.0)).count();
+    let of_kind = |f: fn(&NodeKey) -> bool| nodes.iter().filter(|n| f(&n.0)).count();
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "{} nodes ({} vehicles, {} targets, {} convex corners), {} edges",
-        nodes.len(),
-        count(|k| matches!(k, NodeKey::Vehicle(_))),
-        count(|k| matches!(k, NodeKey::Target(_))),
-        count(|k| matches!(k, NodeKey::Corner { .. })),
-        graph.edge_count()
+        "{} ({}, {}, {}), {}",
+        count(nodes.len(), "node"),
+        count(of_kind(|k| matches!(k, NodeKey::Vehicle(_))), "vehicle"),
+        count(of_kind(|k| matches!(k, NodeKey::Target(_))), "target"),
+        count(
+            of_kind(|k| matches!(k, NodeKey::Corner { .. })),
+            "convex corner"
+        ),
+        count(graph.edge_count(), "edge")
     );
     for (key, slot, p) in &nodes {
         let mut neighbours: Vec<NodeKey> = graph
@@ -217,4 +232,19 @@ pub fn replay_text(report: &ReplayReport) -> String {
         );
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::count;
+
+    #[test]
+    fn counts_are_singular_only_for_one() {
+        assert_eq!(count(1, "vehicle"), "1 vehicle");
+        assert_eq!(count(0, "vehicle"), "0 vehicles");
+        assert_eq!(count(2_u64, "SAM site"), "2 SAM sites");
+        assert_eq!(count(1_u32, "fix"), "1 fix");
+        assert_eq!(count(3, "fix"), "3 fixes");
+        assert_eq!(count(11, "edge"), "11 edges");
+    }
 }

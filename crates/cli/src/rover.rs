@@ -16,6 +16,7 @@ use uavplan_mission::{
 };
 
 use crate::Format;
+use crate::output::count;
 
 /// The arguments of `uavplan rover`.
 #[derive(Debug, clap::Args)]
@@ -184,8 +185,11 @@ pub fn rover_text(report: &RoverRunReport) -> String {
     }
     let _ = writeln!(
         text,
-        "drive: {} cycles, {:.1} s, {:.3} m driven, stopped {:.3} m from the goal",
-        drive.cycles, drive.duration, drive.driven_length, drive.distance_to_goal
+        "drive: {}, {:.1} s, {:.3} m driven, stopped {:.3} m from the goal",
+        count(drive.cycles, "cycle"),
+        drive.duration,
+        drive.driven_length,
+        drive.distance_to_goal
     );
     let _ = writeln!(
         text,
@@ -196,26 +200,28 @@ pub fn rover_text(report: &RoverRunReport) -> String {
     );
     let _ = write!(
         text,
-        "link: {} poses, {} fixes, {} dropouts",
-        link.poses, link.fixes, link.dropouts
+        "link: {}, {}, {}",
+        count(link.poses, "pose"),
+        count(link.fixes, "fix"),
+        count(link.dropouts, "dropout")
     );
     if !link.robot_identity.is_empty() {
         let _ = write!(
             text,
-            "; robot {}; {} frames, {} bad, {} garbage bytes, {} malformed",
+            "; robot {}; {}, {} bad, {}, {} malformed",
             link.robot_identity.join(" "),
-            link.frames,
+            count(link.frames, "frame"),
             link.bad_frames,
-            link.garbage_bytes,
+            count(link.garbage_bytes, "garbage byte"),
             link.malformed_packets
         );
     }
     if let Some(server) = &link.server {
         let _ = write!(
             text,
-            "; server sent {} packets, got {} commands{}",
-            server.sips_sent,
-            server.commands,
+            "; server sent {}, got {}{}",
+            count(server.sips_sent, "packet"),
+            count(server.commands, "command"),
             if server.closed_by_client {
                 ", closed by the client"
             } else {

@@ -219,11 +219,11 @@ pub fn search_text(doc: &SearchDoc) -> String {
     let mut text = String::new();
     let _ = writeln!(
         text,
-        "{} ({} planner, seed {}): {} targets",
+        "{} ({} planner, seed {}): {}",
         doc.scenario,
         doc.planner,
         doc.seed,
-        doc.targets.len()
+        crate::output::count(doc.targets.len(), "target")
     );
     let last = doc.steps.len().saturating_sub(1);
     let every = (last / 10).max(1);

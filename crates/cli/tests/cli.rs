@@ -59,6 +59,11 @@ fn check_names_what_a_scenario_holds_in_words() {
         let check = uavplan(&["check", &path]);
         assert_eq!(stdout(&check), format!("{path}: ok ({contents})\n"));
     }
+    let visgraph = stdout(&uavplan(&["visgraph", "scenarios/tiny.ron"]));
+    assert_eq!(
+        visgraph.lines().next(),
+        Some("7 nodes (1 vehicle, 2 targets, 4 convex corners), 12 edges")
+    );
 }
 
 #[test]

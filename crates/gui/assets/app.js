@@ -56,6 +56,8 @@ function html(tag, text, cls) {
 }
 
 const fmt = (x, d = 1) => Number(x).toFixed(d);
+// `n` and the noun, plural unless `n` is 1: `1 vehicle`, `0 SAM sites` (as `uavplan` writes).
+const count = (n, noun) => `${n} ${n === 1 ? noun : `${noun}s`}`;
 const colour = (id) => PALETTE[(Math.max(1, id) - 1) % PALETTE.length];
 const maxId = (arr) => arr.reduce((m, x) => Math.max(m, x.id), 0);
 
@@ -288,7 +290,6 @@ function renderScene() {
 // What a scenario holds, in the words of `uavplan check`: `1 vehicle, 3 targets, 0 obstacles,
 // 2 SAM sites, 4 events` (SAM sites and uncertainty regions only when there are some).
 function contents(sc) {
-  const count = (n, one) => `${n} ${n === 1 ? one : `${one}s`}`;
   const parts = [count(sc.vehicles.length, 'vehicle'), count(sc.targets.length, 'target'),
     count(sc.obstacles.length, 'obstacle')];
   if (sc.sam_sites.length) parts.push(count(sc.sam_sites.length, 'SAM site'));
@@ -592,11 +593,13 @@ function drawRun(resp, keepT) {
   renderTimeline();
   renderScene();  // draws the run at state.t
   if (rep.end === 'in_flight') {
-    say('info', `Run: ${rep.replans.length} replans to t = ${fmt(rep.end_time)} s; planning the rest...`);
+    say('info', `Run: ${count(rep.replans.length, 'replan')} to t = ${fmt(rep.end_time)} s; ` +
+      'planning the rest...');
     return;
   }
-  say('ok', `Run: ${rep.end} at t = ${fmt(rep.end_time)} s; ${rep.replans.length} replans, ` +
-    `${rep.visited.length} visits, ${rep.lost.length} lost, ${rep.unassigned.length} unassigned.`,
+  say('ok', `Run: ${rep.end} at t = ${fmt(rep.end_time)} s; ` +
+    `${count(rep.replans.length, 'replan')}, ${count(rep.visited.length, 'visit')}, ` +
+    `${rep.lost.length} lost, ${rep.unassigned.length} unassigned.`,
     rep.unassigned.map((u) => `target ${u.target}: ${u.reason}`));
 }
 

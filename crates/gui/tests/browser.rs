@@ -749,6 +749,11 @@ async fn design_a_scenario_from_scratch(page: &Page) {
         serde_json::json!([2, true]),
         "[the targets' numbers, whether they are clear of the targets, their names and each other]"
     );
+    page.wait_for(
+        "the designed run's summary, counted in words",
+        "return document.getElementById('messages').textContent.includes('; 1 replan, 2 visits, ');",
+    )
+    .await;
     page.click("#pause").await;
     page.screenshot("06-designed-and-flown").await;
     page.assert_no_errors("designing a scenario").await;

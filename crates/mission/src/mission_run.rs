@@ -413,7 +413,8 @@ impl MissionState {
         let fired = self.mission.next_event;
         if events.get(..fired) != Some(&self.mission.scenario.events[..fired]) {
             return Err(MissionError::Options(format!(
-                "the {fired} events fired by t = {} cannot change",
+                "the {fired} event{} fired by t = {} cannot change",
+                if fired == 1 { "" } else { "s" },
                 self.now()
             )));
         }

@@ -88,9 +88,11 @@ fn fired_events_cannot_change_and_new_ones_cannot_be_in_the_past() {
     let mut rewritten = mission.scenario().events.clone();
     rewritten[0].time += 0.5;
     let error = mission.set_events(rewritten).unwrap_err();
+    // fig2-4's first moment with events has one: vehicle 2 lost at t = 20.
+    assert_eq!(fired, 1);
     assert_eq!(
         error.to_string(),
-        format!("the {fired} events fired by t = {now} cannot change")
+        format!("the 1 event fired by t = {now} cannot change")
     );
 
     let mut past = mission.scenario().events.clone();
