@@ -652,23 +652,35 @@ fn placeholders(format: &str) -> Vec<(&str, &str)> {
 
 /// The items of a comma-separated list, split at the commas outside any `<>`, `()`, `[]` or
 /// `{}`, up to a closing bracket at the top level. Empty items (a leading comma) are dropped.
+/// The `>` of an arrow (`fn(f64) -> f64`) closes nothing, nor does one with no `<` open (a
+/// comparison among format arguments).
 fn top_level_items(list: &str) -> Vec<&str> {
-    let (mut items, mut depth, mut start) = (Vec::new(), 0_i32, 0);
+    let (mut items, mut depth, mut angles, mut start) = (Vec::new(), 0_i32, 0_i32, 0);
+    let mut previous = ' ';
     for (at, c) in list.char_indices() {
         match c {
-            '<' | '(' | '[' | '{' => depth += 1,
+            '<' => {
+                depth += 1;
+                angles += 1;
+            }
+            '>' if previous != '-' && angles > 0 => {
+                depth -= 1;
+                angles -= 1;
+            }
+            '(' | '[' | '{' => depth += 1,
             ')' | ']' | '}' if depth == 0 => {
                 items.push(&list[start..at]);
                 start = list.len();
                 break;
             }
-            '>' | ')' | ']' | '}' => depth -= 1,
+            ')' | ']' | '}' => depth -= 1,
             ',' if depth == 0 => {
                 items.push(&list[start..at]);
                 start = at + 1;
             }
             _ => {}
         }
+        previous = c;
     }
     if start < list.len() {
         items.push(&list[start..]);
@@ -781,6 +793,26 @@ fn relative_to(root: &Path, path: &Path) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lists_split_past_arrows_and_comparisons() {
+        assert_eq!(
+            top_level_items("f: fn(f64) -> f64, map: HashMap<u32, f64>, value: f64 } rest"),
+            [
+                "f: fn(f64) -> f64",
+                " map: HashMap<u32, f64>",
+                " value: f64 "
+            ]
+        );
+        assert_eq!(
+            top_level_items("a > b, ShortNumber(*.x))"),
+            ["a > b", " ShortNumber(*.x)"]
+        );
+        assert_eq!(
+            float_fields("Bad { f: fn(f64) -> f64, value: f64 }"),
+            ["value"]
+        );
+    }
 
     fn workspace_deps() -> BTreeMap<String, String> {
         workspace_dependency_packages(
