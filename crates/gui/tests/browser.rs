@@ -655,6 +655,10 @@ async fn save_reload_and_reopen(page: &Page, dir: &Path) {
 /// A blank scenario built with the design tools (a vehicle, a target, an obstacle closed with a
 /// double click, a SAM site, an uncertainty region), checked, flown; then another scenario
 /// opened.
+/// Page script: `hit(a, b)`, whether two `getBBox()` boxes overlap.
+const BOXES_MEET: &str = "const hit = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width
+    && a.y < b.y + b.height && b.y < a.y + a.height;";
+
 async fn design_a_scenario_from_scratch(page: &Page) {
     page.click("#new").await;
     page.wait_for(
@@ -696,13 +700,14 @@ async fn design_a_scenario_from_scratch(page: &Page) {
     page.click_world(81.5, 78.5).await;
     page.wait_for(
         "vehicle 2's name clear of target 1's marker and name",
-        "const text = (s) => [...document.querySelectorAll('#map text.label')]
-             .find((t) => t.textContent === s);
-         const hit = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width
-             && a.y < b.y + b.height && b.y < a.y + a.height;
-         const name = text('V2'), marker = document.getElementById('target-1');
-         return !!name && !!marker && !hit(name.getBBox(), marker.getBBox())
-             && !hit(name.getBBox(), text('T1').getBBox());",
+        &format!(
+            "{BOXES_MEET}
+             const text = (s) => [...document.querySelectorAll('#map text.label')]
+                 .find((t) => t.textContent === s);
+             const name = text('V2'), marker = document.getElementById('target-1');
+             return !!name && !!marker && !hit(name.getBBox(), marker.getBBox())
+                 && !hit(name.getBBox(), text('T1').getBBox());"
+        ),
     )
     .await;
     // The target's "after" field: a target the scenario never has is refused by the check,
@@ -734,15 +739,14 @@ async fn design_a_scenario_from_scratch(page: &Page) {
     )
     .await;
     let clear = page
-        .js(
-            "const hit = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width
-                 && a.y < b.y + b.height && b.y < a.y + a.height;
+        .js(&format!(
+            "{BOXES_MEET}
              const boxes = (css) => [...document.querySelectorAll(css)].map((e) => e.getBBox());
              const numbers = boxes('#map text.order');
              const others = boxes('#map polygon.target').concat(boxes('#layer-tlabels text'));
              return [numbers.length, numbers.every((n, i) => others.every((o) => !hit(n, o))
-                 && numbers.every((m, j) => i === j || !hit(n, m)))];",
-        )
+                 && numbers.every((m, j) => i === j || !hit(n, m)))];"
+        ))
         .await;
     assert_eq!(
         clear,
