@@ -244,10 +244,7 @@ pub fn run(command: &Command) -> Result<ExitCode> {
         Command::RobustPath(args) => match robust::robust_path(args)? {
             Some(route) => match args.format {
                 Format::Json => print_json(&route)?,
-                Format::Text => println!(
-                    "path {:?}\nmean {:.6}  variance {:.6}  objective {:.6}  alpha {}",
-                    route.path, route.mean, route.variance, route.objective, route.alpha
-                ),
+                Format::Text => println!("{}", route.text()),
             },
             None => {
                 eprintln!(
@@ -261,24 +258,7 @@ pub fn run(command: &Command) -> Result<ExitCode> {
             let doc = robust::robust_compare(args)?;
             match args.format {
                 Format::Json => print_json(&doc)?,
-                Format::Text => {
-                    println!(
-                        "{:<14} {:>10} {:>10} {:>10} {:>10}  status",
-                        "algorithm", "objective", "mc mean", "mc sd", "ms"
-                    );
-                    for (name, a) in &doc.algorithms {
-                        let cell = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.4}"));
-                        println!(
-                            "{:<14} {:>10} {:>10} {:>10} {:>10.3}  {}",
-                            name,
-                            cell(a.objective),
-                            cell(a.mc_mean),
-                            cell(a.mc_sd),
-                            a.seconds * 1e3,
-                            a.status.map_or(String::new(), |s| format!("{s:?}"))
-                        );
-                    }
-                }
+                Format::Text => print!("{}", doc.text()),
             }
         }
         Command::GenGraph(args) => println!("{}", robust::gen_graph(args)?),

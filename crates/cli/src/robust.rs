@@ -181,6 +181,24 @@ pub struct RouteDoc {
     pub beta: Option<f64>,
 }
 
+impl RouteDoc {
+    /// The route for people: the path, its moments and objective, and where alpha came from
+    /// (with `--beta`, also the confidence bound mean + beta * sigma that alpha stands for).
+    pub fn text(&self) -> String {
+        let mut text = format!(
+            "path {:?}\nmean {:.6}  variance {:.6}  objective {:.6}  alpha {:.6}",
+            self.path, self.mean, self.variance, self.objective, self.alpha
+        );
+        if let Some(beta) = self.beta {
+            text += &format!(
+                " (eq. 3.11, for beta {beta})\nmean + beta * sigma {:.6}",
+                self.mean + beta * self.variance.sqrt()
+            );
+        }
+        text
+    }
+}
+
 fn endpoints(problem: &RobustProblem, from: Option<usize>, to: Option<usize>) -> (usize, usize) {
     (
         from.unwrap_or(problem.origin()),
@@ -242,6 +260,47 @@ pub struct CompareDoc {
     pub algorithms: std::collections::BTreeMap<&'static str, AlgorithmDoc>,
     /// Realizations used.
     pub samples: usize,
+    /// ARSP's weight on variance.
+    pub alpha: f64,
+    /// Bertsimas-Sim's budget of deviating arcs.
+    pub gamma: f64,
+}
+
+impl CompareDoc {
+    /// The table for people: one line per algorithm in the thesis's order, each with its own
+    /// criterion, the Monte Carlo moments, the planning time, RDSP's status and the path;
+    /// then what each criterion is.
+    pub fn text(&self) -> String {
+        let mut text = format!(
+            "{:<14} {:>10} {:>10} {:>10} {:>10}  {:<10}  path\n",
+            "algorithm", "objective", "mc mean", "mc sd", "ms", "status"
+        );
+        let cell = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.4}"));
+        for name in ["nominal", "arsp", "bertsimas_sim", "rdsp"] {
+            let Some(a) = self.algorithms.get(name) else {
+                continue;
+            };
+            text += &format!(
+                "{:<14} {:>10} {:>10} {:>10} {:>10.3}  {:<10}  {}\n",
+                name,
+                cell(a.objective),
+                cell(a.mc_mean),
+                cell(a.mc_sd),
+                a.seconds * 1e3,
+                a.status.map_or(String::new(), |s| s.to_string()),
+                a.path
+                    .as_ref()
+                    .map_or("none".to_owned(), |p| format!("{p:?}")),
+            );
+        }
+        text += &format!(
+            "objective, by algorithm: nominal the mean, arsp mean + {} * variance,\n  \
+             bertsimas_sim the worst case with {} arcs at their upper bound, rdsp the largest \
+             regret\nmc mean, mc sd: of the path's cost over {} realizations\n",
+            self.alpha, self.gamma, self.samples
+        );
+        text
+    }
 }
 
 /// One algorithm's result before evaluation: name, path, objective, seconds, MILP status.
@@ -328,6 +387,8 @@ pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
     Ok(CompareDoc {
         algorithms,
         samples: args.samples,
+        alpha: args.alpha,
+        gamma: args.gamma,
     })
 }
 

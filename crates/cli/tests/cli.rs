@@ -216,6 +216,32 @@ fn robust_commands_on_a_generated_graph() {
     );
     assert!((mean + 3.0 * variance - objective).abs() < 1e-9);
 
+    // With --beta, the text says where alpha came from and the bound it stands for.
+    let json = uavplan(&["robust-path", graph, "--beta", "1.5", "--format", "json"]);
+    let route: serde_json::Value = serde_json::from_str(&stdout(&json)).unwrap();
+    let text = uavplan(&["robust-path", graph, "--beta", "1.5"]);
+    assert!(text.status.success(), "{}", stderr(&text));
+    let text = stdout(&text);
+    let lines: Vec<&str> = text.lines().collect();
+    let f = |key: &str| route[key].as_f64().unwrap();
+    assert_eq!(
+        lines[1],
+        format!(
+            "mean {:.6}  variance {:.6}  objective {:.6}  alpha {:.6} (eq. 3.11, for beta 1.5)",
+            f("mean"),
+            f("variance"),
+            f("objective"),
+            f("alpha")
+        )
+    );
+    assert_eq!(
+        lines[2],
+        format!(
+            "mean + beta * sigma {:.6}",
+            f("mean") + 1.5 * f("variance").sqrt()
+        )
+    );
+
     let out = uavplan(&[
         "robust-compare",
         graph,
@@ -232,6 +258,45 @@ fn robust_commands_on_a_generated_graph() {
         assert!(a["seconds"].as_f64().unwrap() >= 0.0, "{name}");
     }
     assert_eq!(doc["algorithms"]["rdsp"]["status"], "optimal");
+    assert_eq!(
+        (doc["alpha"].as_f64(), doc["gamma"].as_f64()),
+        (Some(3.0), Some(8.0))
+    );
+
+    // The table: the thesis's order, each line ending in its path, then the legend.
+    let out = uavplan(&["robust-compare", graph, "--samples", "200"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].starts_with("algorithm") && lines[0].ends_with("status      path"));
+    for (line, name) in lines[1..5]
+        .iter()
+        .zip(["nominal", "arsp", "bertsimas_sim", "rdsp"])
+    {
+        assert!(line.starts_with(name), "{line}");
+        let path: Vec<u64> = doc["algorithms"][name]["path"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_u64().unwrap())
+            .collect();
+        assert!(line.ends_with(&format!("{path:?}")), "{line}");
+    }
+    assert!(lines[4].contains("  optimal  "), "{}", lines[4]);
+    assert!(
+        lines[5].contains("arsp mean + 3 * variance"),
+        "{}",
+        lines[5]
+    );
+    assert!(
+        lines[6].contains("with 8 arcs at their upper bound"),
+        "{}",
+        lines[6]
+    );
+    assert_eq!(
+        lines[7],
+        "mc mean, mc sd: of the path's cost over 200 realizations"
+    );
 
     // Negative numbers are values (refused with a reason, not taken for flags); a bad time
     // limit is refused before any planner runs.

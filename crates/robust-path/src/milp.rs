@@ -46,6 +46,17 @@ pub enum MilpStatus {
     NoPath,
 }
 
+impl std::fmt::Display for MilpStatus {
+    /// In words: `optimal`, `time limit`, `no path`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            MilpStatus::Optimal => "optimal",
+            MilpStatus::TimeLimit => "time limit",
+            MilpStatus::NoPath => "no path",
+        })
+    }
+}
+
 /// The answer of a MILP planner.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MilpRoute {
