@@ -12,7 +12,7 @@ use anyhow::{Context, Result};
 use serde::Serialize;
 use uavplan_mission::{
     DEFAULT_MIN_TURN_RADIUS, LinkStats, Position, RegionCrossing, RoverLink, RoverRunOptions,
-    RoverRunReport, Scenario, run_rover,
+    RoverRunReport, Scenario, label_half_width, label_spot, run_rover,
 };
 
 use crate::Format;
@@ -268,22 +268,30 @@ fn xml_escape(text: &str) -> String {
 }
 
 /// The width and height, in pixels, of [`scenario_svg`]'s documents for `scenario` at
-/// `width` pixels wide.
-pub fn scenario_svg_size(scenario: &Scenario, width: f64) -> (f64, f64) {
+/// `width` pixels wide, with or without the legend.
+pub fn scenario_svg_size(scenario: &Scenario, width: f64, legend: bool) -> (f64, f64) {
     let world = scenario.world;
     let (w, h) = (world.max.0 - world.min.0, world.max.1 - world.min.1);
-    (width, width / w * h + 28.0)
+    (width, width / w * h + header(legend))
+}
+
+/// Room above the world in [`scenario_svg`]: the title, and the legend's line.
+fn header(legend: bool) -> f64 {
+    if legend { 46.0 } else { 28.0 }
 }
 
 /// A picture of a rover scenario, `width` pixels wide, as a standalone SVG document: the
 /// obstacles (grey), the uncertainty regions shaded by sigma (the darker, the more
-/// uncertain), the start (green) and the goal (red); with a run, its planned path (blue) and
-/// the driven trajectory (black).
+/// uncertain) with each sigma written where no obstacle covers it, the start (green) and the
+/// goal (red); with a run, its planned path (blue) and the driven trajectory (black). With
+/// `legend`, a line under the title says what is drawn (a figure of several panels says it
+/// once, in its own title).
 pub fn scenario_svg(
     scenario: &Scenario,
     run: Option<&RoverRunReport>,
     title: &str,
     width: f64,
+    legend: bool,
 ) -> String {
     let world = scenario.world;
     let frame = Frame {
@@ -291,11 +299,27 @@ pub fn scenario_svg(
         min: (world.min.0, world.min.1),
         max_y: world.max.1,
     };
-    let (_, height) = scenario_svg_size(scenario, width);
+    let (_, height) = scenario_svg_size(scenario, width, legend);
+    let header = header(legend);
     let mut svg = format!(
-        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><title>{title}</title><rect width="100%" height="100%" fill="#ffffff"/><text x="4" y="18" font-family="sans-serif" font-size="14">{title}</text><g transform="translate(0,28)"><rect x="0" y="0" width="{width:.1}" height="{:.1}" fill="none" stroke="#000000"/>"##,
-        height - 28.0,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><title>{title}</title><rect width="100%" height="100%" fill="#ffffff"/><text x="4" y="18" font-family="sans-serif" font-size="14">{title}</text>"##,
         title = xml_escape(title),
+    );
+    if legend {
+        let _ = write!(
+            svg,
+            r##"<text x="4" y="37" font-family="sans-serif" font-size="11" fill="#404040">{}green: start; red: goal; &#963;: sd of cost per metre</text>"##,
+            if run.is_some() {
+                "blue dashed: planned path; black: driven; "
+            } else {
+                ""
+            }
+        );
+    }
+    let _ = write!(
+        svg,
+        r##"<g transform="translate(0,{header})"><rect x="0" y="0" width="{width:.1}" height="{:.1}" fill="none" stroke="#000000"/>"##,
+        height - header
     );
     let max_sigma = scenario
         .uncertainty_regions
@@ -314,22 +338,28 @@ pub fn scenario_svg(
             frame.points(&region.vertices),
             0.1 + 0.6 * shade
         );
-        let centre = region.vertices.iter().fold(Position(0.0, 0.0), |sum, p| {
-            Position(sum.0 + p.0, sum.1 + p.1)
-        });
-        let n = region.vertices.len().max(1) as f64;
-        let (x, y) = frame.point(Position(centre.0 / n, centre.1 / n));
-        let _ = write!(
-            svg,
-            r##"<text x="{x:.1}" y="{y:.1}" font-family="sans-serif" font-size="12" text-anchor="middle">&#963;={}</text>"##,
-            region.sigma
-        );
     }
     for obstacle in &scenario.obstacles {
         let _ = write!(
             svg,
             r##"<polygon points="{}" fill="#606060" stroke="#303030"/>"##,
             frame.points(&obstacle.vertices)
+        );
+    }
+    // Each region's sigma where no obstacle hides it, over the obstacles.
+    let obstacles: Vec<&[Position]> = scenario
+        .obstacles
+        .iter()
+        .map(|o| o.vertices.as_slice())
+        .collect();
+    for region in &scenario.uncertainty_regions {
+        let label = format!("&#963;={}", region.sigma);
+        let half_width = label_half_width(&label, 12.0) / frame.scale;
+        let (x, y) = frame.point(label_spot(&region.vertices, &obstacles, half_width));
+        let _ = write!(
+            svg,
+            r##"<text x="{x:.1}" y="{:.1}" font-family="sans-serif" font-size="12" text-anchor="middle">{label}</text>"##,
+            y + 4.0,
         );
     }
     if let Some(run) = run {
@@ -383,7 +413,7 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
             report.plan.length,
             report.plan.variance
         );
-        let svg = scenario_svg(&scenario, Some(&report), &title, 720.0);
+        let svg = scenario_svg(&scenario, Some(&report), &title, 720.0, true);
         let path = directory.join("rover.svg");
         uavplan_mission::write_atomically(&path, svg.as_bytes())
             .with_context(|| format!("{}: cannot write the file", path.display()))?;

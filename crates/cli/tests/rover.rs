@@ -58,6 +58,10 @@ fn a_run_over_loopback_tcp_prints_the_route_and_draws_it() {
     // Three regions, two obstacles, the plan and the trajectory.
     assert_eq!(svg.matches("<polygon").count(), 5);
     assert_eq!(svg.matches("<polyline").count(), 2);
+    // Every region's sigma, after the obstacles (so on top), and the legend line.
+    assert_eq!(svg.matches("&#963;=").count(), 3);
+    assert!(svg.rfind("fill=\"#606060\"") < svg.find("&#963;="));
+    assert!(svg.contains("blue dashed: planned path; black: driven; green: start; red: goal"));
     std::fs::remove_dir_all(&out).unwrap();
 }
 

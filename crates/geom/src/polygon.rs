@@ -253,6 +253,33 @@ impl Polygon {
         self.locate(p) == PointLocation::Inside
     }
 
+    /// The Euclidean distance from `p` to the nearest point of the boundary (0 on it), inside
+    /// or out.
+    ///
+    /// ```
+    /// use uavplan_geom::{Point, Polygon};
+    ///
+    /// let square = Polygon::new(vec![
+    ///     Point::new(0.0, 0.0),
+    ///     Point::new(4.0, 0.0),
+    ///     Point::new(4.0, 4.0),
+    ///     Point::new(0.0, 4.0),
+    /// ])?;
+    /// assert_eq!(square.boundary_distance(Point::new(1.0, 2.0)), 1.0);
+    /// assert_eq!(square.boundary_distance(Point::new(7.0, 8.0)), 5.0);
+    /// # Ok::<(), uavplan_geom::PolygonError>(())
+    /// ```
+    pub fn boundary_distance(&self, p: Point) -> f64 {
+        self.edges()
+            .map(|(a, b)| {
+                let ab = b - a;
+                // The segment's point nearest p: its parameter along ab, clamped to [0, 1].
+                let t = ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+                nalgebra::distance(&p, &(a + ab * t))
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Whether direction `towards - vertex(i)`, leaving stored vertex `i`, points strictly into
     /// the interior (the open angular wedge between the two edges at that vertex).
     pub fn points_inward_at_vertex(&self, i: usize, towards: Point) -> bool {
@@ -423,5 +450,58 @@ mod tests {
         assert!(!square.points_inward_at_vertex(0, Point::new(-1., -1.)));
         assert!(square.points_inward_at_edge(0, Point::new(1., 1.)));
         assert!(!square.points_inward_at_edge(0, Point::new(5., 0.)));
+    }
+
+    #[test]
+    fn boundary_distance_to_edges_and_vertices() {
+        // An L: the reflex corner (1, 1) and the notch between the arms.
+        let l = poly(&[(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)]).unwrap();
+        assert_eq!(l.boundary_distance(Point::new(0.5, 0.5)), 0.5);
+        assert_eq!(l.boundary_distance(Point::new(1.5, 0.5)), 0.5);
+        assert_eq!(l.boundary_distance(Point::new(1., 0.)), 0.);
+        assert_eq!(l.boundary_distance(Point::new(5., 0.5)), 3.);
+        // In the notch: an edge of the reflex corner, then the corner itself.
+        assert_eq!(l.boundary_distance(Point::new(1.5, 1.5)), 0.5);
+        assert_eq!(l.boundary_distance(Point::new(2., 2.)), 1.);
+        assert_eq!(l.boundary_distance(Point::new(4., 5.)), 18f64.sqrt());
+    }
+}
+
+#[cfg(test)]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The distance is never more than to any vertex, is zero on every edge, and is
+        /// reached: some edge has a point exactly that far.
+        #[test]
+        fn boundary_distance_is_the_nearest_edge_point(
+            (w, h) in (0.5f64..20.0, 0.5f64..20.0),
+            (x, y) in (-30.0f64..30.0, -30.0f64..30.0),
+            along in 0.0f64..1.0,
+        ) {
+            let rect = Polygon::new(vec![
+                Point::new(0.0, 0.0),
+                Point::new(w, 0.0),
+                Point::new(w, h),
+                Point::new(0.0, h),
+            ]).unwrap();
+            let p = Point::new(x, y);
+            let d = rect.boundary_distance(p);
+            for &v in rect.vertices() {
+                prop_assert!(d <= nalgebra::distance(&p, &v));
+            }
+            // For a rectangle the distance has a closed form.
+            let (dx, dy) = ((x - w / 2.0).abs() - w / 2.0, (y - h / 2.0).abs() - h / 2.0);
+            let expected = if dx <= 0.0 && dy <= 0.0 {
+                -dx.max(dy)
+            } else {
+                dx.max(0.0).hypot(dy.max(0.0))
+            };
+            prop_assert!((d - expected).abs() < 1e-9, "{} against {}", d, expected);
+            let on_edge = Point::new(w * along, 0.0);
+            prop_assert!(rect.boundary_distance(on_edge) < 1e-12);
+        }
     }
 }

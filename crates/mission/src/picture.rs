@@ -132,6 +132,7 @@ pub fn trajectory_svg(
             frame.points(vertices)
         );
     }
+    label_uncertainty(&mut svg, scenario, &world, &frame);
 
     // The planned routes under the flown trajectories, so that a flown leg stays visible.
     if let Some((_, record)) = record {
@@ -478,18 +479,63 @@ fn draw_uncertainty(svg: &mut String, scenario: &Scenario, frame: &Frame) {
             frame.points(&region.vertices),
             num(0.12 + 0.38 * share)
         );
-        if let Some(centre) = centroid(&region.vertices) {
-            let (x, y) = frame.px(centre);
-            let _ = writeln!(
-                svg,
-                "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#4a1d5a\" \
-                 text-anchor=\"middle\">&#963;={}</text>",
-                num(x),
-                num(y + 4.0),
-                tick_label(region.sigma)
-            );
-        }
     }
+}
+
+/// The uncertainty regions' sigmas, each where it is clear of the obstacles and no-fly sites
+/// standing (see [`label_spot`]); drawn after them, so on top.
+fn label_uncertainty(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &Frame) {
+    let no_fly: Vec<Vec<Position>> = scenario
+        .sam_sites
+        .iter()
+        .filter(|site| site.risk == SamRisk::NoFly && !world.removed_obstacles.contains(&site.id))
+        .map(|site| site.vertices())
+        .collect();
+    let keep_out: Vec<&[Position]> = world
+        .obstacles
+        .values()
+        .chain(&no_fly)
+        .map(Vec::as_slice)
+        .collect();
+    for region in &scenario.uncertainty_regions {
+        if region.vertices.is_empty() {
+            continue;
+        }
+        let label = format!("&#963;={}", tick_label(region.sigma));
+        let half_width = label_half_width(&label, 11.0) / frame.scale;
+        let (x, y) = frame.px(label_spot(&region.vertices, &keep_out, half_width));
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#4a1d5a\" \
+             text-anchor=\"middle\">{label}</text>",
+            num(x),
+            num(y + 4.0),
+        );
+    }
+}
+
+/// About half the width, in pixels, of `label` (its entities counted as one character)
+/// written at `font_size` in a sans-serif font, with a little room either side: what
+/// [`label_spot`] wants, divided by the picture's pixels per world unit.
+///
+/// ```
+/// use uavplan_mission::label_half_width;
+///
+/// // Six characters ("σ=0.45") at 12 px: 6 x 0.55 x 12 / 2, and 3 px to spare.
+/// assert!((label_half_width("&#963;=0.45", 12.0) - 22.8).abs() < 1e-9);
+/// ```
+pub fn label_half_width(label: &str, font_size: f64) -> f64 {
+    let mut characters = 0;
+    let mut rest = label;
+    while let Some(c) = rest.chars().next() {
+        rest = match (c, rest.find(';')) {
+            ('&', Some(end)) => &rest[end + 1..],
+            _ => &rest[c.len_utf8()..],
+        };
+        characters += 1;
+    }
+    // A sans-serif digit is some 0.55 em wide.
+    characters as f64 * 0.55 * font_size / 2.0 + 3.0
 }
 
 fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &Frame) {
@@ -776,6 +822,83 @@ fn draw_legend(
 }
 
 /// The mean of a polygon's vertices (inside for the convex regions people draw).
+/// Where to write the label of a region (an uncertainty region's sigma, say) so that it can
+/// be read: the centre of a label `half_width` either side of the spot (world units), inside
+/// `region` and outside every polygon of `keep_out` (obstacles, no-fly sites: whatever is
+/// drawn over the region). Among the centres of a 24 x 24 grid over the region's bounding box
+/// that are inside the region and clear of `keep_out`, those whose label's two ends and
+/// centre lie farthest inside (within a tenth of the most room; for a label that fits
+/// nowhere, the one where it sticks out least), and of those the one nearest the mean of the
+/// region's vertices. When there is none (the region is covered, or not a valid polygon), the
+/// mean of its vertices.
+///
+/// ```
+/// use uavplan_mission::{Position, label_spot};
+///
+/// // A 10 x 2 strip with an obstacle over its left half: the label goes in the right half.
+/// let strip = [Position(0.0, 0.0), Position(10.0, 0.0), Position(10.0, 2.0), Position(0.0, 2.0)];
+/// let obstacle = [Position(-1.0, -1.0), Position(5.0, -1.0), Position(5.0, 3.0), Position(-1.0, 3.0)];
+/// let Position(x, y) = label_spot(&strip, &[&obstacle[..]], 1.5);
+/// assert!(x > 6.5 && x < 8.5 && (y - 1.0).abs() < 0.1);
+/// ```
+pub fn label_spot(region: &[Position], keep_out: &[&[Position]], half_width: f64) -> Position {
+    const CELLS: usize = 24;
+    let fallback = centroid(region).unwrap_or(Position(0.0, 0.0));
+    let polygon = |vertices: &[Position]| {
+        uavplan_geom::Polygon::new(vertices.iter().map(Position::point).collect()).ok()
+    };
+    let Some(area) = polygon(region) else {
+        return fallback;
+    };
+    let others: Vec<uavplan_geom::Polygon> = keep_out.iter().filter_map(|v| polygon(v)).collect();
+    // How far q lies inside the region and clear of the others; negative where it is not.
+    let room = |q: uavplan_geom::Point| {
+        let signed = |p: &uavplan_geom::Polygon, inside_is_good: bool| {
+            let d = p.boundary_distance(q);
+            if p.contains_strictly(q) == inside_is_good {
+                d
+            } else {
+                -d
+            }
+        };
+        others
+            .iter()
+            .map(|o| signed(o, false))
+            .fold(signed(&area, true), f64::min)
+    };
+    let aabb = area.aabb();
+    let (width, height) = (aabb.max.x - aabb.min.x, aabb.max.y - aabb.min.y);
+    let half = uavplan_geom::Point::new(half_width.max(0.0), 0.0).coords;
+    // Each free grid point with its label's room.
+    let mut spots: Vec<(f64, uavplan_geom::Point)> = Vec::new();
+    for i in 0..CELLS {
+        for j in 0..CELLS {
+            let p = uavplan_geom::Point::new(
+                aabb.min.x + width * (i as f64 + 0.5) / CELLS as f64,
+                aabb.min.y + height * (j as f64 + 0.5) / CELLS as f64,
+            );
+            let centre = room(p);
+            if centre > 0.0 {
+                spots.push((room(p - half).min(centre).min(room(p + half)), p));
+            }
+        }
+    }
+    let Some(most) = spots.iter().map(|s| s.0).reduce(f64::max) else {
+        return fallback;
+    };
+    // Rooms within a tenth of the most are as good: of those, the spot nearest the vertex
+    // mean, so that a label stays central where the region allows (a label that fits
+    // nowhere takes the spot where it sticks out least).
+    let good = if most > 0.0 { 0.9 * most } else { most };
+    let mean = fallback.point();
+    let nearest = spots
+        .iter()
+        .filter(|s| s.0 >= good)
+        .map(|s| ((s.1.x - mean.x).hypot(s.1.y - mean.y), s.1))
+        .reduce(|a, b| if b.0 < a.0 { b } else { a });
+    nearest.map_or(fallback, |(_, p)| Position(p.x, p.y))
+}
+
 fn centroid(vertices: &[Position]) -> Option<Position> {
     if vertices.is_empty() {
         return None;
@@ -862,8 +985,10 @@ fn escape(text: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{Frame, escape, nice_ceiling, num, timing_svg, trajectory_svg};
-    use crate::{MissionOptions, MissionReport, Scenario, run_mission};
+    use super::{
+        Frame, centroid, escape, label_spot, nice_ceiling, num, timing_svg, trajectory_svg,
+    };
+    use crate::{MissionOptions, MissionReport, Position, Scenario, run_mission};
 
     /// Two vehicles (the second slow, so that the first gets both targets), two targets
     /// beyond an obstacle, every kind of area; vehicle 2 is lost at t=10 and an obstacle pops
@@ -1049,5 +1174,107 @@ mod tests {
         assert_eq!(nice_ceiling(3.2), 5.0);
         assert_eq!(nice_ceiling(0.021), 0.025);
         assert_eq!(nice_ceiling(10.0), 10.0);
+    }
+
+    fn polygon(vertices: &[Position]) -> uavplan_geom::Polygon {
+        uavplan_geom::Polygon::new(vertices.iter().map(Position::point).collect()).unwrap()
+    }
+
+    /// In the rover scenario two of the three regions' vertex means lie under an obstacle
+    /// (the regions reach into them); every label spot is inside its region and clear of
+    /// both obstacles.
+    #[test]
+    fn label_spots_keep_clear_of_obstacles() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/fig5-5.ron");
+        let scenario = Scenario::load(std::path::Path::new(path)).unwrap();
+        let obstacles: Vec<uavplan_geom::Polygon> = scenario
+            .obstacles
+            .iter()
+            .map(|o| polygon(&o.vertices))
+            .collect();
+        let keep_out: Vec<&[Position]> = scenario
+            .obstacles
+            .iter()
+            .map(|o| o.vertices.as_slice())
+            .collect();
+        let covered = |p: Position| obstacles.iter().any(|o| o.contains_strictly(p.point()));
+        let mut hidden_means = 0;
+        for region in &scenario.uncertainty_regions {
+            hidden_means += usize::from(covered(centroid(&region.vertices).unwrap()));
+            let spot = label_spot(&region.vertices, &keep_out, 0.3);
+            assert!(
+                polygon(&region.vertices).contains_strictly(spot.point()),
+                "{spot:?}"
+            );
+            assert!(!covered(spot), "region {}: {spot:?}", region.id);
+        }
+        assert_eq!(hidden_means, 2);
+    }
+
+    /// A region wholly under an obstacle, or not a polygon, gets its vertex mean.
+    #[test]
+    fn a_covered_region_falls_back_to_its_vertex_mean() {
+        let square = [
+            Position(0.0, 0.0),
+            Position(2.0, 0.0),
+            Position(2.0, 2.0),
+            Position(0.0, 2.0),
+        ];
+        let cover = [
+            Position(-1.0, -1.0),
+            Position(3.0, -1.0),
+            Position(3.0, 3.0),
+            Position(-1.0, 3.0),
+        ];
+        assert_eq!(label_spot(&square, &[&cover[..]], 0.5), Position(1.0, 1.0));
+        let line = [Position(0.0, 0.0), Position(2.0, 0.0), Position(4.0, 0.0)];
+        assert_eq!(label_spot(&line, &[], 0.5), Position(2.0, 0.0));
+    }
+}
+
+#[cfg(test)]
+mod label_properties {
+    use super::label_spot;
+    use crate::Position;
+    use proptest::prelude::*;
+
+    fn rectangle((x, y, w, h): (f64, f64, f64, f64)) -> [Position; 4] {
+        [
+            Position(x, y),
+            Position(x + w, y),
+            Position(x + w, y + h),
+            Position(x, y + h),
+        ]
+    }
+
+    fn inside(r: &[Position; 4], p: Position) -> bool {
+        p.0 > r[0].0 && p.0 < r[2].0 && p.1 > r[0].1 && p.1 < r[2].1
+    }
+
+    proptest! {
+        /// Whenever a free grid point exists the spot is inside the region and outside the
+        /// obstacle; and a region the obstacle misses gets a spot at least as far from its
+        /// edges as its centre's quarter of the shorter side (the grid's worst case).
+        #[test]
+        fn the_spot_is_in_the_region_and_clear_of_the_obstacle(
+            region in (0.0f64..50.0, 0.0f64..50.0, 1.0f64..30.0, 1.0f64..30.0),
+            obstacle in (0.0f64..60.0, 0.0f64..60.0, 1.0f64..30.0, 1.0f64..30.0),
+        ) {
+            let (r, o) = (rectangle(region), rectangle(obstacle));
+            let spot = label_spot(&r, &[&o[..]], 0.0);
+            let centre = Position(region.0 + region.2 / 2.0, region.1 + region.3 / 2.0);
+            let free = r[0].0 >= o[2].0 || r[2].0 <= o[0].0 || r[0].1 >= o[2].1 || r[2].1 <= o[0].1;
+            let covered = o[0].0 <= r[0].0 && o[0].1 <= r[0].1 && o[2].0 >= r[2].0 && o[2].1 >= r[2].1;
+            if covered {
+                prop_assert!((spot.0 - centre.0).abs() < 1e-9 && (spot.1 - centre.1).abs() < 1e-9);
+            } else {
+                prop_assert!(inside(&r, spot), "{:?} not in {:?}", spot, r);
+                prop_assert!(!inside(&o, spot), "{:?} in {:?}", spot, o);
+            }
+            if free {
+                let clearance = (spot.0 - r[0].0).min(r[2].0 - spot.0).min(spot.1 - r[0].1).min(r[2].1 - spot.1);
+                prop_assert!(clearance >= region.2.min(region.3) / 2.0 * (1.0 - 1.0 / 24.0) - 1e-9);
+            }
+        }
     }
 }

@@ -41,7 +41,7 @@ fn route_name(report: &RoverRunReport) -> String {
 
 /// The four panels, two by two, as one SVG document.
 fn panels_svg(scenario: &Scenario, runs: &[RoverRunReport]) -> String {
-    let (w, h) = scenario_svg_size(scenario, PANEL_WIDTH);
+    let (w, h) = scenario_svg_size(scenario, PANEL_WIDTH, false);
     let gap = 16.0;
     let (width, height) = (2.0 * w + 3.0 * gap, 2.0 * h + 3.0 * gap + 28.0);
     let mut svg = format!(
@@ -52,6 +52,7 @@ fn panels_svg(scenario: &Scenario, runs: &[RoverRunReport]) -> String {
         None,
         "(a) The scenario",
         PANEL_WIDTH,
+        false,
     )];
     for (run, (alpha, letter, _)) in runs.iter().zip(PANELS) {
         let title = format!(
@@ -60,7 +61,13 @@ fn panels_svg(scenario: &Scenario, runs: &[RoverRunReport]) -> String {
             run.plan.length,
             run.plan.variance
         );
-        panels.push(scenario_svg(scenario, Some(run), &title, PANEL_WIDTH));
+        panels.push(scenario_svg(
+            scenario,
+            Some(run),
+            &title,
+            PANEL_WIDTH,
+            false,
+        ));
     }
     for (index, panel) in panels.iter().enumerate() {
         let (column, row) = ((index % 2) as f64, (index / 2) as f64);
