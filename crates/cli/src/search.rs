@@ -329,6 +329,12 @@ fn scene_group(
     svg
 }
 
+/// Room above a heat map: the title line and the key's.
+const HEADER: f64 = 40.0;
+
+/// The key under a heat map's title: its colours and marks.
+const KEY: &str = r##"<text x="4" y="33" font-family="sans-serif" font-size="11" fill="#404040">P(target): blue 0, white 0.5, red 1; green: UAVs with heading; squares: targets (filled: found)</text>"##;
+
 /// A heat map of `map` at `step` with the team and the targets (found ones filled).
 pub fn heatmap_svg(
     map: &ProbabilityMap,
@@ -342,10 +348,10 @@ pub fn heatmap_svg(
     let blocks = BlockMap::of(map, usize::MAX);
     let (width, height) = (grid.width as f64 * scale, grid.height as f64 * scale);
     format!(
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{:.0}" viewBox="0 0 {width:.0} {:.0}"><title>{}</title><text x="4" y="16" font-family="sans-serif" font-size="14">{} - step {step} (blue P=0, white 0.5, red 1)</text><g transform="translate(0,24)">{}</g></svg>
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{:.0}" viewBox="0 0 {width:.0} {:.0}"><title>{}</title><text x="4" y="16" font-family="sans-serif" font-size="14">{} - step {step}</text>{KEY}<g transform="translate(0,{HEADER})">{}</g></svg>
 "#,
-        height + 24.0,
-        height + 24.0,
+        height + HEADER,
+        height + HEADER,
         xml_escape(title),
         xml_escape(title),
         scene_group(&blocks, uavs, targets, grid.height as f64, scale)
@@ -359,9 +365,9 @@ pub fn animation_svg(frames: &[Frame], width: usize, height: usize, title: &str)
     let n = frames.len().max(1);
     let duration = 0.25 * n as f64;
     let mut svg = format!(
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{:.0}" viewBox="0 0 {w:.0} {:.0}"><title>{}</title>"#,
-        h + 24.0,
-        h + 24.0,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{:.0}" viewBox="0 0 {w:.0} {:.0}"><title>{}</title>{KEY}"#,
+        h + HEADER,
+        h + HEADER,
         xml_escape(title)
     );
     for (index, frame) in frames.iter().enumerate() {
@@ -377,7 +383,7 @@ pub fn animation_svg(frames: &[Frame], width: usize, height: usize, title: &str)
         };
         let _ = write!(
             svg,
-            r#"<g opacity="{}"><animate attributeName="opacity" calcMode="discrete" values="{values}" keyTimes="{times}" dur="{duration}s" repeatCount="indefinite"/><text x="4" y="16" font-family="sans-serif" font-size="14">{} - step {}</text><g transform="translate(0,24)">{}</g></g>"#,
+            r#"<g opacity="{}"><animate attributeName="opacity" calcMode="discrete" values="{values}" keyTimes="{times}" dur="{duration}s" repeatCount="indefinite"/><text x="4" y="16" font-family="sans-serif" font-size="14">{} - step {}</text><g transform="translate(0,{HEADER})">{}</g></g>"#,
             if index == 0 { 1 } else { 0 },
             xml_escape(title),
             frame.step,
@@ -487,6 +493,10 @@ mod tests {
         let animation = std::fs::read_to_string(directory.join("animation.svg")).unwrap();
         assert!(animation.starts_with("<svg") && animation.trim_end().ends_with("</svg>"));
         assert_eq!(animation.matches("<animate ").count(), 13);
+        // The key is written once, outside the frames, and in every heat map.
+        assert_eq!(animation.matches("P(target): blue 0").count(), 1);
+        let heatmap = std::fs::read_to_string(directory.join("heatmap-6.svg")).unwrap();
+        assert!(heatmap.contains("- step 6</text>") && heatmap.contains("P(target): blue 0"));
         std::fs::remove_dir_all(&directory).unwrap();
     }
 
