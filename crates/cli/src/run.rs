@@ -9,12 +9,13 @@ use std::process::ExitCode;
 
 use crate::Format;
 use crate::assign::RhtaArgs;
+use crate::output::count;
 use anyhow::{Context, Result};
 use clap::ValueEnum;
 use serde::Serialize;
 use uavplan_mission::{
-    CostMapMode, MissionEnd, MissionOptions, MissionReport, ReplanSeconds, UnassignedTarget, Visit,
-    run_mission, timing_svg, trajectory_svg, write_atomically,
+    CostMapMode, LostVehicle, MissionEnd, MissionOptions, MissionReport, ReplanSeconds,
+    UnassignedTarget, Visit, run_mission, timing_svg, trajectory_svg, write_atomically,
 };
 
 /// How the cost map is updated at a replan.
@@ -122,10 +123,34 @@ pub fn run_document(report: &MissionReport) -> RunDoc<'_> {
     }
 }
 
-/// The timeline for people.
+/// The timeline for people: the replans, the losses and the visits in time order (at one
+/// moment a loss, then a visit, then the replan that follows them), then how many targets
+/// were visited, those never visited and the end.
 pub fn run_text(report: &MissionReport) -> String {
     let mut text = format!("mission {}\n", report.scenario);
+    let mut losses = report.lost.iter().peekable();
+    let mut visits = report.visited.iter().peekable();
+    // Writes the losses and visits up to `time`, in time order (a loss first at a tie).
+    let mut catch_up = |text: &mut String, time: f64| loop {
+        let loss = losses.peek().filter(|l| l.time <= time).map(|l| l.time);
+        let visit = visits.peek().filter(|v| v.time <= time).map(|v| v.time);
+        match (loss, visit) {
+            (Some(l), v) if v.is_none_or(|v| l <= v) => {
+                write_loss(text, losses.next().expect("peeked"));
+            }
+            (_, Some(_)) => {
+                let visit = visits.next().expect("peeked");
+                let _ = writeln!(
+                    text,
+                    "t={:.1}s  target {} visited by vehicle {}",
+                    visit.time, visit.target, visit.vehicle
+                );
+            }
+            _ => break,
+        }
+    };
     for replan in &report.replans {
+        catch_up(&mut text, replan.time);
         let s = replan.seconds;
         let _ = writeln!(
             text,
@@ -149,19 +174,8 @@ pub fn run_text(report: &MissionReport) -> String {
             );
         }
     }
-    for lost in &report.lost {
-        let _ = writeln!(
-            text,
-            "t={:.1}s  vehicle {} lost ({})",
-            lost.time, lost.vehicle, lost.cause
-        );
-    }
-    let visits: Vec<String> = report
-        .visited
-        .iter()
-        .map(|v| format!("{} by {} at {:.1}s", v.target, v.vehicle, v.time))
-        .collect();
-    let _ = writeln!(text, "visited: {}", visits.join("; "));
+    catch_up(&mut text, f64::INFINITY);
+    let _ = writeln!(text, "visited: {}", count(report.visited.len(), "target"));
     for unassigned in &report.unassigned {
         let _ = writeln!(
             text,
@@ -176,6 +190,14 @@ pub fn run_text(report: &MissionReport) -> String {
     };
     let _ = writeln!(text, "end: {end} at t={:.1}s", report.end_time);
     text
+}
+
+fn write_loss(text: &mut String, lost: &LostVehicle) {
+    let _ = writeln!(
+        text,
+        "t={:.1}s  vehicle {} lost ({})",
+        lost.time, lost.vehicle, lost.cause
+    );
 }
 
 /// Runs `uavplan run`.

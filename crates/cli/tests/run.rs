@@ -63,8 +63,25 @@ fn text_output_is_the_timeline() {
         text.starts_with("mission fig2-4\nt=0.0s  replan on start"),
         "{text}"
     );
-    assert!(text.contains("replan on VehicleLost(2)"));
-    assert!(text.contains("end: complete at t="));
+    // One timeline: the loss, then the replan it causes; every visit in its place.
+    assert!(
+        text.contains(
+            "t=20.0s  vehicle 2 lost (VehicleLost event)\nt=20.0s  replan on VehicleLost(2)"
+        ),
+        "{text}"
+    );
+    let times: Vec<f64> = text
+        .lines()
+        .filter_map(|line| line.strip_prefix("t=")?.split_once("s  "))
+        .map(|(time, _)| time.parse().unwrap())
+        .collect();
+    assert!(times.is_sorted(), "{times:?}");
+    let visits = text.matches(" visited by vehicle ").count();
+    assert!(visits > 10, "{text}");
+    assert!(
+        text.contains(&format!("\nvisited: {visits} targets\nend: complete at t=")),
+        "{text}"
+    );
 }
 
 #[test]
