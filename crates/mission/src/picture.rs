@@ -821,7 +821,6 @@ fn draw_legend(
     }
 }
 
-/// The mean of a polygon's vertices (inside for the convex regions people draw).
 /// Where to write the label of a region (an uncertainty region's sigma, say) so that it can
 /// be read: the centre of a label `half_width` either side of the spot (world units), inside
 /// `region` and outside every polygon of `keep_out` (obstacles, no-fly sites: whatever is
@@ -899,6 +898,7 @@ pub fn label_spot(region: &[Position], keep_out: &[&[Position]], half_width: f64
     nearest.map_or(fallback, |(_, p)| Position(p.x, p.y))
 }
 
+/// The mean of a polygon's vertices (inside for the convex regions people draw).
 fn centroid(vertices: &[Position]) -> Option<Position> {
     if vertices.is_empty() {
         return None;
@@ -1252,9 +1252,9 @@ mod label_properties {
     }
 
     proptest! {
-        /// Whenever a free grid point exists the spot is inside the region and outside the
-        /// obstacle; and a region the obstacle misses gets a spot at least as far from its
-        /// edges as its centre's quarter of the shorter side (the grid's worst case).
+        /// Whenever a grid point is free the spot is inside the region and outside the
+        /// obstacle (else it is the region's centre); and a region the obstacle misses gets a
+        /// spot at least half its shorter side, less half a grid cell, from its edges.
         #[test]
         fn the_spot_is_in_the_region_and_clear_of_the_obstacle(
             region in (0.0f64..50.0, 0.0f64..50.0, 1.0f64..30.0, 1.0f64..30.0),
@@ -1264,8 +1264,16 @@ mod label_properties {
             let spot = label_spot(&r, &[&o[..]], 0.0);
             let centre = Position(region.0 + region.2 / 2.0, region.1 + region.3 / 2.0);
             let free = r[0].0 >= o[2].0 || r[2].0 <= o[0].0 || r[0].1 >= o[2].1 || r[2].1 <= o[0].1;
-            let covered = o[0].0 <= r[0].0 && o[0].1 <= r[0].1 && o[2].0 >= r[2].0 && o[2].1 >= r[2].1;
-            if covered {
+            // The grid's centres, as label_spot lays them over the region.
+            let cell = |k: usize, start: f64, side: f64| start + side * (k as f64 + 0.5) / 24.0;
+            // Free: off the obstacle's closed box (a point on its edge has no room).
+            let any_free = (0..24).any(|i| {
+                (0..24).any(|j| {
+                    let (x, y) = (cell(i, region.0, region.2), cell(j, region.1, region.3));
+                    x < o[0].0 || x > o[2].0 || y < o[0].1 || y > o[2].1
+                })
+            });
+            if !any_free {
                 prop_assert!((spot.0 - centre.0).abs() < 1e-9 && (spot.1 - centre.1).abs() < 1e-9);
             } else {
                 prop_assert!(inside(&r, spot), "{:?} not in {:?}", spot, r);
