@@ -28,7 +28,7 @@ use anyhow::{Context, Result, anyhow, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use uavplan_costmap::{CostMap, VisibilityGraph};
 use uavplan_geom::ShortNumber;
-use uavplan_mission::Scenario;
+use uavplan_mission::{Scenario, SearchScenario};
 
 /// Robust multi-UAV planning: scenarios, visibility graphs and cost maps.
 #[derive(Debug, Parser)]
@@ -145,9 +145,33 @@ fn seconds_option(option: &str, seconds: f64) -> Result<Duration> {
         .map_err(|_| anyhow!("--{option} is {seconds:e} seconds, more than a duration holds"))
 }
 
+/// Loads a mission scenario. The error already names the file, line and column; when the
+/// file is a search scenario instead, a last line says which command takes it.
 fn load(path: &Path) -> Result<Scenario> {
-    // The scenario error already names the file, line and column.
-    Ok(Scenario::load(path)?)
+    Scenario::load(path).map_err(|error| {
+        if SearchScenario::load(path).is_ok() {
+            anyhow!(
+                "{error}\nnote: {0} is a search scenario (thesis ch. 4): `uavplan search {0}` runs it",
+                path.display()
+            )
+        } else {
+            error.into()
+        }
+    })
+}
+
+/// Loads a search scenario, with the note of [`load`] the other way round.
+fn load_search(path: &Path) -> Result<SearchScenario> {
+    SearchScenario::load(path).map_err(|error| {
+        if Scenario::load(path).is_ok() {
+            anyhow!(
+                "{error}\nnote: {0} is a mission scenario: `uavplan run {0}` flies it",
+                path.display()
+            )
+        } else {
+            error.into()
+        }
+    })
 }
 
 fn graph_of(scenario: &Scenario, path: &Path) -> Result<VisibilityGraph> {

@@ -392,8 +392,7 @@ pub fn scenario_svg(
 
 /// Runs `uavplan rover`.
 pub fn run(args: &RoverArgs) -> Result<ExitCode> {
-    // The scenario error already names the file, line and column.
-    let scenario = Scenario::load(&args.scenario)?;
+    let scenario = crate::load(&args.scenario)?;
     let timeout = crate::seconds_option("timeout", args.timeout)?;
     let mut options = RoverRunOptions::new(args.alpha, args.link.clone());
     options.seed = args.seed;

@@ -416,8 +416,7 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Runs `uavplan search`.
 pub fn run(args: &SearchArgs) -> Result<ExitCode> {
-    // The scenario error already names the file, line and column.
-    let scenario = SearchScenario::load(&args.scenario)?;
+    let scenario = crate::load_search(&args.scenario)?;
     let steps = args.steps.unwrap_or(scenario.steps);
     let heatmap_steps = if args.heatmaps.is_empty() {
         vec![0, steps / 2, steps]

@@ -176,6 +176,8 @@ fn search_runs_each_shipped_search_scenario_and_rejects_other_files() {
         ]);
         assert_eq!(stdout(&again), stdout(&out));
     }
+    // Each kind of scenario given to the other kind's command: the error, then a note
+    // naming the command that takes it.
     let wrong = uavplan(&["search", "scenarios/fig2-4.ron"]);
     assert_eq!(wrong.status.code(), Some(1));
     assert!(
@@ -183,6 +185,43 @@ fn search_runs_each_shipped_search_scenario_and_rejects_other_files() {
         "{}",
         stderr(&wrong)
     );
+    assert!(
+        stderr(&wrong).ends_with(
+            "\nnote: scenarios/fig2-4.ron is a mission scenario: `uavplan run scenarios/fig2-4.ron` flies it\n"
+        ),
+        "{}",
+        stderr(&wrong)
+    );
+    let search = "scenarios/search/fig4-5.ron";
+    for args in [
+        &["run", search][..],
+        &["check", search],
+        &["rover", search, "--alpha", "1"],
+    ] {
+        let wrong = uavplan(args);
+        assert_eq!(wrong.status.code(), Some(1), "{args:?}");
+        assert!(
+            stderr(&wrong).ends_with(&format!(
+                "\nnote: {search} is a search scenario (thesis ch. 4): `uavplan search {search}` runs it\n"
+            )),
+            "{args:?}: {}",
+            stderr(&wrong)
+        );
+    }
+    // A file that is neither gets no note.
+    let path = std::env::temp_dir().join(format!("uavplan-neither-{}.ron", std::process::id()));
+    std::fs::write(&path, "(\n  name: \"neither\",\n)\n").unwrap();
+    for command in ["search", "run"] {
+        let neither = uavplan(&[command, path.to_str().unwrap()]);
+        assert_eq!(neither.status.code(), Some(1));
+        assert!(
+            stderr(&neither).contains("missing field"),
+            "{}",
+            stderr(&neither)
+        );
+        assert!(!stderr(&neither).contains("note:"), "{}", stderr(&neither));
+    }
+    std::fs::remove_file(&path).unwrap();
 }
 
 #[test]
