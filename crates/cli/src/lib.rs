@@ -148,29 +148,40 @@ fn seconds_option(option: &str, seconds: f64) -> Result<Duration> {
 /// Loads a mission scenario. The error already names the file, line and column; when the
 /// file is a search scenario instead, a last line says which command takes it.
 fn load(path: &Path) -> Result<Scenario> {
-    Scenario::load(path).map_err(|error| {
-        if SearchScenario::load(path).is_ok() {
-            anyhow!(
-                "{error}\nnote: {0} is a search scenario (thesis ch. 4): `uavplan search {0}` runs it",
+    noting_other_kind(Scenario::load(path), || {
+        SearchScenario::load(path).is_ok().then(|| {
+            format!(
+                "{0} is a search scenario (thesis ch. 4): `uavplan search {0}` runs it",
                 path.display()
             )
-        } else {
-            error.into()
-        }
+        })
     })
 }
 
 /// Loads a search scenario, with the note of [`load`] the other way round.
 fn load_search(path: &Path) -> Result<SearchScenario> {
-    SearchScenario::load(path).map_err(|error| {
-        if Scenario::load(path).is_ok() {
-            anyhow!(
-                "{error}\nnote: {0} is a mission scenario: `uavplan run {0}` flies it",
+    noting_other_kind(SearchScenario::load(path), || {
+        Scenario::load(path).is_ok().then(|| {
+            format!(
+                "{0} is a mission scenario: `uavplan run {0}` flies it",
                 path.display()
             )
-        } else {
-            error.into()
-        }
+        })
+    })
+}
+
+/// A load's error with a last line `note: ...` when `other_kind` finds the file to be the
+/// other kind of scenario.
+fn noting_other_kind<T, E>(
+    loaded: std::result::Result<T, E>,
+    other_kind: impl FnOnce() -> Option<String>,
+) -> Result<T>
+where
+    E: std::fmt::Display + Into<anyhow::Error>,
+{
+    loaded.map_err(|error| match other_kind() {
+        Some(note) => anyhow!("{error}\nnote: {note}"),
+        None => error.into(),
     })
 }
 

@@ -501,17 +501,27 @@ fn label_uncertainty(svg: &mut String, scenario: &Scenario, world: &WorldAt, fra
         if region.vertices.is_empty() {
             continue;
         }
-        let label = format!("&#963;={}", tick_label(region.sigma));
-        let half_width = label_half_width(&label, 11.0) / frame.scale;
-        let (x, y) = frame.px(label_spot(&region.vertices, &keep_out, half_width));
-        let _ = writeln!(
-            svg,
-            "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#4a1d5a\" \
-             text-anchor=\"middle\">{label}</text>",
-            num(x),
-            num(y + 4.0),
-        );
+        let half_width = label_half_width(&sigma_label(region.sigma), 11.0) / frame.scale;
+        let spot = label_spot(&region.vertices, &keep_out, half_width);
+        write_sigma(svg, frame.px(spot), "#4a1d5a", region.sigma);
     }
+}
+
+/// `σ=0.4`, as the pictures write a sigma (an SVG entity for the sigma).
+fn sigma_label(sigma: f64) -> String {
+    format!("&#963;={}", tick_label(sigma))
+}
+
+/// A sigma's label in `colour`, 11 px, centred on the pixel `(x, y)`.
+fn write_sigma(svg: &mut String, (x, y): (f64, f64), colour: &str, sigma: f64) {
+    let _ = writeln!(
+        svg,
+        "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"{colour}\" \
+         text-anchor=\"middle\">{}</text>",
+        num(x),
+        num(y + 4.0),
+        sigma_label(sigma)
+    );
 }
 
 /// About half the width, in pixels, of `label` (its entities counted as one character)
@@ -560,15 +570,7 @@ fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame:
                      fill=\"url(#uavplan-risk-hatch)\" fill-opacity=\"0.6\" stroke=\"#d55e00\" \
                      stroke-width=\"1\"/>"
                 );
-                let (x, y) = frame.px(site.position);
-                let _ = writeln!(
-                    svg,
-                    "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#7a3500\" \
-                     text-anchor=\"middle\">&#963;={}</text>",
-                    num(x),
-                    num(y + 4.0),
-                    tick_label(sigma)
-                );
+                write_sigma(svg, frame.px(site.position), "#7a3500", sigma);
             }
         }
     }
