@@ -12,7 +12,7 @@ use anyhow::{Context, Result};
 use serde::Serialize;
 use uavplan_mission::{
     DEFAULT_MIN_TURN_RADIUS, LinkStats, Position, RegionCrossing, RoverLink, RoverRunOptions,
-    RoverRunReport, Scenario, label_half_width, label_spot, run_rover,
+    RoverRunReport, SamRisk, Scenario, label_half_width, label_spot, run_rover,
 };
 
 use crate::Format;
@@ -179,8 +179,8 @@ pub fn rover_text(report: &RoverRunReport) -> String {
     for region in &plan.regions {
         let _ = writeln!(
             text,
-            "region {} (sigma {}): {:.3} m inside",
-            region.id, region.sigma, region.length_inside
+            "{} {} (sigma {}): {:.3} m inside",
+            region.kind, region.id, region.sigma, region.length_inside
         );
     }
     let _ = writeln!(
@@ -281,8 +281,9 @@ fn header(legend: bool) -> f64 {
 }
 
 /// A picture of a rover scenario, `width` pixels wide, as a standalone SVG document: the
-/// obstacles (grey), the uncertainty regions shaded by sigma (the darker, the more
-/// uncertain) with each sigma written where no obstacle covers it, the start (green) and the
+/// obstacles and no-fly SAM sites (grey), the uncertainty regions and risk SAM sites shaded
+/// by sigma (the darker, the more uncertain) with each sigma written where no obstacle
+/// covers it, the start (green) and the
 /// goal (red); with a run, its planned path (blue) and the driven trajectory (black). With
 /// `legend`, a line under the title says what is drawn (a figure of several panels says it
 /// once, in its own title).
@@ -321,41 +322,61 @@ pub fn scenario_svg(
         r##"<g transform="translate(0,{header})"><rect x="0" y="0" width="{width:.1}" height="{:.1}" fill="none" stroke="#000000"/>"##,
         height - header
     );
-    let max_sigma = scenario
+    // What the planner sees: the uncertainty regions and the risk SAM sites (each a region of
+    // its sigma), the obstacles and the no-fly SAM sites (each an obstacle).
+    let regions: Vec<(Vec<Position>, f64)> = scenario
         .uncertainty_regions
         .iter()
-        .map(|r| r.sigma)
-        .fold(0.0, f64::max);
-    for region in &scenario.uncertainty_regions {
+        .map(|region| (region.vertices.clone(), region.sigma))
+        .chain(
+            scenario
+                .sam_sites
+                .iter()
+                .filter_map(|site| match site.risk {
+                    SamRisk::Risk { sigma } => Some((site.vertices(), sigma)),
+                    SamRisk::NoFly => None,
+                }),
+        )
+        .collect();
+    let obstacles: Vec<Vec<Position>> = scenario
+        .obstacles
+        .iter()
+        .map(|o| o.vertices.clone())
+        .chain(
+            scenario
+                .sam_sites
+                .iter()
+                .filter(|site| site.is_no_fly())
+                .map(|site| site.vertices()),
+        )
+        .collect();
+    let max_sigma = regions.iter().map(|r| r.1).fold(0.0, f64::max);
+    for (vertices, sigma) in &regions {
         let shade = if max_sigma > 0.0 {
-            region.sigma / max_sigma
+            sigma / max_sigma
         } else {
             0.0
         };
         let _ = write!(
             svg,
             r##"<polygon points="{}" fill="#d55e00" fill-opacity="{:.2}" stroke="#d55e00"/>"##,
-            frame.points(&region.vertices),
+            frame.points(vertices),
             0.1 + 0.6 * shade
         );
     }
-    for obstacle in &scenario.obstacles {
+    for vertices in &obstacles {
         let _ = write!(
             svg,
             r##"<polygon points="{}" fill="#606060" stroke="#303030"/>"##,
-            frame.points(&obstacle.vertices)
+            frame.points(vertices)
         );
     }
     // Each region's sigma where no obstacle hides it, over the obstacles.
-    let obstacles: Vec<&[Position]> = scenario
-        .obstacles
-        .iter()
-        .map(|o| o.vertices.as_slice())
-        .collect();
-    for region in &scenario.uncertainty_regions {
-        let label = format!("&#963;={}", region.sigma);
+    let keep_out: Vec<&[Position]> = obstacles.iter().map(Vec::as_slice).collect();
+    for (vertices, sigma) in &regions {
+        let label = format!("&#963;={sigma}");
         let half_width = label_half_width(&label, 12.0) / frame.scale;
-        let (x, y) = frame.point(label_spot(&region.vertices, &obstacles, half_width));
+        let (x, y) = frame.point(label_spot(vertices, &keep_out, half_width));
         let _ = write!(
             svg,
             r##"<text x="{x:.1}" y="{:.1}" font-family="sans-serif" font-size="12" text-anchor="middle">{label}</text>"##,
@@ -427,6 +448,41 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The planner takes a no-fly SAM site for an obstacle and a risk site for a region of
+    /// its sigma: the picture draws them so, each sigma over the obstacles.
+    #[test]
+    fn sam_sites_are_drawn_as_the_planner_sees_them() {
+        let scenario = Scenario::from_ron_str(
+            r#"(
+              name: "rover with SAM sites",
+              world: (min: (0.0, 0.0), max: (6.0, 8.0)),
+              vehicles: [(id: 1, position: (1.0, 0.8), speed: 0.25, kind: "rover")],
+              targets: [(id: 1, position: (4.0, 7.4), value: 100.0)],
+              obstacles: [(id: 1, vertices: [(2.0, 3.0), (3.0, 3.0), (3.0, 4.0)])],
+              uncertainty_regions: [
+                (id: 1, vertices: [(0.5, 5.0), (1.5, 5.0), (1.5, 6.0), (0.5, 6.0)], sigma: 0.3),
+              ],
+              sam_sites: [
+                (id: 2, position: (4.5, 2.0), radius: 0.5),
+                (id: 3, position: (4.5, 5.0), radius: 0.6, risk: Risk(sigma: 0.2)),
+              ],
+            )"#,
+            "sam.ron",
+        )
+        .unwrap();
+        let svg = scenario_svg(&scenario, None, "sam", 600.0, true);
+        // The region and the risk site shaded, the obstacle and the no-fly site grey.
+        assert_eq!(svg.matches("<polygon").count(), 4);
+        assert_eq!(svg.matches("fill=\"#d55e00\"").count(), 2);
+        assert_eq!(svg.matches("fill=\"#606060\"").count(), 2);
+        // The risk site's shade is its sigma's, 0.2 against the largest, 0.3: 0.1 + 0.6 x 2/3.
+        assert!(svg.contains("fill-opacity=\"0.50\""), "{svg}");
+        let last_obstacle = svg.rfind("fill=\"#606060\"").unwrap();
+        for sigma in ["&#963;=0.3<", "&#963;=0.2<"] {
+            assert!(svg.find(sigma).expect(sigma) > last_obstacle, "{sigma}");
+        }
+    }
 
     #[test]
     fn links_parse_and_bad_links_are_named() {

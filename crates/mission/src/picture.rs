@@ -132,7 +132,7 @@ pub fn trajectory_svg(
             frame.points(vertices)
         );
     }
-    label_uncertainty(&mut svg, scenario, &world, &frame);
+    label_sigmas(&mut svg, scenario, &world, &frame);
 
     // The planned routes under the flown trajectories, so that a flown leg stays visible.
     if let Some((_, record)) = record {
@@ -482,9 +482,9 @@ fn draw_uncertainty(svg: &mut String, scenario: &Scenario, frame: &Frame) {
     }
 }
 
-/// The uncertainty regions' sigmas, each where it is clear of the obstacles and no-fly sites
-/// standing (see [`label_spot`]); drawn after them, so on top.
-fn label_uncertainty(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &Frame) {
+/// The sigmas of the uncertainty regions and of the risk SAM sites, each where it is clear of
+/// the obstacles and no-fly sites standing (see [`label_spot`]); drawn after them, so on top.
+fn label_sigmas(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &Frame) {
     let no_fly: Vec<Vec<Position>> = scenario
         .sam_sites
         .iter()
@@ -497,13 +497,21 @@ fn label_uncertainty(svg: &mut String, scenario: &Scenario, world: &WorldAt, fra
         .chain(&no_fly)
         .map(Vec::as_slice)
         .collect();
-    for region in &scenario.uncertainty_regions {
-        if region.vertices.is_empty() {
-            continue;
+    let mut label = |vertices: &[Position], colour: &str, sigma: f64| {
+        if vertices.is_empty() {
+            return;
         }
-        let half_width = label_half_width(&sigma_label(region.sigma), 11.0) / frame.scale;
-        let spot = label_spot(&region.vertices, &keep_out, half_width);
-        write_sigma(svg, frame.px(spot), "#4a1d5a", region.sigma);
+        let half_width = label_half_width(&sigma_label(sigma), 11.0) / frame.scale;
+        let spot = label_spot(vertices, &keep_out, half_width);
+        write_sigma(svg, frame.px(spot), colour, sigma);
+    };
+    for region in &scenario.uncertainty_regions {
+        label(&region.vertices, "#4a1d5a", region.sigma);
+    }
+    for site in &scenario.sam_sites {
+        if let SamRisk::Risk { sigma } = site.risk {
+            label(&site.vertices(), "#7a3500", sigma);
+        }
     }
 }
 
@@ -562,7 +570,7 @@ fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame:
                      fill-opacity=\"0.8\" stroke=\"#8b0000\" stroke-width=\"1\"/>"
                 );
             }
-            SamRisk::Risk { sigma } => {
+            SamRisk::Risk { .. } => {
                 let _ = writeln!(
                     svg,
                     "<polygon class=\"sam-risk\" points=\"{points}\" fill=\"#d55e00\" \
@@ -570,7 +578,6 @@ fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame:
                      fill=\"url(#uavplan-risk-hatch)\" fill-opacity=\"0.6\" stroke=\"#d55e00\" \
                      stroke-width=\"1\"/>"
                 );
-                write_sigma(svg, frame.px(site.position), "#7a3500", sigma);
             }
         }
     }
@@ -1180,6 +1187,47 @@ mod tests {
 
     fn polygon(vertices: &[Position]) -> uavplan_geom::Polygon {
         uavplan_geom::Polygon::new(vertices.iter().map(Position::point).collect()).unwrap()
+    }
+
+    /// A risk SAM site's sigma is written where an obstacle over the site's centre does not
+    /// hide it, after the obstacles (so on top).
+    #[test]
+    fn a_risk_sites_sigma_keeps_clear_of_an_obstacle_over_its_centre() {
+        // Obstacle 2 covers the middle of risk site 8 (centre (10, 60), radius 4).
+        let text = SCENARIO.replace(
+            "(60.0, 40.0), (20.0, 40.0)])]",
+            "(60.0, 40.0), (20.0, 40.0)]), \
+             (id: 2, vertices: [(7.0, 57.0), (13.0, 57.0), (13.0, 63.0), (7.0, 63.0)])]",
+        );
+        assert_ne!(text, SCENARIO);
+        let (scenario, report) = run(&text);
+        let svg = trajectory_svg(&scenario, &report, Some(0));
+        let label = svg
+            .find(">&#963;=0.4</text>")
+            .expect("the risk site's sigma is written");
+        assert!(svg.rfind("class=\"obstacle\"").unwrap() < label);
+        let tag = &svg[svg[..label].rfind("<text").unwrap()..label];
+        let attribute = |name: &str| -> f64 {
+            let start = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+            tag[start..start + tag[start..].find('"').unwrap()]
+                .parse()
+                .unwrap()
+        };
+        // The text's middle, in pixels (its baseline is 4 px below it).
+        let (x, y) = (attribute("x"), attribute("y") - 4.0);
+        let frame = Frame::new(&scenario);
+        let (left, bottom) = frame.px(Position(7.0, 57.0));
+        let (right, top) = frame.px(Position(13.0, 63.0));
+        let (cx, cy) = frame.px(Position(10.0, 60.0));
+        let radius = 4.0 * frame.scale;
+        assert!(
+            !(left..=right).contains(&x) || !(top..=bottom).contains(&y),
+            "({x}, {y}) is under the obstacle"
+        );
+        assert!(
+            (x - cx).hypot(y - cy) < radius,
+            "({x}, {y}) is outside the site"
+        );
     }
 
     /// In the rover scenario two of the three regions' vertex means lie under an obstacle

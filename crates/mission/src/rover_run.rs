@@ -212,15 +212,37 @@ from_causes!(RoverRunError {
     Parameter(ParameterError),
 });
 
-/// How much of a path lies in one uncertainty region.
+/// How much of a path lies in one uncertainty region or risk SAM site.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct RegionCrossing {
+    /// Which of the two it is (their ids are of two lists, and may be equal).
+    pub kind: RegionKind,
     /// The region's id (an uncertainty region's, or a risk SAM site's).
     pub id: u32,
     /// The region's sigma.
     pub sigma: f64,
     /// Length of the path inside the region, metres.
     pub length_inside: f64,
+}
+
+/// What a [`RegionCrossing`] crosses: in JSON `"uncertainty_region"` or `"sam_site"`; in
+/// text `region` or `SAM site`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RegionKind {
+    /// One of the scenario's `uncertainty_regions`.
+    UncertaintyRegion,
+    /// One of its `sam_sites`, a risk site (a no-fly site is an obstacle).
+    SamSite,
+}
+
+impl std::fmt::Display for RegionKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            RegionKind::UncertaintyRegion => "region",
+            RegionKind::SamSite => "SAM site",
+        })
+    }
 }
 
 /// The planned path.
@@ -347,17 +369,17 @@ fn ends(scenario: &Scenario) -> Result<Ends, RoverRunError> {
     })
 }
 
-/// The ids of the field's regions, in [`UncertaintyField::of_scenario`]'s order.
-fn region_ids(scenario: &Scenario) -> Vec<u32> {
+/// What the field's regions are, in [`UncertaintyField::of_scenario`]'s order.
+fn region_ids(scenario: &Scenario) -> Vec<(RegionKind, u32)> {
     let risk_sites = scenario
         .sam_sites
         .iter()
         .filter(|site| matches!(site.risk, SamRisk::Risk { .. }))
-        .map(|site| site.id);
+        .map(|site| (RegionKind::SamSite, site.id));
     scenario
         .uncertainty_regions
         .iter()
-        .map(|region| region.id)
+        .map(|region| (RegionKind::UncertaintyRegion, region.id))
         .chain(risk_sites)
         .collect()
 }
@@ -366,7 +388,7 @@ fn region_ids(scenario: &Scenario) -> Vec<u32> {
 struct Planning {
     graph: UncertainGraph,
     field: UncertaintyField,
-    region_ids: Vec<u32>,
+    region_ids: Vec<(RegionKind, u32)>,
     origin: usize,
     goal: usize,
 }
@@ -432,12 +454,13 @@ pub fn plan_rover_route(scenario: &Scenario, alpha: f64) -> Result<RoverPlan, Ro
         .regions()
         .iter()
         .zip(&planning.region_ids)
-        .filter_map(|((polygon, sigma), &id)| {
+        .filter_map(|((polygon, sigma), &(kind, id))| {
             let length_inside: f64 = points
                 .windows(2)
                 .map(|w| polygon.length_inside(w[0], w[1]))
                 .sum();
             (length_inside > 0.0).then_some(RegionCrossing {
+                kind,
                 id,
                 sigma: *sigma,
                 length_inside,
@@ -777,6 +800,36 @@ mod tests {
             assert_eq!(plan.waypoints.first(), Some(&Position(1.0, 0.8)));
             assert_eq!(plan.waypoints.last(), Some(&Position(4.0, 7.4)));
         }
+    }
+
+    /// A risk SAM site is a region of its sigma to the planner, and a crossing says which
+    /// kind of region it crossed.
+    #[test]
+    fn a_crossing_names_its_kind() {
+        use std::f64::consts::PI;
+        let mut scenario = fig5_5();
+        // Over the goal, so every route ends inside it.
+        scenario.sam_sites.push(crate::SamSite {
+            id: 9,
+            position: Position(4.0, 7.4),
+            radius: 0.3,
+            risk: SamRisk::Risk { sigma: 0.1 },
+        });
+        let plan = plan_rover_route(&scenario, 0.1).unwrap();
+        let crossed: Vec<(RegionKind, u32)> = plan.regions.iter().map(|r| (r.kind, r.id)).collect();
+        assert_eq!(
+            crossed,
+            [(RegionKind::UncertaintyRegion, 2), (RegionKind::SamSite, 9)]
+        );
+        assert_eq!(plan.regions[1].sigma, 0.1);
+        // From the site's 16-gon to its centre: between the inner and the outer radius.
+        let inside = plan.regions[1].length_inside;
+        assert!((0.3..0.3 / (PI / 16.0).cos()).contains(&inside), "{inside}");
+        assert_eq!(RegionKind::SamSite.to_string(), "SAM site");
+        assert_eq!(
+            serde_json::to_value(plan.regions[1]).unwrap()["kind"],
+            "sam_site"
+        );
     }
 
     #[test]
