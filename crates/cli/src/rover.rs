@@ -11,9 +11,11 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use serde::Serialize;
 use uavplan_mission::{
-    DEFAULT_MIN_TURN_RADIUS, LinkStats, Position, RegionCrossing, RoverLink, RoverRunOptions,
-    RoverRunReport, SamRisk, Scenario, label_half_width, label_spot, run_rover,
+    DEFAULT_MIN_TURN_RADIUS, LinkStats, ObstacleApproach, Position, RegionCrossing, RoverLink,
+    RoverRunOptions, RoverRunReport, SamRisk, Scenario, label_half_width, label_spot, run_rover,
 };
+
+use uavplan_geom::Polygon;
 
 use crate::Format;
 use crate::output::count;
@@ -42,6 +44,15 @@ pub struct RoverArgs {
         allow_negative_numbers = true
     )]
     pub turn_radius: f64,
+    /// How far the rover's centre keeps from every obstacle, metres: the planner plans round
+    /// the obstacles grown by it (0, the thesis's plan, touches their corners).
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        value_name = "METRES",
+        allow_negative_numbers = true
+    )]
+    pub clearance: f64,
     /// How long to wait for the robot (connection, handshake, each pose), seconds.
     #[arg(
         long,
@@ -86,6 +97,8 @@ pub struct RoverDoc {
     pub scenario: String,
     /// The alpha planned with.
     pub alpha: f64,
+    /// The clearance planned with, metres.
+    pub clearance: f64,
     /// `sim`, `in-process` or `tcp://HOST:PORT`.
     pub link: String,
     /// The planned waypoints, `[x, y]`, start first.
@@ -116,6 +129,9 @@ pub struct RoverDoc {
     pub duration: f64,
     /// Distance from the end of the drive to the goal, metres.
     pub distance_to_goal: f64,
+    /// The obstacle the drive came nearest, `{"id": ID, "distance": D}` (D negative: it
+    /// entered the obstacle that deep); null without obstacles.
+    pub closest_obstacle: Option<ObstacleApproach>,
     /// The driven trajectory, `[x, y]`, one point per control cycle.
     pub trajectory: Vec<Position>,
     /// What went over the link.
@@ -129,6 +145,7 @@ impl RoverDoc {
         RoverDoc {
             scenario: report.scenario.clone(),
             alpha: plan.alpha,
+            clearance: plan.clearance,
             link: report.link.link.clone(),
             path: plan.waypoints.clone(),
             length: plan.length,
@@ -144,6 +161,7 @@ impl RoverDoc {
             cycles: drive.cycles,
             duration: drive.duration,
             distance_to_goal: drive.distance_to_goal,
+            closest_obstacle: drive.closest_obstacle,
             trajectory: drive.trajectory.clone(),
             link_stats: report.link.clone(),
         }
@@ -154,11 +172,11 @@ impl RoverDoc {
 pub fn rover_text(report: &RoverRunReport) -> String {
     let (plan, drive, link) = (&report.plan, &report.drive, &report.link);
     let mut text = String::new();
-    let _ = writeln!(
-        text,
-        "{}: alpha {}, link {}",
-        report.scenario, plan.alpha, link.link
-    );
+    let _ = write!(text, "{}: alpha {}", report.scenario, plan.alpha);
+    if plan.clearance > 0.0 {
+        let _ = write!(text, ", clearance {} m", plan.clearance);
+    }
+    let _ = writeln!(text, ", link {}", link.link);
     let waypoints: Vec<String> = plan
         .waypoints
         .iter()
@@ -198,6 +216,21 @@ pub fn rover_text(report: &RoverRunReport) -> String {
         drive.mean_cross_track,
         drive.max_estimate_error * 1e3
     );
+    if let Some(closest) = drive.closest_obstacle {
+        let _ = if closest.distance < 0.0 {
+            writeln!(
+                text,
+                "obstacle {}: the drive went {:.3} m into it",
+                closest.id, -closest.distance
+            )
+        } else {
+            writeln!(
+                text,
+                "obstacle {}: the drive came within {:.3} m of it, the nearest",
+                closest.id, closest.distance
+            )
+        };
+    }
     let _ = write!(
         text,
         "link: {}, {}, {}",
@@ -309,11 +342,15 @@ pub fn scenario_svg(
     if legend {
         let _ = write!(
             svg,
-            r##"<text x="4" y="37" font-family="sans-serif" font-size="11" fill="#404040">{}green: start; red: goal; &#963;: sd of cost per metre</text>"##,
+            r##"<text x="4" y="37" font-family="sans-serif" font-size="11" fill="#404040">{}{}green: start; red: goal; &#963;: sd of cost per metre</text>"##,
             if run.is_some() {
                 "blue dashed: planned path; black: driven; "
             } else {
                 ""
+            },
+            match run {
+                Some(run) if run.plan.clearance > 0.0 => "grey dashed: clearance; ",
+                _ => "",
             }
         );
     }
@@ -371,6 +408,28 @@ pub fn scenario_svg(
             frame.points(vertices)
         );
     }
+    // The obstacles as the planner saw them, grown by the run's clearance.
+    let clearance = run.map_or(0.0, |run| run.plan.clearance);
+    if clearance > 0.0 {
+        for vertices in &obstacles {
+            let grown = Polygon::new(vertices.iter().map(Position::point).collect())
+                .ok()
+                .and_then(|polygon| polygon.grown(clearance).ok());
+            // The run grew every obstacle, so there is always one.
+            if let Some(grown) = grown {
+                let outline: Vec<Position> = grown
+                    .vertices()
+                    .iter()
+                    .map(|p| Position(p.x, p.y))
+                    .collect();
+                let _ = write!(
+                    svg,
+                    r##"<polygon points="{}" fill="none" stroke="#303030" stroke-dasharray="4 3"/>"##,
+                    frame.points(&outline)
+                );
+            }
+        }
+    }
     // Each region's sigma where no obstacle hides it, over the obstacles.
     let keep_out: Vec<&[Position]> = obstacles.iter().map(Vec::as_slice).collect();
     for (vertices, sigma) in &regions {
@@ -418,14 +477,20 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
     let mut options = RoverRunOptions::new(args.alpha, args.link.clone());
     options.seed = args.seed;
     options.min_turn_radius = args.turn_radius;
+    options.clearance = args.clearance;
     options.link_config.timeout = timeout;
     let report =
         run_rover(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
     if let Some(directory) = &args.out {
         std::fs::create_dir_all(directory)
             .with_context(|| format!("{}: cannot create the directory", directory.display()))?;
+        let clearance = if report.plan.clearance > 0.0 {
+            format!(", clearance {} m", report.plan.clearance)
+        } else {
+            String::new()
+        };
         let title = format!(
-            "{}: alpha = {} (route {} of {}, length {:.2} m, variance {:.2})",
+            "{}: alpha = {}{clearance} (route {} of {}, length {:.2} m, variance {:.2})",
             report.scenario,
             report.plan.alpha,
             report.plan.route_index + 1,

@@ -46,6 +46,10 @@ fn a_run_over_loopback_tcp_prints_the_route_and_draws_it() {
     let cross_track = number("max_cross_track");
     assert!(cross_track > 0.0 && cross_track < 0.2, "{cross_track}");
     assert!(number("distance_to_goal") < 0.1);
+    // Planned with no clearance, the rounded drive cuts into obstacle 1's tip.
+    assert_eq!(doc["clearance"], 0.0);
+    assert_eq!(doc["closest_obstacle"]["id"], 1);
+    assert!(doc["closest_obstacle"]["distance"].as_f64().unwrap() < 0.0);
     assert_eq!(doc["link"], "sim");
     let stats = &doc["link_stats"];
     assert_eq!(stats["bad_frames"], 0);
@@ -83,6 +87,73 @@ fn the_in_process_rover_prints_text() {
     );
     assert!(text.contains("route 1 of 3 (by length)"), "{text}");
     assert!(text.contains("region 1 (sigma 0.45)"), "{text}");
+    assert!(
+        text.contains("obstacle 2: the drive came within 0.150 m of it, the nearest\n"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_clearance_keeps_the_drive_clear_and_is_drawn() {
+    let out = scratch_dir("clearance");
+    let run = |format: &str| {
+        let output = uavplan(&[
+            "rover",
+            "scenarios/fig5-5.ron",
+            "--alpha",
+            "0.5",
+            "--clearance",
+            "0.15",
+            "--link",
+            "in-process",
+            "--format",
+            format,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(output.status.success(), "{}", stderr(&output));
+        stdout(&output)
+    };
+    let text = run("text");
+    assert!(
+        text.starts_with("fig5-5: alpha 0.5, clearance 0.15 m, link in-process\n"),
+        "{text}"
+    );
+    // The straight lane is closed: two routes left.
+    assert!(text.contains("route 2 of 2 (by length)"), "{text}");
+    assert!(
+        text.contains("obstacle 2: the drive came within 0.0"),
+        "{text}"
+    );
+    let doc: serde_json::Value = serde_json::from_str(&run("json")).unwrap();
+    assert_eq!(doc["clearance"], 0.15);
+    assert!(doc["closest_obstacle"]["distance"].as_f64().unwrap() > 0.0);
+    let svg = std::fs::read_to_string(out.join("rover.svg")).unwrap();
+    // Both obstacles grown, dashed, and said so in the title and the legend.
+    assert_eq!(svg.matches("stroke-dasharray=\"4 3\"").count(), 2);
+    assert!(svg.contains("alpha = 0.5, clearance 0.15 m (route 2 of 2"));
+    assert!(svg.contains("grey dashed: clearance; "));
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+#[test]
+fn an_obstacle_too_near_for_the_clearance_is_named() {
+    let output = uavplan(&[
+        "rover",
+        "scenarios/fig5-5.ron",
+        "--alpha",
+        "0",
+        "--clearance",
+        "1.2",
+        "--link",
+        "in-process",
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    assert_eq!(
+        stderr(&output),
+        "error: scenarios/fig5-5.ron: vehicle 1 at (1, 0.8) is within the clearance (1.2 m) \
+         of obstacle 1\n"
+    );
 }
 
 #[test]

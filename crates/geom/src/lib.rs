@@ -28,6 +28,7 @@
 pub mod aabb;
 pub mod bvh;
 pub mod clip;
+pub mod grow;
 pub mod number;
 pub mod obstacles;
 pub mod polygon;
@@ -39,6 +40,7 @@ pub mod visibility;
 
 pub use aabb::Aabb;
 pub use bvh::Bvh;
+pub use grow::GrowError;
 pub use number::ShortNumber;
 pub use obstacles::Obstacles;
 pub use polygon::{PointLocation, Polygon, PolygonError};

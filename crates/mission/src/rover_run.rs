@@ -26,7 +26,7 @@ use std::time::Duration;
 
 use serde::Serialize;
 use uavplan_costmap::{CostmapError, NodeKey, VisibilityGraph};
-use uavplan_geom::{Point, PolygonError, ShortNumber, Vector};
+use uavplan_geom::{GrowError, Point, Polygon, PolygonError, ShortNumber, Vector};
 use uavplan_robust_path::{ArspRoute, GraphError, PlanError, UncertainGraph, arsp, arsp_route};
 use uavplan_rover_hw::{
     DriveReport, FollowerParams, KalmanParams, LinkConfig, LinkError, ParameterError, PathFollower,
@@ -102,6 +102,11 @@ pub struct RoverRunOptions {
     pub link: RoverLink,
     /// The rover's minimum turning radius, metres.
     pub min_turn_radius: f64,
+    /// How far the rover's centre keeps from every obstacle, metres (`>= 0`): the planner
+    /// plans round the obstacles grown by it ([`Polygon::grown`]). The thesis plans round
+    /// the obstacles as they are (0, our default); a lab run takes the rover's half-width
+    /// and a margin for the rounded corners of the drive.
+    pub clearance: f64,
     /// Seed of the positioning sensor's noise.
     pub seed: u64,
     /// Timeouts of the Pioneer link.
@@ -113,13 +118,15 @@ pub struct RoverRunOptions {
 }
 
 impl RoverRunOptions {
-    /// Our defaults for `alpha` and `link`: [`DEFAULT_MIN_TURN_RADIUS`], seed 0, the link's
+    /// Our defaults for `alpha` and `link`: [`DEFAULT_MIN_TURN_RADIUS`], no clearance, seed 0,
+    /// the link's
     /// default timeouts, [`ServerTiming::default`], [`PIONEER_SIP_PERIOD`].
     pub fn new(alpha: f64, link: RoverLink) -> Self {
         Self {
             alpha,
             link,
             min_turn_radius: DEFAULT_MIN_TURN_RADIUS,
+            clearance: 0.0,
             seed: 0,
             link_config: LinkConfig::default(),
             server: ServerTiming::default(),
@@ -149,6 +156,36 @@ pub enum RoverRunError {
         id: u32,
         /// What is wrong with it.
         error: PolygonError,
+    },
+    /// The clearance is negative or not finite.
+    #[error("the clearance is {} m, but it must be finite and >= 0", ShortNumber(*.0))]
+    InvalidClearance(f64),
+    /// An obstacle cannot be grown by the clearance.
+    #[error("obstacle {id}: cannot keep the clearance: {error}")]
+    Grow {
+        /// The obstacle (or no-fly SAM site).
+        id: u32,
+        /// Why.
+        error: GrowError,
+    },
+    /// The start or the goal is nearer an obstacle than the clearance.
+    #[error(
+        "{node} at ({}, {}) is within the clearance ({} m) of obstacle {obstacle}",
+        ShortNumber(*.x),
+        ShortNumber(*.y),
+        ShortNumber(*.clearance)
+    )]
+    WithinClearance {
+        /// The vehicle (the start) or the target (the goal).
+        node: NodeKey,
+        /// Its x coordinate.
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+        /// The clearance.
+        clearance: f64,
+        /// The obstacle (or no-fly SAM site).
+        obstacle: u32,
     },
     /// An uncertainty region's polygon is invalid.
     #[error("uncertainty region {id}: {error}")]
@@ -250,6 +287,8 @@ impl std::fmt::Display for RegionKind {
 pub struct RoverPlan {
     /// The alpha it was planned with.
     pub alpha: f64,
+    /// The clearance it keeps from the obstacles, metres ([`RoverRunOptions::clearance`]).
+    pub clearance: f64,
     /// The waypoints, start first.
     pub waypoints: Vec<Position>,
     /// The polyline's length, metres.
@@ -290,6 +329,19 @@ pub struct RoverDrive {
     pub driven_length: f64,
     /// Distance from the last position to the goal, metres.
     pub distance_to_goal: f64,
+    /// Where the trajectory came nearest an obstacle (or no-fly SAM site), or went deepest
+    /// into one; `None` in a scenario without obstacles.
+    pub closest_obstacle: Option<ObstacleApproach>,
+}
+
+/// How near the driven trajectory came to one obstacle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ObstacleApproach {
+    /// The obstacle (or no-fly SAM site).
+    pub id: u32,
+    /// The least distance from a point of the trajectory to the obstacle, metres; negative
+    /// when the trajectory entered it (minus the depth it reached).
+    pub distance: f64,
 }
 
 /// What went over the link.
@@ -393,11 +445,30 @@ struct Planning {
     goal: usize,
 }
 
-fn planning(scenario: &Scenario, ends: &Ends) -> Result<Planning, RoverRunError> {
-    let scene = scenario
+fn planning(scenario: &Scenario, ends: &Ends, clearance: f64) -> Result<Planning, RoverRunError> {
+    let mut scene = scenario
         .initial_scene()
         .map_err(|(id, error)| RoverRunError::Obstacle { id, error })?;
-    let visibility = VisibilityGraph::build(&scene)?;
+    for (id, polygon) in &mut scene.obstacles {
+        *polygon = polygon
+            .grown(clearance)
+            .map_err(|error| RoverRunError::Grow { id: *id, error })?;
+    }
+    let visibility = VisibilityGraph::build(&scene).map_err(|error| match error {
+        CostmapError::InsideObstacle {
+            node,
+            x,
+            y,
+            obstacle,
+        } if clearance > 0.0 => RoverRunError::WithinClearance {
+            node,
+            x,
+            y,
+            clearance,
+            obstacle,
+        },
+        error => RoverRunError::Visibility(error),
+    })?;
     let field = UncertaintyField::of_scenario(scenario)
         .map_err(|(id, error)| RoverRunError::Region { id, error })?;
     let keyed = field.uncertain_graph(&visibility)?;
@@ -434,14 +505,22 @@ fn polyline_length(points: &[Point]) -> f64 {
     points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 
-/// Plans the ARSP path of a rover scenario (one vehicle, one target) for `alpha`, with its
-/// regions and its place among ARSP's distinct routes.
-pub fn plan_rover_route(scenario: &Scenario, alpha: f64) -> Result<RoverPlan, RoverRunError> {
+/// Plans the ARSP path of a rover scenario (one vehicle, one target) for `alpha`, keeping
+/// `clearance` from the obstacles (see [`RoverRunOptions::clearance`]), with its regions and
+/// its place among ARSP's distinct routes.
+pub fn plan_rover_route(
+    scenario: &Scenario,
+    alpha: f64,
+    clearance: f64,
+) -> Result<RoverPlan, RoverRunError> {
     if !(alpha.is_finite() && alpha >= 0.0) {
         return Err(RoverRunError::InvalidAlpha(alpha));
     }
+    if !(clearance.is_finite() && clearance >= 0.0) {
+        return Err(RoverRunError::InvalidClearance(clearance));
+    }
     let ends = ends(scenario)?;
-    let planning = planning(scenario, &ends)?;
+    let planning = planning(scenario, &ends, clearance)?;
     let no_path = || RoverRunError::NoPath {
         vehicle: ends.vehicle,
         target: ends.target,
@@ -484,6 +563,7 @@ pub fn plan_rover_route(scenario: &Scenario, alpha: f64) -> Result<RoverPlan, Ro
         .unwrap_or_default();
     Ok(RoverPlan {
         alpha,
+        clearance,
         length: polyline_length(&points),
         waypoints: points.iter().map(|p| Position(p.x, p.y)).collect(),
         mean: route.mean,
@@ -579,19 +659,26 @@ impl<L: Rover> Rover for TrackedLink<'_, L> {
     }
 }
 
+/// What a drive is measured against: the goal, its budget of control cycles, and the
+/// obstacles as they are (not grown by the clearance).
+struct Course<'a> {
+    goal: Point,
+    budget: usize,
+    obstacles: &'a [(u32, Polygon)],
+}
+
 /// The drive as the report gives it.
 fn drive_summary(
     report: &DriveReport,
     truth: &[Point],
     period: f64,
-    goal: Point,
-    budget: usize,
+    course: &Course<'_>,
 ) -> Result<RoverDrive, RoverRunError> {
-    let last = truth.last().copied().unwrap_or(goal);
-    let distance_to_goal = (last - goal).norm();
+    let last = truth.last().copied().unwrap_or(course.goal);
+    let distance_to_goal = (last - course.goal).norm();
     if !report.finished {
         return Err(RoverRunError::NotFinished {
-            cycles: budget,
+            cycles: course.budget,
             distance: distance_to_goal,
         });
     }
@@ -610,7 +697,30 @@ fn drive_summary(
         duration: report.poses.len() as f64 * period,
         driven_length: polyline_length(truth),
         distance_to_goal,
+        closest_obstacle: closest_obstacle(course.obstacles, truth),
     })
+}
+
+/// The obstacle the trajectory came nearest (or went deepest into), and how near: the
+/// signed distance of each point of the trajectory, negative inside. The points are one
+/// control cycle apart (a few centimetres at the rover's speed).
+fn closest_obstacle(
+    obstacles: &[(u32, Polygon)],
+    trajectory: &[Point],
+) -> Option<ObstacleApproach> {
+    obstacles
+        .iter()
+        .filter_map(|(id, polygon)| {
+            trajectory
+                .iter()
+                .map(|&p| {
+                    let d = polygon.boundary_distance(p);
+                    if polygon.contains_strictly(p) { -d } else { d }
+                })
+                .reduce(f64::min)
+                .map(|distance| ObstacleApproach { id: *id, distance })
+        })
+        .reduce(|a, b| if b.distance < a.distance { b } else { a })
 }
 
 /// Plans with ARSP and drives the path (see the module's documentation).
@@ -618,7 +728,7 @@ pub fn run_rover(
     scenario: &Scenario,
     options: &RoverRunOptions,
 ) -> Result<RoverRunReport, RoverRunError> {
-    let plan = plan_rover_route(scenario, options.alpha)?;
+    let plan = plan_rover_route(scenario, options.alpha, options.clearance)?;
     let ends = ends(scenario)?;
     let vehicle = VehicleParams::new(ends.speed, options.min_turn_radius)?;
     let path: Vec<Point> = plan.waypoints.iter().map(Position::point).collect();
@@ -626,10 +736,21 @@ pub fn run_rover(
     let start = Pose::new(ends.start.x, ends.start.y, first_leg.y.atan2(first_leg.x));
     let mut follower = PathFollower::new(path, vehicle, FollowerParams::for_vehicle(&vehicle))?;
     let sensor = PositioningSensor::new(lab_positioning(&scenario.world), options.seed)?;
+    // The planner checked them.
+    let obstacles = scenario
+        .initial_scene()
+        .map_err(|(id, error)| RoverRunError::Obstacle { id, error })?
+        .obstacles;
+    let course = |period| Course {
+        goal: ends.goal,
+        budget: cycle_budget(plan.length, vehicle.speed, period),
+        obstacles: &obstacles,
+    };
     let (drive, link) = match &options.link {
         RoverLink::InProcess => {
             let period = sensor.params().period;
-            let budget = cycle_budget(plan.length, vehicle.speed, period);
+            let course = course(period);
+            let budget = course.budget;
             let rover =
                 SimulatedRover::new(Vehicle::new(vehicle, start), sensor, KalmanParams::rover())?;
             let mut recorded = RecordedRover {
@@ -639,7 +760,7 @@ pub fn run_rover(
             let report =
                 drive_path(&mut recorded, &mut follower, budget).map_err(RoverRunError::Link)?;
             let (fixes, dropouts) = recorded.rover.fix_counts();
-            let drive = drive_summary(&report, &recorded.truth, period, ends.goal, budget)?;
+            let drive = drive_summary(&report, &recorded.truth, period, &course)?;
             let link = LinkStats {
                 link: options.link.name(),
                 poses: report.poses.len() as u64,
@@ -651,9 +772,9 @@ pub fn run_rover(
         }
         RoverLink::SimulatedServer => {
             let timing = options.server;
-            let budget = cycle_budget(plan.length, vehicle.speed, options.link_period);
+            let course = course(options.link_period);
             // Long enough for the whole budget in real time, and a little more.
-            let real_budget = budget as f64 * timing.sip_period.as_secs_f64() + 5.0;
+            let real_budget = course.budget as f64 * timing.sip_period.as_secs_f64() + 5.0;
             let server = SimulatedRobotServer::start(ServerConfig {
                 sip_period: timing.sip_period,
                 time_scale: timing.time_scale,
@@ -669,8 +790,7 @@ pub fn run_rover(
                 start,
                 sensor,
                 &mut follower,
-                budget,
-                ends.goal,
+                &course,
             );
             // The link is closed (or dropped, which closes it) by now, so the server ends.
             let seen = server.join();
@@ -683,18 +803,14 @@ pub fn run_rover(
             });
             (drive, link)
         }
-        RoverLink::Tcp(address) => {
-            let budget = cycle_budget(plan.length, vehicle.speed, options.link_period);
-            drive_link(
-                address,
-                options,
-                start,
-                sensor,
-                &mut follower,
-                budget,
-                ends.goal,
-            )?
-        }
+        RoverLink::Tcp(address) => drive_link(
+            address,
+            options,
+            start,
+            sensor,
+            &mut follower,
+            &course(options.link_period),
+        )?,
     };
     Ok(RoverRunReport {
         scenario: scenario.name.clone(),
@@ -711,8 +827,7 @@ fn drive_link(
     start: Pose,
     sensor: PositioningSensor,
     follower: &mut PathFollower,
-    budget: usize,
-    goal: Point,
+    course: &Course<'_>,
 ) -> Result<(RoverDrive, LinkStats), RoverRunError> {
     let connect_error = |error| RoverRunError::Connect {
         address: address.to_owned(),
@@ -727,7 +842,7 @@ fn drive_link(
         period: options.link_period,
         truth: Vec::new(),
     };
-    let report = drive_path(&mut tracked, follower, budget).map_err(RoverRunError::Link)?;
+    let report = drive_path(&mut tracked, follower, course.budget).map_err(RoverRunError::Link)?;
     let (fixes, dropouts) = tracked.tracker.fix_counts();
     let truth = std::mem::take(&mut tracked.truth);
     let decoder = link.decoder_stats();
@@ -744,7 +859,7 @@ fn drive_link(
         server: None,
     };
     link.close().map_err(RoverRunError::Link)?;
-    let drive = drive_summary(&report, &truth, options.link_period, goal, budget)?;
+    let drive = drive_summary(&report, &truth, options.link_period, course)?;
     Ok((drive, stats))
 }
 
@@ -771,7 +886,7 @@ mod tests {
         let scenario = fig5_5();
         let plans: Vec<RoverPlan> = [0.0, 0.1, 0.5]
             .iter()
-            .map(|&alpha| plan_rover_route(&scenario, alpha).unwrap())
+            .map(|&alpha| plan_rover_route(&scenario, alpha, 0.0).unwrap())
             .collect();
         let [short, medium, long] = &plans[..] else {
             unreachable!()
@@ -815,7 +930,7 @@ mod tests {
             radius: 0.3,
             risk: SamRisk::Risk { sigma: 0.1 },
         });
-        let plan = plan_rover_route(&scenario, 0.1).unwrap();
+        let plan = plan_rover_route(&scenario, 0.1, 0.0).unwrap();
         let crossed: Vec<(RegionKind, u32)> = plan.regions.iter().map(|r| (r.kind, r.id)).collect();
         assert_eq!(
             crossed,
@@ -839,19 +954,19 @@ mod tests {
         second.id = 2;
         scenario.vehicles.push(second);
         assert!(matches!(
-            plan_rover_route(&scenario, 0.1),
+            plan_rover_route(&scenario, 0.1, 0.0),
             Err(RoverRunError::VehicleCount(2))
         ));
         let mut scenario = fig5_5();
         scenario.targets.clear();
-        let error = plan_rover_route(&scenario, 0.1).unwrap_err();
+        let error = plan_rover_route(&scenario, 0.1, 0.0).unwrap_err();
         assert_eq!(
             error.to_string(),
             "the rover experiment needs exactly one target (the goal); the scenario has 0"
         );
         for alpha in [-0.1, f64::NAN, f64::INFINITY] {
             assert!(matches!(
-                plan_rover_route(&fig5_5(), alpha),
+                plan_rover_route(&fig5_5(), alpha, 0.0),
                 Err(RoverRunError::InvalidAlpha(_))
             ));
         }
@@ -873,7 +988,7 @@ mod tests {
             wall(3, -0.4, 0.3, 0.4, 0.4),
             wall(4, -0.4, -0.4, -0.3, 0.4),
         ];
-        let error = plan_rover_route(&scenario, 0.1).unwrap_err();
+        let error = plan_rover_route(&scenario, 0.1, 0.0).unwrap_err();
         assert_eq!(error.to_string(), "no path from vehicle 1 to target 1");
     }
 
@@ -912,6 +1027,87 @@ mod tests {
         // Seeded: the same run twice is the same run.
         let again = run_rover(&scenario, &RoverRunOptions::new(0.1, RoverLink::InProcess)).unwrap();
         assert_eq!(again, report);
+    }
+
+    /// Pure pursuit rounds the path's corners, so at fig5-5's obstacle tips the drive cuts
+    /// into an obstacle; planned with a clearance wider than that rounding it keeps out of
+    /// every one, and the straight lane (narrower than twice the clearance) is closed.
+    #[test]
+    fn a_clearance_keeps_the_drive_out_of_the_obstacles() {
+        let scenario = fig5_5();
+        let drive = |clearance| {
+            let mut options = RoverRunOptions::new(0.5, RoverLink::InProcess);
+            options.clearance = clearance;
+            run_rover(&scenario, &options).unwrap()
+        };
+        let touching = drive(0.0);
+        let closest = touching.drive.closest_obstacle.unwrap();
+        assert_eq!(closest.id, 2);
+        assert!(closest.distance < -0.05, "{closest:?}");
+        assert_eq!(touching.plan.route_count, 3);
+        let clear = drive(0.15);
+        assert_eq!(clear.plan.clearance, 0.15);
+        let closest = clear.drive.closest_obstacle.unwrap();
+        assert!(closest.distance > 0.0, "{closest:?}");
+        // The planned path itself keeps the clearance: every waypoint but the ends is a
+        // corner of a grown obstacle, 0.15 m from the obstacle or up to 2% more.
+        let obstacles = scenario.initial_scene().unwrap().obstacles;
+        for waypoint in &clear.plan.waypoints[1..clear.plan.waypoints.len() - 1] {
+            let d = obstacles
+                .iter()
+                .map(|(_, o)| o.boundary_distance(waypoint.point()))
+                .fold(f64::INFINITY, f64::min);
+            assert!((0.15 - 1e-9..0.154).contains(&d), "{waypoint:?}: {d}");
+        }
+        assert_eq!(clear.plan.route_count, 2);
+        // Nothing to come near: no approach.
+        let mut open = scenario.clone();
+        open.obstacles.clear();
+        let report = run_rover(&open, &RoverRunOptions::new(0.0, RoverLink::InProcess)).unwrap();
+        assert_eq!(report.drive.closest_obstacle, None);
+    }
+
+    #[test]
+    fn a_clearance_that_cannot_be_kept_is_an_error() {
+        let scenario = fig5_5();
+        for bad in [-0.1, f64::NAN] {
+            assert!(matches!(
+                plan_rover_route(&scenario, 0.1, bad),
+                Err(RoverRunError::InvalidClearance(_))
+            ));
+        }
+        // The start is 1.13 m from both obstacles' bottom corners; the first is named.
+        let error = plan_rover_route(&scenario, 0.1, 1.2).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "vehicle 1 at (1, 0.8) is within the clearance (1.2 m) of obstacle 1"
+        );
+        // A U-shaped obstacle whose notch is 0.4 m wide.
+        let mut scenario = fig5_5();
+        scenario.obstacles = vec![crate::Obstacle {
+            id: 5,
+            vertices: [
+                (2.0, 3.0),
+                (4.4, 3.0),
+                (4.4, 5.0),
+                (3.4, 5.0),
+                (3.4, 4.0),
+                (3.0, 4.0),
+                (3.0, 5.0),
+                (2.0, 5.0),
+            ]
+            .iter()
+            .map(|&(x, y)| Position(x, y))
+            .collect(),
+        }];
+        assert!(plan_rover_route(&scenario, 0.1, 0.15).is_ok());
+        assert_eq!(
+            plan_rover_route(&scenario, 0.1, 0.25)
+                .unwrap_err()
+                .to_string(),
+            "obstacle 5: cannot keep the clearance: a margin of 0.25 is too wide for the \
+             polygon's notches: the grown outline would fold over itself"
+        );
     }
 
     #[test]
