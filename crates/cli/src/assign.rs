@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
-use uavplan_mission::{MissionOptions, UnassignedTarget, start_assignment_problem};
+use uavplan_mission::{LeftOutReason, MissionOptions, UnassignedTarget, start_assignment_problem};
 use uavplan_rhta::{Assignment, RhtaOptions, VehiclePlan};
 
 use crate::Format;
@@ -17,13 +17,28 @@ use crate::Format;
 #[derive(Debug, clap::Args)]
 pub struct RhtaArgs {
     /// RHTA's horizon m: the most targets in one petal.
-    #[arg(long, default_value_t = RhtaOptions::default().horizon)]
+    #[arg(
+        long,
+        default_value_t = RhtaOptions::default().horizon,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::whole_number(1..=usize::MAX)
+    )]
     pub horizon: usize,
     /// RHTA's time discount lambda per second, in (0, 1].
-    #[arg(long, default_value_t = RhtaOptions::default().discount, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = RhtaOptions::default().discount,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::fraction
+    )]
     pub discount: f64,
     /// Time limit of each horizon's MILP, in seconds.
-    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 10.0,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::seconds
+    )]
     pub time_limit: f64,
 }
 
@@ -68,12 +83,13 @@ pub struct AssignArgs {
 pub struct AssignDoc<'a> {
     /// Every vehicle with its targets in order and its arrival time at each.
     pub vehicles: &'a [VehiclePlan],
-    /// Sum over the visits of `value * lambda^arrival`.
+    /// Sum over the visits of `value * lambda^arrival`, arrivals from the planning moment
+    /// (the first vehicle's availability, at the start 0).
     pub score: f64,
     /// The ids of the targets not assigned.
     pub unassigned: Vec<u32>,
     /// Why each was not.
-    pub unassigned_reasons: Vec<UnassignedTarget>,
+    pub unassigned_reasons: Vec<ReasonDoc>,
     /// One record per MILP solve (one per horizon; one in all with --exact).
     pub solves: Vec<SolveDoc>,
 }
@@ -91,13 +107,42 @@ pub struct SolveDoc {
     pub rounds: usize,
 }
 
+/// Why a target was left out, as the JSON documents of `assign` and `run` give it: the
+/// reason's machine code in `reason` ([`LeftOutReason::code`]: task assignment's codes of
+/// `docs/rhta.md`, and the mission loop's of `docs/mission.md`) and the same in words in
+/// `explanation`.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct ReasonDoc {
+    /// The target.
+    pub target: u32,
+    /// The machine code of the reason.
+    pub reason: &'static str,
+    /// The reason in words.
+    pub explanation: String,
+    /// The target it must follow, for `predecessor_unservable` and `predecessor_not_found`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub predecessor: Option<u32>,
+}
+
+impl ReasonDoc {
+    /// The document of one left-out target.
+    pub fn of(unassigned: &UnassignedTarget) -> ReasonDoc {
+        ReasonDoc {
+            target: unassigned.target,
+            reason: unassigned.reason.code(),
+            explanation: unassigned.reason.to_string(),
+            predecessor: unassigned.reason.predecessor(),
+        }
+    }
+}
+
 /// The targets left out of `assignment`, with those kept out of the problem itself,
 /// sorted by id.
 pub fn left_out(assignment: &Assignment, kept_out: &[UnassignedTarget]) -> Vec<UnassignedTarget> {
     let mut all: Vec<UnassignedTarget> = kept_out.to_vec();
     all.extend(assignment.unassigned.iter().map(|u| UnassignedTarget {
         target: u.id,
-        reason: u.reason.to_string(),
+        reason: LeftOutReason::Assignment(u.reason),
     }));
     all.sort_by_key(|u| u.target);
     all
@@ -113,7 +158,7 @@ pub fn assign_document<'a>(
         vehicles: &assignment.vehicles,
         score: assignment.score,
         unassigned: reasons.iter().map(|u| u.target).collect(),
-        unassigned_reasons: reasons,
+        unassigned_reasons: reasons.iter().map(ReasonDoc::of).collect(),
         solves: assignment
             .solves
             .iter()
@@ -152,13 +197,17 @@ pub fn assign_text(assignment: &Assignment, kept_out: &[UnassignedTarget]) -> St
         .iter()
         .map(|s| s.status.as_str())
         .collect();
-    let _ = writeln!(
-        text,
-        "{} in {:.3} s: {}",
-        crate::output::count(assignment.solves.len(), "solve"),
-        assignment.solve_seconds(),
-        statuses.join(", ")
-    );
+    let solves = crate::output::count(assignment.solves.len(), "solve");
+    if statuses.is_empty() {
+        let _ = writeln!(text, "{solves}");
+    } else {
+        let _ = writeln!(
+            text,
+            "{solves} in {:.3} s: {}",
+            assignment.solve_seconds(),
+            statuses.join(", ")
+        );
+    }
     text
 }
 
@@ -181,7 +230,81 @@ pub fn run(args: &AssignArgs) -> Result<ExitCode> {
     .with_context(context)?;
     match args.format {
         Format::Json => crate::print_json(&assign_document(&assignment, &kept_out))?,
-        Format::Text => print!("{}", assign_text(&assignment, &kept_out)),
+        Format::Text => crate::print_text(&assign_text(&assignment, &kept_out))?,
     }
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use serde_json::json;
+    use uavplan_mission::{MissionOptions, Scenario, run_mission};
+    use uavplan_rhta::UnassignedReason;
+
+    use super::*;
+
+    fn reasons(unassigned: &[UnassignedTarget]) -> serde_json::Value {
+        serde_json::to_value(unassigned.iter().map(ReasonDoc::of).collect::<Vec<_>>()).unwrap()
+    }
+
+    #[test]
+    fn a_run_gives_each_reason_as_a_code_with_its_words() {
+        // Target 2 is walled in (unreachable at the start's replan); the only vehicle is
+        // lost before it reaches target 1.
+        let text = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/walled-in.ron"),
+        )
+        .unwrap()
+        .replacen(
+            "  obstacles: [",
+            "  events: [(time: 1.0, event: VehicleLost(1))],\n  obstacles: [",
+            1,
+        );
+        let scenario = Scenario::from_ron_str(&text, "walled-in.ron").unwrap();
+        let report = run_mission(&scenario, &MissionOptions::default()).unwrap();
+        let doc = serde_json::to_value(crate::run::run_document(&report)).unwrap();
+        assert_eq!(
+            doc["unassigned_reasons"],
+            json!([
+                {"target": 1, "reason": "all_vehicles_lost",
+                 "explanation": "every vehicle was lost"},
+                {"target": 2, "reason": "unreachable",
+                 "explanation": "no allowed vehicle can reach it"},
+            ])
+        );
+    }
+
+    #[test]
+    fn the_mission_loops_own_reasons_get_their_codes() {
+        let left = |target, reason| UnassignedTarget { target, reason };
+        assert_eq!(
+            reasons(&[
+                left(1, LeftOutReason::NotVisited),
+                left(2, LeftOutReason::InFlight),
+                left(
+                    3,
+                    LeftOutReason::WindowMissed {
+                        vehicle: 4,
+                        time: 12.5,
+                        close: 12.0
+                    }
+                ),
+                left(4, LeftOutReason::PredecessorNotFound(9)),
+                left(
+                    5,
+                    LeftOutReason::Assignment(UnassignedReason::PredecessorUnservable(8))
+                ),
+            ]),
+            json!([
+                {"target": 1, "reason": "not_visited", "explanation": "no vehicle got to it"},
+                {"target": 2, "reason": "in_flight", "explanation": "not visited yet"},
+                {"target": 3, "reason": "window_missed",
+                 "explanation": "vehicle 4 reached it at t=12.500, after its window closed at 12"},
+                {"target": 4, "reason": "predecessor_not_found", "predecessor": 9,
+                 "explanation": "it must follow target 9, which is not found yet"},
+                {"target": 5, "reason": "predecessor_unservable", "predecessor": 8,
+                 "explanation": "it must follow target 8, which cannot be visited"},
+            ])
+        );
+    }
 }

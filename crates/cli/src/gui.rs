@@ -36,10 +36,10 @@ pub fn run(args: &GuiArgs) -> Result<ExitCode> {
             .await
             .with_context(|| format!("cannot listen on {}", args.listen))?;
         let address = listener.local_addr()?;
-        println!(
-            "uavplan gui: open http://{address}/ (scenarios in {}; Ctrl-C stops)",
+        crate::print_text(&format!(
+            "uavplan gui: open http://{address}/ (scenarios in {}; Ctrl-C stops)\n",
             args.dir.display()
-        );
+        ))?;
         axum::serve(listener, app)
             .with_graceful_shutdown(async {
                 let _ = tokio::signal::ctrl_c().await;

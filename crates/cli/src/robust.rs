@@ -5,7 +5,6 @@ use std::path::{Path as FilePath, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
-use clap::builder::TypedValueParser as _;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use uavplan_mission::TextPosition;
@@ -18,21 +17,30 @@ use uavplan_robust_path::{
 
 use crate::Format;
 
-/// `uavplan robust-path`.
+/// `uavplan robust-path`. One of `--alpha` and `--beta` is needed, which clap's
+/// `required_unless_present` would word as "--alpha is required": [`RobustPathArgs::misuse`]
+/// says so instead.
 #[derive(Debug, Args)]
+#[command(
+    group(clap::ArgGroup::new("weight").args(["alpha", "beta"])),
+    override_usage = "uavplan robust-path <GRAPH> (--alpha <ALPHA> | --beta <BETA>) [OPTIONS]"
+)]
 pub struct RobustPathArgs {
     /// The graph file (.json or .ron).
     pub graph: PathBuf,
     /// Weight on variance: ARSP minimises mean + alpha * variance (sec. 3.5).
     #[arg(
         long,
-        conflicts_with = "beta",
-        required_unless_present = "beta",
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::non_negative_number
     )]
     pub alpha: Option<f64>,
     /// Confidence weight: alpha is chosen for mean + beta * sigma by eq. 3.11.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::non_negative_number
+    )]
     pub beta: Option<f64>,
     /// Origin node (default: the file's origin).
     #[arg(long)]
@@ -51,23 +59,39 @@ pub struct RobustCompareArgs {
     /// The graph file (.json or .ron).
     pub graph: PathBuf,
     /// ARSP's weight on variance (the thesis's sec. 3.6.3: 3).
-    #[arg(long, default_value_t = 3.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 3.0,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::non_negative_number
+    )]
     pub alpha: f64,
     /// Bertsimas-Sim's budget of deviating arcs (the thesis: 8).
-    #[arg(long, default_value_t = 8.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 8.0,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::non_negative_number
+    )]
     pub gamma: f64,
     /// Monte Carlo realizations (the thesis: 2000; at most 10^8).
     #[arg(
         long,
         default_value_t = 2000,
-        value_parser = clap::value_parser!(u64).range(1..=MAX_SAMPLES as u64).map(|n| n as usize)
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::whole_number(1..=MAX_SAMPLES)
     )]
     pub samples: usize,
     /// Seed of the realizations.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// RDSP's time limit in seconds.
-    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 60.0,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::seconds
+    )]
     pub time_limit: f64,
     /// Output format.
     #[arg(long, value_enum, default_value_t)]
@@ -101,9 +125,13 @@ pub struct GenGraphArgs {
     /// Which graph.
     #[arg(long, value_enum)]
     pub kind: GraphKind,
-    /// Number of nodes (thesis-3.6 only; thesis-3.7 has 250).
-    #[arg(long, default_value_t = 50)]
-    pub nodes: usize,
+    /// Number of nodes, at least 2 (thesis-3.6 only, default 50; thesis-3.7 has 250).
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::whole_number(2..=usize::MAX)
+    )]
+    pub nodes: Option<usize>,
     /// Seed.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -112,10 +140,44 @@ pub struct GenGraphArgs {
     pub format: GraphFormat,
 }
 
+/// The nodes of a `thesis-3.6` graph unless `--nodes` says otherwise.
+pub const DEFAULT_NODES: usize = 50;
+
+impl GenGraphArgs {
+    /// What is wrong with these options together, which clap cannot see: `--nodes` with a
+    /// kind of a fixed size.
+    pub fn misuse(&self) -> Option<String> {
+        match (self.kind, self.nodes) {
+            (GraphKind::Thesis37, Some(_)) => Some(
+                "--nodes does not apply to --kind thesis-3.7, which has the thesis's 250 nodes"
+                    .to_owned(),
+            ),
+            _ => None,
+        }
+    }
+}
+
+/// What `robust-path` says without `--alpha` or `--beta`.
+const NO_WEIGHT: &str = "one of --alpha or --beta is needed";
+
+impl RobustPathArgs {
+    /// What is wrong with these options together, which clap cannot see: neither `--alpha`
+    /// nor `--beta` (clap refuses both).
+    pub fn misuse(&self) -> Option<String> {
+        (self.alpha.is_none() && self.beta.is_none()).then(|| NO_WEIGHT.to_owned())
+    }
+}
+
 /// Reads a graph file, choosing the parser by extension. Errors name the file and, where
 /// they are about one part of it (a syntax error, an arc, a node, the origin or goal), the
 /// line and column of that part: `graph.json:12:5: arc 3 (2 -> 3): lower 3 is above upper 1`.
+/// When the file is a scenario instead, a last line says which command takes it.
 pub fn load_graph(path: &FilePath) -> Result<RobustProblem> {
+    crate::noting_other_kind(read_graph(path), path, crate::FileKind::Graph)
+}
+
+/// [`load_graph`] without the note.
+pub(crate) fn read_graph(path: &FilePath) -> Result<RobustProblem> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("{}: cannot read", path.display()))?;
     let extension = path
@@ -199,17 +261,38 @@ impl RouteDoc {
     }
 }
 
-fn endpoints(problem: &RobustProblem, from: Option<usize>, to: Option<usize>) -> (usize, usize) {
-    (
-        from.unwrap_or(problem.origin()),
-        to.unwrap_or(problem.goal()),
+/// The node `--{option}` names, or `default` without it: refused, with the graph's nodes,
+/// unless the graph has it.
+fn node_option(
+    problem: &RobustProblem,
+    file: &FilePath,
+    option: &str,
+    node: Option<usize>,
+    default: usize,
+) -> Result<usize> {
+    let Some(node) = node else {
+        return Ok(default);
+    };
+    let count = problem.graph().node_count();
+    if node < count {
+        return Ok(node);
+    }
+    let nodes = match count {
+        0 => "it has none".to_owned(),
+        1 => "its only node is 0".to_owned(),
+        count => format!("its nodes are 0 to {}", count - 1),
+    };
+    bail!(
+        "--{option} {node} is not a node of {}: {nodes}",
+        file.display()
     )
 }
 
 /// Runs `robust-path`; `None` when the goal cannot be reached.
 pub fn robust_path(args: &RobustPathArgs) -> Result<Option<RouteDoc>> {
     let problem = load_graph(&args.graph)?;
-    let (origin, goal) = endpoints(&problem, args.from, args.to);
+    let origin = node_option(&problem, &args.graph, "from", args.from, problem.origin())?;
+    let goal = node_option(&problem, &args.graph, "to", args.to, problem.goal())?;
     let graph = problem.graph();
     let context = || args.graph.display().to_string();
     let (route, beta) = match (args.alpha, args.beta) {
@@ -223,7 +306,7 @@ pub fn robust_path(args: &RobustPathArgs) -> Result<Option<RouteDoc>> {
                 .map(|(_, route)| route),
             Some(beta),
         ),
-        (None, None) => bail!("give --alpha or --beta"),
+        (None, None) => bail!(NO_WEIGHT),
     };
     Ok(route.map(|r| RouteDoc {
         path: r.path.nodes().to_vec(),
@@ -395,8 +478,16 @@ pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
 /// Runs `gen-graph`: the generated problem as file text.
 pub fn gen_graph(args: &GenGraphArgs) -> Result<String> {
     let problem = match args.kind {
-        GraphKind::Thesis36 => thesis_3_6(&Thesis36Params::new(args.nodes, args.seed))?,
-        GraphKind::Thesis37 => thesis_3_7(&Thesis37Params::thesis(args.seed))?,
+        GraphKind::Thesis36 => {
+            let nodes = args.nodes.unwrap_or(DEFAULT_NODES);
+            thesis_3_6(&Thesis36Params::new(nodes, args.seed))?
+        }
+        GraphKind::Thesis37 => {
+            if let Some(misuse) = args.misuse() {
+                bail!(misuse);
+            }
+            thesis_3_7(&Thesis37Params::thesis(args.seed))?
+        }
     };
     Ok(match args.format {
         GraphFormat::Json => problem.to_json_string()?,

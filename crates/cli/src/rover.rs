@@ -27,7 +27,11 @@ pub struct RoverArgs {
     /// uncertainty regions (e.g. scenarios/fig5-5.ron).
     pub scenario: PathBuf,
     /// ARSP's weight on variance: the path minimises length + alpha * variance (sec. 3.5).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::non_negative_number
+    )]
     pub alpha: f64,
     /// The rover: `sim` (the simulated robot server over loopback TCP), `in-process` (the
     /// simulated rover, no TCP), or `tcp://HOST:PORT` (a Pioneer-class robot or MobileSim).
@@ -41,7 +45,8 @@ pub struct RoverArgs {
         long,
         default_value_t = DEFAULT_MIN_TURN_RADIUS,
         value_name = "METRES",
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::positive_number
     )]
     pub turn_radius: f64,
     /// How far the rover's centre keeps from every obstacle, metres: the planner plans round
@@ -50,7 +55,8 @@ pub struct RoverArgs {
         long,
         default_value_t = 0.0,
         value_name = "METRES",
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::non_negative_number
     )]
     pub clearance: f64,
     /// How long to wait for the robot (connection, handshake, each pose), seconds.
@@ -58,7 +64,8 @@ pub struct RoverArgs {
         long,
         default_value_t = 1.0,
         value_name = "SECONDS",
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::seconds
     )]
     pub timeout: f64,
     /// Write a picture of the run, `rover.svg`, into this directory.
@@ -504,8 +511,8 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
             .with_context(|| format!("{}: cannot write the file", path.display()))?;
     }
     match args.format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&RoverDoc::of(&report))?),
-        Format::Text => print!("{}", rover_text(&report)),
+        Format::Json => crate::print_json(&RoverDoc::of(&report))?,
+        Format::Text => crate::print_text(&rover_text(&report))?,
     }
     Ok(ExitCode::SUCCESS)
 }

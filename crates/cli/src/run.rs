@@ -1,22 +1,25 @@
 //! `uavplan run`: flies a scenario through the mission loop (thesis Fig. 2-1) and prints the
-//! timeline of replans (trigger, assignment, phase times), the visits and what was left; with
-//! `--out`, the trajectory panels of Fig. 2-4 and the timing plot as SVG.
+//! timeline of replans (trigger, assignment, phase times, solver trouble), the losses and
+//! visits, and what was left; with `--out`, the trajectory panels of Fig. 2-4 and the timing
+//! plot as SVG.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use crate::Format;
 use crate::assign::RhtaArgs;
 use crate::output::count;
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::ValueEnum;
 use serde::Serialize;
+use uavplan_geom::ShortNumber;
 use uavplan_mission::{
-    CostMapMode, LostVehicle, MissionEnd, MissionOptions, MissionReport, ReplanSeconds,
-    UnassignedTarget, Visit, run_mission, timing_svg, trajectory_svg, write_atomically,
+    CostMapMode, LostVehicle, MissionEnd, MissionOptions, MissionReport, ReplanRecord,
+    ReplanSeconds, Scenario, Visit, run_mission, timing_svg, trajectory_svg, write_atomically,
 };
+use uavplan_rhta::{SolveRecord, SolveStatus};
 
 /// How the cost map is updated at a replan.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -46,13 +49,18 @@ pub struct RunArgs {
     #[arg(long, value_enum, default_value_t)]
     pub costmap: CostMapArg,
     /// Plan robust paths with ARSP and this alpha (c + alpha sigma^2); nominal without.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::non_negative_number
+    )]
     pub alpha: Option<f64>,
     /// Horizon, discount and time limit of the task assignment.
     #[command(flatten)]
     pub rhta: RhtaArgs,
-    /// Write `replan-<k>.svg` (the team and its plans at each replan), `final.svg` and
-    /// `timing.svg` into this directory.
+    /// Write `replan-<k>.svg` (the team and its plans at replan k, from 0), `final.svg` and
+    /// `timing.svg` into this directory, and remove the `replan-<k>.svg` of an earlier run
+    /// that this one does not write.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Output format.
@@ -65,15 +73,19 @@ pub struct RunArgs {
 pub struct RunDoc<'a> {
     /// The scenario's name.
     pub scenario: &'a str,
+    /// The alpha of robust planning (`--alpha`); `null` for nominal paths.
+    pub alpha: Option<f64>,
     /// Each replan.
     pub replans: Vec<ReplanDoc<'a>>,
     /// Each visit.
     pub visited: &'a [Visit],
     /// The ids of the targets never visited.
     pub unassigned: Vec<u32>,
-    /// Why each was not.
-    pub unassigned_reasons: &'a [UnassignedTarget],
-    /// The vehicles lost.
+    /// Why each was not: the reason's code and the same in words.
+    pub unassigned_reasons: Vec<crate::assign::ReasonDoc>,
+    /// The targets removed by an event before a visit, with the event's time.
+    pub removed: Vec<RemovedDoc>,
+    /// The vehicles lost, each with the replan it asked for.
     pub lost: &'a [uavplan_mission::LostVehicle],
     /// How the mission ended.
     pub end: MissionEnd,
@@ -96,12 +108,35 @@ pub struct ReplanDoc<'a> {
     pub solves: Vec<&'static str>,
     /// RHTA's score.
     pub score: f64,
+    /// Each vehicle's route: its mean cost and variance.
+    pub routes: Vec<RouteDoc>,
+}
+
+/// One vehicle's route at a replan in the JSON document.
+#[derive(Debug, Serialize)]
+pub struct RouteDoc {
+    /// The vehicle.
+    pub vehicle: u32,
+    /// The route's mean cost: its length (an arc's mean cost is its length).
+    pub mean: f64,
+    /// The route's cost variance: the sum of its arcs' (0 outside uncertainty regions).
+    pub variance: f64,
+}
+
+/// A target removed by an event in the JSON document.
+#[derive(Debug, Serialize)]
+pub struct RemovedDoc {
+    /// The target.
+    pub target: u32,
+    /// Mission time of the event.
+    pub time: f64,
 }
 
 /// The document `--format json` prints.
 pub fn run_document(report: &MissionReport) -> RunDoc<'_> {
     RunDoc {
         scenario: &report.scenario,
+        alpha: report.alpha,
         replans: report
             .replans
             .iter()
@@ -112,69 +147,79 @@ pub fn run_document(report: &MissionReport) -> RunDoc<'_> {
                 seconds: r.seconds,
                 solves: r.solves.iter().map(|s| s.status.as_str()).collect(),
                 score: r.score,
+                routes: r
+                    .routes
+                    .iter()
+                    .map(|route| RouteDoc {
+                        vehicle: route.vehicle,
+                        mean: route.length,
+                        variance: route.variance,
+                    })
+                    .collect(),
             })
             .collect(),
         visited: &report.visited,
         unassigned: report.unassigned.iter().map(|u| u.target).collect(),
-        unassigned_reasons: &report.unassigned,
+        unassigned_reasons: report
+            .unassigned
+            .iter()
+            .map(crate::assign::ReasonDoc::of)
+            .collect(),
+        removed: report
+            .removed
+            .iter()
+            .map(|(&target, &time)| RemovedDoc { target, time })
+            .collect(),
         lost: &report.lost,
         end: report.end,
         end_time: report.end_time,
     }
 }
 
-/// The timeline for people: the replans, the losses and the visits in time order (at one
-/// moment a loss, then a visit, then the replan that follows them), then how many targets
-/// were visited, those never visited and the end.
+/// The timeline for people: the replans, the losses and the visits in time order (each loss
+/// just before the replan it asked for, after the visits up to then), then the targets
+/// removed by an event, how many were visited, those never visited and the end.
 pub fn run_text(report: &MissionReport) -> String {
-    let mut text = format!("mission {}\n", report.scenario);
-    let mut losses = report.lost.iter().peekable();
-    let mut visits = report.visited.iter().peekable();
-    // Writes the losses and visits up to `time`, in time order (a loss first at a tie).
-    let mut catch_up = |text: &mut String, time: f64| loop {
-        let loss = losses.peek().filter(|l| l.time <= time).map(|l| l.time);
-        let visit = visits.peek().filter(|v| v.time <= time).map(|v| v.time);
-        match (loss, visit) {
-            (Some(l), v) if v.is_none_or(|v| l <= v) => {
-                write_loss(text, losses.next().expect("peeked"));
-            }
-            (_, Some(_)) => {
-                let visit = visits.next().expect("peeked");
-                let _ = writeln!(
-                    text,
-                    "t={:.1}s  target {} visited by vehicle {}",
-                    visit.time, visit.target, visit.vehicle
-                );
-            }
-            _ => break,
-        }
-    };
-    for replan in &report.replans {
-        catch_up(&mut text, replan.time);
-        let s = replan.seconds;
-        let _ = writeln!(
+    let mut text = format!("mission {}", report.scenario);
+    if let Some(alpha) = report.alpha {
+        let _ = write!(
             text,
-            "t={:.1}s  replan on {}  (visibility {:.2} ms, dijkstra {:.2} ms, assignment {:.2} ms, paths {:.2} ms)",
-            replan.time,
-            replan.trigger,
-            s.visibility * 1e3,
-            s.dijkstra * 1e3,
-            s.assignment * 1e3,
-            s.paths * 1e3
+            " (robust paths: ARSP, alpha = {})",
+            ShortNumber(alpha)
         );
-        for (vehicle, targets) in &replan.assignment {
-            let targets: Vec<String> = targets.iter().map(u32::to_string).collect();
-            let _ = writeln!(text, "  vehicle {vehicle}: [{}]", targets.join(", "));
-        }
-        for unassigned in &replan.unassigned {
+    }
+    text.push('\n');
+    let mut visits = report.visited.iter().peekable();
+    let mut write_visits_until = |text: &mut String, time: f64| {
+        while let Some(visit) = visits.next_if(|v| v.time <= time) {
             let _ = writeln!(
                 text,
-                "  target {} unassigned: {}",
-                unassigned.target, unassigned.reason
+                "t={:.1}s  target {} visited by vehicle {}",
+                visit.time, visit.target, visit.vehicle
             );
         }
+    };
+    for (k, replan) in report.replans.iter().enumerate() {
+        // Nothing comes before the start (replan 0), not even what happens at its time.
+        if k > 0 {
+            write_visits_until(&mut text, replan.time);
+        }
+        for lost in report.lost.iter().filter(|l| l.replan == Some(k)) {
+            write_loss(&mut text, lost);
+        }
+        write_replan(&mut text, k, replan, report.alpha.is_some());
     }
-    catch_up(&mut text, f64::INFINITY);
+    write_visits_until(&mut text, f64::INFINITY);
+    // The losses no replan followed: the last vehicles.
+    let replans = report.replans.len();
+    for lost in &report.lost {
+        if lost.replan.is_none_or(|k| k >= replans) {
+            write_loss(&mut text, lost);
+        }
+    }
+    for (target, time) in &report.removed {
+        let _ = writeln!(text, "removed: target {target} at t={time:.1}s");
+    }
     let _ = writeln!(text, "visited: {}", count(report.visited.len(), "target"));
     for unassigned in &report.unassigned {
         let _ = writeln!(
@@ -192,12 +237,149 @@ pub fn run_text(report: &MissionReport) -> String {
     text
 }
 
+/// Replan `k`'s block: its time, trigger, number and phase times; each vehicle's targets
+/// (with a robust run, its route's mean and variance); the targets left out; and the solves'
+/// statuses when any is not optimal.
+fn write_replan(text: &mut String, k: usize, replan: &ReplanRecord, robust: bool) {
+    let s = replan.seconds;
+    let _ = writeln!(
+        text,
+        "t={:.1}s  replan {k} on {}  (visibility {:.2} ms, dijkstra {:.2} ms, assignment {:.2} ms, paths {:.2} ms)",
+        replan.time,
+        replan.trigger,
+        s.visibility * 1e3,
+        s.dijkstra * 1e3,
+        s.assignment * 1e3,
+        s.paths * 1e3
+    );
+    for (vehicle, targets) in &replan.assignment {
+        let targets: Vec<String> = targets.iter().map(u32::to_string).collect();
+        let _ = write!(text, "  vehicle {vehicle}: [{}]", targets.join(", "));
+        let route = replan.routes.iter().find(|r| r.vehicle == *vehicle);
+        if let Some(route) = route.filter(|r| robust && !r.targets.is_empty()) {
+            let _ = write!(
+                text,
+                "  mean {:.1}, variance {:.2}",
+                route.length, route.variance
+            );
+        }
+        text.push('\n');
+    }
+    for unassigned in &replan.unassigned {
+        let _ = writeln!(
+            text,
+            "  target {} unassigned: {}",
+            unassigned.target, unassigned.reason
+        );
+    }
+    if let Some(statuses) = solve_trouble(&replan.solves) {
+        let _ = writeln!(text, "  solves: {statuses}");
+    }
+}
+
+/// How many solves ended in each status, `2 optimal, 3 fallback, 1 time limit`, when any is
+/// not optimal; `None` when all are (or there are none).
+fn solve_trouble(solves: &[SolveRecord]) -> Option<String> {
+    if solves.iter().all(|s| s.status == SolveStatus::Optimal) {
+        return None;
+    }
+    let counts: Vec<String> = [
+        (SolveStatus::Optimal, "optimal"),
+        (SolveStatus::Fallback, "fallback"),
+        (SolveStatus::TimeLimit, "time limit"),
+    ]
+    .into_iter()
+    .filter_map(|(status, name)| {
+        let n = solves.iter().filter(|s| s.status == status).count();
+        (n > 0).then(|| format!("{n} {name}"))
+    })
+    .collect();
+    Some(counts.join(", "))
+}
+
 fn write_loss(text: &mut String, lost: &LostVehicle) {
     let _ = writeln!(
         text,
         "t={:.1}s  vehicle {} lost ({})",
         lost.time, lost.vehicle, lost.cause
     );
+}
+
+/// Writes the pictures of `--out` into `directory`: `replan-<k>.svg` for every replan,
+/// `final.svg` and `timing.svg`. Every picture is drawn, and every destination checked (the
+/// directory, if it exists, is a directory; no picture's name is taken by a directory),
+/// before anything is written; then each file is written atomically, and the
+/// `replan-<k>.svg` files of an earlier run with `k` at or past this run's count are removed.
+/// Returns the names removed.
+pub fn write_pictures(
+    directory: &Path,
+    scenario: &Scenario,
+    report: &MissionReport,
+) -> Result<Vec<String>> {
+    let replans = report.replans.len();
+    let mut pictures: Vec<(String, String)> = (0..replans)
+        .map(|k| {
+            (
+                format!("replan-{k}.svg"),
+                trajectory_svg(scenario, report, Some(k)),
+            )
+        })
+        .collect();
+    pictures.push((
+        "final.svg".to_owned(),
+        trajectory_svg(scenario, report, None),
+    ));
+    pictures.push(("timing.svg".to_owned(), timing_svg(report)));
+
+    match std::fs::metadata(directory) {
+        Ok(metadata) if !metadata.is_dir() => {
+            bail!("--out {}: not a directory", directory.display())
+        }
+        Ok(_) => {
+            for (name, _) in &pictures {
+                let path = directory.join(name);
+                // A link is replaced, not followed: only a directory itself is in the way.
+                if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
+                    bail!("cannot write {}: it is a directory", path.display());
+                }
+            }
+        }
+        // Not there yet (or not to be looked at: creating it says why).
+        Err(_) => {}
+    }
+    std::fs::create_dir_all(directory)
+        .with_context(|| format!("cannot create {}", directory.display()))?;
+    for (name, svg) in &pictures {
+        let path = directory.join(name);
+        write_atomically(&path, svg.as_bytes())
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+
+    let mut stale = Vec::new();
+    for entry in std::fs::read_dir(directory)
+        .with_context(|| format!("cannot read {}", directory.display()))?
+    {
+        let entry = entry.with_context(|| format!("cannot read {}", directory.display()))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let is_file = entry.file_type().is_ok_and(|t| !t.is_dir());
+        if is_file && replan_picture_number(&name).is_some_and(|k| k >= replans) {
+            std::fs::remove_file(entry.path())
+                .with_context(|| format!("cannot remove {}", entry.path().display()))?;
+            stale.push(name);
+        }
+    }
+    stale.sort_by_key(|name| replan_picture_number(name));
+    Ok(stale)
+}
+
+/// `k` of a file named exactly `replan-<k>.svg`, `k` written as this command writes it
+/// (decimal digits, no leading zero).
+fn replan_picture_number(name: &str) -> Option<usize> {
+    let digits = name.strip_prefix("replan-")?.strip_suffix(".svg")?;
+    let plain = !digits.is_empty()
+        && digits.bytes().all(|b| b.is_ascii_digit())
+        && (digits == "0" || !digits.starts_with('0'));
+    plain.then(|| digits.parse().ok()).flatten()
 }
 
 /// Runs `uavplan run`.
@@ -212,28 +394,19 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     let report =
         run_mission(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
     if let Some(directory) = &args.out {
-        std::fs::create_dir_all(directory)
-            .with_context(|| format!("cannot create {}", directory.display()))?;
-        let write = |name: String, svg: String| {
-            let path = directory.join(name);
-            write_atomically(&path, svg.as_bytes())
-                .with_context(|| format!("cannot write {}", path.display()))
-        };
-        for k in 0..report.replans.len() {
-            write(
-                format!("replan-{k}.svg"),
-                trajectory_svg(&scenario, &report, Some(k)),
-            )?;
+        let stale = write_pictures(directory, &scenario, &report)?;
+        if !stale.is_empty() {
+            eprintln!(
+                "note: removed {} of an earlier run from {}: {}",
+                count(stale.len(), "replan picture"),
+                directory.display(),
+                stale.join(", ")
+            );
         }
-        write(
-            "final.svg".to_owned(),
-            trajectory_svg(&scenario, &report, None),
-        )?;
-        write("timing.svg".to_owned(), timing_svg(&report))?;
     }
     match args.format {
         Format::Json => crate::print_json(&run_document(&report))?,
-        Format::Text => print!("{}", run_text(&report)),
+        Format::Text => crate::print_text(&run_text(&report))?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::ValueEnum;
 use serde::Serialize;
 use uavplan_mission::SearchScenario;
@@ -44,8 +44,12 @@ pub struct SearchArgs {
     /// The planner.
     #[arg(long, value_enum, default_value_t)]
     pub planner: PlannerArg,
-    /// Steps to run (default: the scenario's).
-    #[arg(long)]
+    /// Steps to run, at least 1 (default: the scenario's).
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_parser = crate::option_value::whole_number(1..=u64::MAX)
+    )]
     pub steps: Option<u64>,
     /// Seed of the sensor, the targets' noise and random search.
     #[arg(long, default_value_t = 0)]
@@ -53,8 +57,9 @@ pub struct SearchArgs {
     /// Write heat maps (`heatmap-<step>.svg`) and `animation.svg` into this directory.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Steps to draw heat maps at, comma-separated (default: the start, the middle, the end).
-    #[arg(long, value_delimiter = ',', value_name = "K,K,...")]
+    /// Steps to draw heat maps at, comma-separated, none beyond the last step (default: the
+    /// start, the middle, the end). Needs --out.
+    #[arg(long, value_delimiter = ',', value_name = "K,K,...", requires = "out")]
     pub heatmaps: Vec<u64>,
     /// Output format.
     #[arg(long, value_enum, default_value_t)]
@@ -418,6 +423,13 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
 pub fn run(args: &SearchArgs) -> Result<ExitCode> {
     let scenario = crate::load_search(&args.scenario)?;
     let steps = args.steps.unwrap_or(scenario.steps);
+    if let Some(&beyond) = args.heatmaps.iter().find(|&&step| step > steps) {
+        let whose = match args.steps {
+            Some(_) => format!("--steps {steps}"),
+            None => format!("the steps of {}", args.scenario.display()),
+        };
+        bail!("--heatmaps asks for step {beyond}, but the run ends at step {steps} ({whose})");
+    }
     let heatmap_steps = if args.heatmaps.is_empty() {
         vec![0, steps / 2, steps]
     } else {
@@ -450,8 +462,8 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
         write_atomically(&directory.join("animation.svg"), svg.as_bytes())?;
     }
     match args.format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&run.doc)?),
-        Format::Text => print!("{}", search_text(&run.doc)),
+        Format::Json => crate::print_json(&run.doc)?,
+        Format::Text => crate::print_text(&search_text(&run.doc))?,
     }
     Ok(ExitCode::SUCCESS)
 }

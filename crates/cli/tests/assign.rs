@@ -28,9 +28,15 @@ fn ids(values: &Value) -> Vec<u64> {
 
 /// Checks `doc` against the scenario's start: the JSON shape of the issue, every initial
 /// target assigned once or listed unassigned, kinds, windows and "after" gaps kept at the
-/// reported arrivals, and the reported score equal to the sum of discounted values.
+/// reported arrivals, and the reported score equal to the sum of discounted values, each
+/// arrival measured from the planning moment (the first vehicle's availability).
 fn check_schedule(path: &str, doc: &Value, discount: f64) {
     let scenario = Scenario::load(&root().join(path)).unwrap();
+    let planning_time = scenario
+        .vehicles
+        .iter()
+        .map(|v| v.available_at)
+        .fold(f64::INFINITY, f64::min);
     let mut arrival = std::collections::BTreeMap::new();
     let mut score = 0.0;
     for plan in doc["vehicles"].as_array().unwrap() {
@@ -69,7 +75,7 @@ fn check_schedule(path: &str, doc: &Value, discount: f64) {
                 arrival.insert(target, t).is_none(),
                 "{path}: {target} twice"
             );
-            score += spec.value * discount.powf(t);
+            score += spec.value * discount.powf(t - planning_time);
         }
     }
     for spec in &scenario.targets {
@@ -207,21 +213,116 @@ fn targets_no_vehicle_can_serve_are_reported_with_the_reason() {
     );
     let doc = json(&uavplan(&["assign", &path, "--format", "json"]));
     assert_eq!(ids(&doc["unassigned"]), vec![2, 3, 4]);
-    let reasons: Vec<&str> = doc["unassigned_reasons"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|u| u["reason"].as_str().unwrap())
-        .collect();
+    // The machine code in `reason` (docs/rhta.md), the words beside it.
     assert_eq!(
-        reasons,
-        vec![
-            "no vehicle of an allowed kind",
-            "it must follow target 2, which cannot be visited",
-            "no allowed vehicle can arrive before its window closes",
-        ]
+        doc["unassigned_reasons"],
+        serde_json::json!([
+            {"target": 2, "reason": "no_capable_vehicle",
+             "explanation": "no vehicle of an allowed kind"},
+            {"target": 3, "reason": "predecessor_unservable",
+             "explanation": "it must follow target 2, which cannot be visited", "predecessor": 2},
+            {"target": 4, "reason": "window_impossible",
+             "explanation": "no allowed vehicle can arrive before its window closes"},
+        ])
     );
     assert_eq!(ids(&doc["vehicles"][0]["targets"]), vec![1]);
+    let text = stdout(&uavplan(&["assign", &path]));
+    assert!(
+        text.contains("target 2 unassigned: no vehicle of an allowed kind\n"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_target_that_waits_for_a_pop_up_gives_the_mission_code() {
+    let path = scenario_file(
+        "waits",
+        r#"(
+  name: "waits",
+  world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+  vehicles: [(id: 1, position: (0.0, 0.0), speed: 1.0)],
+  targets: [(id: 1, position: (0.0, 10.0), value: 10.0, after: [(target: 2, gap: 5.0)])],
+  events: [(time: 30.0, event: PopUpTarget((id: 2, position: (0.0, 40.0), value: 1.0)))],
+)"#,
+    );
+    let doc = json(&uavplan(&["assign", &path, "--format", "json"]));
+    assert_eq!(
+        doc["unassigned_reasons"],
+        serde_json::json!([{"target": 1, "reason": "predecessor_not_found",
+            "explanation": "it must follow target 2, which is not found yet", "predecessor": 2}])
+    );
+}
+
+#[test]
+fn a_target_far_into_the_mission_is_assigned_and_scored_from_the_planning_moment() {
+    // The walkthrough's late pop-up (/tmp/walk/s5_150000.ron), as `assign` sees it: the
+    // only vehicle is ready at t = 150000 s. The score was value * 0.995^t with t from the
+    // mission's start, 0 in f64 there, and the target was reported "not reached".
+    let path = scenario_file(
+        "late",
+        r#"(
+  name: "late",
+  world: (min: (0, 0), max: (100, 100)),
+  vehicles: [(id: 1, position: (10, 32), speed: 1, available_at: 150000)],
+  targets: [(id: 3, position: (10, 90), value: 5)],
+)"#,
+    );
+    for args in [vec![], vec!["--exact"]] {
+        let mut all = vec!["assign", path.as_str(), "--format", "json"];
+        all.extend(args);
+        let doc = json(&uavplan(&all));
+        check_schedule(&path, &doc, 0.995);
+        assert!(doc["unassigned"].as_array().unwrap().is_empty(), "{doc}");
+        assert_eq!(ids(&doc["vehicles"][0]["targets"]), vec![3]);
+        let score = doc["score"].as_f64().unwrap();
+        assert!((score - 5.0 * 0.995f64.powf(58.0)).abs() < 1e-9, "{doc}");
+    }
+}
+
+#[test]
+fn nothing_to_assign_prints_zero_and_no_dangling_colon() {
+    let path = scenario_file(
+        "no-targets",
+        r#"(
+  name: "no targets",
+  world: (min: (0, 0), max: (100, 100)),
+  vehicles: [(id: 1, position: (5, 5), speed: 1)],
+  targets: [],
+)"#,
+    );
+    let output = uavplan(&["assign", &path]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert_eq!(stdout(&output), "vehicle 1: []\nscore 0.000\n0 solves\n");
+    let output = uavplan(&["assign", &path, "--format", "json"]);
+    let text = stdout(&output);
+    assert!(!text.contains("-0"), "{text}");
+    let doc = json(&output);
+    assert_eq!(doc["score"], serde_json::json!(0.0));
+    assert_eq!(doc["solves"], serde_json::json!([]));
+}
+
+#[test]
+fn a_scenario_without_vehicles_says_there_are_none() {
+    let path = scenario_file(
+        "no-vehicles",
+        r#"(
+  name: "no vehicles",
+  world: (min: (0, 0), max: (100, 100)),
+  vehicles: [],
+  targets: [(id: 1, position: (50, 50), value: 10)],
+)"#,
+    );
+    let output = uavplan(&["assign", &path]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert_eq!(
+        stdout(&output),
+        "score 0.000\ntarget 1 unassigned: no vehicles\n0 solves\n"
+    );
+    let doc = json(&uavplan(&["assign", &path, "--format", "json"]));
+    assert_eq!(
+        doc["unassigned_reasons"],
+        serde_json::json!([{"target": 1, "reason": "no_vehicles", "explanation": "no vehicles"}])
+    );
 }
 
 #[test]
@@ -238,24 +339,12 @@ fn bad_input_is_a_clear_error() {
   ],
 )"#,
     );
-    let cases: [(Vec<&str>, String); 5] = [
+    let cases: [(Vec<&str>, String); 2] = [
         (
             vec!["assign", &cycle],
             format!(
                 "{cycle}:6:5: target 1: the after constraints form a cycle through targets 1, 2"
             ),
-        ),
-        (
-            vec!["assign", "scenarios/tiny.ron", "--horizon", "0"],
-            "--horizon must be at least 1".to_owned(),
-        ),
-        (
-            vec!["assign", "scenarios/tiny.ron", "--discount", "1.5"],
-            "--discount must be in (0, 1], not 1.5".to_owned(),
-        ),
-        (
-            vec!["assign", "scenarios/tiny.ron", "--time-limit", "0"],
-            "--time-limit must be a positive number of seconds, not 0".to_owned(),
         ),
         (
             vec!["assign", "scenarios/none.ron"],
@@ -267,6 +356,32 @@ fn bad_input_is_a_clear_error() {
         assert_eq!(output.status.code(), Some(1), "{args:?}");
         assert!(
             stderr(&output).contains(&message),
+            "{args:?}: {}",
+            stderr(&output)
+        );
+        assert!(stdout(&output).is_empty(), "{args:?}");
+    }
+    // A bad option value is a usage error that names the option and the value.
+    let usage_errors = [
+        (
+            vec!["assign", "scenarios/tiny.ron", "--horizon", "0"],
+            "error: invalid value '0' for '--horizon <HORIZON>': must be a whole number >= 1",
+        ),
+        (
+            vec!["assign", "scenarios/tiny.ron", "--discount", "1.5"],
+            "error: invalid value '1.5' for '--discount <DISCOUNT>': must be a number > 0 and <= 1",
+        ),
+        (
+            vec!["assign", "scenarios/tiny.ron", "--time-limit", "0"],
+            "error: invalid value '0' for '--time-limit <TIME_LIMIT>': must be a number of \
+             seconds > 0",
+        ),
+    ];
+    for (args, message) in usage_errors {
+        let output = uavplan(&args);
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        assert!(
+            stderr(&output).starts_with(&format!("{message}\n")),
             "{args:?}: {}",
             stderr(&output)
         );

@@ -337,42 +337,43 @@ fn robust_commands_on_a_generated_graph() {
         "mc mean, mc sd: of the path's cost over 200 realizations"
     );
 
-    // Negative numbers are values (refused with a reason, not taken for flags); a bad time
-    // limit is refused before any planner runs.
+    // Negative numbers are values (refused with a reason, not taken for flags), and a bad
+    // value is a usage error naming the option, before the file is read or a planner runs.
     for (args, expected) in [
         (
             &["robust-path", graph, "--alpha", "-1"][..],
-            "alpha is -1, but it must be finite and >= 0",
+            "error: invalid value '-1' for '--alpha <ALPHA>': must be a finite number >= 0\n",
         ),
         (
             &["robust-compare", graph, "--time-limit", "-1"][..],
-            "--time-limit must be a positive number of seconds, not -1",
+            "error: invalid value '-1' for '--time-limit <TIME_LIMIT>': must be a number of \
+             seconds > 0\n",
         ),
         (
             &["robust-compare", graph, "--time-limit", "NaN"][..],
-            "--time-limit must be a positive number of seconds, not NaN",
+            "error: invalid value 'NaN' for '--time-limit <TIME_LIMIT>': must be a number of \
+             seconds > 0\n",
         ),
         (
             &["robust-compare", graph, "--time-limit", "1e300"][..],
-            "--time-limit is 1e300 seconds, more than a duration holds",
+            "error: invalid value '1e300' for '--time-limit <TIME_LIMIT>': must be a number of \
+             seconds > 0 and below 1.8e19, the longest duration\n",
+        ),
+        // Realizations the evaluation could not hold.
+        (
+            &["robust-compare", graph, "--samples", "4294967296"][..],
+            "error: invalid value '4294967296' for '--samples <SAMPLES>': must be a whole number \
+             from 1 to 100000000\n",
         ),
     ] {
         let out = uavplan(args);
-        assert_eq!(out.status.code(), Some(1), "{args:?}: {}", stderr(&out));
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
         assert!(
-            stderr(&out).contains(expected),
+            stderr(&out).starts_with(expected),
             "{args:?}: {}",
             stderr(&out)
         );
     }
-    // Realizations the evaluation could not hold are a usage error.
-    let out = uavplan(&["robust-compare", graph, "--samples", "4294967296"]);
-    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(
-        stderr(&out).contains("4294967296 is not in 1..=100000000"),
-        "{}",
-        stderr(&out)
-    );
 
     let bad = dir.join("bad.json");
     std::fs::write(
@@ -385,6 +386,516 @@ fn robust_commands_on_a_generated_graph() {
     // The file, the line and column of the arc at fault, and the arc.
     assert!(
         stderr(&out).contains("bad.json:4:3: arc 1 (0 -> 1): lower 2 is above upper 1"),
+        "{}",
+        stderr(&out)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Spawns `uavplan args` with stdout a pipe whose reader reads `read` bytes and goes away;
+/// returns the exit status and stderr.
+fn with_reader_gone_after(args: &[&str], read: usize) -> (std::process::ExitStatus, String) {
+    use std::io::Read as _;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args(args)
+        .current_dir(root())
+        .env_remove("RUST_LOG")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut stdout = child.stdout.take().expect("piped");
+    let mut bytes = vec![0; read];
+    stdout.read_exact(&mut bytes).expect("the command prints");
+    drop(stdout);
+    let output = child.wait_with_output().expect("the binary ends");
+    (output.status, stderr(&output))
+}
+
+/// `uavplan gen-graph ... | head -1` and `uavplan search ... | head -1` panicked ("failed
+/// printing to stdout: Broken pipe", exit 101): a reader that stops early, at once or after a
+/// byte, now ends every command of `lib.rs`, `search.rs` and `robust.rs` quietly, as it ended
+/// `visgraph --format json`.
+#[test]
+fn a_reader_that_stops_early_ends_the_command_quietly() {
+    let dir = std::env::temp_dir().join(format!("uavplan-pipe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let graph = dir.join("g.json");
+    let generated = uavplan(&["gen-graph", "--kind", "thesis-3.6", "--nodes", "20"]);
+    std::fs::write(&graph, &generated.stdout).unwrap();
+    let graph = graph.to_str().unwrap();
+    let search = "scenarios/search/fig4-5.ron";
+    let commands: [&[&str]; 17] = [
+        &["run", "scenarios/tiny.ron"],
+        &["assign", "scenarios/fig2-4.ron"],
+        &[
+            "rover",
+            "scenarios/fig5-5.ron",
+            "--alpha",
+            "0",
+            "--link",
+            "in-process",
+        ],
+        &[
+            "rover",
+            "scenarios/fig5-5.ron",
+            "--alpha",
+            "0",
+            "--link",
+            "in-process",
+            "--format",
+            "json",
+        ],
+        &["gen-graph", "--kind", "thesis-3.7"],
+        &["gen-graph", "--kind", "thesis-3.6", "--format", "ron"],
+        &["search", search, "--format", "json"],
+        &["search", search, "--steps", "30"],
+        &["check", "scenarios/tiny.ron"],
+        &["visgraph", "scenarios/fig2-4.ron"],
+        &["visgraph", "scenarios/fig2-4.ron", "--format", "json"],
+        &["costmap", "scenarios/fig2-4.ron"],
+        &["replay", "scenarios/fig2-4.ron"],
+        &["robust-path", graph, "--alpha", "1"],
+        &["robust-path", graph, "--beta", "1", "--format", "json"],
+        &["robust-compare", graph, "--samples", "50"],
+        &[
+            "robust-compare",
+            graph,
+            "--samples",
+            "50",
+            "--format",
+            "json",
+        ],
+    ];
+    for args in commands {
+        for read in [0, 1] {
+            let (status, stderr) = with_reader_gone_after(args, read);
+            assert!(
+                status.success() && !stderr.contains("panicked"),
+                "{args:?}, reader gone after {read} bytes: {status}\n{stderr}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// docs/mission.md says `RUST_LOG=info` shows the loop's log, but no subscriber was
+/// installed and nothing was logged. Without `RUST_LOG`, stderr stays empty.
+#[test]
+fn rust_log_shows_the_mission_loops_log_and_nothing_without_it() {
+    let run = |rust_log: Option<&str>| {
+        let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_uavplan"));
+        command
+            .args(["run", "scenarios/tiny.ron"])
+            .current_dir(root());
+        match rust_log {
+            Some(filter) => command.env("RUST_LOG", filter),
+            None => command.env_remove("RUST_LOG"),
+        };
+        command.output().expect("the binary runs")
+    };
+    let logged = run(Some("info"));
+    assert!(logged.status.success(), "{}", stderr(&logged));
+    let log = stderr(&logged);
+    // The mission loop's `tracing::info!` at every replan.
+    assert!(
+        log.lines()
+            .any(|line| line.contains("INFO uavplan_mission") && line.contains("replanned")),
+        "{log}"
+    );
+    assert!(stdout(&logged).starts_with("mission tiny\n"));
+    // The filter is RUST_LOG's: another crate's events only.
+    let other = run(Some("uavplan_rhta=info"));
+    assert!(
+        !stderr(&other).contains("uavplan_mission"),
+        "{}",
+        stderr(&other)
+    );
+    for quiet in [run(None), run(Some(""))] {
+        assert!(quiet.status.success());
+        assert_eq!(stderr(&quiet), "");
+        assert!(stdout(&quiet).starts_with("mission tiny\n"));
+    }
+}
+
+/// A bad numeric option was refused by the library after the file was read, so that
+/// `run scenarios/tiny.ron --alpha -1` blamed the file, and each command worded it its own
+/// way (`nodes is 0`, `alpha is -1, but ...`, `--horizon must be ...`). Now every one is a
+/// usage error naming the option and the value, in clap's words, before any file is read.
+#[test]
+fn a_bad_option_value_is_a_usage_error_naming_the_option() {
+    let tiny = "scenarios/tiny.ron";
+    let rover = "scenarios/fig5-5.ron";
+    let search = "scenarios/search/fig4-5.ron";
+    // The graph file does not exist: the value is refused before it would be read.
+    let graph = "no-such-graph.json";
+    let non_negative = "must be a finite number >= 0";
+    let seconds = "must be a number of seconds > 0";
+    let cases: [(&[&str], &str, &str, &str); 25] = [
+        (
+            &["run", tiny, "--alpha"],
+            "-1",
+            "--alpha <ALPHA>",
+            non_negative,
+        ),
+        (
+            &["run", tiny, "--alpha"],
+            "-1e300",
+            "--alpha <ALPHA>",
+            non_negative,
+        ),
+        (
+            &["run", tiny, "--alpha"],
+            "inf",
+            "--alpha <ALPHA>",
+            non_negative,
+        ),
+        (
+            &["run", tiny, "--horizon"],
+            "0",
+            "--horizon <HORIZON>",
+            "must be a whole number >= 1",
+        ),
+        (
+            &["run", tiny, "--discount"],
+            "1.5",
+            "--discount <DISCOUNT>",
+            "must be a number > 0 and <= 1",
+        ),
+        (
+            &["run", tiny, "--time-limit"],
+            "0",
+            "--time-limit <TIME_LIMIT>",
+            seconds,
+        ),
+        (
+            &["assign", tiny, "--horizon"],
+            "-2",
+            "--horizon <HORIZON>",
+            "must be a whole number >= 1",
+        ),
+        (
+            &["assign", tiny, "--discount"],
+            "0",
+            "--discount <DISCOUNT>",
+            "must be a number > 0 and <= 1",
+        ),
+        (
+            &["assign", tiny, "--time-limit"],
+            "NaN",
+            "--time-limit <TIME_LIMIT>",
+            seconds,
+        ),
+        (
+            &["rover", rover, "--alpha"],
+            "-1",
+            "--alpha <ALPHA>",
+            non_negative,
+        ),
+        (
+            &["rover", rover, "--alpha", "1", "--turn-radius"],
+            "0",
+            "--turn-radius <METRES>",
+            "must be a finite number > 0",
+        ),
+        (
+            &["rover", rover, "--alpha", "1", "--clearance"],
+            "-0.5",
+            "--clearance <METRES>",
+            non_negative,
+        ),
+        (
+            &["rover", rover, "--alpha", "1", "--timeout"],
+            "-1",
+            "--timeout <SECONDS>",
+            seconds,
+        ),
+        (
+            &["robust-path", graph, "--alpha"],
+            "-1",
+            "--alpha <ALPHA>",
+            non_negative,
+        ),
+        (
+            &["robust-path", graph, "--beta"],
+            "NaN",
+            "--beta <BETA>",
+            non_negative,
+        ),
+        (
+            &["robust-compare", graph, "--alpha"],
+            "-3",
+            "--alpha <ALPHA>",
+            non_negative,
+        ),
+        (
+            &["robust-compare", graph, "--gamma"],
+            "-1",
+            "--gamma <GAMMA>",
+            non_negative,
+        ),
+        (
+            &["robust-compare", graph, "--samples"],
+            "0",
+            "--samples <SAMPLES>",
+            "must be a whole number from 1 to 100000000",
+        ),
+        (
+            &["gen-graph", "--kind", "thesis-3.6", "--nodes"],
+            "0",
+            "--nodes <NODES>",
+            "must be a whole number >= 2",
+        ),
+        (
+            &["gen-graph", "--kind", "thesis-3.6", "--nodes"],
+            "1",
+            "--nodes <NODES>",
+            "must be a whole number >= 2",
+        ),
+        (
+            &["gen-graph", "--kind", "thesis-3.6", "--nodes"],
+            "-5",
+            "--nodes <NODES>",
+            "must be a whole number >= 2",
+        ),
+        (
+            &["robust-compare", graph, "--samples"],
+            "-1",
+            "--samples <SAMPLES>",
+            "must be a whole number from 1 to 100000000",
+        ),
+        (
+            &["search", search, "--steps"],
+            "-1",
+            "--steps <STEPS>",
+            "must be a whole number >= 1",
+        ),
+        (
+            &["search", search, "--steps"],
+            "0",
+            "--steps <STEPS>",
+            "must be a whole number >= 1",
+        ),
+        (
+            &["search", search, "--steps"],
+            "99999999999999999999",
+            "--steps <STEPS>",
+            "must be a whole number from 1 to 18446744073709551615",
+        ),
+    ];
+    for (args, value, option, requirement) in cases {
+        let mut args = args.to_vec();
+        args.push(value);
+        let out = uavplan(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(stdout(&out).is_empty(), "{args:?}");
+        let first = stderr(&out).lines().next().unwrap_or_default().to_owned();
+        assert_eq!(
+            first,
+            format!("error: invalid value '{value}' for '{option}': {requirement}"),
+            "{args:?}"
+        );
+    }
+    // The edges of each range are values.
+    for args in [
+        &[
+            "run",
+            tiny,
+            "--alpha",
+            "0",
+            "--discount",
+            "1",
+            "--horizon",
+            "1",
+        ][..],
+        &["run", tiny, "--alpha", "-0", "--time-limit", "0.5"],
+        &["gen-graph", "--kind", "thesis-3.6", "--nodes", "2"],
+        &["search", search, "--steps", "1"],
+    ] {
+        let out = uavplan(args);
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+    }
+}
+
+/// `gen-graph --kind thesis-3.7 --nodes 10` ignored --nodes, and `search --steps 20
+/// --heatmaps 5,100 --out DIR` drew no heat map at step 100 and said nothing.
+#[test]
+fn an_option_that_cannot_apply_is_refused() {
+    let out = uavplan(&["gen-graph", "--kind", "thesis-3.7", "--nodes", "10"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stdout(&out).is_empty());
+    assert!(
+        stderr(&out).starts_with(
+            "error: --nodes does not apply to --kind thesis-3.7, which has the thesis's 250 \
+             nodes\n\nUsage: uavplan gen-graph "
+        ),
+        "{}",
+        stderr(&out)
+    );
+    // Without --nodes, thesis-3.6 still has 50 nodes.
+    let doc = json(&uavplan(&["gen-graph", "--kind", "thesis-3.6"]));
+    assert_eq!(doc["nodes"].as_array().unwrap().len(), 50);
+
+    let dir = std::env::temp_dir().join(format!("uavplan-heatmaps-{}", std::process::id()));
+    let out_dir = dir.to_str().unwrap();
+    let search = "scenarios/search/fig4-5.ron";
+    for (args, expected) in [
+        (
+            &[
+                "search",
+                search,
+                "--steps",
+                "20",
+                "--heatmaps",
+                "5,100",
+                "--out",
+                out_dir,
+            ][..],
+            "error: --heatmaps asks for step 100, but the run ends at step 20 (--steps 20)\n"
+                .to_owned(),
+        ),
+        (
+            &["search", search, "--heatmaps", "501", "--out", out_dir],
+            format!(
+                "error: --heatmaps asks for step 501, but the run ends at step 500 (the steps \
+                 of {search})\n"
+            ),
+        ),
+    ] {
+        let out = uavplan(args);
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        assert_eq!(stderr(&out), expected);
+        assert!(!dir.exists(), "nothing is written");
+    }
+    // Heat maps are drawn only into --out.
+    let out = uavplan(&["search", search, "--steps", "5", "--heatmaps", "5"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--out <DIR>"), "{}", stderr(&out));
+    // The last step itself is a heat map's.
+    let out = uavplan(&[
+        "search",
+        search,
+        "--steps",
+        "5",
+        "--heatmaps",
+        "0,5",
+        "--out",
+        out_dir,
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(dir.join("heatmap-5.svg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `robust-path` and `robust-compare` given a scenario refused it with the parse error
+/// alone; `check`, `run` and `search` gave a graph file the same. Each now ends with the note
+/// that `check` and `search` give a scenario of the other kind.
+#[test]
+fn a_file_of_another_kind_is_noted_with_the_command_that_takes_it() {
+    let mission = "scenarios/fig5-5.ron";
+    let search = "scenarios/search/fig4-5.ron";
+    let mission_note =
+        format!("\nnote: {mission} is a mission scenario: `uavplan run {mission}` flies it\n");
+    let search_note = format!(
+        "\nnote: {search} is a search scenario (thesis ch. 4): `uavplan search {search}` runs it\n"
+    );
+    for (args, note) in [
+        (&["robust-path", mission, "--alpha", "1"][..], &mission_note),
+        (&["robust-compare", mission], &mission_note),
+        (&["robust-path", search, "--beta", "1"], &search_note),
+        (&["robust-compare", search], &search_note),
+    ] {
+        let out = uavplan(args);
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let error = stderr(&out);
+        assert!(
+            error.starts_with(&format!("error: {}:", args[1])),
+            "{error}"
+        );
+        assert!(error.ends_with(note.as_str()), "{args:?}: {error}");
+    }
+
+    let dir = std::env::temp_dir().join(format!("uavplan-kinds-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for extension in ["json", "ron"] {
+        let graph = dir.join(format!("g.{extension}"));
+        let generated = uavplan(&["gen-graph", "--kind", "thesis-3.6", "--format", extension]);
+        std::fs::write(&graph, &generated.stdout).unwrap();
+        let graph = graph.to_str().unwrap();
+        for command in ["check", "run", "search"] {
+            let out = uavplan(&[command, graph]);
+            assert_eq!(out.status.code(), Some(1), "{command} {graph}");
+            assert!(
+                stderr(&out).ends_with(&format!(
+                    "\nnote: {graph} is a robust graph file (thesis ch. 3): `uavplan robust-path \
+                     {graph} --alpha A` plans on it\n"
+                )),
+                "{command}: {}",
+                stderr(&out)
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `robust-path --to 999` on a 50-node graph said `(0..50)`, and without --alpha or --beta
+/// it said only that --alpha was required.
+#[test]
+fn robust_path_says_which_nodes_and_weights_it_takes() {
+    let dir = std::env::temp_dir().join(format!("uavplan-nodes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let graph = dir.join("g50.json");
+    let generated = uavplan(&["gen-graph", "--kind", "thesis-3.6"]);
+    std::fs::write(&graph, &generated.stdout).unwrap();
+    let graph = graph.to_str().unwrap();
+    for (option, node) in [("--to", "999"), ("--from", "50")] {
+        let out = uavplan(&["robust-path", graph, "--alpha", "1", option, node]);
+        assert_eq!(out.status.code(), Some(1));
+        assert_eq!(
+            stderr(&out),
+            format!("error: {option} {node} is not a node of {graph}: its nodes are 0 to 49\n")
+        );
+    }
+    let out = uavplan(&[
+        "robust-path",
+        graph,
+        "--alpha",
+        "1",
+        "--from",
+        "49",
+        "--to",
+        "0",
+    ]);
+    let route = json(&uavplan(&[
+        "robust-path",
+        graph,
+        "--alpha",
+        "1",
+        "--from",
+        "49",
+        "--to",
+        "0",
+        "--format",
+        "json",
+    ]));
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(route["path"][0], 49);
+
+    let out = uavplan(&["robust-path", graph]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).starts_with(
+            "error: one of --alpha or --beta is needed\n\nUsage: uavplan robust-path <GRAPH> \
+             (--alpha <ALPHA> | --beta <BETA>)"
+        ),
+        "{}",
+        stderr(&out)
+    );
+    let out = uavplan(&["robust-path", graph, "--alpha", "1", "--beta", "1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("cannot be used with"),
         "{}",
         stderr(&out)
     );

@@ -167,9 +167,11 @@ fn a_scenario_that_is_not_a_rover_experiment_is_refused() {
         "{error}"
     );
     let output = uavplan(&["rover", "scenarios/fig5-5.ron", "--alpha", "-1"]);
-    assert_eq!(output.status.code(), Some(1));
+    assert_eq!(output.status.code(), Some(2));
     assert!(
-        stderr(&output).contains("alpha is -1, but it must be finite and >= 0"),
+        stderr(&output).starts_with(
+            "error: invalid value '-1' for '--alpha <ALPHA>': must be a finite number >= 0\n"
+        ),
         "{}",
         stderr(&output)
     );
@@ -200,8 +202,8 @@ fn a_bad_link_is_a_usage_error() {
 
 #[test]
 fn a_bad_rover_parameter_is_named_once() {
-    // A negative number is the option's value, not an unknown flag; the refusal names the
-    // file and the parameter, and says it once (the error shows its source in its message).
+    // A negative number is the option's value, not an unknown flag; the refusal is a usage
+    // error that names the option and the value, once.
     let output = uavplan(&[
         "rover",
         "scenarios/fig5-5.ron",
@@ -212,11 +214,11 @@ fn a_bad_rover_parameter_is_named_once() {
         "--link",
         "in-process",
     ]);
-    assert_eq!(output.status.code(), Some(1));
+    assert_eq!(output.status.code(), Some(2));
     assert_eq!(
         stderr(&output),
-        "error: scenarios/fig5-5.ron: rover parameters: min_turn_radius must be positive and \
-         finite, got -1\n"
+        "error: invalid value '-1' for '--turn-radius <METRES>': must be a finite number > 0\n\n\
+         For more information, try '--help'.\n"
     );
 }
 

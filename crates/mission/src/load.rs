@@ -175,8 +175,10 @@ impl Scenario {
         Scenario::parse(text, Format::Json, origin.as_ref())
     }
 
-    /// Parses and validates a scenario in `format`; `origin` names it in errors.
+    /// Parses and validates a scenario in `format`; `origin` names it in errors. A leading
+    /// byte order mark is skipped.
     pub fn parse(text: &str, format: Format, origin: &Path) -> Result<Scenario, ScenarioError> {
+        let text = without_byte_order_mark(text);
         let scenario: Scenario =
             deserialize(text, format).map_err(|error| ScenarioError::Parse {
                 file: origin.to_owned(),
@@ -266,17 +268,30 @@ pub(crate) struct SyntaxError {
     pub(crate) message: String,
 }
 
+/// `text` without its leading UTF-8 byte order mark, if it has one. Some Windows editors
+/// write one; neither parser skips it, and an editor does not show it, so a column counted
+/// after it is the column the user sees.
+pub(crate) fn without_byte_order_mark(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
 /// Deserializes `text` as `format`, with the position of the fault on error.
+///
+/// RON is read with the `implicit_some` extension, so an optional field may be written as its
+/// bare value (`window: (open: 10, close: 20)`) as well as `Some(...)`.
 pub(crate) fn deserialize<T: DeserializeOwned>(
     text: &str,
     format: Format,
 ) -> Result<T, SyntaxError> {
     match format {
-        Format::Ron => ron::from_str(text).map_err(|error| SyntaxError {
-            line: error.span.start.line,
-            column: error.span.start.col,
-            message: error.code.to_string(),
-        }),
+        Format::Ron => ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+            .from_str(text)
+            .map_err(|error| SyntaxError {
+                line: error.span.start.line,
+                column: error.span.start.col,
+                message: ron_message(text, &error),
+            }),
         Format::Json => serde_json::from_str(text).map_err(|error| {
             let (line, column) = (error.line(), error.column());
             // serde_json appends the position to its message; we put it in front.
@@ -291,7 +306,57 @@ pub(crate) fn deserialize<T: DeserializeOwned>(
     }
 }
 
-/// Fills in where each problem's entity is written in `text`.
+/// ron's message for `error`, or a better one where ron's misleads: `Risk(0.4)`, a SAM site's
+/// risk written without its field name, makes ron suggest the raw identifier `r#0.4`.
+fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
+    if let ron::Error::SuggestRawIdentifier(found) = &error.code
+        && found.parse::<f64>().is_ok()
+        && text_before(text, error.span.start)
+            .trim_end()
+            .strip_suffix('(')
+            .is_some_and(|before| {
+                let before = before.trim_end();
+                before
+                    .strip_suffix("Risk")
+                    .is_some_and(|rest| !rest.ends_with(|c: char| c.is_alphanumeric() || c == '_'))
+            })
+    {
+        return format!(
+            "Risk takes a named field: write `Risk(sigma: {found})`, not `Risk({found})`"
+        );
+    }
+    error.code.to_string()
+}
+
+/// The part of `text` before ron's `position` (1-based line, 1-based column in characters).
+fn text_before(text: &str, position: ron::error::Position) -> &str {
+    let mut line = 1;
+    let mut column = 1;
+    for (offset, character) in text.char_indices() {
+        if (line, column) >= (position.line, position.col) {
+            return &text[..offset];
+        }
+        if character == '\n' {
+            line += 1;
+            column = 1;
+        } else {
+            column += 1;
+        }
+    }
+    text
+}
+
+/// Sorts validation problems into the order a user reads the file in: by line and column,
+/// those without a position last, and otherwise as found.
+pub(crate) fn sort_by_position<P: Located>(problems: &mut [P]) {
+    problems.sort_by_key(|problem| {
+        let location = problem.location();
+        (location.is_none(), location)
+    });
+}
+
+/// Fills in where each problem's entity is written in `text`, and sorts the problems by
+/// where they are written ([`sort_by_position`]).
 fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
     for problem in &mut problems {
         problem.location = match problem.entity {
@@ -306,6 +371,7 @@ fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
             EntityRef::Event { index, .. } => TextPosition::of_element(text, "events", index),
         };
     }
+    sort_by_position(&mut problems);
     problems
 }
 
@@ -402,6 +468,118 @@ mod tests {
             &text,
             "bad.ron:3:10: world: min (0.0, 0.0) must be below and to the left of max (10.0, 0.0)\n\
              bad.ron:4:14: vehicle 1: speed must be finite and > 0, not 0.0",
+        );
+    }
+
+    #[test]
+    fn a_leading_byte_order_mark_is_skipped() {
+        check(Format::Ron, &format!("\u{feff}{VALID}"), "");
+        let json = "\u{feff}{\"name\": \"ok\", \"world\": {\"min\": [0, 0], \"max\": [10, 10]}, \"vehicles\": [], \"targets\": []}";
+        check(Format::Json, json, "");
+        // Positions are counted after the mark, as an editor shows them.
+        check(
+            Format::Ron,
+            "\u{feff}(name: \"x\", world: (min: (0, 0), max: (0, 0)), vehicles: [], targets: [])",
+            "bad.ron:1:20: world: min (0.0, 0.0) must be below and to the left of max (0.0, 0.0)",
+        );
+        check(Format::Ron, "(name: 1)", "bad.ron:1:7: Expected string");
+        check(
+            Format::Ron,
+            "\u{feff}(name: 1)",
+            "bad.ron:1:7: Expected string",
+        );
+        check(
+            Format::Ron,
+            &format!("\u{feff}{}", VALID.replace("speed", "sped")),
+            "bad.ron:4:44: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
+        );
+        check(
+            Format::Ron,
+            &format!("\u{feff}{}", VALID.replace("speed: 1.0", "speed: 0.0")),
+            "bad.ron:4:14: vehicle 1: speed must be finite and > 0, not 0.0",
+        );
+    }
+
+    #[test]
+    fn an_optional_field_may_be_written_without_some() {
+        let with_window = |window: &str| {
+            VALID.replace(
+                "value: 1.0)",
+                &format!("value: 1.0,\n    window: {window})"),
+            )
+        };
+        for window in ["(open: 100, close: 200)", "Some((open: 100, close: 200))"] {
+            let scenario = Scenario::from_ron_str(&with_window(window), "w.ron").unwrap();
+            assert_eq!(
+                scenario.targets[0].window,
+                Some(crate::TimeWindow {
+                    open: 100.0,
+                    close: 200.0
+                }),
+                "{window}"
+            );
+        }
+        let scenario = Scenario::from_ron_str(&with_window("None"), "w.ron").unwrap();
+        assert_eq!(scenario.targets[0].window, None);
+        // Errors inside the bare value keep their position.
+        check(
+            Format::Ron,
+            &with_window("(open: 100, clse: 200)"),
+            "bad.ron:6:25: Unexpected field named `clse` in `TimeWindow`, expected either `open` or `close` instead",
+        );
+        check(
+            Format::Ron,
+            &with_window("(open: 300, close: 200)"),
+            "bad.ron:5:13: target 1: window closes at 200.0 before it opens at 300.0",
+        );
+    }
+
+    #[test]
+    fn a_risk_without_its_field_name_says_how_to_write_it() {
+        let with_risk = |risk: &str| {
+            VALID.replace(
+                "  targets",
+                &format!(
+                    "  sam_sites: [(id: 5, position: (5.0, 5.0), radius: 1.0, risk: {risk})],\n  targets"
+                ),
+            )
+        };
+        check(Format::Ron, &with_risk("Risk(sigma: 0.4)"), "");
+        check(
+            Format::Ron,
+            &with_risk("Risk(0.4)"),
+            "bad.ron:5:69: Risk takes a named field: write `Risk(sigma: 0.4)`, not `Risk(0.4)`",
+        );
+        check(
+            Format::Ron,
+            &with_risk("Risk( -1 )"),
+            "bad.ron:5:69: Risk takes a named field: write `Risk(sigma: -1)`, not `Risk(-1)`",
+        );
+        // Other misspellings keep ron's message.
+        check(
+            Format::Ron,
+            &with_risk("Risk(sgma: 0.4)"),
+            "bad.ron:5:78: Unexpected missing field named `sigma` in `Risk`",
+        );
+    }
+
+    #[test]
+    fn problems_come_in_the_order_of_the_file() {
+        // Target 2's bad `after` is found after the SAM site's problem but written before it.
+        let text = VALID
+            .replace(
+                "value: 1.0)]",
+                "value: 1.0),\n    (id: 2, position: (8.0, 8.0), value: 1.0, after: [(target: 7, gap: 0.0)])]",
+            )
+            .replace(
+                "  targets",
+                "  sam_sites: [(id: 5, position: (5.0, 5.0), radius: 0.0)],\n  targets",
+            );
+        check(
+            Format::Ron,
+            &text,
+            "bad.ron:5:15: SAM site 5: radius must be finite and > 0, not 0.0\n\
+             bad.ron:7:5: target 2: comes after target 7, which the scenario never has",
         );
     }
 

@@ -32,7 +32,8 @@ use uavplan_costmap::{
 };
 use uavplan_geom::{Point, Polygon, ShortNumber};
 use uavplan_rhta::{
-    Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, TargetSpec, VehicleSpec,
+    Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, TargetSpec, UnassignedReason,
+    VehicleSpec,
 };
 use uavplan_robust_path::{ArspTree, KeyedUncertainGraph, arsp};
 
@@ -124,8 +125,88 @@ pub struct PlannedRoute {
 pub struct UnassignedTarget {
     /// The target.
     pub target: u32,
-    /// Why, as a sentence fragment.
-    pub reason: String,
+    /// Why (in JSON, in words: its `Display`).
+    #[serde(serialize_with = "in_words")]
+    pub reason: LeftOutReason,
+}
+
+/// Why a target was left unvisited: task assignment's reason, or one of the mission loop's
+/// own. [`LeftOutReason::code`] is the machine name, `Display` the same in words.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LeftOutReason {
+    /// Task assignment could not give it to any vehicle.
+    Assignment(UnassignedReason),
+    /// It must follow a target that has not popped up yet (that target's id).
+    PredecessorNotFound(u32),
+    /// A vehicle reached it after its window closed.
+    WindowMissed {
+        /// The vehicle.
+        vehicle: u32,
+        /// When it got there.
+        time: f64,
+        /// When the window closed.
+        close: f64,
+    },
+    /// Every vehicle was lost.
+    AllVehiclesLost,
+    /// The mission ended without a visit.
+    NotVisited,
+    /// The mission stopped (at its time limit) before a visit.
+    InFlight,
+}
+
+impl LeftOutReason {
+    /// The machine name: task assignment's (`docs/rhta.md`), or `predecessor_not_found`,
+    /// `window_missed`, `all_vehicles_lost`, `not_visited`, `in_flight` (`docs/mission.md`).
+    pub fn code(&self) -> &'static str {
+        match self {
+            LeftOutReason::Assignment(reason) => reason.code(),
+            LeftOutReason::PredecessorNotFound(_) => "predecessor_not_found",
+            LeftOutReason::WindowMissed { .. } => "window_missed",
+            LeftOutReason::AllVehiclesLost => "all_vehicles_lost",
+            LeftOutReason::NotVisited => "not_visited",
+            LeftOutReason::InFlight => "in_flight",
+        }
+    }
+
+    /// The target it must follow, when that is the reason.
+    pub fn predecessor(&self) -> Option<u32> {
+        match *self {
+            LeftOutReason::Assignment(UnassignedReason::PredecessorUnservable(id))
+            | LeftOutReason::PredecessorNotFound(id) => Some(id),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Display for LeftOutReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            LeftOutReason::Assignment(reason) => reason.fmt(f),
+            LeftOutReason::PredecessorNotFound(id) => {
+                write!(f, "it must follow target {id}, which is not found yet")
+            }
+            LeftOutReason::WindowMissed {
+                vehicle,
+                time,
+                close,
+            } => write!(
+                f,
+                "vehicle {vehicle} reached it at t={time:.3}, after its window closed at {}",
+                ShortNumber(close)
+            ),
+            LeftOutReason::AllVehiclesLost => f.write_str("every vehicle was lost"),
+            LeftOutReason::NotVisited => f.write_str("no vehicle got to it"),
+            LeftOutReason::InFlight => f.write_str("not visited yet"),
+        }
+    }
+}
+
+fn in_words<S: serde::Serializer>(
+    reason: &LeftOutReason,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    serializer.collect_str(reason)
 }
 
 /// One replan.
@@ -171,6 +252,9 @@ pub struct LostVehicle {
     pub time: f64,
     /// Why: a `VehicleLost` event, or the obstacle that popped up over it.
     pub cause: String,
+    /// The replan the loss asked for (its index in [`MissionReport::replans`]: the replan of
+    /// the events of that moment); `None` when no vehicle was left to replan for.
+    pub replan: Option<usize>,
 }
 
 /// How the mission ended.
@@ -204,10 +288,16 @@ pub struct MissionReport {
     pub replans: Vec<ReplanRecord>,
     /// Every visit, in time order.
     pub visited: Vec<Visit>,
-    /// The targets never visited, with why.
+    /// The targets never visited, with why (those removed by an event are in `removed`).
     pub unassigned: Vec<UnassignedTarget>,
+    /// The targets removed by a `RemoveTarget` event before any vehicle visited them, and not
+    /// popped up again (a target moved under its own id is not removed): the mission time of
+    /// the event, by target id.
+    pub removed: BTreeMap<u32, f64>,
     /// The vehicles lost.
     pub lost: Vec<LostVehicle>,
+    /// The alpha of robust planning ([`MissionOptions::alpha`]); `None` for nominal paths.
+    pub alpha: Option<f64>,
     /// How it ended.
     pub end: MissionEnd,
     /// Mission time of the end: the last visit, event or loss.
@@ -647,7 +737,7 @@ struct Mission {
     /// Targets visited, with the time.
     visit_times: BTreeMap<u32, f64>,
     /// Targets that can no longer be visited (window missed), with why.
-    missed: BTreeMap<u32, String>,
+    missed: BTreeMap<u32, LeftOutReason>,
     /// The visibility graph and the costs on it; `None` until the first replan builds them.
     /// Shared between the clones of a state (the GUI keeps one per moment) until a replan
     /// changes them.
@@ -656,6 +746,8 @@ struct Mission {
     pending: Vec<WorldChange>,
     replans: Vec<ReplanRecord>,
     visits: Vec<Visit>,
+    /// Targets removed by an event before a visit, with the time.
+    removed: BTreeMap<u32, f64>,
     lost: Vec<LostVehicle>,
     trajectories: BTreeMap<u32, Vec<(f64, Position)>>,
 }
@@ -719,6 +811,7 @@ impl Mission {
             pending: Vec::new(),
             replans: Vec::new(),
             visits: Vec::new(),
+            removed: BTreeMap::new(),
             lost: Vec::new(),
             trajectories,
         })
@@ -855,11 +948,11 @@ impl Mission {
             );
             self.missed.insert(
                 target.id,
-                format!(
-                    "vehicle {vehicle_id} reached it at t={:.3}, after its window closed at {}",
-                    self.now,
-                    ShortNumber(window.close)
-                ),
+                LeftOutReason::WindowMissed {
+                    vehicle: vehicle_id,
+                    time: self.now,
+                    close: window.close,
+                },
             );
         } else {
             self.visit_times.insert(target.id, self.now);
@@ -886,6 +979,10 @@ impl Mission {
         }
         if self.vehicles.is_empty() {
             tracing::warn!(time, "every vehicle is lost: the mission ends");
+            let unmade = Some(self.replans.len());
+            for lost in self.lost.iter_mut().filter(|l| l.replan == unmade) {
+                lost.replan = None;
+            }
             return Ok(());
         }
         self.replan(labels.join(", "))
@@ -930,6 +1027,8 @@ impl Mission {
                     self.targets.entry(target.id)
                 {
                     entry.insert(target.clone());
+                    // Popped up again under its id: moved, no longer removed.
+                    self.removed.remove(&target.id);
                     self.pending.push(WorldChange::PopUpTarget {
                         id: target.id,
                         position: target.position.point(),
@@ -938,6 +1037,7 @@ impl Mission {
             }
             Event::RemoveTarget(id) => {
                 if self.targets.remove(id).is_some() {
+                    self.removed.insert(*id, self.now);
                     self.pending.push(WorldChange::RemoveTarget(*id));
                 } else {
                     tracing::debug!(target = id, "removed target was already visited or missed");
@@ -971,10 +1071,13 @@ impl Mission {
             if let Some(trajectory) = self.trajectories.get_mut(&id) {
                 trajectory.push((self.now, position_of(vehicle.position)));
             }
+            // Losses come from the events of a moment, whose replan is the next one (unless
+            // no vehicle is left: `fire_events` takes the index back then).
             self.lost.push(LostVehicle {
                 vehicle: id,
                 time: self.now,
                 cause,
+                replan: Some(self.replans.len()),
             });
             self.pending.push(WorldChange::VehicleLost(id));
         }
@@ -1009,7 +1112,7 @@ impl Mission {
 
         left_out.extend(assignment.unassigned.iter().map(|u| UnassignedTarget {
             target: u.id,
-            reason: u.reason.to_string(),
+            reason: LeftOutReason::Assignment(u.reason),
         }));
         left_out.sort_by_key(|u| u.target);
         let record = ReplanRecord {
@@ -1161,10 +1264,7 @@ impl Mission {
             if let Some(after) = waits_for {
                 left_out.push(UnassignedTarget {
                     target: target.id,
-                    reason: format!(
-                        "it must follow target {}, which is not found yet",
-                        after.target
-                    ),
+                    reason: LeftOutReason::PredecessorNotFound(after.target),
                 });
                 continue;
             }
@@ -1316,40 +1416,26 @@ impl Mission {
                 Trajectory { vehicle, points }
             })
             .collect();
-        let last_reasons: BTreeMap<u32, &str> = self
+        let last_reasons: BTreeMap<u32, LeftOutReason> = self
             .replans
             .last()
-            .map(|r| {
-                r.unassigned
-                    .iter()
-                    .map(|u| (u.target, u.reason.as_str()))
-                    .collect()
-            })
+            .map(|r| r.unassigned.iter().map(|u| (u.target, u.reason)).collect())
             .unwrap_or_default();
         let mut unassigned: Vec<UnassignedTarget> = self
             .targets
             .keys()
             .map(|&id| UnassignedTarget {
                 target: id,
-                reason: last_reasons.get(&id).map_or_else(
-                    || {
-                        match end {
-                            MissionEnd::AllVehiclesLost => "every vehicle was lost",
-                            MissionEnd::Complete => "no vehicle got to it",
-                            MissionEnd::InFlight => "not visited yet",
-                        }
-                        .to_owned()
-                    },
-                    |&reason| reason.to_owned(),
-                ),
+                reason: last_reasons.get(&id).copied().unwrap_or(match end {
+                    MissionEnd::AllVehiclesLost => LeftOutReason::AllVehiclesLost,
+                    MissionEnd::Complete => LeftOutReason::NotVisited,
+                    MissionEnd::InFlight => LeftOutReason::InFlight,
+                }),
             })
             .chain(
                 self.missed
                     .iter()
-                    .map(|(&target, reason)| UnassignedTarget {
-                        target,
-                        reason: reason.clone(),
-                    }),
+                    .map(|(&target, &reason)| UnassignedTarget { target, reason }),
             )
             .collect();
         unassigned.sort_by_key(|u| u.target);
@@ -1358,7 +1444,9 @@ impl Mission {
             replans: self.replans.clone(),
             visited: self.visits.clone(),
             unassigned,
+            removed: self.removed.clone(),
             lost: self.lost.clone(),
+            alpha: self.options.alpha,
             end,
             end_time,
             trajectories,

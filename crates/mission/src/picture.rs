@@ -30,19 +30,30 @@ const MARGIN: f64 = 24.0;
 /// Width of the legend column right of the world.
 const LEGEND_WIDTH: f64 = 190.0;
 
+/// The colour of a robust run's nominal paths, drawn under its robust routes.
+const NOMINAL_GREY: &str = "#8c8c8c";
+
+/// The paint of a white halo round a text (its stroke painted under its fill).
+const HALO: &str =
+    "stroke=\"white\" stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
+
 /// One panel of thesis Fig. 2-4: the world at replan `replan` of `report` (`Some(k)`, the
 /// k-th replan from 0) with every vehicle's flight so far and the routes that replan planned,
 /// or at the end of the mission (`None`) with the whole flights and no plans.
 ///
 /// The panel shows the world rectangle; the obstacles standing at that time (the initial ones
 /// and those popped up, less those removed, by the scenario's events up to and including that
-/// time); the SAM sites (no-fly sites filled red, risk sites hatched) as the 16-sided polygons
-/// the planner uses; the uncertainty regions, shaded darker for a larger sigma; the targets
-/// (found and not visited: filled; visited: hollow grey; each with its id); each vehicle's
-/// flown trajectory in its colour with a square where it is; a cross where a vehicle was
-/// lost; for a replan, each planned route dashed in the vehicle's colour with its targets
-/// numbered in visiting order. `report` must come from `scenario`. A replan index past the
-/// last is drawn as the end of the mission.
+/// time); the SAM sites (no-fly sites filled red, risk sites shaded and hatched) as the
+/// 16-sided polygons the planner uses; the uncertainty regions; the targets (found and not
+/// visited: filled; visited: hollow grey; each with its id); each vehicle's flown trajectory
+/// in its colour with a square where it is; a cross where a vehicle was lost; for a replan,
+/// each planned route dashed in the vehicle's colour with its targets numbered in visiting
+/// order (in a white halo), and with robust planning each route's nominal path thin, dashed
+/// and grey under it where the two differ. Regions and risk sites are shaded on one scale,
+/// darker for a larger sigma, and the legend shows the lightest and darkest shade of each
+/// kind. The title numbers the replan `k` from 0, as `uavplan run --out` names its file
+/// `replan-<k>.svg`. `report` must come from `scenario`. A replan index past the last is
+/// drawn as the end of the mission.
 ///
 /// ```
 /// use uavplan_mission::{MissionOptions, Scenario, run_mission, trajectory_svg};
@@ -68,9 +79,21 @@ pub fn trajectory_svg(
     let world = WorldAt::new(scenario, time);
     let frame = Frame::new(scenario);
     let colours = vehicle_colours(scenario, report);
+    // With robust planning, the nominal paths of the same plan, where they differ.
+    let nominal: Vec<(u32, &[Position])> = record
+        .iter()
+        .flat_map(|(_, r)| &r.routes)
+        .filter_map(|route| {
+            let nominal = route.nominal_waypoints.as_deref()?;
+            (nominal.len() >= 2 && nominal != route.waypoints).then_some((route.vehicle, nominal))
+        })
+        .collect();
+    let legend = legend_entries(scenario, &colours, record.is_some(), !nominal.is_empty());
     let mut svg = String::new();
 
-    let (width, height) = (frame.width + LEGEND_WIDTH, frame.height);
+    // As tall as the world, or as the legend if it is taller.
+    let legend_height = TITLE_ROOM + 8.0 + 20.0 * legend.len() as f64 + MARGIN;
+    let (width, height) = (frame.width + LEGEND_WIDTH, frame.height.max(legend_height));
     open_svg(&mut svg, width, height);
     svg.push_str(
         "<defs><pattern id=\"uavplan-risk-hatch\" patternUnits=\"userSpaceOnUse\" width=\"8\" \
@@ -85,11 +108,8 @@ pub fn trajectory_svg(
     );
     let title = match record {
         Some((k, r)) => format!(
-            "{}: replan {} at t = {:.1} s ({})",
-            scenario.name,
-            k + 1,
-            r.time,
-            r.trigger
+            "{}: replan {k} at t = {:.1} s ({})",
+            scenario.name, r.time, r.trigger
         ),
         None => format!(
             "{}: end of mission at t = {:.1} s ({})",
@@ -134,7 +154,16 @@ pub fn trajectory_svg(
     }
     label_sigmas(&mut svg, scenario, &world, &frame);
 
-    // The planned routes under the flown trajectories, so that a flown leg stays visible.
+    // The planned routes under the flown trajectories, so that a flown leg stays visible, and
+    // the nominal paths under the routes.
+    for (vehicle, points) in &nominal {
+        let _ = writeln!(
+            svg,
+            "<polyline class=\"nominal\" data-vehicle=\"{vehicle}\" points=\"{}\" fill=\"none\" \
+             stroke=\"{NOMINAL_GREY}\" stroke-width=\"1\" stroke-dasharray=\"3 3\"/>",
+            frame.points(points)
+        );
+    }
     if let Some((_, record)) = record {
         for route in &record.routes {
             let colour = colours.get(&route.vehicle).copied().unwrap_or("#000000");
@@ -150,10 +179,11 @@ pub fn trajectory_svg(
             for (order, target) in route.targets.iter().enumerate() {
                 if let Some(&position) = world.seen_targets.get(target) {
                     let (x, y) = frame.px(position);
+                    // A white halo sets the number off the lines and areas under it.
                     let _ = writeln!(
                         svg,
                         "<text class=\"order\" x=\"{}\" y=\"{}\" font-size=\"12\" \
-                         font-weight=\"bold\" fill=\"{colour}\">{}</text>",
+                         font-weight=\"bold\" fill=\"{colour}\" {HALO}>{}</text>",
                         num(x - 14.0),
                         num(y - 7.0),
                         order + 1
@@ -165,13 +195,14 @@ pub fn trajectory_svg(
 
     draw_targets(&mut svg, report, &world, &frame, time);
     draw_vehicles(&mut svg, report, &colours, &frame, time);
-    draw_legend(&mut svg, scenario, &colours, &frame, record.is_some());
+    draw_legend(&mut svg, &legend, &frame);
     svg.push_str("</svg>\n");
     svg
 }
 
 /// The timing plot of a mission run: one stacked bar per replan of its four phase times
-/// (visibility graph, Dijkstra, assignment, paths), with axes and a legend. Times are in
+/// (visibility graph, Dijkstra, assignment, paths), numbered from 0 as the replans' panels,
+/// with axes and a legend. Times are in
 /// milliseconds, or seconds when a replan takes a second or more.
 ///
 /// ```
@@ -283,8 +314,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
         let x = left + slot * index as f64 + slot * 0.2;
         let _ = writeln!(
             svg,
-            "<g class=\"replan\"><title>replan {} at t = {:.1} s: {}; total {} {unit}</title>",
-            index + 1,
+            "<g class=\"replan\"><title>replan {index} at t = {:.1} s: {}; total {} {unit}</title>",
             record.time,
             escape(&record.trigger),
             tick_label(times.iter().sum::<f64>() * per_second)
@@ -312,7 +342,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
              x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"middle\">t={:.0}</text></g>",
             num(x + slot * 0.3),
             num(plot_top + plot_height + 16.0),
-            index + 1,
+            index,
             num(x + slot * 0.3),
             num(plot_top + plot_height + 29.0),
             record.time
@@ -458,26 +488,68 @@ fn vehicle_colours(scenario: &Scenario, report: &MissionReport) -> BTreeMap<u32,
         .collect()
 }
 
-fn draw_uncertainty(svg: &mut String, scenario: &Scenario, frame: &Frame) {
-    let strongest = scenario
+/// The sigmas of the risk SAM sites.
+fn risk_sigmas(scenario: &Scenario) -> impl Iterator<Item = f64> + '_ {
+    scenario
+        .sam_sites
+        .iter()
+        .filter_map(|site| match site.risk {
+            SamRisk::Risk { sigma } => Some(sigma),
+            SamRisk::NoFly => None,
+        })
+}
+
+/// The largest sigma of the uncertainty regions and risk SAM sites together: the top of the
+/// one scale that both are shaded on.
+fn strongest_sigma(scenario: &Scenario) -> f64 {
+    scenario
         .uncertainty_regions
         .iter()
         .map(|r| r.sigma)
+        .chain(risk_sigmas(scenario))
         .filter(|s| s.is_finite())
-        .fold(0.0, f64::max);
+        .fold(0.0, f64::max)
+}
+
+/// The fill opacity of an area of `sigma`, darker for a larger sigma: from 0.12 (sigma 0) to
+/// 0.5 (`strongest`, the largest of the picture's areas).
+fn sigma_opacity(sigma: f64, strongest: f64) -> f64 {
+    let share = if strongest > 0.0 && sigma.is_finite() {
+        (sigma / strongest).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    0.12 + 0.38 * share
+}
+
+/// The paint of an uncertainty region of this fill opacity (the legend's swatch too).
+fn region_paint(opacity: f64) -> String {
+    format!(
+        "fill=\"#7b3294\" fill-opacity=\"{}\" stroke=\"#7b3294\" stroke-dasharray=\"5 3\" \
+         stroke-width=\"1\"",
+        num(opacity)
+    )
+}
+
+/// The paint of a risk SAM site's shade of this fill opacity, under its hatch.
+fn risk_paint(opacity: f64) -> String {
+    format!(
+        "fill=\"#d55e00\" fill-opacity=\"{}\" stroke=\"none\"",
+        num(opacity)
+    )
+}
+
+/// The paint of a risk SAM site's hatch, over its shade.
+const RISK_HATCH: &str = "fill=\"url(#uavplan-risk-hatch)\" stroke=\"#d55e00\" stroke-width=\"1\"";
+
+fn draw_uncertainty(svg: &mut String, scenario: &Scenario, frame: &Frame) {
+    let strongest = strongest_sigma(scenario);
     for region in &scenario.uncertainty_regions {
-        // Darker for a larger sigma: from 0.12 to 0.5 opacity.
-        let share = if strongest > 0.0 && region.sigma.is_finite() {
-            region.sigma / strongest
-        } else {
-            0.0
-        };
         let _ = writeln!(
             svg,
-            "<polygon class=\"uncertainty\" points=\"{}\" fill=\"#7b3294\" fill-opacity=\"{}\" \
-             stroke=\"#7b3294\" stroke-dasharray=\"5 3\" stroke-width=\"1\"/>",
+            "<polygon class=\"uncertainty\" points=\"{}\" {}/>",
             frame.points(&region.vertices),
-            num(0.12 + 0.38 * share)
+            region_paint(sigma_opacity(region.sigma, strongest))
         );
     }
 }
@@ -557,6 +629,7 @@ pub fn label_half_width(label: &str, font_size: f64) -> f64 {
 }
 
 fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &Frame) {
+    let strongest = strongest_sigma(scenario);
     for site in &scenario.sam_sites {
         let points = frame.points(&site.vertices());
         match site.risk {
@@ -570,13 +643,13 @@ fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame:
                      fill-opacity=\"0.8\" stroke=\"#8b0000\" stroke-width=\"1\"/>"
                 );
             }
-            SamRisk::Risk { .. } => {
+            SamRisk::Risk { sigma } => {
+                // Shaded by sigma on the regions' scale; the hatch tells it from a region.
                 let _ = writeln!(
                     svg,
-                    "<polygon class=\"sam-risk\" points=\"{points}\" fill=\"#d55e00\" \
-                     fill-opacity=\"0.15\" stroke=\"none\"/>\n<polygon points=\"{points}\" \
-                     fill=\"url(#uavplan-risk-hatch)\" fill-opacity=\"0.6\" stroke=\"#d55e00\" \
-                     stroke-width=\"1\"/>"
+                    "<polygon class=\"sam-risk\" points=\"{points}\" {}/>\n<polygon \
+                     points=\"{points}\" {RISK_HATCH}/>",
+                    risk_paint(sigma_opacity(sigma, strongest))
                 );
             }
         }
@@ -715,29 +788,39 @@ fn flown_until(points: &[(f64, Position)], time: f64) -> Vec<Position> {
 
 /// A symbol of the legend.
 enum Symbol {
-    /// A line of this colour, dashed or solid.
-    Line(&'static str, bool),
+    /// A line of this colour: solid (a flight), dashed (a plan) or thin and finely dashed (a
+    /// nominal path).
+    Line(&'static str, Stroke),
     /// A target marker, filled or hollow.
     Dot(bool),
     /// The cross of a lost vehicle.
     Cross,
     /// A rectangle with these paint attributes.
-    Swatch(&'static str),
+    Swatch(String),
+    /// A risk SAM site's swatch: a rectangle with these paint attributes under the hatch.
+    Hatched(String),
+}
+
+/// How a legend's line is drawn.
+#[derive(Clone, Copy)]
+enum Stroke {
+    Solid,
+    Dashed,
+    Fine,
 }
 
 impl Symbol {
     /// The symbol's SVG, its left end at `x`, centred on `y`.
     fn svg(&self, x: f64, y: f64) -> String {
         match self {
-            Symbol::Line(colour, dashed) => format!(
-                "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" \
-                 stroke-width=\"2.5\"{}/>",
+            Symbol::Line(colour, stroke) => format!(
+                "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{colour}\" {}/>",
                 num(x),
                 num(x + 22.0),
-                if *dashed {
-                    " stroke-dasharray=\"6 4\""
-                } else {
-                    ""
+                match stroke {
+                    Stroke::Solid => "stroke-width=\"2.5\"",
+                    Stroke::Dashed => "stroke-width=\"2.5\" stroke-dasharray=\"6 4\"",
+                    Stroke::Fine => "stroke-width=\"1\" stroke-dasharray=\"3 3\"",
                 },
                 y = num(y)
             ),
@@ -767,55 +850,78 @@ impl Symbol {
                 num(x),
                 num(y - 6.0)
             ),
+            Symbol::Hatched(paint) => format!(
+                "<rect x=\"{x}\" y=\"{y}\" width=\"22\" height=\"12\" {paint}/>\n<rect \
+                 x=\"{x}\" y=\"{y}\" width=\"22\" height=\"12\" {RISK_HATCH}/>",
+                x = num(x),
+                y = num(y - 6.0)
+            ),
         }
     }
 }
 
-fn draw_legend(
-    svg: &mut String,
+/// The legend's rows: each vehicle; the planned routes and the nominal paths if drawn; the
+/// markers; and each kind of area the scenario has, an uncertain kind with its lightest and
+/// darkest shade.
+fn legend_entries(
     scenario: &Scenario,
     colours: &BTreeMap<u32, &'static str>,
-    frame: &Frame,
     planned: bool,
-) {
+    nominal: bool,
+) -> Vec<(Symbol, String)> {
     let mut entries: Vec<(Symbol, String)> = colours
         .iter()
-        .map(|(&id, &colour)| (Symbol::Line(colour, false), format!("vehicle {id}, flown")))
+        .map(|(&id, &colour)| {
+            (
+                Symbol::Line(colour, Stroke::Solid),
+                format!("vehicle {id}, flown"),
+            )
+        })
         .collect();
     if planned {
         entries.push((
-            Symbol::Line("#444", true),
+            Symbol::Line("#444", Stroke::Dashed),
             "planned route (1, 2, ...)".to_owned(),
+        ));
+    }
+    if nominal {
+        entries.push((
+            Symbol::Line(NOMINAL_GREY, Stroke::Fine),
+            "nominal path, same order".to_owned(),
         ));
     }
     entries.push((Symbol::Dot(true), "target".to_owned()));
     entries.push((Symbol::Dot(false), "visited target".to_owned()));
     entries.push((Symbol::Cross, "vehicle lost".to_owned()));
     entries.push((
-        Symbol::Swatch("fill=\"#9a9a9a\" stroke=\"#333\""),
+        Symbol::Swatch("fill=\"#9a9a9a\" stroke=\"#333\"".to_owned()),
         "obstacle".to_owned(),
     ));
     if scenario.sam_sites.iter().any(|s| s.is_no_fly()) {
         entries.push((
-            Symbol::Swatch("fill=\"#d62728\" fill-opacity=\"0.8\""),
+            Symbol::Swatch("fill=\"#d62728\" fill-opacity=\"0.8\"".to_owned()),
             "SAM site, no-fly".to_owned(),
         ));
     }
-    if scenario.sam_sites.iter().any(|s| !s.is_no_fly()) {
+    // The lightest and the darkest shade of each kind of uncertain area, with its sigma.
+    let strongest = strongest_sigma(scenario);
+    let sigmas = scenario.uncertainty_regions.iter().map(|r| r.sigma);
+    for sigma in shade_range(sigmas) {
         entries.push((
-            Symbol::Swatch("fill=\"url(#uavplan-risk-hatch)\" stroke=\"#d55e00\""),
-            "SAM site, risk".to_owned(),
+            Symbol::Swatch(region_paint(sigma_opacity(sigma, strongest))),
+            format!("uncertain region, \u{3c3}={}", tick_label(sigma)),
         ));
     }
-    if !scenario.uncertainty_regions.is_empty() {
+    for sigma in shade_range(risk_sigmas(scenario)) {
         entries.push((
-            Symbol::Swatch(
-                "fill=\"#7b3294\" fill-opacity=\"0.3\" stroke=\"#7b3294\" \
-                 stroke-dasharray=\"5 3\"",
-            ),
-            "uncertain region".to_owned(),
+            Symbol::Hatched(risk_paint(sigma_opacity(sigma, strongest))),
+            format!("SAM site, risk, \u{3c3}={}", tick_label(sigma)),
         ));
     }
+    entries
+}
+
+fn draw_legend(svg: &mut String, entries: &[(Symbol, String)], frame: &Frame) {
     let x = frame.width + 4.0;
     for (row, (symbol, label)) in entries.iter().enumerate() {
         let y = TITLE_ROOM + 8.0 + 20.0 * row as f64;
@@ -827,6 +933,23 @@ fn draw_legend(
             num(y + 4.0),
             escape(label)
         );
+    }
+}
+
+/// The smallest and the largest of `sigmas` (finite ones), or the one value if they are all
+/// the same; nothing for none.
+fn shade_range(sigmas: impl Iterator<Item = f64>) -> Vec<f64> {
+    let (low, high) = sigmas
+        .filter(|s| s.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(low, high), s| {
+            (low.min(s), high.max(s))
+        });
+    if low > high {
+        Vec::new()
+    } else if tick_label(low) == tick_label(high) {
+        vec![high]
+    } else {
+        vec![low, high]
     }
 }
 
@@ -1028,9 +1151,30 @@ mod tests {
     )"#;
 
     fn run(text: &str) -> (Scenario, MissionReport) {
+        run_with(text, None)
+    }
+
+    fn run_with(text: &str, alpha: Option<f64>) -> (Scenario, MissionReport) {
         let scenario = Scenario::from_ron_str(text, "picture.ron").unwrap();
-        let report = run_mission(&scenario, &MissionOptions::default()).unwrap();
+        let options = MissionOptions {
+            alpha,
+            ..MissionOptions::default()
+        };
+        let report = run_mission(&scenario, &options).unwrap();
         (scenario, report)
+    }
+
+    /// The value of attribute `name` in the first tag of `svg` that contains `marker`.
+    fn attribute<'a>(svg: &'a str, marker: &str, name: &str) -> &'a str {
+        let at = svg.find(marker).unwrap_or_else(|| panic!("no {marker}"));
+        let tag = &svg[svg[..at].rfind('<').unwrap_or(0)..];
+        let tag = &tag[..tag.find('>').unwrap()];
+        let key = format!(" {name}=\"");
+        let start = tag
+            .find(&key)
+            .unwrap_or_else(|| panic!("no {name} in {tag}"))
+            + key.len();
+        &tag[start..start + tag[start..].find('"').unwrap()]
     }
 
     /// Checks that every element is closed in order, and returns the element names seen.
@@ -1111,7 +1255,7 @@ mod tests {
         // The world is 100 m on 560 px: target 1 at (50, 80) is at pixel (304, 160).
         assert!(points.contains("304.00,160.00"), "{points}");
         assert!(svg.contains(">1</text>") && svg.contains(">2</text>"));
-        assert!(svg.contains("replan 1 at t = 0.0 s (start)"));
+        assert!(svg.contains("replan 0 at t = 0.0 s (start)"));
         // The end of the mission plans nothing.
         let end = trajectory_svg(&scenario, &report, None);
         assert!(!end.contains("class=\"route\""));
@@ -1183,6 +1327,176 @@ mod tests {
         assert_eq!(nice_ceiling(3.2), 5.0);
         assert_eq!(nice_ceiling(0.021), 0.025);
         assert_eq!(nice_ceiling(10.0), 10.0);
+    }
+
+    /// Replan k is `replan-<k>.svg` of `uavplan run --out`: its panel and its bar in the
+    /// timing plot are numbered k, from 0 (the start).
+    #[test]
+    fn replans_are_numbered_from_0_as_their_files() {
+        let (scenario, report) = run(SCENARIO);
+        assert_eq!(report.replans.len(), 3);
+        let titles = [
+            "replan 0 at t = 0.0 s (start)",
+            "replan 1 at t = 10.0 s (VehicleLost(2))",
+            "replan 2 at t = 30.0 s (PopUpObstacle(9))",
+        ];
+        for (k, title) in titles.iter().enumerate() {
+            let svg = trajectory_svg(&scenario, &report, Some(k));
+            assert!(
+                svg.contains(&format!("picture test: {title}</text>")),
+                "{k}"
+            );
+        }
+        let timing = timing_svg(&report);
+        for k in 0..3 {
+            assert!(
+                timing.contains(&format!("<title>replan {k} at t = ")),
+                "{timing}"
+            );
+        }
+        assert!(!timing.contains("<title>replan 3 at"));
+        // Each bar's number is the first text of its group.
+        let numbers: Vec<&str> = timing
+            .split("<g class=\"replan\">")
+            .skip(1)
+            .map(|group| {
+                let text = &group[group.find("</title>\n<rect").unwrap()..];
+                let text = &text[text.find("text-anchor=\"middle\">").unwrap() + 21..];
+                &text[..text.find('<').unwrap()]
+            })
+            .collect();
+        assert_eq!(numbers, ["0", "1", "2"]);
+    }
+
+    /// Risk SAM sites of sigma 0.55 and 0.05 (as in a user's scenario) are shaded on the
+    /// regions' scale, the largest sigma of both the darkest, and hatched over the shade; the
+    /// legend shows the lightest and the darkest shade of each kind, with its sigma.
+    #[test]
+    fn risk_sites_are_shaded_by_sigma_on_the_regions_scale() {
+        let text = r#"(
+          name: "shading",
+          world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+          vehicles: [(id: 1, position: (5.0, 5.0), speed: 1.0)],
+          targets: [(id: 1, position: (95.0, 95.0), value: 10.0)],
+          sam_sites: [
+            (id: 1, position: (20.0, 70.0), radius: 10.0, risk: Risk(sigma: 0.55)),
+            (id: 2, position: (50.0, 70.0), radius: 10.0, risk: Risk(sigma: 0.05)),
+          ],
+          uncertainty_regions: [
+            (id: 1, vertices: [(10.0, 10.0), (30.0, 10.0), (30.0, 30.0), (10.0, 30.0)], sigma: 0.05),
+            (id: 2, vertices: [(40.0, 10.0), (60.0, 10.0), (60.0, 30.0), (40.0, 30.0)], sigma: 0.1),
+          ],
+        )"#;
+        let (scenario, report) = run(text);
+        let svg = trajectory_svg(&scenario, &report, Some(0));
+        let opacities = |class: &str| -> Vec<&str> {
+            svg.match_indices(&format!("class=\"{class}\""))
+                .map(|(at, _)| attribute(&svg[at..], "points=", "fill-opacity"))
+                .collect()
+        };
+        // 0.12 + 0.38 * sigma / 0.55.
+        assert_eq!(opacities("sam-risk"), ["0.50", "0.15"]);
+        assert_eq!(opacities("uncertainty"), ["0.15", "0.19"]);
+        // Each site's hatch lies over its shade.
+        assert_eq!(
+            svg.matches("class=\"sam-risk\"").count(),
+            svg.matches("<polygon points=").count()
+        );
+        assert!(svg.contains("fill=\"url(#uavplan-risk-hatch)\""));
+        for (label, opacity) in [
+            ("uncertain region, \u{3c3}=0.05", "0.15"),
+            ("uncertain region, \u{3c3}=0.1", "0.19"),
+            ("SAM site, risk, \u{3c3}=0.05", "0.15"),
+            ("SAM site, risk, \u{3c3}=0.55", "0.50"),
+        ] {
+            let at = svg.find(&format!(">{label}</text>")).expect(label);
+            let swatch = &svg[svg[..at].rfind("<rect").unwrap()..at];
+            // A risk site's swatch is its shade, then the hatch over it.
+            let shade = if label.starts_with("SAM") {
+                &svg[svg[..svg[..at].rfind("<rect").unwrap()]
+                    .rfind("<rect")
+                    .unwrap()..]
+            } else {
+                swatch
+            };
+            assert!(
+                shade.contains(&format!("fill-opacity=\"{opacity}\"")),
+                "{label}: {shade}"
+            );
+        }
+        assert!(!svg.contains("fill-opacity=\"0.3\""));
+        assert_well_formed(&svg);
+    }
+
+    /// A robust run's panel draws each nominal path that differs from the robust route thin,
+    /// dashed and grey, under the route, with a legend entry; a nominal run has none.
+    #[test]
+    fn a_robust_panel_draws_the_nominal_paths_under_the_routes() {
+        // The straight way to the target crosses a strong region; obstacle corners above it
+        // give a detour.
+        let text = r#"(
+          name: "detour",
+          world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+          vehicles: [(id: 1, position: (10.0, 50.0), speed: 1.0)],
+          targets: [(id: 1, position: (90.0, 50.0), value: 10.0)],
+          obstacles: [(id: 1, vertices: [(45.0, 70.0), (55.0, 70.0), (55.0, 75.0), (45.0, 75.0)])],
+          uncertainty_regions: [
+            (id: 1, vertices: [(30.0, 30.0), (70.0, 30.0), (70.0, 68.0), (30.0, 68.0)], sigma: 0.5),
+          ],
+        )"#;
+        let (scenario, robust) = run_with(text, Some(1.0));
+        let route = &robust.replans[0].routes[0];
+        let nominal = route.nominal_waypoints.as_ref().unwrap();
+        assert_ne!(*nominal, route.waypoints, "{route:?}");
+        let svg = trajectory_svg(&scenario, &robust, Some(0));
+        let frame = Frame::new(&scenario);
+        let line = format!(
+            "<polyline class=\"nominal\" data-vehicle=\"1\" points=\"{}\" fill=\"none\" \
+             stroke=\"#8c8c8c\" stroke-width=\"1\" stroke-dasharray=\"3 3\"/>",
+            frame.points(nominal)
+        );
+        let at = svg.find(&line).expect("the nominal path is drawn");
+        assert!(at < svg.find("class=\"route\"").unwrap());
+        assert!(svg.contains(">nominal path, same order</text>"));
+        // The end plans nothing, and a nominal run has no nominal paths beside its own.
+        assert!(!trajectory_svg(&scenario, &robust, None).contains("nominal"));
+        let (_, nominal_run) = run_with(text, None);
+        assert!(!trajectory_svg(&scenario, &nominal_run, Some(0)).contains("nominal"));
+    }
+
+    /// Order numbers wear a white halo, so that they read over lines and areas and do not
+    /// look like the target ids (plain text).
+    #[test]
+    fn order_numbers_have_a_white_halo() {
+        let (scenario, report) = run(SCENARIO);
+        let svg = trajectory_svg(&scenario, &report, Some(0));
+        assert_eq!(attribute(&svg, "class=\"order\"", "paint-order"), "stroke");
+        assert_eq!(attribute(&svg, "class=\"order\"", "stroke"), "white");
+        // A target's id is the text after its marker.
+        let marker = svg.find("data-target=\"1\"").unwrap();
+        let id = &svg[marker..];
+        let id = &id[id.find("<text").unwrap()..id.find("</text>").unwrap()];
+        assert!(id.ends_with(">1") && !id.contains("paint-order"), "{id}");
+    }
+
+    /// A legend longer than the world is tall makes the picture taller, not cut off.
+    #[test]
+    fn a_long_legend_fits_in_the_picture() {
+        let (scenario, report) = run(r#"(
+          name: "strip",
+          world: (min: (0.0, 0.0), max: (100.0, 10.0)),
+          vehicles: [(id: 1, position: (5.0, 5.0), speed: 1.0)],
+          targets: [(id: 1, position: (95.0, 5.0), value: 10.0)],
+        )"#);
+        let svg = trajectory_svg(&scenario, &report, Some(0));
+        let height: f64 = attribute(&svg, "<svg", "height").parse().unwrap();
+        // The world is 56 px tall; the legend has 6 rows of 20 px.
+        assert!(Frame::new(&scenario).height < 48.0 + 8.0 + 20.0 * 6.0);
+        let last = svg.find(">vehicle lost</text>").unwrap();
+        let y: f64 = attribute(&svg[svg[..last].rfind("<text").unwrap()..], "<text", "y")
+            .parse()
+            .unwrap();
+        assert!(y + 4.0 < height, "{y} in {height}");
     }
 
     fn polygon(vertices: &[Position]) -> uavplan_geom::Polygon {

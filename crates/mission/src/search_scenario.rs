@@ -30,8 +30,12 @@
 //! # Ok::<(), uavplan_mission::SearchScenarioError>(())
 //! ```
 
-use crate::load::{Format, InvalidDisplay, ReadFailure, deserialize, read_text};
+use crate::load::{
+    Format, InvalidDisplay, ReadFailure, deserialize, read_text, sort_by_position,
+    without_byte_order_mark,
+};
 use crate::locate::TextPosition;
+use crate::validate::{MAX_COORDINATE, is_within_coordinate_range};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::io;
@@ -163,7 +167,9 @@ impl SearchScenario {
         }
     }
 
-    /// Every problem of the scenario (unlocated), or `Ok`.
+    /// Every problem of the scenario (unlocated), or `Ok`: `uavplan-search-track`'s rules,
+    /// and that the prior discs, the one thing whose coordinates are not held to the grid,
+    /// stay within +-1e9 like a mission scenario's (see `docs/scenario-format.md`).
     pub fn validate(&self) -> Result<(), Vec<SearchProblem>> {
         let mut problems = Vec::new();
         if !(1..=1_000_000).contains(&self.steps) {
@@ -180,6 +186,29 @@ impl SearchScenario {
                 location: None,
             },
         ));
+        for (index, disc) in self.discs.iter().enumerate() {
+            let mut report = |message: String| {
+                problems.push(SearchProblem {
+                    part: SearchPart::Config(ConfigPart::Disc { index }),
+                    message,
+                    location: None,
+                });
+            };
+            // Non-finite centres and radii are search-track's to report.
+            let center = disc.center;
+            if center.is_finite() && !is_within_coordinate_range(center.0, center.1) {
+                report(format!(
+                    "center {center} is too far out: coordinates must be within +-1e9 \
+                     (a million kilometres)"
+                ));
+            }
+            if disc.radius.is_finite() && disc.radius > MAX_COORDINATE {
+                report(format!(
+                    "radius must be at most 1e9 (a million kilometres), not {:?}",
+                    disc.radius
+                ));
+            }
+        }
         if problems.is_empty() {
             Ok(())
         } else {
@@ -209,12 +238,14 @@ impl SearchScenario {
         SearchScenario::parse(text, Format::Ron, origin.as_ref())
     }
 
-    /// Parses and validates a search scenario in `format`; `origin` names it in errors.
+    /// Parses and validates a search scenario in `format`; `origin` names it in errors. A
+    /// leading byte order mark is skipped; the problems are sorted by where they are written.
     pub fn parse(
         text: &str,
         format: Format,
         origin: &Path,
     ) -> Result<SearchScenario, SearchScenarioError> {
+        let text = without_byte_order_mark(text);
         let scenario: SearchScenario =
             deserialize(text, format).map_err(|error| SearchScenarioError::Parse {
                 file: origin.to_owned(),
@@ -222,18 +253,20 @@ impl SearchScenario {
                 column: error.column,
                 message: error.message,
             })?;
-        scenario
-            .validate()
-            .map_err(|problems| SearchScenarioError::Invalid {
+        scenario.validate().map_err(|problems| {
+            let mut problems: Vec<SearchProblem> = problems
+                .into_iter()
+                .map(|problem| SearchProblem {
+                    location: locate(text, problem.part),
+                    ..problem
+                })
+                .collect();
+            sort_by_position(&mut problems);
+            SearchScenarioError::Invalid {
                 file: origin.to_owned(),
-                problems: problems
-                    .into_iter()
-                    .map(|problem| SearchProblem {
-                        location: locate(text, problem.part),
-                        ..problem
-                    })
-                    .collect(),
-            })?;
+                problems,
+            }
+        })?;
         Ok(scenario)
     }
 }
@@ -318,6 +351,41 @@ mod tests {
             "bad.ron:3:10: steps: must be in 1..=1000000, not 0\n\
              bad.ron:6:13: target 1: position (5.0, 50.0) is outside the world\n\
              bad.ron:7:15: parameters: headings (m) must be in 1..=9, not 0",
+        );
+    }
+
+    #[test]
+    fn a_leading_byte_order_mark_is_skipped() {
+        check(Format::Ron, &format!("\u{feff}{VALID}"), "");
+        check(
+            Format::Json,
+            "\u{feff}{\"name\": \"x\", \"steps\": 1, \"grid\": {\"width\": 5, \"height\": 5}, \"uavs\": [{\"position\": [1, 1], \"heading\": 0}], \"targets\": []}",
+            "",
+        );
+        check(
+            Format::Ron,
+            &format!("\u{feff}{}", VALID.replace("steps: 10", "steps: 0")),
+            "bad.ron:3:10: steps: must be in 1..=1000000, not 0",
+        );
+    }
+
+    #[test]
+    fn disc_coordinates_are_within_a_million_kilometres_and_problems_are_in_file_order() {
+        let with_discs = |discs: &str| VALID.replace("],\n)", &format!("],\n  discs: {discs},\n)"));
+        check(
+            Format::Ron,
+            &with_discs("[(center: (-1e9, 1e9), radius: 1e9, probability: 0.5)]"),
+            "",
+        );
+        // The disc is written after the target, so its problems come after the target's,
+        // though search-track finds them first.
+        check(
+            Format::Ron,
+            &with_discs("[(center: (1e299, 1e299), radius: 1e300, probability: 0.5)]")
+                .replace("(5.0, 5.0)", "(5.0, 50.0)"),
+            "bad.ron:6:13: target 1: position (5.0, 50.0) is outside the world\n\
+             bad.ron:7:11: disc 0: center (1e299, 1e299) is too far out: coordinates must be within +-1e9 (a million kilometres)\n\
+             bad.ron:7:11: disc 0: radius must be at most 1e9 (a million kilometres), not 1e300",
         );
     }
 

@@ -7,6 +7,20 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use uavplan_geom::{Polygon, ShortNumber};
 
+/// How far from the origin a coordinate may be, in metres: a million kilometres, far beyond
+/// any UAV mission, yet far inside where the planner's arithmetic overflows. A distance is the
+/// square root of a sum of squares; with every coordinate within +-1e9 (a SAM site's disc
+/// corners within about 2e9) those squares stay below 1e20, while a coordinate of 1e299
+/// squares to infinity and a reachable target becomes unreachable. An f64 near 1e9 still
+/// resolves about 1e-7 m. The world's corners are held to this bound, and everything else
+/// must lie in the world.
+pub(crate) const MAX_COORDINATE: f64 = 1e9;
+
+/// Whether `x` and `y` are both within [`MAX_COORDINATE`] of 0 (false for NaN).
+pub(crate) fn is_within_coordinate_range(x: f64, y: f64) -> bool {
+    x.abs() <= MAX_COORDINATE && y.abs() <= MAX_COORDINATE
+}
+
 /// The part of a scenario that a [`Problem`] is about.
 ///
 /// Indices are 0-based positions in the scenario's lists, as written in the file; they are
@@ -98,8 +112,9 @@ impl fmt::Display for Problem {
 
 impl Scenario {
     /// Checks everything that `docs/scenario-format.md` lists under "Validation" and returns
-    /// every problem found, in the order world, vehicles, targets, obstacles, SAM sites,
-    /// uncertainty regions, events.
+    /// every problem found, unlocated, in the order world, vehicles, targets, obstacles, SAM
+    /// sites, uncertainty regions, the targets' `after` constraints, events. The loaders
+    /// locate them in the text and sort them by line and column.
     pub fn validate(&self) -> Result<(), Vec<Problem>> {
         let problems = Checker::default().run(self);
         if problems.is_empty() {
@@ -277,7 +292,7 @@ impl Checker {
                 }
                 previous = Some((index, time));
             }
-            self.apply_event(entity, &timed.event, &mut timeline);
+            self.apply_event(entity, time, &timed.event, &mut timeline);
         }
         self.problems
     }
@@ -289,6 +304,15 @@ impl Checker {
             if !corner.is_finite() {
                 self.report(EntityRef::World, format!("{name} {corner} is not finite"));
                 usable = false;
+            } else if !is_within_coordinate_range(corner.0, corner.1) {
+                // Still usable: what lies outside it is worth reporting too.
+                self.report(
+                    EntityRef::World,
+                    format!(
+                        "{name} {corner} is too far out: coordinates must be within +-1e9 \
+                         (a million kilometres)"
+                    ),
+                );
             }
         }
         if usable && !(world.min.0 < world.max.0 && world.min.1 < world.max.1) {
@@ -442,11 +466,17 @@ impl Checker {
     ) {
         let no_obstacles = LiveObstacles::new();
         self.check_position(entity, "", site.position, world, &no_obstacles);
-        if !(site.radius.is_finite() && site.radius > 0.0) {
-            let radius = site.radius;
+        let radius = site.radius;
+        if !(radius.is_finite() && radius > 0.0) {
             self.report(
                 entity,
                 format!("radius must be finite and > 0, not {radius:?}"),
+            );
+        } else if radius > MAX_COORDINATE {
+            // The disc's corners are coordinates too (see MAX_COORDINATE).
+            self.report(
+                entity,
+                format!("radius must be at most 1e9 (a million kilometres), not {radius:?}"),
             );
         }
         match site.risk {
@@ -580,8 +610,14 @@ impl Checker {
         Some(polygon)
     }
 
-    /// Applies one event to the live sets, reporting what is wrong with it.
-    fn apply_event(&mut self, entity: EntityRef, event: &Event, timeline: &mut Timeline) {
+    /// Applies one event, at `time`, to the live sets, reporting what is wrong with it.
+    fn apply_event(
+        &mut self,
+        entity: EntityRef,
+        time: f64,
+        event: &Event,
+        timeline: &mut Timeline,
+    ) {
         let not_live =
             |kind: &str, id: u32| format!("{kind} {id} is not in the scenario at that time");
         let already_live =
@@ -597,9 +633,15 @@ impl Checker {
                 let polygon =
                     self.check_polygon(entity, &prefix, &obstacle.vertices, timeline.world);
                 if let Some(polygon) = &polygon {
+                    // Targets stay where the file puts them. Vehicles stand where the file
+                    // puts them only at t = 0, before anyone moves; later they are wherever
+                    // the plan took them, which validation cannot know, and the mission loop
+                    // loses one caught inside (docs/mission.md, "Faults").
+                    let vehicles_known = time <= 0.0;
                     let covered = timeline
                         .vehicles
                         .iter()
+                        .filter(|_| vehicles_known)
                         .map(|(id, p)| ("vehicle", id, p))
                         .chain(timeline.targets.iter().map(|(id, p)| ("target", id, p)));
                     for (kind, covered_id, position) in covered {
@@ -1117,15 +1159,67 @@ mod tests {
     }
 
     #[test]
+    fn popped_up_obstacles_cover_vehicles_only_before_anyone_moves() {
+        // At t = 0 vehicle 1 is known to stand at its start, (10, 5), which the triangle
+        // covers; at t = 1 it may be anywhere, and the mission loop loses it if it is inside.
+        let triangle = "PopUpObstacle((id: 2, vertices: [(0.0, 0.0), (20.0, 0.0), (0.0, 20.0)]))";
+        check_events(
+            &format!("[(time: 0.0, event: {triangle})]"),
+            "event 0 at t=0: obstacle 2: covers vehicle 1 at (10.0, 5.0)",
+        );
+        check_events(&format!("[(time: 1.0, event: {triangle})]"), "");
+        // Where a vehicle moves to at t = 0 is where it stands then.
+        check_events(
+            &format!(
+                "[(time: 0.0, event: VehicleMoved(id: 1, position: (50.0, 50.0))), (time: 0.0, event: {triangle})]"
+            ),
+            "",
+        );
+        check_events(
+            "[(time: 0.0, event: VehicleMoved(id: 1, position: (50.0, 50.0))), (time: 0.0, event: PopUpObstacle((id: 2, vertices: [(45.0, 45.0), (60.0, 45.0), (45.0, 60.0)])))]",
+            "event 1 at t=0: obstacle 2: covers vehicle 1 at (50.0, 50.0)",
+        );
+        // Targets do not move: they are checked at any time.
+        check_events(
+            "[(time: 100.0, event: PopUpObstacle((id: 2, vertices: [(45.0, 75.0), (58.0, 75.0), (45.0, 88.0)])))]",
+            "event 0 at t=100: obstacle 2: covers target 1 at (50.0, 80.0)",
+        );
+    }
+
+    #[test]
+    fn coordinates_are_within_a_million_kilometres() {
+        check_field("world", "(min: (-1e9, -1e9), max: (1e9, 1e9))", "");
+        // The walkthrough's world: the target is inside it, so only the world is at fault.
+        check(
+            &BASE
+                .replace("max: (100.0, 100.0)", "max: (1e300, 1e300)")
+                .replace("(60.0, 80.0)", "(1e299, 1e299)"),
+            "world: max (1e300, 1e300) is too far out: coordinates must be within +-1e9 (a million kilometres)",
+        );
+        check_field(
+            "world",
+            "(min: (-1000000001.0, 0.0), max: (100.0, 100.0))",
+            "world: min (-1000000001.0, 0.0) is too far out: coordinates must be within +-1e9 (a million kilometres)",
+        );
+        let site = |radius: &str| {
+            BASE.replace(
+                "events: [],",
+                &format!("sam_sites: [(id: 7, position: (50.0, 50.0), radius: {radius}, risk: Risk(sigma: 0.1))],\n events: [],"),
+            )
+        };
+        check(&site("1e9"), "");
+        check(
+            &site("1e300"),
+            "SAM site 7: radius must be at most 1e9 (a million kilometres), not 1e300",
+        );
+    }
+
+    #[test]
     fn popped_up_obstacles() {
         check_events(
             "[(time: 1.0, event: PopUpObstacle((id: 2, vertices: [(40.0, 70.0), (70.0, 70.0), (70.0, 90.0), (40.0, 90.0)])))]",
             "event 0 at t=1: obstacle 2: covers target 1 at (50.0, 80.0)\n\
              event 0 at t=1: obstacle 2: covers target 2 at (60.0, 80.0)",
-        );
-        check_events(
-            "[(time: 1.0, event: PopUpObstacle((id: 2, vertices: [(0.0, 0.0), (20.0, 0.0), (0.0, 20.0)])))]",
-            "event 0 at t=1: obstacle 2: covers vehicle 1 at (10.0, 5.0)",
         );
         // A removed target is not covered.
         check_events(

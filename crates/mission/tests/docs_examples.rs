@@ -33,3 +33,28 @@ fn the_example_and_its_json_form_are_the_same_valid_scenario() {
     assert_eq!(from_ron, from_json);
     assert_eq!(from_ron.events.len(), 3);
 }
+
+#[test]
+fn the_one_vehicle_variant_fails_where_the_document_says() {
+    let ron_example = &code_blocks("ron")[0];
+    let variant = ron_example
+        .lines()
+        .filter(|line| !line.contains("(id: 2, position: (90.0, 5.0)"))
+        .collect::<Vec<_>>()
+        .join("\n")
+        .replace("VehicleLost(2)", "VehicleLost(1)");
+    let error = Scenario::from_ron_str(&variant, "example.ron").unwrap_err();
+    let message = error.to_string();
+    assert_eq!(
+        message,
+        "example.ron:12:5: event 2 at t=40: vehicle 1 is not in the scenario at that time"
+    );
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/scenario-format.md"),
+    )
+    .unwrap();
+    assert!(
+        text.contains(&format!("`{message}`")),
+        "the document quotes {message}"
+    );
+}

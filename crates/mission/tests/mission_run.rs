@@ -162,7 +162,7 @@ fn an_unreachable_target_is_reported_unassigned_and_the_rest_is_flown() {
     assert_eq!(report.unassigned.len(), 1);
     assert_eq!(report.unassigned[0].target, 2);
     assert_eq!(
-        report.unassigned[0].reason,
+        report.unassigned[0].reason.to_string(),
         "no allowed vehicle can reach it"
     );
 }
@@ -253,7 +253,7 @@ fn a_target_that_must_follow_one_not_found_yet_waits_for_it() {
     assert!(report.replans[0].assignment[&1].is_empty());
     assert_eq!(report.replans[0].unassigned[0].target, 1);
     assert_eq!(
-        report.replans[0].unassigned[0].reason,
+        report.replans[0].unassigned[0].reason.to_string(),
         "it must follow target 2, which is not found yet"
     );
     let order: Vec<u32> = report.visited.iter().map(|v| v.target).collect();

@@ -10,7 +10,8 @@ use crate::UnassignedReason;
 pub struct Assignment {
     /// Every vehicle of the problem, in input order, with its visits (possibly none).
     pub vehicles: Vec<VehiclePlan>,
-    /// Sum over the visits of `value * discount^arrival`.
+    /// Sum over the visits of `value * discount^(arrival - t0)`: measured from the planning
+    /// moment `t0` ([`crate::Problem::planning_time`]), where a visit scores its full value.
     pub score: f64,
     /// Every target not visited, in input order, with the reason.
     pub unassigned: Vec<Unassigned>,
@@ -26,7 +27,8 @@ impl Assignment {
 
     /// Total wall-clock time of the solves, in seconds.
     pub fn solve_seconds(&self) -> f64 {
-        self.solves.iter().map(|s| s.seconds).sum()
+        // From +0, as the score: an empty `sum` is -0.
+        self.solves.iter().fold(0.0, |total, s| total + s.seconds)
     }
 }
 

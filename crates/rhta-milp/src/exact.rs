@@ -57,6 +57,7 @@ pub fn exact(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rht
                     .collect();
                 state.commit(problem, &visits);
             }
+            crate::rhta::visit_what_scored_nothing(problem, &mut state, options.discount);
             choice.record(petals.len(), started)
         }
         Err(why) => {

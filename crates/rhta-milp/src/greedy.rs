@@ -30,7 +30,7 @@ pub(crate) fn greedy_round(
                 }
             }
             if ready && arrival.is_finite() && arrival <= state.deadline[j] + TIME_TOLERANCE {
-                let score = problem.targets[j].value * discount.powf(arrival);
+                let score = problem.visit_score(j, arrival, discount);
                 candidates.push((score, v, j, arrival));
             }
         }

@@ -5,7 +5,7 @@
 //! A [`Problem`] is built from the cost map of thesis ch. 2 ([`Problem::from_cost_map`])
 //! and plain entity specs ([`VehicleSpec`], [`TargetSpec`]). A *petal* ([`Petal`]) is an
 //! ordered visit of at most m targets by one vehicle, scored `sum value * lambda^t` at its
-//! arrival times. [`plan`] runs RHTA: per horizon one MILP picks a petal per vehicle (the
+//! arrival times, `t` measured from the planning moment ([`Problem::planning_time`]). [`plan`] runs RHTA: per horizon one MILP picks a petal per vehicle (the
 //! empty one allowed), each target at most once, timing constraints enforced exactly
 //! (loitering allowed); the first target of each chosen petal is committed, the vehicles
 //! move there, and the loop repeats until no reachable target is left. [`exact()`] is the

@@ -14,7 +14,7 @@
 //!
 //! `s_p` scores petal `p` at its own arrival times. When it waits for a target on another
 //! petal its true score is lower, and the difference is not linear in any time variable
-//! (it is `value * discount^t`). So the waits are handled lazily and exactly: each round's
+//! (it is `value * discount^(t - t0)`, `t0` the planning moment). So the waits are handled lazily and exactly: each round's
 //! choice is evaluated by [`crate::schedule::earliest_schedule`]; a choice that deadlocks or
 //! misses a window gets a conflict cut on the petals that cause it, and a petal that loses
 //! score `loss` to waiting for petals `P` gets a loss cut (it loses at least that much
@@ -321,8 +321,9 @@ fn prior_loss_cuts(
             if at <= own {
                 break;
             }
-            loss += problem.targets[petal.targets[i]].value
-                * (options.discount.powf(own) - options.discount.powf(at));
+            let j = petal.targets[i];
+            loss += problem.visit_score(j, own, options.discount)
+                - problem.visit_score(j, at, options.discount);
         }
         loss
     };

@@ -10,8 +10,9 @@ pub struct RhtaOptions {
     /// The horizon m: the most targets in one petal (`>= 1`; [`crate::exact()`] ignores it).
     /// Default 2, the thesis's recommended trade-off (sec. 1.1.2).
     pub horizon: usize,
-    /// The time discount lambda in (0, 1]: a visit at time `t` seconds scores
-    /// `value * lambda^t`. Default 0.995 per second.
+    /// The time discount lambda in (0, 1]: a visit `t` seconds after the planning moment
+    /// ([`crate::Problem::planning_time`]) scores `value * lambda^t`. Default 0.995 per
+    /// second.
     pub discount: f64,
     /// Weight of the cost-to-go in [0, 1] (see `docs/rhta.md`): each petal also earns this
     /// share of the best discounted value its vehicle could still collect after the petal.

@@ -28,7 +28,8 @@ pub struct Petal {
     /// committed or earlier in the petal (not for predecessors on other vehicles' petals:
     /// the MILP's timing cuts account for those).
     pub arrivals: Vec<f64>,
-    /// Sum of `value * discount^arrival` over its targets.
+    /// Sum of `value * discount^(arrival - t0)` over its targets, `t0` the
+    /// [`Problem::planning_time`].
     pub score: f64,
     /// Its cost-to-go (see `docs/rhta.md`), already weighted.
     pub cost_to_go: f64,
@@ -254,7 +255,7 @@ impl Context<'_> {
         next.sequence.push(c);
         next.arrivals.push(arrival);
         next.time = arrival;
-        next.score += problem.targets[j].value * self.discount.powf(arrival);
+        next.score += problem.visit_score(j, arrival, self.discount);
         Some(next)
     }
 
@@ -279,8 +280,8 @@ impl Context<'_> {
     }
 
     /// The best discounted value vehicle `v` could collect with one more visit after the
-    /// petal: over the open targets outside it that `v` may visit, `value * discount^t` for
-    /// the arrival `t` straight from the petal's end (loitering for the window), if within
+    /// petal: over the open targets outside it that `v` may visit, the score of the arrival
+    /// straight from the petal's end (loitering for the window), if within
     /// the window.
     fn best_next_value(&self, v: usize, label: &Label, set: &[u16]) -> f64 {
         let problem = self.problem;
@@ -299,7 +300,7 @@ impl Context<'_> {
             };
             let arrival = (label.time + travel).max(problem.window(k).0);
             if arrival.is_finite() && arrival <= self.state.deadline[k] + TIME_TOLERANCE {
-                best = best.max(problem.targets[k].value * self.discount.powf(arrival));
+                best = best.max(problem.visit_score(k, arrival, self.discount));
             }
         }
         best

@@ -65,8 +65,9 @@ pub struct AfterTarget {
 pub struct TargetSpec {
     /// Unique among the targets; its cost-map node is `NodeKey::Target(id)`.
     pub id: u32,
-    /// What visiting it is worth at time 0 (`>= 0`, finite); the score of a visit at time
-    /// `t` is `value * discount^t`.
+    /// What visiting it is worth at the planning moment (`>= 0`, finite); the score of a
+    /// visit at time `t` is `value * discount^(t - t0)`, `t0` the problem's
+    /// [`Problem::planning_time`].
     pub value: f64,
     /// The vehicle kinds that may visit it; any vehicle when empty.
     pub kinds: Vec<String>,
@@ -89,10 +90,13 @@ impl TargetSpec {
     }
 }
 
-/// Why a target is not in the plan.
+/// Why a target is not in the plan. [`UnassignedReason::code`] is its machine name (the
+/// `docs/rhta.md` code, also the serde tag), `Display` the same in words.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "reason", content = "target")]
 pub enum UnassignedReason {
+    /// The team has no vehicles at all.
+    NoVehicles,
     /// No vehicle is of a kind the target allows.
     NoCapableVehicle,
     /// No vehicle of an allowed kind can reach it in the cost map.
@@ -103,13 +107,31 @@ pub enum UnassignedReason {
     /// A target it must follow can never be visited (the id of that target).
     PredecessorUnservable(u32),
     /// It could have been served, but once the other targets were committed no vehicle
-    /// could still make it in time (or it was worth nothing to the planner).
+    /// could still make it in time. (A target the planner saw no score in, worth 0 or so
+    /// far off that its discount underflows, is still visited when a vehicle can make it.)
     NotReached,
+}
+
+impl UnassignedReason {
+    /// The machine name of the reason, as `docs/rhta.md` lists it: `no_vehicles`,
+    /// `no_capable_vehicle`, `unreachable`, `window_impossible`, `predecessor_unservable`,
+    /// `not_reached`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            UnassignedReason::NoVehicles => "no_vehicles",
+            UnassignedReason::NoCapableVehicle => "no_capable_vehicle",
+            UnassignedReason::Unreachable => "unreachable",
+            UnassignedReason::WindowImpossible => "window_impossible",
+            UnassignedReason::PredecessorUnservable(_) => "predecessor_unservable",
+            UnassignedReason::NotReached => "not_reached",
+        }
+    }
 }
 
 impl std::fmt::Display for UnassignedReason {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            UnassignedReason::NoVehicles => write!(f, "no vehicles"),
             UnassignedReason::NoCapableVehicle => write!(f, "no vehicle of an allowed kind"),
             UnassignedReason::Unreachable => write!(f, "no allowed vehicle can reach it"),
             UnassignedReason::WindowImpossible => {
@@ -149,6 +171,8 @@ pub struct Problem {
     pub(crate) successors: Vec<Vec<usize>>,
     /// Why a target can never be served; `None` for a servable one.
     pub(crate) unservable: Vec<Option<UnassignedReason>>,
+    /// See [`Problem::planning_time`].
+    pub(crate) planning_time: f64,
 }
 
 impl Problem {
@@ -241,7 +265,14 @@ impl Problem {
                     .collect()
             })
             .collect();
+        // The planning moment: no vehicle moves before it (see `planning_time`).
+        let planning_time = vehicles
+            .iter()
+            .map(|v| v.available_at)
+            .reduce(f64::min)
+            .unwrap_or(0.0);
         let mut problem = Problem {
+            planning_time,
             vehicles,
             targets,
             start_distance,
@@ -263,6 +294,32 @@ impl Problem {
     /// The targets, in input order.
     pub fn targets(&self) -> &[TargetSpec] {
         &self.targets
+    }
+
+    /// The planning moment, in mission seconds: the earliest availability of a vehicle (0
+    /// without vehicles). Scores are measured from it: a visit at time `t` scores
+    /// `value * discount^(t - planning_time)`, so a visit at the planning moment scores its
+    /// full value. A mission replan makes each vehicle available at the replan's time, or
+    /// later if it has not launched yet, so this is the replan's time (at a scenario's
+    /// start 0) unless every vehicle launches later: then the first launch.
+    ///
+    /// Any other origin would multiply every score of a solve by one constant and leave
+    /// every choice the same; this one keeps the factors in `(0, 1]` and clear of underflow
+    /// however late in a mission the plan is made (`0.995^150000` is 0 in `f64`).
+    pub fn planning_time(&self) -> f64 {
+        self.planning_time
+    }
+
+    /// The discount factor of a visit at `time`: `discount^(time - planning_time)`.
+    pub(crate) fn discount_factor(&self, time: f64, discount: f64) -> f64 {
+        discount.powf(time - self.planning_time)
+    }
+
+    /// The score of a visit to target `j` (index) at `time`: its value times
+    /// its discount factor (ref. \[15\]'s `value * lambda^t`, `t` from the planning
+    /// moment).
+    pub(crate) fn visit_score(&self, j: usize, time: f64, discount: f64) -> f64 {
+        self.targets[j].value * self.discount_factor(time, discount)
     }
 
     /// The targets no vehicle can ever serve, by id, with the reason.
@@ -317,7 +374,7 @@ impl Problem {
     }
 
     /// Decides which targets can never be served, in topological order of the "after"
-    /// constraints: kind, reachability, then the earliest possible arrival (direct from the
+    /// constraints: an empty team, kind, reachability, then the earliest possible arrival (direct from the
     /// best start, never earlier than the window opens or a predecessor's earliest arrival
     /// plus the gap) against the window's close.
     fn screen(&self, order: &[usize]) -> Vec<Option<UnassignedReason>> {
@@ -325,6 +382,10 @@ impl Problem {
         let mut reason = vec![None; n];
         let mut earliest = vec![f64::INFINITY; n];
         for &j in order {
+            if self.vehicles.is_empty() {
+                reason[j] = Some(UnassignedReason::NoVehicles);
+                continue;
+            }
             let (open, close) = self.window(j);
             let capable: Vec<usize> = (0..self.vehicles.len())
                 .filter(|&v| self.capable[v][j])
@@ -612,5 +673,54 @@ mod tests {
             unreachable.unservable(),
             vec![(1, UnassignedReason::Unreachable)]
         );
+    }
+
+    #[test]
+    fn without_vehicles_every_target_is_screened_as_such() {
+        // Not "no vehicle of an allowed kind": the target allows any kind.
+        let mut follower = TargetSpec::new(2, 1.0);
+        follower.after.push(after(1, 0.0));
+        let problem = Problem::new(
+            Vec::new(),
+            vec![TargetSpec::new(1, 1.0), follower],
+            |_, _| Some(1.0),
+        )
+        .unwrap();
+        assert_eq!(
+            problem.unservable(),
+            vec![
+                (1, UnassignedReason::NoVehicles),
+                (2, UnassignedReason::NoVehicles)
+            ]
+        );
+        assert_eq!(problem.planning_time(), 0.0);
+    }
+
+    #[test]
+    fn the_planning_moment_is_the_first_availability() {
+        let mut late = VehicleSpec::new(1, 1.0);
+        late.available_at = 300.0;
+        let mut later = VehicleSpec::new(2, 1.0);
+        later.available_at = 450.0;
+        let problem = Problem::new(vec![later, late], Vec::new(), |_, _| None).unwrap();
+        assert_eq!(problem.planning_time(), 300.0);
+    }
+
+    #[test]
+    fn every_reason_has_its_documented_code() {
+        let cases = [
+            (UnassignedReason::NoVehicles, "no_vehicles"),
+            (UnassignedReason::NoCapableVehicle, "no_capable_vehicle"),
+            (UnassignedReason::Unreachable, "unreachable"),
+            (UnassignedReason::WindowImpossible, "window_impossible"),
+            (
+                UnassignedReason::PredecessorUnservable(17),
+                "predecessor_unservable",
+            ),
+            (UnassignedReason::NotReached, "not_reached"),
+        ];
+        for (reason, code) in cases {
+            assert_eq!(reason.code(), code);
+        }
     }
 }

@@ -19,9 +19,11 @@ type Remainder = Vec<Vec<(usize, f64)>>;
 /// Each horizon enumerates the petals of at most [`RhtaOptions::horizon`] targets, solves
 /// the horizon MILP on HiGHS (warm-started from the previous horizon's remaining plan),
 /// commits the first target of every chosen petal at its scheduled arrival and advances
-/// those vehicles. The loop ends when no vehicle can visit any open target. HiGHS failing is
-/// not an error: that horizon falls back to the previous remaining plan or a greedy round,
-/// with a `tracing::warn!`, and its record says
+/// those vehicles. The loop ends when no vehicle can visit any open target; targets the
+/// MILPs saw no score in (worth 0, or far enough off for the discount to underflow) are
+/// then visited greedily, so every target a vehicle can still make is visited. HiGHS
+/// failing is not an error: that horizon falls back to the previous remaining plan or a
+/// greedy round, with a `tracing::warn!`, and its record says
 /// [`SolveStatus::Fallback`](crate::SolveStatus::Fallback).
 ///
 /// Errors: invalid options; [`RhtaError::TooManyPetals`].
@@ -85,7 +87,25 @@ pub fn plan(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rhta
         state.commit(problem, &visits);
         remainder = next;
     }
+    visit_what_scored_nothing(problem, &mut state, options.discount);
     Ok(assemble(problem, &state, options.discount, solves))
+}
+
+/// Visits, greedily, every open target a vehicle can still make once the planner is done.
+///
+/// The MILP gains nothing from a petal that scores 0 (a target worth 0, or one so far past
+/// the planning moment that its discount underflows), so it may leave such targets out
+/// and then choose no petal at all. A visit never lowers the score (it comes after the
+/// vehicle's committed ones), so they are visited here, and `not_reached` stays true: no
+/// vehicle could still make it. Greedy rounds take only targets whose predecessors are
+/// visited, so they leave no obligation behind.
+pub(crate) fn visit_what_scored_nothing(problem: &Problem, state: &mut PlanState, discount: f64) {
+    let before = state.open_targets(problem).len();
+    crate::greedy::greedy_until_done(problem, state, discount);
+    let visited = before - state.open_targets(problem).len();
+    if visited > 0 {
+        tracing::debug!(visited, "targets that scored nothing visited greedily");
+    }
 }
 
 /// The previous horizon's remaining plan as petal indices of the new horizon, when every
@@ -141,8 +161,9 @@ pub(crate) fn assemble(
         .sequences
         .iter()
         .flatten()
-        .map(|&(j, t)| problem.targets[j].value * discount.powf(t))
-        .sum();
+        .map(|&(j, t)| problem.visit_score(j, t, discount))
+        // From +0: an empty `sum` of floats is -0, which would print as "-0.000".
+        .fold(0.0, |total, score| total + score);
     let unassigned = (0..problem.targets.len())
         .filter(|&j| state.committed[j].is_none())
         .map(|j| Unassigned {
@@ -417,5 +438,109 @@ mod tests {
             reasons.contains(&(3, UnassignedReason::NotReached))
                 || reasons.contains(&(4, UnassignedReason::NotReached))
         );
+    }
+
+    #[test]
+    fn a_late_pop_up_target_is_visited_and_scored_from_the_planning_moment() {
+        // A replan at t = 150000 s (the vehicle is ready then): 0.995^150000 is 0 in f64,
+        // so a score from the mission's t = 0 saw nothing in the target and reported it
+        // "not reached".
+        let mut late = vehicle(1);
+        late.available_at = 150_000.0;
+        let problem = plane_problem(
+            vec![(late, (0.0, 0.0))],
+            vec![(TargetSpec::new(3, 5.0), (0.0, 58.0))],
+        );
+        assert_eq!(problem.planning_time(), 150_000.0);
+        let options = RhtaOptions::default();
+        for assignment in [
+            check(&problem, &options),
+            exact(&problem, &options).unwrap(),
+        ] {
+            assert_eq!(planned(&assignment), vec![(1, vec![3])]);
+            assert_eq!(assignment.vehicles[0].arrivals, vec![150_058.0]);
+            assert!(assignment.unassigned.is_empty());
+            let expected = 5.0 * 0.995f64.powf(58.0);
+            assert!(
+                (assignment.score - expected).abs() <= 1e-12,
+                "{assignment:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn moving_the_clock_changes_neither_the_choice_nor_the_score() {
+        // The same problem at t = 0 and 10000 s later: every time shifts, nothing else.
+        let problem_at = |shift: f64| {
+            let mut first = vehicle(1);
+            first.available_at = shift;
+            let mut second = vehicle(2);
+            second.available_at = shift + 5.0;
+            let mut windowed = TargetSpec::new(2, 80.0);
+            windowed.window = Some(TimeWindow {
+                open: shift + 40.0,
+                close: shift + 70.0,
+            });
+            let mut strike = TargetSpec::new(4, 120.0);
+            strike.after.push(AfterTarget {
+                target: 1,
+                gap: 12.0,
+            });
+            plane_problem(
+                vec![(first, (0.0, 0.0)), (second, (60.0, 0.0))],
+                vec![
+                    (TargetSpec::new(1, 100.0), (0.0, 20.0)),
+                    (windowed, (30.0, 30.0)),
+                    (TargetSpec::new(3, 60.0), (60.0, 25.0)),
+                    (strike, (50.0, 40.0)),
+                ],
+            )
+        };
+        let options = RhtaOptions::default();
+        let early = check(&problem_at(0.0), &options);
+        let late = check(&problem_at(10_000.0), &options);
+        assert_eq!(planned(&early), planned(&late));
+        for (a, b) in early.vehicles.iter().zip(&late.vehicles) {
+            for (&t, &u) in a.arrivals.iter().zip(&b.arrivals) {
+                assert!((u - t - 10_000.0).abs() <= 1e-6, "{early:?}\n{late:?}");
+            }
+        }
+        assert!((early.score - late.score).abs() <= 1e-9 * early.score);
+        assert!(early.score > 0.0);
+    }
+
+    #[test]
+    fn targets_that_score_nothing_are_still_visited() {
+        // Target 2 is worth nothing, and target 3 is so far off that its discount underflows
+        // even from the planning moment (0.995^200000 is 0): the MILPs see no score in
+        // either, but a vehicle can make both, so neither is "not reached".
+        let problem = plane_problem(
+            vec![(vehicle(1), (0.0, 0.0)), (vehicle(2), (0.0, 100.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (10.0, 0.0)),
+                (TargetSpec::new(2, 0.0), (20.0, 0.0)),
+                (TargetSpec::new(3, 50.0), (0.0, 200_100.0)),
+            ],
+        );
+        let options = RhtaOptions::default();
+        for assignment in [
+            check(&problem, &options),
+            exact(&problem, &options).unwrap(),
+        ] {
+            assert!(assignment.unassigned.is_empty(), "{assignment:?}");
+            assert_eq!(assignment.assigned_count(), 3, "{assignment:?}");
+            assert!(verify(&problem, &assignment, options.discount).is_empty());
+            assert!((assignment.score - 100.0 * 0.995f64.powf(10.0)).abs() <= 1e-9);
+        }
+    }
+
+    #[test]
+    fn nothing_to_plan_scores_a_positive_zero() {
+        // An empty float `sum` is -0, which printed as "score -0.000".
+        let problem = plane_problem(vec![(vehicle(1), (0.0, 0.0))], Vec::new());
+        let assignment = check(&problem, &RhtaOptions::default());
+        assert!(assignment.score == 0.0 && assignment.score.is_sign_positive());
+        assert!(assignment.solve_seconds().is_sign_positive());
+        assert!(assignment.solves.is_empty());
     }
 }

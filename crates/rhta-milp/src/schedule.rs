@@ -24,7 +24,7 @@ pub(crate) struct Schedule {
     /// For each chosen petal, the arrival at each of its targets.
     pub(crate) times: Vec<Vec<f64>>,
     /// For each chosen petal, its score lost to waiting for other petals:
-    /// `sum value * (discount^petal_arrival - discount^arrival)`, at least 0.
+    /// the score at the petal's own arrivals minus the score at these, at least 0.
     pub(crate) loss: Vec<f64>,
     /// For each chosen petal, the length of its prefix through its last target that loses
     /// anything: every petal of that vehicle beginning with the same targets loses at least
@@ -154,8 +154,9 @@ pub(crate) fn earliest_schedule(
     let mut losing_prefix = vec![0usize; chosen.len()];
     for (u, &(c, i)) in nodes.iter().enumerate() {
         times[c][i] = time[u];
-        let value = problem.targets[chosen[c].targets[i]].value;
-        let lost = value * (discount.powf(chosen[c].arrivals[i]) - discount.powf(time[u]));
+        let j = chosen[c].targets[i];
+        let lost = problem.visit_score(j, chosen[c].arrivals[i], discount)
+            - problem.visit_score(j, time[u], discount);
         if lost > 0.0 {
             loss[c] += lost;
             losing_prefix[c] = losing_prefix[c].max(i + 1);

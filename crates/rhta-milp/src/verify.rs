@@ -14,7 +14,8 @@ use crate::{Assignment, Problem, TIME_TOLERANCE};
 /// previous one (or the vehicle's availability) plus the travel time; each arrival inside
 /// the target's window; each "after" predecessor visited, at least the gap before; every
 /// target either visited or listed as unassigned, not both; the score equal to
-/// `sum value * discount^arrival` (relative 1e-9). Inequalities allow [`TIME_TOLERANCE`].
+/// `sum value * discount^(arrival - t0)`, `t0` the [`Problem::planning_time`] (relative
+/// 1e-9). Inequalities allow [`TIME_TOLERANCE`].
 pub fn verify(problem: &Problem, assignment: &Assignment, discount: f64) -> Vec<String> {
     let mut problems = Vec::new();
     let mut visit: HashMap<usize, f64> = HashMap::new();
@@ -66,7 +67,7 @@ pub fn verify(problem: &Problem, assignment: &Assignment, discount: f64) -> Vec<
                     "target {id}: arrival {arrival} outside its window [{open}, {close}]"
                 ));
             }
-            score += problem.targets[j].value * discount.powf(arrival);
+            score += problem.visit_score(j, arrival, discount);
             previous = Some((j, arrival));
         }
     }

@@ -1,15 +1,17 @@
 //! Property tests on random small instances: every schedule RHTA or the exact baseline
-//! returns is feasible, RHTA never beats the exact optimum, RHTA with a horizon covering
+//! returns is feasible, a target reported `not_reached` really is out of every vehicle's
+//! reach after its last visit, RHTA never beats the exact optimum, RHTA with a horizon covering
 //! every target equals it, and the exact baseline equals brute force over all plans.
 
 use proptest::prelude::*;
 use uavplan_rhta::{
-    Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, TIME_TOLERANCE, exact,
-    plan, random_instance, verify,
+    Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, TIME_TOLERANCE,
+    UnassignedReason, exact, plan, random_instance, verify,
 };
 
 /// The best score over every plan (each target to a vehicle or to none, every visiting
-/// order), each plan flown at its earliest schedule. Independent of the crate's MILP.
+/// order), each plan flown at its earliest schedule, arrivals measured from the planning
+/// moment. Independent of the crate's MILP.
 fn brute_force(problem: &Problem, discount: f64) -> f64 {
     let n = problem.targets().len();
     let vehicles = problem.vehicles().len();
@@ -42,6 +44,50 @@ fn brute_force(problem: &Problem, discount: f64) -> f64 {
             k += 1;
         }
     }
+}
+
+/// The targets reported `not_reached` that some vehicle could still visit after its last
+/// visit (all their predecessors visited, within their window): each a false reason.
+fn reachable_but_not_reached(problem: &Problem, assignment: &Assignment) -> Vec<u32> {
+    let targets = problem.targets();
+    let index = |id: u32| targets.iter().position(|t| t.id == id).unwrap();
+    let mut visit_time = vec![None; targets.len()];
+    for plan in &assignment.vehicles {
+        for (&id, &t) in plan.targets.iter().zip(&plan.arrivals) {
+            visit_time[index(id)] = Some(t);
+        }
+    }
+    let mut false_reasons = Vec::new();
+    for u in &assignment.unassigned {
+        if u.reason != UnassignedReason::NotReached {
+            continue;
+        }
+        let j = index(u.id);
+        let mut ready_after = targets[j].window.map_or(0.0, |w| w.open);
+        let mut predecessors_visited = true;
+        for a in &targets[j].after {
+            match visit_time[index(a.target)] {
+                Some(t) => ready_after = ready_after.max(t + a.gap),
+                None => predecessors_visited = false,
+            }
+        }
+        if !predecessors_visited {
+            continue;
+        }
+        let close = targets[j].window.map_or(f64::INFINITY, |w| w.close);
+        let reachable = assignment.vehicles.iter().enumerate().any(|(v, plan)| {
+            let (from, free) = match (plan.targets.last(), plan.arrivals.last()) {
+                (Some(&id), Some(&t)) => (Some(index(id)), t),
+                _ => (None, problem.vehicles()[v].available_at),
+            };
+            let arrival = (free + problem.travel_time(v, from, j)).max(ready_after);
+            problem.may_visit(v, j) && arrival.is_finite() && arrival <= close + TIME_TOLERANCE
+        });
+        if reachable {
+            false_reasons.push(u.id);
+        }
+    }
+    false_reasons
 }
 
 /// Calls `f` with every combination of orders of the vehicles' sequences from `v` on.
@@ -136,7 +182,7 @@ fn evaluate(problem: &Problem, sequences: &[Vec<usize>], discount: f64) -> Optio
         {
             return None;
         }
-        score += targets[j].value * discount.powf(time[j]);
+        score += targets[j].value * discount.powf(time[j] - problem.planning_time());
     }
     Some(score)
 }
@@ -193,6 +239,11 @@ proptest! {
         let best = exact(&problem, &options).unwrap();
         let violations = verify(&problem, &best, options.discount);
         prop_assert!(violations.is_empty(), "exact: {:#?}\n{:#?}", violations, best);
+        for assignment in [&rhta, &best] {
+            let false_reasons = reachable_but_not_reached(&problem, assignment);
+            prop_assert!(false_reasons.is_empty(), "reachable: {:?}\n{:#?}",
+                false_reasons, assignment);
+        }
         // The bound needs the exact optimum, not a time-limited incumbent.
         prop_assume!(best.solves.iter().all(|s| s.status == SolveStatus::Optimal));
         prop_assert!(rhta.score <= best.score * (1.0 + 1e-5) + 1e-9,

@@ -14,11 +14,13 @@ pub(crate) fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// Runs `uavplan` with `args` in the repository root.
+/// Runs `uavplan` with `args` in the repository root, without the caller's `RUST_LOG` (which
+/// would add a log to stderr).
 pub(crate) fn uavplan(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_uavplan"))
         .args(args)
         .current_dir(root())
+        .env_remove("RUST_LOG")
         .output()
         .expect("the binary runs")
 }

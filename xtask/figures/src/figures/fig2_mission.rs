@@ -319,13 +319,15 @@ impl Figure for Fig2_4 {
         let scenario = load_scenario("fig2-4")?;
         let report = run_mission(&scenario, &MissionOptions::default())?;
 
-        // One panel per replan, then the end; each also as its own file.
+        // One panel per replan, then the end; each also as its own file. Replans are numbered
+        // from 0 (the first plan), as the panels' titles and `uavplan run --out` number them,
+        // so that replan k is the thesis's re-assignment k.
         let mut panels = Vec::new();
         for (k, replan) in report.replans.iter().enumerate() {
             panels.push((
-                format!("({}) replan {}: {}", panel_letter(k), k + 1, replan.trigger),
+                format!("({}) replan {k}: {}", panel_letter(k), replan.trigger),
                 trajectory_svg(&scenario, &report, Some(k)),
-                format!("{}-replan-{}.svg", self.id(), k + 1),
+                format!("{}-replan-{k}.svg", self.id()),
             ));
         }
         panels.push((
@@ -359,7 +361,7 @@ impl Figure for Fig2_4 {
             report.replans.iter().enumerate().flat_map(|(k, replan)| {
                 replan.routes.iter().map(move |route| {
                     vec![
-                        (k + 1).to_string(),
+                        k.to_string(),
                         format!("{:.1}", replan.time),
                         replan.trigger.clone(),
                         route.vehicle.to_string(),
@@ -438,7 +440,7 @@ fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
                     .find(|(_, ts)| ts.contains(t))
                     .map(|(v, _)| *v))
                 .collect::<Vec<_>>(),
-            k + 1
+            k
         )
     });
     // Each late target: the replan that found it, the first that assigned it, and its visit.
@@ -458,8 +460,7 @@ fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
             });
             match (popped, assigned) {
                 (Some(p), Some(k)) => format!(
-                    "{id}: found t={p:.0}, assigned at replan {} (t={:.0}), {visit}",
-                    k + 1,
+                    "{id}: found t={p:.0}, assigned at replan {k} (t={:.0}), {visit}",
                     report.replans[k].time
                 ),
                 _ => format!("{id}: never assigned, {visit}"),

@@ -122,6 +122,7 @@ impl Figure for Fig5_5 {
                 "max_cross_track_m",
                 "mean_cross_track_m",
                 "distance_to_goal_m",
+                "closest_obstacle_m",
                 "drive_s",
                 "frames",
             ],
@@ -140,6 +141,9 @@ impl Figure for Fig5_5 {
                     format!("{:.4}", run.drive.max_cross_track),
                     format!("{:.4}", run.drive.mean_cross_track),
                     format!("{:.4}", run.drive.distance_to_goal),
+                    run.drive
+                        .closest_obstacle
+                        .map_or(String::new(), |c| format!("{:.4}", c.distance)),
                     format!("{:.1}", run.drive.duration),
                     run.link.frames.to_string(),
                 ]
@@ -168,12 +172,27 @@ impl Figure for Fig5_5 {
             .iter()
             .map(|r| r.drive.max_cross_track)
             .fold(0.0, f64::max);
+        // How deep the rounded corners cut into an obstacle (the thesis plans without a
+        // clearance, and so do we here; `uavplan rover --clearance` plans with one).
+        let deepest = runs
+            .iter()
+            .filter_map(|r| r.drive.closest_obstacle)
+            .map(|c| -c.distance)
+            .fold(0.0, f64::max);
         rows.push(ReportRow::new(
             "Fig. 5-5 drive",
             "hardware: a Pioneer rover with the IPS and a Kalman filter",
             format!(
                 "simulated Pioneer over loopback TCP, IPS model and Kalman filter; max \
-                 cross-track {worst:.3} m"
+                 cross-track {worst:.3} m; {}",
+                if deepest > 0.0 {
+                    format!(
+                        "the rounded corners cut up to {deepest:.3} m into an obstacle tip \
+                         (planned without a clearance, as in the thesis)"
+                    )
+                } else {
+                    "the drives keep clear of every obstacle".to_owned()
+                }
             ),
             "no rover hardware here: the simulated robot server speaks the same Pioneer \
              protocol; the layout is our own (the thesis gives no coordinates)",
