@@ -105,9 +105,10 @@ pub(super) fn ms(seconds: f64) -> f64 {
     seconds * 1e3
 }
 
-/// A replan's label on a chart's x axis.
+/// A replan's label on a chart's x axis: its number from 0 (the start), as the panels and
+/// `uavplan run --out`'s `replan-<k>.svg` number it.
 pub(super) fn replan_label(index: usize, time: f64) -> String {
-    format!("{} (t={time:.0})", index + 1)
+    format!("{index} (t={time:.0})")
 }
 
 /// Text safe inside an SVG element or attribute.
