@@ -101,8 +101,8 @@ impl Figure for Fig2_5b {
         let rows = vec![
             ReportRow::new(
                 format!(
-                    "Fig. 2-5(b) cost-map time per replan, mean over replans 2-{}",
-                    scratch.len()
+                    "Fig. 2-5(b) cost-map time per replan, mean over replans 1-{} (after the start)",
+                    scratch.len() - 1
                 ),
                 "1.6 s scratch -> 0.15 s incremental",
                 format!(

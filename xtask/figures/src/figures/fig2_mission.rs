@@ -592,8 +592,8 @@ impl Figure for Fig2_5a {
         let rows = vec![
             ReportRow::new(
                 format!(
-                    "Fig. 2-5(a) total planning time per replan, mean over replans 2-{}",
-                    scratch.len()
+                    "Fig. 2-5(a) total planning time per replan, mean over replans 1-{} (after the start)",
+                    scratch.len() - 1
                 ),
                 "3.3 s scratch -> 1.6 s incremental",
                 format!(
