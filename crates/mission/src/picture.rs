@@ -152,7 +152,8 @@ pub fn trajectory_svg(
             frame.points(vertices)
         );
     }
-    label_sigmas(&mut svg, scenario, &world, &frame);
+    let marks = mark_boxes(report, &world, &frame, time);
+    label_sigmas(&mut svg, scenario, &world, &frame, &marks);
 
     // The planned routes under the flown trajectories, so that a flown leg stays visible, and
     // the nominal paths under the routes.
@@ -555,8 +556,15 @@ fn draw_uncertainty(svg: &mut String, scenario: &Scenario, frame: &Frame) {
 }
 
 /// The sigmas of the uncertainty regions and of the risk SAM sites, each where it is clear of
-/// the obstacles and no-fly sites standing (see [`label_spot`]); drawn after them, so on top.
-fn label_sigmas(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &Frame) {
+/// the obstacles and no-fly sites standing and of the `marks` ([`mark_boxes`]; see
+/// [`label_spot`]); drawn after the obstacles, so on top.
+fn label_sigmas(
+    svg: &mut String,
+    scenario: &Scenario,
+    world: &WorldAt,
+    frame: &Frame,
+    marks: &[[Position; 4]],
+) {
     let no_fly: Vec<Vec<Position>> = scenario
         .sam_sites
         .iter()
@@ -568,6 +576,7 @@ fn label_sigmas(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame: &
         .values()
         .chain(&no_fly)
         .map(Vec::as_slice)
+        .chain(marks.iter().map(|mark| &mark[..]))
         .collect();
     let mut label = |vertices: &[Position], colour: &str, sigma: f64| {
         if vertices.is_empty() {
@@ -656,6 +665,66 @@ fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame:
     }
 }
 
+/// The targets a panel at `time` shows, with where they are and whether they are visited:
+/// those found, less those removed without a visit (a moved target reappears under its new
+/// id).
+fn shown_targets(report: &MissionReport, world: &WorldAt, time: f64) -> Vec<(u32, Position, bool)> {
+    let visited: BTreeSet<u32> = report
+        .visited
+        .iter()
+        .filter(|v| v.time <= time)
+        .map(|v| v.target)
+        .collect();
+    world
+        .seen_targets
+        .iter()
+        .map(|(&id, &position)| (id, position, visited.contains(&id)))
+        .filter(|&(id, _, is_visited)| is_visited || world.live_targets.contains(&id))
+        .collect()
+}
+
+/// The boxes, in world units, of the marks a panel at `time` writes a label beside, for the
+/// sigma labels to keep clear of: each target shown (its dot, its id right below it and its
+/// order number on a route left above it) and each vehicle (its square or cross and its name
+/// right above it). The offsets are those `draw_targets`, `draw_vehicles` and the route
+/// numbers draw with, in pixels; a character is some 6.5 px at 11 px.
+fn mark_boxes(
+    report: &MissionReport,
+    world: &WorldAt,
+    frame: &Frame,
+    time: f64,
+) -> Vec<[Position; 4]> {
+    let digits = |id: u32| id.to_string().len() as f64;
+    // A box of pixel offsets (left, right, up, down) round a world point.
+    let boxed = |p: Position, (left, right, up, down): (f64, f64, f64, f64)| {
+        let s = frame.scale;
+        let (x0, x1) = (p.0 - left / s, p.0 + right / s);
+        let (y0, y1) = (p.1 - down / s, p.1 + up / s);
+        [
+            Position(x0, y0),
+            Position(x1, y0),
+            Position(x1, y1),
+            Position(x0, y1),
+        ]
+    };
+    let targets = shown_targets(report, world, time)
+        .into_iter()
+        .map(|(id, p, _)| boxed(p, (16.0, 7.0 + 6.5 * digits(id), 20.0, 14.0)));
+    let vehicles = report.trajectories.iter().filter_map(|trajectory| {
+        let &p = flown_until(&trajectory.points, time).last()?;
+        Some(boxed(
+            p,
+            (
+                8.0,
+                8.0 + 6.5 * (1.0 + digits(trajectory.vehicle)),
+                17.0,
+                8.0,
+            ),
+        ))
+    });
+    targets.chain(vehicles).collect()
+}
+
 fn draw_targets(
     svg: &mut String,
     report: &MissionReport,
@@ -663,18 +732,7 @@ fn draw_targets(
     frame: &Frame,
     time: f64,
 ) {
-    let visited: BTreeSet<u32> = report
-        .visited
-        .iter()
-        .filter(|v| v.time <= time)
-        .map(|v| v.target)
-        .collect();
-    for (&id, &position) in &world.seen_targets {
-        let is_visited = visited.contains(&id);
-        if !is_visited && !world.live_targets.contains(&id) {
-            // Removed without a visit (or moved: it reappears under its new id).
-            continue;
-        }
+    for (id, position, is_visited) in shown_targets(report, world, time) {
         let (x, y) = frame.px(position);
         let (class, fill, stroke) = if is_visited {
             ("target visited", "none", "#8c8c8c")
@@ -1118,7 +1176,8 @@ fn escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::{
-        Frame, centroid, escape, label_spot, nice_ceiling, num, timing_svg, trajectory_svg,
+        Frame, centroid, escape, label_half_width, label_spot, nice_ceiling, num, timing_svg,
+        trajectory_svg,
     };
     use crate::{MissionOptions, MissionReport, Position, Scenario, run_mission};
 
@@ -1503,6 +1562,51 @@ mod tests {
         uavplan_geom::Polygon::new(vertices.iter().map(Position::point).collect()).unwrap()
     }
 
+    /// The middle, in pixels, of the sigma label `σ=<sigma>` (its baseline is 4 px below
+    /// it), which must come after the obstacles.
+    fn sigma_label_at(svg: &str, sigma: &str) -> (f64, f64) {
+        let label = svg
+            .find(&format!(">&#963;={sigma}</text>"))
+            .expect("the sigma is written");
+        assert!(svg.rfind("class=\"obstacle\"").unwrap() < label);
+        let tag = &svg[svg[..label].rfind("<text").unwrap()..label];
+        let attribute = |name: &str| -> f64 {
+            let start = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+            tag[start..start + tag[start..].find('"').unwrap()]
+                .parse()
+                .unwrap()
+        };
+        (attribute("x"), attribute("y") - 4.0)
+    }
+
+    /// A region's sigma is written clear of a target (its dot and id) at the region's centre.
+    #[test]
+    fn a_sigma_keeps_clear_of_a_target_in_its_region() {
+        // Target 3 at the centre of region 1 ((70, 50) to (90, 70)).
+        let text = SCENARIO.replace(
+            "(id: 2, position: (20.0, 90.0), value: 100.0),",
+            "(id: 2, position: (20.0, 90.0), value: 100.0),\n        \
+             (id: 3, position: (80.0, 60.0), value: 100.0),",
+        );
+        assert_ne!(text, SCENARIO);
+        let (scenario, report) = run(&text);
+        let svg = trajectory_svg(&scenario, &report, Some(0));
+        let (x, y) = sigma_label_at(&svg, "0.5");
+        let frame = Frame::new(&scenario);
+        let (tx, ty) = frame.px(Position(80.0, 60.0));
+        let half_width = label_half_width("&#963;=0.5", 11.0);
+        // The label's ends and middle are all outside the target's dot and id.
+        for end in [x - half_width, x, x + half_width] {
+            assert!(
+                !(tx - 6.0..=tx + 14.0).contains(&end) || !(ty - 6.0..=ty + 14.0).contains(&y),
+                "({end}, {y}) is on target 3 at ({tx}, {ty})"
+            );
+        }
+        let (left, top) = frame.px(Position(70.0, 70.0));
+        let (right, bottom) = frame.px(Position(90.0, 50.0));
+        assert!((left..=right).contains(&x) && (top..=bottom).contains(&y));
+    }
+
     /// A risk SAM site's sigma is written where an obstacle over the site's centre does not
     /// hide it, after the obstacles (so on top).
     #[test]
@@ -1516,19 +1620,7 @@ mod tests {
         assert_ne!(text, SCENARIO);
         let (scenario, report) = run(&text);
         let svg = trajectory_svg(&scenario, &report, Some(0));
-        let label = svg
-            .find(">&#963;=0.4</text>")
-            .expect("the risk site's sigma is written");
-        assert!(svg.rfind("class=\"obstacle\"").unwrap() < label);
-        let tag = &svg[svg[..label].rfind("<text").unwrap()..label];
-        let attribute = |name: &str| -> f64 {
-            let start = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
-            tag[start..start + tag[start..].find('"').unwrap()]
-                .parse()
-                .unwrap()
-        };
-        // The text's middle, in pixels (its baseline is 4 px below it).
-        let (x, y) = (attribute("x"), attribute("y") - 4.0);
+        let (x, y) = sigma_label_at(&svg, "0.4");
         let frame = Frame::new(&scenario);
         let (left, bottom) = frame.px(Position(7.0, 57.0));
         let (right, top) = frame.px(Position(13.0, 63.0));
