@@ -167,6 +167,7 @@ fn misuse(command: &Command) -> Option<clap::Error> {
             ErrorKind::MissingRequiredArgument,
             args.misuse()?,
         ),
+        Command::Search(args) => ("search", ErrorKind::ArgumentConflict, args.misuse()?),
         _ => return None,
     };
     let mut cli = Cli::command();
@@ -356,6 +357,44 @@ fn graph_of(scenario: &Scenario, path: &Path) -> Result<VisibilityGraph> {
     VisibilityGraph::build(&scene).with_context(|| path.display().to_string())
 }
 
+/// Checks that `--out` `directory` can take files named `names`, before any is written: the
+/// directory, if it exists, is a directory, and no name in it is taken by a directory (a link
+/// is replaced, not followed: only a directory itself is in the way).
+pub(crate) fn check_out_directory(directory: &Path, names: &[String]) -> Result<()> {
+    match std::fs::metadata(directory) {
+        Ok(metadata) if !metadata.is_dir() => {
+            bail!("--out {}: not a directory", directory.display())
+        }
+        Ok(_) => {
+            for name in names {
+                let path = directory.join(name);
+                if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
+                    bail!("cannot write {}: it is a directory", path.display());
+                }
+            }
+        }
+        // Not there yet (or not to be looked at: creating it says why).
+        Err(_) => {}
+    }
+    Ok(())
+}
+
+/// Writes `files` (name, text) into `--out` `directory`: every destination is checked first
+/// ([`check_out_directory`]), so that nothing is written when one cannot be; then the
+/// directory is created and each file written atomically.
+pub(crate) fn write_out_files(directory: &Path, files: &[(String, String)]) -> Result<()> {
+    let names: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
+    check_out_directory(directory, &names)?;
+    std::fs::create_dir_all(directory)
+        .with_context(|| format!("cannot create {}", directory.display()))?;
+    for (name, text) in files {
+        let path = directory.join(name);
+        uavplan_mission::write_atomically(&path, text.as_bytes())
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(())
+}
+
 /// Writes a command's output to stdout: the one way the commands print. A reader that stops
 /// early (`| head`) is not an error of ours: the command ends as if it had read everything.
 pub(crate) fn print_text(text: &str) -> Result<()> {
@@ -454,18 +493,9 @@ pub fn run(command: &Command) -> Result<ExitCode> {
             }
         }
         Command::Search(args) => return search::run(args),
-        Command::RobustPath(args) => match robust::robust_path(args)? {
-            Some(route) => match args.format {
-                Format::Json => print_json(&route)?,
-                Format::Text => print_text(&format!("{}\n", route.text()))?,
-            },
-            None => {
-                eprintln!(
-                    "error: {}: the goal cannot be reached from the origin",
-                    args.graph.display()
-                );
-                return Ok(ExitCode::FAILURE);
-            }
+        Command::RobustPath(args) => match (robust::robust_path(args)?, args.format) {
+            (route, Format::Json) => print_json(&route)?,
+            (route, Format::Text) => print_text(&format!("{}\n", route.text()))?,
         },
         Command::RobustCompare(args) => {
             let doc = robust::robust_compare(args)?;

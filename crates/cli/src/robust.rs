@@ -7,10 +7,11 @@ use std::time::Instant;
 use anyhow::{Context, Result, anyhow, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
+use uavplan_geom::ShortNumber;
 use uavplan_mission::TextPosition;
 use uavplan_robust_path::generators::{Thesis36Params, Thesis37Params, thesis_3_6, thesis_3_7};
 use uavplan_robust_path::{
-    FilePart, GraphError, MAX_SAMPLES, MilpOptions, MilpStatus, Path, RobustProblem,
+    FilePart, GraphError, MAX_SAMPLES, MilpOptions, MilpStatus, Path, PlanError, RobustProblem,
     UncertainGraph, arsp_for_beta, arsp_route, bertsimas_sim_pruned, evaluate_paths, nominal_path,
     path_stats, rdsp,
 };
@@ -243,22 +244,93 @@ pub struct RouteDoc {
     pub beta: Option<f64>,
 }
 
+/// A number of a table or a summary: with a fixed number of decimals while that is short
+/// (magnitudes below 1e12), else with an exponent and at most as many decimals, trailing
+/// zeros dropped (`8.320636e298`, `1e308`), so that an alpha of 1e308 and the objective it
+/// gives are a few characters, not 300 digits. The JSON keeps every digit.
+struct Fixed(f64, usize);
+
+impl std::fmt::Display for Fixed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let Fixed(x, decimals) = *self;
+        if !x.is_finite() {
+            return write!(f, "{}", ShortNumber(x));
+        }
+        if x.abs() < 1e12 {
+            return write!(f, "{x:.decimals$}");
+        }
+        let text = format!("{x:.decimals$e}");
+        let (mantissa, exponent) = text.split_once('e').expect("`e` formatting has an e");
+        let mantissa = if mantissa.contains('.') {
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mantissa
+        };
+        write!(f, "{mantissa}e{exponent}")
+    }
+}
+
 impl RouteDoc {
     /// The route for people: the path, its moments and objective, and where alpha came from
     /// (with `--beta`, also the confidence bound mean + beta * sigma that alpha stands for).
     pub fn text(&self) -> String {
         let mut text = format!(
-            "path {:?}\nmean {:.6}  variance {:.6}  objective {:.6}  alpha {:.6}",
-            self.path, self.mean, self.variance, self.objective, self.alpha
+            "path {:?}\nmean {}  variance {}  objective {}  alpha {}",
+            self.path,
+            Fixed(self.mean, 6),
+            Fixed(self.variance, 6),
+            Fixed(self.objective, 6),
+            Fixed(self.alpha, 6)
         );
         if let Some(beta) = self.beta {
             text += &format!(
-                " (eq. 3.11, for beta {beta})\nmean + beta * sigma {:.6}",
-                self.mean + beta * self.variance.sqrt()
+                " (eq. 3.11, for beta {})\nmean + beta * sigma {}",
+                ShortNumber(beta),
+                Fixed(self.mean + beta * self.variance.sqrt(), 6)
             );
         }
         text
     }
+}
+
+/// A planner's error on a graph file, with the file; an alpha or a beta too large for the
+/// graph is named as the option it came from.
+fn planner_error(error: PlanError, file: &FilePath) -> anyhow::Error {
+    let file = file.display();
+    match error {
+        PlanError::AlphaTooLarge {
+            alpha,
+            arc,
+            from,
+            to,
+        } => anyhow!(
+            "--alpha {} is too large for {file}: the ARSP weight mean + alpha * variance of \
+             arc {arc} ({from} -> {to}), or of a path through it, overflows to infinity",
+            ShortNumber(alpha)
+        ),
+        PlanError::BetaTooLarge {
+            beta,
+            sigma_sum,
+            alpha,
+        } => anyhow!(
+            "--beta {} is too large for {file}: eq. 3.11 gives alpha = beta / (sigma_H + \
+             sigma_L) = {} / {} = {}, and ARSP's weight mean + alpha * variance overflows to \
+             infinity",
+            ShortNumber(beta),
+            ShortNumber(beta),
+            ShortNumber(sigma_sum),
+            ShortNumber(alpha)
+        ),
+        error => anyhow!(error).context(file.to_string()),
+    }
+}
+
+/// The error of a goal the origin does not reach, the same for every command.
+fn unreachable(file: &FilePath, origin: usize, goal: usize) -> anyhow::Error {
+    anyhow!(
+        "{}: node {goal} cannot be reached from node {origin}",
+        file.display()
+    )
 }
 
 /// The node `--{option}` names, or `default` without it: refused, with the graph's nodes,
@@ -288,34 +360,35 @@ fn node_option(
     )
 }
 
-/// Runs `robust-path`; `None` when the goal cannot be reached.
-pub fn robust_path(args: &RobustPathArgs) -> Result<Option<RouteDoc>> {
+/// Runs `robust-path`. A goal the origin does not reach is an error naming both nodes.
+pub fn robust_path(args: &RobustPathArgs) -> Result<RouteDoc> {
     let problem = load_graph(&args.graph)?;
     let origin = node_option(&problem, &args.graph, "from", args.from, problem.origin())?;
     let goal = node_option(&problem, &args.graph, "to", args.to, problem.goal())?;
     let graph = problem.graph();
-    let context = || args.graph.display().to_string();
+    let failed = |error| planner_error(error, &args.graph);
     let (route, beta) = match (args.alpha, args.beta) {
         (Some(alpha), _) => (
-            arsp_route(graph, origin, goal, alpha).with_context(context)?,
+            arsp_route(graph, origin, goal, alpha).map_err(failed)?,
             None,
         ),
         (None, Some(beta)) => (
             arsp_for_beta(graph, origin, goal, beta)
-                .with_context(context)?
+                .map_err(failed)?
                 .map(|(_, route)| route),
             Some(beta),
         ),
         (None, None) => bail!(NO_WEIGHT),
     };
-    Ok(route.map(|r| RouteDoc {
+    let r = route.ok_or_else(|| unreachable(&args.graph, origin, goal))?;
+    Ok(RouteDoc {
         path: r.path.nodes().to_vec(),
         mean: r.mean,
         variance: r.variance,
         objective: r.objective,
         alpha: r.alpha,
         beta,
-    }))
+    })
 }
 
 /// One algorithm's line in `robust-compare`.
@@ -336,17 +409,21 @@ pub struct AlgorithmDoc {
     pub status: Option<MilpStatus>,
 }
 
-/// `robust-compare`'s document.
+/// `robust-compare`'s document (README "Commands" lists its keys).
 #[derive(Debug, Serialize)]
 pub struct CompareDoc {
     /// Keyed `nominal`, `arsp`, `bertsimas_sim`, `rdsp`.
     pub algorithms: std::collections::BTreeMap<&'static str, AlgorithmDoc>,
     /// Realizations used.
     pub samples: usize,
+    /// Seed of the realizations.
+    pub seed: u64,
     /// ARSP's weight on variance.
     pub alpha: f64,
     /// Bertsimas-Sim's budget of deviating arcs.
     pub gamma: f64,
+    /// RDSP's time limit in seconds.
+    pub time_limit: f64,
 }
 
 impl CompareDoc {
@@ -358,7 +435,7 @@ impl CompareDoc {
             "{:<14} {:>10} {:>10} {:>10} {:>10}  {:<10}  path\n",
             "algorithm", "objective", "mc mean", "mc sd", "ms", "status"
         );
-        let cell = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.4}"));
+        let cell = |v: Option<f64>| v.map_or("-".to_owned(), |v| Fixed(v, 4).to_string());
         for name in ["nominal", "arsp", "bertsimas_sim", "rdsp"] {
             let Some(a) = self.algorithms.get(name) else {
                 continue;
@@ -380,7 +457,9 @@ impl CompareDoc {
             "objective, by algorithm: nominal the mean, arsp mean + {} * variance,\n  \
              bertsimas_sim the worst case with {} arcs at their upper bound, rdsp the largest \
              regret\nmc mean, mc sd: of the path's cost over {} realizations\n",
-            self.alpha, self.gamma, self.samples
+            ShortNumber(self.alpha),
+            ShortNumber(self.gamma),
+            self.samples
         );
         text
     }
@@ -401,31 +480,37 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
     (value, start.elapsed().as_secs_f64())
 }
 
-/// Runs `robust-compare`.
+/// Runs `robust-compare`. A goal the origin does not reach is an error naming both nodes, as
+/// in `robust-path`.
 pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
     let time_limit = crate::seconds_option("time-limit", args.time_limit)?;
     let problem = load_graph(&args.graph)?;
     let (origin, goal) = (problem.origin(), problem.goal());
     let graph: &UncertainGraph = problem.graph();
     let context = || args.graph.display().to_string();
+    let failed = |error| planner_error(error, &args.graph);
     let (nominal, t_nominal) = timed(|| nominal_path(graph, origin, goal));
-    let nominal = nominal.with_context(context)?;
+    // Every planner finds a path when the nominal one does: without one there is nothing
+    // to compare.
+    let nominal = nominal
+        .map_err(failed)?
+        .ok_or_else(|| unreachable(&args.graph, origin, goal))?;
     let (arsp, t_arsp) = timed(|| arsp_route(graph, origin, goal, args.alpha));
-    let arsp = arsp.with_context(context)?;
+    let arsp = arsp.map_err(failed)?;
     let (bs, t_bs) = timed(|| bertsimas_sim_pruned(graph, origin, goal, args.gamma));
-    let bs = bs.with_context(context)?;
+    let bs = bs.map_err(failed)?;
     let options = MilpOptions {
         time_limit: Some(time_limit),
         ..MilpOptions::default()
     };
     let (rd, t_rd) = timed(|| rdsp(graph, origin, goal, &options));
-    let rd = rd.with_context(context)?;
+    let rd = rd.map_err(failed)?;
 
     let entries: Vec<Entry> = vec![
         (
             "nominal",
-            nominal.clone(),
-            nominal.as_ref().map(|p| path_stats(graph, p).mean),
+            Some(nominal.clone()),
+            Some(path_stats(graph, &nominal).mean),
             t_nominal,
             None,
         ),
@@ -446,12 +531,9 @@ pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
         ("rdsp", rd.path.clone(), rd.objective, t_rd, Some(rd.status)),
     ];
     let found: Vec<Path> = entries.iter().filter_map(|e| e.1.clone()).collect();
-    let mut costs = if found.is_empty() {
-        Vec::new()
-    } else {
-        evaluate_paths(graph, &found, args.samples, args.seed).with_context(context)?
-    }
-    .into_iter();
+    let mut costs = evaluate_paths(graph, &found, args.samples, args.seed)
+        .with_context(context)?
+        .into_iter();
     let mut algorithms = std::collections::BTreeMap::new();
     for (name, path, objective, seconds, status) in entries {
         let distribution = path.as_ref().and_then(|_| costs.next());
@@ -470,8 +552,10 @@ pub fn robust_compare(args: &RobustCompareArgs) -> Result<CompareDoc> {
     Ok(CompareDoc {
         algorithms,
         samples: args.samples,
+        seed: args.seed,
         alpha: args.alpha,
         gamma: args.gamma,
+        time_limit: args.time_limit,
     })
 }
 
@@ -493,4 +577,25 @@ pub fn gen_graph(args: &GenGraphArgs) -> Result<String> {
         GraphFormat::Json => problem.to_json_string()?,
         GraphFormat::Ron => problem.to_ron_string()?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Fixed;
+
+    #[test]
+    fn fixed_numbers_stay_short() {
+        for (x, decimals, text) in [
+            (1.5, 6, "1.500000"),
+            (0.0, 4, "0.0000"),
+            (20_377_068_324.339_73, 6, "20377068324.339729"),
+            (1e308, 6, "1e308"),
+            (8.320_636_232_438_728e298, 6, "8.320636e298"),
+            (-2.5e12, 4, "-2.5e12"),
+            (f64::INFINITY, 4, "inf"),
+            (f64::NAN, 4, "NaN"),
+        ] {
+            assert_eq!(Fixed(x, decimals).to_string(), text, "{x:e}");
+        }
+    }
 }

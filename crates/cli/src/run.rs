@@ -11,13 +11,13 @@ use std::process::ExitCode;
 use crate::Format;
 use crate::assign::RhtaArgs;
 use crate::output::count;
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::ValueEnum;
 use serde::Serialize;
 use uavplan_geom::ShortNumber;
 use uavplan_mission::{
     CostMapMode, LostVehicle, MissionEnd, MissionOptions, MissionReport, ReplanRecord,
-    ReplanSeconds, Scenario, Visit, run_mission, timing_svg, trajectory_svg, write_atomically,
+    ReplanSeconds, Scenario, Visit, run_mission, timing_svg, trajectory_svg,
 };
 use uavplan_rhta::{SolveRecord, SolveStatus};
 
@@ -330,30 +330,7 @@ pub fn write_pictures(
         trajectory_svg(scenario, report, None),
     ));
     pictures.push(("timing.svg".to_owned(), timing_svg(report)));
-
-    match std::fs::metadata(directory) {
-        Ok(metadata) if !metadata.is_dir() => {
-            bail!("--out {}: not a directory", directory.display())
-        }
-        Ok(_) => {
-            for (name, _) in &pictures {
-                let path = directory.join(name);
-                // A link is replaced, not followed: only a directory itself is in the way.
-                if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
-                    bail!("cannot write {}: it is a directory", path.display());
-                }
-            }
-        }
-        // Not there yet (or not to be looked at: creating it says why).
-        Err(_) => {}
-    }
-    std::fs::create_dir_all(directory)
-        .with_context(|| format!("cannot create {}", directory.display()))?;
-    for (name, svg) in &pictures {
-        let path = directory.join(name);
-        write_atomically(&path, svg.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
+    crate::write_out_files(directory, &pictures)?;
 
     let mut stale = Vec::new();
     for entry in std::fs::read_dir(directory)

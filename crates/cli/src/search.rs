@@ -4,7 +4,7 @@
 //! of the run.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
@@ -44,21 +44,24 @@ pub struct SearchArgs {
     /// The planner.
     #[arg(long, value_enum, default_value_t)]
     pub planner: PlannerArg,
-    /// Steps to run, at least 1 (default: the scenario's).
+    /// Steps to run, from 1 to 1000000 as in a scenario file (default: the scenario's).
     #[arg(
         long,
         allow_negative_numbers = true,
-        value_parser = crate::option_value::whole_number(1..=u64::MAX)
+        value_parser = crate::option_value::whole_number(1..=SearchScenario::MAX_STEPS)
     )]
     pub steps: Option<u64>,
     /// Seed of the sensor, the targets' noise and random search.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Write heat maps (`heatmap-<step>.svg`) and `animation.svg` into this directory.
+    /// Write heat maps (`heatmap-<step>.svg`) and `animation.svg` into this directory. Every
+    /// picture is drawn and every destination checked before any file is written.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Steps to draw heat maps at, comma-separated, none beyond the last step (default: the
-    /// start, the middle, the end). Needs --out.
+    /// start, the middle, the end). Needs --out. A step past --steps is a usage error (exit
+    /// 2); without --steps the last step is the scenario's, known only once the file is read,
+    /// so a step past it is an error of the run (exit 1).
     #[arg(long, value_delimiter = ',', value_name = "K,K,...", requires = "out")]
     pub heatmaps: Vec<u64>,
     /// Output format.
@@ -118,9 +121,14 @@ pub struct Frame {
     pub targets: Vec<TargetStatus>,
 }
 
-/// A probability map averaged over square blocks of `block` cells a side.
+/// A probability map averaged over square blocks of `block` cells a side (those at the
+/// right and top edges cut to the grid).
 #[derive(Clone, Debug)]
 pub struct BlockMap {
+    /// Cells along x.
+    pub width: usize,
+    /// Cells along y.
+    pub height: usize,
     /// Cells per block side.
     pub block: usize,
     /// Blocks along x.
@@ -150,6 +158,8 @@ impl BlockMap {
             .map(|(s, &n)| s / n.max(1) as f64)
             .collect();
         BlockMap {
+            width: grid.width,
+            height: grid.height,
             block,
             columns,
             rows,
@@ -264,83 +274,279 @@ pub fn search_text(doc: &SearchDoc) -> String {
     text
 }
 
-/// The colour of probability `p`: blue at 0, white at 0.5, red at 1.
-fn colour(p: f64) -> String {
+/// The colour of probability `p`: blue at 0, white at 0.5, red at 1, linear in between.
+fn colour(p: f64) -> [u8; 3] {
     let p = p.clamp(0.0, 1.0);
-    let (r, g, b) = if p < 0.5 {
+    if p < 0.5 {
         let t = p / 0.5;
-        (
+        [
             (40.0 + 215.0 * t) as u8,
             (80.0 + 175.0 * t) as u8,
             (200.0 + 55.0 * t) as u8,
-        )
+        ]
     } else {
         let t = (p - 0.5) / 0.5;
-        (255, (255.0 - 205.0 * t) as u8, (255.0 - 215.0 * t) as u8)
-    };
+        [255, (255.0 - 205.0 * t) as u8, (255.0 - 215.0 * t) as u8]
+    }
+}
+
+fn hex([r, g, b]: [u8; 3]) -> String {
     format!("#{r:02x}{g:02x}{b:02x}")
 }
 
-/// The cell rectangles of a block map, the team and the targets, in a `<g>` whose y axis
-/// points up, scaled `scale` pixels per cell.
-fn scene_group(
-    blocks: &BlockMap,
-    uavs: &[UavState],
-    targets: &[TargetStatus],
-    height: f64,
+/// The longest side of the world in a picture, px.
+const MAP_SIDE: f64 = 600.0;
+
+/// The smallest square a heat map draws, px: where a cell would be smaller, cells are drawn
+/// in blocks of `b x b` with their mean P, `b` the fewest that make a block this wide.
+const MIN_CELL_PX: f64 = 2.0;
+
+/// Room above the map: the title line, the key's and the colour bar's name.
+const HEADER: f64 = 50.0;
+
+/// Room left of the map, for the y axis's numbers.
+const LEFT: f64 = 46.0;
+
+/// Room below the map, for the x axis's numbers.
+const BOTTOM: f64 = 26.0;
+
+/// Room right of the map, for the colour bar and its numbers.
+const RIGHT: f64 = 84.0;
+
+/// The key under a picture's title: its colours and marks.
+const KEY: &str = r##"<text x="4" y="33" font-family="sans-serif" font-size="11" fill="#404040">green arrows: UAVs; squares: targets by id (black: found, white: not yet found); axes in cells</text>"##;
+
+/// Where the world of `width x height` cells is drawn: `scale` px per cell, the longest side
+/// [`MAP_SIDE`], y up.
+#[derive(Clone, Copy, Debug)]
+struct Layout {
+    width: usize,
+    height: usize,
     scale: f64,
-) -> String {
+}
+
+impl Layout {
+    fn of(width: usize, height: usize) -> Layout {
+        Layout {
+            width,
+            height,
+            scale: MAP_SIDE / width.max(height).max(1) as f64,
+        }
+    }
+
+    /// The picture's x of world x.
+    fn x(&self, x: f64) -> f64 {
+        LEFT + x * self.scale
+    }
+
+    /// The picture's y of world y.
+    fn y(&self, y: f64) -> f64 {
+        HEADER + (self.height as f64 - y) * self.scale
+    }
+
+    fn map_width(&self) -> f64 {
+        self.width as f64 * self.scale
+    }
+
+    fn map_height(&self) -> f64 {
+        self.height as f64 * self.scale
+    }
+
+    /// The colour bar's height: the map's, within 100 to 300 px.
+    fn bar_height(&self) -> f64 {
+        self.map_height().clamp(100.0, 300.0)
+    }
+
+    /// The whole picture's size.
+    fn size(&self) -> (f64, f64) {
+        (
+            LEFT + self.map_width() + RIGHT,
+            HEADER + self.map_height().max(self.bar_height()) + BOTTOM,
+        )
+    }
+
+    /// The most blocks a side of a heat map has: a block at least [`MIN_CELL_PX`] wide.
+    fn heatmap_blocks(&self) -> usize {
+        let side = self.width.max(self.height).max(1);
+        let block = (MIN_CELL_PX / self.scale).ceil().max(1.0) as usize;
+        side.div_ceil(block)
+    }
+}
+
+/// The opening of a picture: its size, title and the colour bar's gradient.
+fn svg_open(layout: &Layout, title: &str) -> String {
+    let (width, height) = layout.size();
+    let stop = |offset: &str, p: f64| {
+        format!(
+            r#"<stop offset="{offset}" stop-color="{}"/>"#,
+            hex(colour(p))
+        )
+    };
+    format!(
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><title>{}</title><rect width="{width:.0}" height="{height:.0}" fill="#ffffff"/><defs><linearGradient id="p-scale" x1="0" y1="0" x2="0" y2="1">{}{}{}</linearGradient></defs>{KEY}"##,
+        xml_escape(title),
+        stop("0", 1.0),
+        stop("0.5", 0.5),
+        stop("1", 0.0),
+    )
+}
+
+/// The title line of a picture at `step`.
+fn title_line(title: &str, step: u64) -> String {
+    format!(
+        r#"<text x="4" y="16" font-family="sans-serif" font-size="14">{} - step {step}</text>"#,
+        xml_escape(title)
+    )
+}
+
+/// Ticks along an axis of `extent` cells: multiples of 1, 2 or 5 times a power of ten, about
+/// five of them.
+fn ticks(extent: usize) -> Vec<usize> {
+    let raw = (extent as f64 / 5.0).max(1.0);
+    let power = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&step| step >= raw)
+        .unwrap_or(10.0 * power)
+        .max(1.0) as usize;
+    (0..=extent).step_by(step).collect()
+}
+
+/// The frame around the world, the axes' ticks and numbers, and the colour bar with its
+/// numbers: what every frame of a picture shares.
+fn chrome(layout: &Layout) -> String {
     let mut svg = String::new();
-    let size = blocks.block as f64 * scale;
-    for (index, &p) in blocks.values.iter().enumerate() {
-        let (i, j) = (index % blocks.columns, index / blocks.columns);
+    let (left, top) = (layout.x(0.0), layout.y(layout.height as f64));
+    let bottom = layout.y(0.0);
+    let _ = write!(
+        svg,
+        r##"<rect x="{left:.1}" y="{top:.1}" width="{:.1}" height="{:.1}" fill="none" stroke="#000000" stroke-width="1"/><g font-family="sans-serif" font-size="10" fill="#404040">"##,
+        layout.map_width(),
+        layout.map_height()
+    );
+    for x in ticks(layout.width) {
+        let px = layout.x(x as f64);
         let _ = write!(
             svg,
-            r#"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="{}"/>"#,
-            i as f64 * size,
-            height * scale - (j + 1) as f64 * size,
-            size + 0.2,
-            size + 0.2,
-            colour(p)
+            r##"<line x1="{px:.1}" y1="{bottom:.1}" x2="{px:.1}" y2="{:.1}" stroke="#000000"/><text x="{px:.1}" y="{:.1}" text-anchor="middle">{x}</text>"##,
+            bottom + 4.0,
+            bottom + 15.0
         );
     }
-    for target in targets {
-        let (x, y) = (
-            target.position.0 * scale,
-            (height - target.position.1) * scale,
+    for y in ticks(layout.height) {
+        let py = layout.y(y as f64);
+        let _ = write!(
+            svg,
+            r##"<line x1="{:.1}" y1="{py:.1}" x2="{left:.1}" y2="{py:.1}" stroke="#000000"/><text x="{:.1}" y="{:.1}" text-anchor="end">{y}</text>"##,
+            left - 4.0,
+            left - 6.0,
+            py + 3.5
         );
-        let fill = if target.found_at.is_some() {
-            "#000000"
+    }
+    let bar_x = layout.x(layout.width as f64) + 18.0;
+    let bar_height = layout.bar_height();
+    let _ = write!(
+        svg,
+        r##"<text x="{bar_x:.1}" y="{:.1}" font-size="11">P(target)</text><rect x="{bar_x:.1}" y="{top:.1}" width="14" height="{bar_height:.1}" fill="url(#p-scale)" stroke="#000000" stroke-width="1"/>"##,
+        top - 5.0
+    );
+    for (p, label) in [(1.0, "1"), (0.5, "0.5"), (0.0, "0")] {
+        let py = top + (1.0 - p) * bar_height;
+        let _ = write!(
+            svg,
+            r##"<line x1="{:.1}" y1="{py:.1}" x2="{:.1}" y2="{py:.1}" stroke="#000000"/><text x="{:.1}" y="{:.1}">{label}</text>"##,
+            bar_x + 14.0,
+            bar_x + 18.0,
+            bar_x + 21.0,
+            py + 3.5
+        );
+    }
+    svg.push_str("</g>");
+    svg
+}
+
+/// The squares of a block map: one `<rect>` per run of blocks of one colour along a row.
+fn cell_rects(blocks: &BlockMap, layout: &Layout) -> String {
+    let mut svg = String::new();
+    let block = blocks.block;
+    for row in 0..blocks.rows {
+        let values = &blocks.values[row * blocks.columns..(row + 1) * blocks.columns];
+        let colours: Vec<[u8; 3]> = values.iter().map(|&p| colour(p)).collect();
+        let (y0, y1) = (row * block, ((row + 1) * block).min(blocks.height));
+        let mut first = 0;
+        while first < blocks.columns {
+            let fill = colours[first];
+            let end = first
+                + colours[first..]
+                    .iter()
+                    .take_while(|&&other| other == fill)
+                    .count();
+            let (x0, x1) = (first * block, (end * block).min(blocks.width));
+            // A little overlap, so that no seam of the background shows between squares.
+            let _ = write!(
+                svg,
+                r#"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="{}"/>"#,
+                layout.x(x0 as f64),
+                layout.y(y1 as f64),
+                (x1 - x0) as f64 * layout.scale + 0.2,
+                (y1 - y0) as f64 * layout.scale + 0.2,
+                hex(fill)
+            );
+            first = end;
+        }
+    }
+    svg
+}
+
+/// The targets (squares with their ids: black when found, white with a black outline when
+/// not yet) and the UAVs (green arrows along their headings).
+fn marks(uavs: &[UavState], targets: &[TargetStatus], layout: &Layout) -> String {
+    let mut svg = String::new();
+    for target in targets {
+        let (x, y) = (layout.x(target.position.0), layout.y(target.position.1));
+        let (fill, stroke) = if target.found_at.is_some() {
+            ("#000000", "#ffffff")
         } else {
-            "none"
+            ("#ffffff", "#000000")
         };
         let _ = write!(
             svg,
-            r##"<rect x="{:.1}" y="{:.1}" width="8" height="8" fill="{fill}" stroke="#000000" stroke-width="1.5"/>"##,
-            x - 4.0,
-            y - 4.0
+            r##"<rect x="{:.1}" y="{:.1}" width="10" height="10" fill="{fill}" stroke="{stroke}" stroke-width="1.5"/><text x="{:.1}" y="{:.1}" font-family="sans-serif" font-size="11" fill="#000000" stroke="#ffffff" stroke-width="3" paint-order="stroke">{}</text>"##,
+            x - 5.0,
+            y - 5.0,
+            x + 7.0,
+            y - 6.0,
+            target.id
         );
     }
     for uav in uavs {
-        let (x, y) = (uav.position.0 * scale, (height - uav.position.1) * scale);
-        let (dx, dy) = (uav.heading.cos() * 10.0, -uav.heading.sin() * 10.0);
+        let (x, y) = (layout.x(uav.position.0), layout.y(uav.position.1));
+        // Along the heading, and across it, in the picture (y down).
+        let (ux, uy) = (uav.heading.cos(), -uav.heading.sin());
+        let (nx, ny) = (-uy, ux);
+        let point = |along: f64, across: f64| {
+            format!(
+                "{:.1},{:.1}",
+                x + along * ux + across * nx,
+                y + along * uy + across * ny
+            )
+        };
         let _ = write!(
             svg,
-            r##"<circle cx="{x:.1}" cy="{y:.1}" r="4" fill="#00a050"/><line x1="{x:.1}" y1="{y:.1}" x2="{:.1}" y2="{:.1}" stroke="#00a050" stroke-width="2"/>"##,
-            x + dx,
-            y + dy
+            r##"<polygon points="{} {} {} {}" fill="#00a050" stroke="#003820" stroke-width="1.5" stroke-linejoin="round"/>"##,
+            point(11.0, 0.0),
+            point(-7.0, 7.0),
+            point(-3.0, 0.0),
+            point(-7.0, -7.0)
         );
     }
     svg
 }
 
-/// Room above a heat map: the title line and the key's.
-const HEADER: f64 = 40.0;
-
-/// The key under a heat map's title: its colours and marks.
-const KEY: &str = r##"<text x="4" y="33" font-family="sans-serif" font-size="11" fill="#404040">P(target): blue 0, white 0.5, red 1; green: UAVs with heading; squares: targets (filled: found)</text>"##;
-
-/// A heat map of `map` at `step` with the team and the targets (found ones filled).
+/// A heat map of `map` at `step` with the team and the targets, in a frame with axes and a
+/// colour bar. Cells narrower than 2 px are drawn in blocks of their mean P, so a
+/// heat map has at most `(600 / 2)^2` squares whatever the grid.
 pub fn heatmap_svg(
     map: &ProbabilityMap,
     step: u64,
@@ -349,32 +555,25 @@ pub fn heatmap_svg(
     title: &str,
 ) -> String {
     let grid = map.grid();
-    let scale = 600.0 / grid.width.max(grid.height) as f64;
-    let blocks = BlockMap::of(map, usize::MAX);
-    let (width, height) = (grid.width as f64 * scale, grid.height as f64 * scale);
+    let layout = Layout::of(grid.width, grid.height);
+    let blocks = BlockMap::of(map, layout.heatmap_blocks());
     format!(
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{:.0}" viewBox="0 0 {width:.0} {:.0}"><title>{}</title><text x="4" y="16" font-family="sans-serif" font-size="14">{} - step {step}</text>{KEY}<g transform="translate(0,{HEADER})">{}</g></svg>
-"#,
-        height + HEADER,
-        height + HEADER,
-        xml_escape(title),
-        xml_escape(title),
-        scene_group(&blocks, uavs, targets, grid.height as f64, scale)
+        "{}{}{}{}{}</svg>\n",
+        svg_open(&layout, title),
+        title_line(title, step),
+        cell_rects(&blocks, &layout),
+        chrome(&layout),
+        marks(uavs, targets, &layout)
     )
 }
 
-/// An animated SVG of the frames, one frame per 0.25 s, looping.
+/// An animated SVG of the frames, one frame per 0.25 s, looping; the frame, the axes and the
+/// colour bar are drawn once, over the frames.
 pub fn animation_svg(frames: &[Frame], width: usize, height: usize, title: &str) -> String {
-    let scale = 600.0 / width.max(height).max(1) as f64;
-    let (w, h) = (width as f64 * scale, height as f64 * scale);
+    let layout = Layout::of(width, height);
     let n = frames.len().max(1);
     let duration = 0.25 * n as f64;
-    let mut svg = format!(
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{:.0}" viewBox="0 0 {w:.0} {:.0}"><title>{}</title>{KEY}"#,
-        h + HEADER,
-        h + HEADER,
-        xml_escape(title)
-    );
+    let mut svg = svg_open(&layout, title);
     for (index, frame) in frames.iter().enumerate() {
         let start = index as f64 / n as f64;
         let end = (index + 1) as f64 / n as f64;
@@ -388,19 +587,14 @@ pub fn animation_svg(frames: &[Frame], width: usize, height: usize, title: &str)
         };
         let _ = write!(
             svg,
-            r#"<g opacity="{}"><animate attributeName="opacity" calcMode="discrete" values="{values}" keyTimes="{times}" dur="{duration}s" repeatCount="indefinite"/><text x="4" y="16" font-family="sans-serif" font-size="14">{} - step {}</text><g transform="translate(0,{HEADER})">{}</g></g>"#,
+            r#"<g opacity="{}"><animate attributeName="opacity" calcMode="discrete" values="{values}" keyTimes="{times}" dur="{duration}s" repeatCount="indefinite"/>{}{}{}</g>"#,
             if index == 0 { 1 } else { 0 },
-            xml_escape(title),
-            frame.step,
-            scene_group(
-                &frame.blocks,
-                &frame.uavs,
-                &frame.targets,
-                height as f64,
-                scale
-            )
+            title_line(title, frame.step),
+            cell_rects(&frame.blocks, &layout),
+            marks(&frame.uavs, &frame.targets, &layout)
         );
     }
+    svg.push_str(&chrome(&layout));
     svg.push_str("</svg>\n");
     svg
 }
@@ -412,11 +606,38 @@ fn xml_escape(text: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// Writes `bytes` atomically (mission's [`uavplan_mission::write_atomically`]), naming the
-/// file on failure.
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
-    uavplan_mission::write_atomically(path, bytes)
-        .with_context(|| format!("{}: cannot write the file", path.display()))
+/// The steps the heat maps are drawn at: `--heatmaps`, or the start, the middle and the end.
+fn heatmap_steps(args: &SearchArgs, steps: u64) -> Vec<u64> {
+    if args.out.is_none() {
+        Vec::new()
+    } else if args.heatmaps.is_empty() {
+        let mut chosen = vec![0, steps / 2, steps];
+        chosen.dedup();
+        chosen
+    } else {
+        args.heatmaps.clone()
+    }
+}
+
+/// The names of the files `--out` writes, in the order they are written.
+fn picture_names(heatmap_steps: &[u64]) -> Vec<String> {
+    let mut names: Vec<String> = heatmap_steps
+        .iter()
+        .map(|step| format!("heatmap-{step}.svg"))
+        .collect();
+    names.push("animation.svg".to_owned());
+    names
+}
+
+impl SearchArgs {
+    /// What clap cannot check: a heat map asked for past `--steps`.
+    pub fn misuse(&self) -> Option<String> {
+        let steps = self.steps?;
+        let beyond = self.heatmaps.iter().find(|&&step| step > steps)?;
+        Some(format!(
+            "--heatmaps asks for step {beyond}, but --steps {steps} ends the run at step {steps}"
+        ))
+    }
 }
 
 /// Runs `uavplan search`.
@@ -430,23 +651,19 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
         };
         bail!("--heatmaps asks for step {beyond}, but the run ends at step {steps} ({whose})");
     }
-    let heatmap_steps = if args.heatmaps.is_empty() {
-        vec![0, steps / 2, steps]
-    } else {
-        args.heatmaps.clone()
-    };
-    let heatmap_steps = if args.out.is_some() {
-        heatmap_steps
-    } else {
-        Vec::new()
-    };
+    let heatmap_steps = heatmap_steps(args, steps);
+    // The destinations are checked before the run too, so that a long run is not flown for
+    // nothing; they are checked again before anything is written.
+    if let Some(directory) = &args.out {
+        crate::check_out_directory(directory, &picture_names(&heatmap_steps))?;
+    }
     let run = search_run(&scenario, args.planner, steps, args.seed, &heatmap_steps)
         .with_context(|| args.scenario.display().to_string())?;
     if let Some(directory) = &args.out {
-        std::fs::create_dir_all(directory)
-            .with_context(|| format!("{}: cannot create the directory", directory.display()))?;
         let title = format!("{} ({})", run.doc.scenario, run.doc.planner);
+        let mut pictures: Vec<(String, String)> = Vec::new();
         for snapshot in &run.heatmaps {
+            let name = format!("heatmap-{}.svg", snapshot.step);
             let svg = heatmap_svg(
                 &snapshot.map,
                 snapshot.step,
@@ -454,12 +671,21 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
                 &snapshot.targets,
                 &title,
             );
-            let path = directory.join(format!("heatmap-{}.svg", snapshot.step));
-            write_atomically(&path, svg.as_bytes())?;
+            pictures.push((name, svg));
         }
         let grid = scenario.grid;
-        let svg = animation_svg(&run.frames, grid.width, grid.height, &title);
-        write_atomically(&directory.join("animation.svg"), svg.as_bytes())?;
+        pictures.push((
+            "animation.svg".to_owned(),
+            animation_svg(&run.frames, grid.width, grid.height, &title),
+        ));
+        crate::write_out_files(directory, &pictures)?;
+        let names: Vec<&str> = pictures.iter().map(|(name, _)| name.as_str()).collect();
+        eprintln!(
+            "note: wrote {} to {}: {}",
+            crate::output::count(pictures.len(), "picture"),
+            directory.display(),
+            names.join(", ")
+        );
     }
     match args.format {
         Format::Json => crate::print_json(&run.doc)?,
@@ -471,6 +697,7 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::Path;
 
     #[test]
     fn out_writes_the_heat_maps_and_the_animation_and_nothing_else() {
@@ -504,11 +731,124 @@ mod tests {
         let animation = std::fs::read_to_string(directory.join("animation.svg")).unwrap();
         assert!(animation.starts_with("<svg") && animation.trim_end().ends_with("</svg>"));
         assert_eq!(animation.matches("<animate ").count(), 13);
-        // The key is written once, outside the frames, and in every heat map.
-        assert_eq!(animation.matches("P(target): blue 0").count(), 1);
+        // The key, the frame and the colour bar are written once, outside the frames, and
+        // in every heat map.
+        for once in [
+            "green arrows: UAVs",
+            "url(#p-scale)",
+            r##"fill="none" stroke="#000000""##,
+        ] {
+            assert_eq!(animation.matches(once).count(), 1, "{once}");
+        }
         let heatmap = std::fs::read_to_string(directory.join("heatmap-6.svg")).unwrap();
-        assert!(heatmap.contains("- step 6</text>") && heatmap.contains("P(target): blue 0"));
+        assert!(heatmap.contains("- step 6</text>") && heatmap.contains("green arrows: UAVs"));
         std::fs::remove_dir_all(&directory).unwrap();
+    }
+
+    /// A map of `width x height` cells whose P varies from cell to cell, so that no two
+    /// neighbours share a colour.
+    fn varied_map(width: usize, height: usize) -> ProbabilityMap {
+        let mut map = ProbabilityMap::uniform(uavplan_search_track::Grid { width, height }, 0.5);
+        for cell in 0..width * height {
+            map.set(cell, (cell * 7919 % 1013) as f64 / 1012.0);
+        }
+        map
+    }
+
+    /// A 1000 x 1000 grid drew a million `<rect>`s per heat map (66 MB), most under a pixel.
+    #[test]
+    fn cells_under_two_pixels_are_drawn_in_blocks_of_their_mean() {
+        let svg = heatmap_svg(&varied_map(1000, 1000), 0, &[], &[], "big");
+        let squares = svg.matches("<rect").count();
+        // 250 x 250 blocks of 4 x 4 cells (2.4 px), and the background, frame and bar.
+        assert!(squares <= 250 * 250 + 3, "{squares} squares");
+        assert!(squares > 250 * 200, "{squares} squares");
+        assert!(svg.len() < 6_000_000, "{} bytes", svg.len());
+        assert!(
+            svg.contains(r#"width="2.6" height="2.6""#),
+            "4 cells of 0.6 px, and the overlap"
+        );
+        // At 6 px a cell, every cell is its own square.
+        let small = heatmap_svg(&varied_map(100, 100), 0, &[], &[], "small");
+        assert_eq!(small.matches("<rect").count(), 100 * 100 + 3);
+        // A map of one P is one square per row.
+        let flat = ProbabilityMap::uniform(
+            uavplan_search_track::Grid {
+                width: 1000,
+                height: 1000,
+            },
+            0.5,
+        );
+        let svg = heatmap_svg(&flat, 0, &[], &[], "flat");
+        assert_eq!(svg.matches("<rect").count(), 250 + 3);
+    }
+
+    #[test]
+    fn blocks_at_the_edges_are_cut_to_the_grid() {
+        let map = varied_map(10, 7);
+        let blocks = BlockMap::of(&map, 4);
+        assert_eq!((blocks.block, blocks.columns, blocks.rows), (3, 4, 3));
+        // The last column holds cell 9 only, the top row cell row 6 only.
+        let top_right = blocks.values[2 * 4 + 3];
+        assert_eq!(top_right, map.get(6 * 10 + 9));
+        let layout = Layout::of(10, 7);
+        let svg = cell_rects(&blocks, &layout);
+        let last = svg.rsplit("<rect").next().unwrap();
+        // x = 46 + 9 * 60, 1 cell wide (plus the overlap), 1 cell high at the top.
+        assert!(
+            last.contains(r#"x="586.0" y="50.0" width="60.2" height="60.2""#),
+            "{last}"
+        );
+    }
+
+    #[test]
+    fn targets_have_ids_and_unfound_ones_are_white_squares_outlined_in_black() {
+        let map = ProbabilityMap::uniform(
+            uavplan_search_track::Grid {
+                width: 100,
+                height: 50,
+            },
+            0.5,
+        );
+        let target = |id, found_at| TargetStatus {
+            id,
+            position: uavplan_search_track::Position(10.0, 20.0),
+            moving: false,
+            found_at,
+            tracked: false,
+            class: None,
+        };
+        let uav = UavState {
+            position: uavplan_search_track::Position(50.0, 25.0),
+            heading: 0.0,
+        };
+        let svg = heatmap_svg(
+            &map,
+            3,
+            &[uav],
+            &[target(7, None), target(8, Some(2))],
+            "marks",
+        );
+        assert!(
+            svg.contains(r##"fill="#ffffff" stroke="#000000" stroke-width="1.5"/><text x="113.0" y="224.0" "##),
+            "{svg}"
+        );
+        assert!(svg.contains(r##"paint-order="stroke">7</text>"##));
+        assert!(svg.contains(r##"fill="#000000" stroke="#ffffff" stroke-width="1.5"/>"##));
+        assert!(svg.contains(r##"paint-order="stroke">8</text>"##));
+        // The UAV: an arrow 18 px long pointing along +x from (346, 200).
+        assert!(
+            svg.contains(r#"<polygon points="357.0,200.0 339.0,207.0 343.0,200.0 339.0,193.0""#),
+            "{svg}"
+        );
+        // Axes every 20 cells along x, every 10 along y; the colour bar from 1 to 0.
+        assert!(svg.contains(r#"text-anchor="middle">100</text>"#));
+        assert!(svg.contains(r#"text-anchor="end">50</text>"#));
+        assert!(svg.contains(">P(target)</text>") && svg.contains(">0.5</text>"));
+        assert_eq!(ticks(100), [0, 20, 40, 60, 80, 100]);
+        assert_eq!(ticks(50), [0, 10, 20, 30, 40, 50]);
+        assert_eq!(ticks(3), [0, 1, 2, 3]);
+        assert_eq!(ticks(1000), [0, 200, 400, 600, 800, 1000]);
     }
 
     #[test]

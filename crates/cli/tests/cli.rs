@@ -669,19 +669,19 @@ fn a_bad_option_value_is_a_usage_error_naming_the_option() {
             &["search", search, "--steps"],
             "-1",
             "--steps <STEPS>",
-            "must be a whole number >= 1",
+            "must be a whole number from 1 to 1000000",
         ),
         (
             &["search", search, "--steps"],
             "0",
             "--steps <STEPS>",
-            "must be a whole number >= 1",
+            "must be a whole number from 1 to 1000000",
         ),
         (
             &["search", search, "--steps"],
             "99999999999999999999",
             "--steps <STEPS>",
-            "must be a whole number from 1 to 18446744073709551615",
+            "must be a whole number from 1 to 1000000",
         ),
     ];
     for (args, value, option, requirement) in cases {
@@ -719,7 +719,8 @@ fn a_bad_option_value_is_a_usage_error_naming_the_option() {
 }
 
 /// `gen-graph --kind thesis-3.7 --nodes 10` ignored --nodes, and `search --steps 20
-/// --heatmaps 5,100 --out DIR` drew no heat map at step 100 and said nothing.
+/// --heatmaps 5,100 --out DIR` drew no heat map at step 100 and said nothing (now a usage
+/// error: `tests/search.rs`).
 #[test]
 fn an_option_that_cannot_apply_is_refused() {
     let out = uavplan(&["gen-graph", "--kind", "thesis-3.7", "--nodes", "10"]);
@@ -740,34 +741,16 @@ fn an_option_that_cannot_apply_is_refused() {
     let dir = std::env::temp_dir().join(format!("uavplan-heatmaps-{}", std::process::id()));
     let out_dir = dir.to_str().unwrap();
     let search = "scenarios/search/fig4-5.ron";
-    for (args, expected) in [
-        (
-            &[
-                "search",
-                search,
-                "--steps",
-                "20",
-                "--heatmaps",
-                "5,100",
-                "--out",
-                out_dir,
-            ][..],
-            "error: --heatmaps asks for step 100, but the run ends at step 20 (--steps 20)\n"
-                .to_owned(),
-        ),
-        (
-            &["search", search, "--heatmaps", "501", "--out", out_dir],
-            format!(
-                "error: --heatmaps asks for step 501, but the run ends at step 500 (the steps \
-                 of {search})\n"
-            ),
-        ),
-    ] {
-        let out = uavplan(args);
-        assert_eq!(out.status.code(), Some(1), "{args:?}");
-        assert_eq!(stderr(&out), expected);
-        assert!(!dir.exists(), "nothing is written");
-    }
+    let out = uavplan(&["search", search, "--heatmaps", "501", "--out", out_dir]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out),
+        format!(
+            "error: --heatmaps asks for step 501, but the run ends at step 500 (the steps of \
+             {search})\n"
+        )
+    );
+    assert!(!dir.exists(), "nothing is written");
     // Heat maps are drawn only into --out.
     let out = uavplan(&["search", search, "--steps", "5", "--heatmaps", "5"]);
     assert_eq!(out.status.code(), Some(2));

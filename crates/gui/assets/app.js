@@ -191,7 +191,14 @@ async function loadList(selected) {
     const r = await api('GET', '/api/scenarios');
     const sel = $('scenario-select');
     sel.replaceChildren(new Option('— open a scenario —', ''));
-    for (const f of r.scenarios) sel.add(new Option(f, f));
+    // Files that do not open as a mission scenario are marked, with why as their tooltip.
+    const unopenable = new Map((r.unopenable || []).map((u) => [u.file, u]));
+    for (const f of r.scenarios) {
+      const u = unopenable.get(f);
+      const option = new Option(u ? `${f} (${u.kind === 'search' ? 'search scenario' : 'invalid'})` : f, f);
+      if (u) option.title = u.error;
+      sel.add(option);
+    }
     sel.value = r.scenarios.includes(selected) ? selected : '';
   } catch (e) {
     say('error', `Cannot list scenarios: ${e.message}`, e.problems);

@@ -32,14 +32,14 @@ struct Flight {
 impl Flights {
     /// Flies `scenario` to its end, or with `until` only through the moments at or before
     /// that time (the report then ends there, in flight), from the latest kept state that
-    /// this run shares with a kept flight.
+    /// this run shares with a kept flight and that is not past `until`.
     pub(crate) fn fly(
         &self,
         scenario: &Scenario,
         options: &MissionOptions,
         until: Option<f64>,
     ) -> Result<MissionReport, MissionError> {
-        self.fly_watched(scenario, options, |state| {
+        self.fly_watched(scenario, options, until, |state| {
             if until.is_some_and(|until| state.next_moment().is_some_and(|time| time > until)) {
                 ControlFlow::Break(())
             } else {
@@ -48,17 +48,28 @@ impl Flights {
         })
     }
 
-    /// Flies `scenario` as [`Flights::fly`] does, showing `watch` the state before each
-    /// moment (and once at the end); the flight stops where `watch` breaks. Returns the
-    /// report of where it stopped.
+    /// Flies `scenario` as [`Flights::fly`] does, from a kept state no later than `until`,
+    /// showing `watch` the state before each moment (and once at the end); the flight stops
+    /// where `watch` breaks. Returns the report of where it stopped.
     pub(crate) fn fly_watched(
         &self,
         scenario: &Scenario,
         options: &MissionOptions,
+        until: Option<f64>,
         mut watch: impl FnMut(&MissionState) -> ControlFlow<()>,
     ) -> Result<MissionReport, MissionError> {
         let key = flight_key(scenario, options);
         let mut states = self.shared_states(&key, &scenario.events);
+        // A kept flight may have flown past `until` (the whole run asked for before): resume
+        // from the last state at or before it, so that the flight stops at `until` again.
+        if let Some(until) = until {
+            let at_or_before = states
+                .iter()
+                .enumerate()
+                .take_while(|(i, state)| *i == 0 || state.now() <= until)
+                .count();
+            states.truncate(at_or_before);
+        }
         let mut state = match states.last() {
             Some(kept) => {
                 let mut state = MissionState::clone(kept);
@@ -187,6 +198,31 @@ mod tests {
             rest.untimed(),
             run_mission(&scenario, &options).unwrap().untimed()
         );
+    }
+
+    /// A run with `until` after a run of the whole mission resumed from the kept end and
+    /// answered the whole mission, `complete`, whatever `until` was.
+    #[test]
+    fn until_stops_the_flight_even_when_a_kept_flight_went_further() {
+        let flights = Flights::default();
+        let options = MissionOptions::default();
+        let scenario = scenario();
+        let whole = flights.fly(&scenario, &options, None).unwrap();
+        assert_eq!(whole.end, uavplan_mission::MissionEnd::Complete);
+        for until in [300.0, 100.0, 10.0, 0.0, 150.0] {
+            let partial = flights.fly(&scenario, &options, Some(until)).unwrap();
+            let fresh = Flights::default()
+                .fly(&scenario, &options, Some(until))
+                .unwrap();
+            assert_eq!(
+                partial.end,
+                uavplan_mission::MissionEnd::InFlight,
+                "{until}"
+            );
+            assert_eq!(partial.untimed(), fresh.untimed(), "{until}");
+            assert!(partial.replans.iter().all(|r| r.time <= until), "{until}");
+            assert!(partial.replans.len() < whole.replans.len(), "{until}");
+        }
     }
 
     #[test]

@@ -20,16 +20,20 @@
 //! | route | what |
 //! | --- | --- |
 //! | `GET /` , `/app.js`, `/style.css` | the page (built into the binary) |
-//! | `GET /api/scenarios` | `{"scenarios": [file, ...]}` |
+//! | `GET /api/scenarios` | `{"scenarios": [file, ...], "unopenable": [{"file": file, "kind": "search" or "invalid", "error": message}, ...]}`: every plain `.ron` name, and those of them that do not open as a mission scenario, with why |
 //! | `GET /api/scenarios/{file}` | `{"file": file, "scenario": SCENARIO}` |
 //! | `PUT /api/scenarios/{file}` | body `SCENARIO`: validated, then saved as RON; `{"file": file}` |
 //! | `POST /api/check` | body `SCENARIO`: `{"ok": bool, "problems": [message, ...]}` |
-//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M, "until": T or null, "stream": bool}`: `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` stopped it; with `"stream": true`, server-sent `report` events instead, the run so far as it flies (the first at `until`), the whole run last |
+//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M, "until": T or null, "stream": bool}`: `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` (seconds >= 0) stopped it; with `"stream": true`, server-sent `report` events instead, the run so far as it flies (the first at `until`), the whole run last |
 //!
 //! `SCENARIO` is the JSON form of [`uavplan_mission::Scenario`] (`docs/scenario-format.md`),
-//! `REPORT` of [`uavplan_mission::MissionReport`]. Errors are `{"error": message}` (with
-//! `"problems"` for an invalid scenario) and status 400 (bad request), 403 (a link), 404
-//! (no such file) or 413 (a body over [`BODY_LIMIT`]).
+//! `REPORT` of [`uavplan_mission::MissionReport`]. Every error is JSON, `{"error": message}`,
+//! with status 400 (bad request), 403 (a link), 404 (no such file or route), 405 (a route
+//! without that method) or 413 (a body over [`BODY_LIMIT`]). A request body that is not
+//! what the route takes is named with the line and column of the fault:
+//! `request body:LINE:COLUMN: message` (for `/api/run`, in the body as sent, the scenario
+//! within it too). `"problems"`, the list of `POST /api/check`'s messages, is there when,
+//! and only when, a scenario parsed but failed validation (400 from open, save and run).
 //!
 //! ```no_run
 //! # async fn serve() -> Result<(), Box<dyn std::error::Error>> {
@@ -43,6 +47,7 @@
 mod flights;
 
 use std::convert::Infallible;
+use std::fmt;
 use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -51,13 +56,15 @@ use std::time::{Duration, Instant};
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::extract::{DefaultBodyLimit, FromRef, Path as UrlPath, State};
-use axum::http::{StatusCode, header};
+use axum::http::{Method, StatusCode, Uri, header};
 use axum::response::sse::{Event, Sse};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
-use uavplan_mission::{MissionOptions, MissionReport, Scenario, ScenarioError};
+use uavplan_mission::{
+    MissionOptions, MissionReport, Scenario, ScenarioError, SearchScenario, TextPosition,
+};
 use uavplan_rhta::RhtaOptions;
 
 use crate::flights::Flights;
@@ -73,20 +80,25 @@ const STYLE_CSS: &str = include_str!("../assets/style.css");
 /// Why the server cannot start.
 #[derive(Debug, thiserror::Error)]
 pub enum GuiError {
-    /// The scenario folder is missing or not a folder.
-    #[error("{}: not a folder of scenarios", .0.display())]
+    /// The scenario folder does not exist (or cannot be looked at).
+    #[error("{}: no such folder of scenarios", .0.display())]
+    NoFolder(PathBuf),
+    /// The path of the scenario folder is not a folder.
+    #[error("{}: not a folder of scenarios but a file", .0.display())]
     NotAFolder(PathBuf),
 }
 
 /// The page and its API over the scenarios in `dir`.
 ///
-/// Errors: `dir` is not a folder.
+/// Errors: `dir` does not exist or is not a folder.
 pub fn router(dir: &Path) -> Result<Router, GuiError> {
-    let dir = dir
+    let canonical = dir
         .canonicalize()
-        .ok()
-        .filter(|d| d.is_dir())
-        .ok_or_else(|| GuiError::NotAFolder(dir.to_owned()))?;
+        .map_err(|_| GuiError::NoFolder(dir.to_owned()))?;
+    if !canonical.is_dir() {
+        return Err(GuiError::NotAFolder(dir.to_owned()));
+    }
+    let dir = canonical;
     let state = AppState {
         folder: Arc::new(Folder { dir }),
         flights: Arc::new(Flights::default()),
@@ -102,12 +114,34 @@ pub fn router(dir: &Path) -> Result<Router, GuiError> {
         .route("/api/scenarios/{file}", get(open).put(save))
         .route("/api/check", post(check))
         .route("/api/run", post(run))
+        .fallback(no_route)
+        .method_not_allowed_fallback(no_method)
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
         .with_state(state))
 }
 
 fn page(body: &'static str, content_type: &'static str) -> Response {
     ([(header::CONTENT_TYPE, content_type)], body).into_response()
+}
+
+/// A path no route serves (`/api/nothing`, `/api/scenarios/../s1.ron`): 404, as JSON.
+async fn no_route(method: Method, uri: Uri) -> ApiError {
+    ApiError::new(
+        StatusCode::NOT_FOUND,
+        format!(
+            "no route {method} {}: the API is /api/scenarios, /api/scenarios/{{file}}, \
+             /api/check and /api/run",
+            uri.path()
+        ),
+    )
+}
+
+/// A route asked with a method it does not take (`DELETE /api/check`): 405, as JSON.
+async fn no_method(method: Method, uri: Uri) -> ApiError {
+    ApiError::new(
+        StatusCode::METHOD_NOT_ALLOWED,
+        format!("{} does not take {method}", uri.path()),
+    )
 }
 
 /// What the handlers share: the folder, and the flights kept.
@@ -216,6 +250,33 @@ impl IntoResponse for ApiError {
     }
 }
 
+/// The origin that errors in a request body are named by.
+const BODY: &str = "request body";
+
+/// A 400 about the request body, at `position`: `request body:LINE:COLUMN: message`.
+fn body_error(position: TextPosition, message: impl fmt::Display) -> ApiError {
+    ApiError::new(
+        StatusCode::BAD_REQUEST,
+        format!("{BODY}:{position}: {message}"),
+    )
+}
+
+/// serde_json's `error` in the form of every request-body error: its position in front,
+/// not at the end.
+fn json_error(error: &serde_json::Error) -> ApiError {
+    let (line, column) = (error.line(), error.column());
+    let message = error.to_string();
+    let suffix = format!(" at line {line} column {column}");
+    let message = message.strip_suffix(&suffix).unwrap_or(&message);
+    body_error(
+        TextPosition {
+            line: line.max(1),
+            column: column.max(1),
+        },
+        message,
+    )
+}
+
 /// The request body as text, with the body-size and encoding errors as JSON errors.
 fn body_text(body: Result<Bytes, BytesRejection>) -> Result<String, ApiError> {
     let bytes = body.map_err(|rejection| {
@@ -227,8 +288,99 @@ fn body_text(body: Result<Bytes, BytesRejection>) -> Result<String, ApiError> {
         };
         ApiError::new(status, error)
     })?;
-    String::from_utf8(bytes.to_vec())
-        .map_err(|_| ApiError::new(StatusCode::BAD_REQUEST, "the request body is not UTF-8"))
+    String::from_utf8(bytes.to_vec()).map_err(|error| {
+        let valid = &bytes[..error.utf8_error().valid_up_to()];
+        let valid = std::str::from_utf8(valid).expect("valid up to here");
+        body_error(position_after(valid), "not UTF-8 text")
+    })
+}
+
+/// The position just after `text`.
+fn position_after(text: &str) -> TextPosition {
+    let line = text.matches('\n').count() + 1;
+    let last_line = text.rsplit('\n').next().unwrap_or_default();
+    TextPosition {
+        line,
+        column: last_line.chars().count() + 1,
+    }
+}
+
+/// `position` in a text that begins at `start` of another: where it is in the other.
+fn shifted(position: TextPosition, start: TextPosition) -> TextPosition {
+    if position.line == 1 {
+        TextPosition {
+            line: start.line,
+            column: start.column + position.column - 1,
+        }
+    } else {
+        TextPosition {
+            line: start.line + position.line - 1,
+            column: position.column,
+        }
+    }
+}
+
+/// The scenario of a `POST /api/run` body `text`, validated, with its errors located in
+/// `text` itself: the scenario's own text is cut out of the body and parsed, and the
+/// positions of its errors moved to where that text begins.
+fn parse_scenario_within(text: &str) -> Result<Scenario, ApiError> {
+    // The body has parsed, so its `scenario` field is written, and is one JSON value.
+    let start = TextPosition::of_field(text, "scenario")
+        .ok_or_else(|| ApiError::new(StatusCode::BAD_REQUEST, format!("{BODY}: no scenario")))?;
+    let offset = byte_offset(text, start);
+    let mut values =
+        serde_json::Deserializer::from_str(&text[offset..]).into_iter::<serde::de::IgnoredAny>();
+    let _ = values.next();
+    let scenario_text = &text[offset..offset + values.byte_offset()];
+    Scenario::from_json_str(scenario_text, BODY).map_err(|error| {
+        let error = match error {
+            ScenarioError::Parse {
+                file,
+                format,
+                line,
+                column,
+                message,
+            } => {
+                let at = shifted(TextPosition { line, column }, start);
+                ScenarioError::Parse {
+                    file,
+                    format,
+                    line: at.line,
+                    column: at.column,
+                    message,
+                }
+            }
+            ScenarioError::Invalid { file, problems } => ScenarioError::Invalid {
+                file,
+                problems: problems
+                    .into_iter()
+                    .map(|problem| uavplan_mission::Problem {
+                        location: problem.location.map(|at| shifted(at, start)),
+                        ..problem
+                    })
+                    .collect(),
+            },
+            other => other,
+        };
+        ApiError::scenario(error)
+    })
+}
+
+/// The byte offset in `text` of `position` (line and column in characters).
+fn byte_offset(text: &str, position: TextPosition) -> usize {
+    let mut at = TextPosition { line: 1, column: 1 };
+    for (offset, c) in text.char_indices() {
+        if at == position {
+            return offset;
+        }
+        if c == '\n' {
+            at.line += 1;
+            at.column = 1;
+        } else {
+            at.column += 1;
+        }
+    }
+    text.len()
 }
 
 /// A scenario from JSON text, validated; errors name `origin`, the line and the column.
@@ -239,23 +391,106 @@ fn parse_scenario(text: &str, origin: &str) -> Result<Scenario, ApiError> {
 #[derive(Serialize)]
 struct ListBody {
     scenarios: Vec<String>,
+    unopenable: Vec<Unopenable>,
+}
+
+/// A file of the list that does not open as a mission scenario, and why.
+#[derive(Serialize)]
+struct Unopenable {
+    file: String,
+    /// `"search"`: a search scenario (thesis ch. 4); `"invalid"`: neither kind.
+    kind: &'static str,
+    /// What opening it answers.
+    error: String,
 }
 
 async fn list(State(folder): State<Arc<Folder>>) -> Result<Json<ListBody>, ApiError> {
-    let entries = std::fs::read_dir(&folder.dir).map_err(|e| {
-        ApiError::new(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            format!("cannot read the scenario folder: {e}"),
-        )
-    })?;
-    let mut scenarios: Vec<String> = entries
-        .filter_map(Result::ok)
-        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
-        .filter_map(|e| e.file_name().into_string().ok())
-        .filter(|name| folder.resolve(name).is_ok())
-        .collect();
-    scenarios.sort();
-    Ok(Json(ListBody { scenarios }))
+    tokio::task::spawn_blocking(move || folder.list())
+        .await
+        .map_err(|e| {
+            ApiError::new(
+                StatusCode::INTERNAL_SERVER_ERROR,
+                format!("the listing stopped: {e}"),
+            )
+        })?
+        .map(Json)
+}
+
+impl Folder {
+    /// Every plain scenario name of the folder, each file read, so that those that do not
+    /// open are marked.
+    fn list(&self) -> Result<ListBody, ApiError> {
+        let entries = std::fs::read_dir(&self.dir).map_err(|e| {
+            ApiError::new(
+                StatusCode::INTERNAL_SERVER_ERROR,
+                format!("cannot read the scenario folder: {e}"),
+            )
+        })?;
+        let mut scenarios: Vec<String> = entries
+            .filter_map(Result::ok)
+            .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+            .filter_map(|e| e.file_name().into_string().ok())
+            .filter(|name| self.resolve(name).is_ok())
+            .collect();
+        scenarios.sort();
+        let unopenable = scenarios
+            .iter()
+            .filter_map(|file| {
+                let error = self.read(file).err()?;
+                let kind = if error.search { "search" } else { "invalid" };
+                Some(Unopenable {
+                    file: file.clone(),
+                    kind,
+                    error: error.error.error,
+                })
+            })
+            .collect();
+        Ok(ListBody {
+            scenarios,
+            unopenable,
+        })
+    }
+
+    /// Scenario `file` of the folder, read and validated; the error of a search scenario
+    /// ends with a note saying so.
+    fn read(&self, file: &str) -> Result<Scenario, Unread> {
+        let unread = |error| Unread {
+            error,
+            search: false,
+        };
+        let path = self.resolve(file).map_err(unread)?;
+        if !path.is_file() {
+            return Err(unread(ApiError::new(
+                StatusCode::NOT_FOUND,
+                format!("no scenario {file} in the folder"),
+            )));
+        }
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            unread(ApiError::new(
+                StatusCode::BAD_REQUEST,
+                format!("{file}: {e}"),
+            ))
+        })?;
+        Scenario::from_ron_str(&text, file).map_err(|error| {
+            let mut error = ApiError::scenario(error);
+            let search = SearchScenario::from_ron_str(&text, file).is_ok();
+            if search {
+                error.error.push_str(&format!(
+                    "\nnote: {file} is a search scenario (thesis ch. 4), which the GUI does not \
+                     fly: `uavplan search {}` runs it",
+                    path.display()
+                ));
+            }
+            Unread { error, search }
+        })
+    }
+}
+
+/// Why a file of the folder did not open: the error, and whether the file is a search
+/// scenario.
+struct Unread {
+    error: ApiError,
+    search: bool,
 }
 
 #[derive(Serialize)]
@@ -268,16 +503,7 @@ async fn open(
     State(folder): State<Arc<Folder>>,
     UrlPath(file): UrlPath<String>,
 ) -> Result<Json<OpenBody>, ApiError> {
-    let path = folder.resolve(&file)?;
-    if !path.is_file() {
-        return Err(ApiError::new(
-            StatusCode::NOT_FOUND,
-            format!("no scenario {file} in the folder"),
-        ));
-    }
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, format!("{file}: {e}")))?;
-    let scenario = Scenario::from_ron_str(&text, &file).map_err(ApiError::scenario)?;
+    let scenario = folder.read(&file).map_err(|unread| unread.error)?;
     Ok(Json(OpenBody { file, scenario }))
 }
 
@@ -292,7 +518,7 @@ async fn save(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Json<SavedBody>, ApiError> {
     let path = folder.resolve(&file)?;
-    let scenario = parse_scenario(&body_text(body)?, "request body")?;
+    let scenario = parse_scenario(&body_text(body)?, BODY)?;
     scenario
         .save(&path)
         .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, format!("{file}: {e}")))?;
@@ -307,7 +533,7 @@ struct CheckBody {
 }
 
 async fn check(body: Result<Bytes, BytesRejection>) -> Result<Json<CheckBody>, ApiError> {
-    match parse_scenario(&body_text(body)?, "request body") {
+    match parse_scenario(&body_text(body)?, BODY) {
         Ok(_) => Ok(Json(CheckBody {
             ok: true,
             problems: Vec::new(),
@@ -327,7 +553,10 @@ async fn check(body: Result<Bytes, BytesRejection>) -> Result<Json<CheckBody>, A
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RunRequest {
-    scenario: serde_json::Value,
+    /// Required here; read from the body's own text ([`parse_scenario_within`]), so that its
+    /// errors are located in the body.
+    #[serde(rename = "scenario")]
+    _scenario: serde::de::IgnoredAny,
     #[serde(default)]
     alpha: Option<f64>,
     #[serde(default = "default_horizon")]
@@ -358,9 +587,25 @@ async fn run(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     let text = body_text(body)?;
-    let request: RunRequest = serde_json::from_str(&text)
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, format!("request body: {e}")))?;
-    let scenario = parse_scenario(&request.scenario.to_string(), "request body: scenario")?;
+    let request: RunRequest = serde_json::from_str(&text).map_err(|e| json_error(&e))?;
+    let until_error = |value: &serde_json::Value| {
+        let at =
+            TextPosition::of_field(&text, "until").unwrap_or(TextPosition { line: 1, column: 1 });
+        body_error(
+            at,
+            format!("until must be a number of seconds >= 0, not {value}"),
+        )
+    };
+    let until = match &request.until {
+        None | Some(serde_json::Value::Null) => None,
+        Some(value) => Some(
+            value
+                .as_f64()
+                .filter(|t| t.is_finite() && *t >= 0.0)
+                .ok_or_else(|| until_error(value))?,
+        ),
+    };
+    let scenario = parse_scenario_within(&text)?;
     let options = MissionOptions {
         alpha: request.alpha,
         rhta: RhtaOptions {
@@ -368,15 +613,6 @@ async fn run(
             ..RhtaOptions::default()
         },
         ..MissionOptions::default()
-    };
-    let until = match request.until {
-        None | Some(serde_json::Value::Null) => None,
-        Some(value) => Some(value.as_f64().ok_or_else(|| {
-            ApiError::new(
-                StatusCode::BAD_REQUEST,
-                format!("request body: until must be a time in seconds, not {value}"),
-            )
-        })?),
     };
     if request.stream {
         return Ok(stream_run(flights, scenario, options, until).into_response());
@@ -413,7 +649,7 @@ fn stream_run(
             sender.blocking_send(event).is_ok()
         };
         let mut last_sent: Option<Instant> = None;
-        let flown = flights.fly_watched(&scenario, &options, |state| {
+        let flown = flights.fly_watched(&scenario, &options, until, |state| {
             let Some(next) = state.next_moment() else {
                 // The end: its report is sent below.
                 return ControlFlow::Continue(());

@@ -124,12 +124,215 @@ async fn the_folder_is_listed_and_a_scenario_opens() {
     assert_eq!(status, StatusCode::OK);
     assert_eq!(
         body,
-        json!({"scenarios": ["fig2-4.ron", "fig5-4.ron", "tiny.ron"]})
+        json!({"scenarios": ["fig2-4.ron", "fig5-4.ron", "tiny.ron"], "unopenable": []})
     );
     let (status, body) = send_json(&app, Method::GET, "/api/scenarios/fig2-4.ron", None).await;
     assert_eq!(status, StatusCode::OK);
     assert_eq!(body["file"], "fig2-4.ron");
     assert_eq!(body["scenario"], scenario_json(&dir, "fig2-4.ron"));
+}
+
+/// The Open list showed search scenarios and invalid files like the others, and opening a
+/// search scenario said only that its fields were unknown, without the command line's note.
+#[tokio::test]
+async fn search_scenarios_and_invalid_files_are_marked_and_their_errors_say_why() {
+    let dir = folder("marked");
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    std::fs::copy(shipped.join("search/fig4-5.ron"), dir.join("s1.ron")).unwrap();
+    std::fs::write(dir.join("broken.ron"), "(\n  name: \"broken\",\n)\n").unwrap();
+    let app = app(&dir);
+    let (status, body) = send_json(&app, Method::GET, "/api/scenarios", None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(
+        body["scenarios"],
+        json!([
+            "broken.ron",
+            "fig2-4.ron",
+            "fig5-4.ron",
+            "s1.ron",
+            "tiny.ron"
+        ])
+    );
+    let unopenable = body["unopenable"].as_array().unwrap();
+    let marks: Vec<(&str, &str)> = unopenable
+        .iter()
+        .map(|u| (u["file"].as_str().unwrap(), u["kind"].as_str().unwrap()))
+        .collect();
+    assert_eq!(marks, [("broken.ron", "invalid"), ("s1.ron", "search")]);
+    for u in unopenable {
+        let file = u["file"].as_str().unwrap();
+        let (status, opened) =
+            send_json(&app, Method::GET, &format!("/api/scenarios/{file}"), None).await;
+        assert_eq!(status, StatusCode::BAD_REQUEST);
+        assert_eq!(
+            opened["error"], u["error"],
+            "the list says what opening says"
+        );
+    }
+    let search_error = unopenable[1]["error"].as_str().unwrap();
+    let canonical = dir.canonicalize().unwrap().join("s1.ron");
+    assert!(
+        search_error.starts_with("s1.ron:")
+            && search_error.ends_with(&format!(
+                "\nnote: s1.ron is a search scenario (thesis ch. 4), which the GUI does not \
+                 fly: `uavplan search {}` runs it",
+                canonical.display()
+            )),
+        "{search_error}"
+    );
+    assert!(
+        unopenable[0]["error"]
+            .as_str()
+            .unwrap()
+            .contains("missing field")
+    );
+    assert!(!unopenable[0]["error"].as_str().unwrap().contains("note:"));
+}
+
+/// Unknown routes answered 404 with an empty body, against "every error is JSON".
+#[tokio::test]
+async fn unknown_routes_and_methods_are_json_errors() {
+    let dir = folder("routes");
+    let app = app(&dir);
+    for (method, uri, status, error) in [
+        (
+            Method::GET,
+            "/api/nothing",
+            StatusCode::NOT_FOUND,
+            "no route GET /api/nothing: ",
+        ),
+        (
+            Method::GET,
+            "/api/scenarios/../s1.ron",
+            StatusCode::NOT_FOUND,
+            "no route GET /api/scenarios/../s1.ron: ",
+        ),
+        (
+            Method::POST,
+            "/nothing",
+            StatusCode::NOT_FOUND,
+            "no route POST /nothing: ",
+        ),
+        (
+            Method::DELETE,
+            "/api/scenarios/tiny.ron",
+            StatusCode::METHOD_NOT_ALLOWED,
+            "/api/scenarios/tiny.ron does not take DELETE",
+        ),
+        (
+            Method::GET,
+            "/api/run",
+            StatusCode::METHOD_NOT_ALLOWED,
+            "/api/run does not take GET",
+        ),
+    ] {
+        let (got, body) = send_json(&app, method.clone(), uri, None).await;
+        assert_eq!(got, status, "{method} {uri}: {body}");
+        assert!(
+            body["error"].as_str().unwrap().starts_with(error),
+            "{method} {uri}: {body}"
+        );
+        assert_eq!(body.as_object().unwrap().len(), 1, "{body}");
+    }
+    assert!(dir.join("tiny.ron").exists());
+}
+
+/// Request-body errors came in two forms (`request body:1:12: missing field` and `request
+/// body: invalid value ... at line 1 column 1918`), and a run's scenario was placed in a
+/// copy of it the user never sent (`request body: scenario:1:9`). Now every one is
+/// `request body:LINE:COLUMN: message`, in the body as sent.
+#[tokio::test]
+async fn request_body_errors_name_the_line_and_column_in_the_body_as_sent() {
+    let dir = folder("body-errors");
+    let app = app(&dir);
+    let error_of = |body: &str| {
+        let app = app.clone();
+        let body = body.to_owned();
+        async move {
+            let (status, content_type, text) =
+                send(&app, Method::POST, "/api/run", Some(body)).await;
+            assert_eq!(
+                (status, content_type.as_str()),
+                (StatusCode::BAD_REQUEST, "application/json"),
+                "{text}"
+            );
+            serde_json::from_str::<Value>(&text).unwrap()
+        }
+    };
+    for (body, error) in [
+        (
+            "{\"scenario\": 1, \"x\": 2}",
+            "request body:1:19: unknown field `x`, expected one of `scenario`, `alpha`, \
+             `horizon`, `until`, `stream`",
+        ),
+        (
+            "{\"horizon\": 2}",
+            "request body:1:14: missing field `scenario`",
+        ),
+        (
+            "{\"scenario\": {},\n \"horizon\": -2}",
+            "request body:2:14: invalid value: integer `-2`, expected usize",
+        ),
+        (
+            "{\"horizon\": 2,\n  \"scenario\": {\"name\": 1}}",
+            "request body:2:24: invalid type: integer `1`, expected a string",
+        ),
+        (
+            "{\"scenario\": {\"name\": \"x\"}}",
+            "request body:1:26: missing field `world`",
+        ),
+    ] {
+        let answer = error_of(body).await;
+        assert_eq!(answer, json!({"error": error}), "{body}");
+    }
+    // A scenario that parses but fails validation: located in the pretty body, with the
+    // problems.
+    let mut scenario = scenario_json(&dir, "tiny.ron");
+    scenario["vehicles"][0]["speed"] = json!(-1.0);
+    let body = serde_json::to_string_pretty(&json!({"horizon": 2, "scenario": scenario})).unwrap();
+    let vehicle_line = body
+        .lines()
+        .position(|line| line.trim() == "\"vehicles\": [")
+        .unwrap()
+        + 2;
+    let answer = error_of(&body).await;
+    let error = answer["error"].as_str().unwrap();
+    assert!(
+        error.starts_with(&format!("request body:{vehicle_line}:7: vehicle 1: ")),
+        "{error}\n{body}"
+    );
+    assert!(
+        answer["problems"][0]
+            .as_str()
+            .unwrap()
+            .starts_with("vehicle 1: ")
+    );
+    // Check and save read the body as a scenario, in the same form; a parse error has no
+    // problems.
+    for (method, uri) in [
+        (Method::POST, "/api/check"),
+        (Method::PUT, "/api/scenarios/x.ron"),
+    ] {
+        let (status, _, body) = send(&app, method, uri, Some("{\"name\": 1}".to_owned())).await;
+        assert_eq!(status, StatusCode::BAD_REQUEST);
+        let body: Value = serde_json::from_str(&body).unwrap();
+        assert_eq!(
+            body,
+            json!({"error": "request body:1:10: invalid type: integer `1`, expected a string"})
+        );
+    }
+    // Not UTF-8: where the text stops being text.
+    let request = Request::builder()
+        .method(Method::POST)
+        .uri("/api/check")
+        .header(header::CONTENT_TYPE, "application/json")
+        .body(Body::from(b"{\"name\":\n \"ab\xff\"}".to_vec()))
+        .unwrap();
+    let response = app.clone().oneshot(request).await.unwrap();
+    assert_eq!(response.status(), StatusCode::BAD_REQUEST);
+    let bytes = response.into_body().collect().await.unwrap().to_bytes();
+    let body: Value = serde_json::from_slice(&bytes).unwrap();
+    assert_eq!(body, json!({"error": "request body:2:5: not UTF-8 text"}));
 }
 
 #[tokio::test]
@@ -559,6 +762,86 @@ fn a_missing_folder_is_an_error() {
     let error = uavplan_gui::router(Path::new("/nonexistent/scenarios")).unwrap_err();
     assert_eq!(
         error.to_string(),
-        "/nonexistent/scenarios: not a folder of scenarios"
+        "/nonexistent/scenarios: no such folder of scenarios"
     );
+    let file = folder("file-not-folder").join("tiny.ron");
+    let error = uavplan_gui::router(&file).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        format!("{}: not a folder of scenarios but a file", file.display())
+    );
+}
+
+/// `until` without streaming after the whole run had been flown: the server resumed from
+/// its kept end and answered `complete` with all 6 replans, whatever `until` was (10, 100,
+/// 300, even -5).
+#[tokio::test]
+async fn until_stops_a_plain_run_after_the_whole_run_was_flown() {
+    let dir = folder("until-kept");
+    let server = app(&dir);
+    let scenario = scenario_json(&dir, "fig2-4.ron");
+    let request = |until: Value| json!({"scenario": scenario.clone(), "alpha": null, "horizon": 2, "until": until, "stream": false});
+    let (_, whole) = send_json(
+        &server,
+        Method::POST,
+        "/api/run",
+        Some(request(Value::Null)),
+    )
+    .await;
+    assert_eq!(whole["report"]["end"], "complete");
+    let all = whole["report"]["replans"].as_array().unwrap().len();
+    for until in [100.0, 10.0, 300.0, 0.0] {
+        let (status, body) = send_json(
+            &server,
+            Method::POST,
+            "/api/run",
+            Some(request(json!(until))),
+        )
+        .await;
+        assert_eq!(status, StatusCode::OK, "{body}");
+        let report = &body["report"];
+        assert_eq!(report["end"], "in_flight", "until {until}");
+        let replans = report["replans"].as_array().unwrap();
+        assert!(replans.len() < all, "until {until}");
+        assert!(
+            replans.iter().all(|r| r["time"].as_f64().unwrap() <= until),
+            "until {until}"
+        );
+        // What a server that kept nothing answers.
+        let (_, alone) = send_json(
+            &app(&folder("until-kept-alone")),
+            Method::POST,
+            "/api/run",
+            Some(request(json!(until))),
+        )
+        .await;
+        assert_eq!(
+            report["replans"].as_array().unwrap().len(),
+            alone["report"]["replans"].as_array().unwrap().len(),
+            "until {until}"
+        );
+        assert_eq!(
+            report["end_time"], alone["report"]["end_time"],
+            "until {until}"
+        );
+        assert_eq!(
+            report["visited"], alone["report"]["visited"],
+            "until {until}"
+        );
+    }
+    // A negative time is refused, named at its place in the body.
+    for (until, shown) in [("-5", "-5"), ("-0.5", "-0.5")] {
+        let text = format!("{{\"until\": {until}, \"scenario\": {scenario}}}");
+        let (status, content_type, answer) =
+            send(&server, Method::POST, "/api/run", Some(text)).await;
+        assert_eq!(
+            (status, content_type.as_str()),
+            (StatusCode::BAD_REQUEST, "application/json")
+        );
+        let answer: Value = serde_json::from_str(&answer).unwrap();
+        assert_eq!(
+            answer,
+            json!({"error": format!("request body:1:11: until must be a number of seconds >= 0, not {shown}")})
+        );
+    }
 }

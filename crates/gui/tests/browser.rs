@@ -113,7 +113,8 @@ impl Drop for Chromedriver {
     }
 }
 
-/// A fresh copy of the shipped `scenarios/*.ron`, so that saves leave the real folder alone.
+/// A fresh copy of the shipped `scenarios/*.ron`, so that saves leave the real folder alone,
+/// and a search scenario, which the Open list marks.
 fn scenario_folder() -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join(format!("browser-scenarios-{}", std::process::id()));
@@ -126,6 +127,11 @@ fn scenario_folder() -> PathBuf {
             std::fs::copy(&path, dir.join(path.file_name().unwrap())).unwrap();
         }
     }
+    std::fs::copy(
+        shipped.join("search/fig4-5.ron"),
+        dir.join("search-fig4-5.ron"),
+    )
+    .unwrap();
     dir
 }
 
@@ -456,6 +462,12 @@ async fn a_session_on_fig2_4_in_a_real_browser() {
 async fn fly_fig2_4(page: &Page) -> usize {
     page.client.goto(&page.base).await.unwrap();
     page.open_scenario("fig2-4.ron").await;
+    // The search scenario is listed, marked, with why as its tooltip.
+    let marked = page
+        .js("const o = document.querySelector('#scenario-select option[value=\"search-fig4-5.ron\"]');
+             return [o.textContent, o.title.includes('uavplan search')];")
+        .await;
+    assert_eq!(marked, json!(["search-fig4-5.ron (search scenario)", true]));
     let view = page.design_view().await;
     assert_eq!(view.stats, "4 vehicles, 11 targets, 3 obstacles, 9 events");
     let mut expected: BTreeSet<String> = BTreeSet::new();

@@ -1,5 +1,6 @@
-//! Finds where a top-level field, or the k-th element of a top-level list, is written in the
-//! text of a RON or JSON scenario file, so that validation problems can name a line.
+//! Finds where a top-level field, a field nested in one (`parameters.tracking.range`), or the
+//! k-th element of a top-level list, is written in the text of a RON or JSON scenario file, so
+//! that validation problems can name a line.
 //!
 //! This is a scanner, not a parser: it splits the text into brackets, separators, keys and
 //! other atoms, skipping strings, character literals and comments, and tracks bracket depth.
@@ -30,6 +31,20 @@ impl TextPosition {
     pub fn of_field(text: &str, field: &str) -> Option<TextPosition> {
         let tokens = tokenize(text);
         field_value_index(&tokens, field).map(|i| tokens[i].position)
+    }
+
+    /// Where the value of the field at `path` begins: `path[0]` a top-level field, each next
+    /// one a field of the struct the one before holds (`["parameters", "tracking", "range"]`).
+    /// A struct may be written with its name or in `Some(...)` (`tracking: Some((range: 5.0))`).
+    /// `None` when any field on the way is not written.
+    pub fn of_path(text: &str, path: &[&str]) -> Option<TextPosition> {
+        let (first, rest) = path.split_first()?;
+        let tokens = tokenize(text);
+        let mut value = field_value_index(&tokens, first)?;
+        for field in rest {
+            value = inner_field_value_index(&tokens, value, field)?;
+        }
+        Some(tokens[value].position)
     }
 
     /// Where element `index` (from 0) of the list in top-level field `field` begins.
@@ -79,6 +94,48 @@ fn field_value_index(tokens: &[Token], field: &str) -> Option<usize> {
             TokenKind::Close(_) => depth = depth.saturating_sub(1),
             TokenKind::Key(name)
                 if depth == 1
+                    && name == field
+                    && tokens.get(i + 1).map(|t| &t.kind) == Some(&TokenKind::Colon) =>
+            {
+                return (i + 2 < tokens.len()).then_some(i + 2);
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The index of the first token of the value of field `field` of the struct whose value
+/// begins at token `value`: past a struct's or a variant's name and its brackets (`Some((`),
+/// the fields at the first depth inside.
+fn inner_field_value_index(tokens: &[Token], value: usize, field: &str) -> Option<usize> {
+    let mut start = value;
+    loop {
+        match tokens.get(start).map(|t| &t.kind) {
+            Some(TokenKind::Open(_)) => start += 1,
+            Some(TokenKind::Key(_))
+                if matches!(
+                    tokens.get(start + 1).map(|t| &t.kind),
+                    Some(TokenKind::Open(_))
+                ) =>
+            {
+                start += 1;
+            }
+            _ => break,
+        }
+    }
+    if start == value {
+        // Not a struct: a number, a list's element, ...
+        return None;
+    }
+    let mut depth = 0usize;
+    for (i, token) in tokens.iter().enumerate().skip(start) {
+        match &token.kind {
+            TokenKind::Open(_) => depth += 1,
+            TokenKind::Close(_) if depth == 0 => return None,
+            TokenKind::Close(_) => depth -= 1,
+            TokenKind::Key(name)
+                if depth == 0
                     && name == field
                     && tokens.get(i + 1).map(|t| &t.kind) == Some(&TokenKind::Colon) =>
             {
@@ -365,5 +422,65 @@ mod tests {
         assert_eq!(TextPosition::of_field(text, "min"), None);
         assert_eq!(TextPosition::of_field(text, "vehicles"), None);
         assert_eq!(TextPosition::of_element(text, "name", 0), None);
+    }
+
+    /// `text` marks the expected start of the value at `path` with `$` (none: not found).
+    fn check_path(text: &str, path: &[&str]) {
+        let expected = text.find('$').map(|offset| {
+            let before = &text[..offset];
+            TextPosition {
+                line: before.matches('\n').count() + 1,
+                column: before.rsplit('\n').next().unwrap_or("").chars().count() + 1,
+            }
+        });
+        let clean = text.replace('$', "");
+        assert_eq!(
+            TextPosition::of_path(&clean, path),
+            expected,
+            "{path:?} in {clean}"
+        );
+    }
+
+    #[test]
+    fn nested_fields() {
+        let ron = "(\n  steps: 5,\n  parameters: (\n    max_turn: $10.0,\n  ),\n)";
+        check_path(ron, &["parameters", "max_turn"]);
+        check_path("(\n  parameters: $(max_turn: 1.0),\n)", &["parameters"]);
+        check_path(
+            "(parameters: (max_turn: 1.0), max_turn: $2.0)",
+            &["max_turn"],
+        );
+        check_path(
+            "(parameters: (a: (max_turn: 1.0), max_turn: $2.0))",
+            &["parameters", "max_turn"],
+        );
+        check_path("(parameters: (headings: 3))", &["parameters", "max_turn"]);
+        check_path(
+            "(parameters: 3, max_turn: 1.0)",
+            &["parameters", "max_turn"],
+        );
+        check_path("(steps: 3)", &["parameters", "max_turn"]);
+        check_path("(parameters: (max_turn: 1.0))", &[]);
+        // Through a struct's name and Some(...), with implicit_some or without.
+        check_path(
+            "(parameters: SearchParameters(tracking: Some((range: $-1.0))))",
+            &["parameters", "tracking", "range"],
+        );
+        check_path(
+            "(parameters: (tracking: (shrink: 2.0, range: $-1.0)))",
+            &["parameters", "tracking", "range"],
+        );
+        check_path(
+            "(parameters: (spreading: (rate: 0.1), rate: $0.2))",
+            &["parameters", "rate"],
+        );
+        check_path(
+            "{\"parameters\": {\"tracking\": {\"range\": $-1}}}",
+            &["parameters", "tracking", "range"],
+        );
+        check_path(
+            "{\"parameters\": {\"weights\": $[1, 2]}, \"x\": {\"weights\": 3}}",
+            &["parameters", "weights"],
+        );
     }
 }

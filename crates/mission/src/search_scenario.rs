@@ -40,6 +40,7 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::io;
 use std::path::{Path, PathBuf};
+use uavplan_geom::ShortNumber;
 use uavplan_search_track::{
     ConfigPart, ConfigProblem, Grid, PriorDisc, SearchParameters, SearchWorld, TargetSpec,
     UavStart, validate,
@@ -118,6 +119,12 @@ pub enum SearchScenarioError {
         /// The file.
         file: PathBuf,
     },
+    /// The path is a directory.
+    #[error("{}: is a directory, not a scenario file (.ron or .json)", file.display())]
+    Directory {
+        /// The directory.
+        file: PathBuf,
+    },
     /// The file could not be read.
     #[error("{}: cannot read the file", file.display())]
     Read {
@@ -156,6 +163,9 @@ impl crate::load::Located for SearchProblem {
 }
 
 impl SearchScenario {
+    /// The most steps a scenario may run (`steps` is in `1..=MAX_STEPS`).
+    pub const MAX_STEPS: u64 = 1_000_000;
+
     /// The world the simulation runs in.
     pub fn world(&self) -> SearchWorld {
         SearchWorld {
@@ -172,10 +182,14 @@ impl SearchScenario {
     /// stay within +-1e9 like a mission scenario's (see `docs/scenario-format.md`).
     pub fn validate(&self) -> Result<(), Vec<SearchProblem>> {
         let mut problems = Vec::new();
-        if !(1..=1_000_000).contains(&self.steps) {
+        if !(1..=SearchScenario::MAX_STEPS).contains(&self.steps) {
             problems.push(SearchProblem {
                 part: SearchPart::Steps,
-                message: format!("must be in 1..=1000000, not {}", self.steps),
+                message: format!(
+                    "must be in 1..={}, not {}",
+                    SearchScenario::MAX_STEPS,
+                    self.steps
+                ),
                 location: None,
             });
         }
@@ -198,14 +212,16 @@ impl SearchScenario {
             let center = disc.center;
             if center.is_finite() && !is_within_coordinate_range(center.0, center.1) {
                 report(format!(
-                    "center {center} is too far out: coordinates must be within +-1e9 \
-                     (a million kilometres)"
+                    "center ({}, {}) is too far out: coordinates must be within +-1e9 \
+                     (a million kilometres)",
+                    ShortNumber(center.0),
+                    ShortNumber(center.1)
                 ));
             }
             if disc.radius.is_finite() && disc.radius > MAX_COORDINATE {
                 report(format!(
-                    "radius must be at most 1e9 (a million kilometres), not {:?}",
-                    disc.radius
+                    "radius must be at most 1e9 (a million kilometres), not {}",
+                    ShortNumber(disc.radius)
                 ));
             }
         }
@@ -218,6 +234,11 @@ impl SearchScenario {
 
     /// Reads and validates the search scenario in `path`, as RON or JSON by its extension.
     pub fn load(path: &Path) -> Result<SearchScenario, SearchScenarioError> {
+        if path.is_dir() {
+            return Err(SearchScenarioError::Directory {
+                file: path.to_owned(),
+            });
+        }
         let (text, format) = read_text(path).map_err(|failure| match failure {
             ReadFailure::UnknownFormat => SearchScenarioError::UnknownFormat {
                 file: path.to_owned(),
@@ -257,7 +278,7 @@ impl SearchScenario {
             let mut problems: Vec<SearchProblem> = problems
                 .into_iter()
                 .map(|problem| SearchProblem {
-                    location: locate(text, problem.part),
+                    location: locate(text, &problem),
                     ..problem
                 })
                 .collect();
@@ -271,9 +292,10 @@ impl SearchScenario {
     }
 }
 
-/// Where `part` is written in `text`.
-fn locate(text: &str, part: SearchPart) -> Option<TextPosition> {
-    match part {
+/// Where `problem`'s part is written in `text`: a `parameters` problem at the field it is
+/// about ([`parameter_path`]) when the text writes it, else at the `parameters` block.
+fn locate(text: &str, problem: &SearchProblem) -> Option<TextPosition> {
+    match problem.part {
         SearchPart::Steps => TextPosition::of_field(text, "steps"),
         SearchPart::Config(part) => match part {
             ConfigPart::Grid => TextPosition::of_field(text, "grid"),
@@ -281,9 +303,41 @@ fn locate(text: &str, part: SearchPart) -> Option<TextPosition> {
             ConfigPart::Disc { index } => TextPosition::of_element(text, "discs", index),
             ConfigPart::Uav { index } => TextPosition::of_element(text, "uavs", index),
             ConfigPart::Target { index, .. } => TextPosition::of_element(text, "targets", index),
-            ConfigPart::Parameters => TextPosition::of_field(text, "parameters"),
+            ConfigPart::Parameters => {
+                let path = parameter_path(&problem.message);
+                (1..=path.len())
+                    .rev()
+                    .find_map(|depth| TextPosition::of_path(text, &path[..depth]))
+            }
         },
     }
+}
+
+/// The field of the scenario a `parameters` problem of `uavplan_search_track::validate` is
+/// about, as a path from the top (`["parameters", "tracking", "range"]`), read from its
+/// message: each message begins with the field's name (`max_turn must be ...`), after
+/// `tracking` or `spreading` for the fields of those blocks (`tracking range must be ...`).
+/// A message about two fields (`spreading rate and level must be ..., not 2.0 and 0.7`) is
+/// about their block. The path is only where to look: a name that is not written in the text
+/// is not found, and [`locate`] falls back to the block around it.
+fn parameter_path(message: &str) -> Vec<&str> {
+    let mut path = vec!["parameters"];
+    let mut words = message.split_whitespace();
+    let Some(first) = words.next() else {
+        return path;
+    };
+    let two_fields = message
+        .rsplit_once(", not ")
+        .is_some_and(|(_, values)| values.contains(" and "));
+    if matches!(first, "tracking" | "spreading") {
+        path.push(first);
+        if !two_fields && let Some(second) = words.next() {
+            path.push(second);
+        }
+    } else if !two_fields {
+        path.push(first);
+    }
+    path
 }
 
 #[cfg(test)]
@@ -350,7 +404,127 @@ mod tests {
             &text,
             "bad.ron:3:10: steps: must be in 1..=1000000, not 0\n\
              bad.ron:6:13: target 1: position (5.0, 50.0) is outside the world\n\
-             bad.ron:7:15: parameters: headings (m) must be in 1..=9, not 0",
+             bad.ron:7:26: parameters: headings (m) must be in 1..=9, not 0",
+        );
+    }
+
+    /// `parameters` problems pointed at the `(` of `parameters` (line 9), not at the field
+    /// at fault (`max_turn: 10.0` on line 12).
+    #[test]
+    fn a_parameters_problem_is_located_at_its_field() {
+        let text = VALID.replace(
+            "],\n)",
+            "],\n  prior: 0.5,\n  discs: [],\n  parameters: (\n    headings: 3,\n    \
+             planning_horizon: 0,\n    max_turn: 10.0,\n    sensor_accuracy: 7.5,\n    \
+             tracking: Some((range: -1.0)),\n    spreading: (rate: 2.0),\n  ),\n)",
+        );
+        check(
+            Format::Ron,
+            &text,
+            "bad.ron:11:23: parameters: planning_horizon (N_p) must be in 1..=8, not 0\n\
+             bad.ron:12:15: parameters: max_turn must be in [0, pi], not 10.0\n\
+             bad.ron:13:22: parameters: sensor_accuracy must be in [0, 1], not 7.5\n\
+             bad.ron:14:28: parameters: tracking range must be finite and > 0, not -1.0\n\
+             bad.ron:15:16: parameters: spreading rate and level must be in [0, 1], not 2.0 and 0.7",
+        );
+        // JSON: the same fields, the same rule.
+        let json = "{\"name\": \"x\", \"steps\": 1, \"grid\": {\"width\": 5, \"height\": 5},\n \
+                    \"uavs\": [{\"position\": [1, 1], \"heading\": 0}], \"targets\": [],\n \
+                    \"parameters\": {\"weights\": [2],\n  \"tracking\": {\"shrink\": 3}}}";
+        check(
+            Format::Json,
+            json,
+            "bad.json:3:28: parameters: weights must be 5 or 6 numbers in [0, 1], not [2.0]\n\
+             bad.json:4:26: parameters: tracking shrink must be in [0, 1], not 3.0",
+        );
+        // A field the text does not write: the block around it.
+        let unwritten = SearchProblem {
+            part: SearchPart::Config(ConfigPart::Parameters),
+            message: "execution_horizon (N_e) must be in 1..=N_p = 3, not 4".to_owned(),
+            location: None,
+        };
+        assert_eq!(
+            locate(&text, &unwritten),
+            Some(TextPosition {
+                line: 9,
+                column: 15
+            })
+        );
+    }
+
+    /// [`parameter_path`] reads the field from search-track's message: every message it can
+    /// give names a field of the scenario's `parameters` (or a block of them).
+    #[test]
+    fn every_parameters_message_names_a_field() {
+        use uavplan_search_track::{SpreadingParameters, TrackingParameters};
+        let bad = SearchParameters {
+            step_length: -1.0,
+            max_turn: 9.0,
+            headings: 0,
+            planning_horizon: 0,
+            execution_horizon: 5,
+            sensor_accuracy: 2.0,
+            confirmation_threshold: 2.0,
+            weights: vec![],
+            footprint_width: -1.0,
+            look_ahead_radius: -1.0,
+            look_ahead_half_angle: 9.0,
+            cooperation_distance: -1.0,
+            cooperation_heading_weight: -1.0,
+            tracking: Some(TrackingParameters {
+                range: -1.0,
+                classify_after: 0,
+                static_speed: -1.0,
+                prior_speed: -1.0,
+                initial_speed_error: -1.0,
+                initial_heading_error: -1.0,
+                shrink: 2.0,
+                growth: -1.0,
+                min_speed_error: -1.0,
+                min_heading_error: -1.0,
+                fit_window: 0,
+                attraction_range: -1.0,
+            }),
+            spreading: SpreadingParameters {
+                rate: 2.0,
+                level: 2.0,
+                max_range: -1.0,
+                margin: -1.0,
+            },
+            ..SearchParameters::default()
+        };
+        let scenario = SearchScenario {
+            parameters: bad,
+            ..SearchScenario::from_ron_str(VALID, "ok.ron").unwrap()
+        };
+        let written = serde_json::json!({ "parameters": scenario.parameters });
+        let problems = scenario.validate().unwrap_err();
+        let mut fields = 0;
+        for problem in &problems {
+            let path = parameter_path(&problem.message);
+            let value = path
+                .iter()
+                .try_fold(&written, |value, field| value.get(field));
+            assert!(value.is_some(), "{path:?} from {problem}");
+            fields += usize::from(
+                path.len() > 1 && !["tracking", "spreading"].contains(&path[path.len() - 1]),
+            );
+        }
+        assert_eq!(problems.len(), 26, "{problems:#?}");
+        // All but the three messages about two fields name one.
+        assert_eq!(fields, 23);
+    }
+
+    #[test]
+    fn a_directory_is_not_a_scenario_file() {
+        let directory = std::env::temp_dir();
+        let error = SearchScenario::load(&directory).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            format!(
+                "{}: is a directory, not a scenario file (.ron or .json)",
+                directory.display()
+            )
         );
     }
 
@@ -386,6 +560,13 @@ mod tests {
             "bad.ron:6:13: target 1: position (5.0, 50.0) is outside the world\n\
              bad.ron:7:11: disc 0: center (1e299, 1e299) is too far out: coordinates must be within +-1e9 (a million kilometres)\n\
              bad.ron:7:11: disc 0: radius must be at most 1e9 (a million kilometres), not 1e300",
+        );
+        // Numbers as messages write them (`ShortNumber`): `10000000000`, not `10000000000.0`.
+        check(
+            Format::Ron,
+            &with_discs("[(center: (1.5e9, 0.0), radius: 1e10, probability: 0.5)]"),
+            "bad.ron:7:11: disc 0: center (1500000000, 0) is too far out: coordinates must be within +-1e9 (a million kilometres)\n\
+             bad.ron:7:11: disc 0: radius must be at most 1e9 (a million kilometres), not 10000000000",
         );
     }
 

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::dijkstra::single_pair;
-use crate::{ArspRoute, Path, PlanError, UncertainGraph, arsp, nominal_path, path_stats};
+use crate::{ArspRoute, Path, PlanError, UncertainGraph, arsp_route, nominal_path, path_stats};
 
 /// The minimum-variance path from `origin` to `goal` (eq. 3.8: Dijkstra on `sigma^2`), the
 /// limit of ARSP as alpha grows; None when there is no path.
@@ -52,7 +52,8 @@ pub struct AlphaChoice {
 /// The alpha of eq. 3.11 for `beta`, from the nominal and the minimum-variance paths; None when
 /// there is no path.
 ///
-/// Errors: unknown origin or goal; `beta` negative or not finite.
+/// Errors: unknown origin or goal; `beta` negative or not finite; `beta` so large that the
+/// alpha of eq. 3.11 is infinite ([`PlanError::BetaTooLarge`]).
 pub fn choose_alpha(
     graph: &UncertainGraph,
     origin: usize,
@@ -68,9 +69,17 @@ pub fn choose_alpha(
     };
     let sigma_high = path_stats(graph, &nominal).sigma();
     let sigma_low = path_stats(graph, &minimum_variance).sigma();
+    let alpha = alpha_from_beta(beta, sigma_high, sigma_low);
+    if !alpha.is_finite() {
+        return Err(PlanError::BetaTooLarge {
+            beta,
+            sigma_sum: sigma_high + sigma_low,
+            alpha,
+        });
+    }
     Ok(Some(AlphaChoice {
         beta,
-        alpha: alpha_from_beta(beta, sigma_high, sigma_low),
+        alpha,
         sigma_high,
         sigma_low,
         nominal,
@@ -78,8 +87,11 @@ pub fn choose_alpha(
     }))
 }
 
-/// ARSP for confidence `beta`: [`choose_alpha`], then [`arsp()`] with that alpha. Returns the
-/// choice and the route; None when there is no path.
+/// ARSP for confidence `beta`: [`choose_alpha`], then [`arsp_route`] with that alpha. Returns
+/// the choice and the route; None when there is no path.
+///
+/// Errors: those of [`choose_alpha`]; [`PlanError::BetaTooLarge`] also when the alpha is
+/// finite but ARSP's weights overflow with it.
 pub fn arsp_for_beta(
     graph: &UncertainGraph,
     origin: usize,
@@ -89,7 +101,14 @@ pub fn arsp_for_beta(
     let Some(choice) = choose_alpha(graph, origin, goal, beta)? else {
         return Ok(None);
     };
-    let route = arsp(graph, goal, choice.alpha)?.route_from(origin);
+    let route = arsp_route(graph, origin, goal, choice.alpha).map_err(|error| match error {
+        PlanError::AlphaTooLarge { alpha, .. } => PlanError::BetaTooLarge {
+            beta,
+            sigma_sum: choice.sigma_high + choice.sigma_low,
+            alpha,
+        },
+        error => error,
+    })?;
     Ok(route.map(|route| (choice, route)))
 }
 
@@ -115,6 +134,41 @@ mod tests {
         check(2.0, 0.5, 0.5, 2.0);
         check(1.0, 0.0, 0.0, 0.0);
         check(0.0, 0.3, 0.1, 0.0);
+    }
+
+    /// `--beta 1e308` gave an infinite alpha, refused as "alpha is inf, but it must be finite
+    /// and >= 0", which names a parameter the caller never gave: the error is about beta.
+    #[test]
+    fn a_beta_too_large_for_the_graph_is_named() {
+        // sigma_H + sigma_L = 0.2: alpha = 5e308 is infinite.
+        let g = UncertainGraph::from_moments(2, true, &[(0, 1, 1.0, 0.1)]).unwrap();
+        let e = arsp_for_beta(&g, 0, 1, 1e308).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "beta 1e308 is too large for this origin and goal: eq. 3.11 gives alpha = beta / \
+             (sigma_H + sigma_L) = 1e308 / 0.2 = inf, and ARSP's weight mean + alpha * \
+             variance overflows to infinity"
+        );
+        assert!(matches!(
+            choose_alpha(&g, 0, 1, 1e308),
+            Err(PlanError::BetaTooLarge { .. })
+        ));
+        // sigma_H + sigma_L = 8: alpha = 1.25e307 is finite, but times the variance 16 it
+        // is not.
+        let g = UncertainGraph::from_moments(2, true, &[(0, 1, 10.0, 4.0)]).unwrap();
+        let e = arsp_for_beta(&g, 0, 1, 1e308).unwrap_err();
+        assert_eq!(
+            e,
+            PlanError::BetaTooLarge {
+                beta: 1e308,
+                sigma_sum: 8.0,
+                alpha: 1.25e307
+            }
+        );
+        // A beta whose weights stay finite plans, however large.
+        let (choice, route) = arsp_for_beta(&g, 0, 1, 1e307).unwrap().unwrap();
+        assert_eq!(choice.alpha, 1.25e306);
+        assert!(route.objective.is_finite());
     }
 
     #[test]

@@ -92,8 +92,21 @@ impl ArspTree {
 ///
 /// `M` and `V` are exact for the returned paths: they are summed along the tree path.
 ///
-/// Errors: `goal` is not a node; `alpha` is negative or not finite.
+/// Errors: `goal` is not a node; `alpha` is negative or not finite; `alpha` so large that
+/// the weight of a node's best path overflows ([`PlanError::AlphaTooLarge`]: with it the node
+/// would look unreachable).
 pub fn arsp(graph: &UncertainGraph, goal: usize, alpha: f64) -> Result<ArspTree, PlanError> {
+    arsp_search(graph, goal, alpha, Stop::NEVER)
+}
+
+/// [`arsp()`] with a stop: with `Stop::at(origin)`, the labels of the origin and of its tree
+/// path are final (they are settled before it), which is all a route needs.
+fn arsp_search(
+    graph: &UncertainGraph,
+    goal: usize,
+    alpha: f64,
+    stop: Stop,
+) -> Result<ArspTree, PlanError> {
     PlanError::check_node("goal", goal, graph.node_count())?;
     PlanError::check_non_negative("alpha", alpha)?;
     let n = graph.node_count();
@@ -104,7 +117,7 @@ pub fn arsp(graph: &UncertainGraph, goal: usize, alpha: f64) -> Result<ArspTree,
         graph,
         goal,
         Direction::TowardsRoot,
-        Stop::NEVER,
+        stop,
         |e| e.mean + alpha * e.variance,
         |j, step| {
             // Step 6b's update, written once, from j's final successor i (settled before
@@ -116,7 +129,17 @@ pub fn arsp(graph: &UncertainGraph, goal: usize, alpha: f64) -> Result<ArspTree,
                 variance[j] = variance[i] + arc.variance();
             }
         },
-    )?;
+    )
+    .map_err(|error| match error {
+        // The graph's costs are bounded (MAX_COST), so alpha is what overflowed.
+        PlanError::WeightOverflow { arc, from, to } => PlanError::AlphaTooLarge {
+            alpha,
+            arc,
+            from,
+            to,
+        },
+        error => error,
+    })?;
     Ok(ArspTree {
         alpha,
         tree,
@@ -125,7 +148,11 @@ pub fn arsp(graph: &UncertainGraph, goal: usize, alpha: f64) -> Result<ArspTree,
     })
 }
 
-/// The ARSP path from `origin` to `goal` with its labels; None when there is none.
+/// The ARSP path from `origin` to `goal` with its labels; None when there is none. The search
+/// stops once the origin is settled.
+///
+/// Errors: those of [`arsp()`], [`PlanError::AlphaTooLarge`] only when the origin's best path
+/// is what overflows.
 pub fn arsp_route(
     graph: &UncertainGraph,
     origin: usize,
@@ -133,7 +160,7 @@ pub fn arsp_route(
     alpha: f64,
 ) -> Result<Option<ArspRoute>, PlanError> {
     PlanError::check_node("origin", origin, graph.node_count())?;
-    Ok(arsp(graph, goal, alpha)?.route_from(origin))
+    Ok(arsp_search(graph, goal, alpha, Stop::at(origin))?.route_from(origin))
 }
 
 #[cfg(test)]
@@ -188,6 +215,29 @@ mod tests {
         assert_eq!(tree.successor(1).map(|s| s.node), Some(2));
         assert_eq!(tree.mean(3), Some(1.2));
         assert!((tree.variance(0).unwrap() - 0.02).abs() < 1e-15);
+    }
+
+    /// `alpha 1e308` made `mean + alpha * variance` infinite, and ARSP said the goal could not
+    /// be reached: now it says alpha is too large, and only when the overflow hides a node.
+    #[test]
+    fn an_alpha_that_overflows_is_named() {
+        // 0 -> 1 with variance 4, 2 -> 1 with variance 0.01.
+        let g =
+            UncertainGraph::from_moments(3, true, &[(0, 1, 10.0, 2.0), (2, 1, 10.0, 0.1)]).unwrap();
+        let e = arsp_route(&g, 0, 1, 1e308).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "alpha 1e308 is too large for this graph: the ARSP weight mean + alpha * variance \
+             of arc 0 (0 -> 1), or of a path through it, overflows to infinity"
+        );
+        assert!(matches!(
+            arsp(&g, 1, 1e308),
+            Err(PlanError::AlphaTooLarge { arc: 0, .. })
+        ));
+        // From node 2 the weight is 1e306: the route stands.
+        let route = arsp_route(&g, 2, 1, 1e308).unwrap().unwrap();
+        assert_eq!(route.path.nodes(), &[2, 1]);
+        assert!(route.objective.is_finite());
     }
 
     #[test]

@@ -36,11 +36,14 @@ pub fn bertsimas_sim_milp(
         return Ok(route);
     }
     let mut milp = PathMilp::new(graph, origin, goal);
+    let scale = milp.cost_scale();
     let (theta, _) = milp.model.continuous(0.0, f64::INFINITY);
-    milp.model.objective += gamma * theta;
+    // A path has at most `arc_count` uncertain items, so a larger budget is the same budget;
+    // capped, the coefficient stays far below what HiGHS reads as infinite (1e20).
+    milp.model.objective += gamma.min(graph.arc_count() as f64) * theta;
     for k in 0..milp.arcs.len() {
         let data = graph.arc(milp.arcs[k].arc);
-        milp.model.objective += data.lower() * milp.flow[k];
+        milp.model.objective += (data.lower() / scale) * milp.flow[k];
         // The item row is written once, at the first direction of the arc.
         if milp.arcs[k].reverse.is_some_and(|r| r < k) {
             continue;
@@ -50,7 +53,7 @@ pub fn bertsimas_sim_milp(
         milp.model.objective += protection;
         milp.model
             .constraints
-            .push((protection + theta).geq(data.deviation() * used));
+            .push((protection + theta).geq((data.deviation() / scale) * used));
     }
     milp.solve("Bertsimas-Sim", options, |path| {
         robust_cost(graph, path, gamma)

@@ -140,6 +140,12 @@ impl PartialOrd for Entry {
 /// tree (ARSP's M and V): `via` is settled before `node`. With `stop.at`, the search stops
 /// once that node is settled; it also stops before settling any label above `stop.beyond`.
 /// After a stop, labels not settled may be tentative; a label `<= stop.beyond` is final.
+///
+/// An infinite weight, or a label that overflows to infinity, would make a node the search
+/// can reach look unreachable: that is [`PlanError::WeightOverflow`], reported when it leaves
+/// a reachable node without a label (with `stop.at`, when that node is reachable and was not
+/// settled). An overflow beside a finite label, or with a finite `stop.beyond`, changes
+/// nothing.
 pub(crate) fn search<W, U>(
     graph: &UncertainGraph,
     root: usize,
@@ -182,6 +188,10 @@ where
     let mut distance = vec![f64::INFINITY; n];
     let mut step = vec![NO_STEP; n];
     let mut heap = BinaryHeap::with_capacity(n);
+    // Relaxations whose label overflowed, as (node, arc): rare, so a list, checked at the end.
+    let mut overflows: Vec<(u32, u32)> = Vec::new();
+    // Whether the heap ran dry (no stop cut the search short).
+    let mut exhausted = true;
     distance[root] = 0.0;
     heap.push(Entry {
         distance: potential(root),
@@ -199,11 +209,13 @@ where
             continue;
         }
         if key > stop.beyond {
+            exhausted = false;
             break;
         }
         let (via, arc) = step[i];
         on_settle(i, (via != u32::MAX).then_some((via as usize, arc as usize)));
         if stop.at == Some(i) {
+            exhausted = false;
             break;
         }
         for entry in adjacency.of(i) {
@@ -220,6 +232,11 @@ where
             }
             let candidate = d + w;
             let jj = j as usize;
+            // `d` is finite (the node was settled): an infinite candidate is an overflow.
+            if candidate == f64::INFINITY {
+                overflows.push((j, arc));
+                continue;
+            }
             if candidate < distance[jj] {
                 distance[jj] = candidate;
                 step[jj] = (node, arc);
@@ -228,6 +245,28 @@ where
                     node: j,
                 });
             }
+        }
+    }
+    // Past a finite `stop.beyond`, an infinite label is only one more label beyond it.
+    if exhausted
+        && stop.beyond == f64::INFINITY
+        && let Some(&(_, arc)) = overflows
+            .iter()
+            .find(|&&(j, _)| distance[j as usize] == f64::INFINITY)
+    {
+        // Unlabelled after an overflow: it matters to a full search, and to a search for
+        // one node when that node is reachable at all (else "no path" is the truth).
+        let matters = match stop.at {
+            None => true,
+            Some(target) => graph.reaches(adjacency, root, target),
+        };
+        if matters {
+            let a = &arcs[arc as usize];
+            return Err(PlanError::WeightOverflow {
+                arc: arc as usize,
+                from: a.from(),
+                to: a.to(),
+            });
         }
     }
     Ok(ShortestPathTree {
@@ -401,8 +440,70 @@ mod tests {
         let e = nominal_path(&g, 0, 2).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "the goal is node 2, but the graph has 2 nodes (0..2)"
+            "the goal is node 2, but the graph's nodes are 0 to 1"
         );
+    }
+
+    /// A weight that overflowed to infinity made its node look unreachable, so a planner
+    /// reported "no path" where there was one: now the overflow is the error, and only where
+    /// it hides a node the search can reach.
+    #[test]
+    fn an_overflow_is_an_error_not_a_missing_path() {
+        // 0 -> 1 -> 2, and 3 -> 4 apart; weights f64::MAX (or inf) on every arc.
+        let g = UncertainGraph::from_intervals(
+            5,
+            true,
+            &[(0, 1, 1.0, 1.0), (1, 2, 1.0, 1.0), (3, 4, 1.0, 1.0)],
+        )
+        .unwrap();
+        let overflow = |e: PlanError| {
+            assert_eq!(
+                e,
+                PlanError::WeightOverflow {
+                    arc: 0,
+                    from: 0,
+                    to: 1
+                }
+            );
+            assert_eq!(
+                e.to_string(),
+                "the weight of arc 0 (0 -> 1), or of a path through it, is too large for a \
+                 64-bit float (it overflows to infinity)"
+            );
+        };
+        // One step of f64::MAX is finite; the second overflows.
+        overflow(single_pair(&g, 0, 2, |_| f64::MAX).unwrap_err());
+        overflow(shortest_path_tree(&g, 2, |_| f64::MAX).unwrap_err());
+        let e = single_pair(&g, 0, 2, |e| if e.arc == 1 { f64::INFINITY } else { 1.0 });
+        assert_eq!(
+            e.unwrap_err(),
+            PlanError::WeightOverflow {
+                arc: 1,
+                from: 1,
+                to: 2
+            }
+        );
+        // The node the overflow hides is not the origin's way, or the origin is truly cut
+        // off: the answers stand.
+        let path = single_pair(&g, 1, 2, |_| f64::MAX).unwrap().unwrap();
+        assert_eq!(path.nodes(), &[1, 2]);
+        assert_eq!(single_pair(&g, 3, 2, |_| f64::MAX).unwrap(), None);
+        assert_eq!(single_pair(&g, 4, 2, |_| f64::MAX).unwrap(), None);
+        // Past a finite cutoff, an overflowed label is just one more label beyond it.
+        let within = guided_single_pair_within(&g, 0, 2, 1e300, |_| f64::MAX, |_| 0.0);
+        assert_eq!(within.unwrap(), None);
+        // An overflow beside a finite label changes nothing.
+        let parallel =
+            UncertainGraph::from_intervals(2, true, &[(0, 1, 1.0, 1.0), (0, 1, 2.0, 2.0)]).unwrap();
+        let tree = shortest_path_tree(&parallel, 1, |a| {
+            if a.lower() == 1.0 {
+                f64::INFINITY
+            } else {
+                a.lower()
+            }
+        })
+        .unwrap();
+        assert_eq!(tree.distance(0), Some(2.0));
     }
 
     #[test]

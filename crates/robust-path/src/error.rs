@@ -3,7 +3,27 @@
 //! Every error names the thing at fault: the arc's index in the input list and its end nodes,
 //! the node, the parameter, or the position of a parse error.
 
+use std::fmt;
+
 use uavplan_geom::ShortNumber;
+
+use crate::{MAX_COST, MAX_NODES};
+
+/// The nodes of a graph with this many nodes, as an error names them after "but": `the
+/// graph's nodes are 0 to 49`, `the graph's only node is 0`, `the graph has no nodes` (the
+/// command line's wording for `--from` and `--to`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct NodeRange(pub(crate) usize);
+
+impl fmt::Display for NodeRange {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            0 => f.write_str("the graph has no nodes"),
+            1 => f.write_str("the graph's only node is 0"),
+            count => write!(f, "the graph's nodes are 0 to {}", count - 1),
+        }
+    }
+}
 
 /// Why a graph, a problem or a graph file was refused.
 ///
@@ -12,7 +32,7 @@ use uavplan_geom::ShortNumber;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum GraphError {
     /// An arc names a node that does not exist.
-    #[error("arc {arc} names node {node}, but the graph has {node_count} nodes (0..{node_count})")]
+    #[error("arc {arc} names node {node}, but {}", NodeRange(*.node_count))]
     UnknownNode {
         /// The arc's index.
         arc: usize,
@@ -46,6 +66,41 @@ pub enum GraphError {
         quantity: &'static str,
         /// The value given.
         value: f64,
+    },
+    /// A cost number above [`MAX_COST`], the bound that keeps every sum the planners form
+    /// finite and within what HiGHS takes for a number.
+    #[error(
+        "arc {arc} ({from} -> {to}): {quantity} is {}, but arc costs must be at most {:e}",
+        ShortNumber(*.value),
+        MAX_COST
+    )]
+    CostTooLarge {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+        /// Which number: `lower`, `upper`, `mean`, `sigma`, or the upper end derived from
+        /// moments.
+        quantity: &'static str,
+        /// The value given or derived.
+        value: f64,
+    },
+    /// More nodes than [`MAX_NODES`].
+    #[error(
+        "{}, but a graph may have at most {MAX_NODES} nodes",
+        if *.field == "nodes" {
+            format!("nodes lists {} nodes", .node_count)
+        } else {
+            format!("{} is {}", .field, .node_count)
+        }
+    )]
+    TooManyNodes {
+        /// Where the count comes from: `node_count`, or `nodes` (the list of positions).
+        field: &'static str,
+        /// The number of nodes asked for.
+        node_count: usize,
     },
     /// A cost number that must not be negative is.
     #[error(
@@ -118,7 +173,7 @@ pub enum GraphError {
         y: f64,
     },
     /// A problem's origin or goal is not a node of its graph.
-    #[error("the {role} is node {node}, but the graph has {node_count} nodes (0..{node_count})")]
+    #[error("the {role} is node {node}, but {}", NodeRange(*.node_count))]
     UnknownEndpoint {
         /// `origin` or `goal`.
         role: &'static str,
@@ -178,7 +233,7 @@ pub enum FilePart {
     Arc(usize),
     /// Element `i` (from 0) of the `nodes` list.
     Node(usize),
-    /// A top-level field: `origin`, `goal` or `node_count`.
+    /// A top-level field: `origin`, `goal`, `node_count` or `nodes`.
     Field(&'static str),
 }
 
@@ -200,12 +255,14 @@ impl GraphError {
             GraphError::UnknownNode { arc, .. }
             | GraphError::SelfLoop { arc, .. }
             | GraphError::NonFinite { arc, .. }
+            | GraphError::CostTooLarge { arc, .. }
             | GraphError::Negative { arc, .. }
             | GraphError::LowerAboveUpper { arc, .. }
             | GraphError::UniformBelowZero { arc, .. }
             | GraphError::ArcCostFields { arc, .. } => Some(FilePart::Arc(arc)),
             GraphError::NonFinitePosition { node, .. } => Some(FilePart::Node(node)),
             GraphError::UnknownEndpoint { role, .. } => Some(FilePart::Field(role)),
+            GraphError::TooManyNodes { field, .. } => Some(FilePart::Field(field)),
             // Both were given: point at the second way of giving the nodes.
             GraphError::BothNodeFields => Some(FilePart::Field("node_count")),
             GraphError::NoNodeFields | GraphError::Parse { .. } | GraphError::Write { .. } => None,
@@ -221,7 +278,7 @@ impl GraphError {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PlanError {
     /// The origin or goal is not a node of the graph.
-    #[error("the {role} is node {node}, but the graph has {node_count} nodes (0..{node_count})")]
+    #[error("the {role} is node {node}, but {}", NodeRange(*.node_count))]
     UnknownNode {
         /// `origin` or `goal`.
         role: &'static str,
@@ -254,6 +311,57 @@ pub enum PlanError {
         to: usize,
         /// The weight given.
         weight: f64,
+    },
+    /// A weight, or the total weight of a path, too large for an `f64`: it would be infinite,
+    /// and the node it leads to would look unreachable. Reported only when it hides a node
+    /// the search can reach (a graph's own costs are bounded by [`MAX_COST`], so a planner's
+    /// parameter, such as a huge alpha, is what makes a weight overflow).
+    #[error(
+        "the weight of arc {arc} ({from} -> {to}), or of a path through it, is too large for \
+         a 64-bit float (it overflows to infinity)"
+    )]
+    WeightOverflow {
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+    },
+    /// ARSP's weight `mean + alpha * variance` overflows with this alpha.
+    #[error(
+        "alpha {} is too large for this graph: the ARSP weight mean + alpha * variance of \
+         arc {arc} ({from} -> {to}), or of a path through it, overflows to infinity",
+        ShortNumber(*.alpha)
+    )]
+    AlphaTooLarge {
+        /// The alpha given.
+        alpha: f64,
+        /// The arc's index.
+        arc: usize,
+        /// Its tail.
+        from: usize,
+        /// Its head.
+        to: usize,
+    },
+    /// The alpha eq. 3.11 gives for this beta is infinite, or makes ARSP's weights overflow.
+    #[error(
+        "beta {} is too large for this origin and goal: eq. 3.11 gives alpha = beta / \
+         (sigma_H + sigma_L) = {} / {} = {}, and ARSP's weight mean + alpha * variance \
+         overflows to infinity",
+        ShortNumber(*.beta),
+        ShortNumber(*.beta),
+        ShortNumber(*.sigma_sum),
+        ShortNumber(*.alpha)
+    )]
+    BetaTooLarge {
+        /// The beta given.
+        beta: f64,
+        /// `sigma_H + sigma_L`: the standard deviations of the nominal and the
+        /// minimum-variance paths.
+        sigma_sum: f64,
+        /// The alpha of eq. 3.11 (possibly infinite).
+        alpha: f64,
     },
     /// A node sequence has no arc between two consecutive nodes.
     #[error("step {step} of the path: there is no arc from node {from} to node {to}")]

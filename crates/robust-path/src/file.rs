@@ -5,7 +5,7 @@ use ron::extensions::Extensions;
 use serde::{Deserialize, Serialize};
 use uavplan_geom::Point;
 
-use crate::{ArcCost, ArcInput, GraphError, RobustProblem, UncertainGraph};
+use crate::{ArcCost, ArcInput, GraphError, MAX_NODES, RobustProblem, UncertainGraph};
 
 /// The file as serde sees it.
 #[derive(Debug, Serialize, Deserialize)]
@@ -49,6 +49,7 @@ impl RobustProblem {
                 Some(at) => message[..at].to_string(),
                 None => message,
             };
+            let message = in_file_words(&message);
             GraphError::Parse {
                 format: "JSON",
                 line: e.line(),
@@ -66,7 +67,7 @@ impl RobustProblem {
             format: "RON",
             line: e.span.start.line,
             column: e.span.start.col,
-            message: e.code.to_string(),
+            message: in_file_words(&e.code.to_string()),
         })?;
         file.into_problem()
     }
@@ -99,6 +100,25 @@ impl RobustProblem {
     }
 }
 
+/// A parser's message in the file's words: RON and serde_json name the serde types
+/// (``missing field named `origin` in `GraphFile` ``, `expected struct ArcRecord`), which a
+/// reader of the file has never seen. Only those phrases are replaced, so that a word of the
+/// file quoted in the message (a misspelt field) stays as written.
+fn in_file_words(message: &str) -> String {
+    [
+        ("struct `GraphFile`", "the graph file"),
+        ("struct GraphFile", "the graph file"),
+        (" in `GraphFile`", " in the graph file"),
+        ("struct `ArcRecord`", "an arc"),
+        ("struct ArcRecord", "an arc"),
+        (" in `ArcRecord`", " in an arc"),
+    ]
+    .iter()
+    .fold(message.to_owned(), |message, (serde, file)| {
+        message.replace(serde, file)
+    })
+}
+
 impl GraphFile {
     fn into_problem(self) -> Result<RobustProblem, GraphError> {
         let positions = match (self.nodes, self.node_count) {
@@ -106,6 +126,14 @@ impl GraphFile {
                 .into_iter()
                 .map(|[x, y]| Some(Point::new(x, y)))
                 .collect(),
+            // Checked before the allocation: a count of 1e11 would otherwise abort the
+            // process with a failed allocation of terabytes.
+            (None, Some(count)) if count > MAX_NODES => {
+                return Err(GraphError::TooManyNodes {
+                    field: "node_count",
+                    node_count: count,
+                });
+            }
             (None, Some(count)) => vec![None; count],
             (Some(_), Some(_)) => return Err(GraphError::BothNodeFields),
             (None, None) => return Err(GraphError::NoNodeFields),
@@ -255,11 +283,11 @@ mod tests {
         );
         check_json(
             r#"{"node_count":2,"arcs":[{"from":0,"to":3,"lower":1,"upper":1}],"origin":0,"goal":1}"#,
-            Err("arc 0 names node 3, but the graph has 2 nodes (0..2)"),
+            Err("arc 0 names node 3, but the graph's nodes are 0 to 1"),
         );
         check_json(
             r#"{"node_count":2,"arcs":[],"origin":0,"goal":5}"#,
-            Err("the goal is node 5, but the graph has 2 nodes (0..2)"),
+            Err("the goal is node 5, but the graph's nodes are 0 to 1"),
         );
         check_json(
             r#"{"arcs":[],"origin":0,"goal":0}"#,
@@ -322,6 +350,80 @@ mod tests {
         for text in [r#"{"arcs":[],"origin":0,"goal":0}"#, "{"] {
             let error = RobustProblem::from_json_str(text).unwrap_err();
             assert_eq!(error.file_part(), None, "{error}");
+        }
+    }
+
+    /// `node_count: 100000000000` aborted the command with a failed allocation of 2.4 TB, and
+    /// `node_count: 18446744073709551615` panicked with a capacity overflow: the count is
+    /// checked before anything is allocated.
+    #[test]
+    fn a_huge_node_count_is_refused_before_it_is_allocated() {
+        for count in [100_000_000_000_usize, usize::MAX, MAX_NODES + 1] {
+            let text = format!(
+                r#"{{"node_count": {count}, "origin": 0, "goal": 1,
+                    "arcs": [{{"from": 0, "to": 1, "lower": 1, "upper": 2}}]}}"#
+            );
+            let error = RobustProblem::from_json_str(&text).unwrap_err();
+            assert_eq!(
+                error.to_string(),
+                format!("node_count is {count}, but a graph may have at most 10000000 nodes")
+            );
+            assert_eq!(error.file_part(), Some(FilePart::Field("node_count")));
+            let ron = format!("(node_count: {count}, origin: 0, goal: 1, arcs: [])");
+            let error = RobustProblem::from_ron_str(&ron).unwrap_err();
+            assert_eq!(error.file_part(), Some(FilePart::Field("node_count")));
+        }
+    }
+
+    /// The parsers' messages named the serde types: "missing field named `origin` in
+    /// `GraphFile`", "expected struct ArcRecord".
+    #[test]
+    fn parse_errors_speak_of_the_file_and_its_arcs() {
+        for (text, message) in [
+            (
+                "(node_count: 2, goal: 1, arcs: [])",
+                "Unexpected missing field named `origin` in the graph file",
+            ),
+            (
+                "(node_count: 2, origin: 0, goal: 1, arcs: [(from: 0, to: 1, lowr: 1)])",
+                "Unexpected field named `lowr` in an arc, expected one of `from`, `to`, \
+                 `lower`, `upper`, `mean`, or `sigma` instead",
+            ),
+            (
+                "(node_count: 2, origin: 0, goal: 1, arcs: [(to: 1, lower: 1, upper: 2)])",
+                "Unexpected missing field named `from` in an arc",
+            ),
+            ("[1]", "Expected opening `(` for the graph file"),
+            (
+                "GraphFile(origin: 0)",
+                "Unexpected missing field named `goal` in the graph file",
+            ),
+            (
+                "(GraphFile: 1, node_count: 2, origin: 0, goal: 1, arcs: [])",
+                "Unexpected field named `GraphFile` in the graph file, expected one of \
+                 `nodes`, `node_count`, `directed`, `origin`, `goal`, or `arcs` instead",
+            ),
+            (
+                "(node_count: 2, origin: 0, goal: 1, arcs: [Bar(from: 0, to: 1)])",
+                "Expected an arc but found `Bar`",
+            ),
+        ] {
+            match RobustProblem::from_ron_str(text) {
+                Err(GraphError::Parse { message: got, .. }) => assert_eq!(got, message, "{text}"),
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+        for (text, message) in [
+            ("1", "invalid type: integer `1`, expected the graph file"),
+            (
+                r#"{"node_count": 2, "origin": 0, "goal": 1, "arcs": [1]}"#,
+                "invalid type: integer `1`, expected an arc",
+            ),
+        ] {
+            match RobustProblem::from_json_str(text) {
+                Err(GraphError::Parse { message: got, .. }) => assert_eq!(got, message, "{text}"),
+                other => panic!("{text}: {other:?}"),
+            }
         }
     }
 

@@ -11,6 +11,33 @@ const SQRT_12: f64 = 3.464_101_615_137_754_6;
 /// `sqrt(3)`: the half-width of a uniform variable is `sqrt(3)` times its standard deviation.
 pub(crate) const SQRT_3: f64 = 1.732_050_807_568_877_2;
 
+/// The most nodes a graph may have: ten million.
+///
+/// Every search allocates a few labels per node (a distance, a step, the M and V of ARSP),
+/// and the adjacency rows store node and arc indices as `u32`: ten million nodes is about a
+/// gigabyte of planner state, far above any graph of the thesis (250 nodes) or a visibility
+/// graph, and far below the `u32` limit. A graph file's `node_count` is checked against it
+/// before anything is allocated, so a typo of a few zeros is refused, not an allocation of
+/// terabytes.
+pub const MAX_NODES: usize = 10_000_000;
+
+/// The largest arc cost: every `lower`, `upper`, `mean` and `sigma`, given or derived, is at
+/// most `1e10`.
+///
+/// The bound keeps every number the planners derive from the costs finite and within what
+/// HiGHS takes for a number, whatever the path: a sigma is at most `1e10 / sqrt(12)`, a
+/// variance at most `1e20 / 12`, and a sum of costs or of variances over a path that takes
+/// every arc, even all `2^32` arcs the adjacency can index, at most `4.3e19` or `3.6e28`, so
+/// no shortest-path label, `M` or `V` overflows. HiGHS reads `1e20` as infinity (the
+/// `HiGHS error while building model` of an arc cost of `1e20`) and refuses a matrix entry
+/// above `1e15`; the MILPs' coefficients are single costs (at most `1e10`) and their bounds
+/// path lengths (below `4.3e19`). It is also ten times the longest arc of a mission
+/// scenario, whose coordinates lie within `+-1e9` m (a diagonal of `2.9e9`), so every
+/// visibility graph fits. Only a planner's own parameter (a huge alpha or beta) can still
+/// make a weight overflow, and the planners then report it
+/// ([`crate::PlanError::WeightOverflow`]) instead of a missing path.
+pub const MAX_COST: f64 = 1e10;
+
 /// How an arc's uncertain cost was given.
 ///
 /// The other description is derived assuming the cost is uniform on its interval (SPEC
@@ -175,10 +202,11 @@ impl Adjacency {
 /// graph each arc is an edge that may be travelled both ways at the same uncertain cost (the
 /// visibility graph is undirected: SPEC "Chapter 3"); parallel arcs are allowed.
 ///
-/// Validation (in [`UncertainGraph::new`]): end nodes exist and differ; every number is finite;
-/// `0 <= lower <= upper` for intervals; `mean >= 0`, `sigma >= 0` and
-/// `mean - sqrt(3) sigma >= 0` for moments (costs are times or lengths: a uniform cost that
-/// could go negative would also break Dijkstra on lower costs).
+/// Validation (in [`UncertainGraph::new`]): at most [`MAX_NODES`] nodes; end nodes exist and
+/// differ; every number is finite and at most [`MAX_COST`]; `0 <= lower <= upper` for
+/// intervals; `mean >= 0`, `sigma >= 0` and `mean - sqrt(3) sigma >= 0` for moments (costs
+/// are times or lengths: a uniform cost that could go negative would also break Dijkstra on
+/// lower costs), and the derived upper end at most [`MAX_COST`] too.
 #[derive(Clone, Debug, PartialEq)]
 pub struct UncertainGraph {
     positions: Vec<Option<Point>>,
@@ -197,6 +225,12 @@ impl UncertainGraph {
         directed: bool,
         arcs: Vec<ArcInput>,
     ) -> Result<UncertainGraph, GraphError> {
+        if nodes.len() > MAX_NODES {
+            return Err(GraphError::TooManyNodes {
+                field: "nodes",
+                node_count: nodes.len(),
+            });
+        }
         for (node, p) in nodes.iter().enumerate() {
             if let Some(p) = p
                 && !(p.x.is_finite() && p.y.is_finite())
@@ -375,6 +409,12 @@ impl UncertainGraph {
     pub(crate) fn connects(&self, origin: usize, goal: usize) -> bool {
         reach(&self.outgoing, self.node_count(), origin)[goal]
     }
+
+    /// Whether `target` can be reached from `start` through `adjacency` (one of this graph's
+    /// two).
+    pub(crate) fn reaches(&self, adjacency: &Adjacency, start: usize, target: usize) -> bool {
+        reach(adjacency, self.node_count(), start)[target]
+    }
 }
 
 /// Nodes reachable from `start` through `adjacency` (breadth-first).
@@ -413,10 +453,9 @@ fn validate_arc(
     if from == to {
         return Err(GraphError::SelfLoop { arc, node: from });
     }
+    // Finite and at most MAX_COST (which also keeps the variance finite).
     let finite = |quantity: &'static str, value: f64| {
-        if value.is_finite() {
-            Ok(())
-        } else {
+        if !value.is_finite() {
             Err(GraphError::NonFinite {
                 arc,
                 from,
@@ -424,6 +463,16 @@ fn validate_arc(
                 quantity,
                 value,
             })
+        } else if value > MAX_COST {
+            Err(GraphError::CostTooLarge {
+                arc,
+                from,
+                to,
+                quantity,
+                value,
+            })
+        } else {
+            Ok(())
         }
     };
     let non_negative = |quantity: &'static str, value: f64| {
@@ -601,13 +650,68 @@ mod tests {
         );
     }
 
+    /// `lower: 1e155` passed and its variance overflowed, so the goal "could not be reached";
+    /// `lower: 1e200` gave a NaN weight at alpha 0, `mean: 1e300` the same, and `lower: 1e20`
+    /// made HiGHS fail: every cost above MAX_COST is refused, naming the number.
+    #[test]
+    fn costs_above_the_bound_are_refused() {
+        let interval = |lower, upper| ArcCost::Interval { lower, upper };
+        let moments = |mean, sigma| ArcCost::Moments { mean, sigma };
+        for (cost, message) in [
+            (
+                interval(1e155, 2e155),
+                "arc 0 (0 -> 2): lower is 1e155, but arc costs must be at most 1e10",
+            ),
+            (
+                interval(1e200, 1e201),
+                "arc 0 (0 -> 2): lower is 1e200, but arc costs must be at most 1e10",
+            ),
+            (
+                interval(1.0, 1e20),
+                "arc 0 (0 -> 2): upper is 1e20, but arc costs must be at most 1e10",
+            ),
+            (
+                moments(1e300, 1e299),
+                "arc 0 (0 -> 2): mean is 1e300, but arc costs must be at most 1e10",
+            ),
+            (
+                moments(1.0, 1e11),
+                "arc 0 (0 -> 2): sigma is 100000000000, but arc costs must be at most 1e10",
+            ),
+            (
+                moments(9e9, 1e9),
+                "arc 0 (0 -> 2): upper (mean + sqrt(3) sigma) is 10732050807.568878, but arc \
+                 costs must be at most 1e10",
+            ),
+        ] {
+            check(cost, Err(message));
+        }
+        // The bound itself is a cost.
+        check(
+            interval(MAX_COST, MAX_COST),
+            Ok((MAX_COST, MAX_COST, MAX_COST, 0.0)),
+        );
+        let h = MAX_COST / 2.0;
+        check(moments(h, h / SQRT_3), Ok((0.0, MAX_COST, h, h / SQRT_3)));
+    }
+
     #[test]
     fn bad_end_nodes_name_the_arc() {
         let e = UncertainGraph::from_intervals(2, true, &[(0, 1, 1.0, 2.0), (1, 5, 1.0, 2.0)])
             .unwrap_err();
         assert_eq!(
             e.to_string(),
-            "arc 1 names node 5, but the graph has 2 nodes (0..2)"
+            "arc 1 names node 5, but the graph's nodes are 0 to 1"
+        );
+        let e = UncertainGraph::from_intervals(1, true, &[(0, 1, 1.0, 2.0)]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "arc 0 names node 1, but the graph's only node is 0"
+        );
+        let e = UncertainGraph::from_intervals(0, true, &[(0, 1, 1.0, 2.0)]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "arc 0 names node 0, but the graph has no nodes"
         );
         let e = UncertainGraph::from_intervals(2, true, &[(1, 1, 1.0, 2.0)]).unwrap_err();
         assert_eq!(e.to_string(), "arc 0 (1 -> 1) is a self-loop");

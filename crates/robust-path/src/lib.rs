@@ -23,7 +23,11 @@
 //! Graph files (JSON or RON, `docs/robust-graph-format.md`) are parsed from text by
 //! [`RobustProblem::from_json_str`] and [`RobustProblem::from_ron_str`]; this crate reads no
 //! files and prints nothing. "No path" is a result (`None`, [`MilpStatus::NoPath`]), a MILP
-//! stopped by its time limit is a status, and bad numbers are errors naming the arc.
+//! stopped by its time limit is a status, and bad numbers are errors naming the arc. Costs are
+//! at most [`MAX_COST`] and graphs have at most [`MAX_NODES`] nodes, so no sum a planner forms
+//! overflows; a parameter that makes a weight overflow (a huge alpha or beta) is an error
+//! ([`PlanError::WeightOverflow`], [`PlanError::AlphaTooLarge`], [`PlanError::BetaTooLarge`]),
+//! never a missing path.
 //!
 //! ```
 //! use uavplan_robust_path::{UncertainGraph, arsp_for_beta, nominal_path, path_stats};
@@ -76,7 +80,7 @@ pub use bertsimas_sim_milp::bertsimas_sim_milp;
 pub use bertsimas_sim_pruned::bertsimas_sim_pruned;
 pub use dijkstra::{ShortestPathTree, Step, nominal_path, nominal_tree, shortest_path_tree};
 pub use error::{FilePart, GraphError, PlanError};
-pub use graph::{ArcCost, ArcInput, UncertainArc, UncertainGraph};
+pub use graph::{ArcCost, ArcInput, MAX_COST, MAX_NODES, UncertainArc, UncertainGraph};
 pub use lee_kwon::bertsimas_sim_lee_kwon;
 pub use milp::{MilpOptions, MilpRoute, MilpStatus};
 pub use monte_carlo::{

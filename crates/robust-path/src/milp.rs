@@ -257,6 +257,28 @@ impl<'g> PathMilp<'g> {
         }
     }
 
+    /// The unit a planner writes the model's costs in: the power of two nearest the largest
+    /// upper cost of the model's arcs (1 when they are all 0). The planners' criteria are
+    /// proportional to the costs, so the model in this unit has the same optimal paths, and
+    /// HiGHS's absolute tolerances (1e-7 on a row, 1e-6 on integrality) mean the same at
+    /// every cost scale: unscaled, the RDSP model of a 16-step chain with costs of 1e6 ran
+    /// into its time limit where costs of 1 solved in milliseconds. A power of two divides
+    /// every cost exactly. The route's objective is the criterion of the path in the graph's
+    /// own costs, so the unit never shows.
+    pub(crate) fn cost_scale(&self) -> f64 {
+        let largest = self
+            .arcs
+            .iter()
+            .map(|arc| self.graph.arc(arc.arc).upper())
+            .fold(0.0, f64::max);
+        if largest > 0.0 {
+            // Clamped so that the unit is a normal number, even for subnormal costs.
+            2f64.powi(largest.log2().round().clamp(-1000.0, 1000.0) as i32)
+        } else {
+            1.0
+        }
+    }
+
     /// Whether the path uses the arc of model arc `k` either way: `flow[k]`, plus the flow of
     /// the other direction for an undirected arc. At the first of the two directions this
     /// also adds the row `flow[k] + flow[reverse] <= 1`, since a path travels an edge at most

@@ -202,7 +202,7 @@ mod tests {
         );
         check(
             vec![7],
-            Err("the origin is node 7, but the graph has 3 nodes (0..3)"),
+            Err("the origin is node 7, but the graph's nodes are 0 to 2"),
         );
     }
 

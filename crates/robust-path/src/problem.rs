@@ -62,7 +62,7 @@ mod tests {
         let e = RobustProblem::new(g, 0, 2).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "the goal is node 2, but the graph has 2 nodes (0..2)"
+            "the goal is node 2, but the graph's nodes are 0 to 1"
         );
     }
 }

@@ -72,11 +72,16 @@ pub fn rdsp(
     }
     let bound = distances_from(graph, origin, |e| graph.arc(e.arc as usize).upper())?;
     let mut milp = PathMilp::new(graph, origin, goal);
+    let scale = milp.cost_scale();
     let mut distance = vec![None; graph.node_count()];
     for arc in &milp.arcs {
         for node in [arc.from, arc.to] {
             if distance[node].is_none() {
-                let max = if node == origin { 0.0 } else { bound[node] };
+                let max = if node == origin {
+                    0.0
+                } else {
+                    bound[node] / scale
+                };
                 distance[node] = Some(milp.model.continuous(0.0, max).0);
             }
         }
@@ -85,12 +90,12 @@ pub fn rdsp(
     for k in 0..milp.arcs.len() {
         let arc = milp.arcs[k];
         let data = graph.arc(arc.arc);
-        milp.model.objective += data.upper() * milp.flow[k];
+        milp.model.objective += (data.upper() / scale) * milp.flow[k];
         // The scenario value of the arc: upper when the path uses it either way.
         let used = milp.used_either_way(k);
-        milp.model
-            .constraints
-            .push((x(arc.to) - x(arc.from) - data.deviation() * used).leq(data.lower()));
+        milp.model.constraints.push(
+            (x(arc.to) - x(arc.from) - (data.deviation() / scale) * used).leq(data.lower() / scale),
+        );
     }
     milp.model.objective -= x(goal);
     milp.solve("RDSP", options, |path| robust_deviation(graph, path))

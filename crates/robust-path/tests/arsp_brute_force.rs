@@ -5,7 +5,7 @@ mod common;
 
 use common::{close, simple_paths, small_graph, sum};
 use proptest::prelude::*;
-use uavplan_robust_path::{arsp, minimum_variance_path, nominal_path, path_stats};
+use uavplan_robust_path::{arsp, arsp_route, minimum_variance_path, nominal_path, path_stats};
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
@@ -20,6 +20,8 @@ proptest! {
         for origin in 0..graph.node_count() {
             let paths = simple_paths(&graph, origin, goal, 100_000).unwrap();
             let best = paths.iter().map(|p| sum(p, weight)).fold(f64::INFINITY, f64::min);
+            // The route's search stops at the origin; the tree's runs on: the same route.
+            prop_assert_eq!(arsp_route(&graph, origin, goal, alpha).unwrap(), tree.route_from(origin));
             match tree.route_from(origin) {
                 None => prop_assert!(paths.is_empty(), "ARSP found no path from {}", origin),
                 Some(route) => {

@@ -1,5 +1,9 @@
 //! The charts of the reproduced figures, drawn as SVG strings with plotters: grouped bars (one
-//! group per x label, one bar per series) and lines, each with a legend.
+//! group per x label, one bar per series) and lines, each with a legend. [`line_chart`] draws
+//! plain polylines; [`LineChart`] adds options, each off by default so that `line_chart`'s
+//! output never changes: per-series style ([`Style`]: dashed, points only), colour and width,
+//! shaded [`Band`]s (a range over seeds), y limits at a physical floor or maximum, whole-number
+//! or labelled x ticks ([`XTicks`]), dashed reference lines, and the legend's place.
 //!
 //! plotters is built without its `ttf` feature, so it needs no system fonts: its "naive" font
 //! only estimates text extents for the layout, and the SVG backend writes every label as a
@@ -8,7 +12,12 @@
 
 use anyhow::{Result, anyhow, bail, ensure};
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::{AsRangedCoord, DefaultFormatting, KeyPointHint, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+
+pub use plotters::chart::SeriesLabelPosition;
+pub use plotters::style::RGBColor;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// The size of every chart, in pixels.
@@ -29,6 +38,12 @@ const PALETTE: [RGBColor; 8] = [
 const FONT: &str = "sans-serif";
 
 fn series_color(index: usize) -> RGBColor {
+    palette(index)
+}
+
+/// Colour `index` of the palette (Okabe-Ito: blue, orange, green, pink, sky blue,
+/// vermillion, yellow, black), cycling; what series take in order when given no colour.
+pub fn palette(index: usize) -> RGBColor {
     PALETTE[index % PALETTE.len()]
 }
 
@@ -158,7 +173,10 @@ where
 }
 
 /// A chart of one polyline per series, each point marked; `series[i].1` holds the (x, y) points
-/// of series `i` in drawing order.
+/// of series `i` in drawing order. The series take the palette's colours in order.
+///
+/// This is [`LineChart`] with every option at its default; use that for bands, dashed or
+/// points-only series, axis limits, integer or labelled x ticks and reference lines.
 ///
 /// Fails when there is no series, when every series is empty, or when a coordinate is not
 /// finite.
@@ -182,31 +200,375 @@ pub fn line_chart<Name>(
 where
     Name: AsRef<str>,
 {
-    ensure!(!series.is_empty(), "line chart `{title}`: no series");
-    for (name, points) in series {
-        if let Some(index) = points
-            .iter()
-            .position(|(x, y)| !x.is_finite() || !y.is_finite())
-        {
-            bail!(
-                "line chart `{title}`: series `{}` point {index} is {:?}",
-                name.as_ref(),
-                points[index]
-            );
+    series
+        .iter()
+        .fold(
+            LineChart::new(title, x_label, y_label),
+            |chart, (name, points)| chart.series(Series::new(name.as_ref(), points.clone())),
+        )
+        .to_svg()
+}
+
+/// How a [`Series`] is drawn.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Style {
+    /// A solid polyline with every point marked by a dot ([`line_chart`]'s style).
+    #[default]
+    LineAndPoints,
+    /// A solid polyline, no dots.
+    Line,
+    /// A dashed polyline, no dots.
+    Dashed,
+    /// Dots only, not joined: for values that are not a sequence (one per graph, per
+    /// instance), where a joining line would suggest a trend between them.
+    Points,
+}
+
+/// One series of a [`LineChart`]: points in drawing order, a legend name and a style.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    name: String,
+    points: Vec<(f64, f64)>,
+    style: Style,
+    colour: Option<RGBColor>,
+    width: u32,
+    in_legend: bool,
+}
+
+impl Series {
+    /// A series drawn as [`Style::LineAndPoints`], 2 px wide, in the palette's next colour.
+    pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
+        Series {
+            name: name.into(),
+            points,
+            style: Style::default(),
+            colour: None,
+            width: 2,
+            in_legend: true,
         }
     }
-    let points = || series.iter().flat_map(|(_, points)| points.iter().copied());
-    ensure!(points().next().is_some(), "line chart `{title}`: no points");
-    let x_range = padded_range(points().map(|(x, _)| x), 0.03, 0.03);
-    let y_range = padded_range(
-        points().map(|(_, y)| y),
-        0.05,
-        legend_headroom(series.len()),
-    );
 
-    svg_document(|root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, (FONT, 22))
+    /// Draws it in `style`.
+    pub fn style(mut self, style: Style) -> Series {
+        self.style = style;
+        self
+    }
+
+    /// Draws it in `colour` (see [`palette`]) instead of the palette's next one.
+    pub fn colour(mut self, colour: RGBColor) -> Series {
+        self.colour = Some(colour);
+        self
+    }
+
+    /// Its line width in pixels (the dots' radius is `width + 1`).
+    pub fn width(mut self, width: u32) -> Series {
+        self.width = width;
+        self
+    }
+
+    /// Leaves it out of the legend.
+    pub fn without_legend(mut self) -> Series {
+        self.in_legend = false;
+        self
+    }
+}
+
+/// A shaded band between a lower and an upper curve of a [`LineChart`], e.g. the range of a
+/// quantity over seeds around its mean; drawn below every series, lightly, edged by thin lines.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Band {
+    name: String,
+    /// (x, lower, upper), in drawing order.
+    points: Vec<(f64, f64, f64)>,
+    colour: RGBColor,
+}
+
+impl Band {
+    /// A band of `colour` through the (x, lower, upper) points.
+    pub fn new(name: impl Into<String>, points: Vec<(f64, f64, f64)>, colour: RGBColor) -> Band {
+        Band {
+            name: name.into(),
+            points,
+            colour,
+        }
+    }
+}
+
+/// Where the tick marks of a [`LineChart`]'s x axis go.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum XTicks {
+    /// plotters' own choice of round numbers.
+    #[default]
+    Auto,
+    /// Whole numbers only, each labelled (every k-th when there are more than 20).
+    Integers,
+    /// A categorical axis: label `i` at x = i (give the series x = 0, 1, 2, ...).
+    Labels(Vec<String>),
+}
+
+/// A line chart with options; [`line_chart`] is this with none set.
+///
+/// ```
+/// use xtask_figures::chart::{Band, LineChart, Series, Style, XTicks, palette};
+/// let svg = LineChart::new("Found targets", "graph", "targets")
+///     .band(Band::new("range", vec![(1.0, 2.0, 4.0), (2.0, 5.0, 7.0)], palette(0)))
+///     .series(Series::new("mean", vec![(1.0, 3.0), (2.0, 6.0)]).style(Style::Points).colour(palette(0)))
+///     .y_min(0.0)
+///     .y_max(9.0)
+///     .x_ticks(XTicks::Integers)
+///     .horizontal_line(9.0, "all 9 targets")
+///     .to_svg()
+///     .unwrap();
+/// assert!(svg.contains("all 9 targets") && svg.contains("<polygon"));
+/// ```
+#[derive(Clone, Debug)]
+pub struct LineChart {
+    title: String,
+    x_label: String,
+    y_label: String,
+    series: Vec<Series>,
+    bands: Vec<Band>,
+    lines: Vec<(f64, String)>,
+    y_min: Option<f64>,
+    y_max: Option<f64>,
+    x_ticks: XTicks,
+    legend: SeriesLabelPosition,
+    legend_below: bool,
+}
+
+impl LineChart {
+    /// A chart with no series yet, its legend in the upper right corner.
+    pub fn new(title: &str, x_label: &str, y_label: &str) -> LineChart {
+        LineChart {
+            title: title.to_owned(),
+            x_label: x_label.to_owned(),
+            y_label: y_label.to_owned(),
+            series: Vec::new(),
+            bands: Vec::new(),
+            lines: Vec::new(),
+            y_min: None,
+            y_max: None,
+            x_ticks: XTicks::Auto,
+            legend: SeriesLabelPosition::UpperRight,
+            legend_below: false,
+        }
+    }
+
+    /// Adds a series, drawn above the earlier ones.
+    pub fn series(mut self, series: Series) -> LineChart {
+        self.series.push(series);
+        self
+    }
+
+    /// Adds a band, drawn below every series.
+    pub fn band(mut self, band: Band) -> LineChart {
+        self.bands.push(band);
+        self
+    }
+
+    /// Adds a dashed horizontal reference line at `y` (a total, a threshold), named by a
+    /// label above its right end.
+    pub fn horizontal_line(mut self, y: f64, label: impl Into<String>) -> LineChart {
+        self.lines.push((y, label.into()));
+        self
+    }
+
+    /// The least the y axis may show, where the quantity has a physical floor (0 for a count):
+    /// the padding below the data stops there. Data below it still show.
+    pub fn y_min(mut self, y_min: f64) -> LineChart {
+        self.y_min = Some(y_min);
+        self
+    }
+
+    /// The most the y axis may show, where the quantity has a physical maximum (100% of an
+    /// uncertainty, the number of targets): the padding and the legend's headroom above the
+    /// data stop there. Data above it still show. Put the legend where the data leave room
+    /// ([`LineChart::legend`]).
+    pub fn y_max(mut self, y_max: f64) -> LineChart {
+        self.y_max = Some(y_max);
+        self
+    }
+
+    /// Where the x ticks go.
+    pub fn x_ticks(mut self, x_ticks: XTicks) -> LineChart {
+        self.x_ticks = x_ticks;
+        self
+    }
+
+    /// Where the legend goes (upper right unless told); headroom for it is left above the
+    /// data when it is at the top, below them when it is at the bottom.
+    pub fn legend(mut self, position: SeriesLabelPosition) -> LineChart {
+        self.legend = position;
+        self
+    }
+
+    /// Puts the legend under the x axis, in two columns, where it never covers the data (the
+    /// plot grows shorter by its rows); for curves that leave no corner free.
+    pub fn legend_below(mut self) -> LineChart {
+        self.legend_below = true;
+        self
+    }
+
+    /// The legend's entries, in drawing order.
+    fn legend_entries(&self) -> Vec<(LegendSample, &str)> {
+        let bands = self
+            .bands
+            .iter()
+            .map(|b| (LegendSample::Band(b.colour), b.name.as_str()));
+        let series = self
+            .series
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.in_legend)
+            .map(|(index, s)| {
+                let colour = s.colour.unwrap_or_else(|| palette(index));
+                (
+                    LegendSample::Series(s.style, colour, s.width),
+                    s.name.as_str(),
+                )
+            });
+        bands.chain(series).collect()
+    }
+
+    /// The rows of the legend under the axis, when it is there.
+    fn legend_rows_below(&self) -> u32 {
+        if self.legend_below {
+            self.legend_entries().len().div_ceil(2) as u32
+        } else {
+            0
+        }
+    }
+
+    /// Draws the chart.
+    ///
+    /// Fails when there is no series or band, when all are empty, or when a coordinate is
+    /// not finite.
+    pub fn to_svg(&self) -> Result<String> {
+        let title = &self.title;
+        ensure!(
+            !self.series.is_empty() || !self.bands.is_empty(),
+            "line chart `{title}`: no series"
+        );
+        for series in &self.series {
+            if let Some(index) = series
+                .points
+                .iter()
+                .position(|(x, y)| !x.is_finite() || !y.is_finite())
+            {
+                bail!(
+                    "line chart `{title}`: series `{}` point {index} is {:?}",
+                    series.name,
+                    series.points[index]
+                );
+            }
+        }
+        for band in &self.bands {
+            if let Some(index) = band
+                .points
+                .iter()
+                .position(|&(x, low, high)| !(x.is_finite() && low.is_finite() && high.is_finite()))
+            {
+                bail!(
+                    "line chart `{title}`: band `{}` point {index} is {:?}",
+                    band.name,
+                    band.points[index]
+                );
+            }
+        }
+        for (y, label) in &self.lines {
+            ensure!(
+                y.is_finite(),
+                "line chart `{title}`: line `{label}` is at {y}"
+            );
+        }
+        let points = || {
+            let series = self.series.iter().flat_map(|s| s.points.iter().copied());
+            let bands = self.bands.iter().flat_map(|b| {
+                b.points
+                    .iter()
+                    .flat_map(|&(x, low, high)| [(x, low), (x, high)])
+            });
+            series.chain(bands)
+        };
+        ensure!(points().next().is_some(), "line chart `{title}`: no points");
+
+        let x_range = match &self.x_ticks {
+            XTicks::Auto => padded_range(points().map(|(x, _)| x), 0.03, 0.03),
+            XTicks::Integers => whole_range(points().map(|(x, _)| x)),
+            XTicks::Labels(labels) => {
+                let last = labels.len().saturating_sub(1) as f64;
+                whole_range(points().map(|(x, _)| x).chain([0.0, last]))
+            }
+        };
+        let entries = self.series.iter().filter(|s| s.in_legend).count() + self.bands.len();
+        let headroom = legend_headroom(entries);
+        let (below, above) = match &self.legend {
+            _ if self.legend_below => (0.05, 0.05),
+            SeriesLabelPosition::LowerLeft
+            | SeriesLabelPosition::LowerMiddle
+            | SeriesLabelPosition::LowerRight => (headroom, 0.05),
+            SeriesLabelPosition::UpperLeft
+            | SeriesLabelPosition::UpperMiddle
+            | SeriesLabelPosition::UpperRight => (0.05, headroom),
+            _ => (0.05, 0.05),
+        };
+        let ys = || {
+            points()
+                .map(|(_, y)| y)
+                .chain(self.lines.iter().map(|&(y, _)| y))
+        };
+        let padded = padded_range(ys(), below, above);
+        let (data_low, data_high) = ys().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), y| {
+            (l.min(y), h.max(y))
+        });
+        let mut y_range = padded.clone();
+        if let Some(y_min) = self.y_min {
+            y_range.start = y_range.start.max(y_min).min(data_low);
+        }
+        if let Some(y_max) = self.y_max {
+            y_range.end = y_range.end.min(y_max).max(data_high);
+        }
+        if y_range.end <= y_range.start {
+            y_range = padded;
+        }
+
+        svg_document(|root| match &self.x_ticks {
+            XTicks::Auto => self.draw(root, x_range, y_range, &tick_label),
+            XTicks::Integers => {
+                let ticks = whole_ticks(&x_range);
+                self.draw(root, GivenTicks::new(x_range, ticks), y_range, &tick_label)
+            }
+            XTicks::Labels(labels) => {
+                let ticks = (0..labels.len()).map(|i| i as f64).collect();
+                let label = |x: &f64| {
+                    let index = x.round();
+                    if index >= 0.0 && (x - index).abs() < 1e-6 {
+                        labels.get(index as usize).cloned().unwrap_or_default()
+                    } else {
+                        String::new()
+                    }
+                };
+                self.draw(root, GivenTicks::new(x_range, ticks), y_range, &label)
+            }
+        })
+    }
+
+    fn draw<X>(
+        &self,
+        root: &DrawingArea<SVGBackend<'_>, Shift>,
+        x_range: X,
+        y_range: std::ops::Range<f64>,
+        x_tick_label: &dyn Fn(&f64) -> String,
+    ) -> Result<()>
+    where
+        X: AsRangedCoord<Value = f64>,
+        X::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    {
+        // A legend below takes its rows off the bottom of the canvas.
+        let below = LEGEND_ROW * self.legend_rows_below();
+        let (area, legend_area) = root.split_vertically(SIZE.1 - below);
+        let mut chart = ChartBuilder::on(&area)
+            .caption(&self.title, (FONT, 22))
             .margin(16)
             .x_label_area_size(48)
             .y_label_area_size(72)
@@ -215,37 +577,231 @@ where
         chart
             .configure_mesh()
             .max_light_lines(0)
-            .x_label_formatter(&tick_label)
+            .x_label_formatter(x_tick_label)
             .y_label_formatter(&tick_label)
-            .x_desc(x_label)
-            .y_desc(y_label)
+            .x_desc(&self.x_label)
+            .y_desc(&self.y_label)
             .label_style((FONT, 14))
             .draw()
             .map_err(drawing_error)?;
 
-        for (series_index, (name, points)) in series.iter().enumerate() {
-            let color = series_color(series_index);
+        for band in &self.bands {
+            let colour = band.colour;
+            let outline: Vec<(f64, f64)> = band
+                .points
+                .iter()
+                .map(|&(x, low, _)| (x, low))
+                .chain(band.points.iter().rev().map(|&(x, _, high)| (x, high)))
+                .collect();
             chart
-                .draw_series(LineSeries::new(
-                    points.iter().copied(),
-                    color.stroke_width(2),
-                ))
+                .draw_series(std::iter::once(Polygon::new(
+                    outline,
+                    colour.mix(0.18).filled(),
+                )))
                 .map_err(drawing_error)?
-                .label(name.as_ref())
+                .label(band.name.as_str())
                 .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                    Rectangle::new([(x, y - 6), (x + 20, y + 6)], colour.mix(0.35).filled())
                 });
+            for edge in [
+                band.points
+                    .iter()
+                    .map(|&(x, low, _)| (x, low))
+                    .collect::<Vec<_>>(),
+                band.points.iter().map(|&(x, _, high)| (x, high)).collect(),
+            ] {
+                chart
+                    .draw_series(LineSeries::new(edge, colour.mix(0.45).stroke_width(1)))
+                    .map_err(drawing_error)?;
+            }
+        }
+
+        let (x_start, x_end) = (chart.x_range().start, chart.x_range().end);
+        for (y, label) in &self.lines {
             chart
-                .draw_series(
-                    points
-                        .iter()
-                        .map(|&point| Circle::new(point, 3, color.filled())),
-                )
+                .draw_series(DashedLineSeries::new(
+                    [(x_start, *y), (x_end, *y)],
+                    8,
+                    5,
+                    BLACK.mix(0.6).stroke_width(1),
+                ))
+                .map_err(drawing_error)?;
+            let style =
+                TextStyle::from((FONT, 13).into_font()).pos(Pos::new(HPos::Right, VPos::Bottom));
+            let (px, py) = chart.backend_coord(&(x_end, *y));
+            root.draw(&Text::new(label.as_str(), (px - 6, py - 3), style))
                 .map_err(drawing_error)?;
         }
 
-        draw_legend(&mut chart)
-    })
+        for (series_index, series) in self.series.iter().enumerate() {
+            let colour = series.colour.unwrap_or_else(|| palette(series_index));
+            let width = series.width;
+            let line = colour.stroke_width(width);
+            let points = series.points.iter().copied();
+            let drawn = match series.style {
+                Style::LineAndPoints | Style::Line => chart
+                    .draw_series(LineSeries::new(points, line))
+                    .map_err(drawing_error)?,
+                Style::Dashed => chart
+                    .draw_series(DashedLineSeries::new(points, 8, 5, line))
+                    .map_err(drawing_error)?,
+                Style::Points => chart
+                    .draw_series(points.map(|point| Circle::new(point, width + 1, colour.filled())))
+                    .map_err(drawing_error)?,
+            };
+            if series.in_legend {
+                let legend = drawn.label(series.name.as_str());
+                match series.style {
+                    Style::LineAndPoints | Style::Line => legend
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], line)),
+                    Style::Dashed => legend.legend(move |(x, y)| {
+                        EmptyElement::at((x, y))
+                            + PathElement::new(vec![(0, 0), (7, 0)], line)
+                            + PathElement::new(vec![(13, 0), (20, 0)], line)
+                    }),
+                    Style::Points => legend.legend(move |(x, y)| {
+                        EmptyElement::at((x + 10, y))
+                            + Circle::new((0, 0), width + 1, colour.filled())
+                    }),
+                };
+            }
+            if series.style == Style::LineAndPoints {
+                chart
+                    .draw_series(
+                        series
+                            .points
+                            .iter()
+                            .map(|&point| Circle::new(point, width + 1, colour.filled())),
+                    )
+                    .map_err(drawing_error)?;
+            }
+        }
+
+        if self.legend_below {
+            draw_legend_below(&legend_area, &self.legend_entries())
+        } else {
+            draw_legend_at(&mut chart, self.legend.clone())
+        }
+    }
+}
+
+/// The height of a row of the legend under the axis, pixels.
+const LEGEND_ROW: u32 = 22;
+
+/// What a legend entry shows beside its name.
+#[derive(Clone, Copy)]
+enum LegendSample {
+    Band(RGBColor),
+    Series(Style, RGBColor, u32),
+}
+
+/// The legend under the x axis, in `root` (the strip below the chart): two columns, filled
+/// row by row.
+fn draw_legend_below(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    entries: &[(LegendSample, &str)],
+) -> Result<()> {
+    let row = LEGEND_ROW as i32;
+    // The plot's left edge (canvas margin and y label area) and half its width.
+    let (left, column) = (16 + 72, (SIZE.0 as i32 - 16 - 16 - 72) / 2);
+    let top = -6;
+    let style = TextStyle::from((FONT, 14).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    for (index, (sample, name)) in entries.iter().enumerate() {
+        let (x, y) = (
+            left + (index as i32 % 2) * column,
+            top + (index as i32 / 2) * row + row / 2,
+        );
+        match *sample {
+            LegendSample::Band(colour) => root.draw(&Rectangle::new(
+                [(x, y - 6), (x + 20, y + 6)],
+                colour.mix(0.35).filled(),
+            )),
+            LegendSample::Series(Style::LineAndPoints | Style::Line, colour, width) => root.draw(
+                &PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(width)),
+            ),
+            LegendSample::Series(Style::Dashed, colour, width) => root
+                .draw(&PathElement::new(
+                    vec![(x, y), (x + 7, y)],
+                    colour.stroke_width(width),
+                ))
+                .and_then(|()| {
+                    root.draw(&PathElement::new(
+                        vec![(x + 13, y), (x + 20, y)],
+                        colour.stroke_width(width),
+                    ))
+                }),
+            LegendSample::Series(Style::Points, colour, width) => {
+                root.draw(&Circle::new((x + 10, y), width + 1, colour.filled()))
+            }
+        }
+        .map_err(drawing_error)?;
+        root.draw(&Text::new(*name, (x + 28, y), style.clone()))
+            .map_err(drawing_error)?;
+    }
+    Ok(())
+}
+
+/// An x axis whose ticks are given. (plotters' own `with_key_points` on an `f64` range loses
+/// the value formatter that drawing the mesh needs.)
+struct GivenTicks {
+    range: RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl GivenTicks {
+    fn new(range: std::ops::Range<f64>, ticks: Vec<f64>) -> GivenTicks {
+        GivenTicks {
+            range: range.into(),
+            ticks,
+        }
+    }
+}
+
+impl Ranged for GivenTicks {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.range.map(value, limit)
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // Light (minor) grid lines are off in every chart here; the bold ones are the ticks.
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.ticks.clone()
+        }
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.range.range()
+    }
+}
+
+/// The range of whole-number ticks: the data's span widened by 3%, and by at least half a
+/// unit, so that the first and last ticks are not on the frame.
+fn whole_range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(low, high), value| {
+        (low.min(value), high.max(value))
+    });
+    let pad = (0.03 * (high - low)).max(0.5);
+    (low - pad)..(high + pad)
+}
+
+/// Every whole number in `range`, or every k-th (from a multiple of k) when there would be
+/// more than 20.
+fn whole_ticks(range: &std::ops::Range<f64>) -> Vec<f64> {
+    let (first, last) = (range.start.ceil(), range.end.floor());
+    let count = (last - first + 1.0).max(0.0);
+    let step = (count / 20.0).ceil().max(1.0);
+    let mut ticks = Vec::new();
+    let mut tick = (first / step).ceil() * step;
+    while tick <= last {
+        ticks.push(tick);
+        tick += step;
+    }
+    ticks
 }
 
 fn draw_legend<'a, X, Y>(
@@ -255,9 +811,20 @@ where
     X: Ranged,
     Y: Ranged,
 {
+    draw_legend_at(chart, SeriesLabelPosition::UpperRight)
+}
+
+fn draw_legend_at<'a, X, Y>(
+    chart: &mut ChartContext<'a, SVGBackend<'a>, Cartesian2d<X, Y>>,
+    position: SeriesLabelPosition,
+) -> Result<()>
+where
+    X: Ranged,
+    Y: Ranged,
+{
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(position)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font((FONT, 14))
@@ -426,6 +993,171 @@ mod tests {
         assert_eq!(tick_label(&(0.1 + 0.2)), "0.3");
         assert_eq!(tick_label(&-0.0), "0");
         assert_eq!(tick_label(&-1.5), "-1.5");
+    }
+
+    /// The numbers among the texts (the tick labels).
+    fn numbers(svg: &str) -> Vec<f64> {
+        texts(svg).iter().filter_map(|t| t.parse().ok()).collect()
+    }
+
+    #[test]
+    fn a_points_only_series_is_not_joined() {
+        let svg = LineChart::new("per graph", "graph", "index")
+            .series(
+                Series::new("ARSP", vec![(1.0, 2.0), (2.0, 3.0), (3.0, 2.5)]).style(Style::Points),
+            )
+            .to_svg()
+            .unwrap();
+        assert_svg(&svg);
+        // The axes and ticks are black polylines; the series, in the palette's first colour, is
+        // none.
+        let coloured_lines = svg
+            .split("<polyline")
+            .skip(1)
+            .filter(|element| element[..element.find('>').unwrap_or(0)].contains("#0072B2"))
+            .count();
+        assert_eq!(coloured_lines, 0);
+        // Three dots and the legend's.
+        assert_eq!(svg.matches("<circle").count(), 4);
+    }
+
+    #[test]
+    fn y_max_caps_the_axis_but_never_hides_data() {
+        let falling: Vec<(f64, f64)> = (0..=50)
+            .map(|k| (f64::from(k), 100.0 - f64::from(k)))
+            .collect();
+        let capped = LineChart::new("u", "step", "%")
+            .series(Series::new("mean", falling))
+            .y_min(0.0)
+            .y_max(100.0)
+            .to_svg()
+            .unwrap();
+        assert!(numbers(&capped).iter().all(|&v| (0.0..=100.0).contains(&v)));
+        let above = LineChart::new("u", "step", "%")
+            .series(Series::new("mean", vec![(0.0, 50.0), (1.0, 130.0)]))
+            .y_max(100.0)
+            .to_svg()
+            .unwrap();
+        assert!(numbers(&above).iter().any(|&v| v >= 120.0));
+    }
+
+    #[test]
+    fn integer_ticks_are_whole_numbers() {
+        let svg = LineChart::new("per graph", "graph", "time")
+            .series(Series::new(
+                "a",
+                (1..=8)
+                    .map(|g| (f64::from(g), 100.0 * f64::from(g)))
+                    .collect(),
+            ))
+            .x_ticks(XTicks::Integers)
+            .to_svg()
+            .unwrap();
+        let numbers = numbers(&svg);
+        for graph in 1..=8 {
+            assert!(numbers.contains(&f64::from(graph)), "no tick {graph}");
+        }
+        assert!(numbers.iter().all(|v| v.fract() == 0.0), "{numbers:?}");
+        assert_eq!(
+            whole_ticks(&(0.5..100.5)),
+            (1..=20).map(|k| f64::from(5 * k)).collect::<Vec<_>>()
+        );
+    }
+
+    #[test]
+    fn labelled_ticks_name_the_categories() {
+        let labels = ["fig2-4", "city-40", "fig5-4"].map(str::to_owned).to_vec();
+        let svg = LineChart::new("per instance", "instance", "ms")
+            .series(
+                Series::new("solve", vec![(0.0, 1.0), (1.0, 4.0), (2.0, 9.0)]).style(Style::Points),
+            )
+            .x_ticks(XTicks::Labels(labels.clone()))
+            .to_svg()
+            .unwrap();
+        for label in &labels {
+            assert!(texts(&svg).contains(&label.as_str()), "missing {label}");
+        }
+    }
+
+    #[test]
+    fn bands_dashes_and_reference_lines_draw_with_their_legend() {
+        let svg = LineChart::new("found", "step", "targets")
+            .band(Band::new(
+                "tree, range",
+                vec![(0.0, 0.0, 1.0), (10.0, 4.0, 8.0)],
+                palette(0),
+            ))
+            .series(
+                Series::new("tree, mean", vec![(0.0, 0.5), (10.0, 6.0)])
+                    .style(Style::Line)
+                    .colour(palette(0)),
+            )
+            .series(Series::new("random", vec![(0.0, 0.0), (10.0, 3.0)]).style(Style::Dashed))
+            .series(Series::new("hidden", vec![(0.0, 1.0), (10.0, 1.0)]).without_legend())
+            .horizontal_line(9.0, "all 9 targets")
+            .y_min(0.0)
+            .y_max(9.5)
+            .legend(SeriesLabelPosition::LowerRight)
+            .to_svg()
+            .unwrap();
+        assert_svg(&svg);
+        for text in ["tree, range", "tree, mean", "random", "all 9 targets"] {
+            assert!(texts(&svg).contains(&text), "missing {text}");
+        }
+        assert!(!texts(&svg).contains(&"hidden"));
+        assert!(svg.contains("<polygon"));
+        assert!(numbers(&svg).iter().all(|&v| v <= 10.0));
+    }
+
+    #[test]
+    fn a_legend_below_lists_every_entry_under_the_axis() {
+        let svg = LineChart::new("found", "step", "targets")
+            .band(Band::new(
+                "tree, range",
+                vec![(0.0, 0.0, 1.0), (10.0, 4.0, 8.0)],
+                palette(0),
+            ))
+            .series(Series::new("tree, mean", vec![(0.0, 0.5), (10.0, 6.0)]).style(Style::Line))
+            .series(Series::new("random", vec![(0.0, 0.0), (10.0, 3.0)]).style(Style::Dashed))
+            .legend_below()
+            .to_svg()
+            .unwrap();
+        assert_svg(&svg);
+        // The legend's texts sit below the x axis's description ("step"), near the bottom.
+        let y_of = |name: &str| -> Option<f64> {
+            let element = svg
+                .split("<text")
+                .skip(1)
+                .find(|element| element.contains(&format!("\n{name}\n</text>")))?;
+            element
+                .split("y=\"")
+                .nth(1)?
+                .split('"')
+                .next()?
+                .parse()
+                .ok()
+        };
+        let axis = y_of("step").unwrap();
+        for name in ["tree, range", "tree, mean", "random"] {
+            assert!(texts(&svg).contains(&name), "missing {name}");
+            assert!(y_of(name).unwrap() > axis, "{name} not below the axis");
+        }
+    }
+
+    #[test]
+    fn a_bad_band_or_line_is_an_error_that_names_it() {
+        let error = LineChart::new("t", "x", "y")
+            .band(Band::new("spread", vec![(0.0, f64::NAN, 1.0)], palette(1)))
+            .to_svg()
+            .unwrap_err();
+        assert!(error.to_string().contains("band `spread` point 0"));
+        let error = LineChart::new("t", "x", "y")
+            .series(Series::new("s", vec![(0.0, 1.0)]))
+            .horizontal_line(f64::INFINITY, "total")
+            .to_svg()
+            .unwrap_err();
+        assert!(error.to_string().contains("line `total`"));
+        assert!(LineChart::new("t", "x", "y").to_svg().is_err());
     }
 
     #[test]

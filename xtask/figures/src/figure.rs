@@ -19,12 +19,23 @@ pub trait Figure {
 /// How the figures are run.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Context {
-    /// Smaller runs (fewer graphs, realizations or steps) that finish in minutes, for CI; their
-    /// numbers are indicative only.
+    /// Smaller runs (fewer graphs, instances, realizations, seeds or steps; REPORT.md's header
+    /// lists them) that finish in seconds, for CI; their numbers are indicative only.
     pub quick: bool,
     /// Where the outputs go; a figure that wants to write extra files may write them here, named
     /// `<id>-*`.
     pub out_dir: PathBuf,
+}
+
+/// The build these figures run in, for the report rows that give times: "release build"
+/// under `cargo xtask reproduce-figures` (`cargo run --release`), or the test profile's
+/// unoptimised workspace crates under `cargo test` (`tests/quick_reproduction.rs`).
+pub fn build_profile() -> &'static str {
+    if cfg!(debug_assertions) {
+        "test build (workspace crates unoptimised)"
+    } else {
+        "release build"
+    }
 }
 
 /// What a figure produced.

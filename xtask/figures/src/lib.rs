@@ -12,4 +12,4 @@ pub mod figures;
 pub mod report;
 pub mod run;
 
-pub use figure::{Context, Figure, FigureOutput, ReportRow};
+pub use figure::{Context, Figure, FigureOutput, ReportRow, build_profile};

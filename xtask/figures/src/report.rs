@@ -1,7 +1,69 @@
 //! `REPORT.md`: one Markdown table that puts each figure's numbers beside the thesis's, in
 //! registry order. It holds no date or timing, so the same results give the same file.
 
-use crate::ReportRow;
+use crate::{ReportRow, build_profile};
+
+/// What `--quick` changes, kind of figure by kind: the figures, then what the quick run does
+/// and, in brackets, what the full run does. Read from each figure's code (the sizes live
+/// there); a test keeps every registered figure listed once.
+const QUICK_CHANGES: &[(&[&str], &str)] = &[
+    (
+        &["fig2-2", "fig2-5a", "fig2-5b"],
+        "ch. 2 mission timings: 5 flights of fig2-4 per cost-map mode, shared by the three \
+         figures [31]; fig2-2's city-40 and fig5-4: 1 flight per mode [3]. The plans are the \
+         same; the medians are noisier",
+    ),
+    (
+        &[
+            "table3-1", "table3-2", "fig3-7", "fig3-8", "fig3-9", "fig3-14", "fig3-15", "fig3-16",
+            "fig3-17",
+        ],
+        "the sec. 3.6.3 random-graph experiment: 2 graphs per size [16, twice the thesis's 8], \
+         500 Monte Carlo realizations per graph [2,000, the thesis's], RDSP up to 80 nodes \
+         [200], fewer timing rounds",
+    ),
+    (&["fig3-2"], "20,000 samples per n [400,000]"),
+    (&["fig3-6"], "8 graphs of 200 nodes, the thesis's [64]"),
+    (
+        &["fig3-10"],
+        "5 graphs of 300 nodes, timed in 5 rounds of 5 [50 graphs, 15 rounds of 20]",
+    ),
+    (
+        &["table3-3", "fig3-12", "fig3-13"],
+        "2 graphs, 500 realizations [32 graphs, 2,000]",
+    ),
+    (
+        &[
+            "fig4-7", "fig4-8", "fig4-13", "fig4-14", "fig4-15", "fig4-16", "fig4-17", "fig4-18",
+        ],
+        "ch. 4 search runs: 4 seeds per planner [20] and a fifth of each scenario's steps: 100 \
+         of fig4-5's 500 (Figs. 4-7, 4-8), 200 of fig4-11's and fig4-18's 1000 (Figs. 4-13 to \
+         4-18) [all]. Our values are then at step 100 or 200, while the thesis column gives the \
+         thesis's at step 500 or 1000: they are not comparable",
+    ),
+    (
+        &["rhta-horizon"],
+        "3 random instances of 4 vehicles and 8 targets [20 of 5 and 12]",
+    ),
+    (
+        &["rhta-scale"],
+        "random sizes up to 4 vehicles x 12 targets, 1 seed each [up to 8 x 26, 3 seeds]; the \
+         shipped scenarios as in the full run",
+    ),
+    (
+        &[
+            "fig2-4", "fig3-1", "fig3-4", "fig4-2", "fig4-3", "fig4-6", "fig4-12", "fig5-5",
+        ],
+        "nothing: the quick run is the full run",
+    ),
+];
+
+/// About how long the full run takes on the 2-core machine these reports are made on: the
+/// longest figures timed one by one with `--only` on 2026-12-17, with other builds loading
+/// both cores (load average 4-5): rhta-horizon 64 s, table3-2 (the experiment nine figures
+/// share) 45 s, rhta-scale 36 s, fig2-2 (the flights Fig. 2-5 shares) 16 s, fig4-13 and
+/// fig4-18 9 s each, fig5-5 4 s, every other figure 2 s or less.
+const FULL_RUN_TIME: &str = "about 3 to 4 minutes once the release build is done";
 
 /// How one figure's run ended.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -25,11 +87,19 @@ pub fn render(results: &[FigureResult], quick: bool) -> String {
          Pentium 4, so times are compared as ratios and growth rates.\n\n",
     );
     if quick {
-        out.push_str(
-            "Mode: quick (`--quick`): smaller runs for CI; the numbers are indicative only.\n\n",
-        );
+        out.push_str(&format!(
+            "Mode: quick (`--quick`), {}: smaller runs for CI, whose numbers are indicative \
+             only. The full numbers come from `cargo xtask reproduce-figures` without `--quick` \
+             ({FULL_RUN_TIME} on a 2-core machine). What `--quick` changes, by kind of figure \
+             (the full run in brackets):\n\n",
+            build_profile()
+        ));
+        for (ids, change) in QUICK_CHANGES {
+            out.push_str(&format!("- {}: {change}.\n", ids.join(", ")));
+        }
+        out.push('\n');
     } else {
-        out.push_str("Mode: full.\n\n");
+        out.push_str(&format!("Mode: full, {}.\n\n", build_profile()));
     }
     let failed = results
         .iter()
@@ -128,9 +198,25 @@ mod tests {
     }
 
     #[test]
+    fn the_quick_header_lists_every_registered_figure_once() {
+        let listed: Vec<&str> = QUICK_CHANGES
+            .iter()
+            .flat_map(|(ids, _)| ids.iter().copied())
+            .collect();
+        let mut registered: Vec<&str> = crate::figures::all().iter().map(|f| f.id()).collect();
+        let mut sorted = listed.clone();
+        sorted.sort_unstable();
+        registered.sort_unstable();
+        assert_eq!(sorted, registered, "QUICK_CHANGES lists {listed:?}");
+        let report = render(&[], true);
+        assert!(report.contains("- rhta-horizon: 3 random instances"));
+        assert!(report.contains("without `--quick`"));
+    }
+
+    #[test]
     fn an_empty_registry_still_gives_a_report() {
         let report = render(&[], false);
-        assert!(report.contains("Mode: full."));
+        assert!(report.contains("Mode: full, "));
         assert!(report.contains("No figures are registered yet."));
         assert!(report.ends_with("| --- | --- | --- | --- | --- |\n"));
     }

@@ -1,11 +1,13 @@
 //! Fig. 2-5(b): cost-map time per replan of the Fig. 2-4 scenario, rebuilt from scratch
 //! against updated incrementally (thesis sec. 2.3), measured in the mission loop, where each
-//! replan also sees every vehicle moved.
+//! replan also sees every vehicle moved; and the same on the scenario's events alone.
 
 use anyhow::{Context as _, Result};
-use uavplan_mission::{CostMapMode, Replan, ReplayReport, replay};
+use uavplan_mission::{Replan, ReplayReport, replay};
 
-use super::fig2_mission::{load_scenario, ms, replan_label, timed_runs};
+use super::fig2_mission::{
+    CH2_MACHINES, after_start, fig2_4_flights, load_scenario, ms, replan_label,
+};
 use super::statistics::{mean, median};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
@@ -30,14 +32,11 @@ impl Figure for Fig2_5b {
             verified.all_equal(),
             "incremental cost map differs from the rebuild"
         );
-        // Sub-millisecond phases are noisy: the median of many missions.
-        let repeats = if ctx.quick { 5 } else { 31 };
-        let runs = timed_runs(
-            &scenario,
-            &[CostMapMode::Scratch, CostMapMode::Incremental],
-            repeats,
-        )?;
-        let ((report, scratch), (_, incremental)) = (&runs[0], &runs[1]);
+        // The flights Figs. 2-2 and 2-5(a) use too: one set of times for all three.
+        let runs = fig2_4_flights(ctx.quick)?;
+        let (report, scratch) = (runs[0].report(), &runs[0].medians);
+        let incremental = &runs[1].medians;
+        let flights = runs[0].reports.len();
         // The first plan builds the map either way: only the second plan on is compared.
         let compared = 1..scratch.len();
         let labels: Vec<String> = compared
@@ -45,7 +44,10 @@ impl Figure for Fig2_5b {
             .map(|i| replan_label(i, report.replans[i].time))
             .collect();
         let svg = chart::grouped_bar_chart(
-            self.title(),
+            &format!(
+                "Fig. 2-5(b): cost-map time per replan after the start, fig2-4, median of \
+                 {flights} flights"
+            ),
             &labels,
             &[
                 (
@@ -62,47 +64,81 @@ impl Figure for Fig2_5b {
             ],
             "cost-map time (ms)",
         )?;
+        // The same comparison on the scenario's events alone (no vehicle moves), replayed
+        // on the cost map without the rest of the loop: one step per event time, which is
+        // one replan of the mission.
+        let replays = (0..flights)
+            .map(|_| replay(&scenario, false))
+            .collect::<Result<Vec<_>, _>>()?;
+        let steps: Vec<Vec<Replan>> = replays.iter().map(ReplayReport::replans).collect();
+        let replayed =
+            |i: usize, f: fn(&Replan) -> f64| median(steps.iter().map(|r| f(&r[i])).collect());
+        // Per replan of the mission, the replay step at its time, if any (none at the start).
+        let events_only: Vec<Option<(f64, f64)>> = report
+            .replans
+            .iter()
+            .map(|replan| {
+                let i = steps[0].iter().position(|step| step.time == replan.time)?;
+                Some((
+                    replayed(i, |r| r.scratch.total()),
+                    replayed(i, |r| r.incremental.total()),
+                ))
+            })
+            .collect();
+        anyhow::ensure!(
+            compared.clone().all(|i| events_only[i].is_some()),
+            "a replan after the start has no event of the scenario at its time"
+        );
+        let reduction = |scratch: f64, incremental: f64| 100.0 * (1.0 - incremental / scratch);
         let csv = csv::to_string(
             &[
                 "replan",
                 "time",
                 "events",
+                "compared",
+                "flights",
                 "scratch_ms",
                 "incremental_ms",
                 "reduction_percent",
+                "events_only_scratch_ms",
+                "events_only_incremental_ms",
+                "events_only_reduction_percent",
             ],
-            compared.clone().map(|i| {
-                let (scratch, incremental) = (scratch[i].cost_map, incremental[i].cost_map);
-                vec![
-                    (i + 1).to_string(),
+            (0..scratch.len()).map(|i| {
+                let (s, inc) = (scratch[i].cost_map, incremental[i].cost_map);
+                let mut line = vec![
+                    i.to_string(),
                     report.replans[i].time.to_string(),
                     report.replans[i].trigger.clone(),
-                    format!("{:.4}", ms(scratch)),
-                    format!("{:.4}", ms(incremental)),
-                    format!("{:.1}", 100.0 * (1.0 - incremental / scratch)),
-                ]
+                    compared.contains(&i).to_string(),
+                    flights.to_string(),
+                    format!("{:.4}", ms(s)),
+                    format!("{:.4}", ms(inc)),
+                    format!("{:.1}", reduction(s, inc)),
+                ];
+                match events_only[i] {
+                    Some((s, inc)) => line.extend([
+                        format!("{:.4}", ms(s)),
+                        format!("{:.4}", ms(inc)),
+                        format!("{:.1}", reduction(s, inc)),
+                    ]),
+                    None => line.extend([String::new(), String::new(), String::new()]),
+                }
+                line
             }),
         );
-        // The same comparison on the scenario's events alone (no vehicle moves), replayed
-        // on the cost map without the rest of the loop.
-        let replays = (0..repeats)
-            .map(|_| replay(&scenario, false))
-            .collect::<Result<Vec<_>, _>>()?;
-        let steps: Vec<Vec<Replan>> = replays.iter().map(ReplayReport::replans).collect();
-        let replayed = |f: fn(&Replan) -> f64| {
-            mean((0..steps[0].len()).map(|i| median(steps.iter().map(|r| f(&r[i])).collect())))
-        };
         let (replay_scratch, replay_incremental) = (
-            replayed(|r| r.scratch.total()),
-            replayed(|r| r.incremental.total()),
+            mean(compared.clone().filter_map(|i| events_only[i]).map(|e| e.0)),
+            mean(compared.clone().filter_map(|i| events_only[i]).map(|e| e.1)),
         );
         let scratch_mean = mean(compared.clone().map(|i| scratch[i].cost_map));
         let incremental_mean = mean(compared.clone().map(|i| incremental[i].cost_map));
+        let over = after_start(scratch.len());
         let rows = vec![
             ReportRow::new(
                 format!(
-                    "Fig. 2-5(b) cost-map time per replan, mean over replans 1-{} (after the start)",
-                    scratch.len() - 1
+                    "Fig. 2-5(b) cost-map time per replan, mean over {over}, each the median of \
+                     {flights} flights (the flights of Figs. 2-2 and 2-5(a))"
                 ),
                 "1.6 s scratch -> 0.15 s incremental",
                 format!(
@@ -110,22 +146,26 @@ impl Figure for Fig2_5b {
                     ms(scratch_mean),
                     ms(incremental_mean)
                 ),
-                "a 2026 CPU and compiled Rust against MATLAB on a Pentium 4; compare the ratio",
+                CH2_MACHINES,
             ),
             ReportRow::new(
-                "Fig. 2-5(b) cost-map time reduction",
+                "Fig. 2-5(b) cost-map time reduction, of those means",
                 "-90%",
-                format!("{:.0}%", -100.0 * (1.0 - incremental_mean / scratch_mean)),
+                format!("{:+.0}%", -reduction(scratch_mean, incremental_mean)),
                 "on 3 obstacles our scratch build is already fast, so the incremental \
                  update's fixed costs (four moved vehicles at every replan, the map's repair) \
                  weigh more",
             ),
             ReportRow::new(
-                "Fig. 2-5(b) cost-map time reduction, scenario events only (no vehicle moves)",
+                format!(
+                    "Fig. 2-5(b) cost-map time reduction, scenario events only (no vehicle \
+                     moves): the cost map alone replayed {flights} times, a measurement apart \
+                     from the flights; mean over {over}; CSV columns events_only_*"
+                ),
                 "-90%",
                 format!(
-                    "{:.0}% ({:.3} ms -> {:.3} ms)",
-                    -100.0 * (1.0 - replay_incremental / replay_scratch),
+                    "{:+.0}% ({:.3} ms -> {:.3} ms)",
+                    -reduction(replay_scratch, replay_incremental),
                     ms(replay_scratch),
                     ms(replay_incremental)
                 ),

@@ -5,6 +5,7 @@
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use anyhow::{Context as _, Result, ensure};
 use uavplan_mission::{
@@ -12,7 +13,8 @@ use uavplan_mission::{
     trajectory_svg, write_atomically,
 };
 
-use super::statistics::{mean, median};
+use super::per_mode::PerMode;
+use super::statistics::{Summary, mean, median};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 2-2: the cost map's share of the planning time.
@@ -41,15 +43,31 @@ pub(super) struct MedianSeconds {
     pub(super) total: f64,
 }
 
+/// The flights of one cost-map mode: every report, and each replan's median times over them.
+pub(super) struct TimedRuns {
+    /// One report per flight, in flight order; all plan alike.
+    pub(super) reports: Vec<MissionReport>,
+    /// Per replan (from 0, the start), the median of each phase over the flights.
+    pub(super) medians: Vec<MedianSeconds>,
+}
+
+impl TimedRuns {
+    /// The first flight's report (the plans, triggers and times of every flight but the
+    /// measured seconds).
+    pub(super) fn report(&self) -> &MissionReport {
+        &self.reports[0]
+    }
+}
+
 /// Flies `scenario` `repeats` times in each of `modes`, the modes interleaved so that load
-/// from other processes hits them alike. Returns, per mode, the first report and each
-/// replan's median times. Fails if two runs of one mode plan differently (the loop is
-/// deterministic but for the measured seconds).
+/// from other processes hits them alike. Returns, per mode, every report and each replan's
+/// median times. Fails if two runs of one mode plan differently (the loop is deterministic
+/// but for the measured seconds).
 pub(super) fn timed_runs(
     scenario: &Scenario,
     modes: &[CostMapMode],
     repeats: usize,
-) -> Result<Vec<(MissionReport, Vec<MedianSeconds>)>> {
+) -> Result<Vec<TimedRuns>> {
     let mut runs: Vec<Vec<MissionReport>> = vec![Vec::new(); modes.len()];
     for _ in 0..repeats.max(1) {
         for (mode, reports) in modes.iter().zip(&mut runs) {
@@ -96,9 +114,47 @@ pub(super) fn timed_runs(
                     }
                 })
                 .collect();
-            Ok((reports[0].clone(), medians))
+            Ok(TimedRuns { reports, medians })
         })
         .collect()
+}
+
+/// Flights of `scenarios/fig2-4.ron` per cost-map mode in a quick run and in a full one:
+/// sub-millisecond phases are noisy, so many, and their medians.
+pub(super) const FIG2_4_FLIGHTS: (usize, usize) = (5, 31);
+
+/// The timed flights of `scenarios/fig2-4.ron`, from scratch then incremental, flown once per
+/// mode and process and shared by Figs. 2-2, 2-5(a) and 2-5(b), so that their times of the
+/// same thing are the same numbers.
+pub(super) fn fig2_4_flights(quick: bool) -> Result<Arc<Vec<TimedRuns>>> {
+    static FLIGHTS: PerMode<Vec<TimedRuns>> = PerMode::new("fig2-4 flights");
+    FLIGHTS.get_or_compute(quick, || {
+        let scenario = load_scenario("fig2-4")?;
+        let repeats = if quick {
+            FIG2_4_FLIGHTS.0
+        } else {
+            FIG2_4_FLIGHTS.1
+        };
+        timed_runs(
+            &scenario,
+            &[CostMapMode::Scratch, CostMapMode::Incremental],
+            repeats,
+        )
+    })
+}
+
+/// What a time comparison with the thesis's chapter 2 rests on, for the rows' "why" column.
+pub(super) const CH2_MACHINES: &str = "our machine and compiled Rust against the thesis's \
+     (sec. 2.3 names neither its machine nor its language; ch. 3's runs were on a Pentium 4); \
+     compare the ratio";
+
+/// "replans 1-5 (numbered from 0, the start, which is not compared)": the replans Fig. 2-5
+/// compares.
+pub(super) fn after_start(replans: usize) -> String {
+    format!(
+        "replans 1-{} (numbered from 0, the start, which is not compared)",
+        replans - 1
+    )
 }
 
 pub(super) fn ms(seconds: f64) -> f64 {
@@ -132,8 +188,37 @@ fn root_dimension(svg: &str, name: &str) -> Result<f64> {
         .with_context(|| format!("the root's {name} is not a number"))
 }
 
+/// Font size and line height of a panel caption, in pixels.
+const CAPTION_FONT: f64 = 15.0;
+const CAPTION_LINE: f64 = 19.0;
+
+/// `caption` broken into lines of at most `width` pixels at the caption font (its own line
+/// breaks kept), at spaces; a word longer than a line stays whole.
+fn wrap_caption(caption: &str, width: f64) -> Vec<String> {
+    // A generous estimate of a bold sans-serif character's width, so that lines fit.
+    let most = ((width / (0.62 * CAPTION_FONT)) as usize).max(10);
+    let mut lines = Vec::new();
+    for paragraph in caption.lines() {
+        let mut line = String::new();
+        for word in paragraph.split_whitespace() {
+            if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > most {
+                lines.push(std::mem::take(&mut line));
+            }
+            if !line.is_empty() {
+                line.push(' ');
+            }
+            line.push_str(word);
+        }
+        if !line.is_empty() {
+            lines.push(line);
+        }
+    }
+    lines
+}
+
 /// One SVG of `panels` (each an SVG document and its caption) in a grid of `columns`, under
-/// `title`; each panel is nested as it is, so it keeps its own coordinates.
+/// `title`; each panel is nested as it is, so it keeps its own coordinates. Captions are
+/// wrapped to the panel's width (and may hold line breaks); empty captions take no room.
 pub(super) fn panel_grid(
     title: &str,
     panels: &[(String, String)],
@@ -145,7 +230,17 @@ pub(super) fn panel_grid(
         cell.0 = cell.0.max(root_dimension(svg, "width")?);
         cell.1 = cell.1.max(root_dimension(svg, "height")?);
     }
-    let (title_room, caption_room) = (40.0, 26.0);
+    let captions: Vec<Vec<String>> = panels
+        .iter()
+        .map(|(caption, _)| wrap_caption(caption, cell.0 - 32.0))
+        .collect();
+    let most_lines = captions.iter().map(Vec::len).max().unwrap_or(0);
+    let title_room = 40.0;
+    let caption_room = if most_lines == 0 {
+        0.0
+    } else {
+        26.0 + CAPTION_LINE * (most_lines - 1) as f64
+    };
     let rows = panels.len().div_ceil(columns);
     let width = cell.0 * columns.min(panels.len()) as f64;
     let height = title_room + (cell.1 + caption_room) * rows as f64;
@@ -156,15 +251,18 @@ pub(super) fn panel_grid(
          y=\"27\" font-size=\"20\">{}</text>\n",
         escape(title)
     );
-    for (index, (caption, svg)) in panels.iter().enumerate() {
+    for (index, ((_, svg), lines)) in panels.iter().zip(&captions).enumerate() {
         let x = cell.0 * (index % columns) as f64;
         let y = title_room + (cell.1 + caption_room) * (index / columns) as f64;
-        out.push_str(&format!(
-            "<text x=\"{:.0}\" y=\"{:.0}\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
-            x + 16.0,
-            y + 18.0,
-            escape(caption)
-        ));
+        for (line_index, line) in lines.iter().enumerate() {
+            out.push_str(&format!(
+                "<text x=\"{:.0}\" y=\"{:.0}\" font-size=\"{CAPTION_FONT:.0}\" \
+                 font-weight=\"bold\">{}</text>\n",
+                x + 16.0,
+                y + 18.0 + CAPTION_LINE * line_index as f64,
+                escape(line)
+            ));
+        }
         let body = svg
             .strip_prefix("<svg ")
             .context("a panel that is not an SVG document")?;
@@ -177,6 +275,48 @@ pub(super) fn panel_grid(
     }
     out.push_str("</svg>\n");
     Ok(out)
+}
+
+/// `svg` without its first `<text class="title" ...>` element: a panel whose heading the
+/// grid's caption replaces. Unchanged when it has none.
+fn without_title(svg: &str) -> String {
+    let Some(start) = svg.find("<text class=\"title\"") else {
+        return svg.to_owned();
+    };
+    let Some(length) = svg[start..].find("</text>") else {
+        return svg.to_owned();
+    };
+    let mut end = start + length + "</text>".len();
+    if svg[end..].starts_with('\n') {
+        end += 1;
+    }
+    format!("{}{}", &svg[..start], &svg[end..])
+}
+
+/// The CSV lines of one scenario's flights in Fig. 2-2: one per mode and replan (from 0).
+fn fig2_2_lines(name: &str, mode: CostMapMode, runs: &TimedRuns) -> Vec<Vec<String>> {
+    runs.report()
+        .replans
+        .iter()
+        .zip(&runs.medians)
+        .enumerate()
+        .map(|(i, (replan, seconds))| {
+            vec![
+                name.to_owned(),
+                format!("{mode:?}").to_lowercase(),
+                i.to_string(),
+                format!("{:.1}", replan.time),
+                replan.trigger.clone(),
+                runs.reports.len().to_string(),
+                format!("{:.4}", ms(seconds.total)),
+                format!("{:.4}", ms(seconds.cost_map)),
+                format!("{:.4}", ms(seconds.phases.visibility)),
+                format!("{:.4}", ms(seconds.phases.dijkstra)),
+                format!("{:.4}", ms(seconds.phases.assignment)),
+                format!("{:.1}", 100.0 * seconds.cost_map / seconds.total),
+            ]
+        })
+        .collect()
 }
 
 impl Figure for Fig2_2 {
@@ -194,54 +334,38 @@ impl Figure for Fig2_2 {
         let modes = [CostMapMode::Scratch, CostMapMode::Incremental];
         let mut table = Vec::new();
         let mut rows = Vec::new();
-        let mut chart_data = None;
+        // Per scenario: its label on chart (c) and its mean share in each mode.
+        let mut shares_by_scenario: Vec<(String, [f64; 2])> = Vec::new();
+        let fig2_4 = fig2_4_flights(ctx.quick)?;
         for name in ["fig2-4", "city-40", "fig5-4"] {
-            let scenario = load_scenario(name)?;
-            // A mission of the bigger scenarios takes seconds (RHTA's MILPs): fewer repeats.
-            let repeats = match (ctx.quick, name) {
-                (true, "fig2-4") => 3,
-                (true, _) => 1,
-                (false, "fig2-4") => 9,
-                (false, _) => 3,
+            // fig2-4's flights are shared with Fig. 2-5; a mission of the bigger scenarios
+            // takes seconds (RHTA's MILPs): fewer flights.
+            let own;
+            let runs: &[TimedRuns] = if name == "fig2-4" {
+                &fig2_4
+            } else {
+                own = timed_runs(&load_scenario(name)?, &modes, if ctx.quick { 1 } else { 3 })?;
+                &own
             };
-            let runs = timed_runs(&scenario, &modes, repeats)?;
             let mut shares = Vec::new();
-            for ((report, medians), mode) in runs.iter().zip(modes) {
-                for (i, (replan, seconds)) in report.replans.iter().zip(medians).enumerate() {
-                    table.push(vec![
-                        name.to_owned(),
-                        format!("{mode:?}").to_lowercase(),
-                        (i + 1).to_string(),
-                        format!("{:.1}", replan.time),
-                        replan.trigger.clone(),
-                        format!("{:.4}", ms(seconds.total)),
-                        format!("{:.4}", ms(seconds.cost_map)),
-                        format!("{:.4}", ms(seconds.phases.assignment)),
-                        format!("{:.1}", 100.0 * seconds.cost_map / seconds.total),
-                    ]);
-                }
-                let share = mean(medians.iter().map(|s| s.cost_map / s.total));
-                let (cost_map, total) = (
+            for (flights, mode) in runs.iter().zip(modes) {
+                table.extend(fig2_2_lines(name, mode, flights));
+                let medians = &flights.medians;
+                shares.push((
+                    mean(medians.iter().map(|s| s.cost_map / s.total)),
                     mean(medians.iter().map(|s| s.cost_map)),
                     mean(medians.iter().map(|s| s.total)),
-                );
-                shares.push((share, cost_map, total));
-            }
-            if name == "fig2-4" {
-                let (report, medians) = &runs[0];
-                chart_data = Some((
-                    report
-                        .replans
-                        .iter()
-                        .enumerate()
-                        .map(|(i, r)| replan_label(i, r.time))
-                        .collect::<Vec<_>>(),
-                    medians.clone(),
+                    mean(medians.iter().map(|s| s.phases.assignment)),
                 ));
             }
-            let size = runs[0].0.replans.first().map_or((0, 0), |r| r.graph_size);
+            let report = runs[0].report();
+            let size = report.replans.first().map_or((0, 0), |r| r.graph_size);
+            shares_by_scenario.push((
+                format!("{name} ({} nodes)", size.0),
+                [100.0 * shares[0].0, 100.0 * shares[1].0],
+            ));
             let ours = format!(
-                "{:.1}% from scratch ({:.2} of {:.2} ms), {:.1}% incremental",
+                "{:.1}% from scratch (cost map {:.3} of {:.2} ms), {:.1}% incremental",
                 100.0 * shares[0].0,
                 ms(shares[0].1),
                 ms(shares[0].2),
@@ -249,33 +373,64 @@ impl Figure for Fig2_2 {
             );
             let (thesis, why) = if name == "fig2-4" {
                 (
-                    "about 50%",
-                    "our cost map (exact visibility over convex corners, compiled Rust) takes \
-                     about a millisecond on 3 obstacles, while RHTA's MILPs on HiGHS take \
-                     the rest; the thesis's MATLAB visibility graph was the slow part",
+                    "about 50%".to_owned(),
+                    format!(
+                        "our cost map (exact visibility over convex corners, compiled Rust) \
+                         takes {:.3} ms a replan from scratch on 3 obstacles, RHTA's MILPs on \
+                         HiGHS {:.2} ms; in the thesis the cost map took as long as the rest \
+                         (\"a limiting factor\", sec. 2.1), by means it does not describe",
+                        ms(shares[0].1),
+                        ms(shares[0].3)
+                    ),
                 )
             } else {
                 (
-                    "(not in the thesis)",
-                    "a bigger world: the cost map's share grows with the obstacles and nodes",
+                    "(not in the thesis)".to_owned(),
+                    "a bigger world: the cost map's share grows with the obstacles and nodes"
+                        .to_owned(),
                 )
             };
+            let replans = report.replans.len();
             rows.push(ReportRow::new(
                 format!(
                     "Fig. 2-2 cost-map share of planning time, {name} ({} nodes, {} edges), mean \
-                     over {} replans",
+                     over replans 0-{} (all {replans}; 0 is the start), each the median of {} \
+                     flight{}",
                     size.0,
                     size.1,
-                    runs[0].0.replans.len()
+                    replans - 1,
+                    runs[0].reports.len(),
+                    if runs[0].reports.len() == 1 { "" } else { "s" }
                 ),
                 thesis,
                 ours,
                 why,
             ));
         }
-        let (labels, medians) = chart_data.context("fig2-4 was flown")?;
-        let svg = chart::grouped_bar_chart(
-            "Fig. 2-2: planning time and cost-map time per replan, fig2-4, from scratch",
+
+        // (a) and (b): fig2-4 from scratch, per replan; (c) the share of every scenario.
+        let scratch = &fig2_4[0];
+        let medians = &scratch.medians;
+        let labels: Vec<String> = scratch
+            .report()
+            .replans
+            .iter()
+            .zip(medians)
+            .enumerate()
+            .map(|(i, (r, s))| {
+                format!(
+                    "{}: {:.1}%",
+                    replan_label(i, r.time),
+                    100.0 * s.cost_map / s.total
+                )
+            })
+            .collect();
+        let flights = scratch.reports.len();
+        let total = chart::grouped_bar_chart(
+            &format!(
+                "(a) fig2-4 from scratch: planning time per replan (label: cost-map share), \
+                 median of {flights}"
+            ),
             &labels,
             &[
                 (
@@ -289,6 +444,49 @@ impl Figure for Fig2_2 {
             ],
             "time (ms)",
         )?;
+        let cost_map = chart::grouped_bar_chart(
+            &format!(
+                "(b) fig2-4 from scratch: the cost map alone, per replan, median of {flights}"
+            ),
+            &labels,
+            &[
+                (
+                    "visibility graph",
+                    medians.iter().map(|s| ms(s.phases.visibility)).collect(),
+                ),
+                (
+                    "Dijkstra (cost-map rows)",
+                    medians.iter().map(|s| ms(s.phases.dijkstra)).collect(),
+                ),
+            ],
+            "time (ms)",
+        )?;
+        let share_labels: Vec<&str> = shares_by_scenario.iter().map(|(l, _)| l.as_str()).collect();
+        let shares = chart::grouped_bar_chart(
+            "(c) cost-map share of planning time, mean over replans (thesis, fig2-4: about 50%)",
+            &share_labels,
+            &[
+                (
+                    "from scratch",
+                    shares_by_scenario.iter().map(|(_, s)| s[0]).collect(),
+                ),
+                (
+                    "incremental",
+                    shares_by_scenario.iter().map(|(_, s)| s[1]).collect(),
+                ),
+            ],
+            "share of planning time (%)",
+        )?;
+        let svg = panel_grid(
+            "Fig. 2-2: the cost map's share of planning time; (a), (b) fig2-4 per replan, cost \
+             map from scratch; (c) three scenarios, both modes",
+            &[
+                (String::new(), total),
+                (String::new(), cost_map),
+                (String::new(), shares),
+            ],
+            2,
+        )?;
         let csv = csv::to_string(
             &[
                 "scenario",
@@ -296,8 +494,11 @@ impl Figure for Fig2_2 {
                 "replan",
                 "time",
                 "trigger",
+                "flights",
                 "total_ms",
                 "costmap_ms",
+                "visibility_ms",
+                "dijkstra_ms",
                 "assignment_ms",
                 "costmap_share_percent",
             ],
@@ -322,19 +523,33 @@ impl Figure for Fig2_4 {
 
         // One panel per replan, then the end; each also as its own file. Replans are numbered
         // from 0 (the first plan), as the panels' titles and `uavplan run --out` number them,
-        // so that replan k is the thesis's re-assignment k.
+        // so that replan k is the thesis's re-assignment k. Our panel of replan k shows both
+        // halves of the thesis's pair for that assignment: the team when the request is sent
+        // (left, Fig. 2-4(b), (d), ...) and the plan it got (right, (c), (e), ...).
         let mut panels = Vec::new();
         for (k, replan) in report.replans.iter().enumerate() {
+            let trigger = if k == 0 {
+                "the start".to_owned()
+            } else {
+                format!("after {}", replan.trigger)
+            };
             panels.push((
-                format!("({}) replan {k}: {}", panel_letter(k), replan.trigger),
+                format!(
+                    "({}) replan {k}, t = {:.0} s: {trigger} ({})",
+                    panel_letter(k),
+                    replan.time,
+                    thesis_panels(k)
+                ),
                 trajectory_svg(&scenario, &report, Some(k)),
                 format!("{}-replan-{k}.svg", self.id()),
             ));
         }
         panels.push((
             format!(
-                "({}) the whole trajectories",
-                panel_letter(report.replans.len())
+                "({}) the end, t = {:.0} s ({:?}): the whole trajectories (thesis Fig. 2-4(n))",
+                panel_letter(report.replans.len()),
+                report.end_time,
+                report.end
             ),
             trajectory_svg(&scenario, &report, None),
             format!("{}-end.svg", self.id()),
@@ -344,11 +559,18 @@ impl Figure for Fig2_4 {
             write_atomically(&path, svg.as_bytes())
                 .with_context(|| format!("writing {}", path.display()))?;
         }
+        // In the grid each caption replaces its panel's own heading, which says the same
+        // and runs past the panel's width when a replan has several events.
         let panels: Vec<(String, String)> = panels
             .into_iter()
-            .map(|(caption, svg, _)| (caption, svg))
+            .map(|(caption, svg, _)| (caption, without_title(&svg)))
             .collect();
-        let svg = panel_grid(self.title(), &panels, 2)?;
+        let svg = panel_grid(
+            "Fig. 2-4: the dynamic scenario at each replan (solid: flown so far; dashed: the \
+             plan it got) and at the end",
+            &panels,
+            2,
+        )?;
 
         let csv = csv::to_string(
             &[
@@ -385,9 +607,21 @@ impl Figure for Fig2_4 {
     }
 }
 
-/// The panel letters of Fig. 2-4 start at (b); (a) is the scenario.
+/// Our panel letters of Fig. 2-4: (a) for replan 0, then one per panel in order.
 fn panel_letter(index: usize) -> char {
-    char::from(b'b' + (index % 25) as u8)
+    char::from(b'a' + (index % 26) as u8)
+}
+
+/// The thesis's pair of panels for replan `k`: Fig. 2-4(b), (c) for the first plan up to
+/// (l), (m) for re-assignment 5; (a) is its scenario alone and (n) the whole trajectories.
+fn thesis_panels(k: usize) -> String {
+    if k <= 5 {
+        let left = char::from(b'b' + 2 * k as u8);
+        let right = char::from(b'c' + 2 * k as u8);
+        format!("thesis Fig. 2-4({left}), ({right})")
+    } else {
+        "no thesis panel".to_owned()
+    }
 }
 
 fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
@@ -469,16 +703,21 @@ fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
         })
         .collect::<Vec<_>>()
         .join("; ");
+    let end_panel = panel_letter(report.replans.len());
     vec![
         ReportRow::new(
-            "Fig. 2-4 replans (task assignments)",
+            "Fig. 2-4 replans (task assignments), numbered from 0 (the start)",
             "6: the first plan and re-assignments 1-5",
-            report.replans.len().to_string(),
+            format!(
+                "{}: replan 0 (the start) and replans 1-{}",
+                report.replans.len(),
+                report.replans.len().saturating_sub(1)
+            ),
             "",
         ),
         ReportRow::new(
-            "Fig. 2-4 targets visited",
-            "every target but 8 and 10, whose positions were updated (Fig. 2-4(n))",
+            format!("Fig. 2-4 targets visited (our panel ({end_panel}), the whole trajectories)"),
+            "every target but 8 and 10, whose positions were updated (thesis Fig. 2-4(n))",
             format!(
                 "{} of {to_visit} ({:?} unvisited); mission {:?} at t={:.0} s",
                 report.visited.len(),
@@ -517,32 +756,32 @@ impl Figure for Fig2_5a {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        let scenario = load_scenario("fig2-4")?;
-        let repeats = if ctx.quick { 3 } else { 15 };
-        let runs = timed_runs(
-            &scenario,
-            &[CostMapMode::Scratch, CostMapMode::Incremental],
-            repeats,
-        )?;
-        let ((scratch_report, scratch), (incremental_report, incremental)) = (&runs[0], &runs[1]);
+        let runs = fig2_4_flights(ctx.quick)?;
+        let (scratch_runs, incremental_runs) = (&runs[0], &runs[1]);
+        let (scratch_report, scratch) = (scratch_runs.report(), &scratch_runs.medians);
+        let incremental = &incremental_runs.medians;
         // The same plans either way: the cost maps are equal, so RHTA's problems are too.
         ensure!(
             scratch_report
                 .replans
                 .iter()
-                .zip(&incremental_report.replans)
+                .zip(&incremental_runs.report().replans)
                 .all(|(a, b)| a.assignment == b.assignment),
             "scratch and incremental cost maps planned differently"
         );
         // The first plan builds the cost map either way (thesis: "only the second plan and
         // onward are compared").
         let compared = 1..scratch.len();
+        let flights = scratch_runs.reports.len();
         let labels: Vec<String> = compared
             .clone()
             .map(|i| replan_label(i, scratch_report.replans[i].time))
             .collect();
         let svg = chart::grouped_bar_chart(
-            "Fig. 2-5(a): total planning time per replan, fig2-4",
+            &format!(
+                "Fig. 2-5(a): total planning time per replan after the start, fig2-4, median of \
+                 {flights} flights"
+            ),
             &labels,
             &[
                 (
@@ -556,11 +795,14 @@ impl Figure for Fig2_5a {
             ],
             "planning time (ms)",
         )?;
+        let reduction = |i: usize| 100.0 * (1.0 - incremental[i].total / scratch[i].total);
         let csv = csv::to_string(
             &[
                 "replan",
                 "time",
                 "trigger",
+                "compared",
+                "flights",
                 "scratch_total_ms",
                 "incremental_total_ms",
                 "scratch_costmap_ms",
@@ -571,29 +813,55 @@ impl Figure for Fig2_5a {
             (0..scratch.len()).map(|i| {
                 let replan = &scratch_report.replans[i];
                 vec![
-                    (i + 1).to_string(),
+                    i.to_string(),
                     format!("{:.1}", replan.time),
                     replan.trigger.clone(),
+                    compared.contains(&i).to_string(),
+                    flights.to_string(),
                     format!("{:.4}", ms(scratch[i].total)),
                     format!("{:.4}", ms(incremental[i].total)),
                     format!("{:.4}", ms(scratch[i].cost_map)),
                     format!("{:.4}", ms(incremental[i].cost_map)),
                     format!("{:.4}", ms(incremental[i].phases.assignment)),
-                    format!(
-                        "{:.1}",
-                        100.0 * (1.0 - incremental[i].total / scratch[i].total)
-                    ),
+                    format!("{:.1}", reduction(i)),
                 ]
             }),
         );
         let scratch_total = mean(compared.clone().map(|i| scratch[i].total));
         let incremental_total = mean(compared.clone().map(|i| incremental[i].total));
         let assignment = mean(compared.clone().map(|i| incremental[i].phases.assignment));
+        let saved = mean(
+            compared
+                .clone()
+                .map(|i| scratch[i].cost_map - incremental[i].cost_map),
+        );
+        // The noise: the reduction replan by replan (of the medians), and flight by flight
+        // (flight k from scratch against flight k incremental, flown one after the other).
+        let per_replan = Summary::of(&compared.clone().map(reduction).collect::<Vec<_>>());
+        let flight_mean = |report: &MissionReport| {
+            mean(compared.clone().map(|i| report.replans[i].seconds.total()))
+        };
+        let per_flight: Vec<f64> = scratch_runs
+            .reports
+            .iter()
+            .zip(&incremental_runs.reports)
+            .map(|(s, i)| 100.0 * (1.0 - flight_mean(i) / flight_mean(s)))
+            .collect();
+        let per_flight = Summary::of(&per_flight);
+        let scratch_spread = Summary::of(
+            &scratch_runs
+                .reports
+                .iter()
+                .map(|r| ms(flight_mean(r)))
+                .collect::<Vec<_>>(),
+        );
+        let reduction_total = 100.0 * (1.0 - incremental_total / scratch_total);
         let rows = vec![
             ReportRow::new(
                 format!(
-                    "Fig. 2-5(a) total planning time per replan, mean over replans 1-{} (after the start)",
-                    scratch.len() - 1
+                    "Fig. 2-5(a) total planning time per replan, mean over {}, each the median \
+                     of {flights} flights",
+                    after_start(scratch.len())
                 ),
                 "3.3 s scratch -> 1.6 s incremental",
                 format!(
@@ -601,16 +869,39 @@ impl Figure for Fig2_5a {
                     ms(scratch_total),
                     ms(incremental_total)
                 ),
-                "a 2026 CPU and compiled Rust against MATLAB on a Pentium 4; compare the ratio",
+                CH2_MACHINES,
             ),
             ReportRow::new(
-                "Fig. 2-5(a) total planning time reduction",
+                "Fig. 2-5(a) total planning time reduction, of those means; its spread replan \
+                 by replan and flight by flight",
                 "-50%",
-                format!("{:.0}%", -100.0 * (1.0 - incremental_total / scratch_total)),
                 format!(
-                    "RHTA's MILPs ({:.2} ms a replan, the same in both modes) dominate our \
-                     replan; the cost map that the incremental update speeds up is a small part \
-                     of it (Fig. 2-2)",
+                    "{:+.0}%; per replan {:+.1}% to {:+.1}%; per flight pair {:+.1}% +- {:.1} \
+                     [{:+.1}, {:+.1}] (n = {})",
+                    -reduction_total,
+                    -per_replan.max,
+                    -per_replan.min,
+                    -per_flight.mean,
+                    per_flight.sd,
+                    -per_flight.max,
+                    -per_flight.min,
+                    per_flight.count
+                ),
+                format!(
+                    "{}: the incremental update saves {:.3} ms of cost map a replan (Fig. \
+                     2-5(b)), while a flight's mean planning time from scratch varies by {:.2} \
+                     ms (sd over {} flights, range {:.2}-{:.2} ms); RHTA's MILPs ({:.2} ms a \
+                     replan, the same in both modes) are nearly all of our replan (Fig. 2-2)",
+                    if per_flight.min <= 0.0 && per_flight.max >= 0.0 {
+                        "within run-to-run noise (the flight pairs' changes have both signs)"
+                    } else {
+                        "beyond run-to-run noise (every flight pair changes the same way)"
+                    },
+                    ms(saved),
+                    scratch_spread.sd,
+                    scratch_spread.count,
+                    scratch_spread.min,
+                    scratch_spread.max,
                     ms(assignment)
                 ),
             ),

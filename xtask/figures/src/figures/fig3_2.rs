@@ -2,7 +2,7 @@
 //! z = 1) against the simulated central-limit error of sums of zero-mean uniform variables,
 //! (a) identical and (b) with variances drawn on `[0, 20^2 / 3]`.
 
-use anyhow::Result;
+use anyhow::{Result, anyhow};
 use uavplan_robust_path::berry_esseen::{
     CltErrorPoint, FIG_3_2_MAX_VARIANCE, THESIS_C, THESIS_Z, clt_error_curve,
     exact_clt_error_identical, random_variances,
@@ -17,15 +17,99 @@ pub(crate) struct Fig3_2;
 const MAX_TERMS: usize = 30;
 const SEED: u64 = 32;
 
-/// The largest `bound - simulated` over the curve and whether the bound held everywhere
-/// (up to `slack`, the Monte Carlo noise allowed).
-fn bound_gap(points: &[CltErrorPoint], slack: f64) -> (f64, bool) {
-    let gap = points
+/// The largest `bound - error` over the points where `error` has a value, and the `n` where it
+/// is reached (the first such `n` on a tie); None when no point has an error.
+fn largest_gap(
+    points: &[CltErrorPoint],
+    error: impl Fn(&CltErrorPoint) -> Option<f64>,
+) -> Option<Gap> {
+    points
         .iter()
-        .map(|p| p.bound - p.simulated)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let holds = points.iter().all(|p| p.simulated <= p.bound + slack);
-    (gap, holds)
+        .filter_map(|p| {
+            error(p).map(|e| Gap {
+                value: p.bound - e,
+                n: p.n,
+            })
+        })
+        .fold(None, |best: Option<Gap>, gap| match best {
+            Some(best) if best.value >= gap.value => Some(best),
+            _ => Some(gap),
+        })
+}
+
+/// A gap between the bound and an error curve, and where it is largest.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Gap {
+    value: f64,
+    n: usize,
+}
+
+impl Gap {
+    /// "2.95% at n = 2".
+    fn describe(self) -> String {
+        format!("{:.2}% at n = {}", 100.0 * self.value, self.n)
+    }
+}
+
+/// Whether the simulated error stays under the bound everywhere, up to `slack` (the Monte Carlo
+/// noise allowed).
+fn bound_holds(points: &[CltErrorPoint], slack: f64) -> bool {
+    points.iter().all(|p| p.simulated <= p.bound + slack)
+}
+
+/// `20000` as "20,000".
+fn thousands(count: usize) -> String {
+    let digits = count.to_string();
+    let mut text = String::new();
+    for (index, digit) in digits.chars().enumerate() {
+        if index > 0 && (digits.len() - index).is_multiple_of(3) {
+            text.push(',');
+        }
+        text.push(digit);
+    }
+    text
+}
+
+/// The thesis's claim: the bound exceeds the simulated error by less than this.
+const THESIS_GAP: f64 = 0.03;
+
+/// Why a panel's largest gap exceeds [`THESIS_GAP`], or None when it does not. `exact` is the
+/// gap against the exact error where the panel has one; `simulated` the gap against the
+/// simulation, whose error has standard error `standard_error`.
+fn gap_excess_note(
+    panel: &str,
+    exact: Option<Gap>,
+    simulated: Gap,
+    standard_error: f64,
+) -> Option<String> {
+    match exact {
+        Some(exact) if exact.value > THESIS_GAP => Some(format!(
+            "{panel} the bound exceeds the exact error by {}, more than 3%",
+            exact.describe()
+        )),
+        Some(exact) if simulated.value > THESIS_GAP => Some(format!(
+            "{panel} against the exact error the largest gap is {}, under 3%: the {} against \
+             the simulated error is Monte Carlo noise",
+            exact.describe(),
+            simulated.describe()
+        )),
+        Some(_) => None,
+        None if simulated.value > THESIS_GAP => {
+            let excess = simulated.value - THESIS_GAP;
+            Some(format!(
+                "{panel} has no exact error: its {} exceeds 3% by {:.2} points, {} one standard \
+                 error",
+                simulated.describe(),
+                100.0 * excess,
+                if excess <= standard_error {
+                    "within"
+                } else {
+                    "more than"
+                }
+            ))
+        }
+        None => None,
+    }
 }
 
 impl Figure for Fig3_2 {
@@ -51,12 +135,17 @@ impl Figure for Fig3_2 {
         let variances = random_variances(MAX_TERMS, FIG_3_2_MAX_VARIANCE, SEED);
         let random = clt_error_curve(&variances, THESIS_Z, THESIS_C, samples, SEED + 1)?;
 
+        let exact_a = |p: &CltErrorPoint| exact_clt_error_identical(p.n, THESIS_Z);
         let curve = |points: &[CltErrorPoint], f: fn(&CltErrorPoint) -> f64| {
             points
                 .iter()
                 .map(|p| (p.n as f64, f(p)))
                 .collect::<Vec<_>>()
         };
+        let exact_curve = identical
+            .iter()
+            .filter_map(|p| Some((p.n as f64, exact_a(p)?)))
+            .collect::<Vec<_>>();
         let svg = chart::line_chart(
             self.title(),
             "number of variables n",
@@ -67,6 +156,7 @@ impl Figure for Fig3_2 {
                     "(a) identical: simulated",
                     curve(&identical, |p| p.simulated),
                 ),
+                ("(a) identical: exact (Irwin-Hall)", exact_curve),
                 ("(b) random variances: bound", curve(&random, |p| p.bound)),
                 (
                     "(b) random variances: simulated",
@@ -89,8 +179,7 @@ impl Figure for Fig3_2 {
                 .chain(random.iter().map(|p| ("b", p)))
                 .map(|(panel, p)| {
                     let exact = if panel == "a" {
-                        exact_clt_error_identical(p.n, THESIS_Z)
-                            .map_or(String::new(), |e| format!("{e:.6}"))
+                        exact_a(p).map_or(String::new(), |e| format!("{e:.6}"))
                     } else {
                         String::new()
                     };
@@ -105,35 +194,60 @@ impl Figure for Fig3_2 {
                 }),
         );
         // Binomial standard error of a probability near 0.84 from `samples` draws; allow 4.
-        let slack = 4.0 * (0.84_f64 * 0.16 / samples as f64).sqrt();
-        let (gap_a, holds_a) = bound_gap(&identical, slack);
-        let (gap_b, holds_b) = bound_gap(&random, slack);
-        let quick = if ctx.quick {
-            "quick run: 20,000 samples per n; "
-        } else {
-            ""
+        let standard_error = (0.84_f64 * 0.16 / samples as f64).sqrt();
+        let slack = 4.0 * standard_error;
+        let holds_a = bound_holds(&identical, slack);
+        let holds_b = bound_holds(&random, slack);
+        let exact_gap_a = largest_gap(&identical, exact_a);
+        let simulated_gap_a = largest_gap(&identical, |p| Some(p.simulated))
+            .ok_or_else(|| anyhow!("Fig. 3-2(a): no points"))?;
+        let simulated_gap_b = largest_gap(&random, |p| Some(p.simulated))
+            .ok_or_else(|| anyhow!("Fig. 3-2(b): no points"))?;
+        let exact_n_max = identical
+            .iter()
+            .filter(|p| exact_a(p).is_some())
+            .map(|p| p.n)
+            .max()
+            .unwrap_or(0);
+        let ours_a = match exact_gap_a {
+            Some(exact) => format!(
+                "(a) {} against the exact error (n <= {exact_n_max}), {} against the simulated",
+                exact.describe(),
+                simulated_gap_a.describe()
+            ),
+            None => format!("(a) {} against the simulated", simulated_gap_a.describe()),
         };
+        let notes = [
+            gap_excess_note("(a)", exact_gap_a, simulated_gap_a, standard_error),
+            gap_excess_note("(b)", None, simulated_gap_b, standard_error),
+        ]
+        .into_iter()
+        .flatten()
+        .collect::<Vec<_>>();
+        let mut why = Vec::new();
+        if ctx.quick {
+            why.push(format!("quick run: {} samples per n", thousands(samples)));
+        }
+        if !notes.is_empty() {
+            why.push(format!(
+                "the simulated error's standard error is {:.2} points; {}",
+                100.0 * standard_error,
+                notes.join("; ")
+            ));
+        }
         let rows = vec![
             ReportRow::new(
                 format!(
-                    "Fig. 3-2 largest bound - simulated error, n = 1..{MAX_TERMS}: (a) identical, (b) random variances"
+                    "Fig. 3-2 largest bound - error gap, n = 1..{MAX_TERMS}: (a) identical, (b) random variances"
                 ),
                 "below 3% (a tight bound) in both panels",
                 format!(
-                    "(a) {:.1}%, (b) {:.1}%; bound {} (a), {} (b)",
-                    100.0 * gap_a,
-                    100.0 * gap_b,
+                    "{ours_a}; (b) {} against the simulated (no exact form); bound {} (a), {} (b)",
+                    simulated_gap_b.describe(),
                     if holds_a { "holds" } else { "VIOLATED" },
                     if holds_b { "holds" } else { "VIOLATED" }
                 ),
-                if gap_a.max(gap_b) < 0.0305 {
-                    quick.trim_end_matches("; ").to_owned()
-                } else {
-                    format!(
-                        "{quick}the gap is largest at n = 1, where L_n is largest, and our \
-                         curves start there"
-                    )
-                },
+                why.join("; "),
             ),
             ReportRow::new(
                 "Fig. 3-2 bound and simulated error at n = 12 (identical)",
@@ -165,14 +279,49 @@ mod tests {
     }
 
     #[test]
-    fn the_gap_is_the_largest_excess_of_the_bound() {
-        let points = [point(1, 0.05, 0.01), point(2, 0.03, 0.02)];
-        let (gap, holds) = bound_gap(&points, 0.0);
-        assert!((gap - 0.04).abs() < 1e-15);
-        assert!(holds);
-        let (_, holds) = bound_gap(&[point(1, 0.01, 0.02)], 0.005);
-        assert!(!holds);
-        let (_, holds) = bound_gap(&[point(1, 0.01, 0.012)], 0.005);
-        assert!(holds);
+    fn the_gap_is_the_largest_excess_of_the_bound_and_says_where() {
+        let points = [
+            point(1, 0.05, 0.01),
+            point(2, 0.03, 0.02),
+            point(3, 0.05, 0.01),
+        ];
+        let gap = largest_gap(&points, |p| Some(p.simulated)).unwrap();
+        assert!((gap.value - 0.04).abs() < 1e-15);
+        assert_eq!(gap.n, 1, "a tie keeps the first n");
+        let only_late = largest_gap(&points, |p| (p.n > 1).then_some(p.simulated)).unwrap();
+        assert_eq!(only_late.n, 3);
+        assert_eq!(largest_gap(&points, |_| None), None);
+    }
+
+    #[test]
+    fn counts_get_thousands_separators() {
+        assert_eq!(thousands(7), "7");
+        assert_eq!(thousands(20_000), "20,000");
+        assert_eq!(thousands(400_000), "400,000");
+        assert_eq!(thousands(1_234_567), "1,234,567");
+    }
+
+    #[test]
+    fn the_bound_holds_up_to_the_slack() {
+        assert!(bound_holds(&[point(1, 0.05, 0.01)], 0.0));
+        assert!(!bound_holds(&[point(1, 0.01, 0.02)], 0.005));
+        assert!(bound_holds(&[point(1, 0.01, 0.012)], 0.005));
+    }
+
+    #[test]
+    fn an_excess_is_blamed_on_noise_only_when_the_exact_gap_is_under_3_percent() {
+        let gap = |value, n| Gap { value, n };
+        let note = gap_excess_note("(a)", Some(gap(0.029, 2)), gap(0.033, 3), 0.0026).unwrap();
+        assert!(note.contains("2.90% at n = 2") && note.contains("Monte Carlo noise"));
+        let note = gap_excess_note("(a)", Some(gap(0.031, 2)), gap(0.033, 3), 0.0026).unwrap();
+        assert!(note.contains("more than 3%") && !note.contains("noise"));
+        assert_eq!(
+            gap_excess_note("(a)", Some(gap(0.02, 2)), gap(0.025, 3), 0.0026),
+            None
+        );
+        let note = gap_excess_note("(b)", None, gap(0.0305, 4), 0.0026).unwrap();
+        assert!(note.contains("0.05 points, within one standard error"));
+        let note = gap_excess_note("(b)", None, gap(0.04, 4), 0.0026).unwrap();
+        assert!(note.contains("more than one standard error"));
     }
 }

@@ -7,7 +7,8 @@ use uavplan_robust_path::generators::{Thesis36Params, thesis_3_6};
 use uavplan_robust_path::{arsp_for_beta, performance_index};
 
 use super::statistics::Summary;
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::chart::{LineChart, Series, Style, XTicks, palette};
+use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
 /// Fig. 3-6.
 pub(crate) struct Fig3_6;
@@ -25,6 +26,37 @@ struct Case {
     alpha: f64,
     nominal: f64,
     robust: f64,
+    /// Whether ARSP returned the nominal path itself.
+    same_path: bool,
+}
+
+/// Relative difference below which two indices are equal (a tie): the rounding of sums of a
+/// few dozen arc costs.
+const TIE: f64 = 1e-12;
+
+/// How ARSP's index compares with the nominal path's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Outcome {
+    Smaller,
+    Tie,
+    Larger,
+}
+
+impl Case {
+    fn outcome(&self) -> Outcome {
+        if self.robust > self.nominal * (1.0 + TIE) {
+            Outcome::Larger
+        } else if self.robust < self.nominal * (1.0 - TIE) {
+            Outcome::Smaller
+        } else {
+            Outcome::Tie
+        }
+    }
+
+    /// `100 (robust - nominal) / nominal`.
+    fn change_percent(&self) -> f64 {
+        100.0 * (self.robust - self.nominal) / self.nominal
+    }
 }
 
 impl Figure for Fig3_6 {
@@ -52,30 +84,37 @@ impl Figure for Fig3_6 {
                     alpha: choice.alpha,
                     nominal: performance_index(g, &choice.nominal, beta),
                     robust: performance_index(g, &route.path, beta),
+                    same_path: route.path == choice.nominal,
                 });
             }
         }
+        // Points, not lines: the graphs are categories. The change from nominal rather than
+        // the indices themselves (about 4, apart by a few percent at most), so that a tie
+        // shows as a point on the zero line; the betas sit side by side at each graph.
         let shown = graphs.min(8);
-        let mut series = Vec::new();
-        for beta in BETAS {
-            for (name, robust) in [("nominal", false), ("ARSP", true)] {
-                let points = cases
-                    .iter()
-                    .filter(|c| c.beta == beta && c.graph < shown)
-                    .map(|c| {
-                        let y = if robust { c.robust } else { c.nominal };
-                        ((c.graph + 1) as f64, y)
-                    })
-                    .collect();
-                series.push((format!("{name}, beta = {beta}"), points));
-            }
-        }
-        let svg = chart::line_chart(
-            &format!("{} (first {shown} graphs)", self.title()),
+        let mut chart = LineChart::new(
+            &format!(
+                "Fig. 3-6: c + beta sigma of ARSP against the nominal path (first {shown} graphs)"
+            ),
             "graph",
-            "c + beta sigma",
-            &series,
-        )?;
+            "ARSP - nominal (% of nominal)",
+        )
+        .x_ticks(XTicks::Integers)
+        .horizontal_line(0.0, "nominal path (a tie)");
+        for (k, &beta) in BETAS.iter().enumerate() {
+            let offset = 0.15 * (k as f64 - 1.0);
+            let points = cases
+                .iter()
+                .filter(|c| c.beta == beta && c.graph < shown)
+                .map(|c| ((c.graph + 1) as f64 + offset, c.change_percent()))
+                .collect();
+            chart = chart.series(
+                Series::new(format!("beta = {beta}"), points)
+                    .style(Style::Points)
+                    .colour(palette(k)),
+            );
+        }
+        let svg = chart.to_svg()?;
         let csv = csv::to_string(
             &[
                 "graph",
@@ -85,6 +124,8 @@ impl Figure for Fig3_6 {
                 "nominal_index",
                 "arsp_index",
                 "change_percent",
+                "outcome",
+                "same_path",
             ],
             cases.iter().map(|c| {
                 vec![
@@ -94,27 +135,57 @@ impl Figure for Fig3_6 {
                     format!("{:.4}", c.alpha),
                     format!("{:.6}", c.nominal),
                     format!("{:.6}", c.robust),
-                    format!("{:.3}", 100.0 * (c.robust - c.nominal) / c.nominal),
+                    format!("{:.3}", c.change_percent()),
+                    match c.outcome() {
+                        Outcome::Smaller => "smaller",
+                        Outcome::Tie => "tie",
+                        Outcome::Larger => "larger",
+                    }
+                    .to_owned(),
+                    c.same_path.to_string(),
                 ]
             }),
         );
-        let worse = cases
+        let count = |outcome| cases.iter().filter(|c| c.outcome() == outcome).count();
+        let (smaller, ties, worse) = (
+            count(Outcome::Smaller),
+            count(Outcome::Tie),
+            count(Outcome::Larger),
+        );
+        let ties_on_nominal = cases
             .iter()
-            .filter(|c| c.robust > c.nominal * (1.0 + 1e-12))
+            .filter(|c| c.outcome() == Outcome::Tie && c.same_path)
             .count();
-        let mut rows = vec![ReportRow::new(
-            format!(
-                "Fig. 3-6 cases where ARSP's c + beta sigma exceeds the nominal path's ({graphs} graphs of {NODES} nodes x 3 betas)"
-            ),
-            "none of 8 x 3",
-            format!("{worse} of {}", cases.len()),
-            if worse == 0 {
-                String::new()
-            } else {
+        let mut why = Vec::new();
+        if ties > 0 {
+            why.push(format!(
+                "against \"always smaller\": {ties} ties, {} where ARSP returns the nominal \
+                 path itself, as it must whenever the nominal path also minimises ARSP's \
+                 c + alpha sigma; the indices are then equal",
+                if ties_on_nominal == ties {
+                    "all".to_owned()
+                } else {
+                    format!("{ties_on_nominal} of them")
+                }
+            ));
+        }
+        if worse > 0 {
+            why.push(
                 "the two-point linearisation of eq. 3.9 can misjudge a path whose sigma lies \
                  outside [sigma_L, sigma_H]"
-                    .to_owned()
-            },
+                    .to_owned(),
+            );
+        }
+        let mut rows = vec![ReportRow::new(
+            format!(
+                "Fig. 3-6 ARSP's c + beta sigma against the nominal path's: larger, tied, smaller ({graphs} graphs of {NODES} nodes x 3 betas)"
+            ),
+            "smaller in every one of 8 x 3 (\"always smaller\")",
+            format!(
+                "larger in {worse} of {total}, tied in {ties} of {total}, smaller in {smaller} of {total}",
+                total = cases.len()
+            ),
+            why.join("; "),
         )];
         for beta in BETAS {
             let changes: Vec<f64> = cases

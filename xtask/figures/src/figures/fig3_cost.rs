@@ -69,7 +69,9 @@ impl Figure for CostFigure {
         let experiment = experiment(ctx.quick)?;
         let runs = experiment.of_size(self.nodes);
         anyhow::ensure!(!runs.is_empty(), "no graphs of {} nodes", self.nodes);
-        let svg = change_chart(self.title, &runs)?;
+        // The title less its list of planners, which the chart's columns name.
+        let heading = self.title.split(" (").next().unwrap_or(self.title);
+        let svg = change_chart(heading, &runs)?;
         let mut lines = Vec::new();
         for run in &runs {
             for planner in Planner::ALL {
@@ -127,7 +129,7 @@ impl Figure for CostFigure {
                 "mean {:.3} [{:.3}, {:.3}], sd {:.4} [{:.4}, {:.4}]",
                 means.mean, means.min, means.max, sds.mean, sds.min, sds.max,
             ),
-            note.clone(),
+            note.trim_end_matches("; ").to_owned(),
         )];
         for planner in Planner::ROBUST {
             rows.push(change_row(
@@ -140,6 +142,7 @@ impl Figure for CostFigure {
                 planner,
                 &runs,
                 &note,
+                "",
             ));
         }
         Ok(FigureOutput { svg, csv, rows })

@@ -4,7 +4,8 @@
 use anyhow::Result;
 use uavplan_search_track::{UncertaintyMeasure, bayes_update};
 
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::chart::{LineChart, Series, SeriesLabelPosition};
+use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
 /// Fig. 4-2.
 pub(crate) struct Fig4_2;
@@ -52,7 +53,16 @@ impl Figure for Fig4_2 {
                 )
             })
             .collect();
-        let svg = chart::line_chart(self.title(), "step k", "P(x, y, k)", &series)?;
+        // P is a probability: the axis stops at 1, and the legend sits under the rising curves.
+        let svg = series
+            .iter()
+            .fold(
+                LineChart::new(self.title(), "step k", "P(x, y, k)")
+                    .y_max(1.0)
+                    .legend(SeriesLabelPosition::LowerRight),
+                |chart, (name, points)| chart.series(Series::new(name, points.clone())),
+            )
+            .to_svg()?;
         let csv = csv::to_string(
             &["k", "p_zeta_0.6", "p_zeta_0.75", "p_zeta_0.9"],
             (0..curves[0].len()).map(|k| {
@@ -96,21 +106,20 @@ impl Figure for Fig4_3 {
         let curve = |measure: UncertaintyMeasure| -> Vec<(f64, f64)> {
             ps.iter().map(|&p| (p, measure.of(p))).collect()
         };
-        let svg = chart::line_chart(
-            self.title(),
-            "P(x, y, k)",
-            "U(x, y, k)",
-            &[
-                (
-                    "eq. 4.3: -4 (P^2 - P)",
-                    curve(UncertaintyMeasure::Quadratic),
-                ),
-                (
-                    "eq. 4.4: Shannon entropy",
-                    curve(UncertaintyMeasure::Shannon),
-                ),
-            ],
-        )?;
+        // Both measures lie in [0, 1]; the legend sits under the humps.
+        let svg = LineChart::new(self.title(), "P(x, y, k)", "U(x, y, k)")
+            .y_min(0.0)
+            .y_max(1.0)
+            .legend(SeriesLabelPosition::LowerMiddle)
+            .series(Series::new(
+                "eq. 4.3: -4 (P^2 - P)",
+                curve(UncertaintyMeasure::Quadratic),
+            ))
+            .series(Series::new(
+                "eq. 4.4: Shannon entropy",
+                curve(UncertaintyMeasure::Shannon),
+            ))
+            .to_svg()?;
         let csv = csv::to_string(
             &["p", "quadratic", "shannon"],
             ps.iter().map(|&p| {
@@ -121,9 +130,19 @@ impl Figure for Fig4_3 {
                 ]
             }),
         );
-        let below = ps
+        // Where the two measures meet (within rounding), and whether eq. 4.3 is strictly
+        // below eq. 4.4 everywhere else.
+        let gap = |p: f64| UncertaintyMeasure::Shannon.of(p) - UncertaintyMeasure::Quadratic.of(p);
+        let equal_at: Vec<String> = ps
             .iter()
-            .all(|&p| UncertaintyMeasure::Quadratic.of(p) <= UncertaintyMeasure::Shannon.of(p));
+            .filter(|&&p| gap(p).abs() < 1e-12)
+            .map(|p| format!("{p}"))
+            .collect();
+        let below_elsewhere = ps.iter().all(|&p| gap(p).abs() < 1e-12 || gap(p) > 0.0);
+        let largest_gap = ps
+            .iter()
+            .map(|&p| (gap(p), p))
+            .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
         let rows = vec![
             ReportRow::new(
                 "Fig. 4-3 U at P = 0.5 and at P = 0, 1",
@@ -138,10 +157,15 @@ impl Figure for Fig4_3 {
             ReportRow::new(
                 "Fig. 4-3 eq. 4.3 is flatter at both ends than eq. 4.4",
                 "yes",
-                if below {
-                    "yes (below it everywhere)"
+                if below_elsewhere {
+                    format!(
+                        "yes: below it except at P = {}, where they are equal (on a grid of step 0.01; most apart at P = {:.2}, by {:.3})",
+                        equal_at.join(", "),
+                        largest_gap.1,
+                        largest_gap.0
+                    )
                 } else {
-                    "no"
+                    "no".to_owned()
                 },
                 "",
             ),

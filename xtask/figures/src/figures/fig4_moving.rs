@@ -4,12 +4,17 @@
 //! (Fig. 4-18); tree planner against random search, over many seeds.
 
 use anyhow::Result;
-use uavplan_search_track::{PlannerKind, StepRecord};
+use uavplan_search_track::PlannerKind;
 
-use super::fig4_runs::{TreeAgainstRandom, describe, runs, stride, thinned};
+use super::fig4_runs::{
+    Axis, RANDOM_COLOUR, Runs, Step, TREE_COLOUR, TreeAgainstRandom, curves_csv, describe,
+    describe_first_step, first_steps, full_run_note, measured_at, runs, stride, thinned, with_band,
+    with_mean, without_trailing_separators,
+};
 use super::figure_label;
 use super::statistics::Summary;
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::chart::{LineChart, Series, Style, palette};
+use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
 /// Fig. 4-13.
 pub(crate) struct Fig4_13;
@@ -27,56 +32,211 @@ pub(crate) struct Fig4_18;
 const THREE_MOVING: &str = "fig4-11";
 const FOUR_MOVING: &str = "fig4-18";
 
+/// The thesis's runs of sec. 4.4.3 are 1000 steps long.
+const THESIS_STEPS: u64 = 1000;
+
+/// The step after which the thesis reads the tree's tracking as frequent (Fig. 4-16).
+const THESIS_TRACKING_FROM: usize = 300;
+
+/// A moving target tracked again after at least this many steps with none tracked is a
+/// re-acquisition after a long gap, where the thesis sees the uncertainty drop.
+const LONG_GAP: usize = 20;
+
+/// The steps over which the change after a re-acquisition is measured.
+const DROP_STEPS: usize = 6;
+
 /// The second half of a run, where the thesis reads its steady state.
-fn second_half(records: &[StepRecord]) -> &[StepRecord] {
+fn second_half(records: &[Step]) -> &[Step] {
     &records[records.len() / 2..]
 }
 
-/// The spread over time of one seed's mean uncertainty in the second half of its run: its
-/// mean is where the run settles (the level), its sd how much it oscillates.
-fn settling(records: &[StepRecord]) -> Summary {
-    let uncertainty: Vec<f64> = second_half(records)
+/// The straight line fitted by least squares to one seed's mean uncertainty over the second
+/// half of its run, as (its change from the half's first step to its last, the sd of the
+/// uncertainty about it): the drift of a curve that has not settled, and its oscillation.
+fn trend_and_oscillation(records: &[Step]) -> (f64, f64) {
+    let half = second_half(records);
+    let n = half.len() as f64;
+    let ys: Vec<f64> = half.iter().map(|s| s.record.mean_uncertainty).collect();
+    let mean_x = (n - 1.0) / 2.0;
+    let mean_y = ys.iter().sum::<f64>() / n;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (i, y) in ys.iter().enumerate() {
+        let dx = i as f64 - mean_x;
+        sxy += dx * (y - mean_y);
+        sxx += dx * dx;
+    }
+    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    let residual = ys
         .iter()
-        .map(|s| s.mean_uncertainty)
+        .enumerate()
+        .map(|(i, y)| (y - mean_y - slope * (i as f64 - mean_x)).powi(2))
+        .sum::<f64>()
+        / n;
+    (slope * (n - 1.0), residual.sqrt())
+}
+
+/// The sd over time of one seed's mean uncertainty in the second half, trend included.
+fn raw_sd(records: &[Step]) -> f64 {
+    let values: Vec<f64> = second_half(records)
+        .iter()
+        .map(|s| s.record.mean_uncertainty)
         .collect();
-    Summary::of(&uncertainty)
+    Summary::of(&values).sd
+}
+
+/// The thesis's mechanism for random search's swings: "a significant drop in uncertainty"
+/// when a target is tracked again, larger after a long gap. Over the second halves of all
+/// seeds: the number of re-acquisitions of a moving target after [`LONG_GAP`] steps, the mean
+/// change of the uncertainty over [`DROP_STEPS`] steps from the step before one, and the mean
+/// change over any [`DROP_STEPS`] steps, in percentage points.
+fn reacquisition_drop(runs: &Runs) -> (usize, f64, f64) {
+    let (mut events, mut after, mut all, mut windows) = (0, 0.0, 0.0, 0);
+    for record in &runs.records {
+        let start = record.len() / 2;
+        let mut gap = 0;
+        for k in 1..record.len() {
+            let tracked = record[k].moving_tracked > 0;
+            if k >= start && k + DROP_STEPS <= record.len() {
+                let change = 100.0
+                    * (record[k - 1 + DROP_STEPS].record.mean_uncertainty
+                        - record[k - 1].record.mean_uncertainty);
+                all += change;
+                windows += 1;
+                if tracked && gap >= LONG_GAP {
+                    events += 1;
+                    after += change;
+                }
+            }
+            gap = if tracked { 0 } else { gap + 1 };
+        }
+    }
+    let mean = |sum: f64, n: usize| if n > 0 { sum / n as f64 } else { f64::NAN };
+    (events, mean(after, events), mean(all, windows))
+}
+
+/// What differs between the two uncertainty figures: the scenario, the thesis's cells, a
+/// scenario whose tree oscillation the thesis compares this one's with, and the full run's
+/// values (measured once; quick rows quote them).
+struct UncertaintyFigure {
+    scenario: &'static str,
+    thesis_level: &'static str,
+    thesis_oscillation: &'static str,
+    /// Fig. 4-18 oscillates more than Fig. 4-13 (with one moving target fewer).
+    more_than: Option<&'static str>,
+    full_level: &'static str,
+    full_oscillation: &'static str,
 }
 
 /// The uncertainty figure of a moving-target scenario and its settling rows.
 fn uncertainty_figure(
     title: &str,
-    name: &'static str,
-    thesis_level: &str,
+    id: &str,
+    spec: &UncertaintyFigure,
     ctx: &Context,
 ) -> Result<FigureOutput> {
-    let both = TreeAgainstRandom::of(name, ctx)?;
-    let (svg, csv) =
-        both.curve_figure(title, "mean uncertainty (%)", |r| r.mean_uncertainty, 100.0)?;
+    let both = TreeAgainstRandom::of(spec.scenario, ctx)?;
+    let (svg, csv) = both.curve_figure(
+        title,
+        Axis::uncertainty_percent(),
+        |s| s.record.mean_uncertainty,
+        100.0,
+    )?;
     let figure = figure_label(title);
+    let (tree, random) = (&both.tree, &both.random);
+    let half = format!("steps {}-{}", tree.steps() / 2, tree.steps());
+    let level = |r: &[Step]| {
+        let half = second_half(r);
+        half.iter().map(|s| s.record.mean_uncertainty).sum::<f64>() / half.len() as f64
+    };
+    let oscillation = |r: &[Step]| trend_and_oscillation(r).1;
+    let drift = |r: &[Step]| trend_and_oscillation(r).0;
+    let (tree_osc, random_osc) = (
+        tree.per_seed(oscillation).mean,
+        random.per_seed(oscillation).mean,
+    );
+    let ratio = random_osc / tree_osc;
+    let (events, after, baseline) = reacquisition_drop(random);
+    let (tree_drift, random_drift) = (tree.per_seed(drift).mean, random.per_seed(drift).mean);
+    let direction = if ratio > 1.1 {
+        "in the thesis's direction, but not the large amplitude it describes"
+    } else {
+        "no more than the tree's"
+    };
+    let verdict = format!(
+        "NOT REPRODUCED: the central contrast of sec. 4.4.3 (the tree settles, random search does not and swings widely) \
+         does not show. Over {half} both curves still drift, on average by {:+.1} (tree) and {:+.1} (random) points, and \
+         about its trend random search's curve swings by {:.1} points (sd) against the tree's {:.1}: {ratio:.1} times as \
+         much, {direction}. ",
+        100.0 * tree_drift,
+        100.0 * random_drift,
+        100.0 * random_osc,
+        100.0 * tree_osc,
+    );
+    let fewer = match spec.more_than {
+        Some(other) => {
+            let other_tree = runs(other, PlannerKind::Tree, ctx)?;
+            let other_osc = other_tree.per_seed(oscillation).mean;
+            format!(
+                "With one moving target fewer (Fig. 4-13) the tree swings by {:.1} points, so here it swings {}. ",
+                100.0 * other_osc,
+                if tree_osc > other_osc {
+                    "more, as the thesis says"
+                } else {
+                    "no more, unlike the thesis"
+                }
+            )
+        }
+        None => String::new(),
+    };
     let rows = vec![
         ReportRow::new(
             format!(
-                "{figure} steady-state mean uncertainty (second half), tree (random); over {} seeds",
-                both.tree.seeds()
+                "{figure} steady-state mean uncertainty: each seed's mean over {half} (thesis: the level its 1000-step run settles at), tree (random); over {} seeds",
+                tree.seeds()
             ),
-            thesis_level.to_owned(),
-            both.describe_per_seed(|r| settling(r).mean, 100.0, 1, "%"),
+            spec.thesis_level,
+            both.describe_per_seed(level, 100.0, 1, "%"),
             format!(
-                "{}the spreading model of an untracked target (rate 0.05 towards P = 0.7 over a fan \
-                 of at most 15 cells) is ours: the thesis gives its shape, not its size",
-                both.tree.quick_note(ctx)
+                "{}neither of our curves is flat over {half}: each seed's straight-line trend there moves {} (random {}) points; \
+                 the spreading model of an untracked target (rate 0.05 towards P = 0.7 over a fan \
+                 of at most 15 cells) is ours: the thesis gives its shape, not its size; {}",
+                tree.quick_note(ctx),
+                describe(tree.per_seed(drift), 100.0, 1, ""),
+                describe(random.per_seed(drift), 100.0, 1, ""),
+                full_run_note(ctx, id, spec.full_level),
             ),
         ),
         ReportRow::new(
             format!(
-                "{figure} oscillation: sd over time of the uncertainty (second half), tree (random)"
+                "{figure} oscillation: sd of each seed's uncertainty about its straight-line trend over {half}, tree (random); \
+                 then the sd with the trend left in"
             ),
-            "tree settles, random oscillates with large amplitude",
-            both.describe_per_seed(|r| settling(r).sd, 100.0, 1, " pts"),
-            "",
+            spec.thesis_oscillation,
+            format!(
+                "{}; trend left in: {}",
+                both.describe_per_seed(oscillation, 100.0, 1, " pts"),
+                both.describe_per_seed(raw_sd, 100.0, 1, " pts"),
+            ),
+            format!(
+                "{}{verdict}{fewer}The sd with the trend left in mostly measures the drift of curves still falling, so we \
+                 remove a straight line fitted per seed (not to the mean over seeds, which would average swings away). Our \
+                 random search is the thesis's as it describes it (each step one of the m headings, uniformly; it tracks whatever \
+                 comes within range), but the thesis's mechanism for its swings, \"a significant drop in uncertainty when any \
+                 target gets tracked ... more significant when there is a large time gap\", is weak in our model: tracking again \
+                 stops a target's fan from spreading, and its cells clear only as the sensor sweeps them. After the {events} \
+                 times random search tracked a moving target again after {LONG_GAP} or more steps with none tracked, the \
+                 uncertainty changed by {after:+.2} points over the next {DROP_STEPS} steps, against {baseline:+.2} over any \
+                 {DROP_STEPS} steps; {}",
+                tree.quick_note(ctx),
+                full_run_note(ctx, id, spec.full_oscillation),
+            ),
         ),
     ];
-    Ok(FigureOutput { svg, csv, rows })
+    Ok(FigureOutput {
+        svg,
+        csv,
+        rows: without_trailing_separators(rows),
+    })
 }
 
 impl Figure for Fig4_13 {
@@ -91,8 +251,16 @@ impl Figure for Fig4_13 {
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
         uncertainty_figure(
             self.title(),
-            THREE_MOVING,
-            "settles near 30% (random: no settling)",
+            self.id(),
+            &UncertaintyFigure {
+                scenario: THREE_MOVING,
+                thesis_level: "settles near 30% (random: no clear convergence)",
+                thesis_oscillation: "tree settles; random: no clear convergence, oscillates with large amplitude (curve only)",
+                more_than: None,
+                full_level: "28.7% +- 4.7 [17.3, 36.4] (random 38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
+                full_oscillation: "1.3 pts +- 0.4 (random 1.8 +- 0.6) about the trend over steps 500-1000, \
+                                   2.6 (2.8) with it left in",
+            },
             ctx,
         )
     }
@@ -108,16 +276,22 @@ impl Figure for Fig4_18 {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        uncertainty_figure(self.title(), FOUR_MOVING, "settles near 35%", ctx)
+        uncertainty_figure(
+            self.title(),
+            self.id(),
+            &UncertaintyFigure {
+                scenario: FOUR_MOVING,
+                thesis_level: "settles near 35% (random: not at a constant level)",
+                thesis_oscillation: "tree settles, oscillating more than with 3 moving targets; random does not keep a \
+                                     constant level (curve only)",
+                more_than: Some(THREE_MOVING),
+                full_level: "31.0% +- 4.4 [24.9, 40.9] (random 42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
+                full_oscillation: "1.9 pts +- 0.5 (random 1.9 +- 0.4) about the trend over steps 500-1000, \
+                                   2.9 (2.8) with it left in",
+            },
+            ctx,
+        )
     }
-}
-
-/// The first step at which `reached` holds, or the run's length when it never does.
-fn first_step(records: &[StepRecord], reached: impl Fn(&StepRecord) -> bool) -> f64 {
-    records
-        .iter()
-        .find(|r| reached(r))
-        .map_or(records.len() as f64, |r| r.step as f64)
 }
 
 impl Figure for Fig4_14 {
@@ -131,26 +305,73 @@ impl Figure for Fig4_14 {
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
         let both = TreeAgainstRandom::of(THREE_MOVING, ctx)?;
-        let (svg, csv) =
-            both.curve_figure(self.title(), "targets found", |r| r.found as f64, 1.0)?;
-        let all = both.tree.targets;
-        let when = |r: &[StepRecord]| first_step(r, |s| s.found == all);
-        let found = |r: &[StepRecord]| r.last().map_or(0.0, |s| s.found as f64);
+        let (tree, random) = (&both.tree, &both.random);
+        let all = tree.targets;
+        let (svg, csv) = both.curve_figure(
+            self.title(),
+            Axis::count("targets found", all, format!("all {all} targets")),
+            |s| s.record.found as f64,
+            1.0,
+        )?;
+        let found = |r: &[Step]| r.last().map_or(0.0, |s| s.record.found as f64);
+        let every = |s: &Step| s.record.found == all;
+        let firsts = Summary::of(&first_steps(tree, every));
+        let short = if tree.steps() < 500 {
+            "the thesis's step 500 is past this run's end, so a seed that finds every target later shows as never; "
+                .to_owned()
+        } else if (firsts.min..=firsts.max).contains(&500.0) {
+            format!(
+                "the thesis's one run (about step 500) lies within our seeds' range ({:.0} to {:.0}); ",
+                firsts.min, firsts.max
+            )
+        } else {
+            format!(
+                "the thesis's one run (about step 500) lies outside our seeds' range ({:.0} to {:.0}); ",
+                firsts.min, firsts.max
+            )
+        };
         let rows = vec![
             ReportRow::new(
-                format!("Fig. 4-14 targets found at the end, of {all}, tree (random)"),
+                format!(
+                    "Fig. 4-14 targets found by {}, of {all}, tree (random)",
+                    measured_at(tree, THESIS_STEPS)
+                ),
                 "all (random: all, later)",
                 both.describe_per_seed(found, 1.0, 1, ""),
-                both.tree.quick_note(ctx),
+                format!(
+                    "{}{}",
+                    tree.quick_note(ctx),
+                    full_run_note(
+                        ctx,
+                        self.id(),
+                        "8.9 +- 0.3 (random 8.9 +- 0.2) of 9 by step 1000"
+                    )
+                ),
             ),
             ReportRow::new(
-                "Fig. 4-14 step at which every target is found (run length if never), tree (random)",
-                "about 500 (random: later)",
-                both.describe_per_seed(when, 1.0, 0, ""),
-                both.tree.quick_note(ctx),
+                "Fig. 4-14 first step at which every target is found, tree (random)",
+                "about step 500 (random: later)",
+                format!(
+                    "{} ({})",
+                    describe_first_step(tree, every),
+                    describe_first_step(random, every)
+                ),
+                format!(
+                    "{}{short}{}",
+                    tree.quick_note(ctx),
+                    full_run_note(
+                        ctx,
+                        self.id(),
+                        "step 372 +- 223 [106, 937] in 18 of 20 seeds (random 485 +- 236 [171, 951] in 19 of 20)"
+                    )
+                ),
             ),
         ];
-        Ok(FigureOutput { svg, csv, rows })
+        Ok(FigureOutput {
+            svg,
+            csv,
+            rows: without_trailing_separators(rows),
+        })
     }
 }
 
@@ -165,75 +386,325 @@ impl Figure for Fig4_15 {
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
         let both = TreeAgainstRandom::of(THREE_MOVING, ctx)?;
-        let (svg, csv) = both.curve_figure(
+        let (tree, random) = (&both.tree, &both.random);
+        let statics = tree.static_targets;
+        let correct = |s: &Step| s.static_called_static as f64;
+        let moving_called_static = |s: &Step| s.moving_called_static as f64;
+        let static_called_moving = |s: &Step| s.static_called_moving as f64;
+        let curves = [
+            ("tree_static_called_static", tree.per_step(correct)),
+            (
+                "tree_moving_called_static",
+                tree.per_step(moving_called_static),
+            ),
+            (
+                "tree_static_called_moving",
+                tree.per_step(static_called_moving),
+            ),
+            ("random_static_called_static", random.per_step(correct)),
+            (
+                "random_moving_called_static",
+                random.per_step(moving_called_static),
+            ),
+            (
+                "random_static_called_moving",
+                random.per_step(static_called_moving),
+            ),
+        ];
+        let mut chart = LineChart::new(
             self.title(),
-            "static targets classified",
-            |r| r.classified_static as f64,
+            "step",
+            "targets classified static (dashed: wrongly)",
+        )
+        .y_min(0.0)
+        .y_max(statics as f64 + 0.5)
+        .legend_below()
+        .horizontal_line(statics as f64, format!("all {statics} static targets"));
+        chart = with_band(
+            chart,
+            "tree, static called static",
+            &curves[0].1,
+            TREE_COLOUR,
             1.0,
-        )?;
-        let statics = both.tree.static_targets;
-        let when = |r: &[StepRecord]| first_step(r, |s| s.classified_static >= statics);
-        let rows = vec![ReportRow::new(
+        );
+        chart = with_band(
+            chart,
+            "random, static called static",
+            &curves[3].1,
+            RANDOM_COLOUR,
+            1.0,
+        );
+        for (name, index, colour) in [
+            ("tree, moving targets called static", 1, TREE_COLOUR),
+            ("random, moving targets called static", 4, RANDOM_COLOUR),
+        ] {
+            let curve = &curves[index].1;
+            let values: Vec<f64> = curve.iter().map(|s| s.mean).collect();
+            chart = chart.series(
+                Series::new(
+                    format!("{name}, mean"),
+                    thinned(&values, stride(curve.len())),
+                )
+                .style(Style::Dashed)
+                .colour(colour),
+            );
+        }
+        chart = with_mean(
+            chart,
+            "tree, static called static",
+            &curves[0].1,
+            TREE_COLOUR,
+            1.0,
+        );
+        chart = with_mean(
+            chart,
+            "random, static called static",
+            &curves[3].1,
+            RANDOM_COLOUR,
+            1.0,
+        );
+        let svg = chart.to_svg()?;
+        let named: Vec<(&str, &[Summary])> = curves
+            .iter()
+            .map(|(name, curve)| (*name, curve.as_slice()))
+            .collect();
+        let csv = curves_csv(&named, 1.0);
+
+        let all_correct = |s: &Step| s.static_called_static == statics;
+        let wrong = |runs: &Runs| {
+            let last = |r: &[Step]| *r.last().expect("a run has its start");
+            let moving = runs.per_seed(|r| last(r).moving_called_static as f64);
+            let statics = runs.per_seed(|r| last(r).static_called_moving as f64);
+            let seeds = runs
+                .records
+                .iter()
+                .filter(|r| {
+                    let s = last(r);
+                    s.moving_called_static + s.static_called_moving > 0
+                })
+                .count();
             format!(
-                "Fig. 4-15 step at which all {statics} static targets are classified (run length if never), tree (random)"
+                "{:.2} moving called static, {:.2} static called moving (mean per seed), in {seeds} of {} seeds",
+                moving.mean,
+                statics.mean,
+                runs.seeds()
+            )
+        };
+        let rows = vec![
+            ReportRow::new(
+                format!(
+                    "Fig. 4-15 first step at which all {statics} static targets are classified static (correctly), tree (random)"
+                ),
+                "earlier for the tree (curve only)",
+                format!(
+                    "{} ({})",
+                    describe_first_step(tree, all_correct),
+                    describe_first_step(random, all_correct)
+                ),
+                format!(
+                    "{}{}",
+                    tree.quick_note(ctx),
+                    full_run_note(
+                        ctx,
+                        self.id(),
+                        "step 393 +- 225 [120, 943] in 18 of 20 seeds (random 537 +- 235 [213, 974] in 18 of 20)"
+                    )
+                ),
             ),
-            "earlier for the tree (curve only)",
-            both.describe_per_seed(when, 1.0, 0, ""),
-            format!(
-                "{}a moving target seen only while it turns back at a road's end can be classified static",
-                both.tree.quick_note(ctx)
+            ReportRow::new(
+                format!(
+                    "Fig. 4-15 wrong classifications at {}, tree (random)",
+                    measured_at(tree, THESIS_STEPS)
+                ),
+                "- (not reported)",
+                format!("{} ({})", wrong(tree), wrong(random)),
+                format!(
+                    "{}a moving target seen only while it turns back at a road's end can be classified static; \
+                     the solid curves count correct calls only, the dashed ones moving targets called static; {}",
+                    tree.quick_note(ctx),
+                    full_run_note(
+                        ctx,
+                        self.id(),
+                        "one moving target called static in 1 of 20 seeds at step 1000 (random: none)"
+                    )
+                ),
             ),
-        )];
-        Ok(FigureOutput { svg, csv, rows })
+        ];
+        Ok(FigureOutput {
+            svg,
+            csv,
+            rows: without_trailing_separators(rows),
+        })
     }
+}
+
+/// The share of each seed's steps, from `from` on, in which `tracked` holds.
+fn share(runs: &Runs, from: usize, tracked: impl Fn(&Step) -> bool) -> Summary {
+    runs.per_seed(|r| {
+        let window = &r[from.min(r.len() - 1)..];
+        window.iter().filter(|s| tracked(s)).count() as f64 / window.len() as f64
+    })
+}
+
+/// The longest stretch of each seed's steps, from `from` on, with no moving target tracked.
+fn longest_gap(runs: &Runs, from: usize) -> Summary {
+    runs.per_seed(|r| {
+        let (mut longest, mut gap) = (0, 0);
+        for s in &r[from.min(r.len() - 1)..] {
+            gap = if s.moving_tracked > 0 { 0 } else { gap + 1 };
+            longest = longest.max(gap);
+        }
+        f64::from(longest)
+    })
 }
 
 /// The tracking history of one planner: seed 0's signal with its uncertainty (as the thesis
 /// shows one run), and the share of steps with a target tracked over all seeds.
-fn tracking_figure(title: &str, planner: PlannerKind, ctx: &Context) -> Result<FigureOutput> {
+fn tracking_figure(
+    title: &str,
+    id: &str,
+    planner: PlannerKind,
+    full: &str,
+    ctx: &Context,
+) -> Result<FigureOutput> {
     let all = runs(THREE_MOVING, planner, ctx)?;
     let run = &all.records[0];
-    let stride = stride(run.len()) / 2;
-    let signal: Vec<f64> = run
+    let (planner_name, colour, other, other_name) = match planner {
+        PlannerKind::Tree => (
+            "tree planner",
+            TREE_COLOUR,
+            PlannerKind::Random,
+            "random search",
+        ),
+        PlannerKind::Random => (
+            "random search",
+            RANDOM_COLOUR,
+            PlannerKind::Tree,
+            "the tree planner",
+        ),
+    };
+    let other = runs(THREE_MOVING, other, ctx)?;
+    // The signals as rows of dots under the curve (which never falls below 20% in these
+    // runs): one dot per tracked step, so gaps show as gaps.
+    let (any_level, moving_level) = (7.0, 3.0);
+    let signal = |level: f64, tracked: fn(&Step) -> bool| -> Vec<(f64, f64)> {
+        run.iter()
+            .filter(|s| tracked(s))
+            .map(|s| (s.record.step as f64, level))
+            .collect()
+    };
+    let uncertainty: Vec<f64> = run
         .iter()
-        .map(|r| f64::from(u8::from(r.tracked > 0)))
+        .map(|s| 100.0 * s.record.mean_uncertainty)
         .collect();
-    let uncertainty: Vec<f64> = run.iter().map(|r| r.mean_uncertainty).collect();
-    let svg = chart::line_chart(
-        title,
-        "step",
-        "tracked (1 = a target under track); mean uncertainty",
-        &[
-            ("tracked, seed 0", thinned(&signal, stride.max(1))),
-            (
-                "mean uncertainty, seed 0",
-                thinned(&uncertainty, stride.max(1)),
-            ),
-        ],
-    )?;
+    let mut chart = LineChart::new(title, "step", "mean uncertainty (%)")
+        .y_min(0.0)
+        .y_max(100.0)
+        .series(
+            Series::new(
+                format!("steps with any target under track (dots at {any_level})"),
+                signal(any_level, |s| s.record.tracked > 0),
+            )
+            .style(Style::Points)
+            .colour(palette(7))
+            .width(1),
+        )
+        .series(
+            Series::new(
+                format!("steps with a moving target under track (dots at {moving_level})"),
+                signal(moving_level, |s| s.moving_tracked > 0),
+            )
+            .style(Style::Points)
+            .colour(palette(2))
+            .width(1),
+        );
+    chart = chart.series(
+        Series::new(
+            format!("{planner_name}: mean uncertainty, seed 0"),
+            thinned(&uncertainty, 1),
+        )
+        .style(Style::Line)
+        .colour(colour),
+    );
+    let svg = chart.to_svg()?;
     let csv = csv::to_string(
-        &["step", "tracked_targets", "mean_uncertainty"],
-        run.iter().map(|r| {
+        &[
+            "step",
+            "tracked_targets",
+            "tracked_moving_targets",
+            "mean_uncertainty_percent",
+        ],
+        run.iter().map(|s| {
             [
-                r.step.to_string(),
-                r.tracked.to_string(),
-                format!("{:.4}", r.mean_uncertainty),
+                s.record.step.to_string(),
+                s.record.tracked.to_string(),
+                s.moving_tracked.to_string(),
+                format!("{:.4}", 100.0 * s.record.mean_uncertainty),
             ]
         }),
     );
-    let share =
-        all.per_seed(|r| r.iter().filter(|s| s.tracked > 0).count() as f64 / r.len() as f64);
+    let from = if all.steps() > THESIS_TRACKING_FROM {
+        THESIS_TRACKING_FROM + 1
+    } else {
+        1
+    };
+    let window = format!("steps {from}-{}", all.steps());
+    let window_note = if from == 1 {
+        format!(
+            "the thesis's window (after step {THESIS_TRACKING_FROM}) is past this run's end, so this is the whole run; "
+        )
+    } else {
+        String::new()
+    };
+    let any = share(&all, from, |s| s.record.tracked > 0);
+    let moving = share(&all, from, |s| s.moving_tracked > 0);
+    let gap = longest_gap(&all, from);
+    let contrast = format!(
+        "for comparison, {other_name} has a moving target under track on {:.0}% of these steps, longest gap {:.0} steps; ",
+        100.0 * share(&other, from, |s| s.moving_tracked > 0).mean,
+        longest_gap(&other, from).mean
+    );
     let figure = figure_label(title);
+    let thesis = match planner {
+        PlannerKind::Tree => "frequent tracking after step 300, small fluctuation (curve only)",
+        PlannerKind::Random => "rare tracking, long gaps, large drops (curve only)",
+    };
+    let reason = match planner {
+        PlannerKind::Tree => String::new(),
+        PlannerKind::Random => format!(
+            "random search has a target under track on {:.0}% of these steps, not rarely, because our signal counts \
+             every found target within tracking range (10 cells) of a UAV, the 6 static ones too (the thesis's \"the target \
+             is being tracked by any of the UAVs\" does not say whether static ones count): three UAVs flying at random \
+             over the 100 x 100 world pass that close to one of 9 found targets often. A moving target is under track on \
+             {:.0}% of the steps, with long stretches without one (the thesis's long gaps); ",
+            100.0 * any.mean,
+            100.0 * moving.mean
+        ),
+    };
     let rows = vec![ReportRow::new(
         format!(
-            "{figure} share of steps with a target under track, over {} seeds",
+            "{figure} {planner_name} only: share of {window} with a target under track (any; a moving one), \
+             and the longest stretch with no moving target under track; over {} seeds",
             all.seeds()
         ),
-        "tree: frequent after step 300; random: rare, long gaps (curve only)",
-        describe(share, 100.0, 1, "%"),
-        all.quick_note(ctx),
+        thesis,
+        format!(
+            "any {}; moving {}; longest gap {} steps",
+            describe(any, 100.0, 1, "%"),
+            describe(moving, 100.0, 1, "%"),
+            describe(gap, 1.0, 0, "")
+        ),
+        format!(
+            "{}{window_note}{reason}{contrast}{}",
+            all.quick_note(ctx),
+            full_run_note(ctx, id, full)
+        ),
     )];
-    Ok(FigureOutput { svg, csv, rows })
+    Ok(FigureOutput {
+        svg,
+        csv,
+        rows: without_trailing_separators(rows),
+    })
 }
 
 impl Figure for Fig4_16 {
@@ -246,7 +717,13 @@ impl Figure for Fig4_16 {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        tracking_figure(self.title(), PlannerKind::Tree, ctx)
+        tracking_figure(
+            self.title(),
+            self.id(),
+            PlannerKind::Tree,
+            "steps 301-1000: any target 61.6%, a moving one 41.7%, longest gap 30 +- 7 steps",
+            ctx,
+        )
     }
 }
 
@@ -260,6 +737,12 @@ impl Figure for Fig4_17 {
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
-        tracking_figure(self.title(), PlannerKind::Random, ctx)
+        tracking_figure(
+            self.title(),
+            self.id(),
+            PlannerKind::Random,
+            "steps 301-1000: any target 48.6%, a moving one 19.8%, longest gap 56 +- 19 steps",
+            ctx,
+        )
     }
 }

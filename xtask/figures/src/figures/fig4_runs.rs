@@ -1,6 +1,8 @@
 //! The runs behind the ch. 4 figures: every shipped search scenario flown by the tree planner
 //! and by random search over many seeds (in parallel), cached so that the figures that share
-//! runs (4-7/4-8, 4-13 to 4-17) compute them once; and the statistics over seeds.
+//! runs (4-7/4-8, 4-13 to 4-17) compute them once; the statistics over seeds; and the chart
+//! both planners' curves share (one hue per planner: the mean over seeds as a line on top of
+//! the band of the smallest and largest seed).
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -9,23 +11,70 @@ use std::sync::{Arc, Mutex, OnceLock};
 use anyhow::{Context as _, Result};
 use rayon::prelude::*;
 use uavplan_mission::SearchScenario;
-use uavplan_search_track::{PlannerKind, SearchSimulation, StepRecord};
+use uavplan_search_track::{PlannerKind, SearchSimulation, StepRecord, TargetClass};
 
 use super::statistics::Summary;
-use crate::Context;
+use crate::chart::{Band, LineChart, RGBColor, Series, SeriesLabelPosition, Style};
+use crate::{Context, ReportRow};
 
 /// Seeds of a full run (the issue asks for at least 20) and of a quick one.
 const SEEDS: u64 = 20;
 const QUICK_SEEDS: u64 = 4;
 
+/// The tree planner's hue (blue) and random search's (vermillion) in every ch. 4 chart.
+pub(crate) const TREE_COLOUR: RGBColor = RGBColor(0, 114, 178);
+pub(crate) const RANDOM_COLOUR: RGBColor = RGBColor(213, 94, 0);
+
+/// One step of one run: the simulation's record, and what the figures count from the
+/// targets' true kind beside their classification and tracking.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Step {
+    pub(crate) record: StepRecord,
+    /// Static targets classified static: the right call (Fig. 4-15).
+    pub(crate) static_called_static: usize,
+    /// Moving targets classified static: a wrong call, which `record.classified_static`
+    /// counts too.
+    pub(crate) moving_called_static: usize,
+    /// Static targets classified moving: the other wrong call.
+    pub(crate) static_called_moving: usize,
+    /// Moving targets tracked in this step (`record.tracked` counts static ones too).
+    pub(crate) moving_tracked: usize,
+}
+
+impl Step {
+    fn of(simulation: &SearchSimulation, record: StepRecord) -> Step {
+        let mut step = Step {
+            record,
+            static_called_static: 0,
+            moving_called_static: 0,
+            static_called_moving: 0,
+            moving_tracked: 0,
+        };
+        for target in simulation.targets() {
+            match (target.moving, target.class) {
+                (false, Some(TargetClass::Static)) => step.static_called_static += 1,
+                (true, Some(TargetClass::Static)) => step.moving_called_static += 1,
+                (false, Some(TargetClass::Moving)) => step.static_called_moving += 1,
+                _ => {}
+            }
+            if target.moving && target.tracked {
+                step.moving_tracked += 1;
+            }
+        }
+        step
+    }
+}
+
 /// The records of every seed of one scenario and planner.
 pub(crate) struct Runs {
     /// `records[seed][step]`, step 0 (the start) to the last.
-    pub(crate) records: Vec<Vec<StepRecord>>,
+    pub(crate) records: Vec<Vec<Step>>,
     /// The number of targets.
     pub(crate) targets: usize,
     /// Of them, static.
     pub(crate) static_targets: usize,
+    /// The steps of the scenario, which a full run flies (the thesis's run length).
+    pub(crate) full_steps: u64,
 }
 
 type Key = (&'static str, bool, bool);
@@ -67,7 +116,12 @@ pub(crate) fn runs(name: &'static str, planner: PlannerKind, ctx: &Context) -> R
         .map(|seed| {
             let mut simulation =
                 SearchSimulation::new(&world, &scenario.parameters, planner, seed)?;
-            Ok(simulation.run(steps))
+            let mut record = vec![Step::of(&simulation, simulation.record())];
+            for _ in 0..steps {
+                let step = simulation.advance();
+                record.push(Step::of(&simulation, step));
+            }
+            Ok(record)
         })
         .collect::<Result<Vec<_>>>()
         .with_context(|| format!("running {name}"))?;
@@ -80,6 +134,7 @@ pub(crate) fn runs(name: &'static str, planner: PlannerKind, ctx: &Context) -> R
         records,
         targets: world.targets.len(),
         static_targets,
+        full_steps: scenario.steps,
     });
     cache()
         .lock()
@@ -90,7 +145,7 @@ pub(crate) fn runs(name: &'static str, planner: PlannerKind, ctx: &Context) -> R
 
 impl Runs {
     /// The spread over seeds of `value` at every step.
-    pub(crate) fn per_step(&self, value: impl Fn(&StepRecord) -> f64) -> Vec<Summary> {
+    pub(crate) fn per_step(&self, value: impl Fn(&Step) -> f64) -> Vec<Summary> {
         let steps = self.records[0].len();
         (0..steps)
             .map(|k| {
@@ -101,7 +156,7 @@ impl Runs {
     }
 
     /// The spread over seeds of `value` of each seed's whole record.
-    pub(crate) fn per_seed(&self, value: impl Fn(&[StepRecord]) -> f64) -> Summary {
+    pub(crate) fn per_seed(&self, value: impl Fn(&[Step]) -> f64) -> Summary {
         let values: Vec<f64> = self.records.iter().map(|r| value(r)).collect();
         Summary::of(&values)
     }
@@ -116,13 +171,15 @@ impl Runs {
         self.records[0].len() - 1
     }
 
-    /// The note that opens a quick run's report rows, or nothing.
+    /// The note that opens a quick run's report rows, or nothing: where the run stops, and
+    /// that the full run measures at the thesis's step.
     pub(crate) fn quick_note(&self, ctx: &Context) -> String {
         if ctx.quick {
             format!(
-                "quick run: {} seeds, {} steps, not comparable; ",
+                "quick run: {} seeds, stops at step {} of the thesis's {}, not comparable (the full run, {SEEDS} seeds, measures at the thesis's step); ",
                 self.seeds(),
-                self.steps()
+                self.steps(),
+                self.full_steps
             )
         } else {
             String::new()
@@ -146,6 +203,112 @@ pub(crate) fn stride(steps: usize) -> usize {
     (steps / 100).max(1)
 }
 
+/// Adds one planner's curve to `chart`: the band from the smallest to the largest seed, and
+/// the mean over seeds as a solid line (add every band before the means, so that the means
+/// are drawn on top). Values are `scale`d.
+pub(crate) fn with_band(
+    chart: LineChart,
+    name: &str,
+    curve: &[Summary],
+    colour: RGBColor,
+    scale: f64,
+) -> LineChart {
+    let stride = stride(curve.len());
+    let band = curve
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| k % stride == 0 || *k + 1 == curve.len())
+        .map(|(k, s)| (k as f64, scale * s.min, scale * s.max))
+        .collect();
+    chart.band(Band::new(
+        format!("{name}, min-max of {} seeds", curve[0].count),
+        band,
+        colour,
+    ))
+}
+
+/// Adds one planner's mean over seeds as a solid line of `colour`, `scale`d.
+pub(crate) fn with_mean(
+    chart: LineChart,
+    name: &str,
+    curve: &[Summary],
+    colour: RGBColor,
+    scale: f64,
+) -> LineChart {
+    let values: Vec<f64> = curve.iter().map(|s| scale * s.mean).collect();
+    chart.series(
+        Series::new(
+            format!("{name}, mean of {} seeds", curve[0].count),
+            thinned(&values, stride(curve.len())),
+        )
+        .style(Style::Line)
+        .colour(colour)
+        .width(3),
+    )
+}
+
+/// The CSV of per-step spreads: `step`, then `<name>_mean`, `_sd`, `_min`, `_max` of each
+/// named curve, `scale`d.
+pub(crate) fn curves_csv(curves: &[(&str, &[Summary])], scale: f64) -> String {
+    let mut header = vec!["step".to_owned()];
+    for (name, _) in curves {
+        for statistic in ["mean", "sd", "min", "max"] {
+            header.push(format!("{name}_{statistic}"));
+        }
+    }
+    let steps = curves.iter().map(|(_, c)| c.len()).min().unwrap_or(0);
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    crate::csv::to_string(
+        &header,
+        (0..steps).map(|k| {
+            let mut row = vec![k.to_string()];
+            for (_, curve) in curves {
+                let s = curve[k];
+                for v in [s.mean, s.sd, s.min, s.max] {
+                    row.push(format!("{:.4}", scale * v));
+                }
+            }
+            row
+        }),
+    )
+}
+
+/// The y axis of a [`TreeAgainstRandom::curve_figure`]: its label, the physical maximum
+/// (after scaling: 100 for an uncertainty in percent, the number of targets for a count),
+/// a reference line with its label (the total to reach), and the corner where the legend
+/// leaves the curves alone (none: under the axis).
+pub(crate) struct Axis<'a> {
+    pub(crate) label: &'a str,
+    pub(crate) max: f64,
+    pub(crate) line: Option<(f64, String)>,
+    pub(crate) legend: Option<SeriesLabelPosition>,
+}
+
+impl Axis<'_> {
+    /// An axis of mean uncertainty in percent, 0 to 100, for curves that fall (the legend
+    /// goes top right).
+    pub(crate) fn uncertainty_percent() -> Axis<'static> {
+        Axis {
+            label: "mean uncertainty (%)",
+            max: 100.0,
+            line: None,
+            legend: Some(SeriesLabelPosition::UpperRight),
+        }
+    }
+
+    /// An axis of a count that rises to `total` (0 to a little above it, with a line at it;
+    /// rising curves leave no corner free in both quick and full runs, so the legend goes
+    /// under the axis).
+    pub(crate) fn count<'a>(label: &'a str, total: usize, line_label: String) -> Axis<'a> {
+        Axis {
+            label,
+            max: total as f64 + 0.5,
+            line: Some((total as f64, line_label)),
+            legend: None,
+        }
+    }
+}
+
 /// The tree planner's and random search's runs of one scenario: what every comparison figure
 /// of ch. 4 plots and reports side by side.
 pub(crate) struct TreeAgainstRandom {
@@ -162,68 +325,33 @@ impl TreeAgainstRandom {
         })
     }
 
-    /// A chart and CSV of `value` against the step for both planners: the mean over seeds and
-    /// the band of the smallest and largest seed, each `scale`d (100 for percent).
+    /// A chart and CSV of `value` against the step for both planners: the mean over seeds
+    /// on top of the band of the smallest and largest seed, each `scale`d (100 for percent).
     pub(crate) fn curve_figure(
         &self,
         title: &str,
-        y_label: &str,
-        value: impl Fn(&StepRecord) -> f64 + Copy,
+        axis: Axis<'_>,
+        value: impl Fn(&Step) -> f64 + Copy,
         scale: f64,
     ) -> Result<(String, String)> {
         let tree_curve = self.tree.per_step(value);
         let random_curve = self.random.per_step(value);
-        let stride = stride(tree_curve.len());
-        let line = |curve: &[Summary], pick: fn(&Summary) -> f64| {
-            let values: Vec<f64> = curve.iter().map(|s| scale * pick(s)).collect();
-            thinned(&values, stride)
+        let mut chart = LineChart::new(title, "step", axis.label)
+            .y_min(0.0)
+            .y_max(axis.max);
+        chart = match axis.legend {
+            Some(corner) => chart.legend(corner),
+            None => chart.legend_below(),
         };
-        let seeds = self.tree.seeds();
-        let svg = crate::chart::line_chart(
-            title,
-            "step",
-            y_label,
-            &[
-                (
-                    format!("tree, mean of {seeds} seeds"),
-                    line(&tree_curve, |s| s.mean),
-                ),
-                ("tree, min".to_owned(), line(&tree_curve, |s| s.min)),
-                ("tree, max".to_owned(), line(&tree_curve, |s| s.max)),
-                (
-                    format!("random, mean of {seeds} seeds"),
-                    line(&random_curve, |s| s.mean),
-                ),
-                ("random, min".to_owned(), line(&random_curve, |s| s.min)),
-                ("random, max".to_owned(), line(&random_curve, |s| s.max)),
-            ],
-        )?;
-        let csv = crate::csv::to_string(
-            &[
-                "step",
-                "tree_mean",
-                "tree_sd",
-                "tree_min",
-                "tree_max",
-                "random_mean",
-                "random_sd",
-                "random_min",
-                "random_max",
-            ],
-            tree_curve
-                .iter()
-                .zip(&random_curve)
-                .enumerate()
-                .map(|(k, (t, r))| {
-                    let mut row = vec![k.to_string()];
-                    for s in [t, r] {
-                        for v in [s.mean, s.sd, s.min, s.max] {
-                            row.push(format!("{:.4}", scale * v));
-                        }
-                    }
-                    row
-                }),
-        );
+        chart = with_band(chart, "tree", &tree_curve, TREE_COLOUR, scale);
+        chart = with_band(chart, "random", &random_curve, RANDOM_COLOUR, scale);
+        chart = with_mean(chart, "tree", &tree_curve, TREE_COLOUR, scale);
+        chart = with_mean(chart, "random", &random_curve, RANDOM_COLOUR, scale);
+        if let Some((y, label)) = axis.line {
+            chart = chart.horizontal_line(y, label);
+        }
+        let svg = chart.to_svg()?;
+        let csv = curves_csv(&[("tree", &tree_curve), ("random", &random_curve)], scale);
         Ok((svg, csv))
     }
 
@@ -231,7 +359,7 @@ impl TreeAgainstRandom {
     /// tree planner and in brackets for random search, as [`describe`] writes them.
     pub(crate) fn describe_per_seed(
         &self,
-        value: impl Fn(&[StepRecord]) -> f64 + Copy,
+        value: impl Fn(&[Step]) -> f64 + Copy,
         scale: f64,
         digits: usize,
         unit: &str,
@@ -253,4 +381,67 @@ pub(crate) fn describe(spread: Summary, scale: f64, digits: usize, unit: &str) -
         scale * spread.min,
         scale * spread.max
     )
+}
+
+/// The first step of each seed's run at which `reached` holds, for the seeds that reach it.
+pub(crate) fn first_steps(runs: &Runs, reached: impl Fn(&Step) -> bool) -> Vec<f64> {
+    runs.records
+        .iter()
+        .filter_map(|r| r.iter().find(|s| reached(s)).map(|s| s.record.step as f64))
+        .collect()
+}
+
+/// The first step of each seed's run at which `reached` holds, described over the seeds
+/// that reach it, with how many never do by the run's last step.
+pub(crate) fn describe_first_step(runs: &Runs, reached: impl Fn(&Step) -> bool) -> String {
+    let firsts = first_steps(runs, reached);
+    let never = runs.seeds() - firsts.len();
+    let never = if never == 0 {
+        String::new()
+    } else {
+        format!(
+            "; never by step {} in {never} of {}",
+            runs.steps(),
+            runs.seeds()
+        )
+    };
+    if firsts.is_empty() {
+        format!("never by step {} ({} seeds)", runs.steps(), runs.seeds())
+    } else {
+        format!(
+            "step {} over {} seed{}{never}",
+            describe(Summary::of(&firsts), 1.0, 0, ""),
+            firsts.len(),
+            if firsts.len() == 1 { "" } else { "s" }
+        )
+    }
+}
+
+/// The rows with each why-cell, built of clauses that each end in "; ", rid of the last
+/// separator.
+pub(crate) fn without_trailing_separators(rows: Vec<ReportRow>) -> Vec<ReportRow> {
+    rows.into_iter()
+        .map(|mut row| {
+            row.why_differs = row.why_differs.trim_end_matches("; ").to_owned();
+            row
+        })
+        .collect()
+}
+
+/// "step N (thesis: step T)": where a row's value of `runs` is read, beside where the
+/// thesis reads its own.
+pub(crate) fn measured_at(runs: &Runs, thesis_step: u64) -> String {
+    format!("step {} (thesis: step {thesis_step})", runs.steps())
+}
+
+/// In a quick run, the full run's value of a row, measured once and written down here, with
+/// the command that measures it again; nothing in a full run, which shows its own.
+pub(crate) fn full_run_note(ctx: &Context, id: &str, value: &str) -> String {
+    if ctx.quick {
+        format!(
+            "full run, measured once with `cargo xtask reproduce-figures --only {id}`: {value}; "
+        )
+    } else {
+        String::new()
+    }
 }

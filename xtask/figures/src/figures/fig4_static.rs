@@ -2,9 +2,10 @@
 //! static scenario, tree planner against random search, over many seeds.
 
 use anyhow::Result;
-use uavplan_search_track::StepRecord;
 
-use super::fig4_runs::{Runs, TreeAgainstRandom};
+use super::fig4_runs::{
+    Axis, Runs, Step, TreeAgainstRandom, full_run_note, measured_at, without_trailing_separators,
+};
 use crate::{Context, Figure, FigureOutput, ReportRow};
 
 /// Fig. 4-7.
@@ -14,6 +15,16 @@ pub(crate) struct Fig4_7;
 pub(crate) struct Fig4_8;
 
 const SCENARIO: &str = "fig4-5";
+
+/// The thesis reads Figs. 4-7 and 4-8 at the end of its 500-step run.
+const THESIS_STEP: u64 = 500;
+
+/// The full run's values (20 seeds, step 500), measured once with
+/// `cargo xtask reproduce-figures --only fig4-7` (and `fig4-8`); quick rows quote them.
+const FULL_UNCERTAINTY: &str =
+    "10.8% +- 0.3 [10.4, 11.2] (random 24.2% +- 2.1 [20.3, 29.3]) at step 500";
+const FULL_FOUND: &str = "8.0 +- 0.2 [7.0, 8.0] (random 5.9 +- 1.1 [4.0, 8.0]) by step 500";
+const FULL_ALL_FOUND: &str = "19 of 20 (random 1 of 20) by step 500";
 
 impl Figure for Fig4_7 {
     fn id(&self) -> &'static str {
@@ -29,26 +40,31 @@ impl Figure for Fig4_7 {
         let tree = &both.tree;
         let (svg, csv) = both.curve_figure(
             self.title(),
-            "mean uncertainty (%)",
-            |r| r.mean_uncertainty,
+            Axis::uncertainty_percent(),
+            |s| s.record.mean_uncertainty,
             100.0,
         )?;
-        let end = |r: &[StepRecord]| r.last().map_or(0.0, |s| s.mean_uncertainty);
+        let end = |r: &[Step]| r.last().map_or(0.0, |s| s.record.mean_uncertainty);
         let rows = vec![ReportRow::new(
             format!(
-                "Fig. 4-7 mean uncertainty after {} steps, tree (random); mean +- sd [min, max] over {} seeds",
-                tree.steps(),
+                "Fig. 4-7 mean uncertainty at {}, tree (random); mean +- sd [min, max] over {} seeds",
+                measured_at(tree, THESIS_STEP),
                 tree.seeds()
             ),
-            "7.5% (random 23%), one run",
+            "7.5% (random 23%) at step 500, one run",
             both.describe_per_seed(end, 100.0, 1, "%"),
             format!(
                 "{}the footprint width (18 cells) is ours, calibrated so that random search lands near the thesis's 23%; \
-                 the tree's remaining gap is the overlap of a 3-step horizon",
-                tree.quick_note(ctx)
+                 the tree's remaining gap is the overlap of a 3-step horizon; {}",
+                tree.quick_note(ctx),
+                full_run_note(ctx, self.id(), FULL_UNCERTAINTY),
             ),
         )];
-        Ok(FigureOutput { svg, csv, rows })
+        Ok(FigureOutput {
+            svg,
+            csv,
+            rows: without_trailing_separators(rows),
+        })
     }
 }
 
@@ -64,33 +80,40 @@ impl Figure for Fig4_8 {
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
         let both = TreeAgainstRandom::of(SCENARIO, ctx)?;
         let (tree, random) = (&both.tree, &both.random);
-        let (svg, csv) =
-            both.curve_figure(self.title(), "targets found", |r| r.found as f64, 1.0)?;
-        let found = |r: &[StepRecord]| r.last().map_or(0.0, |s| s.found as f64);
-        let all = tree.targets as f64;
+        let all = tree.targets;
+        let (svg, csv) = both.curve_figure(
+            self.title(),
+            Axis::count("targets found", all, format!("all {all} targets")),
+            |s| s.record.found as f64,
+            1.0,
+        )?;
+        let found = |r: &[Step]| r.last().map_or(0.0, |s| s.record.found as f64);
         let all_found = |runs: &Runs| {
             runs.records
                 .iter()
-                .filter(|r| r.last().is_some_and(|s| s.found as f64 == all))
+                .filter(|r| r.last().is_some_and(|s| s.record.found == all))
                 .count()
         };
         let rows = vec![
             ReportRow::new(
                 format!(
-                    "Fig. 4-8 targets found after {} steps of {}, tree (random)",
-                    tree.steps(),
-                    tree.targets
+                    "Fig. 4-8 targets found by {}, of {all}, tree (random)",
+                    measured_at(tree, THESIS_STEP)
                 ),
-                "8 (random 6), one run",
+                "8 (random 6) by step 500, one run",
                 both.describe_per_seed(found, 1.0, 1, ""),
                 format!(
-                    "{}a target read as a miss three times in a row can be passed over",
-                    tree.quick_note(ctx)
+                    "{}a target read as a miss three times in a row can be passed over; {}",
+                    tree.quick_note(ctx),
+                    full_run_note(ctx, self.id(), FULL_FOUND),
                 ),
             ),
             ReportRow::new(
-                "Fig. 4-8 seeds in which every target is found, tree (random)",
-                "-",
+                format!(
+                    "Fig. 4-8 seeds in which every target is found by {}, tree (random)",
+                    measured_at(tree, THESIS_STEP)
+                ),
+                "- (its one run: tree yes, random no)",
                 format!(
                     "{} of {} ({} of {})",
                     all_found(tree),
@@ -98,9 +121,17 @@ impl Figure for Fig4_8 {
                     all_found(random),
                     random.seeds()
                 ),
-                "",
+                format!(
+                    "{}{}",
+                    tree.quick_note(ctx),
+                    full_run_note(ctx, self.id(), FULL_ALL_FOUND)
+                ),
             ),
         ];
-        Ok(FigureOutput { svg, csv, rows })
+        Ok(FigureOutput {
+            svg,
+            csv,
+            rows: without_trailing_separators(rows),
+        })
     }
 }

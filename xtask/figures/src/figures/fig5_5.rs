@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context as _, Result, ensure};
 use uavplan::rover::{scenario_svg, scenario_svg_size};
-use uavplan_mission::{RoverLink, RoverRunOptions, RoverRunReport, Scenario, run_rover};
+use uavplan_mission::{RoverLink, RoverRunOptions, RoverRunReport, SamRisk, Scenario, run_rover};
 
 use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
@@ -39,11 +39,84 @@ fn route_name(report: &RoverRunReport) -> String {
     }
 }
 
-/// The four panels, two by two, as one SVG document.
+/// Height of the key under the panels: a metre scale and the shading of each sigma.
+const KEY_HEIGHT: f64 = 64.0;
+
+/// The sigmas of the scenario's shaded areas (uncertainty regions and risk SAM sites), in
+/// increasing order, each once.
+fn sigmas(scenario: &Scenario) -> Vec<f64> {
+    let mut sigmas: Vec<f64> = scenario
+        .uncertainty_regions
+        .iter()
+        .map(|region| region.sigma)
+        .chain(
+            scenario
+                .sam_sites
+                .iter()
+                .filter_map(|site| match site.risk {
+                    SamRisk::Risk { sigma } => Some(sigma),
+                    SamRisk::NoFly => None,
+                }),
+        )
+        .collect();
+    sigmas.sort_by(f64::total_cmp);
+    sigmas.dedup();
+    sigmas
+}
+
+/// The key under the panels, its top at `y`: a scale bar of whole metres as drawn in the
+/// panels (`metre` pixels each), and a swatch of each sigma as `scenario_svg` shades it (its
+/// fill opacity 0.1 + 0.6 sigma / the largest sigma).
+fn key_svg(scenario: &Scenario, metre: f64, x: f64, y: f64) -> String {
+    let mut svg = String::new();
+    // The scale: the largest whole number of metres up to about a fifth of a panel.
+    let metres = ((0.2 * PANEL_WIDTH / metre).floor()).max(1.0);
+    let bar = metres * metre;
+    let (bar_y, text_y) = (y + 22.0, y + 40.0);
+    svg.push_str(&format!(
+        r##"<g font-family="sans-serif" font-size="13"><path d="M{x:.1},{:.1} v6 h{bar:.1} v-6" fill="none" stroke="#000000" stroke-width="1.5"/><text x="{:.1}" y="{text_y:.1}" text-anchor="middle">{metres} m</text>"##,
+        bar_y - 6.0,
+        x + bar / 2.0
+    ));
+    let sigmas = sigmas(scenario);
+    let most = sigmas.last().copied().unwrap_or(0.0);
+    let mut at = x + bar + 40.0;
+    svg.push_str(&format!(
+        r##"<text x="{at:.1}" y="{:.1}">&#963; (sd of cost per metre), shading as in the panels:</text>"##,
+        y + 14.0
+    ));
+    for sigma in &sigmas {
+        let opacity = if most > 0.0 {
+            0.1 + 0.6 * sigma / most
+        } else {
+            0.1
+        };
+        svg.push_str(&format!(
+            r##"<rect x="{at:.1}" y="{:.1}" width="28" height="16" fill="#d55e00" fill-opacity="{opacity:.2}" stroke="#d55e00"/><text x="{:.1}" y="{text_y:.1}">&#963; = {sigma}</text>"##,
+            y + 26.0,
+            at + 34.0
+        ));
+        at += 120.0;
+    }
+    svg.push_str(&format!(
+        r##"<rect x="{at:.1}" y="{:.1}" width="28" height="16" fill="#606060" stroke="#303030"/><text x="{:.1}" y="{text_y:.1}">obstacle</text><circle cx="{:.1}" cy="{:.1}" r="6" fill="#009e73"/><text x="{:.1}" y="{text_y:.1}">start</text><rect x="{:.1}" y="{:.1}" width="12" height="12" fill="#cc0000"/><text x="{:.1}" y="{text_y:.1}">goal</text></g>"##,
+        y + 26.0,
+        at + 34.0,
+        at + 110.0,
+        y + 34.0,
+        at + 120.0,
+        at + 165.0,
+        y + 28.0,
+        at + 183.0
+    ));
+    svg
+}
+
+/// The four panels, two by two, and a key under them, as one SVG document.
 fn panels_svg(scenario: &Scenario, runs: &[RoverRunReport]) -> String {
     let (w, h) = scenario_svg_size(scenario, PANEL_WIDTH, false);
     let gap = 16.0;
-    let (width, height) = (2.0 * w + 3.0 * gap, 2.0 * h + 3.0 * gap + 28.0);
+    let (width, height) = (2.0 * w + 3.0 * gap, 2.0 * h + 3.0 * gap + 28.0 + KEY_HEIGHT);
     let mut svg = format!(
         r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><rect width="100%" height="100%" fill="#ffffff"/><text x="{gap}" y="22" font-family="sans-serif" font-size="16">Fig. 5-5: ARSP on the rover testbed (blue dashed: plan; black: driven over the simulated Pioneer link)</text>"##
     );
@@ -79,6 +152,9 @@ fn panels_svg(scenario: &Scenario, runs: &[RoverRunReport]) -> String {
                 .replacen("<svg ", &format!(r#"<svg x="{x:.0}" y="{y:.0}" "#), 1);
         svg.push_str(&body);
     }
+    // The panels draw the world at PANEL_WIDTH pixels across its width.
+    let metre = PANEL_WIDTH / (scenario.world.max.0 - scenario.world.min.0);
+    svg.push_str(&key_svg(scenario, metre, gap, 28.0 + gap + 2.0 * (h + gap)));
     svg.push_str("</svg>\n");
     svg
 }
@@ -172,8 +248,9 @@ impl Figure for Fig5_5 {
             .iter()
             .map(|r| r.drive.max_cross_track)
             .fold(0.0, f64::max);
-        // How deep the rounded corners cut into an obstacle (the thesis plans without a
-        // clearance, and so do we here; `uavplan rover --clearance` plans with one).
+        // How deep the rounded corners cut into an obstacle. The thesis plans without a
+        // clearance, and so do we here (`uavplan rover --clearance` plans with one); it does not
+        // say whether its rover cut corners, so the row claims only the planning.
         let deepest = runs
             .iter()
             .filter_map(|r| r.drive.closest_obstacle)
@@ -187,8 +264,9 @@ impl Figure for Fig5_5 {
                  cross-track {worst:.3} m; {}",
                 if deepest > 0.0 {
                     format!(
-                        "the rounded corners cut up to {deepest:.3} m into an obstacle tip \
-                         (planned without a clearance, as in the thesis)"
+                        "the rounded corners cut up to {deepest:.3} m into an obstacle tip: \
+                         planned without a clearance, as the thesis's planner does; `uavplan \
+                         rover --clearance` keeps one"
                     )
                 } else {
                     "the drives keep clear of every obstacle".to_owned()

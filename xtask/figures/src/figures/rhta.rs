@@ -1,5 +1,5 @@
-//! The task assignment's two studies (issue 4; thesis sec. 1.1.2 chooses m = 2 without a
-//! table): `rhta-horizon`, RHTA's score loss against the exact baseline and its solve time
+//! The task assignment's two studies (thesis sec. 1.1.2 recommends m = 2, after its ref. [15],
+//! without a table): `rhta-horizon`, RHTA's score loss against the exact baseline and its solve time
 //! for m = 1..4 on random instances, and `rhta-scale`, RHTA's solve time against the
 //! problem's size up to the Fig. 5-4 scenario.
 
@@ -14,8 +14,9 @@ use uavplan_rhta::{
 };
 
 use super::fig2_mission::load_scenario;
-use super::statistics::{mean, median};
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use super::statistics::{Summary, mean, median};
+use crate::chart::{LineChart, Series, Style};
+use crate::{Context, Figure, FigureOutput, ReportRow, build_profile, chart, csv};
 
 /// The horizons compared.
 const HORIZONS: [usize; 4] = [1, 2, 3, 4];
@@ -41,15 +42,45 @@ fn timed<T>(f: impl FnOnce() -> Result<T>) -> Result<(T, f64)> {
 /// `rhta-horizon`.
 pub(crate) struct RhtaHorizon;
 
+/// How many times each RHTA solve of the studies is timed; a solve's time is the median.
+const TIMING_REPEATS: usize = 3;
+
 /// One instance of the horizon study: the exact score and time, and per horizon the loss
-/// (percent of the exact score) and the time.
+/// (percent of the exact score), the time (median of [`TIMING_REPEATS`] solves), the horizons
+/// RHTA solved and their petal columns.
 struct HorizonRow {
     seed: u64,
     exact_score: f64,
     exact_seconds: f64,
     loss_percent: Vec<f64>,
     seconds: Vec<f64>,
+    horizons: Vec<usize>,
+    petals: Vec<usize>,
     unproven: usize,
+}
+
+/// `mean [min, max]` of some values, scaled, with `decimals` decimals and a unit.
+fn mean_and_range(values: &[f64], scale: f64, decimals: usize, unit: &str) -> String {
+    let s = Summary::of(values);
+    let d = decimals;
+    format!(
+        "{:.d$}{unit} [{:.d$}, {:.d$}]",
+        scale * s.mean,
+        scale * s.min,
+        scale * s.max
+    )
+}
+
+/// `median [min, max]` of some values, scaled, with `decimals` decimals and a unit.
+fn median_and_range(values: &[f64], scale: f64, decimals: usize, unit: &str) -> String {
+    let s = Summary::of(values);
+    let d = decimals;
+    format!(
+        "{:.d$}{unit} [{:.d$}, {:.d$}]",
+        scale * median(values.to_vec()),
+        scale * s.min,
+        scale * s.max
+    )
 }
 
 impl Figure for RhtaHorizon {
@@ -64,13 +95,14 @@ impl Figure for RhtaHorizon {
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
         // The issue's study: 20 instances of 5 vehicles and 12 targets. The quick run's
         // smaller instances keep the exact baseline (one MILP over every target set of every
-        // vehicle) to seconds in an unoptimised build.
+        // vehicle) to seconds also in `cargo test`'s unoptimised build.
         let (instances, vehicles, targets) = if ctx.quick { (3, 4, 8) } else { (20, 5, 12) };
         let exact_options = RhtaOptions {
             time_limit: Some(Duration::from_secs(600)),
             ..RhtaOptions::default()
         };
-        let rows: Vec<HorizonRow> = (0..instances)
+        // The answers (and the exact baseline's one timed solve) in parallel...
+        let solved: Vec<(Problem, HorizonRow)> = (0..instances)
             .into_par_iter()
             .map(|i| {
                 let seed = HORIZON_SEED_BASE + i;
@@ -87,19 +119,37 @@ impl Figure for RhtaHorizon {
                     exact_seconds,
                     loss_percent: Vec::new(),
                     seconds: Vec::new(),
+                    horizons: Vec::new(),
+                    petals: Vec::new(),
                     unproven: unproven(&best),
                 };
                 for m in HORIZONS {
-                    let (assignment, seconds) =
-                        timed(|| Ok(plan(&problem, &RhtaOptions::with_horizon(m))?))?;
+                    let assignment = plan(&problem, &RhtaOptions::with_horizon(m))?;
                     row.unproven += unproven(&assignment);
                     row.loss_percent
                         .push(100.0 * (best.score - assignment.score) / best.score);
-                    row.seconds.push(seconds);
+                    row.horizons.push(assignment.solves.len());
+                    row.petals
+                        .push(assignment.solves.iter().map(|s| s.petals).sum());
                 }
-                Ok(row)
+                Ok((problem, row))
             })
             .collect::<Result<_>>()?;
+        // ... then RHTA's times one solve at a time, so that no other solve shares the cores,
+        // the horizons interleaved so that load from other processes hits them alike.
+        let mut rows = Vec::with_capacity(solved.len());
+        for (problem, mut row) in solved {
+            let mut samples = vec![Vec::new(); HORIZONS.len()];
+            for _ in 0..TIMING_REPEATS {
+                for (k, m) in HORIZONS.iter().enumerate() {
+                    let (_, seconds) =
+                        timed(|| Ok(plan(&problem, &RhtaOptions::with_horizon(*m))?))?;
+                    samples[k].push(seconds);
+                }
+            }
+            row.seconds = samples.into_iter().map(median).collect();
+            rows.push(row);
+        }
         let unproven: usize = rows.iter().map(|r| r.unproven).sum();
         ensure!(
             unproven == 0,
@@ -115,14 +165,23 @@ impl Figure for RhtaHorizon {
         let times: Vec<Vec<f64>> = (0..HORIZONS.len())
             .map(|k| column(k, |r| &r.seconds))
             .collect();
+        let horizons: Vec<Vec<f64>> = (0..HORIZONS.len())
+            .map(|k| rows.iter().map(|r| r.horizons[k] as f64).collect())
+            .collect();
+        let petals: Vec<Vec<f64>> = (0..HORIZONS.len())
+            .map(|k| rows.iter().map(|r| r.petals[k] as f64).collect())
+            .collect();
         // Loss bars, with each horizon's median solve time in its label.
         let labels: Vec<String> = HORIZONS
             .iter()
             .zip(&times)
-            .map(|(m, t)| format!("m = {m} ({:.0} ms)", 1e3 * median(t.clone())))
+            .map(|(m, t)| format!("m = {m} ({:.1} ms)", 1e3 * median(t.clone())))
             .collect();
         let svg = chart::grouped_bar_chart(
-            self.title(),
+            &format!(
+                "RHTA's horizon m: score loss against the exact assignment, {instances} \
+                 instances (median solve time)"
+            ),
             &labels,
             &[
                 (
@@ -143,6 +202,8 @@ impl Figure for RhtaHorizon {
         for m in HORIZONS {
             headers.push(format!("loss_pct_m{m}"));
             headers.push(format!("seconds_m{m}"));
+            headers.push(format!("horizons_m{m}"));
+            headers.push(format!("petals_m{m}"));
         }
         let header_refs: Vec<&str> = headers.iter().map(String::as_str).collect();
         let csv = csv::to_string(
@@ -156,37 +217,148 @@ impl Figure for RhtaHorizon {
                 for k in 0..HORIZONS.len() {
                     cells.push(format!("{:.4}", r.loss_percent[k]));
                     cells.push(format!("{:.5}", r.seconds[k]));
+                    cells.push(r.horizons[k].to_string());
+                    cells.push(r.petals[k].to_string());
                 }
                 cells
             }),
         );
-        let quick = if ctx.quick {
+        let build = build_profile();
+        let setting = if ctx.quick {
             format!(
-                "quick run: {instances} instances of {vehicles} vehicles and {targets} targets, \
-                 unoptimised build; "
+                "quick run: {instances} instances of {vehicles} vehicles and {targets} targets \
+                 (full run: 20 of 5 and 12), {build}; "
             )
         } else {
-            String::new()
+            format!("{build}; ")
+        };
+        // What the numbers show, said plainly, each horizon against the one before.
+        let mean_loss: Vec<f64> = losses.iter().map(|l| mean(l.iter().copied())).collect();
+        let median_time: Vec<f64> = times.iter().map(|t| median(t.clone())).collect();
+        let mean_petals: Vec<f64> = petals.iter().map(|p| mean(p.iter().copied())).collect();
+        let mean_horizons: Vec<f64> = horizons.iter().map(|h| mean(h.iter().copied())).collect();
+        let against_previous = |k: usize| -> String {
+            if k == 0 {
+                let fastest = (0..HORIZONS.len())
+                    .min_by(|&a, &b| median_time[a].total_cmp(&median_time[b]))
+                    .unwrap_or(0);
+                return if fastest == 0 {
+                    format!(
+                        "m = {} is the fastest here, as the thesis's \"smaller m, less load\" \
+                         says. ",
+                        HORIZONS[0]
+                    )
+                } else {
+                    format!(
+                        "Unlike the thesis's \"smaller m, less load\", m = {} is not the fastest \
+                         here: m = {} is, at {:.1} ms (the m = {} row says why). ",
+                        HORIZONS[0],
+                        HORIZONS[fastest],
+                        1e3 * median_time[fastest],
+                        HORIZONS[1]
+                    )
+                };
+            }
+            let (m, previous) = (HORIZONS[k], HORIZONS[k - 1]);
+            let worse: Vec<String> = rows
+                .iter()
+                .filter(|r| r.loss_percent[k] > r.loss_percent[k - 1] + 1e-9)
+                .map(|r| {
+                    format!(
+                        "seed {}: {:.2}% against {:.2}%",
+                        r.seed,
+                        r.loss_percent[k],
+                        r.loss_percent[k - 1]
+                    )
+                })
+                .collect();
+            let loss = if worse.is_empty() {
+                format!("m = {m} loses no more than m = {previous} on any instance")
+            } else {
+                format!(
+                    "m = {m} loses more than m = {previous} on {} of {instances} instances ({}){}: \
+                     RHTA commits only the first target of each chosen petal and values the rest \
+                     with a heuristic cost-to-go, so a longer petal can commit a worse first \
+                     target",
+                    worse.len(),
+                    worse.join("; "),
+                    if mean_loss[k] > mean_loss[k - 1] {
+                        ", and more on average"
+                    } else {
+                        ""
+                    }
+                )
+            };
+            let faster_on = rows
+                .iter()
+                .filter(|r| r.seconds[k - 1] > r.seconds[k])
+                .count();
+            let time = if median_time[k] < median_time[k - 1] {
+                let mut text = format!(
+                    "m = {m} is faster than m = {previous} ({:.1} against {:.1} ms median; on \
+                     {faster_on} of {instances} instances) with more petal columns ({:.0} against \
+                     {:.0}) and {:.1} against {:.1} horizons: the time does not follow the petal \
+                     count here, where fixed costs per horizon and the machine's load weigh as \
+                     much",
+                    1e3 * median_time[k],
+                    1e3 * median_time[k - 1],
+                    mean_petals[k],
+                    mean_petals[k - 1],
+                    mean_horizons[k],
+                    mean_horizons[k - 1]
+                );
+                if previous == 1 {
+                    text.push_str(
+                        "; among them HiGHS's feasibility jump (a search for a first incumbent), \
+                         which crates/rhta-milp/src/milp.rs skips only on a horizon warm-started \
+                         from the previous horizon's unfinished petals, and m = 1 leaves none, so \
+                         every m = 1 horizon runs it (the likely cause; not timed apart here)",
+                    );
+                }
+                text
+            } else {
+                format!(
+                    "m = {m} is slower than m = {previous} ({:.1} against {:.1} ms median), with \
+                     more petal columns ({:.0} against {:.0}): the thesis's \"smaller m, less \
+                     load\" holds from m = {previous} to {m}",
+                    1e3 * median_time[k],
+                    1e3 * median_time[k - 1],
+                    mean_petals[k],
+                    mean_petals[k - 1]
+                )
+            };
+            format!("{loss}; {time}. ")
         };
         let mut report = Vec::new();
         for (k, m) in HORIZONS.iter().enumerate() {
+            let thesis = if *m == 2 {
+                "m = 2 \"appears to offer the best trade-off\" (sec. 1.1.2, citing ref. [15]); \
+                 no table"
+            } else {
+                "\"reducing m significantly decreases the computational load\" (sec. 1.1.2); no \
+                 numbers"
+            };
             report.push(ReportRow::new(
                 format!(
-                    "RHTA m = {m}: score loss vs exact, {instances} random instances \
-                     ({vehicles} vehicles, {targets} targets, 5 obstacles)"
+                    "RHTA m = {m}: score loss vs exact and solve time over {instances} random \
+                     instances ({vehicles} vehicles, {targets} targets, 5 obstacles): mean \
+                     [min, max] loss, median [min, max] time"
                 ),
-                if *m == 2 {
-                    "m = 2 recommended (sec. 1.1.2), no table"
-                } else {
-                    "-"
-                },
+                thesis,
                 format!(
-                    "mean {:.2}%, worst {:.2}%, median solve {:.1} ms",
-                    mean(losses[k].iter().copied()),
-                    losses[k].iter().copied().fold(0.0, f64::max),
-                    1e3 * median(times[k].clone())
+                    "loss {}; solve {}; {:.1} horizons, {:.0} petal columns (means)",
+                    mean_and_range(&losses[k], 1.0, 2, "%"),
+                    median_and_range(&times[k], 1e3, 1, " ms"),
+                    mean_horizons[k],
+                    mean_petals[k],
                 ),
-                format!("{quick}every solve proven optimal; the thesis gives no numbers"),
+                format!(
+                    "{setting}every solve proven optimal; the thesis gives no numbers. {}\
+                     {instances} instances are few to rank horizons this close; an instance's \
+                     time is the median of {TIMING_REPEATS} solves in a row, one solve at a time \
+                     on a shared machine",
+                    against_previous(k)
+                ),
             ));
         }
         report.push(ReportRow::new(
@@ -197,7 +369,10 @@ impl Figure for RhtaHorizon {
                 median(rows.iter().map(|r| r.exact_seconds).collect()),
                 rows.iter().map(|r| r.exact_seconds).fold(0.0, f64::max)
             ),
-            format!("{quick}one MILP over every target set of every vehicle"),
+            format!(
+                "{setting}one MILP over every target set of every vehicle, one solve each, the \
+                 instances solved in parallel, one per core"
+            ),
         ));
         Ok(FigureOutput {
             svg,
@@ -213,20 +388,47 @@ pub(crate) struct RhtaScale;
 /// The sizes of the scale study, (vehicles, targets), up to Fig. 5-4's.
 const SIZES: [(usize, usize); 7] = [(2, 6), (3, 9), (4, 12), (5, 15), (6, 18), (7, 22), (8, 26)];
 
-/// One solve of the scale study.
+/// How many times each shipped scenario's start problem is solved and timed.
+const SHIPPED_REPEATS: usize = 5;
+
+/// One instance of the scale study: its solve times (one for a random instance, which is
+/// solved once, [`SHIPPED_REPEATS`] for a shipped scenario, in order).
 struct ScaleRow {
     instance: String,
     vehicles: usize,
     targets: usize,
     timing: bool,
-    seconds: f64,
+    seconds: Vec<f64>,
     horizons: usize,
     unproven: usize,
 }
 
-/// RHTA at m = 2 on `problem`, timed.
-fn scale_row(instance: String, problem: &Problem, timing: bool) -> Result<ScaleRow> {
-    let (assignment, seconds) = timed(|| Ok(plan(problem, &RhtaOptions::default())?))?;
+impl ScaleRow {
+    /// The median of its solve times.
+    fn median_seconds(&self) -> f64 {
+        median(self.seconds.clone())
+    }
+
+    fn is_random(&self) -> bool {
+        self.instance.starts_with("random")
+    }
+}
+
+/// RHTA at m = 2 on `problem`, solved and timed `repeats` times.
+fn scale_row(
+    instance: String,
+    problem: &Problem,
+    timing: bool,
+    repeats: usize,
+) -> Result<ScaleRow> {
+    let mut seconds = Vec::with_capacity(repeats);
+    let mut last = None;
+    for _ in 0..repeats.max(1) {
+        let (assignment, elapsed) = timed(|| Ok(plan(problem, &RhtaOptions::default())?))?;
+        seconds.push(elapsed);
+        last = Some(assignment);
+    }
+    let assignment = last.context("at least one solve")?;
     Ok(ScaleRow {
         instance,
         vehicles: problem.vehicles().len(),
@@ -281,11 +483,18 @@ impl Figure for RhtaScale {
                     seed,
                 })
                 .problem()?;
-                scale_row(format!("random seed {seed}"), &problem, timing)
+                scale_row(format!("random seed {seed}"), &problem, timing, 1)
             })
             .collect::<Result<_>>()?;
+        // The shipped scenarios one solve at a time, each several times: a single solve's
+        // time on a shared machine is not its time.
         for name in ["fig2-4", "fig5-4"] {
-            rows.push(scale_row(name.to_owned(), &scenario_problem(name)?, true)?);
+            rows.push(scale_row(
+                name.to_owned(),
+                &scenario_problem(name)?,
+                true,
+                SHIPPED_REPEATS,
+            )?);
         }
         let family = |timing: bool| -> Vec<(f64, f64)> {
             sizes
@@ -293,76 +502,162 @@ impl Figure for RhtaScale {
                 .map(|&(_, t)| {
                     let seconds: Vec<f64> = rows
                         .iter()
-                        .filter(|r| r.timing == timing && r.targets == t && r.instance != "fig5-4")
-                        .filter(|r| r.instance.starts_with("random"))
-                        .map(|r| r.seconds)
+                        .filter(|r| r.is_random() && r.timing == timing && r.targets == t)
+                        .map(ScaleRow::median_seconds)
                         .collect();
                     (t as f64, 1e3 * median(seconds))
                 })
                 .collect()
         };
-        let shipped: Vec<(f64, f64)> = rows
-            .iter()
-            .filter(|r| !r.instance.starts_with("random"))
-            .map(|r| (r.targets as f64, 1e3 * r.seconds))
-            .collect();
-        let svg = chart::line_chart(
+        let shipped: Vec<&ScaleRow> = rows.iter().filter(|r| !r.is_random()).collect();
+        let (smallest, largest) = (
+            sizes.first().context("at least one size")?,
+            sizes.last().context("at least one size")?,
+        );
+        // Each shipped scenario its own dot, not joined: they are separate problems, not a
+        // curve.
+        let mut chart = LineChart::new(
             self.title(),
-            "targets (vehicles = targets / 3, up to 8)",
+            &format!(
+                "targets (random: {} vehicles x {} targets up to {} x {}; shipped: as in the key)",
+                smallest.0, smallest.1, largest.0, largest.1
+            ),
             "solve time (ms), median",
-            &[
-                ("random, no timing", family(false)),
-                ("random, kinds + windows + after", family(true)),
-                ("shipped scenarios (fig2-4, fig5-4)", shipped),
-            ],
-        )?;
+        )
+        .series(Series::new("random, no timing", family(false)))
+        .series(Series::new("random, kinds + windows + after", family(true)))
+        .y_min(0.0);
+        for r in &shipped {
+            chart = chart.series(
+                Series::new(
+                    format!(
+                        "scenarios/{}.ron start, {} vehicles (median of {})",
+                        r.instance,
+                        r.vehicles,
+                        r.seconds.len()
+                    ),
+                    vec![(r.targets as f64, 1e3 * r.median_seconds())],
+                )
+                .style(Style::Points),
+            );
+        }
+        let svg = chart.to_svg()?;
         let csv = csv::to_string(
             &[
-                "instance", "vehicles", "targets", "timing", "seconds", "horizons", "unproven",
+                "instance",
+                "vehicles",
+                "targets",
+                "timing",
+                "seconds",
+                "solves_timed",
+                "first_seconds",
+                "min_seconds",
+                "max_seconds",
+                "horizons",
+                "unproven",
             ],
             rows.iter().map(|r| {
+                let range = Summary::of(&r.seconds);
                 vec![
                     r.instance.clone(),
                     r.vehicles.to_string(),
                     r.targets.to_string(),
                     r.timing.to_string(),
-                    format!("{:.5}", r.seconds),
+                    format!("{:.5}", r.median_seconds()),
+                    r.seconds.len().to_string(),
+                    format!("{:.5}", r.seconds[0]),
+                    format!("{:.5}", range.min),
+                    format!("{:.5}", range.max),
                     r.horizons.to_string(),
                     r.unproven.to_string(),
                 ]
             }),
         );
-        let quick = if ctx.quick {
-            "quick run: sizes up to 4 x 12, one seed, unoptimised build; "
-        } else {
-            ""
-        };
-        let fig5_4 = rows
-            .iter()
-            .find(|r| r.instance == "fig5-4")
-            .expect("fig5-4 is always run");
-        let largest = sizes.last().expect("at least one size").1;
-        let mut report = vec![ReportRow::new(
-            "RHTA m = 2 on scenarios/fig5-4.ron (8 vehicles, 26 targets, 5 obstacles, 4 SAM \
-             sites, timing)",
-            "solved in the GUI of sec. 5.1.3; no time given",
+        let build = build_profile();
+        let setting = if ctx.quick {
             format!(
-                "{:.2} s over {} horizons, {} not proven optimal",
-                fig5_4.seconds, fig5_4.horizons, fig5_4.unproven
+                "quick run: sizes up to {} x {}, one seed (full run: up to 8 x 26, three seeds), \
+                 {build}; ",
+                largest.0, largest.1
+            )
+        } else {
+            format!("{build}; ")
+        };
+        let find = |name: &str| {
+            rows.iter()
+                .find(|r| r.instance == name)
+                .with_context(|| format!("{name} is always run"))
+        };
+        let times = |r: &ScaleRow| {
+            let range = Summary::of(&r.seconds);
+            format!(
+                "median {:.1} ms of {} solves [{:.1}, {:.1}], the first {:.1} ms",
+                1e3 * r.median_seconds(),
+                r.seconds.len(),
+                1e3 * range.min,
+                1e3 * range.max,
+                1e3 * r.seconds[0]
+            )
+        };
+        let fig5_4 = find("fig5-4")?;
+        let fig2_4 = find("fig2-4")?;
+        // The goal set for this problem when RHTA was built (docs/performance.md, "Task
+        // assignment (RHTA)"): the Fig. 5-4 start in under 1 s on 2 cores, release build.
+        let goal_met = if fig5_4.median_seconds() < 1.0 {
+            "met"
+        } else {
+            "not met"
+        };
+        let mut report = vec![
+            ReportRow::new(
+                "RHTA m = 2 on scenarios/fig5-4.ron's start (8 vehicles, 26 targets, 5 \
+                 obstacles, 4 SAM sites, timing)",
+                "solved in the GUI of sec. 5.1.3; no time given",
+                format!(
+                    "{}; {} horizons, {} not proven optimal",
+                    times(fig5_4),
+                    fig5_4.horizons,
+                    fig5_4.unproven
+                ),
+                format!(
+                    "{setting}our goal for this problem is a full RHTA solve in under 1 s on 2 \
+                     cores in a release build: {goal_met} (median)"
+                ),
             ),
-            format!("{quick}goal of issue 4: under 1 s on 2 cores (release build)"),
-        )];
+            ReportRow::new(
+                format!(
+                    "RHTA m = 2 on scenarios/fig2-4.ron's start ({} vehicles, the {} targets \
+                     known at the start)",
+                    fig2_4.vehicles, fig2_4.targets
+                ),
+                "-",
+                format!(
+                    "{}; {} horizons, {} not proven optimal",
+                    times(fig2_4),
+                    fig2_4.horizons,
+                    fig2_4.unproven
+                ),
+                format!(
+                    "{setting}the same problem as fig2-2's replan 0 (the same 11 targets, not \
+                     the 17 that the `rhta/plan_m2/fig2-4` benchmark knows at once; the same m = \
+                     2 and options), whose assignment phase fig2-2.csv gives as a median over \
+                     flights: the two differ by when they ran, not by what they solve. A single \
+                     solve's time varies by a factor of several with the load other processes \
+                     put on the 2 shared cores: the range here is over {} solves in a row",
+                    fig2_4.seconds.len()
+                ),
+            ),
+        ];
         for timing in [false, true] {
             let at_largest: Vec<&ScaleRow> = rows
                 .iter()
-                .filter(|r| {
-                    r.instance.starts_with("random") && r.timing == timing && r.targets == largest
-                })
+                .filter(|r| r.is_random() && r.timing == timing && r.targets == largest.1)
                 .collect();
             report.push(ReportRow::new(
                 format!(
-                    "RHTA m = 2, random {} targets{}",
-                    largest,
+                    "RHTA m = 2, random {} vehicles x {} targets{}",
+                    largest.0,
+                    largest.1,
                     if timing {
                         ", kinds + windows + after"
                     } else {
@@ -371,12 +666,17 @@ impl Figure for RhtaScale {
                 ),
                 "-",
                 format!(
-                    "median {:.1} ms over {} seeds, {} solves not proven optimal",
-                    1e3 * median(at_largest.iter().map(|r| r.seconds).collect()),
+                    "median {:.1} ms over {} seed{} (one solve each), {} solves not proven \
+                     optimal",
+                    1e3 * median(at_largest.iter().map(|r| r.median_seconds()).collect()),
                     at_largest.len(),
+                    if at_largest.len() == 1 { "" } else { "s" },
                     at_largest.iter().map(|r| r.unproven).sum::<usize>()
                 ),
-                format!("{quick}a solve not proven optimal reached the 10 s horizon limit"),
+                format!(
+                    "{setting}random instances are solved in parallel, one per core; a solve \
+                     not proven optimal reached the 10 s horizon limit"
+                ),
             ));
         }
         Ok(FigureOutput {

@@ -18,6 +18,7 @@ use uavplan_robust_path::{
 
 use super::per_mode::PerMode;
 use super::statistics::{Summary, median};
+use crate::chart::{LineChart, Series, Style, XTicks, palette};
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The thesis's alpha and Gamma (sec. 3.6.3).
@@ -76,7 +77,8 @@ pub(crate) struct Outcome {
     pub(crate) sd: f64,
     /// Arcs on the path.
     pub(crate) arcs: usize,
-    /// Seconds per run: RDSP's one run; for the others the median of interleaved rounds.
+    /// Seconds per run, the median of interleaved rounds after a warm-up (for RDSP in the
+    /// full run, its one run).
     pub(crate) seconds: f64,
     /// The path, for the figures that compare paths.
     pub(crate) path: Path,
@@ -96,6 +98,9 @@ pub(crate) struct GraphRun {
     pub(crate) rdsp_status: Option<MilpStatus>,
     /// Seconds of the unpruned Bertsimas-Sim (one Dijkstra per distinct deviation).
     pub(crate) bertsimas_sim_full_seconds: f64,
+    /// Nominal subproblems solved by the pruned Bertsimas-Sim and by the unpruned one (the
+    /// distinct deviations plus one): the work behind their times, free of timing noise.
+    pub(crate) bertsimas_sim_subproblems: (usize, usize),
     /// Wall-clock seconds of this graph's whole part of the experiment (generation, four
     /// planners once each, Monte Carlo), without the repeated timing runs.
     pub(crate) wall_seconds: f64,
@@ -156,6 +161,15 @@ impl Experiment {
     }
 }
 
+/// "1 graph", "2 graphs".
+pub(crate) fn graphs(count: usize) -> String {
+    if count == 1 {
+        "1 graph".to_owned()
+    } else {
+        format!("{count} graphs")
+    }
+}
+
 /// The seed of graph `index` of size `nodes`: the same graphs in every run and figure.
 pub(crate) fn graph_seed(nodes: usize, index: usize) -> u64 {
     1000 * nodes as u64 + index as u64
@@ -163,13 +177,18 @@ pub(crate) fn graph_seed(nodes: usize, index: usize) -> u64 {
 
 /// Seconds per run of each of `planners`: the median over `rounds` rounds of `batch` runs
 /// each, the planners taking turns within every round, so that load from other processes
-/// falls on all of them alike.
+/// falls on all of them alike. Each planner first runs once untimed: the first run of a
+/// process or on a fresh graph pays for cold caches and first allocations, and with few
+/// rounds that one run could set the median.
 pub(crate) fn interleaved_medians(
     rounds: usize,
     batch: u32,
     planners: &mut [&mut dyn FnMut() -> Result<()>],
 ) -> Result<Vec<f64>> {
     let mut samples = vec![Vec::with_capacity(rounds); planners.len()];
+    for planner in planners.iter_mut() {
+        planner()?;
+    }
     for _ in 0..rounds.max(1) {
         for (planner, samples) in planners.iter_mut().zip(samples.iter_mut()) {
             let started = Instant::now();
@@ -212,13 +231,11 @@ fn run_experiment(quick: bool) -> Result<Experiment> {
             let arsp_path = arsp(g, goal, ALPHA)?
                 .path_from(origin)
                 .ok_or_else(no_path)?;
-            let bertsimas = bertsimas_sim_pruned(g, origin, goal, GAMMA)?
-                .ok_or_else(no_path)?
-                .path;
+            let bertsimas = bertsimas_sim_pruned(g, origin, goal, GAMMA)?.ok_or_else(no_path)?;
             let mut paths = vec![
                 (Planner::Nominal, nominal),
                 (Planner::Arsp, arsp_path),
-                (Planner::BertsimasSim, bertsimas),
+                (Planner::BertsimasSim, bertsimas.path.clone()),
             ];
             let mut rdsp_status = None;
             let mut rdsp_seconds = 0.0;
@@ -229,6 +246,7 @@ fn run_experiment(quick: bool) -> Result<Experiment> {
                 rdsp_status = Some(route.status);
                 paths.push((Planner::Rdsp, route.path.ok_or_else(no_path)?));
             }
+            let pruned_subproblems = bertsimas.subproblems;
             let only_paths: Vec<Path> = paths.iter().map(|(_, p)| p.clone()).collect();
             let costs = evaluate_paths(g, &only_paths, samples, seed)?;
             let wall_seconds = started.elapsed().as_secs_f64();
@@ -250,8 +268,14 @@ fn run_experiment(quick: bool) -> Result<Experiment> {
                     },
                 ],
             )?;
+            // After a warm-up, five rounds in the quick run, not one: a single run of a
+            // fraction of a millisecond on a shared machine can be several times its median
+            // (the quick run's 50-node point once came out at three times the 110-node one).
+            // The full run keeps three: its every-d runs take up to a quarter of a second, and
+            // its median over 16 graphs per size absorbs an outlier.
+            let mut full_subproblems = 0;
             let slow = interleaved_medians(
-                if quick { 1 } else { 3 },
+                if quick { 5 } else { 3 },
                 1,
                 &mut [
                     &mut || {
@@ -259,11 +283,25 @@ fn run_experiment(quick: bool) -> Result<Experiment> {
                         Ok(())
                     },
                     &mut || {
-                        black_box(bertsimas_sim(g, origin, goal, GAMMA)?);
+                        let route = black_box(bertsimas_sim(g, origin, goal, GAMMA)?);
+                        full_subproblems = route.map_or(0, |r| r.subproblems);
                         Ok(())
                     },
                 ],
             )?;
+            // RDSP's answer run above is its warm-up; the quick run, whose RDSP graphs are
+            // small, also takes the median of three more runs. The full run keeps the one run
+            // (16 graphs per size, and a median over them).
+            if quick && nodes <= rdsp_max_nodes {
+                rdsp_seconds = interleaved_medians(
+                    3,
+                    1,
+                    &mut [&mut || {
+                        black_box(rdsp(g, origin, goal, &options)?);
+                        Ok(())
+                    }],
+                )?[0];
+            }
             let (nominal_seconds, arsp_seconds) = (fast[0], fast[1]);
             let (pruned_seconds, full_seconds) = (slow[0], slow[1]);
             let seconds = |planner| match planner {
@@ -294,6 +332,7 @@ fn run_experiment(quick: bool) -> Result<Experiment> {
                 outcomes,
                 rdsp_status,
                 bertsimas_sim_full_seconds: full_seconds,
+                bertsimas_sim_subproblems: (pruned_subproblems, full_subproblems),
                 wall_seconds,
             });
         }
@@ -454,7 +493,10 @@ impl Figure for Table3_2 {
         }
         let header_refs: Vec<&str> = headers.iter().map(String::as_str).collect();
         let csv = csv::to_string(&header_refs, lines);
-        let svg = change_chart(self.title(), &runs)?;
+        let svg = change_chart(
+            "Table 3.2: change of path cost from nominal, 200 nodes",
+            &runs,
+        )?;
 
         let note = experiment.quick_note();
         let mut rows = Vec::new();
@@ -463,8 +505,12 @@ impl Figure for Table3_2 {
             "Table 3.2 nominal path: mean cost, sd of cost (range over graphs)",
             "mean 3.53-4.39, sd 0.08-0.24 (8 graphs)",
             format!(
-                "mean {:.2}-{:.2}, sd {:.3}-{:.3} ({} graphs)",
-                m.min, m.max, s.min, s.max, m.count
+                "mean {:.2}-{:.2}, sd {:.3}-{:.3} ({})",
+                m.min,
+                m.max,
+                s.min,
+                s.max,
+                graphs(m.count)
             ),
             format!("{note}{COST_SCALE_WHY}"),
         ));
@@ -477,7 +523,8 @@ impl Figure for Table3_2 {
                 thesis_change(planner),
                 planner,
                 &runs,
-                &format!("{note}{}", change_why(planner)),
+                &note,
+                change_why(planner),
             ));
         }
         let unchanged = runs
@@ -506,12 +553,13 @@ impl Figure for Table3_2 {
             "Sec. 3.6.3 experiment wall time: 6 sizes x 8 graphs, 4 planners, Monte Carlo (goal: under 60 s on 2 cores)",
             "not reported (CPLEX on a Pentium 4)",
             format!(
-                "{:.1} s for the first {THESIS_GRAPHS} graphs of each size ({} graphs in all, {:.1} s); \
-                 RDSP optimal on {optimal} of {} graphs",
+                "{:.1} s for the first {} of each size ({} in all, {:.1} s); RDSP optimal on \
+                 {optimal} of {}",
                 experiment.thesis_sized_seconds(),
-                experiment.runs.len(),
+                graphs(THESIS_GRAPHS.min(experiment.graphs_per_size)),
+                graphs(experiment.runs.len()),
                 experiment.runs.iter().map(|r| r.wall_seconds).sum::<f64>(),
-                statuses.len()
+                graphs(statuses.len())
             ),
             format!(
                 "{note}{} realizations per graph; timing repetitions for Fig. 3-9 excluded",
@@ -523,9 +571,10 @@ impl Figure for Table3_2 {
 }
 
 /// Why our costs are on the scale they are (see `THESIS_3_6_COST_PER_LENGTH`).
-pub(crate) const COST_SCALE_WHY: &str = "costs in the thesis's unit: lower = 2.08 x length \
-     (THESIS_3_6_COST_PER_LENGTH, calibrated on this row's mean alone; with plain lengths the \
-     means are 1.9 and ARSP at alpha = 3 barely moves, sd -2%); origin (0, 0), goal (1, 1)";
+pub(crate) const COST_SCALE_WHY: &str = "costs in the thesis's unit: an arc's lower cost is \
+     2.08 times its length (our cost per unit length, calibrated on this row's mean alone; \
+     with plain lengths the means are 1.9 and ARSP at alpha = 3 barely moves, sd -2%); origin \
+     (0, 0), goal (1, 1)";
 
 /// Why a robust planner's Table 3.2 average may differ from the thesis's.
 fn change_why(planner: Planner) -> &'static str {
@@ -559,13 +608,15 @@ pub(crate) fn nominal_cost_summaries(runs: &[&GraphRun]) -> (Summary, Summary) {
 }
 
 /// A report row of one robust planner's change from nominal over `runs`, beside Table 3.2's
-/// averages.
+/// averages; its why is `note` (the quick run's, or empty) and then `why` where the planner
+/// ran, or why it did not.
 pub(crate) fn change_row(
     item: &str,
     thesis: String,
     planner: Planner,
     runs: &[&GraphRun],
     note: &str,
+    why: &str,
 ) -> ReportRow {
     let changes: Vec<(f64, f64)> = runs.iter().filter_map(|r| r.change(planner)).collect();
     if changes.is_empty() {
@@ -586,43 +637,66 @@ pub(crate) fn change_row(
             Summary::of(&means).describe(2, "%"),
             Summary::of(&sds).describe(2, "%")
         ),
-        note.to_owned(),
+        format!("{note}{why}").trim_end_matches("; ").to_owned(),
     )
 }
 
 /// The chart of Figs. 3-7, 3-8, 3-14 to 3-17(b) and Table 3.2: per robust planner, the
-/// change of mean and of sd from nominal, averaged over the graphs, with the least and the
-/// largest change beside the average to show the spread.
-pub(crate) fn change_chart(title: &str, runs: &[&GraphRun]) -> Result<String> {
+/// change of mean and of sd from nominal on every graph, and their average over the graphs.
+/// Points on a categorical axis rather than bars, so that a change of zero (the planner kept
+/// the nominal path) shows as a point on the zero line instead of a bar of no height, which
+/// could not be told from a missing one. A planner that did not run at this size (RDSP past
+/// the quick run's limit) has no column, and the axis under the columns says so. `heading` is
+/// the title without the planners, which the columns name.
+pub(crate) fn change_chart(heading: &str, runs: &[&GraphRun]) -> Result<String> {
     let mut labels = Vec::new();
-    let (mut average, mut least, mut largest) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut each, mut average) = (Vec::new(), Vec::new());
+    let mut not_run = Vec::new();
     for planner in Planner::ROBUST {
         let changes: Vec<(f64, f64)> = runs.iter().filter_map(|r| r.change(planner)).collect();
         if changes.is_empty() {
+            not_run.push(planner.name());
             continue;
         }
         for (what, pick) in [("mean", 0), ("sd", 1)] {
+            let x = labels.len() as f64;
             let values: Vec<f64> = changes
                 .iter()
                 .map(|c| if pick == 0 { c.0 } else { c.1 })
                 .collect();
-            let summary = Summary::of(&values);
+            each.extend(values.iter().map(|&value| (x, value)));
+            average.push((x, Summary::of(&values).mean));
             labels.push(format!("{} {what}", planner.name()));
-            average.push(summary.mean);
-            least.push(summary.min);
-            largest.push(summary.max);
         }
     }
-    chart::grouped_bar_chart(
-        &format!("{title} ({} graphs)", runs.len()),
-        &labels,
-        &[
-            ("average over graphs", average),
-            ("least", least),
-            ("largest", largest),
-        ],
+    let missing = if not_run.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "{}: full run only (not run at this size in the quick run)",
+            not_run.join(", ")
+        )
+    };
+    LineChart::new(
+        &format!("{heading} ({})", graphs(runs.len())),
+        &missing,
         "change from nominal Dijkstra (%)",
     )
+    .x_ticks(XTicks::Labels(labels))
+    .horizontal_line(0.0, "nominal")
+    // The averages first, so that the graphs' smaller points show on top of them.
+    .series(
+        Series::new("average over graphs", average)
+            .style(Style::Points)
+            .width(5)
+            .colour(palette(1)),
+    )
+    .series(
+        Series::new("each graph", each)
+            .style(Style::Points)
+            .colour(palette(0)),
+    )
+    .to_svg()
 }
 
 #[cfg(test)]
@@ -635,6 +709,13 @@ mod tests {
         let arsp_sd = [-27.44, -8.47, -13.35, -1.96, 0.0, -11.41, -8.72, 0.0];
         let mean = Summary::of(&arsp_sd).mean;
         assert!((mean - thesis_table_3_2_average(Planner::Arsp).unwrap().1).abs() < 0.005);
+    }
+
+    #[test]
+    fn graph_counts_agree_in_number() {
+        assert_eq!(graphs(1), "1 graph");
+        assert_eq!(graphs(2), "2 graphs");
+        assert_eq!(graphs(0), "0 graphs");
     }
 
     #[test]
@@ -655,7 +736,8 @@ mod tests {
             ],
         )
         .unwrap();
-        assert_eq!((a, b), (12, 12));
+        // One untimed warm-up run each, then 3 rounds of 4.
+        assert_eq!((a, b), (13, 13));
         assert!(seconds.len() == 2 && seconds.iter().all(|&s| s >= 0.0));
     }
 }

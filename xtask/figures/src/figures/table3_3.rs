@@ -12,21 +12,78 @@ use uavplan_robust_path::{
 
 use super::per_mode::PerMode;
 use super::statistics::Summary;
+use super::table3_2::graphs;
 use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// The alpha grid: [0, 50] in steps of 1/8, which holds the thesis's 1.125, 4.5 and 5.625.
 const ALPHA_STEP: f64 = 0.125;
 const ALPHA_MAX: f64 = 50.0;
-/// The graph the figures show (see `Thesis37Params::thesis`).
+/// The graph the figures show (see `Thesis37Params::thesis`: with this seed it behaves like
+/// the thesis's).
 const SHOWN_SEED: u64 = 1;
 
-/// Table 3.3 of the thesis: alpha, mean, sd.
-const THESIS_TABLE_3_3: [(f64, f64, f64); 4] = [
-    (0.0, 2.9735, 0.2297),
-    (1.125, 2.9756, 0.1905),
-    (4.5, 3.0680, 0.1009),
-    (5.625, 3.1144, 0.0383),
+/// One row of the thesis's Table 3.3, as printed: alpha, mean, the mean's increase over the
+/// nominal path (%), sd, and the sd's reduction (%, printed without a sign); the nominal row
+/// prints no percentages.
+struct ThesisRow {
+    alpha: f64,
+    mean: f64,
+    mean_increase: &'static str,
+    sd: f64,
+    sd_reduction: &'static str,
+}
+
+/// Table 3.3 of the thesis, its printed numbers quoted rather than recomputed (recomputed
+/// from the rounded means and sds, the sd reductions would read 17.07, 56.07 and 83.33).
+const THESIS_TABLE_3_3: [ThesisRow; 4] = [
+    ThesisRow {
+        alpha: 0.0,
+        mean: 2.9735,
+        mean_increase: "",
+        sd: 0.2297,
+        sd_reduction: "",
+    },
+    ThesisRow {
+        alpha: 1.125,
+        mean: 2.9756,
+        mean_increase: "0.07",
+        sd: 0.1905,
+        sd_reduction: "17.06",
+    },
+    ThesisRow {
+        alpha: 4.5,
+        mean: 3.0680,
+        mean_increase: "3.18",
+        sd: 0.1009,
+        sd_reduction: "56.06",
+    },
+    ThesisRow {
+        alpha: 5.625,
+        mean: 3.1144,
+        mean_increase: "4.74",
+        sd: 0.0383,
+        sd_reduction: "83.31",
+    },
 ];
+
+impl ThesisRow {
+    /// The report cell, in our signs: "alpha 1.125: mean 2.9756 (+0.07%), sd 0.1905
+    /// (-17.06%)".
+    fn describe(&self) -> String {
+        if self.mean_increase.is_empty() {
+            format!(
+                "alpha {}: mean {:.4}, sd {:.4} (the nominal path; the table prints the sd \
+                 reductions without a sign)",
+                self.alpha, self.mean, self.sd
+            )
+        } else {
+            format!(
+                "alpha {}: mean {:.4} (+{}%), sd {:.4} (-{}%)",
+                self.alpha, self.mean, self.mean_increase, self.sd, self.sd_reduction
+            )
+        }
+    }
+}
 
 /// One distinct ARSP path of the sweep.
 #[derive(Clone, Debug)]
@@ -46,17 +103,40 @@ struct Sweep {
 }
 
 impl Sweep {
-    /// `100 (last - first) / first` of the Monte Carlo mean and sd.
+    /// `100 (last - first) / first` of the exact mean and sd (the sums of the arcs' moments).
     fn last_change(&self) -> (f64, f64) {
         let (first, last) = (
-            &self.solutions[0].cost,
-            &self.solutions[self.solutions.len() - 1].cost,
+            &self.solutions[0].stats,
+            &self.solutions[self.solutions.len() - 1].stats,
         );
         (
-            100.0 * (last.mean - first.mean) / first.mean,
-            100.0 * (last.sd - first.sd) / first.sd,
+            percent_change(last.mean, first.mean),
+            percent_change(last.sigma(), first.sigma()),
         )
     }
+}
+
+/// `100 (x - base) / base`.
+fn percent_change(x: f64, base: f64) -> f64 {
+    100.0 * (x - base) / base
+}
+
+/// The standard error, in percent of the nominal Monte Carlo mean, of the Monte Carlo change
+/// of the mean from `nominal` to `other`: the realizations pair up (every path sees the same
+/// ones), so it is that of the mean of the paired differences.
+fn paired_mean_change_error(nominal: &CostDistribution, other: &CostDistribution) -> f64 {
+    let differences: Vec<f64> = other
+        .costs
+        .iter()
+        .zip(&nominal.costs)
+        .map(|(o, n)| o - n)
+        .collect();
+    let count = differences.len();
+    if count < 2 {
+        return f64::NAN;
+    }
+    let summary = Summary::of(&differences);
+    100.0 * summary.sd / (count as f64).sqrt() / nominal.mean
 }
 
 /// The distinct paths, in order of alpha, of ARSP over `alphas` (consecutive repeats merged).
@@ -141,50 +221,68 @@ impl Figure for Table3_3 {
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
         let all = sweeps(ctx.quick)?;
         let shown = &all[0];
-        let base = &shown.solutions[0].cost;
-        let change = |x: f64, b: f64| 100.0 * (x - b) / b;
-        let labels: Vec<String> = shown
-            .solutions
+        let (base, base_mc) = (&shown.solutions[0].stats, &shown.solutions[0].cost);
+        let change = percent_change;
+        // The nominal path is the baseline, all zeros: the chart shows the robust ones.
+        let robust = &shown.solutions[1..];
+        let labels: Vec<String> = robust
             .iter()
             .map(|s| format!("alpha = {}", s.alpha))
             .collect();
-        let svg = chart::grouped_bar_chart(
-            &format!("{} (seed {})", self.title(), shown.seed),
-            &labels,
-            &[
-                (
-                    "mean change (%)",
-                    shown
-                        .solutions
-                        .iter()
-                        .map(|s| change(s.cost.mean, base.mean))
-                        .collect(),
+        let bars = |f: &dyn Fn(&Solution) -> f64| robust.iter().map(f).collect::<Vec<_>>();
+        let svg = if robust.is_empty() {
+            chart::grouped_bar_chart(
+                &format!(
+                    "{} (seed {}): only the nominal path",
+                    self.title(),
+                    shown.seed
                 ),
-                (
-                    "sd change (%)",
-                    shown
-                        .solutions
-                        .iter()
-                        .map(|s| change(s.cost.sd, base.sd))
-                        .collect(),
-                ),
-            ],
-            "change from the nominal path (%)",
-        )?;
+                &["alpha = 0"],
+                &[("change", vec![0.0])],
+                "change from the nominal path (%)",
+            )?
+        } else {
+            chart::grouped_bar_chart(
+                &format!("{} (seed {})", self.title(), shown.seed),
+                &labels,
+                &[
+                    (
+                        "mean change, exact",
+                        bars(&|s| change(s.stats.mean, base.mean)),
+                    ),
+                    (
+                        "mean change, Monte Carlo",
+                        bars(&|s| change(s.cost.mean, base_mc.mean)),
+                    ),
+                    (
+                        "sd change, exact",
+                        bars(&|s| change(s.stats.sigma(), base.sigma())),
+                    ),
+                    (
+                        "sd change, Monte Carlo",
+                        bars(&|s| change(s.cost.sd, base_mc.sd)),
+                    ),
+                ],
+                "change from the nominal path, alpha = 0 (%)",
+            )?
+        };
         let mut lines = Vec::new();
         for sweep in all.iter() {
-            let base = &sweep.solutions[0].cost;
+            let (base, base_mc) = (&sweep.solutions[0].stats, &sweep.solutions[0].cost);
             for s in &sweep.solutions {
                 lines.push(vec![
                     sweep.seed.to_string(),
                     s.alpha.to_string(),
                     s.path.len().to_string(),
                     format!("{:.4}", s.cost.mean),
-                    format!("{:.3}", change(s.cost.mean, base.mean)),
+                    format!("{:.3}", change(s.cost.mean, base_mc.mean)),
+                    format!("{:.3}", paired_mean_change_error(base_mc, &s.cost)),
                     format!("{:.4}", s.cost.sd),
-                    format!("{:.3}", change(s.cost.sd, base.sd)),
+                    format!("{:.3}", change(s.cost.sd, base_mc.sd)),
                     format!("{:.4}", s.stats.mean),
+                    format!("{:.3}", change(s.stats.mean, base.mean)),
                     format!("{:.4}", s.stats.sigma()),
+                    format!("{:.3}", change(s.stats.sigma(), base.sigma())),
                 ]);
             }
         }
@@ -194,15 +292,19 @@ impl Figure for Table3_3 {
                 "alpha",
                 "path_arcs",
                 "mc_mean",
-                "mean_change_percent",
+                "mc_mean_change_percent",
+                "mc_mean_change_standard_error_percent",
                 "mc_sd",
-                "sd_change_percent",
+                "mc_sd_change_percent",
                 "exact_mean",
+                "exact_mean_change_percent",
                 "exact_sigma",
+                "exact_sigma_change_percent",
             ],
             lines,
         );
         let note = quick_note(ctx);
+        let samples = base_mc.costs.len();
         let mut rows = vec![ReportRow::new(
             format!(
                 "Table 3.3 distinct paths for alpha in [0, 50], seed {}",
@@ -221,45 +323,88 @@ impl Figure for Table3_3 {
             ),
             format!(
                 "{note}the thesis's graph and regions are only drawn (Fig. 3-11); ours are \
-                 generated (Thesis37Params::thesis), so the alphas of the switches differ"
+                 generated with the thesis's numbers (250 nodes, means 0.19 -+ 0.0285, sigma \
+                 0.0089, ten times on uncertain arcs) and our own layout of arcs and regions, \
+                 so the alphas of the switches differ"
             ),
         )];
         for (k, s) in shown.solutions.iter().enumerate() {
             let thesis = THESIS_TABLE_3_3
                 .get(k)
-                .map_or("-".to_owned(), |&(a, m, sd)| {
-                    format!(
-                        "alpha {a}: mean {m} ({:+.2}%), sd {sd} ({:+.2}%)",
-                        change(m, THESIS_TABLE_3_3[0].1),
-                        change(sd, THESIS_TABLE_3_3[0].2)
-                    )
-                });
+                .map_or("-".to_owned(), ThesisRow::describe);
+            let mc_change = change(s.cost.mean, base_mc.mean);
+            let exact_change = change(s.stats.mean, base.mean);
+            let ours = if k == 0 {
+                format!(
+                    "alpha {}: mean {:.4}, sd {:.4} (exact); Monte Carlo {:.4}, {:.4}",
+                    s.alpha,
+                    s.stats.mean,
+                    s.stats.sigma(),
+                    s.cost.mean,
+                    s.cost.sd
+                )
+            } else {
+                format!(
+                    "alpha {}: mean {:.4} ({exact_change:+.2}%), sd {:.4} ({:+.2}%) (exact); \
+                     Monte Carlo {:.4} ({mc_change:+.2}%), {:.4} ({:+.2}%)",
+                    s.alpha,
+                    s.stats.mean,
+                    s.stats.sigma(),
+                    change(s.stats.sigma(), base.sigma()),
+                    s.cost.mean,
+                    s.cost.sd,
+                    change(s.cost.sd, base_mc.sd)
+                )
+            };
+            let why = if k == 0 {
+                format!(
+                    "{note}exact: the sums of the arcs' means and variances; the thesis prints \
+                     Monte Carlo values of 2000 realizations; ours after \"Monte Carlo\" are of \
+                     {samples}"
+                )
+            } else {
+                let error = paired_mean_change_error(base_mc, &s.cost);
+                let within = (mc_change - exact_change).abs() <= 2.0 * error;
+                format!(
+                    "{note}the Monte Carlo change of the mean, {mc_change:+.2}% +- {error:.2} \
+                     (paired standard error), is {} of the exact {exact_change:+.2}%",
+                    if within {
+                        "within noise"
+                    } else {
+                        "more than two standard errors away"
+                    }
+                )
+            };
             rows.push(ReportRow::new(
                 format!("Table 3.3 solution {}", k + 1),
                 thesis,
-                format!(
-                    "alpha {}: mean {:.4} ({:+.2}%), sd {:.4} ({:+.2}%)",
-                    s.alpha,
-                    s.cost.mean,
-                    change(s.cost.mean, base.mean),
-                    s.cost.sd,
-                    change(s.cost.sd, base.sd)
-                ),
-                note.to_owned(),
+                ours,
+                why,
             ));
         }
         let counts: Vec<f64> = all.iter().map(|s| s.solutions.len() as f64).collect();
+        let count_summary = Summary::of(&counts);
         let means: Vec<f64> = all.iter().map(|s| s.last_change().0).collect();
         let sds: Vec<f64> = all.iter().map(|s| s.last_change().1).collect();
+        let last = &THESIS_TABLE_3_3[THESIS_TABLE_3_3.len() - 1];
         rows.push(ReportRow::new(
             format!(
-                "Sec. 3.7 over {} generated graphs: distinct paths; last path's mean and sd change",
-                all.len()
+                "Sec. 3.7 over {} from our generator: distinct paths; last path's mean and sd change (exact)",
+                graphs(all.len())
             ),
-            "one graph: 4 paths, +4.74% mean, -83.31% sd",
             format!(
-                "paths {}; mean {}; sd {}",
-                Summary::of(&counts).describe(1, ""),
+                "one graph: {} paths, +{}% mean, -{}% sd",
+                THESIS_TABLE_3_3.len(),
+                last.mean_increase,
+                last.sd_reduction
+            ),
+            format!(
+                "paths {:.1} +- {:.1} [{:.0}, {:.0}] (n = {}); mean {}; sd {}",
+                count_summary.mean,
+                count_summary.sd,
+                count_summary.min,
+                count_summary.max,
+                count_summary.count,
                 Summary::of(&means).describe(2, "%"),
                 Summary::of(&sds).describe(2, "%")
             ),
