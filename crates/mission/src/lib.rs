@@ -67,7 +67,9 @@ pub use mission_run::{
     MissionReport, MissionState, PlannedRoute, ReplanRecord, ReplanSeconds, Trajectory,
     UnassignedTarget, Visit, run_mission, start_assignment_problem,
 };
-pub use picture::{label_half_width, label_spot, timing_svg, trajectory_svg};
+pub use picture::{
+    PanelOptions, label_half_width, label_spot, timing_svg, trajectory_svg, trajectory_svg_with,
+};
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};
 pub use rover_run::{
     DEFAULT_MIN_TURN_RADIUS, LinkStats, ObstacleApproach, PIONEER_SIP_PERIOD, RegionCrossing,

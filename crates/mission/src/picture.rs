@@ -74,6 +74,54 @@ pub fn trajectory_svg(
     report: &MissionReport,
     replan: Option<usize>,
 ) -> String {
+    trajectory_svg_with(scenario, report, replan, PanelOptions::default())
+}
+
+/// How [`trajectory_svg_with`] draws a panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PanelOptions {
+    /// The panel's own heading (scenario, replan, time, trigger); a figure of several
+    /// panels that captions them itself leaves it out.
+    pub heading: bool,
+    /// A legend of only the marks this panel draws (no "visited target" before a visit, no
+    /// "vehicle lost" before a loss, "vehicle N" for a vehicle that has not flown yet);
+    /// otherwise every kind of mark, the same legend on every panel of a run.
+    pub legend_of_what_is_drawn: bool,
+}
+
+impl Default for PanelOptions {
+    /// A heading and the full legend: [`trajectory_svg`]'s panels.
+    fn default() -> Self {
+        PanelOptions {
+            heading: true,
+            legend_of_what_is_drawn: false,
+        }
+    }
+}
+
+/// [`trajectory_svg`] with [`PanelOptions`].
+///
+/// ```
+/// use uavplan_mission::{MissionOptions, PanelOptions, Scenario, run_mission, trajectory_svg_with};
+///
+/// let scenario = Scenario::from_ron_str(r#"(
+///   name: "one target",
+///   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+///   vehicles: [(id: 1, position: (10.0, 5.0), speed: 1.0)],
+///   targets: [(id: 1, position: (50.0, 80.0), value: 100.0)],
+/// )"#, "example.ron")?;
+/// let report = run_mission(&scenario, &MissionOptions::default())?;
+/// let options = PanelOptions { heading: false, legend_of_what_is_drawn: true };
+/// let svg = trajectory_svg_with(&scenario, &report, Some(0), options);
+/// assert!(!svg.contains("class=\"title\"") && !svg.contains("vehicle lost"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn trajectory_svg_with(
+    scenario: &Scenario,
+    report: &MissionReport,
+    replan: Option<usize>,
+    options: PanelOptions,
+) -> String {
     let record = replan.and_then(|k| report.replans.get(k).map(|r| (k, r)));
     let time = record.map_or(report.end_time, |(_, r)| r.time);
     let world = WorldAt::new(scenario, time);
@@ -88,7 +136,16 @@ pub fn trajectory_svg(
             (nominal.len() >= 2 && nominal != route.waypoints).then_some((route.vehicle, nominal))
         })
         .collect();
-    let legend = legend_entries(scenario, &colours, record.is_some(), !nominal.is_empty());
+    let drawn = options
+        .legend_of_what_is_drawn
+        .then(|| Drawn::at(report, time));
+    let legend = legend_entries(
+        scenario,
+        &colours,
+        record.is_some(),
+        !nominal.is_empty(),
+        drawn.as_ref(),
+    );
     let mut svg = String::new();
 
     // As tall as the world, or as the legend if it is taller.
@@ -122,12 +179,18 @@ pub fn trajectory_svg(
             }
         ),
     };
-    let _ = writeln!(
-        svg,
-        "<text class=\"title\" x=\"{}\" y=\"28\" font-size=\"16\">{}</text>",
-        num(MARGIN),
-        escape(&title)
-    );
+    if options.heading {
+        // 16 px, smaller (down to 10) where a long trigger would run past the picture.
+        let room = width - 2.0 * MARGIN;
+        let size = (room / (0.55 * title.chars().count() as f64)).clamp(10.0, 16.0);
+        let _ = writeln!(
+            svg,
+            "<text class=\"title\" x=\"{}\" y=\"28\" font-size=\"{}\">{}</text>",
+            num(MARGIN),
+            size.floor(),
+            escape(&title)
+        );
+    }
 
     // The world rectangle.
     let (x0, y0) = frame.px(scenario.world.min);
@@ -926,13 +989,19 @@ fn legend_entries(
     colours: &BTreeMap<u32, &'static str>,
     planned: bool,
     nominal: bool,
+    drawn: Option<&Drawn>,
 ) -> Vec<(Symbol, String)> {
     let mut entries: Vec<(Symbol, String)> = colours
         .iter()
         .map(|(&id, &colour)| {
+            let flown = drawn.is_none_or(|d| d.flown.contains(&id));
             (
                 Symbol::Line(colour, Stroke::Solid),
-                format!("vehicle {id}, flown"),
+                if flown {
+                    format!("vehicle {id}, flown")
+                } else {
+                    format!("vehicle {id}")
+                },
             )
         })
         .collect();
@@ -949,8 +1018,12 @@ fn legend_entries(
         ));
     }
     entries.push((Symbol::Dot(true), "target".to_owned()));
-    entries.push((Symbol::Dot(false), "visited target".to_owned()));
-    entries.push((Symbol::Cross, "vehicle lost".to_owned()));
+    if drawn.is_none_or(|d| d.visit) {
+        entries.push((Symbol::Dot(false), "visited target".to_owned()));
+    }
+    if drawn.is_none_or(|d| d.loss) {
+        entries.push((Symbol::Cross, "vehicle lost".to_owned()));
+    }
     entries.push((
         Symbol::Swatch("fill=\"#9a9a9a\" stroke=\"#333\"".to_owned()),
         "obstacle".to_owned(),
@@ -977,6 +1050,32 @@ fn legend_entries(
         ));
     }
     entries
+}
+
+/// What a panel at some time draws of the marks that come and go: for a legend of only
+/// those ([`PanelOptions::legend_of_what_is_drawn`]).
+struct Drawn {
+    /// The vehicles that have flown a leg.
+    flown: BTreeSet<u32>,
+    /// Whether any target has been visited.
+    visit: bool,
+    /// Whether any vehicle has been lost.
+    loss: bool,
+}
+
+impl Drawn {
+    fn at(report: &MissionReport, time: f64) -> Drawn {
+        Drawn {
+            flown: report
+                .trajectories
+                .iter()
+                .filter(|t| flown_until(&t.points, time).len() >= 2)
+                .map(|t| t.vehicle)
+                .collect(),
+            visit: report.visited.iter().any(|v| v.time <= time),
+            loss: report.lost.iter().any(|l| l.time <= time),
+        }
+    }
 }
 
 fn draw_legend(svg: &mut String, entries: &[(Symbol, String)], frame: &Frame) {
@@ -1176,8 +1275,8 @@ fn escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::{
-        Frame, centroid, escape, label_half_width, label_spot, nice_ceiling, num, timing_svg,
-        trajectory_svg,
+        Frame, PanelOptions, centroid, escape, label_half_width, label_spot, nice_ceiling, num,
+        timing_svg, trajectory_svg, trajectory_svg_with,
     };
     use crate::{MissionOptions, MissionReport, Position, Scenario, run_mission};
 
@@ -1605,6 +1704,45 @@ mod tests {
         let (left, top) = frame.px(Position(70.0, 70.0));
         let (right, bottom) = frame.px(Position(90.0, 50.0));
         assert!((left..=right).contains(&x) && (top..=bottom).contains(&y));
+    }
+
+    /// A panel without its heading, with a legend of only what it draws; and a heading
+    /// that would run past the picture is set smaller.
+    #[test]
+    fn panel_options_drop_the_heading_and_what_is_not_drawn() {
+        let (scenario, report) = run(SCENARIO);
+        let options = PanelOptions {
+            heading: false,
+            legend_of_what_is_drawn: true,
+        };
+        let start = trajectory_svg_with(&scenario, &report, Some(0), options);
+        assert!(!start.contains("class=\"title\""));
+        assert!(!start.contains(">visited target<") && !start.contains(">vehicle lost<"));
+        assert!(start.contains(">vehicle 1<") && !start.contains("flown"));
+        // At the end vehicle 2 is lost and target 1 visited: both are in the legend.
+        let end = trajectory_svg_with(&scenario, &report, None, options);
+        assert!(end.contains(">vehicle lost<") && end.contains(">visited target<"));
+        assert!(end.contains(">vehicle 1, flown<"));
+        // The default is trajectory_svg's panel.
+        assert_eq!(
+            trajectory_svg_with(&scenario, &report, Some(0), PanelOptions::default()),
+            trajectory_svg(&scenario, &report, Some(0))
+        );
+        let title_size = |svg: &str| -> f64 {
+            let tag = &svg[svg.find("<text class=\"title\"").unwrap()..];
+            let start = tag.find("font-size=\"").unwrap() + 11;
+            tag[start..start + tag[start..].find('"').unwrap()]
+                .parse()
+                .unwrap()
+        };
+        assert_eq!(
+            title_size(&trajectory_svg(&scenario, &report, Some(0))),
+            16.0
+        );
+        let mut long = scenario.clone();
+        long.name = "a scenario with a name long enough to run past the picture's width".repeat(2);
+        let size = title_size(&trajectory_svg(&long, &report, Some(0)));
+        assert!((10.0..16.0).contains(&size), "{size}");
     }
 
     /// A risk SAM site's sigma is written where an obstacle over the site's centre does not

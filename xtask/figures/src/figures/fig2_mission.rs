@@ -9,8 +9,8 @@ use std::sync::Arc;
 
 use anyhow::{Context as _, Result, ensure};
 use uavplan_mission::{
-    CostMapMode, Event, MissionOptions, MissionReport, ReplanSeconds, Scenario, run_mission,
-    trajectory_svg, write_atomically,
+    CostMapMode, Event, MissionOptions, MissionReport, PanelOptions, ReplanSeconds, Scenario,
+    run_mission, trajectory_svg, trajectory_svg_with, write_atomically,
 };
 
 use super::per_mode::PerMode;
@@ -277,22 +277,6 @@ pub(super) fn panel_grid(
     Ok(out)
 }
 
-/// `svg` without its first `<text class="title" ...>` element: a panel whose heading the
-/// grid's caption replaces. Unchanged when it has none.
-fn without_title(svg: &str) -> String {
-    let Some(start) = svg.find("<text class=\"title\"") else {
-        return svg.to_owned();
-    };
-    let Some(length) = svg[start..].find("</text>") else {
-        return svg.to_owned();
-    };
-    let mut end = start + length + "</text>".len();
-    if svg[end..].starts_with('\n') {
-        end += 1;
-    }
-    format!("{}{}", &svg[..start], &svg[end..])
-}
-
 /// The CSV lines of one scenario's flights in Fig. 2-2: one per mode and replan (from 0).
 fn fig2_2_lines(name: &str, mode: CostMapMode, runs: &TimedRuns) -> Vec<Vec<String>> {
     runs.report()
@@ -540,7 +524,7 @@ impl Figure for Fig2_4 {
                     replan.time,
                     thesis_panels(k)
                 ),
-                trajectory_svg(&scenario, &report, Some(k)),
+                Some(k),
                 format!("{}-replan-{k}.svg", self.id()),
             ));
         }
@@ -551,19 +535,28 @@ impl Figure for Fig2_4 {
                 report.end_time,
                 report.end
             ),
-            trajectory_svg(&scenario, &report, None),
+            None,
             format!("{}-end.svg", self.id()),
         ));
-        for (_, svg, file) in &panels {
+        for (_, replan, file) in &panels {
             let path = ctx.out_dir.join(file);
-            write_atomically(&path, svg.as_bytes())
-                .with_context(|| format!("writing {}", path.display()))?;
+            write_atomically(
+                &path,
+                trajectory_svg(&scenario, &report, *replan).as_bytes(),
+            )
+            .with_context(|| format!("writing {}", path.display()))?;
         }
-        // In the grid each caption replaces its panel's own heading, which says the same
-        // and runs past the panel's width when a replan has several events.
+        // In the grid each caption replaces its panel's own heading, which says the same.
+        let without_heading = PanelOptions {
+            heading: false,
+            ..PanelOptions::default()
+        };
         let panels: Vec<(String, String)> = panels
             .into_iter()
-            .map(|(caption, svg, _)| (caption, without_title(&svg)))
+            .map(|(caption, replan, _)| {
+                let svg = trajectory_svg_with(&scenario, &report, replan, without_heading);
+                (caption, svg)
+            })
             .collect();
         let svg = panel_grid(
             "Fig. 2-4: the dynamic scenario at each replan (solid: flown so far; dashed: the \

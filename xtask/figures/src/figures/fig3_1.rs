@@ -5,7 +5,8 @@
 
 use anyhow::{Context as _, Result, ensure};
 use uavplan_mission::{
-    MissionOptions, PlannedRoute, Scenario, UncertaintyField, run_mission, trajectory_svg,
+    MissionOptions, PanelOptions, PlannedRoute, Scenario, UncertaintyField, run_mission,
+    trajectory_svg_with,
 };
 
 use super::fig2_mission::{load_scenario, panel_grid};
@@ -97,96 +98,15 @@ struct PlanRun {
     cost: RouteCost,
 }
 
-/// Legend rows of [`trajectory_svg`] that name what a plan at the start never draws: no
-/// vehicle has flown, visited a target or been lost at t = 0.
-const NOT_DRAWN_AT_START: [&str; 2] = ["visited target", "vehicle lost"];
-
-/// Pitch of [`trajectory_svg`]'s legend rows, in pixels.
-const LEGEND_ROW: f64 = 20.0;
-
-/// A panel of [`trajectory_svg`] at the first replan made fit for this figure: without its
-/// heading (`<scenario>: replan 0 at t = 0.0 s (start)`, which the grid's caption replaces),
-/// without the legend rows of [`NOT_DRAWN_AT_START`] (the rows below move up), and with the
-/// vehicle's row saying only which colour is the vehicle's (nothing is flown yet).
-///
-/// trajectory_svg has no options for its heading and legend, so this edits its output: each
-/// legend row is a symbol line and then a `<text x=".." y=".." font-size="12">label</text>`
-/// line, to the end of the document. Fails, naming what it missed, when the output is not of
-/// that shape, so that a change there shows here rather than as a wrong legend.
-fn start_panel(svg: &str) -> Result<String> {
-    let mut lines: Vec<String> = svg.lines().map(str::to_owned).collect();
-    let title = lines
-        .iter()
-        .position(|line| line.starts_with("<text class=\"title\""))
-        .context("trajectory_svg: no heading to remove")?;
-    lines.remove(title);
-    let vehicle_label = "font-size=\"12\">vehicle 1, flown</text>";
-    let first_label = lines
-        .iter()
-        .position(|line| line.ends_with(vehicle_label))
-        .context("trajectory_svg: no legend row for vehicle 1")?;
-    ensure!(
-        first_label > 0,
-        "trajectory_svg: a legend row with no symbol"
-    );
-    let legend_x = lines[first_label]
-        .strip_prefix("<text x=\"")
-        .and_then(|rest| rest.split('"').next())
-        .context("trajectory_svg: a legend label without x")?
-        .to_owned();
-    let label_prefix = format!("<text x=\"{legend_x}\" ");
-    let end = lines
-        .iter()
-        .rposition(|line| line == "</svg>")
-        .context("trajectory_svg: no end of document")?;
-    let legend = &lines[first_label - 1..end];
-    ensure!(
-        legend.len().is_multiple_of(2),
-        "trajectory_svg: the legend is not pairs of symbol and label lines"
-    );
-    let mut rows: Vec<(String, String)> = Vec::new();
-    for pair in legend.chunks(2) {
-        ensure!(
-            pair[1].starts_with(&label_prefix) && pair[1].contains("font-size=\"12\">"),
-            "trajectory_svg: `{}` is not a legend label",
-            pair[1]
-        );
-        rows.push((pair[0].clone(), pair[1].clone()));
-    }
-    let label_of = |line: &str| {
-        line.rsplit_once("\">")
-            .and_then(|(_, rest)| rest.strip_suffix("</text>"))
-            .unwrap_or_default()
-            .to_owned()
+/// A panel at the first replan as this figure wants it: without its own heading (the grid's
+/// caption replaces it) and with a legend of only what it draws (at t = 0 no vehicle has
+/// flown, visited a target or been lost).
+fn start_panel(scenario: &Scenario, report: &uavplan_mission::MissionReport) -> String {
+    let options = PanelOptions {
+        heading: false,
+        legend_of_what_is_drawn: true,
     };
-    for name in NOT_DRAWN_AT_START {
-        ensure!(
-            rows.iter().any(|(_, label)| label_of(label) == name),
-            "trajectory_svg: no legend row `{name}` to remove"
-        );
-    }
-    let mut kept = Vec::new();
-    let mut removed = 0;
-    for (symbol, label) in rows {
-        if NOT_DRAWN_AT_START.contains(&label_of(&label).as_str()) {
-            removed += 1;
-            continue;
-        }
-        let label = label.replace(vehicle_label, "font-size=\"12\">vehicle 1</text>");
-        if removed == 0 {
-            kept.push(symbol);
-            kept.push(label);
-        } else {
-            kept.push(format!(
-                "<g transform=\"translate(0,-{})\">\n{symbol}\n{label}\n</g>",
-                LEGEND_ROW * removed as f64
-            ));
-        }
-    }
-    lines.splice(first_label - 1..end, kept);
-    let mut out = lines.join("\n");
-    out.push('\n');
-    Ok(out)
+    trajectory_svg_with(scenario, report, Some(0), options)
 }
 
 fn alpha_text(alpha: Option<f64>) -> String {
@@ -232,11 +152,11 @@ impl Figure for Fig3_1 {
             &[
                 (
                     caption("nominal (shortest path)", nominal),
-                    start_panel(&trajectory_svg(&scenario, &nominal.report, Some(0)))?,
+                    start_panel(&scenario, &nominal.report),
                 ),
                 (
                     caption(&format!("robust (ARSP, alpha = {ROBUST_ALPHA})"), robust),
-                    start_panel(&trajectory_svg(&scenario, &robust.report, Some(0)))?,
+                    start_panel(&scenario, &robust.report),
                 ),
             ],
             2,
@@ -306,47 +226,5 @@ impl Figure for Fig3_1 {
             ),
         ];
         Ok(FigureOutput { svg, csv, rows })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    const PANEL: &str = "<svg xmlns=\"http://www.w3.org/2000/svg\">
-<text class=\"title\" x=\"24.00\" y=\"28\" font-size=\"16\">fig3-1: replan 0 at t = 0.0 s (start)</text>
-<text class=\"order\" x=\"542.00\" y=\"209.00\" font-size=\"12\">1</text>
-<line x1=\"612.00\" y1=\"56.00\"/>
-<text x=\"642.00\" y=\"60.00\" font-size=\"12\">vehicle 1, flown</text>
-<circle cx=\"623.00\" cy=\"96.00\" r=\"5\" fill=\"#222\"/>
-<text x=\"642.00\" y=\"100.00\" font-size=\"12\">target</text>
-<circle cx=\"623.00\" cy=\"116.00\" r=\"5\" fill=\"none\"/>
-<text x=\"642.00\" y=\"120.00\" font-size=\"12\">visited target</text>
-<path d=\"M617.00 130.00\"/>
-<text x=\"642.00\" y=\"140.00\" font-size=\"12\">vehicle lost</text>
-<rect x=\"612.00\" y=\"150.00\"/>
-<text x=\"642.00\" y=\"160.00\" font-size=\"12\">obstacle</text>
-</svg>";
-
-    #[test]
-    fn the_start_panel_loses_its_heading_and_the_rows_of_what_is_not_drawn() {
-        let panel = start_panel(PANEL).unwrap();
-        assert!(!panel.contains("class=\"title\""));
-        assert!(!panel.contains("visited target") && !panel.contains("vehicle lost"));
-        assert!(!panel.contains("flown") && panel.contains(">vehicle 1</text>"));
-        // The rows above the removed ones stay; the obstacle's moves up by two rows.
-        assert!(panel.contains(">target</text>\n<g transform=\"translate(0,-40)\">"));
-        assert!(panel.contains("font-size=\"12\">obstacle</text>\n</g>"));
-        // The route's order label, which also has font-size 12, is not a legend row.
-        assert!(panel.contains("class=\"order\""));
-        assert!(panel.trim_end().ends_with("</svg>"));
-    }
-
-    #[test]
-    fn a_panel_of_another_shape_is_an_error_that_says_what_is_missing() {
-        let error = start_panel(&PANEL.replace(">vehicle lost<", ">lost<")).unwrap_err();
-        assert!(error.to_string().contains("no legend row `vehicle lost`"));
-        let error = start_panel(&PANEL.replace("class=\"title\" ", "")).unwrap_err();
-        assert!(error.to_string().contains("no heading"));
     }
 }
