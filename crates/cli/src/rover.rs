@@ -320,6 +320,13 @@ fn header(legend: bool) -> f64 {
     if legend { 46.0 } else { 28.0 }
 }
 
+/// The fill opacity of [`scenario_svg`]'s shading of an area of `sigma` in a scenario whose
+/// largest sigma is `largest`: from 0.1 (sigma 0) to 0.7 (the largest).
+pub fn sigma_opacity(sigma: f64, largest: f64) -> f64 {
+    let shade = if largest > 0.0 { sigma / largest } else { 0.0 };
+    0.1 + 0.6 * shade
+}
+
 /// A picture of a rover scenario, `width` pixels wide, as a standalone SVG document: the
 /// obstacles and no-fly SAM sites (grey), the uncertainty regions and risk SAM sites shaded
 /// by sigma (the darker, the more uncertain) with each sigma written where no obstacle
@@ -396,16 +403,11 @@ pub fn scenario_svg(
         .collect();
     let max_sigma = regions.iter().map(|r| r.1).fold(0.0, f64::max);
     for (vertices, sigma) in &regions {
-        let shade = if max_sigma > 0.0 {
-            sigma / max_sigma
-        } else {
-            0.0
-        };
         let _ = write!(
             svg,
             r##"<polygon points="{}" fill="#d55e00" fill-opacity="{:.2}" stroke="#d55e00"/>"##,
             frame.points(vertices),
-            0.1 + 0.6 * shade
+            sigma_opacity(*sigma, max_sigma)
         );
     }
     for vertices in &obstacles {
@@ -486,11 +488,13 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
     options.min_turn_radius = args.turn_radius;
     options.clearance = args.clearance;
     options.link_config.timeout = timeout;
+    // An --out that cannot take the picture is said before the drive, not after it.
+    if let Some(directory) = &args.out {
+        crate::check_out_directory(directory, &["rover.svg".to_owned()])?;
+    }
     let report =
         run_rover(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
     if let Some(directory) = &args.out {
-        std::fs::create_dir_all(directory)
-            .with_context(|| format!("{}: cannot create the directory", directory.display()))?;
         let clearance = if report.plan.clearance > 0.0 {
             format!(", clearance {} m", report.plan.clearance)
         } else {
@@ -506,9 +510,7 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
             report.plan.variance
         );
         let svg = scenario_svg(&scenario, Some(&report), &title, 720.0, true);
-        let path = directory.join("rover.svg");
-        uavplan_mission::write_atomically(&path, svg.as_bytes())
-            .with_context(|| format!("{}: cannot write the file", path.display()))?;
+        crate::write_out_files(directory, &[("rover.svg".to_owned(), svg)])?;
     }
     match args.format {
         Format::Json => crate::print_json(&RoverDoc::of(&report))?,

@@ -280,6 +280,27 @@ impl Polygon {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// How far `p` lies from the boundary, negative inside: [`Polygon::boundary_distance`],
+    /// negated where the polygon [contains `p` strictly](Polygon::contains_strictly).
+    ///
+    /// ```
+    /// use uavplan_geom::{Point, Polygon};
+    ///
+    /// let square = Polygon::new(vec![
+    ///     Point::new(0.0, 0.0),
+    ///     Point::new(4.0, 0.0),
+    ///     Point::new(4.0, 4.0),
+    ///     Point::new(0.0, 4.0),
+    /// ])?;
+    /// assert_eq!(square.signed_distance(Point::new(1.0, 2.0)), -1.0);
+    /// assert_eq!(square.signed_distance(Point::new(7.0, 8.0)), 5.0);
+    /// # Ok::<(), uavplan_geom::PolygonError>(())
+    /// ```
+    pub fn signed_distance(&self, p: Point) -> f64 {
+        let d = self.boundary_distance(p);
+        if self.contains_strictly(p) { -d } else { d }
+    }
+
     /// Whether direction `towards - vertex(i)`, leaving stored vertex `i`, points strictly into
     /// the interior (the open angular wedge between the two edges at that vertex).
     pub fn points_inward_at_vertex(&self, i: usize, towards: Point) -> bool {

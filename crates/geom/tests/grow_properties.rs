@@ -10,11 +10,7 @@ use uavplan_geom::{Point, PointLocation, Polygon};
 
 /// How far `q` is from the polygon: 0 inside, the distance to its boundary outside.
 fn distance(polygon: &Polygon, q: Point) -> f64 {
-    if polygon.contains_strictly(q) {
-        0.0
-    } else {
-        polygon.boundary_distance(q)
-    }
+    polygon.signed_distance(q).max(0.0)
 }
 
 fn check(polygon: &Polygon, margin: f64, probes: &[(f64, f64)]) -> Result<(), TestCaseError> {

@@ -1141,18 +1141,10 @@ pub fn label_spot(region: &[Position], keep_out: &[&[Position]], half_width: f64
     let others: Vec<uavplan_geom::Polygon> = keep_out.iter().filter_map(|v| polygon(v)).collect();
     // How far q lies inside the region and clear of the others; negative where it is not.
     let room = |q: uavplan_geom::Point| {
-        let signed = |p: &uavplan_geom::Polygon, inside_is_good: bool| {
-            let d = p.boundary_distance(q);
-            if p.contains_strictly(q) == inside_is_good {
-                d
-            } else {
-                -d
-            }
-        };
         others
             .iter()
-            .map(|o| signed(o, false))
-            .fold(signed(&area, true), f64::min)
+            .map(|o| o.signed_distance(q))
+            .fold(-area.signed_distance(q), f64::min)
     };
     let aabb = area.aabb();
     let (width, height) = (aabb.max.x - aabb.min.x, aabb.max.y - aabb.min.y);

@@ -713,10 +713,7 @@ fn closest_obstacle(
         .filter_map(|(id, polygon)| {
             trajectory
                 .iter()
-                .map(|&p| {
-                    let d = polygon.boundary_distance(p);
-                    if polygon.contains_strictly(p) { -d } else { d }
-                })
+                .map(|&p| polygon.signed_distance(p))
                 .reduce(f64::min)
                 .map(|distance| ObstacleApproach { id: *id, distance })
         })

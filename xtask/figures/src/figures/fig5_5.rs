@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context as _, Result, ensure};
-use uavplan::rover::{scenario_svg, scenario_svg_size};
+use uavplan::rover::{scenario_svg, scenario_svg_size, sigma_opacity};
 use uavplan_mission::{RoverLink, RoverRunOptions, RoverRunReport, SamRisk, Scenario, run_rover};
 
 use crate::{Context, Figure, FigureOutput, ReportRow, csv};
@@ -65,8 +65,8 @@ fn sigmas(scenario: &Scenario) -> Vec<f64> {
 }
 
 /// The key under the panels, its top at `y`: a scale bar of whole metres as drawn in the
-/// panels (`metre` pixels each), and a swatch of each sigma as `scenario_svg` shades it (its
-/// fill opacity 0.1 + 0.6 sigma / the largest sigma).
+/// panels (`metre` pixels each), and a swatch of each sigma as `scenario_svg` shades it
+/// ([`sigma_opacity`]).
 fn key_svg(scenario: &Scenario, metre: f64, x: f64, y: f64) -> String {
     let mut svg = String::new();
     // The scale: the largest whole number of metres up to about a fifth of a panel.
@@ -86,11 +86,7 @@ fn key_svg(scenario: &Scenario, metre: f64, x: f64, y: f64) -> String {
         y + 14.0
     ));
     for sigma in &sigmas {
-        let opacity = if most > 0.0 {
-            0.1 + 0.6 * sigma / most
-        } else {
-            0.1
-        };
+        let opacity = sigma_opacity(*sigma, most);
         svg.push_str(&format!(
             r##"<rect x="{at:.1}" y="{:.1}" width="28" height="16" fill="#d55e00" fill-opacity="{opacity:.2}" stroke="#d55e00"/><text x="{:.1}" y="{text_y:.1}">&#963; = {sigma}</text>"##,
             y + 26.0,
