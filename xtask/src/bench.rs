@@ -14,7 +14,7 @@ use std::time::{Duration, SystemTime};
 
 use anyhow::{Context as _, Result, bail};
 
-use crate::command;
+use crate::{command, prereqs};
 
 /// The function ids in the order their columns appear; any others follow, sorted.
 const KNOWN_FUNCTIONS: [&str; 5] = [
@@ -45,6 +45,8 @@ fn bench_package(name: &str) -> String {
 
 /// Runs the benchmarks, then prints and writes the summary.
 pub(crate) fn run(root: &Path, name: Option<&str>, criterion_args: &[String]) -> Result<()> {
+    // The mission, rhta and robust benchmarks link HiGHS, which builds with cmake and libclang.
+    prereqs::run(prereqs::Need::Build)?;
     let started = SystemTime::now();
     let mut bench = command::cargo();
     bench.current_dir(root).arg("bench");

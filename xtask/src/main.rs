@@ -38,7 +38,8 @@ enum Task {
     /// Check the crate layering, the `//!` header of every source file, and that no test is
     /// `#[ignore]`d.
     Tidy,
-    /// Run criterion benchmarks and summarise their medians as a Markdown table.
+    /// Run criterion benchmarks and summarise their medians as a Markdown table; installs a
+    /// missing build prerequisite (cmake, a C++ compiler, libclang) first, as `prereqs` does.
     ///
     /// `bench NAME` runs `cargo bench -p uavplan-NAME --bench NAME` and summarises the groups
     /// named `NAME-*` into target/bench-NAME.md; `bench` alone runs every benchmark of the
