@@ -12,7 +12,7 @@ use clap::ValueEnum;
 use serde::Serialize;
 use uavplan_mission::SearchScenario;
 use uavplan_search_track::{
-    PlannerKind, ProbabilityMap, SearchSimulation, StepRecord, TargetStatus, UavState,
+    Motion, PlannerKind, ProbabilityMap, Road, SearchSimulation, StepRecord, TargetStatus, UavState,
 };
 
 use crate::Format;
@@ -313,8 +313,30 @@ const BOTTOM: f64 = 26.0;
 /// Room right of the map, for the colour bar and its numbers.
 const RIGHT: f64 = 84.0;
 
-/// The key under a picture's title: its colours and marks.
-const KEY: &str = r##"<text x="4" y="33" font-family="sans-serif" font-size="11" fill="#404040">green arrows: UAVs; squares: targets by id (black: found, white: not yet found); axes in cells</text>"##;
+/// The key under a picture's title: its colours and marks (the roads' only where there are
+/// some).
+fn key(roads: bool) -> String {
+    let marks = if roads {
+        "squares: targets by id (black: found, white: not yet); dashed: moving targets' roads"
+    } else {
+        "squares: targets by id (black: found, white: not yet found)"
+    };
+    format!(
+        r##"<text x="4" y="33" font-family="sans-serif" font-size="11" fill="#404040">green arrows: UAVs; {marks}; axes in cells</text>"##
+    )
+}
+
+/// The roads of a scenario's moving targets, for [`heatmap_svg`] and [`animation_svg`].
+pub fn roads(scenario: &SearchScenario) -> Vec<Road> {
+    scenario
+        .targets
+        .iter()
+        .filter_map(|target| match &target.motion {
+            Motion::Road(road) => Some(road.clone()),
+            Motion::Static(_) => None,
+        })
+        .collect()
+}
 
 /// Where the world of `width x height` cells is drawn: `scale` px per cell, the longest side
 /// [`MAP_SIDE`], y up.
@@ -373,8 +395,8 @@ impl Layout {
     }
 }
 
-/// The opening of a picture: its size, title and the colour bar's gradient.
-fn svg_open(layout: &Layout, title: &str) -> String {
+/// The opening of a picture: its size, title, key and the colour bar's gradient.
+fn svg_open(layout: &Layout, title: &str, roads: bool) -> String {
     let (width, height) = layout.size();
     let stop = |offset: &str, p: f64| {
         format!(
@@ -383,11 +405,12 @@ fn svg_open(layout: &Layout, title: &str) -> String {
         )
     };
     format!(
-        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><title>{}</title><rect width="{width:.0}" height="{height:.0}" fill="#ffffff"/><defs><linearGradient id="p-scale" x1="0" y1="0" x2="0" y2="1">{}{}{}</linearGradient></defs>{KEY}"##,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}"><title>{}</title><rect width="{width:.0}" height="{height:.0}" fill="#ffffff"/><defs><linearGradient id="p-scale" x1="0" y1="0" x2="0" y2="1">{}{}{}</linearGradient></defs>{}"##,
         xml_escape(title),
         stop("0", 1.0),
         stop("0.5", 0.5),
         stop("1", 0.0),
+        key(roads),
     )
 }
 
@@ -499,6 +522,24 @@ fn cell_rects(blocks: &BlockMap, layout: &Layout) -> String {
     svg
 }
 
+/// The roads, dashed over a white halo so that they show on every colour of the map.
+fn road_lines(roads: &[Road], layout: &Layout) -> String {
+    let mut svg = String::new();
+    for road in roads {
+        let points: Vec<String> = road
+            .waypoints
+            .iter()
+            .map(|p| format!("{:.1},{:.1}", layout.x(p.0), layout.y(p.1)))
+            .collect();
+        let points = points.join(" ");
+        let _ = write!(
+            svg,
+            r##"<polyline points="{points}" fill="none" stroke="#ffffff" stroke-width="4" stroke-linejoin="round"/><polyline points="{points}" fill="none" stroke="#202020" stroke-width="1.5" stroke-dasharray="6 4" stroke-linejoin="round"/>"##
+        );
+    }
+    svg
+}
+
 /// The targets (squares with their ids: black when found, white with a black outline when
 /// not yet) and the UAVs (green arrows along their headings).
 fn marks(uavs: &[UavState], targets: &[TargetStatus], layout: &Layout) -> String {
@@ -544,36 +585,40 @@ fn marks(uavs: &[UavState], targets: &[TargetStatus], layout: &Layout) -> String
     svg
 }
 
-/// A heat map of `map` at `step` with the team and the targets, in a frame with axes and a
-/// colour bar. Cells narrower than 2 px are drawn in blocks of their mean P, so a
-/// heat map has at most `(600 / 2)^2` squares whatever the grid.
-pub fn heatmap_svg(
-    map: &ProbabilityMap,
-    step: u64,
-    uavs: &[UavState],
-    targets: &[TargetStatus],
-    title: &str,
-) -> String {
-    let grid = map.grid();
+/// A heat map of the snapshot's map with its team and targets and the moving targets'
+/// `roads` ([`roads`]), in a frame with axes and a colour bar. Cells narrower than 2 px are
+/// drawn in blocks of their mean P, so a heat map has at most `(600 / 2)^2` squares whatever
+/// the grid.
+pub fn heatmap_svg(snapshot: &Snapshot, roads: &[Road], title: &str) -> String {
+    let grid = snapshot.map.grid();
     let layout = Layout::of(grid.width, grid.height);
-    let blocks = BlockMap::of(map, layout.heatmap_blocks());
+    let blocks = BlockMap::of(&snapshot.map, layout.heatmap_blocks());
     format!(
-        "{}{}{}{}{}</svg>\n",
-        svg_open(&layout, title),
-        title_line(title, step),
+        "{}{}{}{}{}{}</svg>\n",
+        svg_open(&layout, title, !roads.is_empty()),
+        title_line(title, snapshot.step),
         cell_rects(&blocks, &layout),
+        road_lines(roads, &layout),
         chrome(&layout),
-        marks(uavs, targets, &layout)
+        marks(&snapshot.uavs, &snapshot.targets, &layout)
     )
 }
 
-/// An animated SVG of the frames, one frame per 0.25 s, looping; the frame, the axes and the
-/// colour bar are drawn once, over the frames.
-pub fn animation_svg(frames: &[Frame], width: usize, height: usize, title: &str) -> String {
+/// An animated SVG of the frames, one frame per 0.25 s, looping, each with the `roads` over
+/// its map and under its marks; the frame, the axes and the colour bar are drawn once, over
+/// the frames.
+pub fn animation_svg(
+    frames: &[Frame],
+    roads: &[Road],
+    width: usize,
+    height: usize,
+    title: &str,
+) -> String {
     let layout = Layout::of(width, height);
     let n = frames.len().max(1);
     let duration = 0.25 * n as f64;
-    let mut svg = svg_open(&layout, title);
+    let mut svg = svg_open(&layout, title, !roads.is_empty());
+    let roads = road_lines(roads, &layout);
     for (index, frame) in frames.iter().enumerate() {
         let start = index as f64 / n as f64;
         let end = (index + 1) as f64 / n as f64;
@@ -587,7 +632,7 @@ pub fn animation_svg(frames: &[Frame], width: usize, height: usize, title: &str)
         };
         let _ = write!(
             svg,
-            r#"<g opacity="{}"><animate attributeName="opacity" calcMode="discrete" values="{values}" keyTimes="{times}" dur="{duration}s" repeatCount="indefinite"/>{}{}{}</g>"#,
+            r#"<g opacity="{}"><animate attributeName="opacity" calcMode="discrete" values="{values}" keyTimes="{times}" dur="{duration}s" repeatCount="indefinite"/>{}{}{roads}{}</g>"#,
             if index == 0 { 1 } else { 0 },
             title_line(title, frame.step),
             cell_rects(&frame.blocks, &layout),
@@ -661,22 +706,21 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
         .with_context(|| args.scenario.display().to_string())?;
     if let Some(directory) = &args.out {
         let title = format!("{} ({})", run.doc.scenario, run.doc.planner);
-        let mut pictures: Vec<(String, String)> = Vec::new();
-        for snapshot in &run.heatmaps {
-            let name = format!("heatmap-{}.svg", snapshot.step);
-            let svg = heatmap_svg(
-                &snapshot.map,
-                snapshot.step,
-                &snapshot.uavs,
-                &snapshot.targets,
-                &title,
-            );
-            pictures.push((name, svg));
-        }
+        let roads = roads(&scenario);
+        let mut pictures: Vec<(String, String)> = run
+            .heatmaps
+            .iter()
+            .map(|snapshot| {
+                (
+                    format!("heatmap-{}.svg", snapshot.step),
+                    heatmap_svg(snapshot, &roads, &title),
+                )
+            })
+            .collect();
         let grid = scenario.grid;
         pictures.push((
             "animation.svg".to_owned(),
-            animation_svg(&run.frames, grid.width, grid.height, &title),
+            animation_svg(&run.frames, &roads, grid.width, grid.height, &title),
         ));
         crate::write_out_files(directory, &pictures)?;
         let names: Vec<&str> = pictures.iter().map(|(name, _)| name.as_str()).collect();
@@ -745,6 +789,16 @@ mod tests {
         std::fs::remove_dir_all(&directory).unwrap();
     }
 
+    /// A snapshot of `map` at step 0 with neither UAVs nor targets.
+    fn bare(map: ProbabilityMap) -> Snapshot {
+        Snapshot {
+            step: 0,
+            map,
+            uavs: vec![],
+            targets: vec![],
+        }
+    }
+
     /// A map of `width x height` cells whose P varies from cell to cell, so that no two
     /// neighbours share a colour.
     fn varied_map(width: usize, height: usize) -> ProbabilityMap {
@@ -758,7 +812,7 @@ mod tests {
     /// A 1000 x 1000 grid drew a million `<rect>`s per heat map (66 MB), most under a pixel.
     #[test]
     fn cells_under_two_pixels_are_drawn_in_blocks_of_their_mean() {
-        let svg = heatmap_svg(&varied_map(1000, 1000), 0, &[], &[], "big");
+        let svg = heatmap_svg(&bare(varied_map(1000, 1000)), &[], "big");
         let squares = svg.matches("<rect").count();
         // 250 x 250 blocks of 4 x 4 cells (2.4 px), and the background, frame and bar.
         assert!(squares <= 250 * 250 + 3, "{squares} squares");
@@ -769,7 +823,7 @@ mod tests {
             "4 cells of 0.6 px, and the overlap"
         );
         // At 6 px a cell, every cell is its own square.
-        let small = heatmap_svg(&varied_map(100, 100), 0, &[], &[], "small");
+        let small = heatmap_svg(&bare(varied_map(100, 100)), &[], "small");
         assert_eq!(small.matches("<rect").count(), 100 * 100 + 3);
         // A map of one P is one square per row.
         let flat = ProbabilityMap::uniform(
@@ -779,7 +833,7 @@ mod tests {
             },
             0.5,
         );
-        let svg = heatmap_svg(&flat, 0, &[], &[], "flat");
+        let svg = heatmap_svg(&bare(flat), &[], "flat");
         assert_eq!(svg.matches("<rect").count(), 250 + 3);
     }
 
@@ -822,13 +876,14 @@ mod tests {
             position: uavplan_search_track::Position(50.0, 25.0),
             heading: 0.0,
         };
-        let svg = heatmap_svg(
-            &map,
-            3,
-            &[uav],
-            &[target(7, None), target(8, Some(2))],
-            "marks",
-        );
+        let snapshot = Snapshot {
+            step: 3,
+            map,
+            uavs: vec![uav],
+            targets: vec![target(7, None), target(8, Some(2))],
+        };
+        let svg = heatmap_svg(&snapshot, &[], "marks");
+        assert!(!svg.contains("<polyline") && !svg.contains("roads"));
         assert!(
             svg.contains(r##"fill="#ffffff" stroke="#000000" stroke-width="1.5"/><text x="113.0" y="224.0" "##),
             "{svg}"
@@ -849,6 +904,63 @@ mod tests {
         assert_eq!(ticks(50), [0, 10, 20, 30, 40, 50]);
         assert_eq!(ticks(3), [0, 1, 2, 3]);
         assert_eq!(ticks(1000), [0, 200, 400, 600, 800, 1000]);
+    }
+
+    /// A moving target's road is drawn dashed over a white halo, named in the key, in the
+    /// heat maps and in every frame of the animation.
+    #[test]
+    fn moving_targets_roads_are_drawn_and_keyed() {
+        let grid = uavplan_search_track::Grid {
+            width: 100,
+            height: 50,
+        };
+        let road = Road {
+            waypoints: vec![
+                uavplan_search_track::Position(0.0, 0.0),
+                uavplan_search_track::Position(50.0, 25.0),
+            ],
+            speed: 1.0,
+            noise: 0.0,
+        };
+        let svg = heatmap_svg(
+            &bare(ProbabilityMap::uniform(grid, 0.5)),
+            std::slice::from_ref(&road),
+            "roads",
+        );
+        // 6 px a cell: (0, 0) is at (46, 350), (50, 25) at (346, 200).
+        let points = r#"points="46.0,350.0 346.0,200.0""#;
+        assert!(
+            svg.contains(&format!(
+                r##"<polyline {points} fill="none" stroke="#ffffff" stroke-width="4""##
+            )),
+            "{svg}"
+        );
+        assert!(svg.contains(&format!(r##"<polyline {points} fill="none" stroke="#202020" stroke-width="1.5" stroke-dasharray="6 4""##)));
+        assert!(svg.contains("dashed: moving targets' roads"));
+        // Over the map's squares, under the frame.
+        let road_at = svg.find("<polyline").unwrap();
+        assert!(svg.find("<rect x=\"46.0\"").unwrap() < road_at);
+        assert!(
+            road_at
+                < svg
+                    .find(r##"fill="none" stroke="#000000" stroke-width="1"/>"##)
+                    .unwrap()
+        );
+        let frames = vec![
+            Frame {
+                step: 0,
+                blocks: BlockMap::of(&ProbabilityMap::uniform(grid, 0.5), 50),
+                uavs: vec![],
+                targets: vec![],
+            };
+            2
+        ];
+        let animation = animation_svg(&frames, &[road], grid.width, grid.height, "roads");
+        assert_eq!(animation.matches(points).count(), 4);
+        assert_eq!(
+            animation.matches("dashed: moving targets' roads").count(),
+            1
+        );
     }
 
     #[test]
