@@ -292,8 +292,8 @@ impl SearchScenario {
     }
 }
 
-/// Where `problem`'s part is written in `text`: a `parameters` problem at the field it is
-/// about ([`parameter_path`]) when the text writes it, else at the `parameters` block.
+/// Where `problem`'s part is written in `text`: a `parameters` problem at the field it names
+/// when the text writes it, else at the nearest block around it that the text writes.
 fn locate(text: &str, problem: &SearchProblem) -> Option<TextPosition> {
     match problem.part {
         SearchPart::Steps => TextPosition::of_field(text, "steps"),
@@ -303,41 +303,16 @@ fn locate(text: &str, problem: &SearchProblem) -> Option<TextPosition> {
             ConfigPart::Disc { index } => TextPosition::of_element(text, "discs", index),
             ConfigPart::Uav { index } => TextPosition::of_element(text, "uavs", index),
             ConfigPart::Target { index, .. } => TextPosition::of_element(text, "targets", index),
-            ConfigPart::Parameters => {
-                let path = parameter_path(&problem.message);
+            ConfigPart::Parameters { field } => {
+                let path: Vec<&str> = std::iter::once("parameters")
+                    .chain(field.split('.'))
+                    .collect();
                 (1..=path.len())
                     .rev()
                     .find_map(|depth| TextPosition::of_path(text, &path[..depth]))
             }
         },
     }
-}
-
-/// The field of the scenario a `parameters` problem of `uavplan_search_track::validate` is
-/// about, as a path from the top (`["parameters", "tracking", "range"]`), read from its
-/// message: each message begins with the field's name (`max_turn must be ...`), after
-/// `tracking` or `spreading` for the fields of those blocks (`tracking range must be ...`).
-/// A message about two fields (`spreading rate and level must be ..., not 2.0 and 0.7`) is
-/// about their block. The path is only where to look: a name that is not written in the text
-/// is not found, and [`locate`] falls back to the block around it.
-fn parameter_path(message: &str) -> Vec<&str> {
-    let mut path = vec!["parameters"];
-    let mut words = message.split_whitespace();
-    let Some(first) = words.next() else {
-        return path;
-    };
-    let two_fields = message
-        .rsplit_once(", not ")
-        .is_some_and(|(_, values)| values.contains(" and "));
-    if matches!(first, "tracking" | "spreading") {
-        path.push(first);
-        if !two_fields && let Some(second) = words.next() {
-            path.push(second);
-        }
-    } else if !two_fields {
-        path.push(first);
-    }
-    path
 }
 
 #[cfg(test)]
@@ -439,7 +414,9 @@ mod tests {
         );
         // A field the text does not write: the block around it.
         let unwritten = SearchProblem {
-            part: SearchPart::Config(ConfigPart::Parameters),
+            part: SearchPart::Config(ConfigPart::Parameters {
+                field: "execution_horizon",
+            }),
             message: "execution_horizon (N_e) must be in 1..=N_p = 3, not 4".to_owned(),
             location: None,
         };
@@ -452,8 +429,8 @@ mod tests {
         );
     }
 
-    /// [`parameter_path`] reads the field from search-track's message: every message it can
-    /// give names a field of the scenario's `parameters` (or a block of them).
+    /// Every `parameters` problem search-track can give names a field of the scenario's
+    /// `parameters` (or a block of them), and the message is about that field.
     #[test]
     fn every_parameters_message_names_a_field() {
         use uavplan_search_track::{SpreadingParameters, TrackingParameters};
@@ -501,14 +478,19 @@ mod tests {
         let problems = scenario.validate().unwrap_err();
         let mut fields = 0;
         for problem in &problems {
-            let path = parameter_path(&problem.message);
-            let value = path
-                .iter()
+            let SearchPart::Config(ConfigPart::Parameters { field }) = problem.part else {
+                continue;
+            };
+            let value = std::iter::once("parameters")
+                .chain(field.split('.'))
                 .try_fold(&written, |value, field| value.get(field));
-            assert!(value.is_some(), "{path:?} from {problem}");
-            fields += usize::from(
-                path.len() > 1 && !["tracking", "spreading"].contains(&path[path.len() - 1]),
+            assert!(value.is_some(), "{field} from {problem}");
+            // The message names the field as a user reads it: `tracking range`.
+            assert!(
+                problem.message.starts_with(&field.replace('.', " ")),
+                "{field} from {problem}"
             );
+            fields += usize::from(!["tracking", "spreading"].contains(&field));
         }
         assert_eq!(problems.len(), 26, "{problems:#?}");
         // All but the three messages about two fields name one.

@@ -288,7 +288,12 @@ pub enum ConfigPart {
         index: usize,
     },
     /// The planner's parameters.
-    Parameters,
+    Parameters {
+        /// The field at fault, as a dotted path within the parameters (`max_turn`,
+        /// `tracking.range`); for a problem with two fields of a block, the block
+        /// (`spreading`, `tracking`).
+        field: &'static str,
+    },
 }
 
 impl fmt::Display for ConfigPart {
@@ -299,7 +304,7 @@ impl fmt::Display for ConfigPart {
             ConfigPart::Disc { index } => write!(f, "disc {index}"),
             ConfigPart::Uav { index } => write!(f, "uav {index}"),
             ConfigPart::Target { id, .. } => write!(f, "target {id}"),
-            ConfigPart::Parameters => write!(f, "parameters"),
+            ConfigPart::Parameters { .. } => write!(f, "parameters"),
         }
     }
 }
@@ -443,14 +448,15 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
         }
     }
     let p = parameters;
-    let mut parameter = |ok: bool, message: String| {
+    let mut parameter = |ok: bool, field: &'static str, message: String| {
         if !ok {
-            report(ConfigPart::Parameters, message);
+            report(ConfigPart::Parameters { field }, message);
         }
     };
     let positive = |x: f64| x.is_finite() && x > 0.0;
     parameter(
         positive(p.step_length),
+        "step_length",
         format!(
             "step_length must be finite and > 0, not {:?}",
             p.step_length
@@ -458,14 +464,17 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     );
     parameter(
         p.max_turn.is_finite() && (0.0..=PI).contains(&p.max_turn),
+        "max_turn",
         format!("max_turn must be in [0, pi], not {:?}", p.max_turn),
     );
     parameter(
         (1..=9).contains(&p.headings),
+        "headings",
         format!("headings (m) must be in 1..=9, not {}", p.headings),
     );
     parameter(
         (1..=8).contains(&p.planning_horizon),
+        "planning_horizon",
         format!(
             "planning_horizon (N_p) must be in 1..=8, not {}",
             p.planning_horizon
@@ -473,6 +482,7 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     );
     parameter(
         (1..=p.planning_horizon.max(1)).contains(&p.execution_horizon),
+        "execution_horizon",
         format!(
             "execution_horizon (N_e) must be in 1..=N_p = {}, not {}",
             p.planning_horizon, p.execution_horizon
@@ -480,6 +490,7 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     );
     parameter(
         probability(p.sensor_accuracy),
+        "sensor_accuracy",
         format!(
             "sensor_accuracy must be in [0, 1], not {:?}",
             p.sensor_accuracy
@@ -487,6 +498,7 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     );
     parameter(
         probability(p.confirmation_threshold),
+        "confirmation_threshold",
         format!(
             "confirmation_threshold must be in [0, 1], not {:?}",
             p.confirmation_threshold
@@ -494,6 +506,7 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     );
     parameter(
         (5..=6).contains(&p.weights.len()) && p.weights.iter().all(|&w| probability(w)),
+        "weights",
         format!(
             "weights must be 5 or 6 numbers in [0, 1], not {:?}",
             p.weights
@@ -506,11 +519,13 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     ] {
         parameter(
             positive(value),
+            name,
             format!("{name} must be finite and > 0, not {value:?}"),
         );
     }
     parameter(
         p.look_ahead_half_angle.is_finite() && (0.0..=PI).contains(&p.look_ahead_half_angle),
+        "look_ahead_half_angle",
         format!(
             "look_ahead_half_angle must be in [0, pi], not {:?}",
             p.look_ahead_half_angle
@@ -518,6 +533,7 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     );
     parameter(
         p.cooperation_heading_weight.is_finite() && p.cooperation_heading_weight >= 0.0,
+        "cooperation_heading_weight",
         format!(
             "cooperation_heading_weight must be finite and >= 0, not {:?}",
             p.cooperation_heading_weight
@@ -526,6 +542,7 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     let s = &p.spreading;
     parameter(
         probability(s.rate) && probability(s.level),
+        "spreading",
         format!(
             "spreading rate and level must be in [0, 1], not {:?} and {:?}",
             s.rate, s.level
@@ -533,41 +550,66 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
     );
     parameter(
         positive(s.max_range) && s.margin.is_finite() && s.margin >= 0.0,
+        "spreading",
         format!(
             "spreading max_range must be > 0 and margin >= 0, not {:?} and {:?}",
             s.max_range, s.margin
         ),
     );
     if let Some(t) = &p.tracking {
-        for (name, value) in [
-            ("range", t.range),
-            ("attraction_range", t.attraction_range),
-            ("initial_heading_error", t.initial_heading_error),
-            ("min_heading_error", t.min_heading_error),
+        for (name, field, value) in [
+            ("range", "tracking.range", t.range),
+            (
+                "attraction_range",
+                "tracking.attraction_range",
+                t.attraction_range,
+            ),
+            (
+                "initial_heading_error",
+                "tracking.initial_heading_error",
+                t.initial_heading_error,
+            ),
+            (
+                "min_heading_error",
+                "tracking.min_heading_error",
+                t.min_heading_error,
+            ),
         ] {
             parameter(
                 positive(value),
+                field,
                 format!("tracking {name} must be finite and > 0, not {value:?}"),
             );
         }
-        for (name, value) in [
-            ("static_speed", t.static_speed),
-            ("prior_speed", t.prior_speed),
-            ("initial_speed_error", t.initial_speed_error),
-            ("min_speed_error", t.min_speed_error),
-            ("growth", t.growth),
+        for (name, field, value) in [
+            ("static_speed", "tracking.static_speed", t.static_speed),
+            ("prior_speed", "tracking.prior_speed", t.prior_speed),
+            (
+                "initial_speed_error",
+                "tracking.initial_speed_error",
+                t.initial_speed_error,
+            ),
+            (
+                "min_speed_error",
+                "tracking.min_speed_error",
+                t.min_speed_error,
+            ),
+            ("growth", "tracking.growth", t.growth),
         ] {
             parameter(
                 value.is_finite() && value >= 0.0,
+                field,
                 format!("tracking {name} must be finite and >= 0, not {value:?}"),
             );
         }
         parameter(
             t.shrink.is_finite() && (0.0..=1.0).contains(&t.shrink),
+            "tracking.shrink",
             format!("tracking shrink must be in [0, 1], not {:?}", t.shrink),
         );
         parameter(
             t.classify_after >= 1 && t.fit_window >= 2,
+            "tracking",
             format!(
                 "tracking classify_after must be >= 1 and fit_window >= 2, not {} and {}",
                 t.classify_after, t.fit_window
