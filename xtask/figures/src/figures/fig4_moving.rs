@@ -116,7 +116,7 @@ fn reacquisition_drop(runs: &Runs) -> (usize, f64, f64) {
 
 /// What differs between the two uncertainty figures: the scenario, the thesis's cells, a
 /// scenario whose tree oscillation the thesis compares this one's with, and the full run's
-/// values (measured once; quick rows quote them).
+/// values (quick rows quote them; a full run checks them, see [`full_run_note`]).
 struct UncertaintyFigure {
     scenario: &'static str,
     thesis_level: &'static str,
@@ -188,6 +188,13 @@ fn uncertainty_figure(
         }
         None => String::new(),
     };
+    let ours_level = both.describe_per_seed(level, 100.0, 1, "%");
+    let ours_oscillation = format!(
+        "{}; trend left in: {}",
+        both.describe_per_seed(oscillation, 100.0, 1, " pts"),
+        both.describe_per_seed(raw_sd, 100.0, 1, " pts"),
+    );
+    let over = format!("over {half}");
     let rows = vec![
         ReportRow::new(
             format!(
@@ -195,7 +202,7 @@ fn uncertainty_figure(
                 tree.seeds()
             ),
             spec.thesis_level,
-            both.describe_per_seed(level, 100.0, 1, "%"),
+            ours_level.clone(),
             format!(
                 "{}neither of our curves is flat over {half}: each seed's straight-line trend there moves {} (random {}) points; \
                  the spreading model of an untracked target (rate 0.05 towards P = 0.7 over a fan \
@@ -203,7 +210,7 @@ fn uncertainty_figure(
                 tree.quick_note(ctx),
                 describe(tree.per_seed(drift), 100.0, 1, ""),
                 describe(random.per_seed(drift), 100.0, 1, ""),
-                full_run_note(ctx, id, spec.full_level),
+                full_run_note(ctx, id, spec.full_level, &ours_level, &over)?,
             ),
         ),
         ReportRow::new(
@@ -212,11 +219,7 @@ fn uncertainty_figure(
                  then the sd with the trend left in"
             ),
             spec.thesis_oscillation,
-            format!(
-                "{}; trend left in: {}",
-                both.describe_per_seed(oscillation, 100.0, 1, " pts"),
-                both.describe_per_seed(raw_sd, 100.0, 1, " pts"),
-            ),
+            ours_oscillation.clone(),
             format!(
                 "{}{verdict}{fewer}The sd with the trend left in mostly measures the drift of curves still falling, so we \
                  remove a straight line fitted per seed (not to the mean over seeds, which would average swings away). Our \
@@ -228,7 +231,7 @@ fn uncertainty_figure(
                  uncertainty changed by {after:+.2} points over the next {DROP_STEPS} steps, against {baseline:+.2} over any \
                  {DROP_STEPS} steps; {}",
                 tree.quick_note(ctx),
-                full_run_note(ctx, id, spec.full_oscillation),
+                full_run_note(ctx, id, spec.full_oscillation, &ours_oscillation, &over)?,
             ),
         ),
     ];
@@ -257,9 +260,8 @@ impl Figure for Fig4_13 {
                 thesis_level: "settles near 30% (random: no clear convergence)",
                 thesis_oscillation: "tree settles; random: no clear convergence, oscillates with large amplitude (curve only)",
                 more_than: None,
-                full_level: "28.7% +- 4.7 [17.3, 36.4] (random 38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
-                full_oscillation: "1.3 pts +- 0.4 (random 1.8 +- 0.6) about the trend over steps 500-1000, \
-                                   2.6 (2.8) with it left in",
+                full_level: "28.7% +- 4.7 [17.3, 36.4] (38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
+                full_oscillation: "1.3 pts +- 0.4 [0.6, 2.1] (1.8 pts +- 0.6 [1.0, 3.6]); trend left in: 2.6 pts +- 0.5 [1.9, 3.5] (2.8 pts +- 1.0 [1.4, 5.2]) over steps 500-1000",
             },
             ctx,
         )
@@ -285,9 +287,8 @@ impl Figure for Fig4_18 {
                 thesis_oscillation: "tree settles, oscillating more than with 3 moving targets; random does not keep a \
                                      constant level (curve only)",
                 more_than: Some(THREE_MOVING),
-                full_level: "31.0% +- 4.4 [24.9, 40.9] (random 42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
-                full_oscillation: "1.9 pts +- 0.5 (random 1.9 +- 0.4) about the trend over steps 500-1000, \
-                                   2.9 (2.8) with it left in",
+                full_level: "31.0% +- 4.4 [24.9, 40.9] (42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
+                full_oscillation: "1.9 pts +- 0.5 [0.9, 2.9] (1.9 pts +- 0.4 [1.3, 2.9]); trend left in: 2.9 pts +- 0.7 [1.3, 3.9] (2.8 pts +- 0.9 [1.6, 4.7]) over steps 500-1000",
             },
             ctx,
         )
@@ -330,6 +331,12 @@ impl Figure for Fig4_14 {
                 firsts.min, firsts.max
             )
         };
+        let ours_found = both.describe_per_seed(found, 1.0, 1, "");
+        let ours_first = format!(
+            "{} ({})",
+            describe_first_step(tree, every),
+            describe_first_step(random, every)
+        );
         let rows = vec![
             ReportRow::new(
                 format!(
@@ -337,33 +344,33 @@ impl Figure for Fig4_14 {
                     measured_at(tree, THESIS_STEPS)
                 ),
                 "all (random: all, later)",
-                both.describe_per_seed(found, 1.0, 1, ""),
+                ours_found.clone(),
                 format!(
                     "{}{}",
                     tree.quick_note(ctx),
                     full_run_note(
                         ctx,
                         self.id(),
-                        "8.9 +- 0.3 (random 8.9 +- 0.2) of 9 by step 1000"
-                    )
+                        "8.9 +- 0.3 [8.0, 9.0] (8.9 +- 0.2 [8.0, 9.0]) by step 1000",
+                        &ours_found,
+                        &format!("by step {}", tree.steps()),
+                    )?
                 ),
             ),
             ReportRow::new(
                 "Fig. 4-14 first step at which every target is found, tree (random)",
                 "about step 500 (random: later)",
-                format!(
-                    "{} ({})",
-                    describe_first_step(tree, every),
-                    describe_first_step(random, every)
-                ),
+                ours_first.clone(),
                 format!(
                     "{}{short}{}",
                     tree.quick_note(ctx),
                     full_run_note(
                         ctx,
                         self.id(),
-                        "step 372 +- 223 [106, 937] in 18 of 20 seeds (random 485 +- 236 [171, 951] in 19 of 20)"
-                    )
+                        "step 372 +- 223 [106, 937] over 18 seeds; never by step 1000 in 2 of 20 (step 485 +- 236 [171, 951] over 19 seeds; never by step 1000 in 1 of 20)",
+                        &ours_first,
+                        "",
+                    )?
                 ),
             ),
         ];
@@ -490,25 +497,29 @@ impl Figure for Fig4_15 {
                 runs.seeds()
             )
         };
+        let ours_first = format!(
+            "{} ({})",
+            describe_first_step(tree, all_correct),
+            describe_first_step(random, all_correct)
+        );
+        let ours_wrong = format!("{} ({})", wrong(tree), wrong(random));
         let rows = vec![
             ReportRow::new(
                 format!(
                     "Fig. 4-15 first step at which all {statics} static targets are classified static (correctly), tree (random)"
                 ),
                 "earlier for the tree (curve only)",
-                format!(
-                    "{} ({})",
-                    describe_first_step(tree, all_correct),
-                    describe_first_step(random, all_correct)
-                ),
+                ours_first.clone(),
                 format!(
                     "{}{}",
                     tree.quick_note(ctx),
                     full_run_note(
                         ctx,
                         self.id(),
-                        "step 393 +- 225 [120, 943] in 18 of 20 seeds (random 537 +- 235 [213, 974] in 18 of 20)"
-                    )
+                        "step 393 +- 225 [120, 943] over 18 seeds; never by step 1000 in 2 of 20 (step 537 +- 235 [213, 974] over 18 seeds; never by step 1000 in 2 of 20)",
+                        &ours_first,
+                        "",
+                    )?
                 ),
             ),
             ReportRow::new(
@@ -517,7 +528,7 @@ impl Figure for Fig4_15 {
                     measured_at(tree, THESIS_STEPS)
                 ),
                 "- (not reported)",
-                format!("{} ({})", wrong(tree), wrong(random)),
+                ours_wrong.clone(),
                 format!(
                     "{}a moving target seen only while it turns back at a road's end can be classified static; \
                      the solid curves count correct calls only, the dashed ones moving targets called static; {}",
@@ -525,8 +536,10 @@ impl Figure for Fig4_15 {
                     full_run_note(
                         ctx,
                         self.id(),
-                        "one moving target called static in 1 of 20 seeds at step 1000 (random: none)"
-                    )
+                        "0.05 moving called static, 0.00 static called moving (mean per seed), in 1 of 20 seeds (0.00 moving called static, 0.00 static called moving (mean per seed), in 0 of 20 seeds) at step 1000",
+                        &ours_wrong,
+                        &format!("at step {}", tree.steps()),
+                    )?
                 ),
             ),
         ];
@@ -559,7 +572,8 @@ fn longest_gap(runs: &Runs, from: usize) -> Summary {
 }
 
 /// The tracking history of one planner: seed 0's signal with its uncertainty (as the thesis
-/// shows one run), and the share of steps with a target tracked over all seeds.
+/// shows one run), and the share of steps with a target tracked over all seeds; `full` is the
+/// full run's row value, which quick runs quote ([`full_run_note`]).
 fn tracking_figure(
     title: &str,
     id: &str,
@@ -681,6 +695,13 @@ fn tracking_figure(
             100.0 * moving.mean
         ),
     };
+    let ours = format!(
+        "any {}; moving {}; longest gap {} steps",
+        describe(any, 100.0, 1, "%"),
+        describe(moving, 100.0, 1, "%"),
+        describe(gap, 1.0, 0, "")
+    );
+    let over = format!("over {window}");
     let rows = vec![ReportRow::new(
         format!(
             "{figure} {planner_name} only: share of {window} with a target under track (any; a moving one), \
@@ -688,16 +709,11 @@ fn tracking_figure(
             all.seeds()
         ),
         thesis,
-        format!(
-            "any {}; moving {}; longest gap {} steps",
-            describe(any, 100.0, 1, "%"),
-            describe(moving, 100.0, 1, "%"),
-            describe(gap, 1.0, 0, "")
-        ),
+        ours.clone(),
         format!(
             "{}{window_note}{reason}{contrast}{}",
             all.quick_note(ctx),
-            full_run_note(ctx, id, full)
+            full_run_note(ctx, id, full, &ours, &over)?
         ),
     )];
     Ok(FigureOutput {
@@ -721,7 +737,7 @@ impl Figure for Fig4_16 {
             self.title(),
             self.id(),
             PlannerKind::Tree,
-            "steps 301-1000: any target 61.6%, a moving one 41.7%, longest gap 30 +- 7 steps",
+            "any 61.6% +- 3.6 [53.1, 66.3]; moving 41.7% +- 3.3 [35.3, 47.7]; longest gap 30 +- 7 [18, 48] steps over steps 301-1000",
             ctx,
         )
     }
@@ -741,7 +757,7 @@ impl Figure for Fig4_17 {
             self.title(),
             self.id(),
             PlannerKind::Random,
-            "steps 301-1000: any target 48.6%, a moving one 19.8%, longest gap 56 +- 19 steps",
+            "any 48.6% +- 2.8 [43.1, 52.6]; moving 19.8% +- 2.9 [14.4, 23.3]; longest gap 56 +- 19 [37, 116] steps over steps 301-1000",
             ctx,
         )
     }

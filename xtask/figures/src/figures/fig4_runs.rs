@@ -8,7 +8,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
-use anyhow::{Context as _, Result};
+use anyhow::{Context as _, Result, bail};
 use rayon::prelude::*;
 use uavplan_mission::SearchScenario;
 use uavplan_search_track::{PlannerKind, SearchSimulation, StepRecord, TargetClass};
@@ -434,14 +434,79 @@ pub(crate) fn measured_at(runs: &Runs, thesis_step: u64) -> String {
     format!("step {} (thesis: step {thesis_step})", runs.steps())
 }
 
-/// In a quick run, the full run's value of a row, measured once and written down here, with
-/// the command that measures it again; nothing in a full run, which shows its own.
-pub(crate) fn full_run_note(ctx: &Context, id: &str, value: &str) -> String {
+/// The note of a row whose full-run value a quick run quotes. In a quick run: `quoted`, the
+/// full run's value written down here, and the command that measures it again. In a full run
+/// nothing, once the quote is checked against what the run measured (`ours`, then `place`:
+/// where it was read, such as `at step 500`): a model that changed under a quote fails the
+/// full run with both values, so no quick run quotes a stale value.
+pub(crate) fn full_run_note(
+    ctx: &Context,
+    id: &str,
+    quoted: &str,
+    ours: &str,
+    place: &str,
+) -> Result<String> {
     if ctx.quick {
-        format!(
-            "full run, measured once with `cargo xtask reproduce-figures --only {id}`: {value}; "
-        )
+        return Ok(format!(
+            "full run (`cargo xtask reproduce-figures --only {id}`, which checks this value): {quoted}; "
+        ));
+    }
+    let measured = if place.is_empty() {
+        ours.to_owned()
     } else {
-        String::new()
+        format!("{ours} {place}")
+    };
+    if quoted != measured {
+        bail!(
+            "{id}: the quick run quotes \"{quoted}\" as a row's full-run value, but this full run \
+             measures \"{measured}\": write the new value into the quote \
+             (xtask/figures/src/figures/fig4_*.rs)"
+        );
+    }
+    Ok(String::new())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn context(quick: bool) -> Context {
+        Context {
+            quick,
+            out_dir: std::env::temp_dir(),
+        }
+    }
+
+    /// A quick run quotes; a full run checks the quote and fails, naming both values, on a
+    /// stale one.
+    #[test]
+    fn a_full_run_fails_on_a_stale_quote() {
+        let quoted = "8.0 +- 0.2 [7.0, 8.0] by step 500";
+        let quick = full_run_note(&context(true), "fig4-8", quoted, "6.0", "by step 100").unwrap();
+        assert!(
+            quick.contains(quoted) && quick.contains("--only fig4-8"),
+            "{quick}"
+        );
+        let full = context(false);
+        let ours = "8.0 +- 0.2 [7.0, 8.0]";
+        assert_eq!(
+            full_run_note(&full, "fig4-8", quoted, ours, "by step 500").unwrap(),
+            ""
+        );
+        let stale = full_run_note(
+            &full,
+            "fig4-8",
+            quoted,
+            "7.9 +- 0.3 [7.0, 8.0]",
+            "by step 500",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            stale.starts_with("fig4-8: the quick run quotes \"8.0 +- 0.2 [7.0, 8.0] by step 500\"")
+                && stale.contains("measures \"7.9 +- 0.3 [7.0, 8.0] by step 500\""),
+            "{stale}"
+        );
+        assert!(full_run_note(&full, "fig4-8", quoted, ours, "").is_err());
     }
 }

@@ -20,11 +20,11 @@ const SCENARIO: &str = "fig4-5";
 const THESIS_STEP: u64 = 500;
 
 /// The full run's values (20 seeds, step 500), measured once with
-/// `cargo xtask reproduce-figures --only fig4-7` (and `fig4-8`); quick rows quote them.
-const FULL_UNCERTAINTY: &str =
-    "10.8% +- 0.3 [10.4, 11.2] (random 24.2% +- 2.1 [20.3, 29.3]) at step 500";
-const FULL_FOUND: &str = "8.0 +- 0.2 [7.0, 8.0] (random 5.9 +- 1.1 [4.0, 8.0]) by step 500";
-const FULL_ALL_FOUND: &str = "19 of 20 (random 1 of 20) by step 500";
+/// `cargo xtask reproduce-figures --only fig4-7` (and `fig4-8`); quick rows quote them, and
+/// a full run checks them ([`full_run_note`]).
+const FULL_UNCERTAINTY: &str = "10.8% +- 0.3 [10.4, 11.2] (24.2% +- 2.1 [20.3, 29.3]) at step 500";
+const FULL_FOUND: &str = "8.0 +- 0.2 [7.0, 8.0] (5.9 +- 1.1 [4.0, 8.0]) by step 500";
+const FULL_ALL_FOUND: &str = "19 of 20 (1 of 20) by step 500";
 
 impl Figure for Fig4_7 {
     fn id(&self) -> &'static str {
@@ -45,6 +45,8 @@ impl Figure for Fig4_7 {
             100.0,
         )?;
         let end = |r: &[Step]| r.last().map_or(0.0, |s| s.record.mean_uncertainty);
+        let ours = both.describe_per_seed(end, 100.0, 1, "%");
+        let at = format!("at step {}", tree.steps());
         let rows = vec![ReportRow::new(
             format!(
                 "Fig. 4-7 mean uncertainty at {}, tree (random); mean +- sd [min, max] over {} seeds",
@@ -52,12 +54,12 @@ impl Figure for Fig4_7 {
                 tree.seeds()
             ),
             "7.5% (random 23%) at step 500, one run",
-            both.describe_per_seed(end, 100.0, 1, "%"),
+            ours.clone(),
             format!(
                 "{}the footprint width (18 cells) is ours, calibrated so that random search lands near the thesis's 23%; \
                  the tree's remaining gap is the overlap of a 3-step horizon; {}",
                 tree.quick_note(ctx),
-                full_run_note(ctx, self.id(), FULL_UNCERTAINTY),
+                full_run_note(ctx, self.id(), FULL_UNCERTAINTY, &ours, &at)?,
             ),
         )];
         Ok(FigureOutput {
@@ -94,6 +96,15 @@ impl Figure for Fig4_8 {
                 .filter(|r| r.last().is_some_and(|s| s.record.found == all))
                 .count()
         };
+        let by = format!("by step {}", tree.steps());
+        let ours_found = both.describe_per_seed(found, 1.0, 1, "");
+        let ours_all_found = format!(
+            "{} of {} ({} of {})",
+            all_found(tree),
+            tree.seeds(),
+            all_found(random),
+            random.seeds()
+        );
         let rows = vec![
             ReportRow::new(
                 format!(
@@ -101,11 +112,11 @@ impl Figure for Fig4_8 {
                     measured_at(tree, THESIS_STEP)
                 ),
                 "8 (random 6) by step 500, one run",
-                both.describe_per_seed(found, 1.0, 1, ""),
+                ours_found.clone(),
                 format!(
                     "{}a target read as a miss three times in a row can be passed over; {}",
                     tree.quick_note(ctx),
-                    full_run_note(ctx, self.id(), FULL_FOUND),
+                    full_run_note(ctx, self.id(), FULL_FOUND, &ours_found, &by)?,
                 ),
             ),
             ReportRow::new(
@@ -114,17 +125,11 @@ impl Figure for Fig4_8 {
                     measured_at(tree, THESIS_STEP)
                 ),
                 "- (its one run: tree yes, random no)",
-                format!(
-                    "{} of {} ({} of {})",
-                    all_found(tree),
-                    tree.seeds(),
-                    all_found(random),
-                    random.seeds()
-                ),
+                ours_all_found.clone(),
                 format!(
                     "{}{}",
                     tree.quick_note(ctx),
-                    full_run_note(ctx, self.id(), FULL_ALL_FOUND)
+                    full_run_note(ctx, self.id(), FULL_ALL_FOUND, &ours_all_found, &by)?
                 ),
             ),
         ];
