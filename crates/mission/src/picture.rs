@@ -10,10 +10,14 @@ use std::fmt::Write as _;
 
 use crate::{Event, MissionEnd, MissionReport, Position, SamRisk, Scenario};
 
-/// The Okabe-Ito palette (readable by colour-blind readers); vehicles cycle through it.
+/// The Okabe-Ito palette (readable by colour-blind readers), with Tol's wine in the place of
+/// its black, too near [`TARGET_COLOUR`]; vehicles cycle through it.
 const PALETTE: [&str; 8] = [
-    "#0072b2", "#e69f00", "#009e73", "#cc79a7", "#d55e00", "#56b4e9", "#000000", "#b8a600",
+    "#0072b2", "#e69f00", "#009e73", "#cc79a7", "#d55e00", "#56b4e9", "#882255", "#b8a600",
 ];
+
+/// The colour of a target still to visit, its mark and its name.
+const TARGET_COLOUR: &str = "#222222";
 
 /// The colour of each phase of a replan in [`timing_svg`], in [`PHASES`] order.
 const PHASE_COLOURS: [&str; 4] = ["#0072b2", "#56b4e9", "#e69f00", "#009e73"];
@@ -125,7 +129,9 @@ pub fn trajectory_svg_with(
     let record = replan.and_then(|k| report.replans.get(k).map(|r| (k, r)));
     let time = record.map_or(report.end_time, |(_, r)| r.time);
     let world = WorldAt::new(scenario, time);
-    let frame = Frame::new(scenario);
+    // A panel without its heading starts at the margin.
+    let top = if options.heading { TITLE_ROOM } else { MARGIN };
+    let frame = Frame::new(scenario, top);
     let colours = vehicle_colours(scenario, report);
     // With robust planning, the nominal paths of the same plan, where they differ.
     let nominal: Vec<(u32, &[Position])> = record
@@ -149,7 +155,7 @@ pub fn trajectory_svg_with(
     let mut svg = String::new();
 
     // As tall as the world, or as the legend if it is taller.
-    let legend_height = TITLE_ROOM + 8.0 + 20.0 * legend.len() as f64 + MARGIN;
+    let legend_height = frame.top + 8.0 + 20.0 * legend.len() as f64 + MARGIN;
     let (width, height) = (frame.width + LEGEND_WIDTH, frame.height.max(legend_height));
     open_svg(&mut svg, width, height);
     svg.push_str(
@@ -494,13 +500,16 @@ struct Frame {
     min: Position,
     max_y: f64,
     scale: f64,
+    /// Room above the world: for the heading, or the margin alone.
+    top: f64,
     /// The width and height of the picture without the legend.
     width: f64,
     height: f64,
 }
 
 impl Frame {
-    fn new(scenario: &Scenario) -> Frame {
+    /// The world of `scenario` below `top` pixels of room.
+    fn new(scenario: &Scenario, top: f64) -> Frame {
         let (min, max) = (scenario.world.min, scenario.world.max);
         let span = (max.0 - min.0).max(max.1 - min.1);
         let scale = if span > 0.0 && span.is_finite() {
@@ -512,15 +521,16 @@ impl Frame {
             min,
             max_y: max.1,
             scale,
+            top,
             width: 2.0 * MARGIN + (max.0 - min.0) * scale,
-            height: TITLE_ROOM + MARGIN + (max.1 - min.1) * scale,
+            height: top + MARGIN + (max.1 - min.1) * scale,
         }
     }
 
     fn px(&self, p: Position) -> (f64, f64) {
         (
             MARGIN + (p.0 - self.min.0) * self.scale,
-            TITLE_ROOM + (self.max_y - p.1) * self.scale,
+            self.top + (self.max_y - p.1) * self.scale,
         )
     }
 
@@ -800,7 +810,7 @@ fn draw_targets(
         let (class, fill, stroke) = if is_visited {
             ("target visited", "none", "#8c8c8c")
         } else {
-            ("target", "#222", "#222")
+            ("target", TARGET_COLOUR, TARGET_COLOUR)
         };
         let _ = writeln!(
             svg,
@@ -1081,7 +1091,7 @@ impl Drawn {
 fn draw_legend(svg: &mut String, entries: &[(Symbol, String)], frame: &Frame) {
     let x = frame.width + 4.0;
     for (row, (symbol, label)) in entries.iter().enumerate() {
-        let y = TITLE_ROOM + 8.0 + 20.0 * row as f64;
+        let y = frame.top + 8.0 + 20.0 * row as f64;
         let _ = writeln!(
             svg,
             "{}\n<text x=\"{}\" y=\"{}\" font-size=\"12\">{}</text>",
@@ -1267,8 +1277,8 @@ fn escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::{
-        Frame, PanelOptions, centroid, escape, label_half_width, label_spot, nice_ceiling, num,
-        timing_svg, trajectory_svg, trajectory_svg_with,
+        Frame, MARGIN, PanelOptions, TITLE_ROOM, centroid, escape, label_half_width, label_spot,
+        nice_ceiling, num, timing_svg, trajectory_svg, trajectory_svg_with,
     };
     use crate::{MissionOptions, MissionReport, Position, Scenario, run_mission};
 
@@ -1372,6 +1382,29 @@ mod tests {
         }) && !text.contains('>')
     }
 
+    /// Vehicle 7's route was black, beside targets drawn in near-black: every vehicle's
+    /// colour is now far from the targets' (by more than a fifth of the RGB cube's diagonal).
+    #[test]
+    fn no_vehicle_is_drawn_in_the_targets_colour() {
+        let rgb = |hex: &str| -> [f64; 3] {
+            let channel =
+                |k: usize| f64::from(u8::from_str_radix(&hex[1 + 2 * k..3 + 2 * k], 16).unwrap());
+            [channel(0), channel(1), channel(2)]
+        };
+        let target = rgb(super::TARGET_COLOUR);
+        for colour in super::PALETTE {
+            let c = rgb(colour);
+            let distance = (0..3)
+                .map(|k| (c[k] - target[k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            assert!(
+                distance > 0.2 * 255.0 * 3f64.sqrt(),
+                "{colour} is {distance:.0} from the targets'"
+            );
+        }
+    }
+
     #[test]
     fn every_panel_and_the_timing_plot_are_well_formed() {
         let (scenario, report) = run(SCENARIO);
@@ -1395,7 +1428,7 @@ mod tests {
         let route = &report.replans[0].routes[0];
         assert_eq!(route.vehicle, 1);
         assert_eq!(route.targets.len(), 2, "{route:?}");
-        let points = Frame::new(&scenario).points(&route.waypoints);
+        let points = Frame::new(&scenario, TITLE_ROOM).points(&route.waypoints);
         assert!(
             svg.contains(&format!(
                 "<polyline class=\"route\" data-vehicle=\"1\" points=\"{points}\""
@@ -1599,7 +1632,7 @@ mod tests {
         let nominal = route.nominal_waypoints.as_ref().unwrap();
         assert_ne!(*nominal, route.waypoints, "{route:?}");
         let svg = trajectory_svg(&scenario, &robust, Some(0));
-        let frame = Frame::new(&scenario);
+        let frame = Frame::new(&scenario, TITLE_ROOM);
         let line = format!(
             "<polyline class=\"nominal\" data-vehicle=\"1\" points=\"{}\" fill=\"none\" \
              stroke=\"#8c8c8c\" stroke-width=\"1\" stroke-dasharray=\"3 3\"/>",
@@ -1641,7 +1674,7 @@ mod tests {
         let svg = trajectory_svg(&scenario, &report, Some(0));
         let height: f64 = attribute(&svg, "<svg", "height").parse().unwrap();
         // The world is 56 px tall; the legend has 6 rows of 20 px.
-        assert!(Frame::new(&scenario).height < 48.0 + 8.0 + 20.0 * 6.0);
+        assert!(Frame::new(&scenario, TITLE_ROOM).height < 48.0 + 8.0 + 20.0 * 6.0);
         let last = svg.find(">vehicle lost</text>").unwrap();
         let y: f64 = attribute(&svg[svg[..last].rfind("<text").unwrap()..], "<text", "y")
             .parse()
@@ -1683,7 +1716,7 @@ mod tests {
         let (scenario, report) = run(&text);
         let svg = trajectory_svg(&scenario, &report, Some(0));
         let (x, y) = sigma_label_at(&svg, "0.5");
-        let frame = Frame::new(&scenario);
+        let frame = Frame::new(&scenario, TITLE_ROOM);
         let (tx, ty) = frame.px(Position(80.0, 60.0));
         let half_width = label_half_width("&#963;=0.5", 11.0);
         // The label's ends and middle are all outside the target's dot and id.
@@ -1709,6 +1742,15 @@ mod tests {
         };
         let start = trajectory_svg_with(&scenario, &report, Some(0), options);
         assert!(!start.contains("class=\"title\""));
+        // Without the heading's room: the world starts at the margin, the picture is shorter.
+        let with_heading = trajectory_svg(&scenario, &report, Some(0));
+        let height = |svg: &str| -> f64 {
+            let start = svg.find("height=\"").unwrap() + 8;
+            svg[start..start + svg[start..].find('"').unwrap()]
+                .parse()
+                .unwrap()
+        };
+        assert_eq!(height(&with_heading) - height(&start), TITLE_ROOM - MARGIN);
         assert!(!start.contains(">visited target<") && !start.contains(">vehicle lost<"));
         assert!(start.contains(">vehicle 1<") && !start.contains("flown"));
         // At the end vehicle 2 is lost and target 1 visited: both are in the legend.
@@ -1751,7 +1793,7 @@ mod tests {
         let (scenario, report) = run(&text);
         let svg = trajectory_svg(&scenario, &report, Some(0));
         let (x, y) = sigma_label_at(&svg, "0.4");
-        let frame = Frame::new(&scenario);
+        let frame = Frame::new(&scenario, TITLE_ROOM);
         let (left, bottom) = frame.px(Position(7.0, 57.0));
         let (right, top) = frame.px(Position(13.0, 63.0));
         let (cx, cy) = frame.px(Position(10.0, 60.0));
