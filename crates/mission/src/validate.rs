@@ -14,7 +14,7 @@ use uavplan_geom::{Polygon, ShortNumber};
 /// squares to infinity and a reachable target becomes unreachable. An f64 near 1e9 still
 /// resolves about 1e-7 m. The world's corners are held to this bound, and everything else
 /// must lie in the world.
-pub(crate) const MAX_COORDINATE: f64 = 1e9;
+pub const MAX_COORDINATE: f64 = 1e9;
 
 /// Whether `x` and `y` are both within [`MAX_COORDINATE`] of 0 (false for NaN).
 pub(crate) fn is_within_coordinate_range(x: f64, y: f64) -> bool {
