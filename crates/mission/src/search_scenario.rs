@@ -299,6 +299,7 @@ fn locate(text: &str, problem: &SearchProblem) -> Option<TextPosition> {
         SearchPart::Steps => TextPosition::of_field(text, "steps"),
         SearchPart::Config(part) => match part {
             ConfigPart::Grid => TextPosition::of_field(text, "grid"),
+            ConfigPart::Team => TextPosition::of_field(text, "uavs"),
             ConfigPart::Prior => TextPosition::of_field(text, "prior"),
             ConfigPart::Disc { index } => TextPosition::of_element(text, "discs", index),
             ConfigPart::Uav { index } => TextPosition::of_element(text, "uavs", index),
@@ -339,6 +340,16 @@ mod tests {
             Err(error) => error.to_string(),
         };
         assert_eq!(found, expected, "for {text}");
+    }
+
+    /// An empty team is located at the `uavs` list (it was reported as the grid's).
+    #[test]
+    fn an_empty_team_is_located_at_its_list() {
+        check(
+            Format::Ron,
+            &VALID.replace("uavs: [(position: (1.0, 1.0), heading: 0.0)]", "uavs: []"),
+            "bad.ron:5:9: uavs: the team has no UAV",
+        );
     }
 
     #[test]
@@ -398,7 +409,7 @@ mod tests {
             &text,
             "bad.ron:11:23: parameters: planning_horizon (N_p) must be in 1..=8, not 0\n\
              bad.ron:12:15: parameters: max_turn must be in [0, pi], not 10.0\n\
-             bad.ron:13:22: parameters: sensor_accuracy must be in [0, 1], not 7.5\n\
+             bad.ron:13:22: parameters: sensor_accuracy must be in (0.5, 1] (at 0.5 a reading says nothing, below it a detection lowers P), not 7.5\n\
              bad.ron:14:28: parameters: tracking range must be finite and > 0, not -1.0\n\
              bad.ron:15:16: parameters: spreading rate and level must be in [0, 1], not 2.0 and 0.7",
         );

@@ -275,6 +275,8 @@ pub enum ConfigPart {
         /// Its position in the list.
         index: usize,
     },
+    /// The team as a whole (`uavs`).
+    Team,
     /// An entry of `uavs`.
     Uav {
         /// Its position in the list.
@@ -302,6 +304,7 @@ impl fmt::Display for ConfigPart {
             ConfigPart::Grid => write!(f, "grid"),
             ConfigPart::Prior => write!(f, "prior"),
             ConfigPart::Disc { index } => write!(f, "disc {index}"),
+            ConfigPart::Team => write!(f, "uavs"),
             ConfigPart::Uav { index } => write!(f, "uav {index}"),
             ConfigPart::Target { id, .. } => write!(f, "target {id}"),
             ConfigPart::Parameters { .. } => write!(f, "parameters"),
@@ -385,7 +388,7 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
         }
     }
     if world.uavs.is_empty() {
-        report(ConfigPart::Grid, "the team has no UAV".to_owned());
+        report(ConfigPart::Team, "the team has no UAV".to_owned());
     }
     for (index, uav) in world.uavs.iter().enumerate() {
         let part = ConfigPart::Uav { index };
@@ -423,6 +426,15 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
             Motion::Road(road) => {
                 if road.waypoints.len() < 2 {
                     report(part, "a road needs at least two waypoints".to_owned());
+                } else if road.waypoints.iter().all(|&w| w == road.waypoints[0]) {
+                    // A target that moves nowhere would still be counted as moving.
+                    report(
+                        part,
+                        format!(
+                            "the road has length 0: every waypoint is {}",
+                            road.waypoints[0]
+                        ),
+                    );
                 }
                 for (k, &point) in road.waypoints.iter().enumerate() {
                     if !point.is_finite() || !grid.contains(point) {
@@ -488,11 +500,13 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
             p.planning_horizon, p.execution_horizon
         ),
     );
+    // Eq. 4.1 with zeta < 0.5 reads a detection as evidence of absence; 0.5 learns nothing.
     parameter(
-        probability(p.sensor_accuracy),
+        p.sensor_accuracy > 0.5 && p.sensor_accuracy <= 1.0,
         "sensor_accuracy",
         format!(
-            "sensor_accuracy must be in [0, 1], not {:?}",
+            "sensor_accuracy must be in (0.5, 1] (at 0.5 a reading says nothing, below it \
+             a detection lowers P), not {:?}",
             p.sensor_accuracy
         ),
     );
@@ -678,5 +692,51 @@ mod tests {
                 "parameters: execution_horizon (N_e) must be in 1..=N_p = 3, not 4",
             ]
         );
+    }
+
+    /// An empty team is the `uavs` list's problem, not the grid's; a road of length 0 and a
+    /// sensor no better than a coin are refused.
+    #[test]
+    fn an_empty_team_a_road_of_length_zero_and_a_blind_sensor_are_refused() {
+        let world = SearchWorld {
+            grid: Grid {
+                width: 10,
+                height: 10,
+            },
+            prior: 0.5,
+            discs: vec![],
+            uavs: vec![],
+            targets: vec![TargetSpec {
+                id: 1,
+                motion: Motion::Road(Road {
+                    waypoints: vec![Position(2.0, 2.0), Position(2.0, 2.0)],
+                    speed: 1.0,
+                    noise: 0.0,
+                }),
+            }],
+        };
+        let problems = validate(&world, &SearchParameters::default());
+        let text: Vec<String> = problems.iter().map(ToString::to_string).collect();
+        assert_eq!(
+            text,
+            [
+                "uavs: the team has no UAV",
+                "target 1: the road has length 0: every waypoint is (2.0, 2.0)",
+            ]
+        );
+        assert_eq!(problems[0].part, ConfigPart::Team);
+        for (zeta, ok) in [(0.3, false), (0.5, false), (0.51, true), (1.0, true)] {
+            let parameters = SearchParameters {
+                sensor_accuracy: zeta,
+                ..SearchParameters::default()
+            };
+            let refused = validate(&world, &parameters).iter().any(|p| {
+                p.part
+                    == ConfigPart::Parameters {
+                        field: "sensor_accuracy",
+                    }
+            });
+            assert_eq!(refused, !ok, "zeta {zeta}");
+        }
     }
 }

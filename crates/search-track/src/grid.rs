@@ -76,8 +76,18 @@ impl Grid {
         Some(j * self.width + i)
     }
 
-    /// The centre of cell `index`.
+    /// The centre of cell `index` (row by row from the bottom, as [`Grid::cell_of`]).
+    ///
+    /// # Panics
+    /// If `index` is not a cell of the grid (`index >= self.cells()`): there is no such cell,
+    /// and its "centre" would lie outside the world.
     pub fn centre(&self, index: usize) -> Position {
+        assert!(
+            index < self.cells(),
+            "cell {index} is not in a {} x {} grid",
+            self.width,
+            self.height
+        );
         Position(
             (index % self.width) as f64 + 0.5,
             (index / self.width) as f64 + 0.5,
@@ -146,6 +156,16 @@ mod tests {
         let mut seen = Vec::new();
         grid.for_cells_in_box(Position(0.6, -5.0), Position(2.5, 0.5), |c, _| seen.push(c));
         assert_eq!(seen, [1, 2]);
+    }
+
+    #[test]
+    #[should_panic(expected = "cell 99 is not in a 2 x 2 grid")]
+    fn a_centre_beyond_the_grid_panics() {
+        let _ = Grid {
+            width: 2,
+            height: 2,
+        }
+        .centre(99);
     }
 
     #[test]

@@ -7,7 +7,14 @@ use crate::grid::Grid;
 /// it, with sensor accuracy `zeta` (eq. 4.2) and reading `detected` (b = 1).
 ///
 /// For `zeta > 0.5` a detection raises `p` and a miss lowers it; `p` = 0 or 1 stays put.
+/// Both `p` and `zeta` are probabilities, in [0, 1]; outside, the result is not one (a debug
+/// build panics), and [`crate::validate`] holds `zeta` (the parameters' `sensor_accuracy`) to
+/// (0.5, 1].
 pub fn bayes_update(p: f64, zeta: f64, detected: bool) -> f64 {
+    debug_assert!(
+        (0.0..=1.0).contains(&p) && (0.0..=1.0).contains(&zeta),
+        "bayes_update takes probabilities, not p = {p}, zeta = {zeta}"
+    );
     if detected {
         let numerator = zeta * p;
         let denominator = numerator + (1.0 - zeta) * (1.0 - p);
@@ -59,12 +66,18 @@ impl ProbabilityMap {
         self.grid
     }
 
-    /// The probability of cell `index`.
+    /// The probability of cell `index` (row by row from the bottom, as [`Grid::cell_of`]).
+    ///
+    /// # Panics
+    /// If `index` is not a cell of the grid (`index >= grid.cells()`).
     pub fn get(&self, index: usize) -> f64 {
         self.values[index]
     }
 
     /// Sets the probability of cell `index`, clamped to [0, 1].
+    ///
+    /// # Panics
+    /// If `index` is not a cell of the grid (`index >= grid.cells()`).
     pub fn set(&mut self, index: usize, p: f64) {
         self.values[index] = p.clamp(0.0, 1.0);
     }
