@@ -58,6 +58,9 @@ impl VisibilityGraph {
         if let Some(pair) = by_id.windows(2).find(|pair| pair[0].0 == pair[1].0) {
             return Err(CostmapError::DuplicateObstacle(pair[0].0));
         }
+        for (id, polygon) in &by_id {
+            VisibilityGraph::check_obstacle_range(*id, polygon)?;
+        }
         graph.obstacle_ids = by_id.iter().map(|(id, _)| *id).collect();
         graph.obstacles =
             Obstacles::new(by_id.iter().map(|(_, polygon)| polygon.clone()).collect());

@@ -6,7 +6,8 @@ use uavplan_geom::ShortNumber;
 /// Why a scene or a change was refused. The graph is left unchanged.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum CostmapError {
-    /// Two vehicles, two targets or two obstacles share an id.
+    /// Two vehicles or two targets share an id, or one update lists a vehicle or target
+    /// twice.
     #[error("{0} appears twice")]
     DuplicateNode(NodeKey),
     /// Two obstacles share an id.
@@ -33,6 +34,36 @@ pub enum CostmapError {
         y: f64,
         /// The obstacle around it.
         obstacle: u32,
+    },
+    /// A vehicle or target lies farther than [`uavplan_geom::MAX_COORDINATE`] from the origin
+    /// along x or y (a distance from it could overflow to "unreachable").
+    #[error(
+        "{node} at ({}, {}) is too far out: coordinates must be within +-1e9",
+        ShortNumber(*.x),
+        ShortNumber(*.y)
+    )]
+    OutOfRange {
+        /// The vehicle or target.
+        node: NodeKey,
+        /// Its x coordinate.
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
+    /// A vertex of an obstacle lies farther than [`uavplan_geom::MAX_COORDINATE`] from the
+    /// origin along x or y.
+    #[error(
+        "obstacle {obstacle} has a vertex at ({}, {}), too far out: coordinates must be within +-1e9",
+        ShortNumber(*.x),
+        ShortNumber(*.y)
+    )]
+    ObstacleOutOfRange {
+        /// The obstacle.
+        obstacle: u32,
+        /// The vertex's x coordinate.
+        x: f64,
+        /// The vertex's y coordinate.
+        y: f64,
     },
     /// A coordinate is NaN or infinite.
     #[error("{node} has a non-finite position ({}, {})", ShortNumber(*.x), ShortNumber(*.y))]

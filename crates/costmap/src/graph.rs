@@ -2,7 +2,7 @@
 
 use std::collections::{BTreeSet, HashMap};
 
-use uavplan_geom::{Obstacles, Orientation, Point, Polygon, View, orientation};
+use uavplan_geom::{MAX_COORDINATE, Obstacles, Orientation, Point, Polygon, View, orientation};
 
 use crate::{CostmapError, NodeIndex, NodeKey, Scene};
 
@@ -332,10 +332,34 @@ impl VisibilityGraph {
         }
     }
 
-    /// Fails when `position` lies strictly inside an obstacle.
+    /// Fails when a vertex of obstacle `id` lies beyond [`MAX_COORDINATE`].
+    pub(crate) fn check_obstacle_range(id: u32, polygon: &Polygon) -> Result<(), CostmapError> {
+        match polygon
+            .vertices()
+            .iter()
+            .find(|v| v.x.abs() > MAX_COORDINATE || v.y.abs() > MAX_COORDINATE)
+        {
+            Some(v) => Err(CostmapError::ObstacleOutOfRange {
+                obstacle: id,
+                x: v.x,
+                y: v.y,
+            }),
+            None => Ok(()),
+        }
+    }
+
+    /// Fails when `position` is not finite, lies beyond [`MAX_COORDINATE`] or lies strictly
+    /// inside an obstacle.
     pub(crate) fn check_free(&self, node: NodeKey, position: Point) -> Result<(), CostmapError> {
         if !position.x.is_finite() || !position.y.is_finite() {
             return Err(CostmapError::NonFinite {
+                node,
+                x: position.x,
+                y: position.y,
+            });
+        }
+        if position.x.abs() > MAX_COORDINATE || position.y.abs() > MAX_COORDINATE {
+            return Err(CostmapError::OutOfRange {
                 node,
                 x: position.x,
                 y: position.y,

@@ -146,6 +146,7 @@ impl VisibilityGraph {
         let Err(index) = self.obstacle_index(id) else {
             return Err(CostmapError::DuplicateObstacle(id));
         };
+        VisibilityGraph::check_obstacle_range(id, polygon)?;
         // A vehicle or target strictly inside the new obstacle is an input error.
         for node in self.slots.iter().flatten() {
             if node.key.is_terminal() && polygon.contains_strictly(node.position) {
@@ -495,7 +496,42 @@ mod tests {
                 },
                 "vehicle 2 has a non-finite position (NaN, 0)",
             ),
+            // A vehicle and a target 2e300 apart saw each other and were "unreachable": the
+            // distance overflowed.
+            (
+                WorldChange::PopUpTarget {
+                    id: 5,
+                    position: Point::new(-1e300, 0.0),
+                },
+                "target 5 at (-1e300, 0) is too far out: coordinates must be within +-1e9",
+            ),
+            (
+                WorldChange::VehicleMoved {
+                    id: 2,
+                    position: Point::new(0.0, 2e9),
+                },
+                "vehicle 2 at (0, 2000000000) is too far out: coordinates must be within +-1e9",
+            ),
+            (
+                WorldChange::PopUpObstacle {
+                    id: 3,
+                    polygon: square(30.0, 30.0, 1e300),
+                },
+                "obstacle 3 has a vertex at (1e300, 30), too far out: coordinates must be within +-1e9",
+            ),
         ];
+        let mut far = scene();
+        far.vehicles[0].1 = Point::new(1e300, 0.0);
+        assert_eq!(
+            VisibilityGraph::build(&far).unwrap_err().to_string(),
+            "vehicle 1 at (1e300, 0) is too far out: coordinates must be within +-1e9"
+        );
+        let mut far = scene();
+        far.obstacles[0].1 = square(-2e9, 0.0, 1.0);
+        assert_eq!(
+            VisibilityGraph::build(&far).unwrap_err().to_string(),
+            "obstacle 1 has a vertex at (-2000000000, 0), too far out: coordinates must be within +-1e9"
+        );
         for (change, message) in cases {
             let mut graph = VisibilityGraph::build(&scene()).unwrap();
             let error = graph.apply(&change).unwrap_err();

@@ -3,13 +3,19 @@
 use uavplan_geom::{Point, Polygon};
 
 /// Vehicles, targets and obstacles at one moment, each with its id.
+///
+/// Every coordinate lies within [`uavplan_geom::MAX_COORDINATE`] (1e9) of the origin, and a
+/// vehicle or target outside every obstacle's interior; the graph refuses a scene that breaks
+/// either. Paths may touch obstacle corners and run along obstacle edges, so two obstacles
+/// that only touch leave a zero-width seam a path may follow, along their shared edge or
+/// through a shared corner: to close a wall, let its pieces overlap.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
     /// Vehicle ids and positions.
     pub vehicles: Vec<(u32, Point)>,
     /// Target ids and positions.
     pub targets: Vec<(u32, Point)>,
-    /// Obstacle ids and polygons. Obstacles may touch or overlap.
+    /// Obstacle ids and polygons. Obstacles may touch (leaving a seam, see above) or overlap.
     pub obstacles: Vec<(u32, Polygon)>,
 }
 

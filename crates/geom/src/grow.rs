@@ -10,6 +10,11 @@ use crate::{Point, Polygon, ShortNumber, Vector};
 /// has 16 sides, like a SAM site's disc.
 const MAX_ARC_STEP: f64 = PI / 8.0;
 
+/// Margins at most this fraction of the polygon's largest coordinate (in absolute value) are
+/// below what its coordinates resolve, give or take a few thousand units in the last place:
+/// the polygon comes back as it is.
+const NEGLIGIBLE_MARGIN: f64 = 1e-12;
+
 /// Why a polygon cannot be grown by a margin.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum GrowError {
@@ -24,6 +29,13 @@ pub enum GrowError {
         ShortNumber(*.0)
     )]
     Folds(f64),
+    /// The margin is so large beside the polygon that floats cannot hold the grown outline:
+    /// its coordinates overflow, or no longer resolve the polygon's edges.
+    #[error(
+        "a margin of {} is too large beside the polygon for floats to hold the grown outline",
+        ShortNumber(*.0)
+    )]
+    TooLarge(f64),
 }
 
 impl Polygon {
@@ -32,7 +44,9 @@ impl Polygon {
     /// `margin`; each convex corner becomes an arc, drawn as sides tangent to the disc
     /// around the corner, each turning at most 22.5 degrees (so the outline lies at most
     /// `margin / cos(11.25 deg)`, 2% more, from the polygon); at a reflex corner the two
-    /// moved edges meet. A margin of 0 gives the polygon back.
+    /// moved edges meet. A margin of 0 gives the polygon back, and so does a margin too small
+    /// for its coordinates to resolve (at most `1e-12` of the largest of them in absolute
+    /// value: `1e-6` at a million).
     ///
     /// A non-convex polygon whose notches are narrower than twice the margin would fold over
     /// itself: that is an error ([`GrowError::Folds`]), not a wrong outline.
@@ -57,7 +71,11 @@ impl Polygon {
         if !(margin.is_finite() && margin >= 0.0) {
             return Err(GrowError::InvalidMargin(margin));
         }
-        if margin == 0.0 {
+        let scale = self
+            .vertices()
+            .iter()
+            .fold(0.0_f64, |most, v| most.max(v.x.abs()).max(v.y.abs()));
+        if margin <= NEGLIGIBLE_MARGIN * scale {
             return Ok(self.clone());
         }
         let n = self.len();
@@ -101,6 +119,13 @@ impl Polygon {
                 Orientation::Collinear => vec![v + margin * n_in],
             });
         }
+        // A convex polygon has no notch to close: an outline that fails below is rounding, from
+        // a margin that swamps the polygon.
+        let failed = if self.is_convex() {
+            GrowError::TooLarge(margin)
+        } else {
+            GrowError::Folds(margin)
+        };
         // Each moved edge must still run the way its edge does: where it turns round, a notch
         // has closed.
         for i in 0..n {
@@ -108,10 +133,17 @@ impl Polygon {
                 unreachable!("every corner gives at least one point");
             };
             if (to - from).dot(&direction(i)) <= 0.0 {
-                return Err(GrowError::Folds(margin));
+                return Err(failed);
             }
         }
-        Polygon::new(corners.into_iter().flatten().collect()).map_err(|_| GrowError::Folds(margin))
+        let outline: Vec<Point> = corners.into_iter().flatten().collect();
+        if outline
+            .iter()
+            .any(|p| !(p.x.is_finite() && p.y.is_finite()))
+        {
+            return Err(GrowError::TooLarge(margin));
+        }
+        Polygon::new(outline).map_err(|_| failed)
     }
 }
 
@@ -136,6 +168,43 @@ mod tests {
             p(0.0, 2.0),
         ])
         .unwrap()
+    }
+
+    /// A convex polygon has no notch to fold: a margin below its coordinates' resolution gave
+    /// `Folds` (1e-20 on a unit square, 1e-12 on a square a million out), and so did one that
+    /// swamps it (1e200 on a unit square).
+    #[test]
+    fn negligible_and_overflowing_margins_are_not_folds() {
+        let square = |at: f64, side: f64| {
+            Polygon::new(vec![
+                Point::new(at, at),
+                Point::new(at + side, at),
+                Point::new(at + side, at + side),
+                Point::new(at, at + side),
+            ])
+            .unwrap()
+        };
+        for margin in [1e-20, 1e-100, 1e-300, 1e-13] {
+            assert_eq!(
+                square(0.0, 1.0).grown(margin),
+                Ok(square(0.0, 1.0)),
+                "{margin}"
+            );
+        }
+        let far = square(1e6, 100.0);
+        assert_eq!(far.grown(1e-12), Ok(far.clone()));
+        assert_eq!(far.grown(1e-6), Ok(far.clone()));
+        // Just past the negligible: grown for real, 16 vertices.
+        assert_eq!(far.grown(1e-5).unwrap().len(), 16);
+        assert_eq!(square(0.0, 1.0).grown(1e-11).unwrap().len(), 16);
+        assert_eq!(
+            square(0.0, 1.0).grown(1e200),
+            Err(GrowError::TooLarge(1e200))
+        );
+        assert_eq!(
+            GrowError::TooLarge(1e200).to_string(),
+            "a margin of 1e200 is too large beside the polygon for floats to hold the grown outline"
+        );
     }
 
     #[test]

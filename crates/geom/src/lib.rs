@@ -38,6 +38,14 @@ mod test_shapes;
 pub mod view;
 pub mod visibility;
 
+/// How far from the origin a coordinate may be, in metres, for the crates above that bound
+/// their input (the cost map, the mission's scenarios): a million kilometres, far beyond any
+/// UAV mission, yet far inside where a distance overflows. A distance is the square root of a
+/// sum of squares; with every coordinate within +-1e9 (a SAM site's disc corners within about
+/// 2e9) those squares stay below 1e20, while a coordinate of 1e299 squares to infinity and a
+/// reachable target becomes unreachable. An f64 near 1e9 still resolves about 1e-7 m.
+pub const MAX_COORDINATE: f64 = 1e9;
+
 pub use aabb::Aabb;
 pub use bvh::Bvh;
 pub use grow::GrowError;

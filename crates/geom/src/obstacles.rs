@@ -75,13 +75,21 @@ impl Obstacles {
     }
 
     /// Whether `p` and `q` see each other: the segment between them passes through the
-    /// interior of no obstacle.
+    /// interior of no obstacle. A point that is not finite sees nothing: no exact answer
+    /// exists for it, and "visible" would let a path through.
     pub fn is_visible(&self, p: Point, q: Point) -> bool {
-        self.first_blocker(p, q).is_none()
+        is_finite(p) && is_finite(q) && self.first_blocker(p, q).is_none()
     }
 
     /// An obstacle whose interior the segment `p-q` passes through, nearer ones tried first.
+    ///
+    /// `p` and `q` must be finite (a debug build panics otherwise; see
+    /// [`Obstacles::is_visible`], which answers for any point).
     pub fn first_blocker(&self, p: Point, q: Point) -> Option<usize> {
+        debug_assert!(
+            is_finite(p) && is_finite(q),
+            "first_blocker takes finite points, not {p:?} and {q:?}"
+        );
         self.first_blocker_but(p, q, &[])
     }
 
@@ -112,9 +120,33 @@ impl Obstacles {
     }
 }
 
+/// Whether both coordinates of `p` are finite.
+pub(crate) fn is_finite(p: Point) -> bool {
+    p.x.is_finite() && p.y.is_finite()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A NaN or infinite end "saw" straight through a square (the exact predicates have no
+    /// answer for it): it sees nothing now, through the view too.
+    #[test]
+    fn a_point_that_is_not_finite_sees_nothing() {
+        let obstacles = Obstacles::new(vec![square(1.0, 0.0, 1.0)]);
+        let clear = Point::new(0.0, 5.0);
+        for bad in [
+            Point::new(f64::NAN, 0.5),
+            Point::new(f64::INFINITY, 0.5),
+            Point::new(0.0, f64::NEG_INFINITY),
+        ] {
+            for (p, q) in [(bad, Point::new(5.0, 0.5)), (clear, bad)] {
+                assert!(!obstacles.is_visible(p, q), "{p:?} {q:?}");
+                assert!(!obstacles.view_from(p).sees(q, &[]), "{p:?} {q:?}");
+            }
+        }
+        assert!(obstacles.is_visible(clear, Point::new(5.0, 5.0)));
+    }
 
     fn square(x: f64, y: f64, side: f64) -> Polygon {
         Polygon::new(vec![

@@ -31,8 +31,17 @@ pub enum PolygonError {
         /// Its y coordinate.
         y: f64,
     },
-    /// Two consecutive vertices coincide, which leaves an edge of zero length.
-    #[error("vertices {vertex} and {next} coincide, leaving an edge of zero length")]
+    /// Two consecutive vertices coincide, which leaves an edge of zero length. The last and
+    /// the first are consecutive too: a ring closed by repeating its first vertex (as GeoJSON
+    /// writes it) is refused, with a word on why.
+    #[error(
+        "vertices {vertex} and {next} coincide, leaving an edge of zero length{}",
+        if *next == 0 {
+            " (the last vertex joins the first by itself: do not repeat the first at the end)"
+        } else {
+            ""
+        }
+    )]
     RepeatedVertex {
         /// The first of the two vertices.
         vertex: usize,
@@ -215,7 +224,8 @@ impl Polygon {
         (0..self.len()).filter(|&i| self.is_convex_corner(i))
     }
 
-    /// Exact location of `p`: inside, on a vertex, on an edge, or outside.
+    /// Exact location of `p`: inside, on a vertex, on an edge, or outside (a point that is
+    /// not finite is outside).
     pub fn locate(&self, p: Point) -> PointLocation {
         if !self.aabb.contains(p) {
             return PointLocation::Outside;
@@ -401,6 +411,18 @@ mod tests {
         assert_eq!(
             poly(&[(0., 0.), (1., 0.), (1., 0.), (0., 1.)]),
             Err(PolygonError::RepeatedVertex { vertex: 1, next: 2 })
+        );
+        // A closed ring, the first vertex repeated at the end, is told why.
+        let closed = poly(&[(0., 0.), (1., 0.), (1., 1.), (0., 0.)]).unwrap_err();
+        assert_eq!(closed, PolygonError::RepeatedVertex { vertex: 3, next: 0 });
+        assert_eq!(
+            closed.to_string(),
+            "vertices 3 and 0 coincide, leaving an edge of zero length (the last vertex joins \
+             the first by itself: do not repeat the first at the end)"
+        );
+        assert_eq!(
+            PolygonError::RepeatedVertex { vertex: 1, next: 2 }.to_string(),
+            "vertices 1 and 2 coincide, leaving an edge of zero length"
         );
         assert_eq!(
             poly(&[(0., 0.), (1., 1.), (2., 2.)]),

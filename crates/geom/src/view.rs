@@ -28,6 +28,7 @@
 //! hierarchy (`cargo xtask bench costmap`: the cones win up to 50 obstacles and lose from 100,
 //! see `docs/performance.md`).
 
+use crate::obstacles::is_finite;
 use crate::{Obstacles, Point, Polygon, Vector, segment_enters_interior};
 
 /// Relative margin on slopes, far above their rounding error (a few units in the last
@@ -119,7 +120,12 @@ impl View<'_> {
     /// the cost map, whose edges are tangent at every corner they meet: a line through a
     /// corner of a convex obstacle that leaves both its neighbours on one side supports the
     /// obstacle, so the segment cannot enter it.
+    ///
+    /// A viewpoint or `q` that is not finite sees nothing (as [`Obstacles::is_visible`]).
     pub fn sees(&self, q: Point, skip: &[usize]) -> bool {
+        if !(is_finite(self.from) && is_finite(q)) {
+            return false;
+        }
         if self.cones.len() < self.obstacles.len() {
             return self
                 .obstacles

@@ -7,14 +7,10 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use uavplan_geom::{Polygon, ShortNumber};
 
-/// How far from the origin a coordinate may be, in metres: a million kilometres, far beyond
-/// any UAV mission, yet far inside where the planner's arithmetic overflows. A distance is the
-/// square root of a sum of squares; with every coordinate within +-1e9 (a SAM site's disc
-/// corners within about 2e9) those squares stay below 1e20, while a coordinate of 1e299
-/// squares to infinity and a reachable target becomes unreachable. An f64 near 1e9 still
-/// resolves about 1e-7 m. The world's corners are held to this bound, and everything else
-/// must lie in the world.
-pub const MAX_COORDINATE: f64 = 1e9;
+/// How far from the origin a coordinate may be, in metres ([`uavplan_geom::MAX_COORDINATE`],
+/// which says why). The world's corners are held to this bound, and everything else must lie
+/// in the world.
+pub const MAX_COORDINATE: f64 = uavplan_geom::MAX_COORDINATE;
 
 /// Whether `x` and `y` are both within [`MAX_COORDINATE`] of 0 (false for NaN).
 pub(crate) fn is_within_coordinate_range(x: f64, y: f64) -> bool {

@@ -27,7 +27,15 @@ pub fn minimum_variance_path(
 /// `sigma_H^2`. So equal sigmas need no special case, except both zero: then the nominal
 /// path has no variance at all, it already minimises `c-bar + beta sigma`, and this returns
 /// 0 (plan nominally) instead of an infinite weight.
+///
+/// # Panics
+/// If `beta` or a sigma is negative or NaN ([`arsp_for_beta`] refuses such a beta with a
+/// typed error first).
 pub fn alpha_from_beta(beta: f64, sigma_high: f64, sigma_low: f64) -> f64 {
+    assert!(
+        beta >= 0.0 && sigma_high >= 0.0 && sigma_low >= 0.0,
+        "alpha_from_beta takes beta and sigmas >= 0, not {beta}, {sigma_high} and {sigma_low}"
+    );
     let sum = sigma_high + sigma_low;
     if sum > 0.0 { beta / sum } else { 0.0 }
 }
@@ -116,6 +124,13 @@ pub fn arsp_for_beta(
 mod tests {
     use super::*;
     use crate::performance_index;
+
+    /// A negative beta gave a negative alpha, NaN passed through.
+    #[test]
+    #[should_panic(expected = "alpha_from_beta takes beta and sigmas >= 0, not -1, 1 and 0")]
+    fn a_negative_beta_is_refused() {
+        let _ = alpha_from_beta(-1.0, 1.0, 0.0);
+    }
 
     fn check(beta: f64, sigma_high: f64, sigma_low: f64, alpha: f64) {
         let got = alpha_from_beta(beta, sigma_high, sigma_low);

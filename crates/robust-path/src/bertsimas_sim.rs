@@ -32,8 +32,13 @@ pub struct BertsimasSimRoute {
 /// `gamma - floor(gamma)` times the next one.
 ///
 /// # Panics
-/// If `path` names an arc `graph` does not have.
+/// If `path` names an arc `graph` does not have, or `gamma` is negative or NaN (the planners
+/// refuse such a budget with a typed error before they call this).
 pub fn robust_cost(graph: &UncertainGraph, path: &Path, gamma: f64) -> f64 {
+    assert!(
+        gamma >= 0.0,
+        "robust_cost takes a budget gamma >= 0, not {gamma}"
+    );
     let mut deviations: Vec<f64> = path
         .arcs()
         .iter()
@@ -135,6 +140,15 @@ pub(crate) fn solve_thresholds(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A NaN budget returned a cost (5 on a path whose deviations the budget cannot count).
+    #[test]
+    #[should_panic(expected = "robust_cost takes a budget gamma >= 0, not NaN")]
+    fn robust_cost_refuses_a_budget_that_is_not_one() {
+        let g = graph();
+        let path = Path::from_nodes(&g, vec![0, 1, 3]).unwrap();
+        let _ = robust_cost(&g, &path, f64::NAN);
+    }
 
     /// A risky short route (0-1-3) against a safe long one (0-2-3); undirected.
     fn graph() -> UncertainGraph {

@@ -21,6 +21,12 @@ use crate::{MilpOptions, MilpRoute, PlanError, UncertainGraph, robust_cost};
 /// The Bertsimas-Sim robust path from the compact MILP on HiGHS. The route's objective is
 /// [`robust_cost`] of its path.
 ///
+/// It is the slow way to the same path: on a graph of sec. 3.6.3 (`thesis_3_6`, 200 nodes,
+/// Gamma = 3) a library user measured 21 to 28 s on 2 cores, where
+/// [`crate::bertsimas_sim_pruned`] gave the same objective in 4 ms. It is here to check the
+/// combinatorial algorithms and for variants they do not cover; bound it with
+/// [`MilpOptions::time_limit`] (a `TimeLimit` status then carries the best path found).
+///
 /// Errors: unknown origin or goal; `gamma` negative or not finite; a bad
 /// [`MilpOptions::relative_gap`]; HiGHS failing for a reason other than a limit.
 pub fn bertsimas_sim_milp(

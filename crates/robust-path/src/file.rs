@@ -52,8 +52,9 @@ impl RobustProblem {
             let message = in_file_words(&message);
             GraphError::Parse {
                 format: "JSON",
-                line: e.line(),
-                column: e.column(),
+                line: e.line().max(1),
+                // serde_json says column 0 before the line's first character (an empty text).
+                column: e.column().max(1),
                 message,
             }
         })?;
@@ -300,6 +301,8 @@ mod tests {
                  `lower`, `upper`, `mean`, `sigma`",
             ),
         );
+        // serde_json says column 0 for an empty text; columns count from 1.
+        check_json("", Err("JSON line 1, column 1: EOF while parsing a value"));
     }
 
     #[test]

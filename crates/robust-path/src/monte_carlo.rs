@@ -101,13 +101,14 @@ impl CostDistribution {
         ps.iter().map(|&p| self.quantile(p)).collect()
     }
 
-    /// A histogram of `bins` equal bins (at least 1) from the smallest to the largest cost.
+    /// A histogram of `bins` equal bins from the smallest to the largest cost (0 bins is
+    /// taken as 1).
     pub fn histogram(&self, bins: usize) -> Histogram {
         self.histogram_over(bins, self.min, self.max)
     }
 
-    /// A histogram of `bins` equal bins (at least 1) over `[lower, upper]`, so several paths
-    /// can share bins.
+    /// A histogram of `bins` equal bins over `[lower, upper]` (0 bins is taken as 1), so
+    /// several paths can share bins.
     pub fn histogram_over(&self, bins: usize, lower: f64, upper: f64) -> Histogram {
         let bins = bins.max(1);
         let mut histogram = Histogram {

@@ -6,7 +6,8 @@ use uavplan_geom::Point;
 
 use crate::{ArcCost, ArcInput, GraphError, UncertainGraph};
 
-/// An uncertain graph made from a visibility graph, with what each node stands for.
+/// An uncertain graph made from a visibility graph, with what each node stands for: what
+/// [`UncertainGraph::from_visibility_graph`] returns.
 #[derive(Clone, Debug, PartialEq)]
 pub struct KeyedUncertainGraph {
     /// The graph: node `i` is `keys[i]`, placed where the visibility graph has it.
