@@ -1183,7 +1183,7 @@ mod tests {
         )
         .unwrap_err();
         assert!(
-            matches!(&error, RoverRunError::Connect { address: a, error: LinkError::Io(_) } if *a == address),
+            matches!(&error, RoverRunError::Connect { address: a, error: LinkError::Connect { .. } } if *a == address),
             "{error}"
         );
     }

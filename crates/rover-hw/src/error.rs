@@ -49,6 +49,17 @@ pub enum ParameterError {
         /// The index of the waypoint.
         index: usize,
     },
+    /// The sensor needs more transmitters in view for a fix than it has at all, so it
+    /// would never give one.
+    #[error(
+        "min_transmitters is {needed} but only {given} transmitters are given: the sensor would never give a fix"
+    )]
+    TooFewTransmitters {
+        /// [`crate::PositioningParams::min_transmitters`].
+        needed: usize,
+        /// How many transmitters [`crate::PositioningParams::transmitters`] holds.
+        given: usize,
+    },
 }
 
 /// Checks that `value` is positive and finite.
@@ -67,6 +78,51 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ParameterErr
     } else {
         Err(ParameterError::NotFinite { name, value })
     }
+}
+
+/// Checks that both coordinates of `point` are finite; `names` are their names.
+pub(crate) fn finite_point(
+    names: [&'static str; 2],
+    point: uavplan_geom::Point,
+) -> Result<uavplan_geom::Point, ParameterError> {
+    finite(names[0], point.x)?;
+    finite(names[1], point.y)?;
+    Ok(point)
+}
+
+/// Checks that a duration is not zero (a duration cannot be negative or non-finite).
+pub(crate) fn nonzero(name: &'static str, value: Duration) -> Result<Duration, ParameterError> {
+    if value.is_zero() {
+        Err(ParameterError::NotPositive { name, value: 0.0 })
+    } else {
+        Ok(value)
+    }
+}
+
+/// A fix or a time step the Kalman filter refuses. The filter is left as it was.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum FilterInputError {
+    /// A fix with a non-finite coordinate.
+    #[error("fix ({}, {}) is not finite", ShortNumber(*.x), ShortNumber(*.y))]
+    NonFiniteFix {
+        /// The fix's x.
+        x: f64,
+        /// The fix's y.
+        y: f64,
+    },
+    /// A time step that is negative or not finite.
+    #[error("time step must be finite and non-negative, got {} s", ShortNumber(*.dt))]
+    InvalidTimeStep {
+        /// The time step in seconds.
+        dt: f64,
+    },
+    /// A finite step whose result does not fit a double (a time step of astronomical
+    /// length, or a fix that far away).
+    #[error("the {step} would make the filter's state or covariance non-finite")]
+    Overflow {
+        /// `"prediction"` or `"update"`.
+        step: &'static str,
+    },
 }
 
 /// Why a checksummed frame's payload is not a valid client command or server packet.
@@ -144,6 +200,26 @@ pub enum LinkError {
         /// How long the link waited.
         waited: Duration,
     },
+    /// The TCP connection was refused or failed for another reason than a timeout (a port
+    /// where nothing listens is refused at once).
+    #[error("TCP connection to {address} failed: {source}")]
+    Connect {
+        /// The address tried (the last one, when the name resolved to several).
+        address: std::net::SocketAddr,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The address could not be resolved to any socket address.
+    #[error("cannot resolve the robot's address {address}: {source}")]
+    Resolve {
+        /// The address as given.
+        address: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// A [`crate::LinkConfig`] that cannot work (a zero timeout, poll or pulse interval).
+    #[error("invalid link configuration: {0}")]
+    Config(ParameterError),
     /// The byte stream ended (the robot or the simulator closed the connection).
     #[error("the robot closed the connection while the link waited for {waiting_for}")]
     Closed {

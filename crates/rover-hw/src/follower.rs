@@ -20,7 +20,10 @@ use uavplan_geom::{Point, Vector};
 pub struct FollowerParams {
     /// Distance along the path from the rover's projection to the point it steers at, metres.
     pub lookahead: f64,
-    /// The path is done when the rover is this close to its last waypoint, metres.
+    /// The path is done when the rover comes this close to its last waypoint, metres: its
+    /// pose does, or the straight move from the pose before passes that close (so that a
+    /// rover sampled once a cycle cannot step over the goal). A rover anywhere else keeps
+    /// being steered to the goal, whichever side of it it is on.
     pub goal_tolerance: f64,
 }
 
@@ -56,6 +59,8 @@ pub struct PathFollower {
     params: FollowerParams,
     segment: usize,
     finished: bool,
+    /// The position of the last pose commanded, for the goal test.
+    previous: Option<Point>,
 }
 
 /// The closest point of segment `a`-`b` to `p`, as the parameter `t` (unclamped) and the
@@ -65,6 +70,15 @@ fn project(p: Point, a: Point, b: Point) -> (f64, f64) {
     let t = (p - a).dot(&ab) / ab.norm_squared();
     let closest = a + ab * t.clamp(0.0, 1.0);
     (t, (p - closest).norm())
+}
+
+/// The distance from `p` to the segment `a`-`b` (a point when `a == b`).
+fn distance_to_segment(p: Point, a: Point, b: Point) -> f64 {
+    if a == b {
+        (p - a).norm()
+    } else {
+        project(p, a, b).1
+    }
 }
 
 impl PathFollower {
@@ -94,6 +108,7 @@ impl PathFollower {
             params,
             segment: 0,
             finished: false,
+            previous: None,
         })
     }
 
@@ -108,6 +123,15 @@ impl PathFollower {
     }
 
     /// The command for a rover at `pose`.
+    ///
+    /// Once the rover is on the last segment and comes within
+    /// [`FollowerParams::goal_tolerance`] of the goal (this pose, or the move from the last
+    /// pose to this one), the follower is finished and commands [`DriveCommand::STOP`] from
+    /// then on. A rover that passes the goal further off, or stands beyond the end of the
+    /// path, is steered back to it: on the final approach, a goal inside the rover's
+    /// turning circle (which no flyable arc reaches) is left straight ahead until a
+    /// flyable arc reaches it, so the rover loops back instead of circling round the goal
+    /// for ever. The caller bounds the drive ([`crate::drive_path`]'s `max_cycles`).
     pub fn command(&mut self, pose: Pose) -> FollowerOutput {
         let position = pose.position;
         let last = self.path.len() - 2;
@@ -133,8 +157,9 @@ impl PathFollower {
         let (a, b) = (self.path[self.segment], self.path[self.segment + 1]);
         let (t, cross_track) = project(position, a, b);
         let goal = self.path[self.path.len() - 1];
+        let previous = self.previous.replace(position).unwrap_or(position);
         if self.segment == last
-            && ((position - goal).norm() <= self.params.goal_tolerance || t >= 1.0)
+            && distance_to_segment(goal, previous, position) <= self.params.goal_tolerance
         {
             self.finished = true;
         }
@@ -147,7 +172,7 @@ impl PathFollower {
             };
         }
         let target = self.lookahead_point(a + (b - a) * t.clamp(0.0, 1.0));
-        let curvature = self.pursuit_curvature(pose, target);
+        let curvature = self.pursuit_curvature(pose, target, target == goal);
         let command = self.vehicle.limit(DriveCommand {
             speed: self.vehicle.speed,
             turn_rate: curvature * self.vehicle.speed,
@@ -179,7 +204,14 @@ impl PathFollower {
     /// Pure pursuit: the arc through the rover, tangent to its heading, that reaches `target`
     /// has curvature `2 y / d^2` (`y` the target's lateral offset in the rover's frame, `d` its
     /// distance). A target behind the rover gets the tightest turn towards it.
-    fn pursuit_curvature(&self, pose: Pose, target: Point) -> f64 {
+    ///
+    /// When `target` is the goal itself and lies inside the tightest turning circle on its
+    /// side (`2 |y| > d^2 / R_min`, ahead or behind), the tightest turn would circle round
+    /// it for ever: no flyable arc reaches it. The rover then drives straight on, which
+    /// takes it out of the circle, and turns back once an arc reaches the goal. A target
+    /// along the path (the lookahead point) keeps the saturated turn: that is how a corner
+    /// is rounded.
+    fn pursuit_curvature(&self, pose: Pose, target: Point, target_is_goal: bool) -> f64 {
         let offset: Vector = target - pose.position;
         let (sin, cos) = pose.heading.sin_cos();
         let ahead = offset.x * cos + offset.y * sin;
@@ -187,6 +219,9 @@ impl PathFollower {
         let max = self.vehicle.max_curvature();
         let distance_squared = offset.norm_squared();
         if distance_squared == 0.0 {
+            return 0.0;
+        }
+        if target_is_goal && 2.0 * lateral.abs() > distance_squared * max {
             return 0.0;
         }
         if ahead < 0.0 {

@@ -1,7 +1,7 @@
 //! The Kalman filter that estimates a rover's position and velocity from positioning fixes
 //! (thesis sec. 5.1.1): a constant-velocity model driven by white-noise acceleration.
 
-use crate::error::{ParameterError, positive};
+use crate::error::{FilterInputError, ParameterError, finite_point, positive};
 use nalgebra::{Matrix2, Matrix2x4, Matrix4, Vector2, Vector4};
 use uavplan_geom::{Point, Vector};
 
@@ -51,9 +51,11 @@ fn observation() -> Matrix2x4<f64> {
 }
 
 impl KalmanFilter {
-    /// A filter started at `first_fix` with zero velocity.
+    /// A filter started at `first_fix` with zero velocity. A non-finite `first_fix` is a
+    /// [`ParameterError::NotFinite`] naming `first_fix.x` or `first_fix.y`.
     pub fn new(params: KalmanParams, first_fix: Point) -> Result<Self, ParameterError> {
         params.validate()?;
+        finite_point(["first_fix.x", "first_fix.y"], first_fix)?;
         let position_variance = params.measurement_sigma.powi(2);
         let velocity_variance = params.initial_velocity_sigma.powi(2);
         Ok(Self {
@@ -90,10 +92,17 @@ impl KalmanFilter {
 
     /// Propagates the estimate `dt` seconds: `x <- F x`, `P <- F P F^T + Q`, with
     /// `F = [[I, dt I], [0, I]]` and the discretised white-noise-acceleration
-    /// `Q = q [[dt^3/3 I, dt^2/2 I], [dt^2/2 I, dt I]]`. A non-positive `dt` does nothing.
-    pub fn predict(&mut self, dt: f64) {
-        if !(dt.is_finite() && dt > 0.0) {
-            return;
+    /// `Q = q [[dt^3/3 I, dt^2/2 I], [dt^2/2 I, dt I]]`. A zero `dt` does nothing.
+    ///
+    /// A negative or non-finite `dt` is refused ([`FilterInputError::InvalidTimeStep`]), and
+    /// so is one so long that the covariance would overflow
+    /// ([`FilterInputError::Overflow`]); either way the filter is left as it was.
+    pub fn predict(&mut self, dt: f64) -> Result<(), FilterInputError> {
+        if !(dt.is_finite() && dt >= 0.0) {
+            return Err(FilterInputError::InvalidTimeStep { dt });
+        }
+        if dt == 0.0 {
+            return Ok(());
         }
         let mut transition = Matrix4::identity();
         transition[(0, 2)] = dt;
@@ -107,26 +116,56 @@ impl KalmanFilter {
             q12, 0.0, q22, 0.0,
             0.0, q12, 0.0, q22,
         );
-        self.state = transition * self.state;
-        self.covariance = transition * self.covariance * transition.transpose() + process;
+        let state = transition * self.state;
+        let covariance = transition * self.covariance * transition.transpose() + process;
+        self.commit("prediction", state, covariance)
     }
 
     /// Folds in one fix and returns its normalised innovation squared (NIS; chi-square with
     /// 2 degrees of freedom when the filter is consistent). Uses the Joseph form, which
     /// keeps the covariance symmetric and positive with millimetre-scale variances.
-    pub fn update(&mut self, fix: Point) -> f64 {
+    ///
+    /// A fix with a non-finite coordinate is refused ([`FilterInputError::NonFiniteFix`]),
+    /// and so is one whose update would overflow ([`FilterInputError::Overflow`]); either
+    /// way the filter is left as it was, so one bad fix cannot poison it.
+    pub fn update(&mut self, fix: Point) -> Result<f64, FilterInputError> {
+        if !(fix.x.is_finite() && fix.y.is_finite()) {
+            return Err(FilterInputError::NonFiniteFix { x: fix.x, y: fix.y });
+        }
         let h = observation();
         let r = Matrix2::identity() * self.params.measurement_sigma.powi(2);
         let innovation = Vector2::new(fix.x, fix.y) - h * self.state;
         let s = h * self.covariance * h.transpose() + r;
-        // S = H P H^T + R with R positive definite is always invertible.
-        let s_inv = s.try_inverse().unwrap_or_else(Matrix2::zeros);
+        // S = H P H^T + R with R positive definite is invertible while P is finite.
+        let Some(s_inv) = s.try_inverse() else {
+            return Err(FilterInputError::Overflow { step: "update" });
+        };
         let gain = self.covariance * h.transpose() * s_inv;
-        self.state += gain * innovation;
+        let state = self.state + gain * innovation;
         let i_kh = Matrix4::identity() - gain * h;
         let covariance = i_kh * self.covariance * i_kh.transpose() + gain * r * gain.transpose();
-        self.covariance = (covariance + covariance.transpose()) * 0.5;
-        (innovation.transpose() * s_inv * innovation)[(0, 0)]
+        let nis = (innovation.transpose() * s_inv * innovation)[(0, 0)];
+        if !nis.is_finite() {
+            return Err(FilterInputError::Overflow { step: "update" });
+        }
+        self.commit("update", state, (covariance + covariance.transpose()) * 0.5)?;
+        Ok(nis)
+    }
+
+    /// Takes `state` and `covariance` if every entry is finite; otherwise keeps the old ones.
+    fn commit(
+        &mut self,
+        step: &'static str,
+        state: Vector4<f64>,
+        covariance: Matrix4<f64>,
+    ) -> Result<(), FilterInputError> {
+        if state.iter().chain(covariance.iter()).all(|v| v.is_finite()) {
+            self.state = state;
+            self.covariance = covariance;
+            Ok(())
+        } else {
+            Err(FilterInputError::Overflow { step })
+        }
     }
 
     /// The normalised estimation error squared against the truth,

@@ -4,6 +4,9 @@
 //! waypoint path into flyable commands, and the link to a Pioneer-class robot over the
 //! Pioneer client-server protocol (with a simulated robot server for tests).
 //!
+//! Positions and displacements are [`Point`] and [`Vector`] of `uavplan-geom`, re-exported
+//! here so that a user of this crate alone can name them.
+//!
 //! Every random thing takes a seed. Network and serial I/O happen only in [`link`] and
 //! [`sim_server`], and only over streams the caller opens (the server binds 127.0.0.1 only).
 
@@ -19,7 +22,7 @@ pub mod sim_server;
 pub mod tracker;
 pub mod vehicle;
 
-pub use error::{LinkError, PacketError, ParameterError};
+pub use error::{FilterInputError, LinkError, PacketError, ParameterError};
 pub use follower::{FollowerOutput, FollowerParams, PathFollower};
 pub use kalman::{KalmanFilter, KalmanParams};
 pub use link::{LinkConfig, PioneerLink};
@@ -30,4 +33,5 @@ pub use positioning::{
 pub use rover::{DriveReport, Rover, SimulatedRover, drive_path};
 pub use sim_server::{ServerConfig, ServerReport, SimulatedRobotServer};
 pub use tracker::PositionTracker;
+pub use uavplan_geom::{Point, Vector};
 pub use vehicle::{DriveCommand, Pose, Vehicle, VehicleParams, integrate_arc, wrap_angle};

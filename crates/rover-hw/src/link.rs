@@ -2,11 +2,12 @@
 //! MobileSim/AMRISim or to [`crate::SimulatedRobotServer`]): the SYNC handshake, OPEN, ENABLE,
 //! velocity commands, PULSE, poses from server information packets, and timeouts.
 
-use crate::error::LinkError;
+use crate::error::{LinkError, ParameterError, nonzero};
 use crate::protocol::sip::POSITION_MASK;
 use crate::protocol::{Command, FrameDecoder, ServerPacket, Sip};
 use crate::rover::Rover;
 use crate::vehicle::{DriveCommand, Pose};
+use std::fmt::Display;
 use std::io::{ErrorKind, Read, Write};
 use std::net::{TcpStream, ToSocketAddrs};
 use std::time::{Duration, Instant};
@@ -23,6 +24,17 @@ pub struct LinkConfig {
     /// The read timeout set on a TCP stream by [`PioneerLink::connect_tcp`]: how often the
     /// link checks its own deadline.
     pub poll: Duration,
+}
+
+impl LinkConfig {
+    /// Checks that no duration is zero (a zero timeout would give up before the first read;
+    /// a zero poll cannot be set on a socket). The error names the field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        nonzero("timeout", self.timeout)?;
+        nonzero("pulse_interval", self.pulse_interval)?;
+        nonzero("poll", self.poll)?;
+        Ok(())
+    }
 }
 
 impl Default for LinkConfig {
@@ -78,23 +90,43 @@ pub struct PioneerLink<S: Read + Write> {
     malformed: u64,
     last_sip: Option<Sip>,
     closed: bool,
+    /// Switches the stream between blocking (with its read timeout) and non-blocking reads,
+    /// for taking what has already arrived without waiting; `None` for a stream that
+    /// cannot (then only what was read before is drained).
+    set_nonblocking: Option<fn(&S, bool) -> std::io::Result<()>>,
 }
 
 impl PioneerLink<TcpStream> {
     /// Connects over TCP (MobileSim listens on port 8101) and sets the stream's read
     /// timeout to `config.poll`. Each address `address` resolves to is tried in turn, each
-    /// for at most `config.timeout`, so an address where nothing answers is a
-    /// [`LinkError::ConnectTimeout`] rather than a hang.
-    pub fn connect_tcp(address: impl ToSocketAddrs, config: LinkConfig) -> Result<Self, LinkError> {
+    /// for at most `config.timeout`. Every error names the address:
+    /// - a name that does not resolve is [`LinkError::Resolve`], with `address` as given;
+    /// - an address where nothing answers within the timeout is
+    ///   [`LinkError::ConnectTimeout`] rather than a hang;
+    /// - a refused connection (a port where nothing listens) or any other failure to
+    ///   connect is [`LinkError::Connect`];
+    ///
+    /// the last address tried names the error when there are several. A `config` that
+    /// [`LinkConfig::validate`] refuses is [`LinkError::Config`], before any connection.
+    pub fn connect_tcp(
+        address: impl ToSocketAddrs + Display,
+        config: LinkConfig,
+    ) -> Result<Self, LinkError> {
+        config.validate().map_err(LinkError::Config)?;
+        let resolve_error = |source| LinkError::Resolve {
+            address: address.to_string(),
+            source,
+        };
+        let candidates = address.to_socket_addrs().map_err(resolve_error)?;
         let mut last_error = None;
-        for candidate in address.to_socket_addrs().map_err(LinkError::Io)? {
+        for candidate in candidates {
             match TcpStream::connect_timeout(&candidate, config.timeout) {
                 Ok(stream) => {
                     stream
                         .set_read_timeout(Some(config.poll))
                         .map_err(LinkError::Io)?;
                     stream.set_nodelay(true).map_err(LinkError::Io)?;
-                    return Self::connect(stream, config);
+                    return Self::open(stream, config, Some(TcpStream::set_nonblocking));
                 }
                 Err(e) if matches!(e.kind(), ErrorKind::TimedOut | ErrorKind::WouldBlock) => {
                     last_error = Some(LinkError::ConnectTimeout {
@@ -102,11 +134,16 @@ impl PioneerLink<TcpStream> {
                         waited: config.timeout,
                     });
                 }
-                Err(e) => last_error = Some(LinkError::Io(e)),
+                Err(source) => {
+                    last_error = Some(LinkError::Connect {
+                        address: candidate,
+                        source,
+                    })
+                }
             }
         }
         Err(last_error.unwrap_or_else(|| {
-            LinkError::Io(std::io::Error::new(
+            resolve_error(std::io::Error::new(
                 ErrorKind::AddrNotAvailable,
                 "the address resolves to no socket address",
             ))
@@ -117,8 +154,23 @@ impl PioneerLink<TcpStream> {
 impl<S: Read + Write> PioneerLink<S> {
     /// Runs the handshake (SYNC0, SYNC1, SYNC2, each answered by its echo), then OPEN and
     /// ENABLE. The stream should have a read timeout shorter than `config.timeout`
-    /// (a read that blocks forever cannot be timed out).
+    /// (a read that blocks forever cannot be timed out). A `config` that
+    /// [`LinkConfig::validate`] refuses is [`LinkError::Config`].
+    ///
+    /// Over a stream of unknown type the link cannot read without waiting, so
+    /// [`Rover::read_pose`] drains only the bytes it has already read;
+    /// [`PioneerLink::connect_tcp`] drains the socket as well.
     pub fn connect(stream: S, config: LinkConfig) -> Result<Self, LinkError> {
+        Self::open(stream, config, None)
+    }
+
+    /// [`PioneerLink::connect`], with a way to switch the stream to non-blocking reads.
+    fn open(
+        stream: S,
+        config: LinkConfig,
+        set_nonblocking: Option<fn(&S, bool) -> std::io::Result<()>>,
+    ) -> Result<Self, LinkError> {
+        config.validate().map_err(LinkError::Config)?;
         let mut link = Self {
             stream,
             decoder: FrameDecoder::new(),
@@ -129,6 +181,7 @@ impl<S: Read + Write> PioneerLink<S> {
             malformed: 0,
             last_sip: None,
             closed: false,
+            set_nonblocking,
         };
         for (step, command, waiting_for) in [
             (0, Command::Sync0, "SYNC0 echo"),
@@ -247,6 +300,48 @@ impl<S: Read + Write> PioneerLink<S> {
     }
 }
 
+impl<S: Read + Write> PioneerLink<S> {
+    /// Pushes into the decoder every byte that has already arrived, without waiting: reads
+    /// in non-blocking mode until the stream has nothing more. Without a non-blocking mode
+    /// it reads nothing. An end of stream is left for the next blocking read to report.
+    fn read_available(&mut self) -> Result<(), LinkError> {
+        let Some(set_nonblocking) = self.set_nonblocking else {
+            return Ok(());
+        };
+        set_nonblocking(&self.stream, true).map_err(LinkError::Io)?;
+        let mut buffer = [0u8; 4096];
+        let result = loop {
+            match self.stream.read(&mut buffer) {
+                Ok(0) => break Ok(()),
+                Ok(n) => self.decoder.push(&buffer[..n]),
+                Err(e) if e.kind() == ErrorKind::Interrupted => {}
+                Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => {
+                    break Ok(());
+                }
+                Err(e) => break Err(e),
+            }
+        };
+        let restored = set_nonblocking(&self.stream, false);
+        if let Err(e) = result.and(restored) {
+            self.stop_best_effort();
+            return Err(LinkError::Io(e));
+        }
+        Ok(())
+    }
+
+    /// Moves the odometry on by one information packet and returns the pose it gives.
+    fn take_sip(&mut self, sip: Sip) -> Pose {
+        self.odometry.update(&sip);
+        let pose = Pose::new(
+            self.odometry.x_mm as f64 / 1000.0,
+            self.odometry.y_mm as f64 / 1000.0,
+            sip.heading_radians(),
+        );
+        self.last_sip = Some(sip);
+        pose
+    }
+}
+
 impl<S: Read + Write> Drop for PioneerLink<S> {
     fn drop(&mut self) {
         if !self.closed {
@@ -285,21 +380,28 @@ impl<S: Read + Write> Rover for PioneerLink<S> {
         self.send_command(Command::RVel(turn_rate_argument(command.turn_rate)))
     }
 
-    /// Waits for the next information packet; the pose is the robot's odometry, unwrapped,
-    /// in metres and radians.
+    /// The newest pose: every information packet that has already arrived is taken (the
+    /// odometry sees each one) and the last complete one gives the pose, so a controller
+    /// that paused does not act on stale packets; when none has arrived it waits for the
+    /// next. The pose is the robot's odometry, unwrapped, in metres and radians.
     fn read_pose(&mut self) -> Result<Pose, LinkError> {
+        self.read_available()?;
+        let mut newest = None;
+        while let Some(payload) = self.decoder.next_frame() {
+            match ServerPacket::decode(&payload) {
+                Ok(ServerPacket::Sip(sip)) => newest = Some(self.take_sip(sip)),
+                Ok(_) => {}
+                Err(_) => self.malformed += 1,
+            }
+        }
+        if let Some(pose) = newest {
+            return Ok(pose);
+        }
         let sip = self.wait_for("server information packet", |packet| match packet {
             ServerPacket::Sip(sip) => Some(sip),
             _ => None,
         })?;
-        self.odometry.update(&sip);
-        let pose = Pose::new(
-            self.odometry.x_mm as f64 / 1000.0,
-            self.odometry.y_mm as f64 / 1000.0,
-            sip.heading_radians(),
-        );
-        self.last_sip = Some(sip);
-        Ok(pose)
+        Ok(self.take_sip(sip))
     }
 }
 

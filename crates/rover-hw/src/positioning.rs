@@ -81,6 +81,14 @@ impl PositioningParams {
             finite("transmitter.position.y", transmitter.position.y)?;
             finite("transmitter.height", transmitter.height)?;
         }
+        // Fewer transmitters than a fix needs would drop every fix: the filter would run on
+        // its first fix for ever.
+        if self.transmitters.len() < self.min_transmitters {
+            return Err(ParameterError::TooFewTransmitters {
+                needed: self.min_transmitters,
+                given: self.transmitters.len(),
+            });
+        }
         if !(0.0..=1.0).contains(&self.random_dropout) {
             return Err(ParameterError::NotAProbability {
                 name: "random_dropout",
@@ -112,6 +120,11 @@ pub struct PositioningSensor {
 
 impl PositioningSensor {
     /// A sensor with `params`, its noise drawn from a ChaCha8 stream seeded with `seed`.
+    /// Refused with the field at fault: a `sigma`, `period` or `fan_half_angle` that is not
+    /// positive and finite, a non-finite height or transmitter position, a `random_dropout`
+    /// outside `[0, 1]`, and fewer `transmitters` than `min_transmitters`
+    /// ([`ParameterError::TooFewTransmitters`]; [`PositioningParams::without_dropouts`]
+    /// needs none).
     pub fn new(params: PositioningParams, seed: u64) -> Result<Self, ParameterError> {
         params.validate()?;
         Ok(Self {

@@ -1,7 +1,7 @@
 //! The `Rover` trait (send a command, read a pose), the simulated rover behind it, and the
 //! loop that drives any rover along a path with the follower.
 
-use crate::error::{LinkError, ParameterError};
+use crate::error::{LinkError, ParameterError, finite, finite_point};
 use crate::follower::PathFollower;
 use crate::kalman::{KalmanFilter, KalmanParams};
 use crate::positioning::PositioningSensor;
@@ -10,14 +10,15 @@ use crate::vehicle::{DriveCommand, Pose, Vehicle};
 
 /// A rover a controller can drive: the simulated one or a real robot over a link.
 ///
-/// One control cycle is one [`Rover::read_pose`]: it waits for the next pose (the
-/// simulation advances one sensor period; a robot link waits for its next information
-/// packet), and the last command sent holds meanwhile.
+/// One control cycle is one [`Rover::read_pose`]: it returns a new pose (the simulation
+/// advances one sensor period; a robot link takes the newest information packet that has
+/// arrived since the last read, and waits for one only when none has), and the last
+/// command sent holds meanwhile.
 pub trait Rover {
     /// Sends a command; it holds until the next one.
     fn send(&mut self, command: DriveCommand) -> Result<(), LinkError>;
 
-    /// Waits for the next pose and returns it.
+    /// Returns the newest pose, waiting for one only when none is new since the last read.
     fn read_pose(&mut self) -> Result<Pose, LinkError>;
 
     /// Stops the rover.
@@ -38,12 +39,20 @@ pub struct SimulatedRover {
 
 impl SimulatedRover {
     /// A rover at `vehicle`'s pose. The filter starts from the true position; it needs a
-    /// first fix there, so a start where the sensor drops out still starts exactly.
+    /// first fix there, so a start where the sensor drops out still starts exactly. A pose
+    /// with a non-finite coordinate or heading is a [`ParameterError::NotFinite`] naming
+    /// `vehicle.pose.position.x`, `vehicle.pose.position.y` or `vehicle.pose.heading`.
     pub fn new(
         vehicle: Vehicle,
         sensor: PositioningSensor,
         filter: KalmanParams,
     ) -> Result<Self, ParameterError> {
+        let pose = vehicle.pose();
+        finite_point(
+            ["vehicle.pose.position.x", "vehicle.pose.position.y"],
+            pose.position,
+        )?;
+        finite("vehicle.pose.heading", pose.heading)?;
         let tracker = PositionTracker::new(sensor, filter, vehicle.pose().position)?;
         Ok(Self {
             vehicle,
@@ -101,11 +110,15 @@ pub struct DriveReport {
     /// The mean over every pose read of the follower's cross-track error, metres (0 when
     /// no pose was read).
     pub mean_cross_track: f64,
-    /// Whether the follower reached the goal (otherwise the cycle budget ran out).
+    /// Whether the follower reached the goal, within its
+    /// [`crate::FollowerParams::goal_tolerance`]; `false` when the cycle budget ran out
+    /// first, wherever the rover was.
     pub finished: bool,
 }
 
-/// Drives `rover` with `follower` for at most `max_cycles` control cycles, then stops it.
+/// Drives `rover` with `follower` until the follower reaches the goal or `max_cycles`
+/// control cycles have run, whichever comes first, then stops it; so no drive runs for ever,
+/// and one that ran out of cycles says so ([`DriveReport::finished`] is `false`).
 /// An error from the rover ends the drive (a link stops the robot itself on a timeout).
 pub fn drive_path<R: Rover + ?Sized>(
     rover: &mut R,

@@ -3,6 +3,7 @@
 //! unicycle exactly, and sends information packets. It binds 127.0.0.1 only, serves one
 //! client, and stops by itself (after CLOSE, end of stream, or `max_duration`).
 
+use crate::error::{ParameterError, finite, finite_point, nonzero, positive};
 use crate::protocol::sip::{HEADING_UNITS_PER_TURN, POSITION_MASK};
 use crate::protocol::{
     ClientPacket, Command, DecoderStats, FrameDecoder, Phase, ServerPacket, Sip,
@@ -31,6 +32,22 @@ pub struct ServerConfig {
     /// Where the robot starts (its odometry origin is (0, 0), so positions are reported
     /// relative to the origin of this pose's frame).
     pub start: Pose,
+}
+
+impl ServerConfig {
+    /// Checks that the robot can run: `sip_period` and `watchdog` not zero, `time_scale`
+    /// positive and finite, and `start` finite. The error names the field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        nonzero("sip_period", self.sip_period)?;
+        positive("time_scale", self.time_scale)?;
+        nonzero("watchdog", self.watchdog)?;
+        finite_point(
+            ["start.position.x", "start.position.y"],
+            self.start.position,
+        )?;
+        finite("start.heading", self.start.heading)?;
+        Ok(())
+    }
 }
 
 impl Default for ServerConfig {
@@ -74,7 +91,15 @@ pub struct SimulatedRobotServer {
 
 impl SimulatedRobotServer {
     /// Binds 127.0.0.1 on a free port and serves one client in a thread.
+    ///
+    /// A configuration [`ServerConfig::validate`] refuses is an error of kind
+    /// [`ErrorKind::InvalidInput`] whose inner error is that [`ParameterError`]
+    /// (`error.get_ref()` and `downcast_ref::<ParameterError>()` give it back); nothing is
+    /// bound then.
     pub fn start(config: ServerConfig) -> std::io::Result<Self> {
+        config
+            .validate()
+            .map_err(|e| std::io::Error::new(ErrorKind::InvalidInput, e))?;
         let listener = TcpListener::bind("127.0.0.1:0")?;
         let address = listener.local_addr()?;
         listener.set_nonblocking(true)?;

@@ -2,7 +2,7 @@
 //! per sensor period the sensor measures the true position (or drops out), and the filter
 //! turns the fixes into the position the controller sees.
 
-use crate::error::ParameterError;
+use crate::error::{ParameterError, finite_point};
 use crate::kalman::{KalmanFilter, KalmanParams};
 use crate::positioning::PositioningSensor;
 use uavplan_geom::Point;
@@ -12,8 +12,9 @@ use uavplan_geom::Point;
 /// IPS model.
 ///
 /// ```
-/// use uavplan_geom::Point;
-/// use uavplan_rover_hw::{KalmanParams, PositionTracker, PositioningParams, PositioningSensor};
+/// use uavplan_rover_hw::{
+///     KalmanParams, Point, PositionTracker, PositioningParams, PositioningSensor,
+/// };
 ///
 /// let sensor = PositioningSensor::new(PositioningParams::thesis(vec![]).without_dropouts(), 7)?;
 /// let start = Point::new(1.0, 2.0);
@@ -34,12 +35,14 @@ pub struct PositionTracker {
 
 impl PositionTracker {
     /// A tracker whose filter starts at `start` (the true position) with zero velocity, so a
-    /// start where the sensor drops out still starts exactly.
+    /// start where the sensor drops out still starts exactly. A non-finite `start` is a
+    /// [`ParameterError::NotFinite`] naming `start.x` or `start.y`.
     pub fn new(
         sensor: PositioningSensor,
         filter: KalmanParams,
         start: Point,
     ) -> Result<Self, ParameterError> {
+        finite_point(["start.x", "start.y"], start)?;
         Ok(Self {
             sensor,
             filter: KalmanFilter::new(filter, start)?,
@@ -51,23 +54,38 @@ impl PositionTracker {
 
     /// One sensor cycle, `period` seconds after the last: measures `truth` and returns the
     /// position estimate.
+    ///
+    /// Nothing non-finite reaches the filter: a `period` that is negative or not finite
+    /// counts as no time at all, and a fix the filter refuses (a non-finite `truth` gives a
+    /// non-finite fix) counts as lost, among the dropouts of [`Self::fix_counts`].
     pub fn observe(&mut self, truth: Point, period: f64) -> Point {
-        self.since_fix += period;
-        match self.sensor.measure(truth) {
-            Ok(fix) => {
-                // Predict over the whole gap since the last fix: one prediction per fix keeps
-                // the filter's time step equal to the one its process noise was sized for.
-                self.filter.predict(self.since_fix);
-                self.filter.update(fix);
+        if period.is_finite() && period > 0.0 {
+            self.since_fix += period;
+        }
+        let fix = self.sensor.measure(truth).ok().and_then(|fix| {
+            // Predict over the whole gap since the last fix: one prediction per fix keeps
+            // the filter's time step equal to the one its process noise was sized for. A
+            // copy takes both steps, so a refused fix leaves the filter as it was.
+            let mut updated = self.filter.clone();
+            updated.predict(self.since_fix).ok()?;
+            updated.update(fix).ok()?;
+            Some(updated)
+        });
+        match fix {
+            Some(updated) => {
+                self.filter = updated;
                 self.since_fix = 0.0;
                 self.fixes += 1;
             }
-            Err(_) => self.dropouts += 1,
+            None => self.dropouts += 1,
         }
-        // Between fixes the position is the filter's prediction from its last update.
+        // Between fixes the position is the filter's prediction from its last update (or
+        // the last estimate, should even that overflow).
         let mut predicted = self.filter.clone();
-        predicted.predict(self.since_fix);
-        predicted.position()
+        match predicted.predict(self.since_fix) {
+            Ok(()) => predicted.position(),
+            Err(_) => self.filter.position(),
+        }
     }
 
     /// The sensor.

@@ -1,9 +1,8 @@
 //! The path follower driving the simulated rover (vehicle, IPS, Kalman filter) along paths.
 
-use uavplan_geom::Point;
 use uavplan_rover_hw::{
-    FollowerParams, KalmanParams, ParameterError, PathFollower, Pose, PositioningParams,
-    PositioningSensor, SimulatedRover, Vehicle, VehicleParams, drive_path,
+    DriveCommand, FollowerParams, KalmanParams, ParameterError, PathFollower, Point, Pose,
+    PositioningParams, PositioningSensor, SimulatedRover, Vehicle, VehicleParams, drive_path,
 };
 
 fn rover(start: Pose, seed: u64) -> (SimulatedRover, VehicleParams) {
@@ -90,4 +89,73 @@ fn bad_paths_are_refused_with_the_waypoint_at_fault() {
         PathFollower::new(vec![p(0.0, 0.0), p(f64::NAN, 0.0)], params, tuning),
         Err(ParameterError::NonFiniteWaypoint { index: 1 })
     );
+}
+
+/// On (0,0)-(10,0), `command(Pose::new(10.5, 3.0, 0.0))` said finished, with a stop command
+/// and a cross-track of 3.04 m: being past the end of the last leg counted as the goal
+/// however far to the side. So did (20, 3), 10.4 m from the goal.
+#[test]
+fn past_the_end_but_off_the_goal_is_not_finished() {
+    let params = VehicleParams::new(0.25, 0.5).unwrap();
+    let path = vec![Point::new(0.0, 0.0), Point::new(10.0, 0.0)];
+    for (x, y) in [(10.5, 3.0), (20.0, 3.0), (20.0, 0.01), (10.2, 0.06)] {
+        let mut follower =
+            PathFollower::new(path.clone(), params, FollowerParams::for_vehicle(&params)).unwrap();
+        let output = follower.command(Pose::new(x, y, 0.0));
+        assert!(!output.finished, "({x}, {y}) finished");
+        assert!(!follower.is_finished());
+        assert_ne!(output.command, DriveCommand::STOP, "({x}, {y})");
+    }
+    // From the reviewer's pose the rover is steered back and reaches the goal.
+    let (finished, _, miss) = check(&[(0.0, 0.0), (10.0, 0.0)], Pose::new(10.5, 3.0, 0.0), 6);
+    assert!(finished);
+    assert!(miss < 0.07, "missed the goal by {miss}");
+}
+
+/// A rover whose move between two cycles steps over the goal, within the tolerance of it,
+/// has reached it, though neither pose is within the tolerance.
+#[test]
+fn a_move_that_steps_over_the_goal_finishes() {
+    let params = VehicleParams::new(0.25, 0.5).unwrap();
+    let path = vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
+    let tuning = FollowerParams::for_vehicle(&params);
+    assert_eq!(tuning.goal_tolerance, 0.05);
+    let mut follower = PathFollower::new(path.clone(), params, tuning).unwrap();
+    assert!(!follower.command(Pose::new(0.9, 0.04, 0.0)).finished);
+    let output = follower.command(Pose::new(1.1, 0.04, 0.0));
+    assert!(output.finished);
+    assert_eq!(output.command, DriveCommand::STOP);
+    // The same move 6 cm to the side of the goal misses it.
+    let mut follower = PathFollower::new(path, params, tuning).unwrap();
+    assert!(!follower.command(Pose::new(0.9, 0.06, 0.0)).finished);
+    assert!(!follower.command(Pose::new(1.1, 0.06, 0.0)).finished);
+}
+
+/// A goal inside the turning circle on the final approach: the tightest turn towards it
+/// circles round it for ever, 9 cm or more away, and never comes within the tolerance.
+/// The follower drives on until an arc reaches the goal, and loops back.
+#[test]
+fn a_goal_inside_the_turning_circle_is_reached_by_looping_back() {
+    for (start, seed) in [
+        (Pose::new(9.9, 0.2, 0.0), 7),
+        (Pose::new(10.1, 0.1, 0.0), 8),
+        (Pose::new(9.95, -0.15, 0.3), 9),
+    ] {
+        let (finished, _, miss) = check(&[(0.0, 0.0), (10.0, 0.0)], start, seed);
+        assert!(finished, "from {start:?}");
+        assert!(miss < 0.07, "from {start:?}: missed the goal by {miss}");
+    }
+}
+
+/// A drive that runs out of cycles says it did not finish.
+#[test]
+fn a_drive_cut_short_by_its_budget_is_not_finished() {
+    let (mut rover, params) = rover(Pose::new(0.0, 0.0, 0.0), 10);
+    let path = vec![Point::new(0.0, 0.0), Point::new(5.0, 0.0)];
+    let mut follower =
+        PathFollower::new(path, params, FollowerParams::for_vehicle(&params)).unwrap();
+    let report = drive_path(&mut rover, &mut follower, 100).unwrap();
+    assert!(!report.finished);
+    assert_eq!(report.poses.len(), 100);
+    assert!(!follower.is_finished());
 }

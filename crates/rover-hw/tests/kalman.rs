@@ -3,10 +3,10 @@
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use uavplan_geom::{Point, Vector};
 use uavplan_rover_hw::{
-    DriveCommand, Dropout, IPS_SIGMA, KalmanFilter, KalmanParams, Pose, PositioningParams,
-    PositioningSensor, Transmitter, Vehicle, VehicleParams,
+    DriveCommand, Dropout, FilterInputError, IPS_SIGMA, KalmanFilter, KalmanParams, ParameterError,
+    Point, Pose, PositionTracker, PositioningParams, PositioningSensor, SimulatedRover,
+    Transmitter, Vector, Vehicle, VehicleParams,
 };
 
 /// A standard normal sample (Box-Muller), for the test's own truth model.
@@ -64,11 +64,13 @@ fn mean_nees(params: KalmanParams) -> (Vec<f64>, (f64, f64)) {
                 position[axis] += velocity[axis] * dt + l11 * w1;
                 velocity[axis] += l21 * w1 + l22 * w2;
             }
-            filter.predict(dt);
-            filter.update(Point::new(
-                position.x + IPS_SIGMA * normal(&mut rng),
-                position.y + IPS_SIGMA * normal(&mut rng),
-            ));
+            filter.predict(dt).unwrap();
+            filter
+                .update(Point::new(
+                    position.x + IPS_SIGMA * normal(&mut rng),
+                    position.y + IPS_SIGMA * normal(&mut rng),
+                ))
+                .unwrap();
             if let Some(i) = checkpoints.iter().position(|&c| c == step) {
                 sums[i] += filter.nees(position, velocity);
             }
@@ -129,8 +131,10 @@ fn on_the_turning_vehicle_the_filter_is_not_overconfident() {
             // Alternate 2 s straight and 2 s at the tightest left turn.
             command.turn_rate = if (step / 40) % 2 == 1 { 0.5 } else { 0.0 };
             vehicle.step(command, period);
-            filter.predict(period);
-            filter.update(sensor.measure(vehicle.pose().position).unwrap());
+            filter.predict(period).unwrap();
+            filter
+                .update(sensor.measure(vehicle.pose().position).unwrap())
+                .unwrap();
             if step >= 100 {
                 let velocity = vehicle.velocity(command);
                 worst_velocity_error =
@@ -203,4 +207,114 @@ fn random_dropouts_happen_at_their_rate() {
         .filter(|_| sensor.measure(Point::new(0.0, 0.0)) == Err(Dropout::Random))
         .count();
     assert!((2_300..2_700).contains(&lost), "{lost} of 10000 lost");
+}
+
+/// `KalmanFilter::new(.., Point::new(NaN, 0.0))` was Ok, and one NaN fix or time step left
+/// the state NaN for good.
+#[test]
+fn non_finite_inputs_are_refused_and_leave_the_filter_as_it_was() {
+    let nan = f64::NAN;
+    assert!(matches!(
+        KalmanFilter::new(KalmanParams::rover(), Point::new(nan, 0.0)),
+        Err(ParameterError::NotFinite {
+            name: "first_fix.x",
+            ..
+        })
+    ));
+    let error = KalmanFilter::new(KalmanParams::rover(), Point::new(0.0, f64::INFINITY))
+        .unwrap_err()
+        .to_string();
+    assert_eq!(error, "first_fix.y must be finite, got inf");
+
+    let mut filter = KalmanFilter::new(KalmanParams::rover(), Point::new(1.0, 2.0)).unwrap();
+    filter.predict(0.05).unwrap();
+    filter.update(Point::new(1.0, 2.0)).unwrap();
+    let before = filter.clone();
+    assert!(matches!(
+        filter.update(Point::new(nan, 0.0)),
+        Err(FilterInputError::NonFiniteFix { .. })
+    ));
+    for dt in [nan, f64::INFINITY, -0.1] {
+        assert!(matches!(
+            filter.predict(dt),
+            Err(FilterInputError::InvalidTimeStep { .. })
+        ));
+    }
+    // Finite, but the covariance would overflow.
+    assert_eq!(
+        filter.predict(1e300),
+        Err(FilterInputError::Overflow { step: "prediction" })
+    );
+    assert_eq!(filter, before);
+    filter.predict(0.0).unwrap();
+    assert_eq!(filter, before);
+    // The filter still works.
+    filter.predict(0.05).unwrap();
+    let nis = filter.update(Point::new(1.0, 2.0)).unwrap();
+    assert!(nis.is_finite() && filter.position().x.is_finite());
+}
+
+/// A NaN position handed to the tracker is a lost fix, not a poisoned filter; a NaN start,
+/// or a vehicle at a NaN pose, is refused.
+#[test]
+fn the_tracker_and_the_simulated_rover_refuse_non_finite_positions() {
+    let sensor =
+        || PositioningSensor::new(PositioningParams::thesis(vec![]).without_dropouts(), 5).unwrap();
+    let start = Point::new(1.0, 2.0);
+    let mut tracker = PositionTracker::new(sensor(), KalmanParams::rover(), start).unwrap();
+    let estimate = tracker.observe(Point::new(f64::NAN, 2.0), 0.05);
+    assert!((estimate - start).norm() < 0.01, "{estimate:?}");
+    let estimate = tracker.observe(start, f64::NAN);
+    assert!((estimate - start).norm() < 0.01, "{estimate:?}");
+    assert_eq!(tracker.fix_counts(), (1, 1));
+    assert!(tracker.filter().position().x.is_finite());
+    assert!(matches!(
+        PositionTracker::new(sensor(), KalmanParams::rover(), Point::new(0.0, f64::NAN)),
+        Err(ParameterError::NotFinite {
+            name: "start.y",
+            ..
+        })
+    ));
+    let params = VehicleParams::new(0.25, 0.5).unwrap();
+    for (pose, field) in [
+        (Pose::new(f64::NAN, 0.0, 0.0), "vehicle.pose.position.x"),
+        (
+            Pose::new(0.0, f64::INFINITY, 0.0),
+            "vehicle.pose.position.y",
+        ),
+        (Pose::new(0.0, 0.0, f64::NAN), "vehicle.pose.heading"),
+    ] {
+        let error =
+            SimulatedRover::new(Vehicle::new(params, pose), sensor(), KalmanParams::rover())
+                .unwrap_err();
+        assert!(
+            matches!(error, ParameterError::NotFinite { name, .. } if name == field),
+            "{error}"
+        );
+    }
+}
+
+/// `PositioningSensor::new(PositioningParams::thesis(vec![]), 1)` was Ok: a sensor that
+/// needs two transmitters and has none, which never gives a fix.
+#[test]
+fn a_sensor_with_fewer_transmitters_than_a_fix_needs_is_refused() {
+    let error = PositioningSensor::new(PositioningParams::thesis(vec![]), 1).unwrap_err();
+    assert_eq!(
+        error,
+        ParameterError::TooFewTransmitters {
+            needed: 2,
+            given: 0
+        }
+    );
+    assert!(
+        error
+            .to_string()
+            .starts_with("min_transmitters is 2 but only 0 transmitters")
+    );
+    let one = vec![Transmitter {
+        position: Point::new(0.0, 0.0),
+        height: 2.0,
+    }];
+    assert!(PositioningSensor::new(PositioningParams::thesis(one.clone()), 1).is_err());
+    assert!(PositioningSensor::new(PositioningParams::thesis(one).without_dropouts(), 1).is_ok());
 }

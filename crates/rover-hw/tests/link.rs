@@ -1,11 +1,10 @@
 //! End-to-end tests of the Pioneer link against the simulated robot server on loopback TCP.
 
 use std::time::Duration;
-use uavplan_geom::Point;
 use uavplan_rover_hw::protocol::Command;
 use uavplan_rover_hw::{
-    FollowerParams, LinkConfig, LinkError, PathFollower, PioneerLink, Rover, ServerConfig,
-    SimulatedRobotServer, VehicleParams, drive_path,
+    DriveCommand, FollowerParams, LinkConfig, LinkError, ParameterError, PathFollower, PioneerLink,
+    Point, Pose, Rover, ServerConfig, SimulatedRobotServer, VehicleParams, drive_path,
 };
 
 /// Packets every 10 ms of real time, each 100 ms of robot time (the firmware's rate).
@@ -110,9 +109,195 @@ fn a_closed_port_is_a_connection_error_not_a_hang() {
     let error = PioneerLink::connect_tcp(address, config())
         .err()
         .expect("nothing listens");
+    // It was `Io`, "robot link i/o failed: Connection refused (os error 111)": no address.
     assert!(
-        matches!(&error, LinkError::Io(e) if e.kind() == std::io::ErrorKind::ConnectionRefused),
+        matches!(&error, LinkError::Connect { address: a, source }
+            if *a == address && source.kind() == std::io::ErrorKind::ConnectionRefused),
         "{error}"
+    );
+    let message = error.to_string();
+    assert!(
+        message.starts_with(&format!("TCP connection to {address} failed: ")),
+        "{message}"
+    );
+}
+
+#[test]
+fn an_address_that_does_not_resolve_is_named() {
+    // No port: refused by the resolver without asking any name server.
+    let error = PioneerLink::connect_tcp("robot-without-a-port", config())
+        .err()
+        .expect("no such address");
+    assert!(
+        matches!(&error, LinkError::Resolve { address, .. } if address == "robot-without-a-port"),
+        "{error}"
+    );
+    assert!(
+        error
+            .to_string()
+            .starts_with("cannot resolve the robot's address robot-without-a-port: "),
+        "{error}"
+    );
+}
+
+/// `LinkConfig { timeout: 0 }` failed as `Io("cannot set a 0 duration timeout")`.
+#[test]
+fn a_zero_duration_in_the_link_config_is_a_parameter_error() {
+    let server = fast_server(None);
+    for (field, broken) in [
+        (
+            "timeout",
+            LinkConfig {
+                timeout: Duration::ZERO,
+                ..config()
+            },
+        ),
+        (
+            "poll",
+            LinkConfig {
+                poll: Duration::ZERO,
+                ..config()
+            },
+        ),
+        (
+            "pulse_interval",
+            LinkConfig {
+                pulse_interval: Duration::ZERO,
+                ..config()
+            },
+        ),
+    ] {
+        assert_eq!(
+            broken.validate(),
+            Err(ParameterError::NotPositive {
+                name: field,
+                value: 0.0
+            })
+        );
+        let error = PioneerLink::connect_tcp(server.address(), broken)
+            .err()
+            .expect("refused");
+        assert!(
+            matches!(&error, LinkError::Config(ParameterError::NotPositive { name, .. }) if *name == field),
+            "{error}"
+        );
+        assert_eq!(
+            error.to_string(),
+            format!("invalid link configuration: {field} must be positive and finite, got 0")
+        );
+    }
+    // The server still serves a client with a good configuration.
+    PioneerLink::connect_tcp(server.address(), config())
+        .unwrap()
+        .close()
+        .unwrap();
+    assert!(server.join().handshake_done);
+}
+
+/// A zero or NaN time scale, or a NaN start, was accepted: the server then reported NaN
+/// while the client read (0, 0).
+#[test]
+fn a_server_config_that_cannot_work_is_refused_with_the_field() {
+    let nan = f64::NAN;
+    for (field, broken) in [
+        (
+            "time_scale",
+            ServerConfig {
+                time_scale: 0.0,
+                ..ServerConfig::default()
+            },
+        ),
+        (
+            "time_scale",
+            ServerConfig {
+                time_scale: nan,
+                ..ServerConfig::default()
+            },
+        ),
+        (
+            "sip_period",
+            ServerConfig {
+                sip_period: Duration::ZERO,
+                ..ServerConfig::default()
+            },
+        ),
+        (
+            "watchdog",
+            ServerConfig {
+                watchdog: Duration::ZERO,
+                ..ServerConfig::default()
+            },
+        ),
+        (
+            "start.position.x",
+            ServerConfig {
+                start: Pose::new(nan, 0.0, 0.0),
+                ..ServerConfig::default()
+            },
+        ),
+        (
+            "start.heading",
+            ServerConfig {
+                start: Pose::new(0.0, 0.0, f64::INFINITY),
+                ..ServerConfig::default()
+            },
+        ),
+    ] {
+        let named = |e: &ParameterError| match e {
+            ParameterError::NotPositive { name, .. } | ParameterError::NotFinite { name, .. } => {
+                *name == field
+            }
+            _ => false,
+        };
+        assert!(broken.validate().is_err_and(|e| named(&e)), "{field}");
+        let error = SimulatedRobotServer::start(broken).err().expect("refused");
+        assert_eq!(error.kind(), std::io::ErrorKind::InvalidInput);
+        let inner = error
+            .get_ref()
+            .and_then(|e| e.downcast_ref::<ParameterError>())
+            .expect("a parameter error");
+        assert!(named(inner), "{field}: {inner}");
+    }
+    assert_eq!(ServerConfig::default().validate(), Ok(()));
+}
+
+/// After a pause `read_pose` returned the first packet queued while it paused (x = 0.02)
+/// rather than the robot's pose then (0.08 on).
+#[test]
+fn after_a_pause_the_newest_pose_is_read_not_the_oldest() {
+    // Robot time is real time here: 10 ms packets, each 10 ms of motion.
+    let server = SimulatedRobotServer::start(ServerConfig {
+        sip_period: Duration::from_millis(10),
+        max_duration: Duration::from_secs(20),
+        ..ServerConfig::default()
+    })
+    .unwrap();
+    let mut link = PioneerLink::connect_tcp(server.address(), config()).unwrap();
+    link.send(DriveCommand {
+        speed: 0.2,
+        turn_rate: 0.0,
+    })
+    .unwrap();
+    let before = link.read_pose().unwrap();
+    assert!(before.position.x < 0.05, "{before:?}");
+    std::thread::sleep(Duration::from_millis(1_000));
+    let after = link.read_pose().unwrap();
+    link.send(DriveCommand::STOP).unwrap();
+    // The next read waits for a packet newer than the last.
+    let next = link.read_pose().unwrap();
+    assert!(
+        next.position.x >= after.position.x,
+        "{next:?} after {after:?}"
+    );
+    link.close().unwrap();
+    let seen = server.join();
+    // About 0.2 m in the second; the packets queued early in it were at a few centimetres.
+    assert!(after.position.x > 0.15, "{after:?}");
+    // The robot stopped a few packets after the read.
+    let end = seen.final_pose.position.x;
+    assert!(
+        end >= after.position.x && end - after.position.x < 0.03,
+        "read {after:?}, the robot ended at {end}"
     );
 }
 
