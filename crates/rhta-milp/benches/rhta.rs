@@ -27,7 +27,7 @@ fn scenario(name: &str) -> Problem {
 
 fn check_plan(name: &str, problem: &Problem, options: &RhtaOptions) {
     let assignment = plan(problem, options).unwrap();
-    let problems = verify(problem, &assignment, options.discount);
+    let problems = verify(problem, &assignment);
     assert!(problems.is_empty(), "{name}: {problems:#?}");
     assert!(
         assignment
@@ -76,7 +76,7 @@ fn rhta(c: &mut Criterion) {
     };
     let best = exact(&small, &unlimited).unwrap();
     assert!(best.solves.iter().all(|s| s.status == SolveStatus::Optimal));
-    assert!(verify(&small, &best, options.discount).is_empty());
+    assert!(verify(&small, &best).is_empty());
     assert!(plan(&small, &options).unwrap().score <= best.score * (1.0 + 1e-9));
     group.bench_with_input(BenchmarkId::new("exact", "random-3x7"), &small, |b, p| {
         b.iter(|| exact(black_box(p), &options).unwrap())

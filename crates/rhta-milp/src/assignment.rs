@@ -13,6 +13,10 @@ pub struct Assignment {
     /// Sum over the visits of `value * discount^(arrival - t0)`: measured from the planning
     /// moment `t0` ([`crate::Problem::planning_time`]), where a visit scores its full value.
     pub score: f64,
+    /// The discount lambda the score is measured with: the planner's
+    /// [`RhtaOptions::discount`](crate::RhtaOptions::discount). [`crate::verify()`] checks
+    /// the score under it.
+    pub discount: f64,
     /// Every target not visited, in input order, with the reason.
     pub unassigned: Vec<Unassigned>,
     /// One record per horizon (one in all for [`crate::exact()`]).
@@ -61,8 +65,10 @@ pub enum SolveStatus {
     /// The time limit (or the cut-round limit) stopped the solve; the best feasible choice
     /// found was used.
     TimeLimit,
-    /// HiGHS failed or found no feasible choice in time: the previous horizon's remaining
-    /// plan, or else a greedy choice, was used (logged with `tracing::warn!`).
+    /// HiGHS failed or found no feasible choice in time, or the time limit ran out before
+    /// the petal enumeration finished (then [`SolveRecord::petals`] is 0): the previous
+    /// horizon's remaining plan, or else a greedy choice, was used (logged with
+    /// `tracing::warn!`).
     Fallback,
 }
 
@@ -84,7 +90,7 @@ pub struct SolveRecord {
     pub seconds: f64,
     /// How it ended.
     pub status: SolveStatus,
-    /// MILP petal columns (non-empty petals).
+    /// MILP petal columns (non-empty petals); 0 when the enumeration did not finish.
     pub petals: usize,
     /// MILP rounds (1 unless timing cuts were added).
     pub rounds: usize,

@@ -70,6 +70,21 @@ pub enum RhtaError {
     /// The "after" constraints form a cycle, so none of its targets can ever be visited.
     #[error("the \"after\" constraints form a cycle: {}", cycle_text(.0))]
     CyclicAfter(Vec<u32>),
+    /// The distance function of [`crate::Problem::new`] gave a value that is not a length
+    /// (NaN, negative or infinite) for a pair of nodes. An unreachable pair is `None`, not
+    /// an infinite `Some`.
+    #[error(
+        "the distance from {from} to {to} is {} (it must be finite and >= 0, or None for unreachable)",
+        ShortNumber(*.value)
+    )]
+    InvalidDistance {
+        /// Where the distance is measured from: a vehicle's start node or a target.
+        from: NodeKey,
+        /// The target it is measured to.
+        to: NodeKey,
+        /// The value given.
+        value: f64,
+    },
     /// A vehicle or target is not a node of the cost map the problem is built from.
     #[error("{0} is not in the cost map")]
     NotInCostMap(NodeKey),

@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use crate::milp::{fallback_record, solve_horizon};
-use crate::petal::enumerate;
+use crate::petal::{EnumerationStop, enumerate};
 use crate::state::PlanState;
 use crate::{Assignment, Problem, RhtaError, RhtaOptions};
 
@@ -14,16 +14,37 @@ use crate::{Assignment, Problem, RhtaError, RhtaOptions};
 ///
 /// Only small instances are practical: dominance keeps one order per target set, except
 /// for sets through targets with "after" constraints, and [`RhtaOptions::max_petals`] caps
-/// the enumeration. HiGHS failing falls back to [`crate::greedy()`] with a `tracing::warn!`
-/// and a [`SolveStatus::Fallback`](crate::SolveStatus::Fallback) record.
+/// the enumeration. [`RhtaOptions::time_limit`] bounds the whole call, the enumeration
+/// included: a limit that stops the cut rounds keeps their best choice
+/// ([`SolveStatus::TimeLimit`](crate::SolveStatus::TimeLimit), not proven optimal), and
+/// a limit reached before any choice (in the enumeration or the first MILP), like HiGHS
+/// failing, falls back to [`crate::greedy()`] with a `tracing::warn!` and a
+/// [`SolveStatus::Fallback`](crate::SolveStatus::Fallback) record.
 ///
-/// Errors: invalid options; [`RhtaError::TooManyPetals`].
+/// Errors: invalid options; [`RhtaError::TooManyPetals`], as soon as one vehicle has more
+/// petals than the cap.
 pub fn exact(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
     options.validate()?;
+    let started = Instant::now();
     let mut state = PlanState::new(problem);
     let open = state.open_targets(problem).len();
-    let started = Instant::now();
-    let petals = enumerate(problem, &state, open.max(1), options)?;
+    let deadline = options.deadline(started);
+    let petals = match enumerate(problem, &state, open.max(1), options, deadline) {
+        Ok(petals) => petals,
+        Err(EnumerationStop::TooManyPetals { error, .. }) => return Err(error),
+        Err(EnumerationStop::Deadline) => {
+            tracing::warn!(
+                "exact task assignment: the petal enumeration did not finish within the time limit; falling back to greedy"
+            );
+            crate::greedy::greedy_until_done(problem, &mut state, options.discount);
+            return Ok(crate::rhta::assemble(
+                problem,
+                &state,
+                options.discount,
+                vec![fallback_record(0, started)],
+            ));
+        }
+    };
     if petals.is_empty() {
         return Ok(crate::rhta::assemble(
             problem,
@@ -72,4 +93,95 @@ pub fn exact(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rht
         options.discount,
         vec![record],
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use std::time::Duration;
+
+    use super::*;
+    use crate::testing::plane_problem;
+    use crate::{
+        RandomInstanceParams, SolveStatus, TargetSpec, VehicleSpec, plan, random_instance, verify,
+    };
+
+    /// The instance of the report: 4 vehicles and 16 targets, whose exact baseline enumerates
+    /// more than 2,000,000 petals for vehicle 1 (45 s in a release build). The enumeration
+    /// did not count against the time limit, so a 10 s limit took 45 s and ended in
+    /// `TooManyPetals`; at 15 targets, 19 s and a `Fallback` after it.
+    fn reported_instance() -> Problem {
+        random_instance(&RandomInstanceParams {
+            vehicles: 4,
+            targets: 16,
+            ..RandomInstanceParams::horizon_study(3)
+        })
+        .problem()
+        .unwrap()
+    }
+
+    fn assert_fell_back_before_any_milp(problem: &Problem, assignment: &Assignment) {
+        assert!(verify(problem, assignment).is_empty());
+        let record = assignment.solves[0];
+        assert_eq!(record.status, SolveStatus::Fallback, "{record:?}");
+        // No MILP columns: the enumeration did not finish.
+        assert_eq!(record.petals, 0, "{record:?}");
+        assert_eq!(
+            assignment.assigned_count() + assignment.unassigned.len(),
+            problem.targets().len()
+        );
+    }
+
+    #[test]
+    fn a_time_limit_reached_in_the_enumeration_falls_back_to_greedy() {
+        let problem = reported_instance();
+        let options = RhtaOptions {
+            time_limit: Some(Duration::from_millis(200)),
+            ..RhtaOptions::default()
+        };
+        let assignment = exact(&problem, &options).unwrap();
+        assert_eq!(assignment.solves.len(), 1);
+        assert_fell_back_before_any_milp(&problem, &assignment);
+        assert_eq!(assignment.assigned_count(), 16);
+        // The same in RHTA's horizons: m = 8 enumerated for 16 s before its fallback.
+        let options = RhtaOptions {
+            horizon: 8,
+            ..options
+        };
+        let assignment = plan(&problem, &options).unwrap();
+        assert_fell_back_before_any_milp(&problem, &assignment);
+    }
+
+    #[test]
+    fn a_zero_time_limit_enumerates_nothing() {
+        let problem = plane_problem(
+            vec![(VehicleSpec::new(1, 1.0), (0.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 10.0)),
+                (TargetSpec::new(2, 100.0), (0.0, 20.0)),
+            ],
+        );
+        let options = RhtaOptions {
+            time_limit: Some(Duration::ZERO),
+            ..RhtaOptions::default()
+        };
+        let assignment = exact(&problem, &options).unwrap();
+        assert_fell_back_before_any_milp(&problem, &assignment);
+        assert_eq!(assignment.vehicles[0].targets, vec![1, 2]);
+    }
+
+    #[test]
+    fn the_petal_cap_is_an_error() {
+        let options = RhtaOptions {
+            max_petals: 50_000,
+            ..RhtaOptions::default()
+        };
+        assert_eq!(
+            exact(&reported_instance(), &options).unwrap_err(),
+            RhtaError::TooManyPetals {
+                vehicle: 1,
+                horizon: 16,
+                limit: 50_000
+            }
+        );
+    }
 }

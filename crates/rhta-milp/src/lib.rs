@@ -12,15 +12,25 @@
 //! full-permutation baseline, [`greedy()`] the fallback, [`verify()`] an independent checker
 //! of any schedule, and [`random_instance()`] a seeded generator.
 //!
-//! Every MILP has a time limit; a limit returns the best choice found
-//! ([`SolveStatus::TimeLimit`]), and a failing HiGHS falls back to a greedy choice with a
-//! `tracing::warn!` ([`SolveStatus::Fallback`]). Targets that are left out are listed in
+//! Every horizon has a time limit, which its petal enumeration counts against; a limit
+//! returns the best choice found ([`SolveStatus::TimeLimit`]), and a limit with no choice
+//! yet or a failing HiGHS falls back to a greedy choice with a `tracing::warn!`
+//! ([`SolveStatus::Fallback`]). Targets that are left out are listed in
 //! [`Assignment::unassigned`] with their [`UnassignedReason`].
 //!
+//! The crate re-exports what a caller needs to build a problem, so that depending on
+//! `uavplan-rhta` alone is enough for the common case: [`NodeKey`] (the nodes of
+//! [`Problem::new`]'s distance function and of [`VehicleSpec::start`]), and for
+//! [`Problem::from_cost_map`] the cost map of a scene ([`CostMap`], [`VisibilityGraph`],
+//! [`Scene`], [`CostmapError`]) and its geometry ([`Point`], [`Polygon`],
+//! [`PolygonError`]). The rest of `uavplan-costmap` and `uavplan-geom` (incremental cost
+//! maps, random scenes, grown obstacles) needs those crates.
+//!
 //! ```
-//! use uavplan_costmap::{CostMap, Scene, VisibilityGraph};
-//! use uavplan_geom::{Point, Polygon};
-//! use uavplan_rhta::{AfterTarget, RhtaOptions, TargetSpec, VehicleSpec, Problem, plan, verify};
+//! use uavplan_rhta::{
+//!     AfterTarget, CostMap, Point, Polygon, Problem, RhtaOptions, Scene, TargetSpec,
+//!     VehicleSpec, VisibilityGraph, plan, verify,
+//! };
 //!
 //! let wall = Polygon::new(vec![
 //!     Point::new(4.0, 2.0),
@@ -50,7 +60,7 @@
 //! let assignment = plan(&problem, &options)?;
 //! assert_eq!(assignment.assigned_count(), 3);
 //! assert!(assignment.unassigned.is_empty());
-//! assert!(verify(&problem, &assignment, options.discount).is_empty());
+//! assert!(verify(&problem, &assignment).is_empty()); // under `assignment.discount`
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
@@ -83,3 +93,6 @@ pub use random_instance::{RandomInstance, RandomInstanceParams, random_instance}
 pub use rhta::plan;
 pub use schedule::TIME_TOLERANCE;
 pub use verify::verify;
+
+pub use uavplan_costmap::{CostMap, CostmapError, NodeKey, Scene, VisibilityGraph};
+pub use uavplan_geom::{Point, Polygon, PolygonError};

@@ -26,7 +26,7 @@
 //! rows ([`TimingColumns`]) join once a choice has conflicted.
 
 use std::collections::BTreeSet;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use good_lp::{
     Expression, ProblemVariables, SolverModel, Variable, solvers::highs::highs, variable,
@@ -149,7 +149,7 @@ pub(crate) fn solve_horizon(
     options: &RhtaOptions,
     started: Instant,
 ) -> Result<HorizonChoice, String> {
-    let deadline = options.time_limit.map(|limit| started + limit);
+    let deadline = options.deadline(started);
     let scale = petals
         .petals
         .iter()
@@ -169,17 +169,10 @@ pub(crate) fn solve_horizon(
     let mut timing_rows = false;
     for round in 1..=options.max_cut_rounds {
         rounds = round;
-        let remaining = match deadline {
-            Some(d) => {
-                let left = d.saturating_duration_since(Instant::now());
-                if left.is_zero() {
-                    limited = true;
-                    break;
-                }
-                Some(left)
-            }
-            None => None,
-        };
+        if deadline.is_some_and(|d| Instant::now() >= d) {
+            limited = true;
+            break;
+        }
         let run = run_highs(
             problem,
             state,
@@ -189,7 +182,7 @@ pub(crate) fn solve_horizon(
             warm.as_deref(),
             scale,
             options,
-            remaining,
+            deadline,
             timing_rows,
         )?;
         last_gap = run.gap;
@@ -412,7 +405,10 @@ fn model_value(petals: &PetalSet, cuts: &[LossCut], chosen: &[usize]) -> f64 {
         .sum()
 }
 
-/// Builds the model with the cuts so far and runs HiGHS on it.
+/// Builds the model with the cuts so far and runs HiGHS on it, until `deadline` at the
+/// latest: HiGHS's time limit is what is left once the model is built (building a model of
+/// many petals takes a while), and a model built after the deadline is not run (no
+/// values, [`SolveStatus::TimeLimit`]).
 #[allow(clippy::too_many_arguments)]
 fn run_highs(
     problem: &Problem,
@@ -423,7 +419,7 @@ fn run_highs(
     warm: Option<&[usize]>,
     scale: f64,
     options: &RhtaOptions,
-    time_limit: Option<Duration>,
+    deadline: Option<Instant>,
     timing_rows: bool,
 ) -> Result<Run, String> {
     let mut variables = ProblemVariables::new();
@@ -521,11 +517,6 @@ fn run_highs(
         model.add_constraint(constraint);
     }
     let mut highs_model = model.try_into_inner().map_err(|e| e.to_string())?;
-    if let Some(limit) = time_limit {
-        highs_model
-            .try_set_option("time_limit", limit.as_secs_f64())
-            .map_err(|e| format!("time_limit: {e:?}"))?;
-    }
     highs_model
         .try_set_option("mip_rel_gap", options.relative_gap)
         .map_err(|e| format!("mip_rel_gap: {e:?}"))?;
@@ -579,6 +570,19 @@ fn run_highs(
         highs_model
             .try_set_option("mip_heuristic_run_feasibility_jump", false)
             .map_err(|e| format!("mip_heuristic_run_feasibility_jump: {e:?}"))?;
+    }
+    if let Some(deadline) = deadline {
+        let left = deadline.saturating_duration_since(Instant::now());
+        if left.is_zero() {
+            return Ok(Run {
+                status: SolveStatus::TimeLimit,
+                values: None,
+                gap: None,
+            });
+        }
+        highs_model
+            .try_set_option("time_limit", left.as_secs_f64())
+            .map_err(|e| format!("time_limit: {e:?}"))?;
     }
     let solved = highs_model.try_solve().map_err(|e| format!("{e:?}"))?;
     let status = match solved.status() {

@@ -1,6 +1,6 @@
 //! The planner's parameters, with their defaults and their checks.
 
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use crate::RhtaError;
 
@@ -19,7 +19,14 @@ pub struct RhtaOptions {
     /// 0 turns the cost-to-go off; it is always off once the horizon covers every
     /// remaining target. Default 0.5.
     pub cost_to_go: f64,
-    /// Wall-clock limit of one horizon's MILPs (all cut rounds together); `None` for no
+    /// Wall-clock limit of one horizon (of [`crate::plan`]) or of the whole call (of
+    /// [`crate::exact()`]): the petal enumeration, building the MILPs and every cut round
+    /// together. Past it a horizon uses the best choice found
+    /// ([`SolveStatus::TimeLimit`](crate::SolveStatus::TimeLimit)), or, with none (the
+    /// enumeration or the first MILP unfinished), falls back
+    /// ([`SolveStatus::Fallback`](crate::SolveStatus::Fallback)); see `docs/rhta.md`. It is
+    /// kept to within a small margin: what HiGHS takes to notice its own limit, the
+    /// evaluation of the last choice, and the fallback's greedy rounds. `None` for no
     /// limit. Default 10 s.
     pub time_limit: Option<Duration>,
     /// Relative MIP gap at which HiGHS may call a horizon optimal. Default 1e-6.
@@ -27,8 +34,9 @@ pub struct RhtaOptions {
     /// Most MILP rounds per horizon that the timing cuts may take (see `docs/rhta.md`).
     /// Default 200.
     pub max_cut_rounds: usize,
-    /// Most petals per vehicle and horizon before planning gives up with
-    /// [`RhtaError::TooManyPetals`]. Default 2 000 000.
+    /// Most petals per vehicle and horizon: the enumeration stops as soon as one vehicle
+    /// has more, and planning gives up with [`RhtaError::TooManyPetals`] (it is a memory
+    /// bound, and a sign that the horizon is too long for the instance). Default 2 000 000.
     pub max_petals: usize,
 }
 
@@ -53,6 +61,12 @@ impl RhtaOptions {
             horizon,
             ..RhtaOptions::default()
         }
+    }
+
+    /// The moment the time limit of a solve begun at `started` runs out; `None` without a
+    /// limit (or with one too far off to represent).
+    pub(crate) fn deadline(&self, started: Instant) -> Option<Instant> {
+        self.time_limit.and_then(|limit| started.checked_add(limit))
     }
 
     /// Checks every parameter's range.

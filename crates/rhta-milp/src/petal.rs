@@ -11,6 +11,8 @@
 //! them, and which order suffers least depends on the other petals.
 
 use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
 
 use rayon::prelude::*;
 
@@ -51,11 +53,17 @@ pub struct PetalSet {
 
 impl PetalSet {
     /// The petals of the first horizon of `problem` (every vehicle at its start), for
-    /// inspection and benchmarks. Errors: bad options; [`RhtaError::TooManyPetals`].
+    /// inspection and benchmarks. [`RhtaOptions::time_limit`](crate::RhtaOptions::time_limit)
+    /// does not apply (there is no fallback to turn to). Errors: bad options;
+    /// [`RhtaError::TooManyPetals`], as soon as one vehicle has more than
+    /// [`RhtaOptions::max_petals`](crate::RhtaOptions::max_petals).
     pub fn initial(problem: &Problem, options: &crate::RhtaOptions) -> Result<PetalSet, RhtaError> {
         options.validate()?;
         let state = PlanState::new(problem);
-        enumerate(problem, &state, options.horizon, options)
+        enumerate(problem, &state, options.horizon, options, None).map_err(|stop| match stop {
+            EnumerationStop::TooManyPetals { error, .. } => error,
+            EnumerationStop::Deadline => unreachable!("no deadline was given"),
+        })
     }
 
     /// How many petals there are.
@@ -83,13 +91,34 @@ struct Label {
 /// Work (vehicles times candidate extensions) below which enumeration stays on one thread.
 const PARALLEL_WORK_THRESHOLD: usize = 20_000;
 
+/// Partial petals a vehicle's enumeration processes between two looks at the clock (and at
+/// whether another vehicle's enumeration has stopped): each costs up to one extension per
+/// open target, so the clock costs nothing next to them, and a few hundred of them take
+/// well under a millisecond.
+const LABELS_PER_CHECK: usize = 256;
+
+/// Why an enumeration stopped before it finished.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum EnumerationStop {
+    /// A vehicle has more petals than [`crate::RhtaOptions::max_petals`]: the error names
+    /// it; `found` is how many it had found when it stopped (the cap plus one).
+    TooManyPetals { error: RhtaError, found: usize },
+    /// The deadline passed.
+    Deadline,
+}
+
 /// Enumerates the petals of length `1..=horizon` of every vehicle from `state`.
+///
+/// Stops as soon as one vehicle holds more than `options.max_petals` petals, or `deadline`
+/// passes (checked every [`LABELS_PER_CHECK`] partial petals of each vehicle); the other
+/// vehicles' enumerations, in parallel, stop at their next check.
 pub(crate) fn enumerate(
     problem: &Problem,
     state: &PlanState,
     horizon: usize,
     options: &crate::RhtaOptions,
-) -> Result<PetalSet, RhtaError> {
+    deadline: Option<Instant>,
+) -> Result<PetalSet, EnumerationStop> {
     let open = state.open_targets(problem);
     let horizon = horizon.min(open.len());
     if horizon == 0 {
@@ -113,10 +142,15 @@ pub(crate) fn enumerate(
         discount: options.discount,
         cost_to_go,
         max_petals: options.max_petals,
+        deadline,
+        stopped: AtomicBool::new(false),
     };
+    if context.past_deadline() {
+        return Err(EnumerationStop::Deadline);
+    }
     let vehicles: Vec<usize> = (0..problem.vehicles.len()).collect();
     let work = vehicles.len() * open.len().saturating_pow(horizon.min(3) as u32);
-    let per_vehicle: Vec<Result<Vec<Petal>, RhtaError>> = if work < PARALLEL_WORK_THRESHOLD {
+    let per_vehicle: Vec<Result<Vec<Petal>, EnumerationStop>> = if work < PARALLEL_WORK_THRESHOLD {
         vehicles
             .iter()
             .map(|&v| context.vehicle_petals(v))
@@ -128,10 +162,20 @@ pub(crate) fn enumerate(
             .collect()
     };
     let mut petals = Vec::new();
+    let mut stop = None;
     for result in per_vehicle {
-        petals.extend(result?);
+        match result {
+            Ok(more) => petals.extend(more),
+            // The vehicle that overflowed is the error, not the deadline or the stop it
+            // caused in the others (which report `Deadline`).
+            Err(stop @ EnumerationStop::TooManyPetals { .. }) => return Err(stop),
+            Err(EnumerationStop::Deadline) => stop = Some(EnumerationStop::Deadline),
+        }
     }
-    Ok(PetalSet { petals })
+    match stop {
+        Some(stop) => Err(stop),
+        None => Ok(PetalSet { petals }),
+    }
 }
 
 struct Context<'a> {
@@ -143,10 +187,34 @@ struct Context<'a> {
     discount: f64,
     cost_to_go: f64,
     max_petals: usize,
+    deadline: Option<Instant>,
+    /// Set when one vehicle's enumeration stops, so that the others stop too.
+    stopped: AtomicBool,
 }
 
 impl Context<'_> {
-    fn vehicle_petals(&self, v: usize) -> Result<Vec<Petal>, RhtaError> {
+    fn past_deadline(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// Whether to stop now: another vehicle stopped, or the deadline passed.
+    fn should_stop(&self) -> bool {
+        if self.stopped.load(Ordering::Relaxed) {
+            return true;
+        }
+        if self.past_deadline() {
+            self.stopped.store(true, Ordering::Relaxed);
+            return true;
+        }
+        false
+    }
+
+    /// The petals of vehicle `v`. `Err(Deadline)` also when another vehicle's enumeration
+    /// stopped first (`enumerate` then reports that one's reason).
+    fn vehicle_petals(&self, v: usize) -> Result<Vec<Petal>, EnumerationStop> {
+        if self.should_stop() {
+            return Err(EnumerationStop::Deadline);
+        }
         let start = Label {
             sequence: Vec::new(),
             arrivals: Vec::new(),
@@ -157,10 +225,34 @@ impl Context<'_> {
         // Best petal per set (insensitive sets) and every petal (sensitive sets).
         let mut best: HashMap<Vec<u16>, Petal> = HashMap::new();
         let mut every: Vec<Petal> = Vec::new();
+        // Petals of the finished layers, and of the layer being built: every partial petal
+        // is a petal, so their sum is what `max_petals` caps, checked as each one is found.
         let mut labels_seen = 0usize;
+        let mut processed = 0usize;
+        let too_many = |found| {
+            self.stopped.store(true, Ordering::Relaxed);
+            EnumerationStop::TooManyPetals {
+                error: RhtaError::TooManyPetals {
+                    vehicle: self.problem.vehicles[v].id,
+                    horizon: self.horizon,
+                    limit: self.max_petals,
+                },
+                found,
+            }
+        };
+        let mut tick = || {
+            processed += 1;
+            processed.is_multiple_of(LABELS_PER_CHECK) && self.should_stop()
+        };
         for _ in 0..self.horizon {
             let mut next: HashMap<(Vec<u16>, u16), Vec<Label>> = HashMap::new();
-            for label in &layer {
+            let mut held = 0usize;
+            let mut stop = None;
+            'extend: for label in &layer {
+                if tick() {
+                    stop = Some(EnumerationStop::Deadline);
+                    break;
+                }
                 for c in 0..self.open.len() as u16 {
                     let Some(extended) = self.extend(v, label, c) else {
                         continue;
@@ -171,22 +263,29 @@ impl Context<'_> {
                     let labels = next.entry((set, c)).or_default();
                     if sensitive {
                         labels.push(extended);
-                    } else {
-                        insert_pareto(labels, extended);
+                        held += 1;
+                    } else if let Some(displaced) = insert_pareto(labels, extended) {
+                        held = held + 1 - displaced;
+                    }
+                    if labels_seen + held > self.max_petals {
+                        stop = Some(too_many(labels_seen + held));
+                        break 'extend;
                     }
                 }
             }
+            if let Some(stop) = stop {
+                return Err(abandon(stop, (layer, next, best, every)));
+            }
+            labels_seen += held;
             layer = Vec::new();
-            for ((set, _), labels) in next {
+            let mut entries = next.into_iter();
+            while let Some(((set, _), labels)) = entries.next() {
                 let sensitive = set.iter().any(|&x| self.sensitive[x as usize]);
-                for label in labels {
-                    labels_seen += 1;
-                    if labels_seen > self.max_petals {
-                        return Err(RhtaError::TooManyPetals {
-                            vehicle: self.problem.vehicles[v].id,
-                            horizon: self.horizon,
-                            limit: self.max_petals,
-                        });
+                let mut labels = labels.into_iter();
+                while let Some(label) = labels.next() {
+                    if tick() {
+                        let work = (entries, labels, layer, best, every);
+                        return Err(abandon(EnumerationStop::Deadline, work));
                     }
                     let petal = self.petal(v, &label, &set);
                     if sensitive {
@@ -307,14 +406,88 @@ impl Context<'_> {
     }
 }
 
-/// Adds `label` to a Pareto set of (higher score, earlier arrival) labels.
-fn insert_pareto(labels: &mut Vec<Label>, label: Label) {
+/// `stop`, with the enumeration's partial work freed on the thread pool rather than here:
+/// millions of small allocations take a good part of a second to free (0.55 s at the 10 s
+/// default limit on a 4-vehicle, 16-target exact baseline), and a stopped enumeration is
+/// one whose caller is out of time or about to report an error.
+fn abandon(stop: EnumerationStop, work: impl Send + 'static) -> EnumerationStop {
+    rayon::spawn(move || drop(work));
+    stop
+}
+
+/// Adds `label` to a Pareto set of (higher score, earlier arrival) labels: `None` when a
+/// label of the set dominates it (it is not added), else how many it displaced.
+fn insert_pareto(labels: &mut Vec<Label>, label: Label) -> Option<usize> {
     if labels
         .iter()
         .any(|l| l.score >= label.score && l.time <= label.time)
     {
-        return;
+        return None;
     }
+    let before = labels.len();
     labels.retain(|l| !(label.score >= l.score && label.time <= l.time));
+    let removed = before - labels.len();
     labels.push(label);
+    Some(removed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::plane_problem;
+    use crate::{RhtaOptions, TargetSpec, VehicleSpec};
+
+    #[test]
+    fn the_petal_cap_stops_the_enumeration_at_once() {
+        // Eight targets in a row: 8 petals of one target, 56 of two, 336 of three. The cap
+        // was checked once a layer was complete, so a cap of 10 let the whole second
+        // layer be built first (and on the exact baseline of 4 vehicles and 16 targets, a
+        // cap of 50,000 took 0.4 s, a third of it past the cap).
+        let problem = plane_problem(
+            vec![(VehicleSpec::new(1, 1.0), (0.0, 0.0))],
+            (1..=8)
+                .map(|id| (TargetSpec::new(id, 100.0), (f64::from(id), 0.0)))
+                .collect(),
+        );
+        let options = RhtaOptions {
+            horizon: 3,
+            max_petals: 10,
+            ..RhtaOptions::default()
+        };
+        let state = PlanState::new(&problem);
+        let stop = enumerate(&problem, &state, 3, &options, None).unwrap_err();
+        assert_eq!(
+            stop,
+            EnumerationStop::TooManyPetals {
+                error: RhtaError::TooManyPetals {
+                    vehicle: 1,
+                    horizon: 3,
+                    limit: 10
+                },
+                found: 11,
+            }
+        );
+        // At the cap itself, nothing stops.
+        let enough = RhtaOptions {
+            max_petals: 8 + 56 + 336,
+            ..options
+        };
+        let petals = enumerate(&problem, &state, 3, &enough, None).unwrap();
+        assert!(!petals.is_empty());
+    }
+
+    #[test]
+    fn a_deadline_stops_the_enumeration() {
+        let problem = plane_problem(
+            vec![(VehicleSpec::new(1, 1.0), (0.0, 0.0))],
+            vec![(TargetSpec::new(1, 100.0), (1.0, 0.0))],
+        );
+        let state = PlanState::new(&problem);
+        let options = RhtaOptions::default();
+        let past = Some(Instant::now());
+        assert_eq!(
+            enumerate(&problem, &state, 2, &options, past).unwrap_err(),
+            EnumerationStop::Deadline
+        );
+    }
 }

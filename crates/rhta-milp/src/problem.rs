@@ -201,14 +201,17 @@ impl Problem {
     }
 
     /// Builds the problem on any distance function: `distance(from, to)` is the travel
-    /// length from a vehicle's start node or `NodeKey::Target(i)` to `NodeKey::Target(j)`,
-    /// `None` when unreachable.
+    /// length from a vehicle's start node or `NodeKey::Target(i)` to `NodeKey::Target(j)`
+    /// (`i != j`): `Some` of a finite length `>= 0`, or `None` when there is no path, the
+    /// one way to say "unreachable" (a target no allowed vehicle reaches is then
+    /// [`UnassignedReason::Unreachable`]).
     ///
     /// Errors (each naming the entity): duplicate ids; a speed, availability time, value,
     /// window or gap that is negative, zero where it must be positive, or not finite; an
     /// "after" constraint naming an unknown target or the target itself; a cycle of
-    /// "after" constraints. A target that no vehicle can ever serve is not an error: see
-    /// [`Problem::unservable`].
+    /// "after" constraints; a distance that is `Some` of a NaN, negative or infinite value
+    /// ([`RhtaError::InvalidDistance`], naming the pair and the value). A target that no
+    /// vehicle can ever serve is not an error: see [`Problem::unservable`].
     pub fn new(
         vehicles: Vec<VehicleSpec>,
         targets: Vec<TargetSpec>,
@@ -227,10 +230,11 @@ impl Problem {
             }
         }
         let order = topological_order(&targets, &predecessors)?;
-        let length = |from: NodeKey, to: NodeKey| {
-            distance(from, to)
-                .filter(|d| d.is_finite() && *d >= 0.0)
-                .unwrap_or(f64::INFINITY)
+        // `None` is "unreachable" (infinite); any other value must be a length.
+        let length = |from: NodeKey, to: NodeKey| match distance(from, to) {
+            None => Ok(f64::INFINITY),
+            Some(d) if d.is_finite() && d >= 0.0 => Ok(d),
+            Some(value) => Err(RhtaError::InvalidDistance { from, to, value }),
         };
         let start_distance = vehicles
             .iter()
@@ -238,9 +242,9 @@ impl Problem {
                 targets
                     .iter()
                     .map(|t| length(v.start, NodeKey::Target(t.id)))
-                    .collect()
+                    .collect::<Result<Vec<f64>, RhtaError>>()
             })
-            .collect();
+            .collect::<Result<Vec<Vec<f64>>, RhtaError>>()?;
         let target_distance = targets
             .iter()
             .map(|a| {
@@ -248,14 +252,14 @@ impl Problem {
                     .iter()
                     .map(|b| {
                         if a.id == b.id {
-                            0.0
+                            Ok(0.0)
                         } else {
                             length(NodeKey::Target(a.id), NodeKey::Target(b.id))
                         }
                     })
-                    .collect()
+                    .collect::<Result<Vec<f64>, RhtaError>>()
             })
-            .collect();
+            .collect::<Result<Vec<Vec<f64>>, RhtaError>>()?;
         let capable = vehicles
             .iter()
             .map(|v| {
@@ -673,6 +677,48 @@ mod tests {
             unreachable.unservable(),
             vec![(1, UnassignedReason::Unreachable)]
         );
+    }
+
+    #[test]
+    fn a_distance_that_is_not_a_length_is_an_error_naming_the_pair() {
+        // They were taken for "unreachable": `Ok`, and every target "no allowed vehicle
+        // can reach it".
+        for bad in [f64::NAN, -5.0, f64::INFINITY] {
+            let result = Problem::new(
+                vec![VehicleSpec::new(1, 1.0)],
+                vec![TargetSpec::new(1, 1.0), TargetSpec::new(2, 1.0)],
+                |from, to| match (from, to) {
+                    (NodeKey::Target(1), NodeKey::Target(2)) => Some(bad),
+                    _ => Some(3.0),
+                },
+            );
+            let error = result.unwrap_err();
+            let RhtaError::InvalidDistance { from, to, value } = error else {
+                panic!("{bad}: {error:?}");
+            };
+            assert_eq!((from, to), (NodeKey::Target(1), NodeKey::Target(2)));
+            assert!(value.total_cmp(&bad).is_eq(), "{value} for {bad}");
+            let text = error.to_string();
+            assert!(
+                text.starts_with(&format!("the distance from target 1 to target 2 is {bad}")),
+                "{text}"
+            );
+        }
+        // From a vehicle's start too.
+        let error = Problem::new(
+            vec![VehicleSpec::new(7, 1.0)],
+            vec![TargetSpec::new(1, 1.0)],
+            |_, _| Some(-1.0),
+        )
+        .unwrap_err();
+        assert!(matches!(
+            error,
+            RhtaError::InvalidDistance {
+                from: NodeKey::Vehicle(7),
+                to: NodeKey::Target(1),
+                ..
+            }
+        ));
     }
 
     #[test]

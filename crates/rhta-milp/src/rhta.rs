@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use crate::milp::{fallback_record, solve_horizon};
-use crate::petal::enumerate;
+use crate::petal::{EnumerationStop, enumerate};
 use crate::state::PlanState;
 use crate::{
     Assignment, PetalSet, Problem, RhtaError, RhtaOptions, SolveRecord, Unassigned,
@@ -21,12 +21,15 @@ type Remainder = Vec<Vec<(usize, f64)>>;
 /// commits the first target of every chosen petal at its scheduled arrival and advances
 /// those vehicles. The loop ends when no vehicle can visit any open target; targets the
 /// MILPs saw no score in (worth 0, or far enough off for the discount to underflow) are
-/// then visited greedily, so every target a vehicle can still make is visited. HiGHS
-/// failing is not an error: that horizon falls back to the previous remaining plan or a
-/// greedy round, with a `tracing::warn!`, and its record says
+/// then visited greedily, so every target a vehicle can still make is visited.
+/// [`RhtaOptions::time_limit`] bounds each horizon, its enumeration included. HiGHS
+/// failing, or the limit running out before a horizon has a choice (in the enumeration or
+/// the first MILP), is not an error: that horizon falls back to the previous remaining plan
+/// or a greedy round, with a `tracing::warn!`, and its record says
 /// [`SolveStatus::Fallback`](crate::SolveStatus::Fallback).
 ///
-/// Errors: invalid options; [`RhtaError::TooManyPetals`].
+/// Errors: invalid options; [`RhtaError::TooManyPetals`], as soon as one vehicle has more
+/// petals than [`RhtaOptions::max_petals`].
 pub fn plan(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
     options.validate()?;
     let mut state = PlanState::new(problem);
@@ -34,52 +37,66 @@ pub fn plan(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rhta
     let mut remainder: Remainder = vec![Vec::new(); problem.vehicles.len()];
     while !state.open_targets(problem).is_empty() {
         let started = Instant::now();
-        let petals = enumerate(problem, &state, options.horizon, options)?;
-        if petals.is_empty() {
-            break;
-        }
-        let warm = warm_start(&petals, &remainder);
+        // The horizon's time limit counts from here: the enumeration and every MILP round.
+        let petals = match enumerate(
+            problem,
+            &state,
+            options.horizon,
+            options,
+            options.deadline(started),
+        ) {
+            Ok(petals) if petals.is_empty() => break,
+            Ok(petals) => petals,
+            Err(EnumerationStop::TooManyPetals { error, .. }) => return Err(error),
+            // Nothing to solve in the time left: the fallback below.
+            Err(EnumerationStop::Deadline) => PetalSet::default(),
+        };
         let mut next: Remainder = vec![Vec::new(); problem.vehicles.len()];
         let mut visits = Vec::new();
-        let record =
-            match solve_horizon(problem, &state, &petals, warm.as_deref(), options, started) {
-                Ok(choice) => {
-                    for (c, &p) in choice.chosen.iter().enumerate() {
-                        let petal = &petals.petals[p];
-                        let times = &choice.times[c];
-                        visits.push((petal.vehicle, petal.targets[0], times[0]));
-                        next[petal.vehicle] = petal.targets[1..]
-                            .iter()
-                            .copied()
-                            .zip(times[1..].iter().copied())
-                            .collect();
-                    }
-                    choice.record(petals.len(), started)
+        let solved = if petals.is_empty() {
+            Err("the petal enumeration did not finish within the time limit".to_owned())
+        } else {
+            let warm = warm_start(&petals, &remainder);
+            solve_horizon(problem, &state, &petals, warm.as_deref(), options, started)
+        };
+        let record = match solved {
+            Ok(choice) => {
+                for (c, &p) in choice.chosen.iter().enumerate() {
+                    let petal = &petals.petals[p];
+                    let times = &choice.times[c];
+                    visits.push((petal.vehicle, petal.targets[0], times[0]));
+                    next[petal.vehicle] = petal.targets[1..]
+                        .iter()
+                        .copied()
+                        .zip(times[1..].iter().copied())
+                        .collect();
                 }
-                Err(why) => {
-                    let planned = remainder.iter().any(|r| !r.is_empty());
-                    tracing::warn!(
-                        horizon = solves.len() + 1,
-                        "task assignment MILP failed ({why}); falling back to {}",
-                        if planned {
-                            "the previous plan"
-                        } else {
-                            "a greedy round"
-                        }
-                    );
+                choice.record(petals.len(), started)
+            }
+            Err(why) => {
+                let planned = remainder.iter().any(|r| !r.is_empty());
+                tracing::warn!(
+                    horizon = solves.len() + 1,
+                    "task assignment horizon failed ({why}); falling back to {}",
                     if planned {
-                        for (v, planned) in remainder.iter().enumerate() {
-                            if let Some((&(j, t), rest)) = planned.split_first() {
-                                visits.push((v, j, t));
-                                next[v] = rest.to_vec();
-                            }
-                        }
+                        "the previous plan"
                     } else {
-                        visits = crate::greedy::greedy_round(problem, &state, options.discount);
+                        "a greedy round"
                     }
-                    fallback_record(petals.len(), started)
+                );
+                if planned {
+                    for (v, planned) in remainder.iter().enumerate() {
+                        if let Some((&(j, t), rest)) = planned.split_first() {
+                            visits.push((v, j, t));
+                            next[v] = rest.to_vec();
+                        }
+                    }
+                } else {
+                    visits = crate::greedy::greedy_round(problem, &state, options.discount);
                 }
-            };
+                fallback_record(petals.len(), started)
+            }
+        };
         solves.push(record);
         if visits.is_empty() {
             break;
@@ -174,6 +191,7 @@ pub(crate) fn assemble(
     Assignment {
         vehicles,
         score,
+        discount,
         unassigned,
         solves,
     }
@@ -202,7 +220,8 @@ mod tests {
 
     fn check(problem: &Problem, options: &RhtaOptions) -> Assignment {
         let assignment = plan(problem, options).expect("plans");
-        let problems = verify(problem, &assignment, options.discount);
+        assert_eq!(assignment.discount, options.discount);
+        let problems = verify(problem, &assignment);
         assert!(problems.is_empty(), "{problems:#?}");
         assignment
     }
@@ -323,7 +342,7 @@ mod tests {
             ..RhtaOptions::default()
         };
         let best = exact(&problem, &options).unwrap();
-        assert!(verify(&problem, &best, options.discount).is_empty());
+        assert!(verify(&problem, &best).is_empty());
         assert_eq!(best.vehicles[2].targets, vec![5, 4]);
         assert!(best.solves[0].rounds > 1, "{:?}", best.solves);
         let rhta = check(
@@ -363,7 +382,7 @@ mod tests {
             ..RhtaOptions::default()
         };
         let best = exact(&problem, &options).unwrap();
-        assert!(verify(&problem, &best, options.discount).is_empty());
+        assert!(verify(&problem, &best).is_empty());
         assert_eq!(best.vehicles[1].targets, vec![3, 2]);
         assert_eq!(best.solves[0].rounds, 1, "{:?}", best.solves);
         let rhta = check(
@@ -391,11 +410,14 @@ mod tests {
         };
         let assignment = check(&problem, &options);
         assert_eq!(planned(&assignment), vec![(1, vec![1, 2])]);
+        // Not even the petals are enumerated: the limit counts from the horizon's start.
         assert!(
             assignment
                 .solves
                 .iter()
-                .all(|s| s.status == SolveStatus::Fallback)
+                .all(|s| s.status == SolveStatus::Fallback && s.petals == 0),
+            "{:?}",
+            assignment.solves
         );
     }
 
@@ -529,7 +551,7 @@ mod tests {
         ] {
             assert!(assignment.unassigned.is_empty(), "{assignment:?}");
             assert_eq!(assignment.assigned_count(), 3, "{assignment:?}");
-            assert!(verify(&problem, &assignment, options.discount).is_empty());
+            assert!(verify(&problem, &assignment).is_empty());
             assert!((assignment.score - 100.0 * 0.995f64.powf(10.0)).abs() <= 1e-9);
         }
     }

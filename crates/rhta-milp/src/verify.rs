@@ -6,18 +6,31 @@ use std::collections::HashMap;
 
 use crate::{Assignment, Problem, TIME_TOLERANCE};
 
-/// Everything wrong with `assignment` as a plan of `problem` under `discount`; empty when
-/// the schedule is feasible and its score is right.
+/// Everything wrong with `assignment` as a plan of `problem`; empty when the schedule is
+/// feasible and its score is right under its own [`Assignment::discount`].
 ///
-/// Checked: known vehicle and target ids; one arrival per visit; each target visited at
-/// most once; the vehicle's kind allowed by the target; each arrival no earlier than the
-/// previous one (or the vehicle's availability) plus the travel time; each arrival inside
-/// the target's window; each "after" predecessor visited, at least the gap before; every
-/// target either visited or listed as unassigned, not both; the score equal to
-/// `sum value * discount^(arrival - t0)`, `t0` the [`Problem::planning_time`] (relative
-/// 1e-9). Inequalities allow [`TIME_TOLERANCE`].
-pub fn verify(problem: &Problem, assignment: &Assignment, discount: f64) -> Vec<String> {
+/// Checked: the discount in (0, 1]; known vehicle and target ids; one arrival per visit;
+/// each target visited at most once; the vehicle's kind allowed by the target; each
+/// arrival no earlier than the previous one (or the vehicle's availability) plus the
+/// travel time; each arrival inside the target's window; each "after" predecessor visited,
+/// at least the gap before; every target either visited or listed as unassigned, not
+/// both; the score equal to `sum value * discount^(arrival - t0)`, `t0` the
+/// [`Problem::planning_time`] (relative 1e-9). Inequalities allow [`TIME_TOLERANCE`].
+/// Every comparison fails on NaN: a NaN arrival, score or discount is reported (and a NaN
+/// arrival also makes the visits' sum disagree with the score).
+///
+/// To check a plan against the discount you meant, compare [`Assignment::discount`] with
+/// it too: the planners record [`RhtaOptions::discount`](crate::RhtaOptions::discount).
+#[allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "every check is `!(what must hold)`, so that NaN fails it"
+)]
+pub fn verify(problem: &Problem, assignment: &Assignment) -> Vec<String> {
+    let discount = assignment.discount;
     let mut problems = Vec::new();
+    if !(discount > 0.0 && discount <= 1.0) {
+        problems.push(format!("discount {discount} is not in (0, 1]"));
+    }
     let mut visit: HashMap<usize, f64> = HashMap::new();
     let mut score = 0.0;
     for plan in &assignment.vehicles {
@@ -54,15 +67,14 @@ pub fn verify(problem: &Problem, assignment: &Assignment, discount: f64) -> Vec<
                 None => vehicle.available_at + problem.start_travel(v, j),
                 Some((i, t)) => t + problem.target_travel(v, i, j),
             };
-            // NaN arrivals fail too.
-            if arrival.is_nan() || arrival < earliest - TIME_TOLERANCE {
+            if !(arrival >= earliest - TIME_TOLERANCE) {
                 problems.push(format!(
                     "target {id}: vehicle {} arrives at {arrival} but cannot be there before {earliest}",
                     plan.id
                 ));
             }
             let (open, close) = problem.window(j);
-            if arrival < open - TIME_TOLERANCE || arrival > close + TIME_TOLERANCE {
+            if !(arrival >= open - TIME_TOLERANCE && arrival <= close + TIME_TOLERANCE) {
                 problems.push(format!(
                     "target {id}: arrival {arrival} outside its window [{open}, {close}]"
                 ));
@@ -78,7 +90,7 @@ pub fn verify(problem: &Problem, assignment: &Assignment, discount: f64) -> Vec<
                 None => problems.push(format!(
                     "target {id}: visited, but target {pred} it must follow is not"
                 )),
-                Some(&t) if arrival < t + gap - TIME_TOLERANCE => problems.push(format!(
+                Some(&t) if !(arrival >= t + gap - TIME_TOLERANCE) => problems.push(format!(
                     "target {id}: arrival {arrival} is less than {gap} after target {pred}'s {t}"
                 )),
                 Some(_) => {}
@@ -103,11 +115,94 @@ pub fn verify(problem: &Problem, assignment: &Assignment, discount: f64) -> Vec<
             assignment.unassigned.len()
         ));
     }
-    if (score - assignment.score).abs() > 1e-9 * score.abs().max(1.0) {
+    if !((score - assignment.score).abs() <= 1e-9 * score.abs().max(1.0)) {
         problems.push(format!(
             "score {} but the visits add up to {score}",
             assignment.score
         ));
     }
     problems
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::plane_problem;
+    use crate::{RhtaOptions, TargetSpec, VehicleSpec, greedy, plan};
+
+    fn problem() -> Problem {
+        plane_problem(
+            vec![(VehicleSpec::new(1, 1.0), (0.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (0.0, 10.0)),
+                (TargetSpec::new(2, 100.0), (0.0, 20.0)),
+            ],
+        )
+    }
+
+    /// `verify` of `problem()`'s plan after `change`: what it reports.
+    fn check(change: impl FnOnce(&mut Assignment)) -> Vec<String> {
+        let problem = problem();
+        let mut assignment = plan(&problem, &RhtaOptions::default()).unwrap();
+        assert!(verify(&problem, &assignment).is_empty());
+        change(&mut assignment);
+        verify(&problem, &assignment)
+    }
+
+    fn mentions(problems: &[String], what: &str) -> bool {
+        problems.iter().any(|p| p.contains(what))
+    }
+
+    #[test]
+    fn a_nan_score_is_reported() {
+        // `(score - NaN).abs() > tolerance` is false, so a NaN score passed.
+        let problems = check(|a| a.score = f64::NAN);
+        assert!(mentions(&problems, "score NaN"), "{problems:?}");
+    }
+
+    #[test]
+    fn a_nan_arrival_is_reported_and_so_is_the_score_it_breaks() {
+        // The visits' sum became NaN, and the score check let NaN through.
+        let problems = check(|a| a.vehicles[0].arrivals[1] = f64::NAN);
+        assert!(mentions(&problems, "arrives at NaN"), "{problems:?}");
+        assert!(mentions(&problems, "add up to NaN"), "{problems:?}");
+    }
+
+    #[test]
+    fn a_discount_outside_its_range_or_nan_is_reported() {
+        for bad in [f64::NAN, 0.0, -0.5, 1.5, f64::INFINITY] {
+            let problems = check(|a| a.discount = bad);
+            assert!(
+                mentions(&problems, &format!("discount {bad} is not in (0, 1]")),
+                "{bad}: {problems:?}"
+            );
+        }
+        // Both NaN: the score is wrong too, however it is computed.
+        let problems = check(|a| {
+            a.discount = f64::NAN;
+            a.score = f64::NAN;
+        });
+        assert!(mentions(&problems, "score NaN"), "{problems:?}");
+    }
+
+    #[test]
+    fn the_score_is_checked_under_the_assignments_own_discount() {
+        // Before, the caller passed the discount alongside, and a plan made with 0.9
+        // checked under the default 0.995 was "wrong".
+        let problem = problem();
+        let options = RhtaOptions {
+            discount: 0.9,
+            ..RhtaOptions::default()
+        };
+        for assignment in [
+            plan(&problem, &options).unwrap(),
+            crate::exact(&problem, &options).unwrap(),
+            greedy(&problem, &options).unwrap(),
+        ] {
+            assert_eq!(assignment.discount, 0.9);
+            assert!(verify(&problem, &assignment).is_empty(), "{assignment:?}");
+        }
+        let problems = check(|a| a.discount = 0.9);
+        assert!(mentions(&problems, "add up to"), "{problems:?}");
+    }
 }

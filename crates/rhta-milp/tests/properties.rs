@@ -234,11 +234,13 @@ proptest! {
         let problem = random_instance(&params).problem().unwrap();
         let options = RhtaOptions { horizon: m, discount: 0.98, ..RhtaOptions::default() };
         let rhta = plan(&problem, &options).unwrap();
-        let violations = verify(&problem, &rhta, options.discount);
+        let violations = verify(&problem, &rhta);
         prop_assert!(violations.is_empty(), "RHTA m = {}: {:#?}\n{:#?}", m, violations, rhta);
         let best = exact(&problem, &options).unwrap();
-        let violations = verify(&problem, &best, options.discount);
+        let violations = verify(&problem, &best);
         prop_assert!(violations.is_empty(), "exact: {:#?}\n{:#?}", violations, best);
+        prop_assert_eq!(rhta.discount, options.discount);
+        prop_assert_eq!(best.discount, options.discount);
         for assignment in [&rhta, &best] {
             let false_reasons = reachable_but_not_reached(&problem, assignment);
             prop_assert!(false_reasons.is_empty(), "reachable: {:?}\n{:#?}",
