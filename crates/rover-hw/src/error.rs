@@ -202,7 +202,7 @@ pub enum LinkError {
     },
     /// The TCP connection was refused or failed for another reason than a timeout (a port
     /// where nothing listens is refused at once).
-    #[error("TCP connection to {address} failed: {source}")]
+    #[error("TCP connection to {address} failed")]
     Connect {
         /// The address tried (the last one, when the name resolved to several).
         address: std::net::SocketAddr,
@@ -210,7 +210,7 @@ pub enum LinkError {
         source: std::io::Error,
     },
     /// The address could not be resolved to any socket address.
-    #[error("cannot resolve the robot's address {address}: {source}")]
+    #[error("cannot resolve the robot's address {address}")]
     Resolve {
         /// The address as given.
         address: String,

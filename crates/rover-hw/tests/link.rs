@@ -115,10 +115,10 @@ fn a_closed_port_is_a_connection_error_not_a_hang() {
             if *a == address && source.kind() == std::io::ErrorKind::ConnectionRefused),
         "{error}"
     );
-    let message = error.to_string();
-    assert!(
-        message.starts_with(&format!("TCP connection to {address} failed: ")),
-        "{message}"
+    // The cause is the error's source (printed after it by the CLI), not in its message.
+    assert_eq!(
+        error.to_string(),
+        format!("TCP connection to {address} failed")
     );
 }
 
@@ -132,11 +132,9 @@ fn an_address_that_does_not_resolve_is_named() {
         matches!(&error, LinkError::Resolve { address, .. } if address == "robot-without-a-port"),
         "{error}"
     );
-    assert!(
-        error
-            .to_string()
-            .starts_with("cannot resolve the robot's address robot-without-a-port: "),
-        "{error}"
+    assert_eq!(
+        error.to_string(),
+        "cannot resolve the robot's address robot-without-a-port"
     );
 }
 
