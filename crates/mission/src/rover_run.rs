@@ -219,11 +219,12 @@ pub enum RoverRunError {
     #[error("cannot start the simulated robot server: {0}")]
     Server(std::io::Error),
     /// The link could not be opened (no connection, or no handshake).
-    #[error("cannot connect to the robot at {address}: {error}")]
+    #[error("cannot connect to the robot at {address}")]
     Connect {
         /// Where.
         address: String,
-        /// Why.
+        /// Why (the error's `source()`, with its own cause after it).
+        #[source]
         error: LinkError,
     },
     /// The link failed during the drive (a silent robot is a timeout, and it was told to
