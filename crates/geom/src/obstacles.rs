@@ -54,7 +54,7 @@ impl Obstacles {
         self.bvh = Bvh::new(&boxes);
     }
 
-    /// Whether obstacle `index` is convex.
+    /// Whether obstacle `index` is convex (panics when `index >= len()`).
     pub fn is_convex(&self, index: usize) -> bool {
         self.convex[index]
     }

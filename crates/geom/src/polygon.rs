@@ -157,14 +157,20 @@ impl Polygon {
         false
     }
 
-    /// Vertex `i` of the stored list.
+    /// Vertex `i` of the stored list; panics when `i >= len()`, like slice indexing.
     pub fn vertex(&self, i: usize) -> Point {
         self.vertices[i]
     }
 
     /// The stored index of the vertex given as `input_index` in the list passed to
-    /// [`Polygon::new`] (the list is reversed when it was clockwise).
+    /// [`Polygon::new`] (the list is reversed when it was clockwise). Panics when
+    /// `input_index >= len()` (it returned the index itself, or wrapped round).
     pub fn stored_index(&self, input_index: usize) -> usize {
+        assert!(
+            input_index < self.len(),
+            "vertex {input_index} is not one of the polygon's {}",
+            self.len()
+        );
         if self.reversed {
             self.len() - 1 - input_index
         } else {
@@ -178,7 +184,7 @@ impl Polygon {
         self.stored_index(stored)
     }
 
-    /// The vertices before and after stored vertex `i`.
+    /// The vertices before and after stored vertex `i` (panics when `i >= len()`).
     pub fn neighbours(&self, i: usize) -> (Point, Point) {
         let n = self.len();
         (self.vertices[(i + n - 1) % n], self.vertices[(i + 1) % n])
@@ -205,7 +211,7 @@ impl Polygon {
     }
 
     /// Whether stored vertex `i` is a convex corner: a strict left turn. Only convex corners
-    /// can lie on a shortest path that avoids the interior.
+    /// can lie on a shortest path that avoids the interior. Panics when `i >= len()`.
     pub fn is_convex_corner(&self, i: usize) -> bool {
         let (prev, next) = self.neighbours(i);
         orientation(prev, self.vertices[i], next) == Orientation::CounterClockwise
@@ -441,6 +447,15 @@ mod tests {
             poly(&[(0., 0.), (2., 0.), (1., 0.), (1., 1.)]),
             Err(PolygonError::SelfIntersecting { .. })
         ));
+    }
+
+    /// A vertex the polygon does not have: it returned 99 for a square given
+    /// counter-clockwise (and wrapped round for one given clockwise).
+    #[test]
+    #[should_panic(expected = "vertex 99 is not one of the polygon's 4")]
+    fn a_stored_index_of_no_vertex_panics() {
+        let square = poly(&[(0., 0.), (1., 0.), (1., 1.), (0., 1.)]).unwrap();
+        let _ = square.stored_index(99);
     }
 
     #[test]

@@ -362,7 +362,8 @@ impl UncertainGraph {
         &self.arcs[index]
     }
 
-    /// The arcs that can be travelled out of `node`, as `(neighbour, arc index)`, in arc order.
+    /// The arcs that can be travelled out of `node`, as `(neighbour, arc index)`, in arc order
+    /// (panics when `node` is not a node of the graph).
     pub fn outgoing(&self, node: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
         self.outgoing
             .of(node)
