@@ -2,7 +2,9 @@
 
 use std::collections::{BTreeSet, HashMap};
 
-use uavplan_geom::{MAX_COORDINATE, Obstacles, Orientation, Point, Polygon, View, orientation};
+use uavplan_geom::{
+    Obstacles, Orientation, Point, Polygon, View, is_within_coordinate_range, orientation,
+};
 
 use crate::{CostmapError, NodeIndex, NodeKey, Scene};
 
@@ -332,12 +334,12 @@ impl VisibilityGraph {
         }
     }
 
-    /// Fails when a vertex of obstacle `id` lies beyond [`MAX_COORDINATE`].
+    /// Fails when a vertex of obstacle `id` lies beyond [`uavplan_geom::MAX_COORDINATE`].
     pub(crate) fn check_obstacle_range(id: u32, polygon: &Polygon) -> Result<(), CostmapError> {
         match polygon
             .vertices()
             .iter()
-            .find(|v| v.x.abs() > MAX_COORDINATE || v.y.abs() > MAX_COORDINATE)
+            .find(|v| !is_within_coordinate_range(v.x, v.y))
         {
             Some(v) => Err(CostmapError::ObstacleOutOfRange {
                 obstacle: id,
@@ -348,7 +350,7 @@ impl VisibilityGraph {
         }
     }
 
-    /// Fails when `position` is not finite, lies beyond [`MAX_COORDINATE`] or lies strictly
+    /// Fails when `position` is not finite, lies beyond [`uavplan_geom::MAX_COORDINATE`] or lies strictly
     /// inside an obstacle.
     pub(crate) fn check_free(&self, node: NodeKey, position: Point) -> Result<(), CostmapError> {
         if !position.x.is_finite() || !position.y.is_finite() {
@@ -358,7 +360,7 @@ impl VisibilityGraph {
                 y: position.y,
             });
         }
-        if position.x.abs() > MAX_COORDINATE || position.y.abs() > MAX_COORDINATE {
+        if !is_within_coordinate_range(position.x, position.y) {
             return Err(CostmapError::OutOfRange {
                 node,
                 x: position.x,

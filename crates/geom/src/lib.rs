@@ -46,6 +46,11 @@ pub mod visibility;
 /// reachable target becomes unreachable. An f64 near 1e9 still resolves about 1e-7 m.
 pub const MAX_COORDINATE: f64 = 1e9;
 
+/// Whether `x` and `y` are both within [`MAX_COORDINATE`] of 0 (false for NaN).
+pub fn is_within_coordinate_range(x: f64, y: f64) -> bool {
+    x.abs() <= MAX_COORDINATE && y.abs() <= MAX_COORDINATE
+}
+
 pub use aabb::Aabb;
 pub use bvh::Bvh;
 pub use grow::GrowError;

@@ -45,6 +45,8 @@ pub const MAX_CONES: usize = 48;
 pub struct View<'a> {
     obstacles: &'a Obstacles,
     from: Point,
+    /// Whether `from` is finite: a viewpoint that is not sees nothing.
+    from_is_finite: bool,
     /// One per obstacle, in index order (`None` when the viewpoint lies in the obstacle's
     /// closed bounding box: every segment that may cross the box is tested exactly); none at
     /// all when there are more than [`MAX_CONES`] obstacles.
@@ -107,6 +109,7 @@ impl Obstacles {
         View {
             obstacles: self,
             from,
+            from_is_finite: is_finite(from),
             cones,
         }
     }
@@ -123,7 +126,7 @@ impl View<'_> {
     ///
     /// A viewpoint or `q` that is not finite sees nothing (as [`Obstacles::is_visible`]).
     pub fn sees(&self, q: Point, skip: &[usize]) -> bool {
-        if !(is_finite(self.from) && is_finite(q)) {
+        if !(self.from_is_finite && is_finite(q)) {
             return false;
         }
         if self.cones.len() < self.obstacles.len() {

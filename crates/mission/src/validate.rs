@@ -12,10 +12,7 @@ use uavplan_geom::{Polygon, ShortNumber};
 /// in the world.
 pub const MAX_COORDINATE: f64 = uavplan_geom::MAX_COORDINATE;
 
-/// Whether `x` and `y` are both within [`MAX_COORDINATE`] of 0 (false for NaN).
-pub(crate) fn is_within_coordinate_range(x: f64, y: f64) -> bool {
-    x.abs() <= MAX_COORDINATE && y.abs() <= MAX_COORDINATE
-}
+pub(crate) use uavplan_geom::is_within_coordinate_range;
 
 /// The part of a scenario that a [`Problem`] is about.
 ///
