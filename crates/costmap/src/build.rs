@@ -2,7 +2,7 @@
 
 use uavplan_geom::{Obstacles, Polygon, segment_enters_interior};
 
-use crate::graph::{Node, corner_nodes, tangent_at_both};
+use crate::graph::{GraphVersion, Node, corner_nodes, tangent_at_both};
 use crate::parallel::flat_map_range;
 use crate::{CostmapError, NodeIndex, NodeKey, Scene, VisibilityGraph};
 
@@ -26,6 +26,7 @@ impl VisibilityGraph {
         for (a, b) in edges {
             graph.add_edge(a, b);
         }
+        graph.version = GraphVersion::new();
         Ok(graph)
     }
 
@@ -47,6 +48,7 @@ impl VisibilityGraph {
                 }
             }
         }
+        graph.version = GraphVersion::new();
         Ok(graph)
     }
 

@@ -8,16 +8,20 @@ use uavplan_geom::Point;
 
 use crate::dijkstra::{NO_NODE, ShortestPathTree};
 use crate::parallel::{map_slice, map_slice_mut};
-use crate::{GraphDelta, NodeIndex, NodeKey, VisibilityGraph};
+use crate::{GraphDelta, GraphVersion, NodeIndex, NodeKey, VisibilityGraph};
 
 /// Shortest-path trees over a [`VisibilityGraph`], rooted at every vehicle and target
 /// ([`CostMap::compute`]) or at every target only ([`CostMap::to_targets`]).
 ///
 /// The map belongs to one graph: pass that graph, and the deltas of its updates in order,
-/// to [`CostMap::refresh`], [`CostMap::path`] and [`CostMap::table`].
+/// to [`CostMap::refresh`], [`CostMap::path`] and [`CostMap::table`]. The map remembers the
+/// [`GraphVersion`] it is exact for, and those functions panic when given another graph, or
+/// a delta that does not lead from that version to the graph's.
 #[derive(Clone, Debug, Default)]
 pub struct CostMap {
     roots: Roots,
+    /// The version of the graph the trees are exact for.
+    version: GraphVersion,
     trees: BTreeMap<NodeKey, ShortestPathTree>,
     /// Every vehicle and target of the graph, rooted or not, with its slot.
     terminals: BTreeMap<NodeKey, NodeIndex>,
@@ -131,6 +135,7 @@ impl CostMap {
         });
         CostMap {
             roots,
+            version: graph.version(),
             trees: trees.into_iter().collect(),
             terminals,
         }
@@ -157,7 +162,23 @@ impl CostMap {
     ///    search at all: a new edge lowers it if it is shorter (O(1)); a lost tree edge, or
     ///    a move, has it recomputed from its neighbours' labels, now exact. A moved vehicle
     ///    costs only this in a [`Roots::Targets`] map.
+    ///
+    /// # Panics
+    ///
+    /// When `delta` does not lead from the graph this map is exact for to `graph` (a delta
+    /// skipped, given twice or out of order, or of another graph): the repair would be
+    /// wrong.
     pub fn refresh(&mut self, graph: &VisibilityGraph, delta: &GraphDelta) -> RefreshStats {
+        let (before, after) = delta.versions();
+        assert!(
+            before == self.version && after == graph.version(),
+            "CostMap::refresh: the map is of graph version {:?}, the delta leads from {before:?} \
+             to {after:?} and the graph is at {:?}: give every delta once, in order, with the \
+             graph it came from",
+            self.version,
+            graph.version(),
+        );
+        self.version = after;
         let mut stats = RefreshStats::default();
         for (_, key) in &delta.removed_nodes {
             self.terminals.remove(key);
@@ -226,12 +247,17 @@ impl CostMap {
     }
 
     /// The shortest path from `from` to `to` on `graph` (the graph this map belongs to).
+    ///
+    /// # Panics
+    ///
+    /// When `graph` is not the graph, in the version, this map is exact for.
     pub fn path(
         &self,
         graph: &VisibilityGraph,
         from: NodeKey,
         to: NodeKey,
     ) -> Option<TerminalPath> {
+        self.assert_of(graph);
         let length = self.cost(from, to)?;
         let (tree, end) = self.row(from, to)?;
         // The tree path from its source to `end`, walked back from `end`.
@@ -257,7 +283,12 @@ impl CostMap {
 
     /// The whole map as a table (in a [`Roots::Targets`] map, every cost to a vehicle is
     /// `None`).
+    ///
+    /// # Panics
+    ///
+    /// When `graph` is not the graph, in the version, this map is exact for.
     pub fn table(&self, graph: &VisibilityGraph) -> CostTable {
+        self.assert_of(graph);
         let nodes = self.terminals();
         let cost = nodes
             .iter()
@@ -273,6 +304,21 @@ impl CostMap {
             })
             .collect();
         CostTable { nodes, cost, paths }
+    }
+
+    /// The version of the graph this map is exact for.
+    pub fn version(&self) -> GraphVersion {
+        self.version
+    }
+
+    fn assert_of(&self, graph: &VisibilityGraph) {
+        assert!(
+            graph.version() == self.version,
+            "CostMap: the map is of graph version {:?}, the graph given is at {:?} (refresh \
+             the map with the graph's deltas first)",
+            self.version,
+            graph.version(),
+        );
     }
 
     /// Whether both maps have the same roots and terminals and every cost agrees to a

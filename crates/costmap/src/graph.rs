@@ -1,6 +1,7 @@
 //! The visibility graph: its nodes, edges and the edge rule shared by every builder.
 
 use std::collections::{BTreeSet, HashMap};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use uavplan_geom::{
     Obstacles, Orientation, Point, Polygon, View, is_within_coordinate_range, orientation,
@@ -65,13 +66,31 @@ pub struct VisibilityGraph {
     pub(crate) obstacle_ids: Vec<u32>,
     /// The obstacles, in the order of their ids, with the spatial index over them.
     pub(crate) obstacles: Obstacles,
+    /// This state of the graph: new at the build and at every update.
+    pub(crate) version: GraphVersion,
+}
+
+/// One state of one [`VisibilityGraph`]: a build and every update give the graph a version no
+/// other graph of the process has had (a clone shares its original's version until either is
+/// updated). A [`crate::CostMap`] remembers the version it was computed or refreshed for, and
+/// refuses a graph or a [`GraphDelta`] of another.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct GraphVersion(u64);
+
+impl GraphVersion {
+    /// A version no graph has had yet (the empty default graph's is 0).
+    pub(crate) fn new() -> GraphVersion {
+        static NEXT: AtomicU64 = AtomicU64::new(1);
+        GraphVersion(NEXT.fetch_add(1, Ordering::Relaxed))
+    }
 }
 
 /// What one update changed, in the slots of the graph after the update.
 ///
 /// Edges incident to removed nodes are listed in `removed_edges`; edges of added nodes in
 /// `added_edges`. A moved vehicle keeps its slot: its old edges are removed, its new ones
-/// added, and it is listed in `moved_nodes`.
+/// added, and it is listed in `moved_nodes`. The delta also knows which version of the graph
+/// it leads from and to ([`GraphDelta::versions`]).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct GraphDelta {
     /// Nodes added, with their slots.
@@ -84,6 +103,8 @@ pub struct GraphDelta {
     pub added_edges: Vec<(NodeIndex, NodeIndex)>,
     /// Edges removed, as slot pairs (slots as they were before the update).
     pub removed_edges: Vec<(NodeIndex, NodeIndex)>,
+    /// The graph's version before the update and after it.
+    pub(crate) versions: (GraphVersion, GraphVersion),
 }
 
 impl GraphDelta {
@@ -95,9 +116,28 @@ impl GraphDelta {
             && self.added_edges.is_empty()
             && self.removed_edges.is_empty()
     }
+
+    /// The version of the graph before the update that gave this delta, and after it.
+    pub fn versions(&self) -> (GraphVersion, GraphVersion) {
+        self.versions
+    }
 }
 
 impl VisibilityGraph {
+    /// This state of the graph (see [`GraphVersion`]).
+    pub fn version(&self) -> GraphVersion {
+        self.version
+    }
+
+    /// Gives the graph a new version, and `delta` the versions it leads from and to: the last
+    /// step of every update that succeeded.
+    pub(crate) fn stamp(&mut self, mut delta: GraphDelta) -> GraphDelta {
+        let next = GraphVersion::new();
+        delta.versions = (self.version, next);
+        self.version = next;
+        delta
+    }
+
     /// The scene the graph currently describes, in canonical order (each list by id).
     pub fn scene(&self) -> Scene {
         let mut vehicles = Vec::new();

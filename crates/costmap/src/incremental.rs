@@ -28,16 +28,16 @@ impl VisibilityGraph {
                 self.pop_up_terminal(NodeKey::Target(*id), *position, &mut delta)?
             }
             WorldChange::RemoveTarget(id) => {
-                delta = self.update_terminals(&[NodeKey::Target(*id)], &[])?
+                return self.update_terminals(&[NodeKey::Target(*id)], &[]);
             }
             WorldChange::VehicleLost(id) => {
-                delta = self.update_terminals(&[NodeKey::Vehicle(*id)], &[])?
+                return self.update_terminals(&[NodeKey::Vehicle(*id)], &[]);
             }
             WorldChange::VehicleMoved { id, position } => {
-                delta = self.update_terminals(&[], &[(*id, *position)])?
+                return self.update_terminals(&[], &[(*id, *position)]);
             }
         }
-        Ok(delta)
+        Ok(self.stamp(delta))
     }
 
     /// Moves several vehicles at once: [`VisibilityGraph::update_terminals`] with nothing
@@ -134,7 +134,7 @@ impl VisibilityGraph {
             delta.moved_nodes.push((slot, NodeKey::Vehicle(id)));
         }
         self.join_to_all(moving, &mut delta);
-        Ok(delta)
+        Ok(self.stamp(delta))
     }
 
     fn pop_up_obstacle(

@@ -10,8 +10,11 @@
 //! [`WorldChange`] (the six events of sec. 2.1) touching only what sec. 2.2 says the event
 //! touches, and returns the [`GraphDelta`]; [`VisibilityGraph::update_terminals`] does the
 //! same for a replan's batch of visited targets, lost vehicles and moved vehicles in one
-//! pass. [`CostMap::refresh`] then repairs only the Dijkstra rows the delta can affect. After any sequence of changes both equal a rebuild
-//! from scratch (property-tested).
+//! pass. [`CostMap::refresh`] then repairs only the Dijkstra rows the delta can affect. After
+//! any sequence of changes both equal a rebuild from scratch (property-tested). Every build
+//! and update gives the graph a new [`GraphVersion`]; a cost map knows the version it is exact
+//! for, and panics when given a delta out of order or a graph it does not belong to, rather
+//! than answer from trees that no longer fit.
 //!
 //! Two choices, both allowed by SPEC "Chapter 2", make the graph smaller than the thesis's
 //! without changing any shortest path:
@@ -64,6 +67,6 @@ mod scene;
 
 pub use costmap::{CostMap, CostTable, RefreshStats, Roots, TerminalPath};
 pub use error::CostmapError;
-pub use graph::{Edge, GraphDelta, VisibilityGraph};
+pub use graph::{Edge, GraphDelta, GraphVersion, VisibilityGraph};
 pub use node::{NodeIndex, NodeKey};
 pub use scene::{Scene, WorldChange};

@@ -22,12 +22,18 @@ fn check_sequence(scene: &Scene, changes: impl Fn(&VisibilityGraph, usize) -> Op
     let mut step = 0;
     while let Some(change) = changes(&graph, step) {
         step += 1;
+        let version = graph.version();
         let delta = match graph.apply(&change) {
             Ok(delta) => delta,
-            // A change the scene refuses must leave the graph as it was.
+            // A change the scene refuses must leave the graph as it was, version and all.
             Err(_) => {
                 let rebuilt = VisibilityGraph::build(&graph.scene()).expect("scene stays valid");
                 assert!(graph.same_as(&rebuilt), "refused change altered the graph");
+                assert_eq!(
+                    graph.version(),
+                    version,
+                    "refused change gave a new version"
+                );
                 continue;
             }
         };
