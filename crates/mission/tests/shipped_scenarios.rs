@@ -2,7 +2,8 @@
 //! comments promise.
 
 use std::path::{Path, PathBuf};
-use uavplan_mission::{Event, Scenario};
+use uavplan_mission::{Event, Scenario, SearchScenario};
+use uavplan_search_track::SearchParameters;
 
 fn scenarios_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
@@ -156,5 +157,23 @@ fn city_40_has_40_separate_blocks() {
         for b in &boxes[i + 1..] {
             assert!(!a.intersects(*b), "blocks overlap or touch: {a:?} {b:?}");
         }
+    }
+}
+
+/// The moving-target search scenarios write sec. 4.4.3's parameters out (theta_max to six
+/// digits): they are `SearchParameters::moving_targets()`.
+#[test]
+fn the_moving_target_searches_use_the_moving_target_parameters() {
+    for name in ["fig4-11.ron", "fig4-18.ron"] {
+        let path = scenarios_dir().join("search").join(name);
+        let scenario = SearchScenario::load(&path).unwrap_or_else(|error| panic!("{error}"));
+        let mut parameters = scenario.parameters;
+        let preset = SearchParameters::moving_targets();
+        assert!(
+            (parameters.max_turn - preset.max_turn).abs() < 1e-6,
+            "{name}"
+        );
+        parameters.max_turn = preset.max_turn;
+        assert_eq!(parameters, preset, "{name}");
     }
 }

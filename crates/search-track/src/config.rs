@@ -256,6 +256,29 @@ impl Default for SearchParameters {
 }
 
 impl SearchParameters {
+    /// Sec. 4.4.3's parameters for search and track of moving targets (Figs. 4-11 to 4-18):
+    /// the UAVs turn up to theta_max = pi/7.2 per step, the six weights of eq. 4.15 are
+    /// w = [0.12 0.15 0.13 0.17 0.23 0.2], and the tracking model is on with its defaults
+    /// (tracking range 10, 4 tracked steps to classify a target). The rest is
+    /// [`SearchParameters::default`], as in the thesis's list.
+    ///
+    /// ```
+    /// use uavplan_search_track::SearchParameters;
+    ///
+    /// let parameters = SearchParameters::moving_targets();
+    /// assert_eq!(parameters.weight(6), 0.2);
+    /// assert_eq!(parameters.tracking.as_ref().map(|t| t.classify_after), Some(4));
+    /// assert_eq!(parameters.planning_horizon, SearchParameters::default().planning_horizon);
+    /// ```
+    pub fn moving_targets() -> SearchParameters {
+        SearchParameters {
+            max_turn: PI / 7.2,
+            weights: vec![0.12, 0.15, 0.13, 0.17, 0.23, 0.2],
+            tracking: Some(TrackingParameters::default()),
+            ..SearchParameters::default()
+        }
+    }
+
     /// Weight `i` (1-based, as in eq. 4.15); 0 when not given.
     pub fn weight(&self, i: usize) -> f64 {
         self.weights.get(i - 1).copied().unwrap_or(0.0)

@@ -61,6 +61,10 @@ pub struct TargetStatus {
     pub tracked: bool,
     /// Its classification, once made.
     pub class: Option<TargetClass>,
+    /// The team's estimate of it (last measured position, fitted speed and heading, their
+    /// errors), from the step it was found on; always `None` without the tracking model
+    /// ([`crate::SearchParameters::tracking`]), which assumes every target static.
+    pub estimate: Option<TrackEstimate>,
 }
 
 #[derive(Clone, Debug)]
@@ -202,6 +206,7 @@ impl SearchSimulation {
                 found_at: self.found_at[i],
                 tracked: self.tracked_now[i],
                 class: self.tracks[i].as_ref().and_then(|e| e.class),
+                estimate: self.tracks[i].clone(),
             })
             .collect()
     }

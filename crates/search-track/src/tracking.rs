@@ -23,7 +23,7 @@ pub enum TargetClass {
 }
 
 /// The team's estimate of one found target.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TrackEstimate {
     /// The last measured position (x0, y0).
     pub last_position: Position,
@@ -41,6 +41,7 @@ pub struct TrackEstimate {
     pub tracked_steps: u32,
     /// Set once `tracked_steps` reaches the classification count.
     pub class: Option<TargetClass>,
+    #[serde(skip)]
     samples: VecDeque<(u64, Position)>,
 }
 

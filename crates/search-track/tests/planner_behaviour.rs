@@ -5,8 +5,7 @@
 use std::f64::consts::FRAC_PI_4;
 use uavplan_search_track::{
     ClaimedCells, Grid, Motion, PlannerKind, PlanningContext, Position, PriorDisc, Road,
-    SearchParameters, SearchSimulation, SearchWorld, TargetSpec, TrackingParameters, UavStart,
-    UavState, plan_tree,
+    SearchParameters, SearchSimulation, SearchWorld, TargetSpec, UavStart, UavState, plan_tree,
 };
 
 fn static_world() -> SearchWorld {
@@ -140,17 +139,46 @@ fn a_found_moving_target_is_tracked_and_classified() {
             }),
         }],
     };
-    let parameters = SearchParameters {
-        max_turn: std::f64::consts::PI / 7.2,
-        weights: vec![0.12, 0.15, 0.13, 0.17, 0.23, 0.2],
-        tracking: Some(TrackingParameters::default()),
-        ..SearchParameters::default()
-    };
+    let parameters = SearchParameters::moving_targets();
     let mut simulation = SearchSimulation::new(&world, &parameters, PlannerKind::Tree, 3).unwrap();
+    let unseen = &simulation.targets()[0];
+    assert_eq!((unseen.found_at, &unseen.estimate), (None, &None));
     let records = simulation.run(200);
     let target = &simulation.targets()[0];
     assert!(target.found_at.is_some(), "{records:?}");
     assert!(records.iter().any(|r| r.tracked == 1));
     assert_eq!(records.last().unwrap().classified, 1);
     assert_eq!(records.last().unwrap().classified_static, 0);
+    // The team's estimate: the road runs north and south (the target turns back at its
+    // end) at 1 cell per step.
+    let estimate = target
+        .estimate
+        .as_ref()
+        .expect("a found target has an estimate");
+    assert_eq!(estimate.class, target.class);
+    assert!(estimate.tracked_steps >= 4, "{estimate:?}");
+    assert!((estimate.speed - 1.0).abs() < 0.5, "{estimate:?}");
+    assert!(estimate.heading.sin().abs() > 0.85, "{estimate:?}");
+    let since = (simulation.step() - estimate.last_step) as f64;
+    assert!(
+        estimate.last_position.distance(target.position) < since * 1.0 + 2.0,
+        "{estimate:?} against {:?}",
+        target.position
+    );
+}
+
+/// Without the tracking model no target has an estimate, found or not.
+#[test]
+fn the_static_model_keeps_no_estimates() {
+    let mut simulation = SearchSimulation::new(
+        &static_world(),
+        &SearchParameters::default(),
+        PlannerKind::Tree,
+        1,
+    )
+    .unwrap();
+    simulation.run(300);
+    let targets = simulation.targets();
+    assert!(targets.iter().any(|t| t.found_at.is_some()));
+    assert!(targets.iter().all(|t| t.estimate.is_none()));
 }
