@@ -871,6 +871,7 @@ mod tests {
             found_at,
             tracked: false,
             class: None,
+            estimate: None,
         };
         let uav = UavState {
             position: uavplan_search_track::Position(50.0, 25.0),
