@@ -230,6 +230,13 @@ pub fn replay_text(report: &ReplayReport) -> String {
             step.edges_removed,
             equal
         );
+        for vehicle in &step.lost_vehicles {
+            let _ = writeln!(
+                out,
+                "{:>8}  vehicle {vehicle} inside the obstacle as it popped up: lost with it",
+                ""
+            );
+        }
     }
     out
 }

@@ -300,7 +300,9 @@ pub struct MissionReport {
     pub alpha: Option<f64>,
     /// How it ended.
     pub end: MissionEnd,
-    /// Mission time of the end: the last visit, event or loss.
+    /// Mission time of the end: the last visit, event or loss. A mission ends when its last
+    /// vehicle is lost (at the start, with no vehicle at all), and the events after that
+    /// never happen: the report knows nothing of them.
     pub end_time: f64,
     /// Each vehicle's flight, by id.
     pub trajectories: Vec<Trajectory>,
@@ -1257,10 +1259,13 @@ impl Mission {
         let mut left_out = Vec::new();
         let mut targets = Vec::new();
         for target in self.targets.values() {
-            let waits_for = target
-                .after
-                .iter()
-                .find(|a| !self.targets.contains_key(&a.target) && future.contains(&a.target));
+            // A predecessor visited already opens the window instead (`target_spec`), even
+            // if a target of its id pops up again later.
+            let waits_for = target.after.iter().find(|a| {
+                !self.targets.contains_key(&a.target)
+                    && !self.visit_times.contains_key(&a.target)
+                    && future.contains(&a.target)
+            });
             if let Some(after) = waits_for {
                 left_out.push(UnassignedTarget {
                     target: target.id,
@@ -1391,15 +1396,12 @@ impl Mission {
         } else {
             MissionEnd::Complete
         };
-        let last_event = over
-            .then(|| self.scenario.events.last().map(|e| e.time))
-            .flatten();
+        // Events after the last vehicle's loss never happen: the mission ended before them.
         let end_time = self
             .visits
             .iter()
             .map(|v| v.time)
             .chain(self.lost.iter().map(|l| l.time))
-            .chain(last_event)
             .fold(self.now, f64::max);
         let trajectories = self
             .trajectories

@@ -4,7 +4,9 @@
 use std::time::Instant;
 
 use serde::Serialize;
-use uavplan_costmap::{CostMap, CostmapError, RefreshStats, VisibilityGraph};
+use uavplan_costmap::{
+    CostMap, CostmapError, GraphDelta, NodeKey, RefreshStats, VisibilityGraph, WorldChange,
+};
 
 use crate::Scenario;
 
@@ -35,8 +37,11 @@ pub struct ReplayStep {
     pub incremental: PhaseSeconds,
     /// Rebuild of the graph from scratch, then Dijkstra from every vehicle and target.
     pub scratch: PhaseSeconds,
-    /// What the refresh did.
+    /// What the refresh did (both refreshes, when vehicles were lost first).
     pub refresh: RefreshStats,
+    /// The vehicles strictly inside an obstacle as it pops up, lost with it (as in the
+    /// mission loop) by an update of their own before the obstacle's, both in this step.
+    pub lost_vehicles: Vec<u32>,
     /// Edges the update added.
     pub edges_added: usize,
     /// Edges the update removed.
@@ -118,6 +123,10 @@ pub enum ReplayError {
 /// the cost map each way: the incremental update of the graph and refresh of the map, and a
 /// rebuild of both from scratch. With `verify`, also compares the two after each event
 /// (outside the timed sections).
+///
+/// Nothing flies: each vehicle stays where it starts, or where a `VehicleMoved` put it. A
+/// vehicle strictly inside an obstacle when it pops up is lost with it, as in the mission
+/// loop ([`ReplayStep::lost_vehicles`]).
 pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayError> {
     let scene = scenario
         .initial_scene()
@@ -137,15 +146,44 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
             .event
             .world_change()
             .map_err(|(id, e)| ReplayError::Polygon(id, e))?;
-        let start = Instant::now();
-        let delta = graph.apply(&change)?;
-        let visibility = start.elapsed().as_secs_f64();
-        let start = Instant::now();
-        let refresh = costs.refresh(&graph, &delta);
-        let incremental = PhaseSeconds {
-            visibility,
-            dijkstra: start.elapsed().as_secs_f64(),
+        let lost_vehicles = match &change {
+            WorldChange::PopUpObstacle { polygon, .. } => graph
+                .nodes()
+                .into_iter()
+                .filter_map(|(key, _, position)| match key {
+                    NodeKey::Vehicle(id) if polygon.contains_strictly(position) => Some(id),
+                    _ => None,
+                })
+                .collect(),
+            _ => Vec::new(),
         };
+        let mut incremental = PhaseSeconds::default();
+        let mut refresh = RefreshStats::default();
+        let (mut edges_added, mut edges_removed) = (0, 0);
+        let mut timed_update =
+            |update: &dyn Fn(&mut VisibilityGraph) -> Result<GraphDelta, CostmapError>| {
+                let start = Instant::now();
+                let delta = update(&mut graph)?;
+                incremental.visibility += start.elapsed().as_secs_f64();
+                let start = Instant::now();
+                let stats = costs.refresh(&graph, &delta);
+                incremental.dijkstra += start.elapsed().as_secs_f64();
+                refresh.recomputed += stats.recomputed;
+                refresh.repaired += stats.repaired;
+                refresh.relabelled += stats.relabelled;
+                refresh.dropped += stats.dropped;
+                edges_added += delta.added_edges.len();
+                edges_removed += delta.removed_edges.len();
+                Ok::<(), CostmapError>(())
+            };
+        if !lost_vehicles.is_empty() {
+            let keys: Vec<NodeKey> = lost_vehicles
+                .iter()
+                .map(|&id| NodeKey::Vehicle(id))
+                .collect();
+            timed_update(&|graph| graph.update_terminals(&keys, &[]))?;
+        }
+        timed_update(&|graph| graph.apply(&change))?;
 
         let current = graph.scene();
         let start = Instant::now();
@@ -164,8 +202,9 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
             incremental,
             scratch,
             refresh,
-            edges_added: delta.added_edges.len(),
-            edges_removed: delta.removed_edges.len(),
+            lost_vehicles,
+            edges_added,
+            edges_removed,
             nodes: graph.node_count(),
             edges: graph.edge_count(),
             equal,
@@ -217,6 +256,30 @@ mod tests {
         assert_eq!(replans.len(), 3);
         assert_eq!(replans[1].events, ["RemoveTarget(1)", "PopUpTarget(2)"]);
         assert_eq!(replans[1].scratch, report.steps[2].scratch);
+    }
+
+    /// A vehicle under a popped-up obstacle is lost with it, as in the mission loop (the
+    /// replay stopped with "vehicle 2 lies inside obstacle 9").
+    #[test]
+    fn a_vehicle_under_a_popped_up_obstacle_is_lost_with_it() {
+        let text = SCENARIO.replace(
+            "(time: 12.0, event: RemoveObstacle(1)),",
+            "(time: 12.0, event: RemoveObstacle(1)),\n\
+             (time: 15.0, event: PopUpObstacle((id: 9, vertices: [(0.0, 0.0), (5.0, 0.0), (5.0, 5.0), (0.0, 5.0)]))),",
+        );
+        let scenario = Scenario::from_ron_str(&text, "replay.ron").unwrap();
+        let report = replay(&scenario, true).unwrap();
+        let last = report.steps.last().unwrap();
+        assert_eq!(last.event, "PopUpObstacle(9)");
+        assert_eq!(last.lost_vehicles, [1]);
+        assert_eq!(last.equal, Some(true));
+        // Left: target 2 and the obstacle's four corners, which the target sees two of.
+        assert_eq!((last.nodes, last.edges), (5, 6));
+        assert!(
+            last.edges_removed >= 1,
+            "the vehicle's edge to the target went"
+        );
+        assert!(report.steps[..4].iter().all(|s| s.lost_vehicles.is_empty()));
     }
 
     #[test]

@@ -143,11 +143,31 @@ fn losing_every_vehicle_ends_the_mission_with_a_report() {
     );
     let report = run(&scenario);
     assert_eq!(report.end, MissionEnd::AllVehiclesLost);
-    assert_eq!(report.end_time, 20.0);
+    // It ends with the loss: the removal at 20 s never happens (it said 20 s, and still
+    // listed target 2 as lost with the vehicles).
+    assert_eq!(report.end_time, 10.0);
     assert!(report.visited.is_empty());
+    assert!(report.removed.is_empty());
     let unassigned: Vec<u32> = report.unassigned.iter().map(|u| u.target).collect();
     assert_eq!(unassigned, [1, 2]);
     assert_eq!(report.replans.len(), 1, "no replan without a vehicle");
+}
+
+/// A mission without a vehicle ends at its start, before any event.
+#[test]
+fn a_mission_without_vehicles_ends_at_its_start() {
+    let report = run(&parse(
+        r#"(
+        name: "nobody",
+        world: (min: (0.0, 0.0), max: (10.0, 10.0)),
+        vehicles: [],
+        targets: [(id: 1, position: (5.0, 5.0), value: 1.0)],
+        events: [(time: 3.0, event: PopUpTarget((id: 2, position: (6.0, 6.0), value: 1.0)))],
+    )"#,
+    ));
+    assert_eq!(report.end_time, 0.0);
+    let unassigned: Vec<u32> = report.unassigned.iter().map(|u| u.target).collect();
+    assert_eq!(unassigned, [1]);
 }
 
 #[test]
@@ -258,6 +278,66 @@ fn a_target_that_must_follow_one_not_found_yet_waits_for_it() {
     );
     let order: Vec<u32> = report.visited.iter().map(|v| v.target).collect();
     assert_eq!(order, [2, 1]);
+}
+
+/// A predecessor already visited is not waited for because a target of its id pops up again
+/// later: the replans before that pop-up must not depend on it (they dropped the follower as
+/// "not found yet").
+#[test]
+fn a_visited_predecessor_is_not_waited_for_when_its_id_pops_up_again_later() {
+    let text = |late_events: &str| {
+        format!(
+            r#"(
+        name: "visited then moved",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0), (id: 2, position: (90.0, 10.0), speed: 1.0)],
+        targets: [
+            (id: 1, position: (10.0, 30.0), value: 100.0),
+            (id: 3, position: (50.0, 90.0), value: 100.0, after: [(target: 1, gap: 10.0)]),
+        ],
+        events: [(time: 25.0, event: PopUpTarget((id: 7, position: (95.0, 95.0), value: 10.0))){late_events}],
+    )"#
+        )
+    };
+    let moved = run(&parse(&text(
+        ", (time: 40.0, event: RemoveTarget(1)),          (time: 45.0, event: PopUpTarget((id: 1, position: (30.0, 10.0), value: 100.0)))",
+    )));
+    let without = run(&parse(&text("")));
+    let first_visit = |report: &MissionReport| {
+        report
+            .visited
+            .iter()
+            .find(|v| v.target == 1)
+            .map(|v| v.time)
+    };
+    assert_eq!(first_visit(&moved), Some(20.0));
+    // Before the late events the two missions are the same world and plan the same.
+    let before = |report: &MissionReport| -> Vec<_> {
+        report
+            .replans
+            .iter()
+            .filter(|r| r.time < 40.0)
+            .map(|r| (r.assignment.clone(), r.unassigned.clone()))
+            .collect()
+    };
+    assert_eq!(before(&moved), before(&without));
+    for replan in &moved.replans {
+        assert!(
+            replan.unassigned.iter().all(|u| u.target != 3),
+            "at {}: {:?}",
+            replan.time,
+            replan.unassigned
+        );
+    }
+    let visit_of_3 = |report: &MissionReport| {
+        report
+            .visited
+            .iter()
+            .find(|v| v.target == 3)
+            .map(|v| v.time)
+    };
+    let (moved, without) = (visit_of_3(&moved).unwrap(), visit_of_3(&without).unwrap());
+    assert!((moved - without).abs() < 1e-9, "{moved} against {without}");
 }
 
 #[test]
