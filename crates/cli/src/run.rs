@@ -372,6 +372,16 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         run_mission(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
     if let Some(directory) = &args.out {
         let stale = write_pictures(directory, &scenario, &report)?;
+        let replans = match report.replans.len() {
+            0 => String::new(),
+            1 => "replan-0.svg, ".to_owned(),
+            n => format!("replan-0.svg to replan-{}.svg, ", n - 1),
+        };
+        eprintln!(
+            "note: wrote {} to {}: {replans}final.svg, timing.svg",
+            count(report.replans.len() + 2, "picture"),
+            directory.display(),
+        );
         if !stale.is_empty() {
             eprintln!(
                 "note: removed {} of an earlier run from {}: {}",

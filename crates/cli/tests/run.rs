@@ -221,6 +221,15 @@ fn out_into_an_earlier_runs_folder_leaves_only_this_runs_pictures() {
         "{}",
         stderr(&output)
     );
+    // What it wrote, in one line (it said nothing).
+    assert!(
+        stderr(&output).starts_with(&format!(
+            "note: wrote 8 pictures to {}: replan-0.svg to replan-5.svg, final.svg, timing.svg\n",
+            directory.display()
+        )),
+        "{}",
+        stderr(&output)
+    );
     std::fs::remove_dir_all(&directory).unwrap();
 }
 

@@ -247,7 +247,7 @@ pub fn trajectory_svg_with(
                 );
             }
             for (order, target) in route.targets.iter().enumerate() {
-                if let Some(&position) = world.seen_targets.get(target) {
+                if let Some(position) = world.current_position(*target) {
                     let (x, y) = frame.px(position);
                     // A white halo sets the number off the lines and areas under it.
                     let _ = writeln!(
@@ -445,10 +445,18 @@ struct WorldAt {
     obstacles: BTreeMap<u32, Vec<Position>>,
     /// Ids removed by a `RemoveObstacle` and not popped up again (lifts no-fly SAM sites).
     removed_obstacles: BTreeSet<u32>,
-    /// Targets found and not removed by an event (visits are not events).
-    live_targets: BTreeSet<u32>,
-    /// The latest position of every target found so far.
-    seen_targets: BTreeMap<u32, Position>,
+    /// Every target found so far, one entry per appearance (a target removed and popped up
+    /// again under its id has two), in the order they appeared.
+    targets: Vec<TargetLife>,
+}
+
+/// One appearance of a target: from the start or its pop-up, until its removal or its next
+/// pop-up (visits are not events: a visited target's life goes on).
+struct TargetLife {
+    id: u32,
+    position: Position,
+    from: f64,
+    until: Option<f64>,
 }
 
 impl WorldAt {
@@ -462,11 +470,15 @@ impl WorldAt {
                 .map(|o| (o.id, o.vertices.clone()))
                 .collect(),
             removed_obstacles: BTreeSet::new(),
-            live_targets: scenario.targets.iter().map(|t| t.id).collect(),
-            seen_targets: scenario
+            targets: scenario
                 .targets
                 .iter()
-                .map(|t| (t.id, t.position))
+                .map(|t| TargetLife {
+                    id: t.id,
+                    position: t.position,
+                    from: f64::NEG_INFINITY,
+                    until: None,
+                })
                 .collect(),
         };
         for timed in scenario.events.iter().filter(|e| e.time <= time) {
@@ -482,16 +494,36 @@ impl WorldAt {
                     world.removed_obstacles.insert(*id);
                 }
                 Event::PopUpTarget(target) => {
-                    world.live_targets.insert(target.id);
-                    world.seen_targets.insert(target.id, target.position);
+                    world.end_life(target.id, timed.time);
+                    world.targets.push(TargetLife {
+                        id: target.id,
+                        position: target.position,
+                        from: timed.time,
+                        until: None,
+                    });
                 }
-                Event::RemoveTarget(id) => {
-                    world.live_targets.remove(id);
-                }
+                Event::RemoveTarget(id) => world.end_life(*id, timed.time),
                 Event::VehicleLost(_) | Event::VehicleMoved { .. } => {}
             }
         }
         world
+    }
+
+    fn end_life(&mut self, id: u32, time: f64) {
+        for life in &mut self.targets {
+            if life.id == id && life.until.is_none() {
+                life.until = Some(time);
+            }
+        }
+    }
+
+    /// Where target `id` is now: its latest appearance.
+    fn current_position(&self, id: u32) -> Option<Position> {
+        self.targets
+            .iter()
+            .rev()
+            .find(|life| life.id == id)
+            .map(|life| life.position)
     }
 }
 
@@ -738,22 +770,32 @@ fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame:
     }
 }
 
-/// The targets a panel at `time` shows, with where they are and whether they are visited:
-/// those found, less those removed without a visit (a moved target reappears under its new
-/// id).
+/// The targets a panel at `time` shows, with where they are and whether they are visited,
+/// by id: each appearance that is live, or was visited (by `time`), and not those removed
+/// without a visit. A target visited, then moved (removed and popped up again under its id),
+/// shows twice: visited where it was, and where it is now, to be visited again.
 fn shown_targets(report: &MissionReport, world: &WorldAt, time: f64) -> Vec<(u32, Position, bool)> {
-    let visited: BTreeSet<u32> = report
-        .visited
+    let mut visited = vec![false; world.targets.len()];
+    for visit in report.visited.iter().filter(|v| v.time <= time) {
+        // A visit at the moment of a removal came first: events fire after the visits.
+        let life = world.targets.iter().position(|life| {
+            life.id == visit.target
+                && life.from <= visit.time
+                && life.until.is_none_or(|until| visit.time <= until)
+        });
+        if let Some(life) = life {
+            visited[life] = true;
+        }
+    }
+    let mut shown: Vec<(u32, Position, bool)> = world
+        .targets
         .iter()
-        .filter(|v| v.time <= time)
-        .map(|v| v.target)
+        .zip(visited)
+        .filter(|(life, is_visited)| *is_visited || life.until.is_none())
+        .map(|(life, is_visited)| (life.id, life.position, is_visited))
         .collect();
-    world
-        .seen_targets
-        .iter()
-        .map(|(&id, &position)| (id, position, visited.contains(&id)))
-        .filter(|&(id, _, is_visited)| is_visited || world.live_targets.contains(&id))
-        .collect()
+    shown.sort_by_key(|&(id, _, _)| id);
+    shown
 }
 
 /// The boxes, in world units, of the marks a panel at `time` writes a label beside, for the
@@ -1443,6 +1485,51 @@ mod tests {
         let end = trajectory_svg(&scenario, &report, None);
         assert!(!end.contains("class=\"route\""));
         assert!(end.contains("end of mission"));
+    }
+
+    /// A target visited, then moved under its id, is drawn visited where it was and live
+    /// where it went (the new one was drawn as visited, the first visit not at all).
+    #[test]
+    fn a_target_visited_then_moved_shows_both_lives() {
+        let (scenario, report) = run(r#"(
+          name: "visited then moved",
+          world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+          vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+          targets: [(id: 2, position: (10.0, 30.0), value: 100.0)],
+          events: [
+            (time: 40.0, event: RemoveTarget(2)),
+            (time: 40.0, event: PopUpTarget((id: 2, position: (60.0, 30.0), value: 100.0))),
+          ],
+        )"#);
+        let visits: Vec<(u32, f64)> = report.visited.iter().map(|v| (v.target, v.time)).collect();
+        assert_eq!(visits, [(2, 20.0), (2, 90.0)]);
+        let circles = |svg: &str| -> Vec<(String, String)> {
+            svg.lines()
+                .filter(|l| l.starts_with("<circle class=\"target"))
+                .map(|l| {
+                    let class = l.split('"').nth(1).unwrap().to_owned();
+                    (class, attribute(l, "<circle", "cx").to_owned())
+                })
+                .collect()
+        };
+        let frame = Frame::new(&scenario, TITLE_ROOM);
+        let x = |p: f64| num(frame.px(Position(p, 30.0)).0);
+        let moved = trajectory_svg(&scenario, &report, Some(1));
+        assert_eq!(report.replans[1].time, 40.0);
+        assert_eq!(
+            circles(&moved),
+            [
+                ("target visited".to_owned(), x(10.0)),
+                ("target".to_owned(), x(60.0))
+            ]
+        );
+        assert_eq!(
+            circles(&trajectory_svg(&scenario, &report, None)),
+            [
+                ("target visited".to_owned(), x(10.0)),
+                ("target visited".to_owned(), x(60.0))
+            ]
+        );
     }
 
     #[test]

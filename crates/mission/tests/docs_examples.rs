@@ -58,3 +58,25 @@ fn the_one_vehicle_variant_fails_where_the_document_says() {
         "the document quotes {message}"
     );
 }
+
+/// The JSON form of SAM sites, a fragment of an object: set into the example, it loads, and
+/// gives one site of each kind.
+#[test]
+fn the_json_sam_sites_load_as_the_document_says() {
+    let blocks = code_blocks("json");
+    let fragment = blocks[1].trim_end();
+    let text = blocks[0].replacen(
+        "  \"events\"",
+        &format!("{},\n  \"events\"", fragment.trim_start()),
+        1,
+    );
+    let scenario = Scenario::from_json_str(&text, "sam.json").unwrap();
+    let risks: Vec<_> = scenario.sam_sites.iter().map(|s| (s.id, s.risk)).collect();
+    assert_eq!(
+        risks,
+        [
+            (7, uavplan_mission::SamRisk::NoFly),
+            (8, uavplan_mission::SamRisk::Risk { sigma: 0.4 })
+        ]
+    );
+}
