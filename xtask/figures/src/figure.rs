@@ -60,21 +60,83 @@ pub struct ReportRow {
     pub ours: String,
     /// One line on why they differ, or empty when they agree.
     pub why_differs: String,
+    /// Whether ours bears the thesis's value out.
+    pub verdict: Verdict,
+}
+
+/// What a [`ReportRow`] says of the thesis's value.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Verdict {
+    /// Ours bears the thesis's value or claim out (within the spread the row gives).
+    #[default]
+    Agrees,
+    /// Ours differs from the thesis's value, or supports its claim only weakly; the row says
+    /// why.
+    Differs,
+    /// What the thesis shows is not in our results.
+    NotReproduced,
+    /// Nothing to compare: the thesis gives no value (or only a curve), or an absolute time
+    /// of its own machine.
+    NoComparison,
+}
+
+impl Verdict {
+    /// The word the report writes.
+    pub fn word(self) -> &'static str {
+        match self {
+            Verdict::Agrees => "agrees",
+            Verdict::Differs => "differs",
+            Verdict::NotReproduced => "NOT REPRODUCED",
+            Verdict::NoComparison => "no comparison",
+        }
+    }
 }
 
 impl ReportRow {
-    /// A row from its four cells.
+    /// A row from its four cells. Its verdict is [`Verdict::NoComparison`] when the thesis
+    /// cell gives no value ("-", "(not in the thesis ...)", "not reported ...", "plotted, not
+    /// printed"), else [`Verdict::Agrees`]; [`ReportRow::with_verdict`] says otherwise.
     pub fn new(
         item: impl Into<String>,
         thesis: impl Into<String>,
         ours: impl Into<String>,
         why_differs: impl Into<String>,
     ) -> Self {
+        let thesis: String = thesis.into();
+        let no_value = thesis == "-"
+            || [
+                "- ",
+                "(not in the thesis",
+                "not reported",
+                "plotted, not printed",
+            ]
+            .iter()
+            .any(|start| thesis.starts_with(start));
         Self {
             item: item.into(),
-            thesis: thesis.into(),
+            thesis,
             ours: ours.into(),
             why_differs: why_differs.into(),
+            verdict: if no_value {
+                Verdict::NoComparison
+            } else {
+                Verdict::Agrees
+            },
+        }
+    }
+
+    /// The row with this verdict.
+    pub fn with_verdict(mut self, verdict: Verdict) -> Self {
+        self.verdict = verdict;
+        self
+    }
+
+    /// The row with [`Verdict::Differs`] when `differs`, else as it is.
+    pub fn differs_if(self, differs: bool) -> Self {
+        if differs {
+            self.with_verdict(Verdict::Differs)
+        } else {
+            self
         }
     }
 }

@@ -12,4 +12,4 @@ pub mod figures;
 pub mod report;
 pub mod run;
 
-pub use figure::{Context, Figure, FigureOutput, ReportRow, build_profile};
+pub use figure::{Context, Figure, FigureOutput, ReportRow, Verdict, build_profile};

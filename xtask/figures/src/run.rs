@@ -275,10 +275,10 @@ mod tests {
         assert_eq!(
             rows,
             [
-                "| b-first | b-first item | 1.0 | 1.1 | rounding |",
-                "| a-fails | Scripted figure |  | FAILED: solving: solver gave up |  |",
-                "| c-panics | Scripted figure |  | FAILED: panicked: index out of bounds |  |",
-                "| d-last | d-last item | 1.0 | 1.1 | rounding |",
+                "| b-first | b-first item | 1.0 | 1.1 | agrees | rounding |",
+                "| a-fails | Scripted figure |  | FAILED: solving: solver gave up | - |  |",
+                "| c-panics | Scripted figure |  | FAILED: panicked: index out of bounds | - |  |",
+                "| d-last | d-last item | 1.0 | 1.1 | agrees | rounding |",
             ]
         );
         assert!(report.contains("Mode: quick"));

@@ -9,7 +9,7 @@ use super::fig2_mission::{
     CH2_MACHINES, after_start, fig2_4_flights, load_scenario, ms, replan_label,
 };
 use super::statistics::{mean, median};
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
 
 /// The figure.
 pub(crate) struct Fig2_5b;
@@ -99,10 +99,10 @@ impl Figure for Fig2_5b {
                 "flights",
                 "scratch_ms",
                 "incremental_ms",
-                "reduction_percent",
+                "saving_percent",
                 "events_only_scratch_ms",
                 "events_only_incremental_ms",
-                "events_only_reduction_percent",
+                "events_only_saving_percent",
             ],
             (0..scratch.len()).map(|i| {
                 let (s, inc) = (scratch[i].cost_map, incremental[i].cost_map);
@@ -147,15 +147,17 @@ impl Figure for Fig2_5b {
                     ms(incremental_mean)
                 ),
                 CH2_MACHINES,
-            ),
+            )
+            .with_verdict(Verdict::NoComparison),
             ReportRow::new(
                 "Fig. 2-5(b) cost-map time reduction, of those means",
                 "-90%",
                 format!("{:+.0}%", -reduction(scratch_mean, incremental_mean)),
                 "on 3 obstacles our scratch build is already fast, so the incremental \
-                 update's fixed costs (four moved vehicles at every replan, the map's repair) \
-                 weigh more",
-            ),
+                 update's fixed costs (every live vehicle has moved since the last replan and \
+                 is joined again; the map's repair) weigh more",
+            )
+            .with_verdict(Verdict::Differs),
             ReportRow::new(
                 format!(
                     "Fig. 2-5(b) cost-map time reduction, scenario events only (no vehicle \
@@ -170,7 +172,8 @@ impl Figure for Fig2_5b {
                     ms(replay_incremental)
                 ),
                 "the events alone touch few nodes; the moved vehicles are what the loop adds",
-            ),
+            )
+            .with_verdict(Verdict::Differs),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -15,7 +15,7 @@ use uavplan_mission::{
 
 use super::per_mode::PerMode;
 use super::statistics::{Summary, mean, median};
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
 
 /// Fig. 2-2: the cost map's share of the planning time.
 pub(crate) struct Fig2_2;
@@ -389,7 +389,8 @@ impl Figure for Fig2_2 {
                 thesis,
                 ours,
                 why,
-            ));
+            )
+            .differs_if(name == "fig2-4"));
         }
 
         // (a) and (b): fig2-4 from scratch, per replan; (c) the share of every scenario.
@@ -800,8 +801,9 @@ impl Figure for Fig2_5a {
                 "incremental_total_ms",
                 "scratch_costmap_ms",
                 "incremental_costmap_ms",
-                "assignment_ms",
-                "reduction_percent",
+                "scratch_assignment_ms",
+                "incremental_assignment_ms",
+                "saving_percent",
             ],
             (0..scratch.len()).map(|i| {
                 let replan = &scratch_report.replans[i];
@@ -815,6 +817,7 @@ impl Figure for Fig2_5a {
                     format!("{:.4}", ms(incremental[i].total)),
                     format!("{:.4}", ms(scratch[i].cost_map)),
                     format!("{:.4}", ms(incremental[i].cost_map)),
+                    format!("{:.4}", ms(scratch[i].phases.assignment)),
                     format!("{:.4}", ms(incremental[i].phases.assignment)),
                     format!("{:.1}", reduction(i)),
                 ]
@@ -822,7 +825,10 @@ impl Figure for Fig2_5a {
         );
         let scratch_total = mean(compared.clone().map(|i| scratch[i].total));
         let incremental_total = mean(compared.clone().map(|i| incremental[i].total));
-        let assignment = mean(compared.clone().map(|i| incremental[i].phases.assignment));
+        let assignment = (
+            mean(compared.clone().map(|i| scratch[i].phases.assignment)),
+            mean(compared.clone().map(|i| incremental[i].phases.assignment)),
+        );
         let saved = mean(
             compared
                 .clone()
@@ -863,7 +869,8 @@ impl Figure for Fig2_5a {
                     ms(incremental_total)
                 ),
                 CH2_MACHINES,
-            ),
+            )
+            .with_verdict(Verdict::NoComparison),
             ReportRow::new(
                 "Fig. 2-5(a) total planning time reduction, of those means; its spread replan \
                  by replan and flight by flight",
@@ -883,8 +890,9 @@ impl Figure for Fig2_5a {
                 format!(
                     "{}: the incremental update saves {:.3} ms of cost map a replan (Fig. \
                      2-5(b)), while a flight's mean planning time from scratch varies by {:.2} \
-                     ms (sd over {} flights, range {:.2}-{:.2} ms); RHTA's MILPs ({:.2} ms a \
-                     replan, the same in both modes) are nearly all of our replan (Fig. 2-2)",
+                     ms (sd over {} flights, range {:.2}-{:.2} ms); RHTA's MILPs, the same \
+                     problems in both modes, are nearly all of our replan (Fig. 2-2): {:.3} ms \
+                     a replan from scratch, {:.3} ms incremental{}",
                     if per_flight.min <= 0.0 && per_flight.max >= 0.0 {
                         "within run-to-run noise (the flight pairs' changes have both signs)"
                     } else {
@@ -895,9 +903,16 @@ impl Figure for Fig2_5a {
                     scratch_spread.count,
                     scratch_spread.min,
                     scratch_spread.max,
-                    ms(assignment)
+                    ms(assignment.0),
+                    ms(assignment.1),
+                    if (assignment.0 - assignment.1).abs() > saved.abs() {
+                        ", a difference between the modes larger than the cost map's saving"
+                    } else {
+                        ""
+                    }
                 ),
-            ),
+            )
+            .with_verdict(Verdict::Differs),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -11,7 +11,7 @@ use super::fig2_mission::panel_grid;
 use super::statistics::{Summary, median};
 use super::table3_2::{ALPHA, interleaved_medians};
 use crate::chart::{LineChart, Series, Style, XTicks, palette};
-use crate::{Context, Figure, FigureOutput, ReportRow, build_profile, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, build_profile, csv};
 
 /// Fig. 3-10.
 pub(crate) struct Fig3_10;
@@ -133,7 +133,8 @@ impl Figure for Fig3_10 {
                 "{quick}ARSP is the same heap Dijkstra with two more labels (M and V) per node; \
                  the thesis does not say how its ARSP was implemented"
             ),
-        )];
+        )
+        .with_verdict(Verdict::Differs)];
         Ok(FigureOutput { svg, csv, rows })
     }
 }

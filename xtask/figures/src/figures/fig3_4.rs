@@ -7,7 +7,7 @@ use anyhow::{Result, anyhow};
 use uavplan_robust_path::generators::{FIG_3_3_CROSSOVER_SIGMA, fig_3_3};
 use uavplan_robust_path::{Path, arsp_for_beta, performance_index};
 
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
 
 /// Fig. 3-4.
 pub(crate) struct Fig3_4;
@@ -110,7 +110,9 @@ impl Figure for Fig3_4 {
                 format!("{crossover:.4}"),
                 "the thesis gives only the crossover; our means and sigmas are chosen to put it \
                  there, and the crossing is computed from the curves",
-            ),
+            )
+            // Equal by construction.
+            .with_verdict(Verdict::NoComparison),
             ReportRow::new(
                 "Fig. 3-4 at sigma_3 = 0.04: node-by-node propagation against ARSP (eq. 3.11 alpha)",
                 "propagation keeps path 2, which is wrong past the crossover",

@@ -161,7 +161,7 @@ impl Figure for Fig3_6 {
             why.push(format!(
                 "against \"always smaller\": {ties} ties, {} where ARSP returns the nominal \
                  path itself, as it must whenever the nominal path also minimises ARSP's \
-                 c + alpha sigma; the indices are then equal",
+                 c + alpha sigma^2; the indices are then equal",
                 if ties_on_nominal == ties {
                     "all".to_owned()
                 } else {
@@ -171,8 +171,13 @@ impl Figure for Fig3_6 {
         }
         if worse > 0 {
             why.push(
-                "the two-point linearisation of eq. 3.9 can misjudge a path whose sigma lies \
-                 outside [sigma_L, sigma_H]"
+                "eq. 3.9 replaces sigma by the chord of sqrt between sigma_L^2 and sigma_H^2; \
+                 ARSP's path always has its variance between the two (it is no more variable \
+                 than the nominal path, which it may only trade length against, and no less \
+                 than the minimum-variance path), and there the chord lies below sqrt, which \
+                 is concave, exact only at the ends: a path of middling variance looks better \
+                 to ARSP than it is, so ARSP can pick one whose true c + beta sigma exceeds \
+                 the nominal path's"
                     .to_owned(),
             );
         }
@@ -186,19 +191,26 @@ impl Figure for Fig3_6 {
                 total = cases.len()
             ),
             why.join("; "),
-        )];
+        )
+        .differs_if(worse + ties > 0)];
         for beta in BETAS {
             let changes: Vec<f64> = cases
                 .iter()
                 .filter(|c| c.beta == beta)
                 .map(|c| 100.0 * (c.robust - c.nominal) / c.nominal)
                 .collect();
-            rows.push(ReportRow::new(
-                format!("Fig. 3-6 change of c + beta sigma, ARSP against nominal, beta = {beta}"),
-                "robust below nominal in every case (values not printed)",
-                Summary::of(&changes).describe(2, "%"),
-                "",
-            ));
+            let summary = Summary::of(&changes);
+            rows.push(
+                ReportRow::new(
+                    format!(
+                        "Fig. 3-6 change of c + beta sigma, ARSP against nominal, beta = {beta}"
+                    ),
+                    "robust below nominal in every case (values not printed)",
+                    summary.describe(3, "%"),
+                    "",
+                )
+                .differs_if(summary.max >= 0.0),
+            );
         }
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -7,7 +7,7 @@ use anyhow::{Result, ensure};
 
 use super::statistics::median;
 use super::table3_2::{Experiment, GraphRun, Planner, experiment};
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
 
 /// Fig. 3-9.
 pub(crate) struct Fig3_9;
@@ -220,15 +220,18 @@ impl Figure for Fig3_9 {
                 points.last().map_or(0, |p| p.nodes),
                 if fit.sizes == 2 { ", 2 sizes only" } else { "" }
             );
-            rows.push(ReportRow::new(
-                format!(
-                    "Fig. 3-9 growth exponent of {}'s time ({sizes})",
-                    curve.name()
-                ),
-                format!("N^{}", curve.thesis_exponent()),
-                fit.describe(),
-                format!("{note}{}", growth_why(*curve, &fit, points)),
-            ));
+            rows.push(
+                ReportRow::new(
+                    format!(
+                        "Fig. 3-9 growth exponent of {}'s time ({sizes})",
+                        curve.name()
+                    ),
+                    format!("N^{}", curve.thesis_exponent()),
+                    fit.describe(),
+                    format!("{note}{}", growth_why(*curve, &fit, points)),
+                )
+                .with_verdict(Verdict::Differs),
+            );
         }
         let svg = chart::line_chart(self.title(), "log10 nodes", "log10 seconds", &chart_series)?;
         let csv = csv::to_string(
@@ -313,7 +316,8 @@ impl Figure for Fig3_9 {
                     cell(every_d)
                 ),
                 format!("{note}{why}"),
-            ));
+            )
+            .with_verdict(Verdict::Differs));
         }
         Ok(FigureOutput { svg, csv, rows })
     }
@@ -355,7 +359,8 @@ fn growth_why(curve: Curve, fit: &GrowthFit, points: &[Point]) -> String {
         }
         Curve::BertsimasSimEveryD => format!(
             "one heap Dijkstra of O(|A| log |N|) per distinct deviation plus one (median \
-             subproblems: {span}), about N^2.4 expected"
+             subproblems: {span}), so |A|^2 log |N|: about N^2.7 expected from Table 3.1's \
+             arc counts (a least-squares fit over its six sizes)"
         ),
         Curve::Planner(Planner::BertsimasSim) => format!(
             "exact bounds prune the subproblems (median: {span}, of |A| + 1 = one per distinct \

@@ -6,9 +6,10 @@ use anyhow::Result;
 
 use super::figure_label;
 use super::table3_2::{
-    Planner, change_chart, change_row, experiment, nominal_cost_summaries, thesis_change,
+    ARSP_SCALE_WHY, Planner, change_chart, change_row, experiment, nominal_cost_summaries,
+    thesis_change,
 };
-use crate::{Context, Figure, FigureOutput, ReportRow, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
 
 /// One cost-distribution figure: its id, title and graph size.
 pub(crate) struct CostFigure {
@@ -132,7 +133,12 @@ impl Figure for CostFigure {
             note.trim_end_matches("; ").to_owned(),
         )];
         for planner in Planner::ROBUST {
-            rows.push(change_row(
+            let why = if planner == Planner::Arsp {
+                ARSP_SCALE_WHY
+            } else {
+                ""
+            };
+            let row = change_row(
                 &format!(
                     "{label} {} change from nominal, {} nodes",
                     planner.name(),
@@ -142,8 +148,13 @@ impl Figure for CostFigure {
                 planner,
                 &runs,
                 &note,
-                "",
-            ));
+                why,
+            );
+            rows.push(if self.nodes == 200 && planner == Planner::BertsimasSim {
+                row.with_verdict(Verdict::Differs)
+            } else {
+                row
+            });
         }
         Ok(FigureOutput { svg, csv, rows })
     }

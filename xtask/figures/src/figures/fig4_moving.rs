@@ -8,13 +8,13 @@ use uavplan_search_track::PlannerKind;
 
 use super::fig4_runs::{
     Axis, RANDOM_COLOUR, Runs, Step, TREE_COLOUR, TreeAgainstRandom, curves_csv, describe,
-    describe_first_step, first_steps, full_run_note, measured_at, runs, stride, thinned, with_band,
-    with_mean, without_trailing_separators,
+    describe_first_step, finished_rows, first_steps, full_run_note, measured_at, runs, stride,
+    thinned, with_band, with_mean,
 };
 use super::figure_label;
 use super::statistics::Summary;
 use crate::chart::{LineChart, Series, Style, palette};
-use crate::{Context, Figure, FigureOutput, ReportRow, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
 
 /// Fig. 4-13.
 pub(crate) struct Fig4_13;
@@ -233,12 +233,13 @@ fn uncertainty_figure(
                 tree.quick_note(ctx),
                 full_run_note(ctx, id, spec.full_oscillation, &ours_oscillation, &over)?,
             ),
-        ),
+        )
+        .with_verdict(Verdict::NotReproduced),
     ];
     Ok(FigureOutput {
         svg,
         csv,
-        rows: without_trailing_separators(rows),
+        rows: finished_rows(ctx, rows),
     })
 }
 
@@ -317,6 +318,26 @@ impl Figure for Fig4_14 {
         let found = |r: &[Step]| r.last().map_or(0.0, |s| s.record.found as f64);
         let every = |s: &Step| s.record.found == all;
         let firsts = Summary::of(&first_steps(tree, every));
+        let random_firsts = Summary::of(&first_steps(random, every));
+        // The tree's lead over random search, in standard errors of the difference of the
+        // two means (over the seeds that find every target).
+        let standard_error = (firsts.sd.powi(2) / firsts.count.max(1) as f64
+            + random_firsts.sd.powi(2) / random_firsts.count.max(1) as f64)
+            .sqrt();
+        let lead = (random_firsts.mean - firsts.mean) / standard_error;
+        let (tree_never, random_never) = (
+            tree.seeds() - firsts.count,
+            random.seeds() - random_firsts.count,
+        );
+        let weakly = lead < 2.0 || tree_never > random_never;
+        let support = format!(
+            "the tree finds every target {:.0} steps earlier on average, {lead:.1} standard \
+             errors of the difference, and misses one in {tree_never} of {} seeds against \
+             random search's {random_never}: {} support for \"at an earlier stage\"; ",
+            random_firsts.mean - firsts.mean,
+            tree.seeds(),
+            if weakly { "weak" } else { "clear" },
+        );
         let short = if tree.steps() < 500 {
             "the thesis's step 500 is past this run's end, so a seed that finds every target later shows as never; "
                 .to_owned()
@@ -362,7 +383,7 @@ impl Figure for Fig4_14 {
                 "about step 500 (random: later)",
                 ours_first.clone(),
                 format!(
-                    "{}{short}{}",
+                    "{}{support}{short}{}",
                     tree.quick_note(ctx),
                     full_run_note(
                         ctx,
@@ -372,12 +393,13 @@ impl Figure for Fig4_14 {
                         "",
                     )?
                 ),
-            ),
+            )
+            .differs_if(weakly),
         ];
         Ok(FigureOutput {
             svg,
             csv,
-            rows: without_trailing_separators(rows),
+            rows: finished_rows(ctx, rows),
         })
     }
 }
@@ -546,7 +568,7 @@ impl Figure for Fig4_15 {
         Ok(FigureOutput {
             svg,
             csv,
-            rows: without_trailing_separators(rows),
+            rows: finished_rows(ctx, rows),
         })
     }
 }
@@ -680,13 +702,19 @@ fn tracking_figure(
     );
     let figure = figure_label(title);
     let thesis = match planner {
-        PlannerKind::Tree => "frequent tracking after step 300, small fluctuation (curve only)",
-        PlannerKind::Random => "rare tracking, long gaps, large drops (curve only)",
+        PlannerKind::Tree => {
+            "\"a more efficient tracking history\", \"the fluctuation in information is small \
+             after step 300\" (curve only)"
+        }
+        PlannerKind::Random => {
+            "\"a large time gap between two consecutive track[s]\", with a significant drop \
+             in uncertainty at each, \"a large fluctuation in information\" (curve only)"
+        }
     };
     let reason = match planner {
         PlannerKind::Tree => String::new(),
         PlannerKind::Random => format!(
-            "random search has a target under track on {:.0}% of these steps, not rarely, because our signal counts \
+            "random search has a target under track on {:.0}% of these steps, and few long gaps between tracks, because our signal counts \
              every found target within tracking range (10 cells) of a UAV, the 6 static ones too (the thesis's \"the target \
              is being tracked by any of the UAVs\" does not say whether static ones count): three UAVs flying at random \
              over the 100 x 100 world pass that close to one of 9 found targets often. A moving target is under track on \
@@ -719,7 +747,7 @@ fn tracking_figure(
     Ok(FigureOutput {
         svg,
         csv,
-        rows: without_trailing_separators(rows),
+        rows: finished_rows(ctx, rows),
     })
 }
 

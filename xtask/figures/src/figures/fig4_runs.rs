@@ -15,7 +15,7 @@ use uavplan_search_track::{PlannerKind, SearchSimulation, StepRecord, TargetClas
 
 use super::statistics::Summary;
 use crate::chart::{Band, LineChart, RGBColor, Series, SeriesLabelPosition, Style};
-use crate::{Context, ReportRow};
+use crate::{Context, ReportRow, Verdict};
 
 /// Seeds of a full run (the issue asks for at least 20) and of a quick one.
 const SEEDS: u64 = 20;
@@ -417,12 +417,16 @@ pub(crate) fn describe_first_step(runs: &Runs, reached: impl Fn(&Step) -> bool) 
     }
 }
 
-/// The rows with each why-cell, built of clauses that each end in "; ", rid of the last
-/// separator.
-pub(crate) fn without_trailing_separators(rows: Vec<ReportRow>) -> Vec<ReportRow> {
+/// The rows as the report takes them: each why-cell, built of clauses that each end in "; ",
+/// rid of the last separator; and in a quick run every verdict "no comparison", since its
+/// values are at another step than the thesis's.
+pub(crate) fn finished_rows(ctx: &Context, rows: Vec<ReportRow>) -> Vec<ReportRow> {
     rows.into_iter()
         .map(|mut row| {
             row.why_differs = row.why_differs.trim_end_matches("; ").to_owned();
+            if ctx.quick {
+                row.verdict = Verdict::NoComparison;
+            }
             row
         })
         .collect()

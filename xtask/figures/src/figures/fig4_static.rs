@@ -4,9 +4,9 @@
 use anyhow::Result;
 
 use super::fig4_runs::{
-    Axis, Runs, Step, TreeAgainstRandom, full_run_note, measured_at, without_trailing_separators,
+    Axis, Runs, Step, TreeAgainstRandom, finished_rows, full_run_note, measured_at,
 };
-use crate::{Context, Figure, FigureOutput, ReportRow};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict};
 
 /// Fig. 4-7.
 pub(crate) struct Fig4_7;
@@ -57,15 +57,17 @@ impl Figure for Fig4_7 {
             ours.clone(),
             format!(
                 "{}the footprint width (18 cells) is ours, calibrated so that random search lands near the thesis's 23%; \
-                 the tree's remaining gap is the overlap of a 3-step horizon; {}",
+                 the tree ends above the thesis's 7.5% in every seed, a gap we have not explained (the \
+                 objectives' regions and normalisation are our reading of eq. 4.5-4.11, docs/search-track.md); {}",
                 tree.quick_note(ctx),
                 full_run_note(ctx, self.id(), FULL_UNCERTAINTY, &ours, &at)?,
             ),
-        )];
+        )
+        .with_verdict(Verdict::Differs)];
         Ok(FigureOutput {
             svg,
             csv,
-            rows: without_trailing_separators(rows),
+            rows: finished_rows(ctx, rows),
         })
     }
 }
@@ -136,7 +138,7 @@ impl Figure for Fig4_8 {
         Ok(FigureOutput {
             svg,
             csv,
-            rows: without_trailing_separators(rows),
+            rows: finished_rows(ctx, rows),
         })
     }
 }

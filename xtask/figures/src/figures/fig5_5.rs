@@ -9,7 +9,7 @@ use anyhow::{Context as _, Result, ensure};
 use uavplan::rover::{scenario_svg, scenario_svg_size, sigma_opacity};
 use uavplan_mission::{RoverLink, RoverRunOptions, RoverRunReport, SamRisk, Scenario, run_rover};
 
-use crate::{Context, Figure, FigureOutput, ReportRow, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
 
 /// The figure.
 pub(crate) struct Fig5_5;
@@ -125,7 +125,7 @@ fn panels_svg(scenario: &Scenario, runs: &[RoverRunReport]) -> String {
     )];
     for (run, (alpha, letter, _)) in runs.iter().zip(PANELS) {
         let title = format!(
-            "({letter}) alpha = {alpha}: {} route, {:.2} m, variance {:.1}",
+            "({letter}) alpha = {alpha}: {} route, {:.2} m, variance {:.1} m^2",
             route_name(run),
             run.plan.length,
             run.plan.variance
@@ -225,7 +225,7 @@ impl Figure for Fig5_5 {
         for (run, (alpha, letter, thesis_route)) in runs.iter().zip(PANELS) {
             let ours = route_name(run);
             let cell = format!(
-                "{ours}: {:.2} m, variance {:.2}, max cross-track {:.3} m",
+                "{ours}: {:.2} m, variance {:.2} m^2, max cross-track {:.3} m",
                 run.plan.length, run.plan.variance, run.drive.max_cross_track
             );
             let why = if ours == thesis_route {
@@ -244,33 +244,35 @@ impl Figure for Fig5_5 {
             .iter()
             .map(|r| r.drive.max_cross_track)
             .fold(0.0, f64::max);
-        // How deep the rounded corners cut into an obstacle. The thesis plans without a
-        // clearance, and so do we here (`uavplan rover --clearance` plans with one); it does not
-        // say whether its rover cut corners, so the row claims only the planning.
+        // How deep the rounded corners cut into an obstacle. The thesis says nothing of a
+        // clearance; we plan without one here (`uavplan rover --clearance` plans with one).
         let deepest = runs
             .iter()
             .filter_map(|r| r.drive.closest_obstacle)
             .map(|c| -c.distance)
             .fold(0.0, f64::max);
-        rows.push(ReportRow::new(
-            "Fig. 5-5 drive",
-            "hardware: a Pioneer rover with the IPS and a Kalman filter",
-            format!(
-                "simulated Pioneer over loopback TCP, IPS model and Kalman filter; max \
+        rows.push(
+            ReportRow::new(
+                "Fig. 5-5 drive",
+                "hardware: a Pioneer rover with the IPS and a Kalman filter",
+                format!(
+                    "simulated Pioneer over loopback TCP, IPS model and Kalman filter; max \
                  cross-track {worst:.3} m; {}",
-                if deepest > 0.0 {
-                    format!(
-                        "the rounded corners cut up to {deepest:.3} m into an obstacle tip: \
-                         planned without a clearance, as the thesis's planner does; `uavplan \
-                         rover --clearance` keeps one"
-                    )
-                } else {
-                    "the drives keep clear of every obstacle".to_owned()
-                }
-            ),
-            "no rover hardware here: the simulated robot server speaks the same Pioneer \
+                    if deepest > 0.0 {
+                        format!(
+                            "the rounded corners cut up to {deepest:.3} m into an obstacle tip: \
+                         planned without a clearance (the thesis says nothing of one); \
+                         `uavplan rover --clearance` keeps one"
+                        )
+                    } else {
+                        "the drives keep clear of every obstacle".to_owned()
+                    }
+                ),
+                "no rover hardware here: the simulated robot server speaks the same Pioneer \
              protocol; the layout is our own (the thesis gives no coordinates)",
-        ));
+            )
+            .with_verdict(Verdict::NoComparison),
+        );
         Ok(FigureOutput { svg, csv, rows })
     }
 }

@@ -16,7 +16,7 @@ use uavplan_rhta::{
 use super::fig2_mission::load_scenario;
 use super::statistics::{Summary, mean, median};
 use crate::chart::{LineChart, Series, Style};
-use crate::{Context, Figure, FigureOutput, ReportRow, build_profile, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, build_profile, chart, csv};
 
 /// The horizons compared.
 const HORIZONS: [usize; 4] = [1, 2, 3, 4];
@@ -237,11 +237,18 @@ impl Figure for RhtaHorizon {
         let median_time: Vec<f64> = times.iter().map(|t| median(t.clone())).collect();
         let mean_petals: Vec<f64> = petals.iter().map(|p| mean(p.iter().copied())).collect();
         let mean_horizons: Vec<f64> = horizons.iter().map(|h| mean(h.iter().copied())).collect();
+        let fastest = (0..HORIZONS.len())
+            .min_by(|&a, &b| median_time[a].total_cmp(&median_time[b]))
+            .unwrap_or(0);
+        // Against "smaller m, less load": m = 1 is not the fastest, or a longer horizon is
+        // no slower than the one before (m = 2's row quotes the trade-off instead).
+        let differs = |k: usize| match k {
+            0 => fastest != 0,
+            _ if HORIZONS[k] == 2 => false,
+            _ => median_time[k] <= median_time[k - 1],
+        };
         let against_previous = |k: usize| -> String {
             if k == 0 {
-                let fastest = (0..HORIZONS.len())
-                    .min_by(|&a, &b| median_time[a].total_cmp(&median_time[b]))
-                    .unwrap_or(0);
                 return if fastest == 0 {
                     format!(
                         "m = {} is the fastest here, as the thesis's \"smaller m, less load\" \
@@ -338,28 +345,31 @@ impl Figure for RhtaHorizon {
                 "\"reducing m significantly decreases the computational load\" (sec. 1.1.2); no \
                  numbers"
             };
-            report.push(ReportRow::new(
-                format!(
-                    "RHTA m = {m}: score loss vs exact and solve time over {instances} random \
+            report.push(
+                ReportRow::new(
+                    format!(
+                        "RHTA m = {m}: score loss vs exact and solve time over {instances} random \
                      instances ({vehicles} vehicles, {targets} targets, 5 obstacles): mean \
                      [min, max] loss, median [min, max] time"
-                ),
-                thesis,
-                format!(
-                    "loss {}; solve {}; {:.1} horizons, {:.0} petal columns (means)",
-                    mean_and_range(&losses[k], 1.0, 2, "%"),
-                    median_and_range(&times[k], 1e3, 1, " ms"),
-                    mean_horizons[k],
-                    mean_petals[k],
-                ),
-                format!(
-                    "{setting}every solve proven optimal; the thesis gives no numbers. {}\
+                    ),
+                    thesis,
+                    format!(
+                        "loss {}; solve {}; {:.1} horizons, {:.0} petal columns (means)",
+                        mean_and_range(&losses[k], 1.0, 2, "%"),
+                        median_and_range(&times[k], 1e3, 1, " ms"),
+                        mean_horizons[k],
+                        mean_petals[k],
+                    ),
+                    format!(
+                        "{setting}every solve proven optimal; the thesis gives no numbers. {}\
                      {instances} instances are few to rank horizons this close; an instance's \
                      time is the median of {TIMING_REPEATS} solves in a row, one solve at a time \
                      on a shared machine",
-                    against_previous(k)
-                ),
-            ));
+                        against_previous(k)
+                    ),
+                )
+                .differs_if(differs(k)),
+            );
         }
         report.push(ReportRow::new(
             format!("Exact baseline solve time, {instances} instances"),
@@ -623,7 +633,8 @@ impl Figure for RhtaScale {
                     "{setting}our goal for this problem is a full RHTA solve in under 1 s on 2 \
                      cores in a release build: {goal_met} (median)"
                 ),
-            ),
+            )
+            .with_verdict(Verdict::NoComparison),
             ReportRow::new(
                 format!(
                     "RHTA m = 2 on scenarios/fig2-4.ron's start ({} vehicles, the {} targets \

@@ -19,7 +19,7 @@ use uavplan_robust_path::{
 use super::per_mode::PerMode;
 use super::statistics::{Summary, median};
 use crate::chart::{LineChart, Series, Style, XTicks, palette};
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
 
 /// The thesis's alpha and Gamma (sec. 3.6.3).
 pub(crate) const ALPHA: f64 = 3.0;
@@ -417,7 +417,8 @@ impl Figure for Table3_1 {
             .zip(&ours)
             .map(|(&(_, t), &o)| (o - t as f64).abs() / t as f64)
             .fold(0.0, f64::max);
-        let rows = vec![ReportRow::new(
+        let rows =
+            vec![ReportRow::new(
             "Table 3.1 mean arc count for 50, 80, 110, 140, 170, 200 nodes",
             TABLE_3_1
                 .iter()
@@ -433,8 +434,10 @@ impl Figure for Table3_1 {
                 100.0 * worst
             ),
             "the thesis's arc counts vary by graph; our generator (minimum spanning tree, then \
-             the shortest remaining pairs) hits the mean exactly in every graph",
-        )];
+             the shortest remaining pairs) is given the mean and hits it exactly in every graph",
+        )
+        // Equal by construction: the generator takes these counts.
+        .with_verdict(Verdict::NoComparison)];
         Ok(FigureOutput { svg, csv, rows })
     }
 }
@@ -452,7 +455,8 @@ pub(crate) fn thesis_table_3_2_average(planner: Planner) -> Option<(f64, f64)> {
 /// Table 3.2's averages of a robust planner as a report cell.
 pub(crate) fn thesis_change(planner: Planner) -> String {
     match thesis_table_3_2_average(planner) {
-        Some((mean, sd)) => format!("mean {mean:+.2}%, sd {sd:+.2}% (average of 8)"),
+        // As the thesis prints them: Bertsimas-Sim's sd is "5.5%" in the text.
+        Some((mean, sd)) => format!("mean {mean:+}%, sd {sd:+}% (average of 8)"),
         None => String::new(),
     }
 }
@@ -515,31 +519,47 @@ impl Figure for Table3_2 {
             format!("{note}{COST_SCALE_WHY}"),
         ));
         for planner in Planner::ROBUST {
-            rows.push(change_row(
-                &format!(
-                    "Table 3.2 {} change from nominal, 200 nodes",
-                    planner.name()
-                ),
-                thesis_change(planner),
-                planner,
-                &runs,
-                &note,
-                change_why(planner),
-            ));
+            let why = match planner {
+                Planner::Arsp => format!("{}; and {ARSP_SCALE_WHY}", change_why(planner)),
+                _ => change_why(planner).to_owned(),
+            };
+            rows.push(
+                change_row(
+                    &format!(
+                        "Table 3.2 {} change from nominal, 200 nodes",
+                        planner.name()
+                    ),
+                    thesis_change(planner),
+                    planner,
+                    &runs,
+                    &note,
+                    &why,
+                )
+                .differs_if(planner == Planner::BertsimasSim),
+            );
         }
-        let unchanged = runs
-            .iter()
-            .filter(|r| r.outcomes[&Planner::Arsp].path == r.outcomes[&Planner::Nominal].path)
-            .count();
-        rows.push(ReportRow::new(
-            "Table 3.2 graphs where ARSP keeps the nominal path",
-            "2 of 8",
-            format!("{unchanged} of {}", runs.len()),
-            format!(
-                "{note}the share depends on how often the nominal path crosses the square of \
-                 high uncertainty, which the thesis's unstated origin and goal decide"
-            ),
-        ));
+        let keeps = |run: &&&GraphRun| {
+            run.outcomes[&Planner::Arsp].path == run.outcomes[&Planner::Nominal].path
+        };
+        let unchanged = runs.iter().filter(keeps).count();
+        let first = runs.iter().filter(|r| r.index < THESIS_GRAPHS);
+        let (first_count, first_unchanged) = (first.clone().count(), first.filter(keeps).count());
+        rows.push(
+            ReportRow::new(
+                "Table 3.2 graphs where ARSP keeps the nominal path",
+                "2 of 8",
+                format!(
+                    "{unchanged} of {} ({first_unchanged} of the first {first_count})",
+                    runs.len()
+                ),
+                format!(
+                    "{note}the share depends on how often the nominal path crosses the square \
+                     of high uncertainty, which the thesis's unstated origin and goal decide; \
+                     and {ARSP_SCALE_WHY}"
+                ),
+            )
+            .with_verdict(Verdict::Differs),
+        );
         let statuses: Vec<MilpStatus> = experiment
             .runs
             .iter()
@@ -575,6 +595,13 @@ pub(crate) const COST_SCALE_WHY: &str = "costs in the thesis's unit: an arc's lo
      2.08 times its length (our cost per unit length, calibrated on this row's mean alone; \
      with plain lengths the means are 1.9 and ARSP at alpha = 3 barely moves, sd -2%); origin \
      (0, 0), goal (1, 1)";
+
+/// How ARSP's change from nominal depends on the calibrated cost scale
+/// ([`COST_SCALE_WHY`]).
+pub(crate) const ARSP_SCALE_WHY: &str = "ARSP's change depends on the cost scale, which we \
+     calibrated: costs, and so their sds, are 2.08 times those of plain lengths, and scaling \
+     every cost by k is ARSP at alpha 3k instead of 3 (with plain lengths ARSP barely leaves \
+     the nominal path, sd -2%)";
 
 /// Why a robust planner's Table 3.2 average may differ from the thesis's.
 fn change_why(planner: Planner) -> &'static str {

@@ -13,7 +13,7 @@ use uavplan_robust_path::{
 use super::per_mode::PerMode;
 use super::statistics::Summary;
 use super::table3_2::graphs;
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
 
 /// The alpha grid: [0, 50] in steps of 1/8, which holds the thesis's 1.125, 4.5 and 5.625.
 const ALPHA_STEP: f64 = 0.125;
@@ -375,12 +375,12 @@ impl Figure for Table3_3 {
                     }
                 )
             };
-            rows.push(ReportRow::new(
-                format!("Table 3.3 solution {}", k + 1),
-                thesis,
-                ours,
-                why,
-            ));
+            // Another graph (the thesis's is only drawn): the same kind of table, not the
+            // same numbers.
+            rows.push(
+                ReportRow::new(format!("Table 3.3 solution {}", k + 1), thesis, ours, why)
+                    .with_verdict(Verdict::NoComparison),
+            );
         }
         let counts: Vec<f64> = all.iter().map(|s| s.solutions.len() as f64).collect();
         let count_summary = Summary::of(&counts);
