@@ -6,7 +6,7 @@ use anyhow::Result;
 
 use super::figure_label;
 use super::table3_2::{
-    ARSP_SCALE_WHY, Planner, change_chart, change_row, experiment, nominal_cost_summaries,
+    ARSP_SCALE_WHY, Planner, change_row, distribution_chart, experiment, nominal_cost_summaries,
     thesis_change,
 };
 use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
@@ -72,7 +72,7 @@ impl Figure for CostFigure {
         anyhow::ensure!(!runs.is_empty(), "no graphs of {} nodes", self.nodes);
         // The title less its list of planners, which the chart's columns name.
         let heading = self.title.split(" (").next().unwrap_or(self.title);
-        let svg = change_chart(heading, &runs)?;
+        let svg = distribution_chart(self.title, heading, &runs)?;
         let mut lines = Vec::new();
         for run in &runs {
             for planner in Planner::ALL {

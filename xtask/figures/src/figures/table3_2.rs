@@ -16,6 +16,7 @@ use uavplan_robust_path::{
     evaluate_paths, nominal_path, nominal_tree, rdsp,
 };
 
+use super::fig2_mission::panel_grid;
 use super::per_mode::PerMode;
 use super::statistics::{Summary, median};
 use crate::chart::{LineChart, Series, Style, XTicks, palette};
@@ -497,10 +498,7 @@ impl Figure for Table3_2 {
         }
         let header_refs: Vec<&str> = headers.iter().map(String::as_str).collect();
         let csv = csv::to_string(&header_refs, lines);
-        let svg = change_chart(
-            "Table 3.2: change of path cost from nominal, 200 nodes",
-            &runs,
-        )?;
+        let svg = distribution_chart(self.title(), "Table 3.2, 200 nodes", &runs)?;
 
         let note = experiment.quick_note();
         let mut rows = Vec::new();
@@ -675,7 +673,7 @@ pub(crate) fn change_row(
 /// could not be told from a missing one. A planner that did not run at this size (RDSP past
 /// the quick run's limit) has no column, and the axis under the columns says so. `heading` is
 /// the title without the planners, which the columns name.
-pub(crate) fn change_chart(heading: &str, runs: &[&GraphRun]) -> Result<String> {
+fn change_chart(heading: &str, runs: &[&GraphRun]) -> Result<String> {
     let mut labels = Vec::new();
     let (mut each, mut average) = (Vec::new(), Vec::new());
     let mut not_run = Vec::new();
@@ -696,17 +694,9 @@ pub(crate) fn change_chart(heading: &str, runs: &[&GraphRun]) -> Result<String> 
             labels.push(format!("{} {what}", planner.name()));
         }
     }
-    let missing = if not_run.is_empty() {
-        String::new()
-    } else {
-        format!(
-            "{}: full run only (not run at this size in the quick run)",
-            not_run.join(", ")
-        )
-    };
     LineChart::new(
         &format!("{heading} ({})", graphs(runs.len())),
-        &missing,
+        &not_run_note(&not_run),
         "change from nominal Dijkstra (%)",
     )
     .x_ticks(XTicks::Labels(labels))
@@ -724,6 +714,88 @@ pub(crate) fn change_chart(heading: &str, runs: &[&GraphRun]) -> Result<String> 
             .colour(palette(0)),
     )
     .to_svg()
+}
+
+/// The note under a chart's columns on the planners that have none.
+fn not_run_note(not_run: &[&str]) -> String {
+    if not_run.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "{}: full run only (not run at this size in the quick run)",
+            not_run.join(", ")
+        )
+    }
+}
+
+/// Panel (a) of Figs. 3-7, 3-8 and 3-14 to 3-17, half of it: per planner, the Monte Carlo
+/// mean (`pick` = the mean) or sd of path cost on every graph, and their average. A planner
+/// that did not run at this size has no column.
+fn cost_chart(
+    heading: &str,
+    what: &str,
+    runs: &[&GraphRun],
+    pick: fn(&Outcome) -> f64,
+) -> Result<String> {
+    let mut labels = Vec::new();
+    let (mut each, mut average) = (Vec::new(), Vec::new());
+    let mut not_run = Vec::new();
+    for planner in Planner::ALL {
+        let values: Vec<f64> = runs
+            .iter()
+            .filter_map(|r| r.outcomes.get(&planner).map(pick))
+            .collect();
+        if values.is_empty() {
+            not_run.push(planner.name());
+            continue;
+        }
+        let x = labels.len() as f64;
+        each.extend(values.iter().map(|&value| (x, value)));
+        average.push((x, Summary::of(&values).mean));
+        labels.push(planner.name().to_owned());
+    }
+    LineChart::new(
+        heading,
+        &not_run_note(&not_run),
+        &format!("{what} of path cost"),
+    )
+    .x_ticks(XTicks::Labels(labels))
+    .series(
+        Series::new("average over graphs", average)
+            .style(Style::Points)
+            .width(5)
+            .colour(palette(1)),
+    )
+    .series(
+        Series::new("each graph", each)
+            .style(Style::Points)
+            .colour(palette(0)),
+    )
+    .to_svg()
+}
+
+/// The chart of a cost-distribution figure as the thesis draws it (sec. 3.6.3: "the mean
+/// and the standard deviation of path cost are plotted for the 4 algorithms", then their
+/// change from nominal): (a) the mean and the sd of path cost of each planner on every
+/// graph, (b) their change from nominal ([`change_chart`]). `title` heads the figure;
+/// `heading` is it without the planners, which the columns name.
+pub(crate) fn distribution_chart(title: &str, heading: &str, runs: &[&GraphRun]) -> Result<String> {
+    let of = graphs(runs.len());
+    let panels = [
+        (
+            "(a) mean of path cost".to_owned(),
+            cost_chart(&format!("{heading}: mean ({of})"), "mean", runs, |o| o.mean)?,
+        ),
+        (
+            "(a) standard deviation of path cost".to_owned(),
+            cost_chart(&format!("{heading}: sd ({of})"), "sd", runs, |o| o.sd)?,
+        ),
+        (
+            "(b) change from nominal Dijkstra's".to_owned(),
+            change_chart(&format!("{heading}: change from nominal"), runs)?,
+        ),
+    ];
+    panel_grid(title, &panels, 2)
 }
 
 #[cfg(test)]
