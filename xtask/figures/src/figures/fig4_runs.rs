@@ -2,7 +2,8 @@
 //! and by random search over many seeds (in parallel), cached so that the figures that share
 //! runs (4-7/4-8, 4-13 to 4-17) compute them once; the statistics over seeds; and the chart
 //! both planners' curves share (one hue per planner: the mean over seeds as a line on top of
-//! the band of the smallest and largest seed).
+//! the band of the smallest and largest seed, and seed 0's run dashed, the one run the thesis
+//! draws).
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -345,6 +346,25 @@ impl TreeAgainstRandom {
         };
         chart = with_band(chart, "tree", &tree_curve, TREE_COLOUR, scale);
         chart = with_band(chart, "random", &random_curve, RANDOM_COLOUR, scale);
+        // The thesis draws one run: seed 0's, thin and dashed, under the means (the mean over seeds
+        // averages its swings away).
+        for (name, runs, colour) in [
+            ("tree", &self.tree, TREE_COLOUR),
+            ("random", &self.random, RANDOM_COLOUR),
+        ] {
+            if let Some(record) = runs.records.first() {
+                let points: Vec<(f64, f64)> = record
+                    .iter()
+                    .map(|s| (s.record.step as f64, scale * value(s)))
+                    .collect();
+                chart = chart.series(
+                    Series::new(format!("{name}, one run (seed 0)"), points)
+                        .style(Style::Dashed)
+                        .colour(colour)
+                        .width(1),
+                );
+            }
+        }
         chart = with_mean(chart, "tree", &tree_curve, TREE_COLOUR, scale);
         chart = with_mean(chart, "random", &random_curve, RANDOM_COLOUR, scale);
         if let Some((y, label)) = axis.line {
