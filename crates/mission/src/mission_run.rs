@@ -275,7 +275,8 @@ pub struct Trajectory {
     /// The vehicle.
     pub vehicle: u32,
     /// `(time, position)` at the start, at every waypoint passed, at every replan, and at
-    /// the end (or its loss); straight flight in between.
+    /// the end (or its loss); straight flight in between, except between two points of the
+    /// same time: there a `VehicleMoved` event put the vehicle elsewhere.
     pub points: Vec<(f64, Position)>,
 }
 
@@ -1057,11 +1058,17 @@ impl Mission {
             }
             Event::VehicleMoved { id, position } => {
                 if let Some(vehicle) = self.vehicles.get_mut(id) {
-                    vehicle.position = position.point();
-                    vehicle.legs.clear();
                     if let Some(trajectory) = self.trajectories.get_mut(id) {
+                        // Where it was, then where it is, at the same time: a jump, not a
+                        // flight (the trajectory had only the last waypoint passed).
+                        let here = position_of(vehicle.position);
+                        if trajectory.last() != Some(&(self.now, here)) {
+                            trajectory.push((self.now, here));
+                        }
                         trajectory.push((self.now, *position));
                     }
+                    vehicle.position = position.point();
+                    vehicle.legs.clear();
                 }
             }
         }

@@ -889,14 +889,33 @@ fn draw_vehicles(
         let Some(&last) = flown.last() else {
             continue;
         };
-        if flown.len() >= 2 {
-            let _ = writeln!(
-                svg,
-                "<polyline class=\"flown\" data-vehicle=\"{}\" points=\"{}\" fill=\"none\" \
-                 stroke=\"{colour}\" stroke-width=\"2.5\" stroke-linejoin=\"round\"/>",
-                trajectory.vehicle,
-                frame.points(&flown)
-            );
+        // The flight, cut where a `VehicleMoved` event put the vehicle elsewhere (two
+        // recorded points of the same time); each such jump is drawn thin and dotted.
+        let mut piece_start = 0;
+        for k in 1..=flown.len() {
+            let jump = k < flown.len() && is_jump(&trajectory.points, k);
+            if k == flown.len() || jump {
+                if k - piece_start >= 2 {
+                    let _ = writeln!(
+                        svg,
+                        "<polyline class=\"flown\" data-vehicle=\"{}\" points=\"{}\" \
+                         fill=\"none\" stroke=\"{colour}\" stroke-width=\"2.5\" \
+                         stroke-linejoin=\"round\"/>",
+                        trajectory.vehicle,
+                        frame.points(&flown[piece_start..k])
+                    );
+                }
+                piece_start = k;
+            }
+            if jump {
+                let _ = writeln!(
+                    svg,
+                    "<polyline class=\"moved\" data-vehicle=\"{}\" points=\"{}\" fill=\"none\" \
+                     stroke=\"{colour}\" stroke-width=\"1.5\" {MOVED_DASH}/>",
+                    trajectory.vehicle,
+                    frame.points(&flown[k - 1..=k])
+                );
+            }
         }
         let (x, y) = frame.px(last);
         if lost.contains_key(&trajectory.vehicle) {
@@ -933,6 +952,15 @@ fn draw_vehicles(
             trajectory.vehicle
         );
     }
+}
+
+/// The dash of a jump by a `VehicleMoved` event, in the panels and their legend.
+const MOVED_DASH: &str = "stroke-dasharray=\"1 4\" stroke-linecap=\"round\"";
+
+/// Whether recorded points `k - 1` and `k` of a trajectory are a jump: the same time, two
+/// places (a `VehicleMoved` event), not a flight.
+fn is_jump(points: &[(f64, Position)], k: usize) -> bool {
+    matches!((points.get(k - 1), points.get(k)), (Some(a), Some(b)) if a.0 == b.0 && a.1 != b.1)
 }
 
 /// The points flown by `time`, ending where the vehicle is at `time` (straight flight between
@@ -980,6 +1008,8 @@ enum Stroke {
     Solid,
     Dashed,
     Fine,
+    /// A jump by a `VehicleMoved` event.
+    Moved,
 }
 
 impl Symbol {
@@ -991,9 +1021,10 @@ impl Symbol {
                 num(x),
                 num(x + 22.0),
                 match stroke {
-                    Stroke::Solid => "stroke-width=\"2.5\"",
-                    Stroke::Dashed => "stroke-width=\"2.5\" stroke-dasharray=\"6 4\"",
-                    Stroke::Fine => "stroke-width=\"1\" stroke-dasharray=\"3 3\"",
+                    Stroke::Solid => "stroke-width=\"2.5\"".to_owned(),
+                    Stroke::Dashed => "stroke-width=\"2.5\" stroke-dasharray=\"6 4\"".to_owned(),
+                    Stroke::Fine => "stroke-width=\"1\" stroke-dasharray=\"3 3\"".to_owned(),
+                    Stroke::Moved => format!("stroke-width=\"1.5\" {MOVED_DASH}"),
                 },
                 y = num(y)
             ),
@@ -1069,6 +1100,16 @@ fn legend_entries(
             "nominal path, same order".to_owned(),
         ));
     }
+    let moved = scenario
+        .events
+        .iter()
+        .any(|e| matches!(e.event, Event::VehicleMoved { .. }));
+    if moved && drawn.is_none_or(|d| d.jump) {
+        entries.push((
+            Symbol::Line("#444", Stroke::Moved),
+            "moved by an event".to_owned(),
+        ));
+    }
     entries.push((Symbol::Dot(true), "target".to_owned()));
     if drawn.is_none_or(|d| d.visit) {
         entries.push((Symbol::Dot(false), "visited target".to_owned()));
@@ -1113,6 +1154,8 @@ struct Drawn {
     visit: bool,
     /// Whether any vehicle has been lost.
     loss: bool,
+    /// Whether any vehicle has been moved by an event.
+    jump: bool,
 }
 
 impl Drawn {
@@ -1126,6 +1169,9 @@ impl Drawn {
                 .collect(),
             visit: report.visited.iter().any(|v| v.time <= time),
             loss: report.lost.iter().any(|l| l.time <= time),
+            jump: report.trajectories.iter().any(|t| {
+                (1..t.points.len()).any(|k| t.points[k].0 <= time && is_jump(&t.points, k))
+            }),
         }
     }
 }
@@ -1485,6 +1531,49 @@ mod tests {
         let end = trajectory_svg(&scenario, &report, None);
         assert!(!end.contains("class=\"route\""));
         assert!(end.contains("end of mission"));
+    }
+
+    /// A `VehicleMoved` event is a jump, drawn thin and dotted, not a flight: the vehicle
+    /// flew from (10, 10) towards (10, 90) for 20 s, to (10, 30), and was put at (60, 30). The
+    /// trajectory had no point where it was (it drew a flight from the start to (60, 30)).
+    #[test]
+    fn a_moved_vehicle_jumps() {
+        let (scenario, report) = run(r#"(
+          name: "moved",
+          world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+          vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+          targets: [(id: 1, position: (10.0, 90.0), value: 100.0)],
+          events: [(time: 20.0, event: VehicleMoved(id: 1, position: (60.0, 30.0)))],
+        )"#);
+        let points = &report.trajectories[0].points;
+        let at_20: Vec<Position> = points
+            .iter()
+            .filter(|(t, _)| *t == 20.0)
+            .map(|&(_, p)| p)
+            .collect();
+        assert_eq!(at_20, [Position(10.0, 30.0), Position(60.0, 30.0)]);
+        let frame = Frame::new(&scenario, TITLE_ROOM);
+        let end = trajectory_svg(&scenario, &report, None);
+        let polylines = |class: &str| -> Vec<String> {
+            end.lines()
+                .filter(|l| l.starts_with(&format!("<polyline class=\"{class}\"")))
+                .map(|l| attribute(l, "<polyline", "points").to_owned())
+                .collect()
+        };
+        let jump = frame.points(&[Position(10.0, 30.0), Position(60.0, 30.0)]);
+        assert_eq!(polylines("moved"), [jump]);
+        let flown = polylines("flown");
+        assert_eq!(flown.len(), 2, "{flown:?}");
+        assert!(flown[0].ends_with(&frame.points(&[Position(10.0, 30.0)])));
+        assert!(flown[1].starts_with(&frame.points(&[Position(60.0, 30.0)])));
+        assert!(end.contains("moved by an event"));
+        // Before the move no jump is drawn, nor keyed in a legend of what is drawn.
+        let options = PanelOptions {
+            heading: true,
+            legend_of_what_is_drawn: true,
+        };
+        let start = trajectory_svg_with(&scenario, &report, Some(0), options);
+        assert!(!start.contains("class=\"moved\"") && !start.contains("moved by an event"));
     }
 
     /// A target visited, then moved under its id, is drawn visited where it was and live
