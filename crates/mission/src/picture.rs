@@ -945,7 +945,7 @@ fn draw_vehicles(
         }
         let _ = writeln!(
             svg,
-            "<text x=\"{}\" y=\"{}\" font-size=\"11\" font-weight=\"bold\" fill=\"{colour}\">V{}\
+            "<text x=\"{}\" y=\"{}\" font-size=\"11\" font-weight=\"bold\" fill=\"{colour}\" {HALO}>V{}\
              </text>",
             num(x + 8.0),
             num(y - 6.0),
@@ -1824,7 +1824,7 @@ mod tests {
     }
 
     /// Order numbers wear a white halo, so that they read over lines and areas and do not
-    /// look like the target ids (plain text).
+    /// look like the target ids (plain text); vehicle names wear one too.
     #[test]
     fn order_numbers_have_a_white_halo() {
         let (scenario, report) = run(SCENARIO);
@@ -1836,6 +1836,10 @@ mod tests {
         let id = &svg[marker..];
         let id = &id[id.find("<text").unwrap()..id.find("</text>").unwrap()];
         assert!(id.ends_with(">1") && !id.contains("paint-order"), "{id}");
+        // A vehicle's name wears one too: it reads over an obstacle it flies beside.
+        let end = svg.find(">V1</text>").unwrap();
+        let name = &svg[svg[..end].rfind("<text").unwrap()..end];
+        assert!(name.contains("paint-order=\"stroke\""), "{name}");
     }
 
     /// A legend longer than the world is tall makes the picture taller, not cut off.
