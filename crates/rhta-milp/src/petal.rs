@@ -11,7 +11,7 @@
 //! them, and which order suffers least depends on the other petals.
 
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
 use rayon::prelude::*;
@@ -92,7 +92,7 @@ struct Label {
 const PARALLEL_WORK_THRESHOLD: usize = 20_000;
 
 /// Partial petals a vehicle's enumeration processes between two looks at the clock (and at
-/// whether another vehicle's enumeration has stopped): each costs up to one extension per
+/// whether a vehicle before it has overflowed): each costs up to one extension per
 /// open target, so the clock costs nothing next to them, and a few hundred of them take
 /// well under a millisecond.
 const LABELS_PER_CHECK: usize = 256;
@@ -111,7 +111,10 @@ pub(crate) enum EnumerationStop {
 ///
 /// Stops as soon as one vehicle holds more than `options.max_petals` petals, or `deadline`
 /// passes (checked every [`LABELS_PER_CHECK`] partial petals of each vehicle); the other
-/// vehicles' enumerations, in parallel, stop at their next check.
+/// vehicles' enumerations, in parallel, stop at their next check, except that an overflow
+/// stops only the vehicles after it in the problem's order: so the vehicle an overflow names
+/// is the first in order whose petals overflow, whatever the threads did (each vehicle
+/// before it runs to its end or its own overflow, at most the cap).
 pub(crate) fn enumerate(
     problem: &Problem,
     state: &PlanState,
@@ -143,7 +146,8 @@ pub(crate) fn enumerate(
         cost_to_go,
         max_petals: options.max_petals,
         deadline,
-        stopped: AtomicBool::new(false),
+        first_overflow: AtomicUsize::new(usize::MAX),
+        past_deadline: AtomicBool::new(false),
     };
     if context.past_deadline() {
         return Err(EnumerationStop::Deadline);
@@ -188,8 +192,11 @@ struct Context<'a> {
     cost_to_go: f64,
     max_petals: usize,
     deadline: Option<Instant>,
-    /// Set when one vehicle's enumeration stops, so that the others stop too.
-    stopped: AtomicBool,
+    /// The first vehicle, in order, whose petals overflowed (`usize::MAX`: none yet): the
+    /// vehicles after it stop.
+    first_overflow: AtomicUsize,
+    /// Set when the deadline has passed: every vehicle stops.
+    past_deadline: AtomicBool,
 }
 
 impl Context<'_> {
@@ -197,22 +204,31 @@ impl Context<'_> {
         self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 
-    /// Whether to stop now: another vehicle stopped, or the deadline passed.
-    fn should_stop(&self) -> bool {
-        if self.stopped.load(Ordering::Relaxed) {
+    /// Whether vehicle `v` stops now: a vehicle before it overflowed, or the deadline
+    /// passed. An overflow of a vehicle after it does not stop it: it may overflow too, and
+    /// then it is the one to name.
+    fn should_stop(&self, v: usize) -> bool {
+        if self.past_deadline.load(Ordering::Relaxed)
+            || self.first_overflow.load(Ordering::Relaxed) < v
+        {
             return true;
         }
         if self.past_deadline() {
-            self.stopped.store(true, Ordering::Relaxed);
+            self.past_deadline.store(true, Ordering::Relaxed);
             return true;
         }
         false
     }
 
-    /// The petals of vehicle `v`. `Err(Deadline)` also when another vehicle's enumeration
-    /// stopped first (`enumerate` then reports that one's reason).
+    /// Records that vehicle `v`'s petals overflowed.
+    fn overflowed(&self, v: usize) {
+        self.first_overflow.fetch_min(v, Ordering::Relaxed);
+    }
+
+    /// The petals of vehicle `v`. `Err(Deadline)` also when a vehicle before it overflowed
+    /// (`enumerate` then reports that one).
     fn vehicle_petals(&self, v: usize) -> Result<Vec<Petal>, EnumerationStop> {
-        if self.should_stop() {
+        if self.should_stop(v) {
             return Err(EnumerationStop::Deadline);
         }
         let start = Label {
@@ -230,7 +246,7 @@ impl Context<'_> {
         let mut labels_seen = 0usize;
         let mut processed = 0usize;
         let too_many = |found| {
-            self.stopped.store(true, Ordering::Relaxed);
+            self.overflowed(v);
             EnumerationStop::TooManyPetals {
                 error: RhtaError::TooManyPetals {
                     vehicle: self.problem.vehicles[v].id,
@@ -242,7 +258,7 @@ impl Context<'_> {
         };
         let mut tick = || {
             processed += 1;
-            processed.is_multiple_of(LABELS_PER_CHECK) && self.should_stop()
+            processed.is_multiple_of(LABELS_PER_CHECK) && self.should_stop(v)
         };
         for _ in 0..self.horizon {
             let mut next: HashMap<(Vec<u16>, u16), Vec<Label>> = HashMap::new();
@@ -474,6 +490,81 @@ mod tests {
         };
         let petals = enumerate(&problem, &state, 3, &enough, None).unwrap();
         assert!(!petals.is_empty());
+    }
+
+    /// An overflow stops only the vehicles after it, so that the first vehicle in order to
+    /// overflow is the one named, whichever thread got there first (any overflow stopped
+    /// every vehicle, and a later vehicle's overflow could stop an earlier one's).
+    #[test]
+    fn an_overflow_stops_only_the_vehicles_after_it() {
+        let problem = plane_problem(
+            (1..=3)
+                .map(|id| (VehicleSpec::new(id, 1.0), (0.0, f64::from(id))))
+                .collect(),
+            vec![(TargetSpec::new(1, 100.0), (1.0, 0.0))],
+        );
+        let state = PlanState::new(&problem);
+        let open = state.open_targets(&problem);
+        let sensitive = vec![false; open.len()];
+        let context = Context {
+            problem: &problem,
+            state: &state,
+            open: &open,
+            sensitive: &sensitive,
+            horizon: 1,
+            discount: 1.0,
+            cost_to_go: 0.0,
+            max_petals: 10,
+            deadline: None,
+            first_overflow: AtomicUsize::new(usize::MAX),
+            past_deadline: AtomicBool::new(false),
+        };
+        let stops = || (0..3).map(|v| context.should_stop(v)).collect::<Vec<_>>();
+        assert_eq!(stops(), [false, false, false]);
+        context.overflowed(1);
+        assert_eq!(stops(), [false, false, true]);
+        context.overflowed(2);
+        assert_eq!(
+            stops(),
+            [false, false, true],
+            "a later overflow changes nothing"
+        );
+        context.overflowed(0);
+        assert_eq!(stops(), [false, true, true]);
+        context.past_deadline.store(true, Ordering::Relaxed);
+        assert_eq!(stops(), [true, true, true]);
+    }
+
+    /// When every vehicle overflows, the error names the first in order, on the parallel
+    /// path too.
+    #[test]
+    fn an_overflow_names_the_first_vehicle_in_order_every_time() {
+        let problem = plane_problem(
+            (1..=8)
+                .map(|id| (VehicleSpec::new(id, 1.0), (0.0, f64::from(id))))
+                .collect(),
+            (1..=14)
+                .map(|id| (TargetSpec::new(id, 100.0), (f64::from(id), 0.0)))
+                .collect(),
+        );
+        let options = RhtaOptions {
+            horizon: 3,
+            max_petals: 100,
+            ..RhtaOptions::default()
+        };
+        let state = PlanState::new(&problem);
+        // 8 vehicles x 14^3 is past the threshold: the parallel path. Each vehicle has one
+        // petal per set of up to 3 of the 14 targets, 469, past the cap.
+        assert!(8 * 14usize.pow(3) >= PARALLEL_WORK_THRESHOLD);
+        for _ in 0..20 {
+            match enumerate(&problem, &state, 3, &options, None).unwrap_err() {
+                EnumerationStop::TooManyPetals {
+                    error: RhtaError::TooManyPetals { vehicle, .. },
+                    ..
+                } => assert_eq!(vehicle, 1),
+                other => panic!("{other:?}"),
+            }
+        }
     }
 
     #[test]
