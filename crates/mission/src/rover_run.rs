@@ -653,10 +653,16 @@ impl<L: Rover> Rover for TrackedLink<'_, L> {
         let odometry = self.link.read_pose()?;
         let truth = self.scenario_pose(odometry);
         self.truth.push(truth.position);
+        // A read that took several queued packets steps the filter over all their periods.
+        let periods = self.link.poses_in_last_read().max(1) as f64;
         Ok(Pose {
-            position: self.tracker.observe(truth.position, self.period),
+            position: self.tracker.observe(truth.position, self.period * periods),
             heading: truth.heading,
         })
+    }
+
+    fn poses_in_last_read(&self) -> usize {
+        self.link.poses_in_last_read()
     }
 }
 
@@ -865,6 +871,53 @@ fn drive_link(
 mod tests {
     use super::*;
     use uavplan_rover_hw::protocol::Command;
+
+    /// A link whose robot drives along x at 0.1 m a packet and is read every third packet.
+    struct BehindLink {
+        packets: u32,
+    }
+
+    impl Rover for BehindLink {
+        fn send(&mut self, _: uavplan_rover_hw::DriveCommand) -> Result<(), LinkError> {
+            Ok(())
+        }
+
+        fn read_pose(&mut self) -> Result<Pose, LinkError> {
+            self.packets += 3;
+            Ok(Pose::new(0.1 * f64::from(self.packets), 0.0, 0.0))
+        }
+
+        fn poses_in_last_read(&self) -> usize {
+            3
+        }
+    }
+
+    /// A read that took three queued packets steps the filter over three periods: its
+    /// velocity is the robot's (it was three times as fast, each read one period).
+    #[test]
+    fn the_filter_steps_over_every_packet_a_read_took() {
+        let period = 0.1;
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let sensor =
+            PositioningSensor::new(PositioningParams::thesis(Vec::new()).without_dropouts(), 7)
+                .unwrap();
+        let mut link = BehindLink { packets: 0 };
+        let mut tracked = TrackedLink {
+            link: &mut link,
+            start,
+            origin: None,
+            tracker: PositionTracker::new(sensor, KalmanParams::rover(), start.position).unwrap(),
+            period,
+            truth: Vec::new(),
+        };
+        for _ in 0..60 {
+            tracked.read_pose().unwrap();
+        }
+        assert_eq!(tracked.poses_in_last_read(), 3);
+        let velocity = tracked.tracker.filter().velocity();
+        // 0.1 m a packet of 0.1 s: 1 m/s.
+        assert!((velocity.x - 1.0).abs() < 0.05, "{velocity:?}");
+    }
 
     fn fig5_5() -> Scenario {
         let path =

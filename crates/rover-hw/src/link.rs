@@ -89,6 +89,8 @@ pub struct PioneerLink<S: Read + Write> {
     robot_identity: Vec<String>,
     malformed: u64,
     last_sip: Option<Sip>,
+    /// Information packets the last `read_pose` took.
+    sips_in_last_read: usize,
     closed: bool,
     /// Switches the stream between blocking (with its read timeout) and non-blocking reads,
     /// for taking what has already arrived without waiting; `None` for a stream that
@@ -180,6 +182,7 @@ impl<S: Read + Write> PioneerLink<S> {
             robot_identity: Vec::new(),
             malformed: 0,
             last_sip: None,
+            sips_in_last_read: 0,
             closed: false,
             set_nonblocking,
         };
@@ -387,21 +390,31 @@ impl<S: Read + Write> Rover for PioneerLink<S> {
     fn read_pose(&mut self) -> Result<Pose, LinkError> {
         self.read_available()?;
         let mut newest = None;
+        let mut taken = 0;
         while let Some(payload) = self.decoder.next_frame() {
             match ServerPacket::decode(&payload) {
-                Ok(ServerPacket::Sip(sip)) => newest = Some(self.take_sip(sip)),
+                Ok(ServerPacket::Sip(sip)) => {
+                    newest = Some(self.take_sip(sip));
+                    taken += 1;
+                }
                 Ok(_) => {}
                 Err(_) => self.malformed += 1,
             }
         }
         if let Some(pose) = newest {
+            self.sips_in_last_read = taken;
             return Ok(pose);
         }
         let sip = self.wait_for("server information packet", |packet| match packet {
             ServerPacket::Sip(sip) => Some(sip),
             _ => None,
         })?;
+        self.sips_in_last_read = 1;
         Ok(self.take_sip(sip))
+    }
+
+    fn poses_in_last_read(&self) -> usize {
+        self.sips_in_last_read
     }
 }
 

@@ -21,6 +21,14 @@ pub trait Rover {
     /// Returns the newest pose, waiting for one only when none is new since the last read.
     fn read_pose(&mut self) -> Result<Pose, LinkError>;
 
+    /// How many of the robot's pose reports the last [`Rover::read_pose`] took: 1, or more
+    /// when the reader fell behind and reports queued up (the pose is the newest of them); 0
+    /// before the first read of a link. A filter fed once per read advances by that many
+    /// report periods.
+    fn poses_in_last_read(&self) -> usize {
+        1
+    }
+
     /// Stops the rover.
     fn stop(&mut self) -> Result<(), LinkError> {
         self.send(DriveCommand::STOP)
