@@ -155,7 +155,8 @@ pub fn trajectory_svg_with(
     let mut svg = String::new();
 
     // As tall as the world, or as the legend if it is taller.
-    let legend_height = frame.top + 8.0 + 20.0 * legend.len() as f64 + MARGIN;
+    // The legend's rows and the scale bar under them.
+    let legend_height = frame.top + 8.0 + 20.0 * (legend.len() + 1) as f64 + MARGIN;
     let (width, height) = (frame.width + LEGEND_WIDTH, frame.height.max(legend_height));
     open_svg(&mut svg, width, height);
     svg.push_str(
@@ -1189,6 +1190,37 @@ fn draw_legend(svg: &mut String, entries: &[(Symbol, String)], frame: &Frame) {
             escape(label)
         );
     }
+    // The scale bar: a round length of the world, at most 80 px.
+    let length = scale_bar_length(frame.scale);
+    let (y, end) = (
+        frame.top + 8.0 + 20.0 * entries.len() as f64,
+        x + length * frame.scale,
+    );
+    let _ = writeln!(
+        svg,
+        "<path class=\"scale\" d=\"M{x0} {top} V{bottom} H{end} V{top}\" fill=\"none\" \
+         stroke=\"#333\" stroke-width=\"1.5\"/>\n<text x=\"{}\" y=\"{}\" \
+         font-size=\"12\">{} m</text>",
+        num(end + 8.0),
+        num(y + 4.0),
+        tick_label(length),
+        x0 = num(x),
+        top = num(y - 4.0),
+        bottom = num(y + 3.0),
+        end = num(end),
+    );
+}
+
+/// The longest round length (1, 2 or 5 times a power of ten) of at most 80 px at `scale` px
+/// a metre.
+fn scale_bar_length(scale: f64) -> f64 {
+    let most = 80.0 / scale;
+    let power = 10f64.powf(most.log10().floor());
+    [5.0, 2.0, 1.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&length| length <= most)
+        .unwrap_or(power)
 }
 
 /// The smallest and the largest of `sigmas` (finite ones), or the one value if they are all
@@ -1366,7 +1398,7 @@ fn escape(text: &str) -> String {
 mod tests {
     use super::{
         Frame, MARGIN, PanelOptions, TITLE_ROOM, centroid, escape, label_half_width, label_spot,
-        nice_ceiling, num, timing_svg, trajectory_svg, trajectory_svg_with,
+        nice_ceiling, num, scale_bar_length, timing_svg, trajectory_svg, trajectory_svg_with,
     };
     use crate::{MissionOptions, MissionReport, Position, Scenario, run_mission};
 
@@ -1531,6 +1563,28 @@ mod tests {
         let end = trajectory_svg(&scenario, &report, None);
         assert!(!end.contains("class=\"route\""));
         assert!(end.contains("end of mission"));
+    }
+
+    /// Every panel has a scale bar under its legend: a round length of at most 80 px.
+    #[test]
+    fn panels_have_a_scale_bar() {
+        // 100 m on 560 px is 5.6 px a metre: 10 m is 56 px, 20 m would be 112.
+        assert_eq!(scale_bar_length(5.6), 10.0);
+        assert_eq!(scale_bar_length(0.056), 1000.0);
+        assert_eq!(scale_bar_length(0.02), 2000.0);
+        assert_eq!(scale_bar_length(30.0), 2.0);
+        assert_eq!(scale_bar_length(1000.0), 0.05);
+        let (scenario, report) = run(SCENARIO);
+        let svg = trajectory_svg(&scenario, &report, Some(0));
+        assert!(svg.contains("class=\"scale\""), "{svg}");
+        assert!(svg.contains(">10 m</text>"));
+        let d = attribute(&svg, "class=\"scale\"", "d");
+        let numbers: Vec<f64> = d
+            .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .filter_map(|n| n.parse().ok())
+            .collect();
+        // M x top V bottom H end V top: the bar is end - x = 56 px long.
+        assert!((numbers[3] - numbers[0] - 56.0).abs() < 1e-9, "{d}");
     }
 
     /// A `VehicleMoved` event is a jump, drawn thin and dotted, not a flight: the vehicle
