@@ -674,8 +674,7 @@ pub(crate) fn change_row(
 /// the quick run's limit) has no column, and the axis under the columns says so. `heading` is
 /// the title without the planners, which the columns name.
 fn change_chart(heading: &str, runs: &[&GraphRun]) -> Result<String> {
-    let mut labels = Vec::new();
-    let (mut each, mut average) = (Vec::new(), Vec::new());
+    let mut columns = Vec::new();
     let mut not_run = Vec::new();
     for planner in Planner::ROBUST {
         let changes: Vec<(f64, f64)> = runs.iter().filter_map(|r| r.change(planner)).collect();
@@ -683,37 +682,49 @@ fn change_chart(heading: &str, runs: &[&GraphRun]) -> Result<String> {
             not_run.push(planner.name());
             continue;
         }
-        for (what, pick) in [("mean", 0), ("sd", 1)] {
-            let x = labels.len() as f64;
-            let values: Vec<f64> = changes
-                .iter()
-                .map(|c| if pick == 0 { c.0 } else { c.1 })
-                .collect();
-            each.extend(values.iter().map(|&value| (x, value)));
-            average.push((x, Summary::of(&values).mean));
-            labels.push(format!("{} {what}", planner.name()));
-        }
+        columns.push((
+            format!("{} mean", planner.name()),
+            changes.iter().map(|c| c.0).collect(),
+        ));
+        columns.push((
+            format!("{} sd", planner.name()),
+            changes.iter().map(|c| c.1).collect(),
+        ));
     }
-    LineChart::new(
+    let chart = LineChart::new(
         &format!("{heading} ({})", graphs(runs.len())),
         &not_run_note(&not_run),
         "change from nominal Dijkstra (%)",
     )
-    .x_ticks(XTicks::Labels(labels))
-    .horizontal_line(0.0, "nominal")
-    // The averages first, so that the graphs' smaller points show on top of them.
-    .series(
-        Series::new("average over graphs", average)
-            .style(Style::Points)
-            .width(5)
-            .colour(palette(1)),
-    )
-    .series(
-        Series::new("each graph", each)
-            .style(Style::Points)
-            .colour(palette(0)),
-    )
-    .to_svg()
+    .horizontal_line(0.0, "nominal");
+    column_points(chart, columns)
+}
+
+/// `chart` with a categorical axis of `columns` (label, one value per graph): each graph's
+/// value as a point, and over them the average as a larger one.
+fn column_points(chart: LineChart, columns: Vec<(String, Vec<f64>)>) -> Result<String> {
+    let (mut each, mut average) = (Vec::new(), Vec::new());
+    for (x, (_, values)) in columns.iter().enumerate() {
+        let x = x as f64;
+        each.extend(values.iter().map(|&value| (x, value)));
+        average.push((x, Summary::of(values).mean));
+    }
+    let labels = columns.into_iter().map(|(label, _)| label).collect();
+    chart
+        .x_ticks(XTicks::Labels(labels))
+        // The averages first, so that the graphs' smaller points show on top of them.
+        .series(
+            Series::new("average over graphs", average)
+                .style(Style::Points)
+                .width(5)
+                .colour(palette(1)),
+        )
+        .series(
+            Series::new("each graph", each)
+                .style(Style::Points)
+                .colour(palette(0)),
+        )
+        .to_svg()
 }
 
 /// The note under a chart's columns on the planners that have none.
@@ -737,8 +748,7 @@ fn cost_chart(
     runs: &[&GraphRun],
     pick: fn(&Outcome) -> f64,
 ) -> Result<String> {
-    let mut labels = Vec::new();
-    let (mut each, mut average) = (Vec::new(), Vec::new());
+    let mut columns = Vec::new();
     let mut not_run = Vec::new();
     for planner in Planner::ALL {
         let values: Vec<f64> = runs
@@ -747,31 +757,16 @@ fn cost_chart(
             .collect();
         if values.is_empty() {
             not_run.push(planner.name());
-            continue;
+        } else {
+            columns.push((planner.name().to_owned(), values));
         }
-        let x = labels.len() as f64;
-        each.extend(values.iter().map(|&value| (x, value)));
-        average.push((x, Summary::of(&values).mean));
-        labels.push(planner.name().to_owned());
     }
-    LineChart::new(
+    let chart = LineChart::new(
         heading,
         &not_run_note(&not_run),
         &format!("{what} of path cost"),
-    )
-    .x_ticks(XTicks::Labels(labels))
-    .series(
-        Series::new("average over graphs", average)
-            .style(Style::Points)
-            .width(5)
-            .colour(palette(1)),
-    )
-    .series(
-        Series::new("each graph", each)
-            .style(Style::Points)
-            .colour(palette(0)),
-    )
-    .to_svg()
+    );
+    column_points(chart, columns)
 }
 
 /// The chart of a cost-distribution figure as the thesis draws it (sec. 3.6.3: "the mean
