@@ -230,6 +230,13 @@ pub fn replay_text(report: &ReplayReport) -> String {
             step.edges_removed,
             equal
         );
+        if step.ignored {
+            let _ = writeln!(
+                out,
+                "{:>8}  the vehicle was lost with a popped-up obstacle before: nothing to update",
+                ""
+            );
+        }
         for vehicle in &step.lost_vehicles {
             let _ = writeln!(
                 out,

@@ -958,7 +958,9 @@ impl Mission {
                 },
             );
         } else {
-            self.visit_times.insert(target.id, self.now);
+            // An `after` naming the id is met by its first visit: a target popped up again
+            // under the id and visited once more does not move its followers' windows.
+            self.visit_times.entry(target.id).or_insert(self.now);
             self.visits.push(Visit {
                 target: target.id,
                 vehicle: vehicle_id,

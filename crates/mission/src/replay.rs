@@ -1,6 +1,7 @@
 //! Replaying a scenario's events on the cost map, incrementally and from scratch, with the
 //! time of each phase (thesis sec. 2.3, Fig. 2-5(b)).
 
+use std::collections::BTreeSet;
 use std::time::Instant;
 
 use serde::Serialize;
@@ -42,6 +43,9 @@ pub struct ReplayStep {
     /// The vehicles strictly inside an obstacle as it pops up, lost with it (as in the
     /// mission loop) by an update of their own before the obstacle's, both in this step.
     pub lost_vehicles: Vec<u32>,
+    /// The event names a vehicle this replay lost with a popped-up obstacle before (a
+    /// `VehicleLost` or `VehicleMoved` that the mission loop ignores too): nothing changed.
+    pub ignored: bool,
     /// Edges the update added.
     pub edges_added: usize,
     /// Edges the update removed.
@@ -141,6 +145,8 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
         dijkstra: start.elapsed().as_secs_f64(),
     };
     let mut steps = Vec::with_capacity(scenario.events.len());
+    // Vehicles lost with a popped-up obstacle.
+    let mut lost: BTreeSet<u32> = BTreeSet::new();
     for timed in &scenario.events {
         let change = timed
             .event
@@ -157,6 +163,14 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
                 .collect(),
             _ => Vec::new(),
         };
+        // The mission loop ignores an event of a vehicle it has lost already; so does this.
+        let ignored = match &change {
+            WorldChange::VehicleLost(id) | WorldChange::VehicleMoved { id, .. } => {
+                lost.contains(id)
+            }
+            _ => false,
+        };
+        lost.extend(&lost_vehicles);
         let mut incremental = PhaseSeconds::default();
         let mut refresh = RefreshStats::default();
         let (mut edges_added, mut edges_removed) = (0, 0);
@@ -183,7 +197,9 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
                 .collect();
             timed_update(&|graph| graph.update_terminals(&keys, &[]))?;
         }
-        timed_update(&|graph| graph.apply(&change))?;
+        if !ignored {
+            timed_update(&|graph| graph.apply(&change))?;
+        }
 
         let current = graph.scene();
         let start = Instant::now();
@@ -203,6 +219,7 @@ pub fn replay(scenario: &Scenario, verify: bool) -> Result<ReplayReport, ReplayE
             scratch,
             refresh,
             lost_vehicles,
+            ignored,
             edges_added,
             edges_removed,
             nodes: graph.node_count(),
@@ -280,6 +297,19 @@ mod tests {
             "the vehicle's edge to the target went"
         );
         assert!(report.steps[..4].iter().all(|s| s.lost_vehicles.is_empty()));
+        assert!(report.steps.iter().all(|s| !s.ignored));
+        // A later event of the lost vehicle changes nothing (it stopped the replay with
+        // "vehicle 1 is not a node").
+        let later = text.replace(
+            "(5.0, 5.0), (0.0, 5.0)]))),",
+            "(5.0, 5.0), (0.0, 5.0)]))),\n(time: 20.0, event: VehicleMoved(id: 1, position: (30.0, 30.0))),",
+        );
+        let scenario = Scenario::from_ron_str(&later, "replay.ron").unwrap();
+        let report = replay(&scenario, true).unwrap();
+        let moved = report.steps.last().unwrap();
+        assert_eq!(moved.event, "VehicleMoved(1)");
+        assert!(moved.ignored && moved.equal == Some(true));
+        assert_eq!((moved.edges_added, moved.edges_removed), (0, 0));
     }
 
     #[test]

@@ -627,6 +627,8 @@ struct TrackedLink<'a, L: Rover> {
     tracker: PositionTracker,
     period: f64,
     truth: Vec<Point>,
+    /// Information packets the reads took, the drive's robot time in periods.
+    packets: usize,
 }
 
 impl<L: Rover> TrackedLink<'_, L> {
@@ -654,9 +656,12 @@ impl<L: Rover> Rover for TrackedLink<'_, L> {
         let truth = self.scenario_pose(odometry);
         self.truth.push(truth.position);
         // A read that took several queued packets steps the filter over all their periods.
-        let periods = self.link.poses_in_last_read().max(1) as f64;
+        let packets = self.link.poses_in_last_read().max(1);
+        self.packets += packets;
         Ok(Pose {
-            position: self.tracker.observe(truth.position, self.period * periods),
+            position: self
+                .tracker
+                .observe(truth.position, self.period * packets as f64),
             heading: truth.heading,
         })
     }
@@ -674,11 +679,12 @@ struct Course<'a> {
     obstacles: &'a [(u32, Polygon)],
 }
 
-/// The drive as the report gives it.
+/// The drive as the report gives it; it took `periods` control periods of `period` robot
+/// seconds (more than its cycles over a link whose reads took queued packets).
 fn drive_summary(
     report: &DriveReport,
     truth: &[Point],
-    period: f64,
+    (periods, period): (usize, f64),
     course: &Course<'_>,
 ) -> Result<RoverDrive, RoverRunError> {
     let last = truth.last().copied().unwrap_or(course.goal);
@@ -701,7 +707,7 @@ fn drive_summary(
         mean_cross_track: report.mean_cross_track,
         max_estimate_error,
         cycles: report.poses.len(),
-        duration: report.poses.len() as f64 * period,
+        duration: periods as f64 * period,
         driven_length: polyline_length(truth),
         distance_to_goal,
         closest_obstacle: closest_obstacle(course.obstacles, truth),
@@ -764,7 +770,8 @@ pub fn run_rover(
             let report =
                 drive_path(&mut recorded, &mut follower, budget).map_err(RoverRunError::Link)?;
             let (fixes, dropouts) = recorded.rover.fix_counts();
-            let drive = drive_summary(&report, &recorded.truth, period, &course)?;
+            let periods = (report.poses.len(), period);
+            let drive = drive_summary(&report, &recorded.truth, periods, &course)?;
             let link = LinkStats {
                 link: options.link.name(),
                 poses: report.poses.len() as u64,
@@ -845,10 +852,12 @@ fn drive_link(
         tracker: PositionTracker::new(sensor, KalmanParams::rover(), start.position)?,
         period: options.link_period,
         truth: Vec::new(),
+        packets: 0,
     };
     let report = drive_path(&mut tracked, follower, course.budget).map_err(RoverRunError::Link)?;
     let (fixes, dropouts) = tracked.tracker.fix_counts();
     let truth = std::mem::take(&mut tracked.truth);
+    let packets = tracked.packets;
     let decoder = link.decoder_stats();
     let stats = LinkStats {
         link: options.link.name(),
@@ -863,7 +872,7 @@ fn drive_link(
         server: None,
     };
     link.close().map_err(RoverRunError::Link)?;
-    let drive = drive_summary(&report, &truth, options.link_period, course)?;
+    let drive = drive_summary(&report, &truth, (packets, options.link_period), course)?;
     Ok((drive, stats))
 }
 
@@ -909,11 +918,14 @@ mod tests {
             tracker: PositionTracker::new(sensor, KalmanParams::rover(), start.position).unwrap(),
             period,
             truth: Vec::new(),
+            packets: 0,
         };
         for _ in 0..60 {
             tracked.read_pose().unwrap();
         }
         assert_eq!(tracked.poses_in_last_read(), 3);
+        // The drive's time counts every packet, not every read.
+        assert_eq!(tracked.packets, 180);
         let velocity = tracked.tracker.filter().velocity();
         // 0.1 m a packet of 0.1 s: 1 m/s.
         assert!((velocity.x - 1.0).abs() < 0.05, "{velocity:?}");

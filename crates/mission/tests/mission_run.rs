@@ -340,6 +340,53 @@ fn a_visited_predecessor_is_not_waited_for_when_its_id_pops_up_again_later() {
     assert!((moved - without).abs() < 1e-9, "{moved} against {without}");
 }
 
+/// An `after` is met by the predecessor's first visit: a target popped up again under its id
+/// and visited once more does not move the follower's window (the second visit's time
+/// overwrote the first, and the follower waited for it).
+#[test]
+fn a_second_visit_of_a_re_popped_id_does_not_move_its_followers_window() {
+    let text = |late_events: &str| {
+        format!(
+            r#"(
+        name: "visited, moved, visited again",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0), (id: 2, position: (90.0, 10.0), speed: 1.0)],
+        targets: [
+            (id: 1, position: (10.0, 30.0), value: 100.0),
+            (id: 3, position: (90.0, 90.0), value: 100.0, after: [(target: 1, gap: 30.0)]),
+        ],
+        events: [{late_events}],
+    )"#
+        )
+    };
+    let moved = run(&parse(&text(
+        "(time: 40.0, event: RemoveTarget(1)), \
+         (time: 45.0, event: PopUpTarget((id: 1, position: (10.0, 50.0), value: 100.0)))",
+    )));
+    let visits = |report: &MissionReport, id| -> Vec<f64> {
+        report
+            .visited
+            .iter()
+            .filter(|v| v.target == id)
+            .map(|v| v.time)
+            .collect()
+    };
+    let again = visits(&moved, 1);
+    assert_eq!(again.len(), 2, "{:?}", moved.visited);
+    assert_eq!(again[0], 20.0);
+    // The second visit opens nothing: target 3 is visited when vehicle 2 gets there, at 80 s
+    // (50 s after the first visit, as without the move), not 30 s after the second.
+    assert!(again[1] + 30.0 > 80.0, "{again:?}");
+    let without = run(&parse(&text("")));
+    let (moved, without) = (visits(&moved, 3), visits(&without, 3));
+    assert_eq!(moved.len(), 1);
+    assert!(
+        (moved[0] - without[0]).abs() < 1e-9,
+        "{moved:?} against {without:?}"
+    );
+    assert!((moved[0] - 80.0).abs() < 1e-9, "{moved:?}");
+}
+
 #[test]
 fn with_an_alpha_the_route_goes_around_the_uncertain_region() {
     let scenario = parse(

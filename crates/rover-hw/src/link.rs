@@ -388,6 +388,7 @@ impl<S: Read + Write> Rover for PioneerLink<S> {
     /// that paused does not act on stale packets; when none has arrived it waits for the
     /// next. The pose is the robot's odometry, unwrapped, in metres and radians.
     fn read_pose(&mut self) -> Result<Pose, LinkError> {
+        self.sips_in_last_read = 0;
         self.read_available()?;
         let mut newest = None;
         let mut taken = 0;

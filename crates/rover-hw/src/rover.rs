@@ -22,9 +22,9 @@ pub trait Rover {
     fn read_pose(&mut self) -> Result<Pose, LinkError>;
 
     /// How many of the robot's pose reports the last [`Rover::read_pose`] took: 1, or more
-    /// when the reader fell behind and reports queued up (the pose is the newest of them); 0
-    /// before the first read of a link. A filter fed once per read advances by that many
-    /// report periods.
+    /// when the reader fell behind and reports queued up (the pose is the newest of them). A
+    /// filter fed once per read advances by that many report periods. A link says 0 before
+    /// its first read and after a read that failed.
     fn poses_in_last_read(&self) -> usize {
         1
     }
