@@ -90,7 +90,9 @@ impl GraphVersion {
 /// Edges incident to removed nodes are listed in `removed_edges`; edges of added nodes in
 /// `added_edges`. A moved vehicle keeps its slot: its old edges are removed, its new ones
 /// added, and it is listed in `moved_nodes`. The delta also knows which version of the graph
-/// it leads from and to ([`GraphDelta::versions`]).
+/// it leads from and to ([`GraphDelta::versions`]): so two deltas are equal only when they
+/// are of the same update, and a delta made by hand (its versions are the default) is refused
+/// by [`crate::CostMap::refresh`]; deltas come from the graph's updates.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct GraphDelta {
     /// Nodes added, with their slots.

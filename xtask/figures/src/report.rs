@@ -122,65 +122,78 @@ pub fn render(results: &[FigureResult], quick: bool) -> String {
             results.len()
         ));
     }
-    push_summary(&mut out, results);
+    let rows = table_rows(results);
+    push_summary(&mut out, &rows);
     out.push_str("| figure | item | thesis | ours | verdict | why they differ |\n");
     out.push_str("| --- | --- | --- | --- | --- | --- |\n");
-    for result in results {
-        match &result.outcome {
-            Ok(rows) if rows.is_empty() => {
-                let ours = format!("see {}.svg", result.id);
-                let row =
-                    ReportRow::new(result.title, "", ours, "").with_verdict(Verdict::NoComparison);
-                push_row(&mut out, result.id, &row, row.verdict.word());
-            }
-            Ok(rows) => {
-                for row in rows {
-                    push_row(&mut out, result.id, row, row.verdict.word());
-                }
-            }
-            Err(error) => {
-                let row = ReportRow::new(result.title, "", format!("FAILED: {error}"), "");
-                push_row(&mut out, result.id, &row, "-");
-            }
-        }
+    for (id, row, verdict) in &rows {
+        let verdict = verdict.map_or("-", Verdict::word);
+        push_row(&mut out, id, row, verdict);
     }
     out
 }
 
+/// Every row of the table, with its figure and verdict: a figure's own rows; for a figure
+/// with none, one that points to its chart (nothing to compare); for a figure that failed,
+/// one that says so (no verdict).
+fn table_rows(results: &[FigureResult]) -> Vec<(&'static str, ReportRow, Option<Verdict>)> {
+    let mut rows = Vec::new();
+    for result in results {
+        match &result.outcome {
+            Ok(own) if own.is_empty() => {
+                let ours = format!("see {}.svg", result.id);
+                let row =
+                    ReportRow::new(result.title, "", ours, "").with_verdict(Verdict::NoComparison);
+                rows.push((result.id, row, Some(Verdict::NoComparison)));
+            }
+            Ok(own) => {
+                rows.extend(
+                    own.iter()
+                        .map(|row| (result.id, row.clone(), Some(row.verdict))),
+                );
+            }
+            Err(error) => {
+                let row = ReportRow::new(result.title, "", format!("FAILED: {error}"), "");
+                rows.push((result.id, row, None));
+            }
+        }
+    }
+    rows
+}
+
 /// The verdicts counted, the figures of each verdict but agreement, what is not drawn, and
 /// the notation.
-fn push_summary(out: &mut String, results: &[FigureResult]) {
-    let rows: Vec<(&str, Verdict)> = results
-        .iter()
-        .filter_map(|result| Some((result.id, result.outcome.as_ref().ok()?)))
-        .flat_map(|(id, rows)| rows.iter().map(move |row| (id, row.verdict)))
-        .collect();
-    let count = |verdict| rows.iter().filter(|row| row.1 == verdict).count();
+fn push_summary(out: &mut String, rows: &[(&str, ReportRow, Option<Verdict>)]) {
+    let count = |verdict| rows.iter().filter(|row| row.2 == verdict).count();
     let figures = |verdict| {
         let mut ids: Vec<&str> = rows
             .iter()
-            .filter(|row| row.1 == verdict)
+            .filter(|row| row.2 == Some(verdict))
             .map(|row| row.0)
             .collect();
         ids.dedup();
         ids.join(", ")
     };
     out.push_str("## Summary\n\n");
+    let failed = match count(None) {
+        0 => String::new(),
+        n => format!(", and {n} are of figures that failed"),
+    };
     out.push_str(&format!(
-        "Of the table's {} rows, {} agree with the thesis, {} differ from it (each says why), \
-         {} are not reproduced, and {} have nothing to compare (the thesis gives no value, \
-         only a curve, or an absolute time of its own machine).\n\n",
+        "Of the table's {} rows, {} agree with the thesis, {} differ from it, {} are not \
+         reproduced, {} have nothing to compare (the thesis prints no value for them, or an \
+         absolute time of its own machine){failed}.\n\n",
         rows.len(),
-        count(Verdict::Agrees),
-        count(Verdict::Differs),
-        count(Verdict::NotReproduced),
-        count(Verdict::NoComparison),
+        count(Some(Verdict::Agrees)),
+        count(Some(Verdict::Differs)),
+        count(Some(Verdict::NotReproduced)),
+        count(Some(Verdict::NoComparison)),
     ));
     for (verdict, label) in [
         (Verdict::Differs, "Differ"),
         (Verdict::NotReproduced, "Not reproduced"),
     ] {
-        if count(verdict) > 0 {
+        if count(Some(verdict)) > 0 {
             out.push_str(&format!("- {label}: {}.\n", figures(verdict)));
         }
     }
@@ -257,8 +270,9 @@ mod tests {
         assert!(report.contains("Mode: quick"));
         assert!(report.contains("Figures: 3 run, 1 failed."));
         assert!(report.contains(
-            "Of the table's 2 rows, 1 agree with the thesis, 1 differ from it (each says why), \
-             0 are not reproduced, and 0 have nothing to compare"
+            "Of the table's 4 rows, 1 agree with the thesis, 1 differ from it, 0 are not \
+             reproduced, 1 have nothing to compare (the thesis prints no value for them, or an \
+             absolute time of its own machine), and 1 are of figures that failed."
         ));
         assert!(report.contains("- Differ: fig2-5b.\n"));
         assert!(!report.contains("- Not reproduced:"));

@@ -390,7 +390,8 @@ impl Figure for Fig2_2 {
                 ours,
                 why,
             )
-            .differs_if(name == "fig2-4"));
+            // The thesis's "about 50%": within 15 points agrees.
+            .differs_if(name == "fig2-4" && (100.0 * shares[0].0 - 50.0).abs() > 15.0));
         }
 
         // (a) and (b): fig2-4 from scratch, per replan; (c) the share of every scenario.

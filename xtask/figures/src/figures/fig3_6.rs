@@ -207,7 +207,11 @@ impl Figure for Fig3_6 {
                     ),
                     "robust below nominal in every case (values not printed)",
                     summary.describe(3, "%"),
-                    "",
+                    if summary.max >= 0.0 {
+                        "not below nominal on every graph: the row above says why"
+                    } else {
+                        ""
+                    },
                 )
                 .differs_if(summary.max >= 0.0),
             );

@@ -7,7 +7,7 @@ use anyhow::{Result, ensure};
 
 use super::statistics::median;
 use super::table3_2::{Experiment, GraphRun, Planner, experiment};
-use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
 
 /// Fig. 3-9.
 pub(crate) struct Fig3_9;
@@ -230,7 +230,10 @@ impl Figure for Fig3_9 {
                     fit.describe(),
                     format!("{note}{}", growth_why(*curve, &fit, points)),
                 )
-                .with_verdict(Verdict::Differs),
+                // Within two standard errors of the thesis's exponent agrees.
+                .differs_if(fit.standard_error.is_none_or(|error| {
+                    (fit.exponent - curve.thesis_exponent()).abs() > 2.0 * error
+                })),
             );
         }
         let svg = chart::line_chart(self.title(), "log10 nodes", "log10 seconds", &chart_series)?;
@@ -253,7 +256,10 @@ impl Figure for Fig3_9 {
                 .and_then(|(_, points)| points.iter().find(|p| p.nodes == nodes))
                 .copied()
         };
-        for (nodes, thesis) in [(50, "10x and 1000x"), (200, "100x and 10,000x")] {
+        for (nodes, thesis, thesis_ratios) in [
+            (50, "10x and 1000x", (10.0, 1000.0)),
+            (200, "100x and 10,000x", (100.0, 10_000.0)),
+        ] {
             let arsp = at(Curve::Planner(Planner::Arsp), nodes);
             let ratio = |curve| match (at(curve, nodes), arsp) {
                 (Some(t), Some(a)) => Some(t.seconds / a.seconds),
@@ -317,7 +323,15 @@ impl Figure for Fig3_9 {
                 ),
                 format!("{note}{why}"),
             )
-            .with_verdict(Verdict::Differs));
+            // Within a factor of 3 of the thesis's ratio, each of RDSP and Bertsimas-Sim
+            // (every d, the method the thesis describes), agrees.
+            .differs_if(
+                [(ratio(rdsp), thesis_ratios.0), (ratio(every_d), thesis_ratios.1)]
+                    .iter()
+                    .any(|&(ours, thesis)| {
+                        ours.is_none_or(|ours| !(thesis / 3.0..=thesis * 3.0).contains(&ours))
+                    }),
+            ));
         }
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -329,15 +329,28 @@ impl Figure for Fig4_14 {
             tree.seeds() - firsts.count,
             random.seeds() - random_firsts.count,
         );
-        let weakly = lead < 2.0 || tree_never > random_never;
-        let support = format!(
-            "the tree finds every target {:.0} steps earlier on average, {lead:.1} standard \
-             errors of the difference, and misses one in {tree_never} of {} seeds against \
-             random search's {random_never}: {} support for \"at an earlier stage\"; ",
-            random_firsts.mean - firsts.mean,
-            tree.seeds(),
-            if weakly { "weak" } else { "clear" },
-        );
+        // Without a seed of each that finds every target there is no lead to measure (and
+        // NaN is not clear support).
+        let (weakly, support) = if firsts.count == 0 {
+            (true, "the tree finds every target in no seed; ".to_owned())
+        } else if random_firsts.count == 0 {
+            (
+                false,
+                "random search finds every target in no seed; ".to_owned(),
+            )
+        } else {
+            let weakly = lead.is_nan() || lead < 2.0 || tree_never > random_never;
+            let support = format!(
+                "the tree finds every target {:.0} steps earlier on average, {lead:.1} \
+                 standard errors of the difference, and misses one in {tree_never} of {} seeds \
+                 against random search's {random_never}: {} support for \"at an earlier \
+                 stage\"; ",
+                random_firsts.mean - firsts.mean,
+                tree.seeds(),
+                if weakly { "weak" } else { "clear" },
+            );
+            (weakly, support)
+        };
         let short = if tree.steps() < 500 {
             "the thesis's step 500 is past this run's end, so a seed that finds every target later shows as never; "
                 .to_owned()

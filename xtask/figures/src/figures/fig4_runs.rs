@@ -327,7 +327,9 @@ impl TreeAgainstRandom {
     }
 
     /// A chart and CSV of `value` against the step for both planners: the mean over seeds
-    /// on top of the band of the smallest and largest seed, each `scale`d (100 for percent).
+    /// on top of the band of the smallest and largest seed, and seed 0's run dashed (the one
+    /// run the thesis draws; `<planner>_seed_0_*` in the CSV), each `scale`d (100 for
+    /// percent).
     pub(crate) fn curve_figure(
         &self,
         title: &str,
@@ -346,24 +348,29 @@ impl TreeAgainstRandom {
         };
         chart = with_band(chart, "tree", &tree_curve, TREE_COLOUR, scale);
         chart = with_band(chart, "random", &random_curve, RANDOM_COLOUR, scale);
-        // The thesis draws one run: seed 0's, thin and dashed, under the means (the mean over seeds
-        // averages its swings away).
-        for (name, runs, colour) in [
-            ("tree", &self.tree, TREE_COLOUR),
-            ("random", &self.random, RANDOM_COLOUR),
+        // The thesis draws one run: seed 0's, thin and dashed, under the means (the mean over
+        // seeds averages its swings away).
+        let seed_0 = |runs: &Runs| -> Vec<Summary> {
+            runs.records.first().map_or(Vec::new(), |record| {
+                record.iter().map(|s| Summary::of(&[value(s)])).collect()
+            })
+        };
+        let (tree_seed_0, random_seed_0) = (seed_0(&self.tree), seed_0(&self.random));
+        for (name, run, colour) in [
+            ("tree", &tree_seed_0, TREE_COLOUR),
+            ("random", &random_seed_0, RANDOM_COLOUR),
         ] {
-            if let Some(record) = runs.records.first() {
-                let points: Vec<(f64, f64)> = record
-                    .iter()
-                    .map(|s| (s.record.step as f64, scale * value(s)))
-                    .collect();
-                chart = chart.series(
-                    Series::new(format!("{name}, one run (seed 0)"), points)
-                        .style(Style::Dashed)
-                        .colour(colour)
-                        .width(1),
-                );
-            }
+            let points: Vec<(f64, f64)> = run
+                .iter()
+                .enumerate()
+                .map(|(step, s)| (step as f64, scale * s.mean))
+                .collect();
+            chart = chart.series(
+                Series::new(format!("{name}, one run (seed 0)"), points)
+                    .style(Style::Dashed)
+                    .colour(colour)
+                    .width(1),
+            );
         }
         chart = with_mean(chart, "tree", &tree_curve, TREE_COLOUR, scale);
         chart = with_mean(chart, "random", &random_curve, RANDOM_COLOUR, scale);
@@ -371,7 +378,15 @@ impl TreeAgainstRandom {
             chart = chart.horizontal_line(y, label);
         }
         let svg = chart.to_svg()?;
-        let csv = curves_csv(&[("tree", &tree_curve), ("random", &random_curve)], scale);
+        let csv = curves_csv(
+            &[
+                ("tree", &tree_curve),
+                ("random", &random_curve),
+                ("tree_seed_0", &tree_seed_0),
+                ("random_seed_0", &random_seed_0),
+            ],
+            scale,
+        );
         Ok((svg, csv))
     }
 

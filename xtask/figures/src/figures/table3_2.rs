@@ -556,7 +556,12 @@ impl Figure for Table3_2 {
                      and {ARSP_SCALE_WHY}"
                 ),
             )
-            .with_verdict(Verdict::Differs),
+            // More than two binomial standard errors from the thesis's share (2 of 8) differs.
+            .differs_if({
+                let (share, thesis) = (unchanged as f64 / runs.len().max(1) as f64, 0.25);
+                let error = (thesis * (1.0 - thesis) / runs.len().max(1) as f64).sqrt();
+                (share - thesis).abs() > 2.0 * error
+            }),
         );
         let statuses: Vec<MilpStatus> = experiment
             .runs
@@ -650,7 +655,8 @@ pub(crate) fn change_row(
             thesis,
             "not run",
             format!("{note}RDSP is run only up to the quick run's size limit"),
-        );
+        )
+        .with_verdict(Verdict::NoComparison);
     }
     let means: Vec<f64> = changes.iter().map(|c| c.0).collect();
     let sds: Vec<f64> = changes.iter().map(|c| c.1).collect();
