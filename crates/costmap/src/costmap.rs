@@ -258,6 +258,11 @@ impl CostMap {
         to: NodeKey,
     ) -> Option<TerminalPath> {
         self.assert_of(graph);
+        self.path_on(graph, from, to)
+    }
+
+    /// [`CostMap::path`] on a graph already checked to be this map's.
+    fn path_on(&self, graph: &VisibilityGraph, from: NodeKey, to: NodeKey) -> Option<TerminalPath> {
         let length = self.cost(from, to)?;
         let (tree, end) = self.row(from, to)?;
         // The tree path from its source to `end`, walked back from `end`.
@@ -299,7 +304,7 @@ impl CostMap {
             .map(|&a| {
                 nodes
                     .iter()
-                    .map(|&b| self.path(graph, a, b).map(|p| p.waypoints))
+                    .map(|&b| self.path_on(graph, a, b).map(|p| p.waypoints))
                     .collect()
             })
             .collect();

@@ -126,17 +126,30 @@ pub fn render(results: &[FigureResult], quick: bool) -> String {
     push_summary(&mut out, &rows);
     out.push_str("| figure | item | thesis | ours | verdict | why they differ |\n");
     out.push_str("| --- | --- | --- | --- | --- | --- |\n");
-    for (id, row, verdict) in &rows {
-        let verdict = verdict.map_or("-", Verdict::word);
-        push_row(&mut out, id, row, verdict);
+    for table_row in &rows {
+        let verdict = table_row.verdict().map_or("-", Verdict::word);
+        push_row(&mut out, table_row.id, &table_row.row, verdict);
     }
     out
 }
 
-/// Every row of the table, with its figure and verdict: a figure's own rows; for a figure
-/// with none, one that points to its chart (nothing to compare); for a figure that failed,
-/// one that says so (no verdict).
-fn table_rows(results: &[FigureResult]) -> Vec<(&'static str, ReportRow, Option<Verdict>)> {
+/// One row of the table: its figure, the row, and whether it stands for a figure that failed.
+struct TableRow {
+    id: &'static str,
+    row: ReportRow,
+    failed: bool,
+}
+
+impl TableRow {
+    /// The row's verdict; none for a failed figure.
+    fn verdict(&self) -> Option<Verdict> {
+        (!self.failed).then_some(self.row.verdict)
+    }
+}
+
+/// Every row of the table: a figure's own rows; for a figure with none, one that points to
+/// its chart (nothing to compare); for a figure that failed, one that says so.
+fn table_rows(results: &[FigureResult]) -> Vec<TableRow> {
     let mut rows = Vec::new();
     for result in results {
         match &result.outcome {
@@ -144,17 +157,26 @@ fn table_rows(results: &[FigureResult]) -> Vec<(&'static str, ReportRow, Option<
                 let ours = format!("see {}.svg", result.id);
                 let row =
                     ReportRow::new(result.title, "", ours, "").with_verdict(Verdict::NoComparison);
-                rows.push((result.id, row, Some(Verdict::NoComparison)));
+                rows.push(TableRow {
+                    id: result.id,
+                    row,
+                    failed: false,
+                });
             }
             Ok(own) => {
-                rows.extend(
-                    own.iter()
-                        .map(|row| (result.id, row.clone(), Some(row.verdict))),
-                );
+                rows.extend(own.iter().map(|row| TableRow {
+                    id: result.id,
+                    row: row.clone(),
+                    failed: false,
+                }));
             }
             Err(error) => {
                 let row = ReportRow::new(result.title, "", format!("FAILED: {error}"), "");
-                rows.push((result.id, row, None));
+                rows.push(TableRow {
+                    id: result.id,
+                    row,
+                    failed: true,
+                });
             }
         }
     }
@@ -163,13 +185,13 @@ fn table_rows(results: &[FigureResult]) -> Vec<(&'static str, ReportRow, Option<
 
 /// The verdicts counted, the figures of each verdict but agreement, what is not drawn, and
 /// the notation.
-fn push_summary(out: &mut String, rows: &[(&str, ReportRow, Option<Verdict>)]) {
-    let count = |verdict| rows.iter().filter(|row| row.2 == verdict).count();
+fn push_summary(out: &mut String, rows: &[TableRow]) {
+    let count = |verdict| rows.iter().filter(|row| row.verdict() == verdict).count();
     let figures = |verdict| {
         let mut ids: Vec<&str> = rows
             .iter()
-            .filter(|row| row.2 == Some(verdict))
-            .map(|row| row.0)
+            .filter(|row| row.verdict() == Some(verdict))
+            .map(|row| row.id)
             .collect();
         ids.dedup();
         ids.join(", ")
