@@ -321,8 +321,9 @@ fn shifted(position: TextPosition, start: TextPosition) -> TextPosition {
 }
 
 /// The scenario of a `POST /api/run` body `text`, validated, with its errors located in
-/// `text` itself: the scenario's own text is cut out of the body and parsed, and the
-/// positions of its errors moved to where that text begins.
+/// `text` itself: the scenario's own text is cut out of the body and parsed, the positions
+/// of its errors moved to where that text begins, and a parse error's field put under
+/// `scenario`.
 fn parse_scenario_within(text: &str) -> Result<Scenario, ApiError> {
     // The body has parsed, so its `scenario` field is written, and is one JSON value.
     let start = TextPosition::of_field(text, "scenario")
@@ -339,14 +340,22 @@ fn parse_scenario_within(text: &str) -> Result<Scenario, ApiError> {
                 format,
                 line,
                 column,
+                field,
                 message,
             } => {
                 let at = shifted(TextPosition { line, column }, start);
+                // The field's path from the body, which holds the scenario under `scenario`.
+                let field = Some(match field {
+                    Some(field) if field.starts_with('[') => format!("scenario{field}"),
+                    Some(field) => format!("scenario.{field}"),
+                    None => "scenario".to_owned(),
+                });
                 ScenarioError::Parse {
                     file,
                     format,
                     line: at.line,
                     column: at.column,
+                    field,
                     message,
                 }
             }

@@ -275,11 +275,11 @@ async fn request_body_errors_name_the_line_and_column_in_the_body_as_sent() {
         ),
         (
             "{\"horizon\": 2,\n  \"scenario\": {\"name\": 1}}",
-            "request body:2:24: invalid type: integer `1`, expected a string",
+            "request body:2:24: scenario.name: invalid type: integer `1`, expected a string",
         ),
         (
             "{\"scenario\": {\"name\": \"x\"}}",
-            "request body:1:26: missing field `world`",
+            "request body:1:26: scenario: missing field `world`",
         ),
     ] {
         let answer = error_of(body).await;
@@ -318,7 +318,7 @@ async fn request_body_errors_name_the_line_and_column_in_the_body_as_sent() {
         let body: Value = serde_json::from_str(&body).unwrap();
         assert_eq!(
             body,
-            json!({"error": "request body:1:10: invalid type: integer `1`, expected a string"})
+            json!({"error": "request body:1:10: name: invalid type: integer `1`, expected a string"})
         );
     }
     // Not UTF-8: where the text stops being text.

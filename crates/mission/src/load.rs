@@ -5,6 +5,7 @@ use crate::locate::TextPosition;
 use crate::scenario::Scenario;
 use crate::validate::{EntityRef, Problem};
 use serde::de::DeserializeOwned;
+use serde_path_to_error::Path as FieldPath;
 use std::fmt;
 use std::io::{self, Write as _};
 use std::path::{Path, PathBuf};
@@ -78,7 +79,7 @@ pub enum ScenarioError {
     },
     /// The text is not a scenario in the format: bad syntax, a missing or misspelt field,
     /// a value of the wrong type.
-    #[error("{}:{line}:{column}: {message}", file.display())]
+    #[error("{}:{line}:{column}: {}{message}", file.display(), FieldPrefix(field))]
     Parse {
         /// The file.
         file: PathBuf,
@@ -88,6 +89,9 @@ pub enum ScenarioError {
         line: usize,
         /// Column of the fault, from 1.
         column: usize,
+        /// The field the parser was in, as far as it had read (`vehicles[0].id`, `events[2]`);
+        /// `None` at the top level. A field the message names itself is not repeated here.
+        field: Option<String>,
         /// The parser's message.
         message: String,
     },
@@ -185,6 +189,7 @@ impl Scenario {
                 format,
                 line: error.line,
                 column: error.column,
+                field: error.field,
                 message: error.message,
             })?;
         scenario
@@ -264,6 +269,8 @@ pub(crate) struct SyntaxError {
     pub(crate) line: usize,
     /// Column of the fault, from 1.
     pub(crate) column: usize,
+    /// The field the parser was in, as far as known (`vehicles[0].id`).
+    pub(crate) field: Option<String>,
     /// The parser's message, without a position.
     pub(crate) message: String,
 }
@@ -284,25 +291,101 @@ pub(crate) fn deserialize<T: DeserializeOwned>(
     format: Format,
 ) -> Result<T, SyntaxError> {
     match format {
-        Format::Ron => ron::Options::default()
-            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
-            .from_str(text)
-            .map_err(|error| SyntaxError {
-                line: error.span.start.line,
-                column: error.span.start.col,
-                message: ron_message(text, &error),
-            }),
-        Format::Json => serde_json::from_str(text).map_err(|error| {
-            let (line, column) = (error.line(), error.column());
-            // serde_json appends the position to its message; we put it in front.
-            let message = error.to_string();
-            let suffix = format!(" at line {line} column {column}");
-            SyntaxError {
-                line,
-                column: column.max(1),
-                message: message.strip_suffix(&suffix).unwrap_or(&message).to_owned(),
+        Format::Ron => {
+            let options = ron::Options::default()
+                .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+            let ron_error = |error: ron::error::SpannedError, path: Option<&FieldPath>| {
+                let message = ron_message(text, &error);
+                SyntaxError {
+                    line: error.span.start.line,
+                    column: error.span.start.col,
+                    field: field_path(path, &message),
+                    message,
+                }
+            };
+            let mut deserializer = ron::Deserializer::from_str_with_options(text, &options)
+                .map_err(|error| ron_error(error, None))?;
+            let value = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
+                let path = error.path().clone();
+                let error = deserializer.span_error(error.into_inner());
+                ron_error(error, Some(&path))
+            })?;
+            deserializer
+                .end()
+                .map_err(|error| ron_error(deserializer.span_error(error), None))?;
+            Ok(value)
+        }
+        Format::Json => {
+            let json_error = |error: serde_json::Error, path: Option<&FieldPath>| {
+                let (line, column) = (error.line(), error.column());
+                // serde_json appends the position to its message; we put it in front.
+                let message = error.to_string();
+                let suffix = format!(" at line {line} column {column}");
+                let message = message.strip_suffix(&suffix).unwrap_or(&message).to_owned();
+                SyntaxError {
+                    line,
+                    column: column.max(1),
+                    field: field_path(path, &message),
+                    message,
+                }
+            };
+            let mut deserializer = serde_json::Deserializer::from_str(text);
+            let value = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
+                let path = error.path().clone();
+                json_error(error.into_inner(), Some(&path))
+            })?;
+            deserializer
+                .end()
+                .map_err(|error| json_error(error, None))?;
+            Ok(value)
+        }
+    }
+}
+
+/// The path of the field the parser was in (`vehicles[0].id`), as far as it is known: a
+/// syntax error inside a value whose key was not read yet ends the path there. A last field
+/// or variant `message` names already (an unknown field, `sped`) is left off the path; an
+/// error at the top level has none.
+fn field_path(path: Option<&FieldPath>, message: &str) -> Option<String> {
+    use serde_path_to_error::Segment;
+    let known: Vec<&Segment> = path
+        .into_iter()
+        .flatten()
+        .take_while(|segment| !matches!(segment, Segment::Unknown))
+        .collect();
+    let named_in_message = |segment: &Segment| match segment {
+        Segment::Map { key } => message.contains(&format!("`{key}`")),
+        Segment::Enum { variant } => message.contains(variant.as_str()),
+        _ => false,
+    };
+    let shown = match known.split_last() {
+        Some((last, rest)) if named_in_message(last) => rest,
+        _ => &known[..],
+    };
+    let mut text = String::new();
+    for segment in shown {
+        match segment {
+            Segment::Seq { index } => text.push_str(&format!("[{index}]")),
+            named => {
+                if !text.is_empty() {
+                    text.push('.');
+                }
+                text.push_str(&named.to_string());
             }
-        }),
+        }
+    }
+    (!text.is_empty()).then_some(text)
+}
+
+/// Shows a parse error's field as the prefix of its message: `vehicles[0].id: `, or nothing.
+pub(crate) struct FieldPrefix<'a>(pub(crate) &'a Option<String>);
+
+impl fmt::Display for FieldPrefix<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(field) => write!(f, "{field}: "),
+            None => Ok(()),
+        }
     }
 }
 
@@ -440,7 +523,39 @@ mod tests {
         check(
             Format::Ron,
             &VALID.replace("speed", "sped"),
-            "bad.ron:4:44: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
+            "bad.ron:4:44: vehicles[0]: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
+        );
+    }
+
+    #[test]
+    fn parse_errors_name_the_field_at_fault() {
+        // Into lists, structs and an event's variant, in both formats.
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "(id: 1, position: (9.0, 9.0)",
+                "(id: -1, position: (9.0, 9.0)",
+            ),
+            "bad.ron:5:19: targets[0].id: Integer is out of bounds",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "\n)",
+                "\n  events: [(time: 1.0, event: PopUpTarget((id: 2, position: (5.0, \"a\"))))],\n)",
+            ),
+            "bad.ron:6:67: events[0].event.PopUpTarget.position[1]: Expected float",
+        );
+        check(
+            Format::Json,
+            r#"{"name": "x", "world": {"min": [0.0, 0.0], "max": [1.0, true]}}"#,
+            "bad.json:1:60: world.max[1]: invalid type: boolean `true`, expected f64",
+        );
+        // A syntax error before the key is read ends the path at what holds it.
+        check(
+            Format::Ron,
+            &VALID.replace("position: (1.0, 1.0),", "position: (1.0, 1.0)"),
+            "bad.ron:4:43: vehicles[0]: Expected comma",
         );
     }
 
@@ -454,7 +569,7 @@ mod tests {
         check(
             Format::Json,
             "{\"name\": ",
-            "bad.json:1:9: EOF while parsing a value",
+            "bad.json:1:9: name: EOF while parsing a value",
         );
     }
 
@@ -482,16 +597,20 @@ mod tests {
             "\u{feff}(name: \"x\", world: (min: (0, 0), max: (0, 0)), vehicles: [], targets: [])",
             "bad.ron:1:20: world: min (0.0, 0.0) must be below and to the left of max (0.0, 0.0)",
         );
-        check(Format::Ron, "(name: 1)", "bad.ron:1:7: Expected string");
+        check(
+            Format::Ron,
+            "(name: 1)",
+            "bad.ron:1:7: name: Expected string",
+        );
         check(
             Format::Ron,
             "\u{feff}(name: 1)",
-            "bad.ron:1:7: Expected string",
+            "bad.ron:1:7: name: Expected string",
         );
         check(
             Format::Ron,
             &format!("\u{feff}{}", VALID.replace("speed", "sped")),
-            "bad.ron:4:44: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
+            "bad.ron:4:44: vehicles[0]: Unexpected field named `sped` in `Vehicle`, expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
         );
         check(
             Format::Ron,
@@ -525,7 +644,7 @@ mod tests {
         check(
             Format::Ron,
             &with_window("(open: 100, clse: 200)"),
-            "bad.ron:6:25: Unexpected field named `clse` in `TimeWindow`, expected either `open` or `close` instead",
+            "bad.ron:6:25: targets[0].window: Unexpected field named `clse` in `TimeWindow`, expected either `open` or `close` instead",
         );
         check(
             Format::Ron,
@@ -548,18 +667,18 @@ mod tests {
         check(
             Format::Ron,
             &with_risk("Risk(0.4)"),
-            "bad.ron:5:69: Risk takes a named field: write `Risk(sigma: 0.4)`, not `Risk(0.4)`",
+            "bad.ron:5:69: sam_sites[0].risk: Risk takes a named field: write `Risk(sigma: 0.4)`, not `Risk(0.4)`",
         );
         check(
             Format::Ron,
             &with_risk("Risk( -1 )"),
-            "bad.ron:5:69: Risk takes a named field: write `Risk(sigma: -1)`, not `Risk(-1)`",
+            "bad.ron:5:69: sam_sites[0].risk: Risk takes a named field: write `Risk(sigma: -1)`, not `Risk(-1)`",
         );
         // Other misspellings keep ron's message.
         check(
             Format::Ron,
             &with_risk("Risk(sgma: 0.4)"),
-            "bad.ron:5:78: Unexpected missing field named `sigma` in `Risk`",
+            "bad.ron:5:78: sam_sites[0].risk: Unexpected missing field named `sigma` in `Risk`",
         );
     }
 

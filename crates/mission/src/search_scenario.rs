@@ -31,7 +31,7 @@
 //! ```
 
 use crate::load::{
-    Format, InvalidDisplay, ReadFailure, deserialize, read_text, sort_by_position,
+    FieldPrefix, Format, InvalidDisplay, ReadFailure, deserialize, read_text, sort_by_position,
     without_byte_order_mark,
 };
 use crate::locate::TextPosition;
@@ -135,7 +135,7 @@ pub enum SearchScenarioError {
     },
     /// The text is not a search scenario: bad syntax, a missing or misspelt field, a value of
     /// the wrong type.
-    #[error("{}:{line}:{column}: {message}", file.display())]
+    #[error("{}:{line}:{column}: {}{message}", file.display(), FieldPrefix(field))]
     Parse {
         /// The file.
         file: PathBuf,
@@ -143,6 +143,9 @@ pub enum SearchScenarioError {
         line: usize,
         /// Column of the fault, from 1.
         column: usize,
+        /// The field the parser was in, as far as it had read (`uavs[0]`); `None` at the top
+        /// level. A field the message names itself is not repeated here.
+        field: Option<String>,
         /// The parser's message.
         message: String,
     },
@@ -272,6 +275,7 @@ impl SearchScenario {
                 file: origin.to_owned(),
                 line: error.line,
                 column: error.column,
+                field: error.field,
                 message: error.message,
             })?;
         scenario.validate().map_err(|problems| {
@@ -365,17 +369,17 @@ mod tests {
         check(
             Format::Ron,
             &VALID.replace("heading", "headin"),
-            "bad.ron:5:33: Unexpected field named `headin` in `UavStart`, expected either `position` or `heading` instead",
+            "bad.ron:5:33: uavs[0]: Unexpected field named `headin` in `UavStart`, expected either `position` or `heading` instead",
         );
         check(
             Format::Ron,
             &VALID.replace("],\n)", "],\n  parameters: (zeta: 0.7),\n)"),
-            "bad.ron:7:16: Unexpected field named `zeta` in `SearchParameters`, expected one of `step_length`, `max_turn`, `headings`, `planning_horizon`, `execution_horizon`, `sensor_accuracy`, `confirmation_threshold`, `weights`, `footprint_width`, `look_ahead_radius`, `look_ahead_half_angle`, `uncertainty`, `normalisation`, `cooperation`, `cooperation_distance`, `cooperation_heading_weight`, `tracking`, or `spreading` instead",
+            "bad.ron:7:16: parameters: Unexpected field named `zeta` in `SearchParameters`, expected one of `step_length`, `max_turn`, `headings`, `planning_horizon`, `execution_horizon`, `sensor_accuracy`, `confirmation_threshold`, `weights`, `footprint_width`, `look_ahead_radius`, `look_ahead_half_angle`, `uncertainty`, `normalisation`, `cooperation`, `cooperation_distance`, `cooperation_heading_weight`, `tracking`, or `spreading` instead",
         );
         check(
             Format::Json,
             "{\"name\": \"x\",\n \"steps\": 1, \"grid\": {\"width\": 5}}",
-            "bad.json:2:33: missing field `height`",
+            "bad.json:2:33: grid: missing field `height`",
         );
     }
 

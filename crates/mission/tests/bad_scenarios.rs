@@ -18,11 +18,11 @@ fn check(name: &str, expected: &str) {
 fn syntax_errors() {
     check(
         "bad-syntax.ron",
-        "tests/data/bad-syntax.ron:6:35: Expected comma",
+        "tests/data/bad-syntax.ron:6:35: vehicles[0]: Expected comma",
     );
     check(
         "bad-syntax.json",
-        "tests/data/bad-syntax.json:4:66: trailing comma",
+        "tests/data/bad-syntax.json:4:66: vehicles: trailing comma",
     );
 }
 
@@ -30,7 +30,7 @@ fn syntax_errors() {
 fn structure_errors() {
     check(
         "bad-misspelt-field.ron",
-        "tests/data/bad-misspelt-field.ron:7:36: Unexpected field named `sped` in `Vehicle`, \
+        "tests/data/bad-misspelt-field.ron:7:36: vehicles[1]: Unexpected field named `sped` in `Vehicle`, \
          expected one of `id`, `position`, `speed`, `kind`, or `available_at` instead",
     );
     check(
@@ -39,7 +39,7 @@ fn structure_errors() {
     );
     check(
         "bad-wrong-type.ron",
-        "tests/data/bad-wrong-type.ron:5:20: Integer is out of bounds",
+        "tests/data/bad-wrong-type.ron:5:20: vehicles[0].id: Integer is out of bounds",
     );
 }
 

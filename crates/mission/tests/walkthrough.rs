@@ -81,7 +81,7 @@ fn a_window_without_some_parses() {
 fn a_risk_written_risk_0_4_names_the_right_form() {
     check_error(
         "risk-without-field-name.ron",
-        "tests/walkthrough/risk-without-field-name.ron:22:58: Risk takes a named field: write `Risk(sigma: 0.4)`, not `Risk(0.4)`",
+        "tests/walkthrough/risk-without-field-name.ron:22:58: sam_sites[1].risk: Risk takes a named field: write `Risk(sigma: 0.4)`, not `Risk(0.4)`",
     );
     let fixed = std::fs::read_to_string("tests/walkthrough/risk-without-field-name.ron")
         .unwrap()
