@@ -3,7 +3,9 @@
 //! plain polylines; [`LineChart`] adds options, each off by default so that `line_chart`'s
 //! output never changes: per-series style ([`Style`]: dashed, points only), colour and width,
 //! shaded [`Band`]s (a range over seeds), y limits at a physical floor or maximum, whole-number
-//! or labelled x ticks ([`XTicks`]), dashed reference lines, and the legend's place.
+//! or labelled x ticks ([`XTicks`]), logarithmic axes ticked with real values, dashed reference
+//! lines, and the legend's place. Likewise [`grouped_bar_chart`] is [`BarChart`] without its
+//! options: per-series colour, pale bars ([`Bars`]) and dashed reference lines.
 //!
 //! plotters is built without its `ttf` feature, so it needs no system fonts: its "naive" font
 //! only estimates text extents for the layout, and the SVG backend writes every label as a
@@ -69,6 +71,9 @@ fn svg_document(
 /// A bar chart with one group of bars per x label and, in each group, one bar per series, in
 /// series order; `series[i].1[j]` is the height of series `i` at `x_labels[j]`.
 ///
+/// This is [`BarChart`] with every option at its default; use that for pale bars, colours and
+/// reference lines.
+///
 /// Fails when there is no label or no series, when a series does not have one value per label,
 /// or when a value is not finite.
 ///
@@ -92,84 +97,243 @@ where
     Label: AsRef<str>,
     Name: AsRef<str>,
 {
-    ensure!(!x_labels.is_empty(), "bar chart `{title}`: no x labels");
-    ensure!(!series.is_empty(), "bar chart `{title}`: no series");
-    for (name, values) in series {
-        let name = name.as_ref();
-        ensure!(
-            values.len() == x_labels.len(),
-            "bar chart `{title}`: series `{name}` has {} values for {} x labels",
-            values.len(),
-            x_labels.len()
-        );
-        if let Some(index) = values.iter().position(|value| !value.is_finite()) {
-            bail!(
-                "bar chart `{title}`: series `{name}` value {index} is {}",
-                values[index]
-            );
+    series
+        .iter()
+        .fold(
+            BarChart::new(title, x_labels, y_label),
+            |chart, (name, values)| chart.series(Bars::new(name.as_ref(), values.clone())),
+        )
+        .to_svg()
+}
+
+/// One series of a [`BarChart`]: a bar per x label, a legend name and a fill.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bars {
+    name: String,
+    values: Vec<f64>,
+    colour: Option<RGBColor>,
+    pale: bool,
+}
+
+impl Bars {
+    /// Solid bars of the `values`, one per x label, in the palette's next colour.
+    pub fn new(name: impl Into<String>, values: Vec<f64>) -> Bars {
+        Bars {
+            name: name.into(),
+            values,
+            colour: None,
+            pale: false,
         }
     }
-    let all_values = series.iter().flat_map(|(_, values)| values.iter().copied());
-    let (low, high) = all_values.fold((0.0_f64, 0.0_f64), |(low, high), value| {
-        (low.min(value), high.max(value))
-    });
-    // Bars start at zero; leave headroom above the tallest for the legend.
-    let (low, high) = if high - low > 0.0 {
-        let span = high - low;
-        let bottom = if low < 0.0 { low - 0.05 * span } else { 0.0 };
-        (bottom, high + span * legend_headroom(series.len()))
-    } else {
-        (0.0, 1.0)
-    };
-    let groups = x_labels.len();
 
-    svg_document(|root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, (FONT, 22))
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(72)
-            .build_cartesian_2d(0.0..groups as f64, low..high)
-            .map_err(drawing_error)?;
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .max_light_lines(0)
-            .x_labels(0)
-            .y_label_formatter(&tick_label)
-            .y_desc(y_label)
-            .label_style((FONT, 14))
-            .draw()
-            .map_err(drawing_error)?;
+    /// Draws them in `colour` (see [`palette`]) instead of the palette's next one.
+    pub fn colour(mut self, colour: RGBColor) -> Bars {
+        self.colour = Some(colour);
+        self
+    }
 
-        // Each group fills 80% of its unit slot; its bars share that width equally.
-        let bar_width = 0.8 / series.len() as f64;
-        for (series_index, (name, values)) in series.iter().enumerate() {
-            let color = series_color(series_index);
-            let bars = values.iter().enumerate().map(|(group, &value)| {
-                let left = group as f64 + 0.1 + series_index as f64 * bar_width;
-                Rectangle::new([(left, 0.0), (left + bar_width, value)], color.filled())
-            });
-            chart
-                .draw_series(bars)
-                .map_err(drawing_error)?
-                .label(name.as_ref())
-                .legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled())
-                });
+    /// Fills them with a pale tint of their colour, edged in the colour itself: a second
+    /// measurement of the same quantity beside the solid bars of that colour.
+    pub fn pale(mut self) -> Bars {
+        self.pale = true;
+        self
+    }
+}
+
+/// A grouped bar chart with options; [`grouped_bar_chart`] is this with none set.
+///
+/// ```
+/// use xtask_figures::chart::{BarChart, Bars, palette};
+/// let svg = BarChart::new("Cost-map share", &["fig2-4", "city-40"], "share (%)")
+///     .series(Bars::new("from scratch", vec![0.2, 7.8]))
+///     .series(Bars::new("replayed", vec![0.1, 5.0]).colour(palette(0)).pale())
+///     .horizontal_line(50.0, "thesis: about 50%")
+///     .to_svg()
+///     .unwrap();
+/// assert!(svg.contains("thesis: about 50%") && svg.contains("replayed"));
+/// ```
+#[derive(Clone, Debug)]
+pub struct BarChart {
+    title: String,
+    x_labels: Vec<String>,
+    y_label: String,
+    series: Vec<Bars>,
+    lines: Vec<(f64, String)>,
+}
+
+impl BarChart {
+    /// A chart of one group of bars per x label, with no series yet.
+    pub fn new<Label: AsRef<str>>(title: &str, x_labels: &[Label], y_label: &str) -> BarChart {
+        BarChart {
+            title: title.to_owned(),
+            x_labels: x_labels.iter().map(|l| l.as_ref().to_owned()).collect(),
+            y_label: y_label.to_owned(),
+            series: Vec::new(),
+            lines: Vec::new(),
         }
+    }
 
-        // The group labels, centred under their groups, in pixel coordinates of the canvas.
-        let label_style =
-            TextStyle::from((FONT, 14).into_font()).pos(Pos::new(HPos::Center, VPos::Top));
-        for (group, label) in x_labels.iter().enumerate() {
-            let (x, y) = chart.backend_coord(&(group as f64 + 0.5, low));
-            root.draw(&Text::new(label.as_ref(), (x, y + 8), label_style.clone()))
+    /// Adds a series: in each group, a bar to the right of the earlier series' bars.
+    pub fn series(mut self, bars: Bars) -> BarChart {
+        self.series.push(bars);
+        self
+    }
+
+    /// Adds a dashed horizontal reference line at `y` (a value the thesis gives, a total),
+    /// drawn over the bars and named by a label above its right end; the y axis reaches it.
+    pub fn horizontal_line(mut self, y: f64, label: impl Into<String>) -> BarChart {
+        self.lines.push((y, label.into()));
+        self
+    }
+
+    /// Draws the chart.
+    ///
+    /// Fails when there is no label or no series, when a series does not have one value per
+    /// label, or when a value or a line is not finite.
+    pub fn to_svg(&self) -> Result<String> {
+        let (title, x_labels, series) = (&self.title, &self.x_labels, &self.series);
+        ensure!(!x_labels.is_empty(), "bar chart `{title}`: no x labels");
+        ensure!(!series.is_empty(), "bar chart `{title}`: no series");
+        for Bars { name, values, .. } in series {
+            ensure!(
+                values.len() == x_labels.len(),
+                "bar chart `{title}`: series `{name}` has {} values for {} x labels",
+                values.len(),
+                x_labels.len()
+            );
+            if let Some(index) = values.iter().position(|value| !value.is_finite()) {
+                bail!(
+                    "bar chart `{title}`: series `{name}` value {index} is {}",
+                    values[index]
+                );
+            }
+        }
+        for (y, label) in &self.lines {
+            ensure!(
+                y.is_finite(),
+                "bar chart `{title}`: line `{label}` is at {y}"
+            );
+        }
+        let all_values = series
+            .iter()
+            .flat_map(|bars| bars.values.iter().copied())
+            .chain(self.lines.iter().map(|&(y, _)| y));
+        let (low, high) = all_values.fold((0.0_f64, 0.0_f64), |(low, high), value| {
+            (low.min(value), high.max(value))
+        });
+        // Bars start at zero; leave headroom above the tallest for the legend.
+        let (low, high) = if high - low > 0.0 {
+            let span = high - low;
+            let bottom = if low < 0.0 { low - 0.05 * span } else { 0.0 };
+            (bottom, high + span * legend_headroom(series.len()))
+        } else {
+            (0.0, 1.0)
+        };
+        let groups = x_labels.len();
+
+        svg_document(|root| {
+            let mut chart = ChartBuilder::on(root)
+                .caption(title, (FONT, 22))
+                .margin(16)
+                .x_label_area_size(44)
+                .y_label_area_size(72)
+                .build_cartesian_2d(0.0..groups as f64, low..high)
                 .map_err(drawing_error)?;
-        }
+            chart
+                .configure_mesh()
+                .disable_x_mesh()
+                .max_light_lines(0)
+                .x_labels(0)
+                .y_label_formatter(&tick_label)
+                .y_desc(&self.y_label)
+                .label_style((FONT, 14))
+                .draw()
+                .map_err(drawing_error)?;
 
-        draw_legend(&mut chart)
-    })
+            // Each group fills 80% of its unit slot; its bars share that width equally.
+            let bar_width = 0.8 / series.len() as f64;
+            for (series_index, bars) in series.iter().enumerate() {
+                let colour = bars.colour.unwrap_or_else(|| series_color(series_index));
+                let left = |group: usize| group as f64 + 0.1 + series_index as f64 * bar_width;
+                let corners = |(group, &value): (usize, &f64)| {
+                    [(left(group), 0.0), (left(group) + bar_width, value)]
+                };
+                if bars.pale {
+                    let fill = pale(colour);
+                    let drawn = chart
+                        .draw_series(
+                            bars.values
+                                .iter()
+                                .enumerate()
+                                .map(|bar| Rectangle::new(corners(bar), fill.filled())),
+                        )
+                        .map_err(drawing_error)?;
+                    drawn.label(bars.name.as_str()).legend(move |(x, y)| {
+                        EmptyElement::at((x, y))
+                            + Rectangle::new([(0, -6), (14, 6)], fill.filled())
+                            + Rectangle::new([(0, -6), (14, 6)], colour.stroke_width(1))
+                    });
+                    chart
+                        .draw_series(
+                            bars.values
+                                .iter()
+                                .enumerate()
+                                .map(|bar| Rectangle::new(corners(bar), colour.stroke_width(1))),
+                        )
+                        .map_err(drawing_error)?;
+                } else {
+                    chart
+                        .draw_series(
+                            bars.values
+                                .iter()
+                                .enumerate()
+                                .map(|bar| Rectangle::new(corners(bar), colour.filled())),
+                        )
+                        .map_err(drawing_error)?
+                        .label(bars.name.as_str())
+                        .legend(move |(x, y)| {
+                            Rectangle::new([(x, y - 6), (x + 14, y + 6)], colour.filled())
+                        });
+                }
+            }
+
+            for (y, label) in &self.lines {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        [(0.0, *y), (groups as f64, *y)],
+                        8,
+                        5,
+                        BLACK.mix(0.6).stroke_width(1),
+                    ))
+                    .map_err(drawing_error)?;
+                let style = TextStyle::from((FONT, 13).into_font())
+                    .pos(Pos::new(HPos::Right, VPos::Bottom));
+                let (px, py) = chart.backend_coord(&(groups as f64, *y));
+                root.draw(&Text::new(label.as_str(), (px - 6, py - 3), style))
+                    .map_err(drawing_error)?;
+            }
+
+            // The group labels, centred under their groups, in pixel coordinates of the canvas.
+            let label_style =
+                TextStyle::from((FONT, 14).into_font()).pos(Pos::new(HPos::Center, VPos::Top));
+            for (group, label) in x_labels.iter().enumerate() {
+                let (x, y) = chart.backend_coord(&(group as f64 + 0.5, low));
+                root.draw(&Text::new(label.as_str(), (x, y + 8), label_style.clone()))
+                    .map_err(drawing_error)?;
+            }
+
+            draw_legend(&mut chart)
+        })
+    }
+}
+
+/// The pale tint of `colour` that [`Bars::pale`] fills with: a third of the colour on white.
+fn pale(colour: RGBColor) -> RGBColor {
+    let tint = |channel: u8| {
+        let white = 255.0 - f64::from(channel);
+        (f64::from(channel) + white * (2.0 / 3.0)).round() as u8
+    };
+    RGBColor(tint(colour.0), tint(colour.1), tint(colour.2))
 }
 
 /// A chart of one polyline per series, each point marked; `series[i].1` holds the (x, y) points
@@ -332,6 +496,8 @@ pub struct LineChart {
     y_min: Option<f64>,
     y_max: Option<f64>,
     x_ticks: XTicks,
+    log_x: bool,
+    log_y: bool,
     legend: SeriesLabelPosition,
     legend_below: bool,
 }
@@ -349,6 +515,8 @@ impl LineChart {
             y_min: None,
             y_max: None,
             x_ticks: XTicks::Auto,
+            log_x: false,
+            log_y: false,
             legend: SeriesLabelPosition::UpperRight,
             legend_below: false,
         }
@@ -392,6 +560,25 @@ impl LineChart {
     /// Where the x ticks go.
     pub fn x_ticks(mut self, x_ticks: XTicks) -> LineChart {
         self.x_ticks = x_ticks;
+        self
+    }
+
+    /// Draws the x axis on a logarithmic scale, for a quantity that grows by factors (a
+    /// graph's size): ticked at the powers of ten, or at 1, 2 and 5 times them, or at every
+    /// whole multiple of them, whichever first gives three ticks in the data's span, each
+    /// labelled with its value (`10`, `20`, `100`). A power law is a straight line on a log-log
+    /// chart ([`LineChart::log_y`] too). Every x must be positive, and the ticks automatic
+    /// ([`XTicks::Auto`]).
+    pub fn log_x(mut self) -> LineChart {
+        self.log_x = true;
+        self
+    }
+
+    /// Draws the y axis on a logarithmic scale, ticked as [`LineChart::log_x`] says, for
+    /// values that span decades (times of microseconds to seconds). Every y, reference line
+    /// and y limit must be positive.
+    pub fn log_y(mut self) -> LineChart {
+        self.log_y = true;
         self
     }
 
@@ -491,9 +678,34 @@ impl LineChart {
             series.chain(bands)
         };
         ensure!(points().next().is_some(), "line chart `{title}`: no points");
+        if self.log_x {
+            ensure!(
+                self.x_ticks == XTicks::Auto,
+                "line chart `{title}`: a log x axis takes automatic ticks"
+            );
+            if let Some((x, _)) = points().find(|&(x, _)| x <= 0.0) {
+                bail!("line chart `{title}`: x = {x} on a log x axis");
+            }
+        }
+        if self.log_y {
+            let limits = self.y_min.into_iter().chain(self.y_max);
+            let lines = self.lines.iter().map(|&(y, _)| y);
+            if let Some(y) = points()
+                .map(|(_, y)| y)
+                .chain(lines)
+                .chain(limits)
+                .find(|&y| y <= 0.0)
+            {
+                bail!("line chart `{title}`: y = {y} on a log y axis");
+            }
+        }
+        // The ranges are found in the axes' own scale (log10 of the values on a log axis),
+        // where the padding and the legend's headroom are fractions of the plot.
+        let x_axis = |x: f64| if self.log_x { x.log10() } else { x };
+        let y_axis = |y: f64| if self.log_y { y.log10() } else { y };
 
         let x_range = match &self.x_ticks {
-            XTicks::Auto => padded_range(points().map(|(x, _)| x), 0.03, 0.03),
+            XTicks::Auto => padded_range(points().map(|(x, _)| x_axis(x)), 0.03, 0.03),
             XTicks::Integers => whole_range(points().map(|(x, _)| x)),
             XTicks::Labels(labels) => {
                 let last = labels.len().saturating_sub(1) as f64;
@@ -516,6 +728,7 @@ impl LineChart {
             points()
                 .map(|(_, y)| y)
                 .chain(self.lines.iter().map(|&(y, _)| y))
+                .map(y_axis)
         };
         let padded = padded_range(ys(), below, above);
         let (data_low, data_high) = ys().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), y| {
@@ -523,20 +736,55 @@ impl LineChart {
         });
         let mut y_range = padded.clone();
         if let Some(y_min) = self.y_min {
-            y_range.start = y_range.start.max(y_min).min(data_low);
+            y_range.start = y_range.start.max(y_axis(y_min)).min(data_low);
         }
         if let Some(y_max) = self.y_max {
-            y_range.end = y_range.end.min(y_max).max(data_high);
+            y_range.end = y_range.end.min(y_axis(y_max)).max(data_high);
         }
         if y_range.end <= y_range.start {
             y_range = padded;
         }
+        let from_log =
+            |range: std::ops::Range<f64>| 10_f64.powf(range.start)..10_f64.powf(range.end);
 
-        svg_document(|root| match &self.x_ticks {
-            XTicks::Auto => self.draw(root, x_range, y_range, &tick_label),
+        svg_document(|root| {
+            if self.log_y {
+                let y_range = from_log(y_range);
+                let ticks = log_ticks(&y_range);
+                let label = log_tick_labeller(&ticks);
+                self.draw_x(root, x_range, GivenTicks::log(y_range, ticks), &label)
+            } else {
+                self.draw_x(root, x_range, y_range, &tick_label)
+            }
+        })
+    }
+
+    /// Draws the chart on the y axis given, with the x axis its options ask for; `x_range`
+    /// is in the x axis's scale (log10 of the values on a log axis).
+    fn draw_x<Y>(
+        &self,
+        root: &DrawingArea<SVGBackend<'_>, Shift>,
+        x_range: std::ops::Range<f64>,
+        y_axis: Y,
+        y_tick_label: &dyn Fn(&f64) -> String,
+    ) -> Result<()>
+    where
+        Y: AsRangedCoord<Value = f64>,
+        Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    {
+        match &self.x_ticks {
+            XTicks::Auto if self.log_x => {
+                let x_range = 10_f64.powf(x_range.start)..10_f64.powf(x_range.end);
+                let ticks = log_ticks(&x_range);
+                let label = log_tick_labeller(&ticks);
+                let x_axis = GivenTicks::log(x_range, ticks);
+                self.draw(root, x_axis, y_axis, &label, y_tick_label)
+            }
+            XTicks::Auto => self.draw(root, x_range, y_axis, &tick_label, y_tick_label),
             XTicks::Integers => {
                 let ticks = whole_ticks(&x_range);
-                self.draw(root, GivenTicks::new(x_range, ticks), y_range, &tick_label)
+                let x_axis = GivenTicks::new(x_range, ticks);
+                self.draw(root, x_axis, y_axis, &tick_label, y_tick_label)
             }
             XTicks::Labels(labels) => {
                 let ticks = (0..labels.len()).map(|i| i as f64).collect();
@@ -548,21 +796,25 @@ impl LineChart {
                         String::new()
                     }
                 };
-                self.draw(root, GivenTicks::new(x_range, ticks), y_range, &label)
+                let x_axis = GivenTicks::new(x_range, ticks);
+                self.draw(root, x_axis, y_axis, &label, y_tick_label)
             }
-        })
+        }
     }
 
-    fn draw<X>(
+    fn draw<X, Y>(
         &self,
         root: &DrawingArea<SVGBackend<'_>, Shift>,
         x_range: X,
-        y_range: std::ops::Range<f64>,
+        y_range: Y,
         x_tick_label: &dyn Fn(&f64) -> String,
+        y_tick_label: &dyn Fn(&f64) -> String,
     ) -> Result<()>
     where
         X: AsRangedCoord<Value = f64>,
         X::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+        Y: AsRangedCoord<Value = f64>,
+        Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
     {
         // A legend below takes its rows off the bottom of the canvas.
         let below = LEGEND_ROW * self.legend_rows_below();
@@ -578,7 +830,7 @@ impl LineChart {
             .configure_mesh()
             .max_light_lines(0)
             .x_label_formatter(x_tick_label)
-            .y_label_formatter(&tick_label)
+            .y_label_formatter(y_tick_label)
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
             .label_style((FONT, 14))
@@ -741,10 +993,11 @@ fn draw_legend_below(
     Ok(())
 }
 
-/// An x axis whose ticks are given. (plotters' own `with_key_points` on an `f64` range loses
-/// the value formatter that drawing the mesh needs.)
-struct GivenTicks {
-    range: RangedCoordf64,
+/// An axis whose ticks are given, linear or (`GivenTicks<LogCoord<f64>>`) logarithmic.
+/// (plotters' own `with_key_points` on an `f64` range loses the value formatter that drawing
+/// the mesh needs.)
+struct GivenTicks<R = RangedCoordf64> {
+    range: R,
     ticks: Vec<f64>,
 }
 
@@ -757,7 +1010,17 @@ impl GivenTicks {
     }
 }
 
-impl Ranged for GivenTicks {
+impl GivenTicks<LogCoord<f64>> {
+    /// A log axis over `range` (positive), ticked at `ticks`.
+    fn log(range: std::ops::Range<f64>, ticks: Vec<f64>) -> GivenTicks<LogCoord<f64>> {
+        GivenTicks {
+            range: range.log_scale().into(),
+            ticks,
+        }
+    }
+}
+
+impl<R: Ranged<ValueType = f64>> Ranged for GivenTicks<R> {
     type FormatOption = DefaultFormatting;
     type ValueType = f64;
 
@@ -776,6 +1039,51 @@ impl Ranged for GivenTicks {
 
     fn range(&self) -> std::ops::Range<f64> {
         self.range.range()
+    }
+}
+
+/// The ticks of a log axis over `range` (positive): the powers of ten in it (every k-th when
+/// there would be more than 20); where that gives fewer than three, 1, 2 and 5 times the
+/// powers of ten; where that still does, every whole multiple of them, 1 to 9 times.
+fn log_ticks(range: &std::ops::Range<f64>) -> Vec<f64> {
+    let (low, high) = (range.start.log10(), range.end.log10());
+    let decades = whole_ticks(&(low..high));
+    if decades.len() >= 3 {
+        return decades.iter().map(|&e| power_of_ten(1, e as i32)).collect();
+    }
+    let multiples = |mantissas: &[u32]| -> Vec<f64> {
+        (low.floor() as i32..=high.ceil() as i32)
+            .flat_map(|e| mantissas.iter().map(move |&m| power_of_ten(m, e)))
+            .filter(|tick| range.contains(tick))
+            .collect()
+    };
+    let ticks = multiples(&[1, 2, 5]);
+    if ticks.len() >= 3 {
+        ticks
+    } else {
+        multiples(&[1, 2, 3, 4, 5, 6, 7, 8, 9])
+    }
+}
+
+/// `mantissa` times 10 to the `exponent`, the double nearest to it (`2e-6`, not
+/// `1.9999999999999999e-6` as `2.0 * 10_f64.powi(-6)` gives), so that its label is exact.
+fn power_of_ten(mantissa: u32, exponent: i32) -> f64 {
+    format!("{mantissa}e{exponent}")
+        .parse()
+        .unwrap_or_else(|_| f64::from(mantissa) * 10_f64.powi(exponent))
+}
+
+/// The labeller of a log axis's `ticks`: each tick plainly (`0.001`, `20`, `100000`) when all
+/// are from 0.0001 to below a million, else each as a power of ten (`1e-6`, `2e3`), never the
+/// two mixed on one axis.
+fn log_tick_labeller(ticks: &[f64]) -> impl Fn(&f64) -> String + use<> {
+    let plain = ticks.iter().all(|tick| (1e-4..1e6).contains(tick));
+    move |value: &f64| {
+        if plain {
+            tick_label(value)
+        } else {
+            format!("{value:e}")
+        }
     }
 }
 
@@ -1158,6 +1466,256 @@ mod tests {
             .unwrap_err();
         assert!(error.to_string().contains("line `total`"));
         assert!(LineChart::new("t", "x", "y").to_svg().is_err());
+    }
+
+    /// The positions (x, y attributes) of the `<text>` elements whose content is `text`.
+    fn texts_at(svg: &str, text: &str) -> Vec<(f64, f64)> {
+        svg.split("<text")
+            .skip(1)
+            .filter(|element| element.contains(&format!("\n{text}\n</text>")))
+            .filter_map(|element| {
+                let attribute = |name: &str| -> Option<f64> {
+                    element
+                        .split(&format!(" {name}=\""))
+                        .nth(1)?
+                        .split('"')
+                        .next()?
+                        .parse()
+                        .ok()
+                };
+                Some((attribute("x")?, attribute("y")?))
+            })
+            .collect()
+    }
+
+    /// The position of the first `<text>` element whose content is `text`.
+    fn text_at(svg: &str, text: &str) -> Option<(f64, f64)> {
+        texts_at(svg, text).first().copied()
+    }
+
+    /// The points of every polyline drawn with `attributes` (e.g. a reference line's
+    /// `opacity="0.6"`).
+    fn polyline_points(svg: &str, attributes: &str) -> Vec<(f64, f64)> {
+        svg.split("<polyline")
+            .skip(1)
+            .filter(|element| element[..element.find('>').unwrap_or(0)].contains(attributes))
+            .flat_map(|element| {
+                let points = element.split("points=\"").nth(1).unwrap_or("");
+                let points = &points[..points.find('"').unwrap_or(0)];
+                points
+                    .split_whitespace()
+                    .filter_map(|point| {
+                        let (x, y) = point.split_once(',')?;
+                        Some((x.parse().ok()?, y.parse().ok()?))
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    /// The centres of the circles filled with `colour`.
+    fn circle_centres(svg: &str, colour: &str) -> Vec<(f64, f64)> {
+        svg.split("<circle")
+            .skip(1)
+            .filter(|element| element.contains(&format!("fill=\"{colour}\"")))
+            .filter_map(|element| {
+                let attribute = |name: &str| -> Option<f64> {
+                    element
+                        .split(&format!("{name}=\""))
+                        .nth(1)?
+                        .split('"')
+                        .next()?
+                        .parse()
+                        .ok()
+                };
+                Some((attribute("cx")?, attribute("cy")?))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_bar_chart_reference_line_is_drawn_at_its_value_and_labelled() {
+        let svg = BarChart::new("share", &["fig2-4", "city-40", "fig5-4"], "share (%)")
+            .series(Bars::new("from scratch", vec![0.2, 7.8, 0.6]))
+            .series(Bars::new("incremental", vec![0.1, 3.2, 8.3]))
+            .horizontal_line(50.0, "thesis: about 50%")
+            .to_svg()
+            .unwrap();
+        assert_svg(&svg);
+        assert!(texts(&svg).contains(&"thesis: about 50%"));
+        // The axis reaches the line, far above the bars: a tick at 50 and one beyond.
+        let ticks = numbers(&svg);
+        assert!(
+            ticks.contains(&50.0) && ticks.iter().any(|&v| v > 50.0),
+            "{ticks:?}"
+        );
+        // Every dash is at the height of the tick labelled 50, across the plot, and the label
+        // sits just above the line's right end.
+        let dashes = polyline_points(&svg, "opacity=\"0.6\"");
+        let (_, tick_y) = text_at(&svg, "50").unwrap();
+        assert!(dashes.len() > 20, "{dashes:?}");
+        assert!(
+            dashes.iter().all(|&(_, y)| y == tick_y),
+            "{dashes:?} against {tick_y}"
+        );
+        let (left, right) = dashes
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, r), &(x, _)| (l.min(x), r.max(x)));
+        assert!(right - left > 700.0, "the line spans {left}..{right}");
+        let (label_x, label_y) = text_at(&svg, "thesis: about 50%").unwrap();
+        assert!(
+            (tick_y - 10.0..tick_y).contains(&label_y),
+            "label at {label_y}"
+        );
+        assert!(label_x > right - 20.0, "label at x = {label_x}");
+        // Without the line there is neither a dash nor the label, and the axis stays low.
+        let plain = grouped_bar_chart(
+            "share",
+            &["fig2-4", "city-40", "fig5-4"],
+            &[("from scratch", vec![0.2, 7.8, 0.6])],
+            "share (%)",
+        )
+        .unwrap();
+        assert!(polyline_points(&plain, "opacity=\"0.6\"").is_empty());
+        assert!(numbers(&plain).iter().all(|&v| v < 20.0));
+        let error = BarChart::new("t", &["a"], "y")
+            .series(Bars::new("s", vec![1.0]))
+            .horizontal_line(f64::NAN, "thesis")
+            .to_svg()
+            .unwrap_err();
+        assert!(error.to_string().contains("line `thesis`"));
+    }
+
+    #[test]
+    fn pale_bars_are_a_tint_of_their_colour_edged_in_it() {
+        assert_eq!(pale(palette(0)), RGBColor(170, 208, 229));
+        let svg = BarChart::new("cost map", &["1", "2"], "ms")
+            .series(Bars::new("loop", vec![0.1, 0.1]).colour(palette(0)))
+            .series(
+                Bars::new("events only", vec![0.05, 0.02])
+                    .colour(palette(0))
+                    .pale(),
+            )
+            .to_svg()
+            .unwrap();
+        assert!(texts(&svg).contains(&"events only"));
+        // Two pale bars and the legend's swatch; each edged in the solid colour.
+        assert_eq!(svg.matches("fill=\"#AAD0E5\"").count(), 3);
+        assert_eq!(svg.matches("stroke=\"#0072B2\"").count(), 3);
+    }
+
+    #[test]
+    fn log_axes_carry_real_values_and_draw_a_power_law_straight() {
+        // t = 1e-6 N^2.5 ms, from 50 to 200 nodes: 0.018 to 0.57 ms.
+        let power_law: Vec<(f64, f64)> = [50.0, 80.0, 110.0, 140.0, 200.0]
+            .iter()
+            .map(|&n: &f64| (n, 1e-6 * n.powf(2.5)))
+            .collect();
+        let svg = LineChart::new("time against size", "nodes", "ms")
+            .series(Series::new("planner", power_law.clone()))
+            .series(Series::new("slow", vec![(50.0, 40.0), (80.0, 300.0)]))
+            .log_x()
+            .log_y()
+            .to_svg()
+            .unwrap();
+        assert_svg(&svg);
+        let ticks = numbers(&svg);
+        // The x ticks are 50, 100, 200 (too few powers of ten in the span), the y ticks the
+        // powers of ten: the values, not their logarithms (1.7, 2.3; -1, 0, 1, 2).
+        for tick in [50.0, 100.0, 200.0, 0.1, 1.0, 10.0, 100.0] {
+            assert!(ticks.contains(&tick), "no tick {tick} in {ticks:?}");
+        }
+        assert!(ticks.iter().all(|&v| v > 0.0), "{ticks:?}");
+        assert!(!ticks.contains(&2.0) && !ticks.contains(&-1.0), "{ticks:?}");
+        // Equal ratios are equal distances: 0.1 to 1 as long as 1 to 10 and 10 to 100, and
+        // 50 to 100 as 100 to 200.
+        // A y tick's label is left of the plot, an x tick's below it (100 is both).
+        let y = |t: &str| {
+            let at = texts_at(&svg, t);
+            at.iter()
+                .copied()
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .unwrap()
+                .1
+        };
+        let x = |t: &str| {
+            let at = texts_at(&svg, t);
+            at.iter()
+                .copied()
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+                .unwrap()
+                .0
+        };
+        let decade = y("0.1") - y("1");
+        assert!(decade > 50.0);
+        assert!((y("1") - y("10") - decade).abs() <= 1.0);
+        assert!((y("10") - y("100") - decade).abs() <= 1.0);
+        assert!((x("200") - x("100") - (x("100") - x("50"))).abs() <= 1.0);
+        // The power law's dots are on one straight line (to the pixel), of slope 2.5 in
+        // decades per decade.
+        let dots = circle_centres(&svg, "#0072B2");
+        assert_eq!(dots.len(), power_law.len(), "{dots:?}");
+        let (first, last) = (dots[0], dots[dots.len() - 1]);
+        for &(px, py) in &dots {
+            let on_line = first.1 + (last.1 - first.1) * (px - first.0) / (last.0 - first.0);
+            assert!((py - on_line).abs() <= 1.5, "({px}, {py}) is off the line");
+        }
+        let x_decade = (x("200") - x("50")) / 4_f64.log10();
+        let slope = (first.1 - last.1) / decade / ((last.0 - first.0) / x_decade);
+        assert!((slope - 2.5).abs() < 0.05, "slope {slope}");
+    }
+
+    #[test]
+    fn log_ticks_are_powers_of_ten_or_their_multiples() {
+        assert_eq!(
+            log_ticks(&(0.002..20_000.0)),
+            vec![0.01, 0.1, 1.0, 10.0, 100.0, 1000.0, 10_000.0]
+        );
+        assert_eq!(log_ticks(&(48.0..210.0)), vec![50.0, 100.0, 200.0]);
+        assert_eq!(
+            log_ticks(&(5.8..27.0)),
+            vec![6.0, 7.0, 8.0, 9.0, 10.0, 20.0]
+        );
+        // 61 powers of ten: every fourth.
+        let many = log_ticks(&(1e-30..1e30));
+        assert_eq!((many.len(), many[0], many[1]), (15, 1e-28, 1e-24));
+        assert_eq!(power_of_ten(2, -6), 2e-6);
+        // Plain labels where they are short, powers of ten for all where one would not be.
+        let plain = log_tick_labeller(&[0.001, 0.01, 1000.0]);
+        assert_eq!(
+            (plain(&0.001), plain(&1000.0)),
+            ("0.001".to_owned(), "1000".to_owned())
+        );
+        let powers = log_tick_labeller(&[1e-6, 1e-5, 1e-4]);
+        assert_eq!(
+            (powers(&1e-6), powers(&1e-4)),
+            ("1e-6".to_owned(), "1e-4".to_owned())
+        );
+    }
+
+    #[test]
+    fn a_log_axis_refuses_values_it_cannot_show() {
+        let chart =
+            || LineChart::new("t", "x", "y").series(Series::new("s", vec![(0.0, 1.0), (1.0, 2.0)]));
+        let error = chart().log_x().to_svg().unwrap_err();
+        assert!(
+            error.to_string().contains("x = 0 on a log x axis"),
+            "{error}"
+        );
+        let error = chart().y_min(0.0).log_y().to_svg().unwrap_err();
+        assert!(
+            error.to_string().contains("y = 0 on a log y axis"),
+            "{error}"
+        );
+        let error = LineChart::new("t", "x", "y")
+            .series(Series::new("s", vec![(1.0, 1.0), (2.0, 2.0)]))
+            .x_ticks(XTicks::Integers)
+            .log_x()
+            .to_svg()
+            .unwrap_err();
+        assert!(error.to_string().contains("automatic ticks"), "{error}");
+        // A linear x with a log y draws.
+        assert_svg(&chart().log_y().to_svg().unwrap());
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Fig. 2-5(b): cost-map time per replan of the Fig. 2-4 scenario, rebuilt from scratch
 //! against updated incrementally (thesis sec. 2.3), measured in the mission loop, where each
-//! replan also sees every vehicle moved; and the same on the scenario's events alone.
+//! replan also sees every vehicle moved; and the same on the scenario's events alone, drawn
+//! beside it in pale bars.
 
 use anyhow::{Context as _, Result};
 use uavplan_mission::{Replan, ReplayReport, replay};
@@ -9,7 +10,8 @@ use super::fig2_mission::{
     CH2_MACHINES, after_start, fig2_4_flights, load_scenario, ms, replan_label,
 };
 use super::statistics::{mean, median};
-use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
+use crate::chart::{BarChart, Bars, palette};
+use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
 
 /// The figure.
 pub(crate) struct Fig2_5b;
@@ -43,27 +45,6 @@ impl Figure for Fig2_5b {
             .clone()
             .map(|i| replan_label(i, report.replans[i].time))
             .collect();
-        let svg = chart::grouped_bar_chart(
-            &format!(
-                "Fig. 2-5(b): cost-map time per replan after the start, fig2-4, median of \
-                 {flights} flights"
-            ),
-            &labels,
-            &[
-                (
-                    "from scratch",
-                    compared.clone().map(|i| ms(scratch[i].cost_map)).collect(),
-                ),
-                (
-                    "incremental",
-                    compared
-                        .clone()
-                        .map(|i| ms(incremental[i].cost_map))
-                        .collect(),
-                ),
-            ],
-            "cost-map time (ms)",
-        )?;
         // The same comparison on the scenario's events alone (no vehicle moves), replayed
         // on the cost map without the rest of the loop: one step per event time, which is
         // one replan of the mission.
@@ -89,6 +70,57 @@ impl Figure for Fig2_5b {
             compared.clone().all(|i| events_only[i].is_some()),
             "a replan after the start has no event of the scenario at its time"
         );
+        // Each measurement a pair of bars, scratch and incremental, in the same two colours:
+        // solid for the mission loop, pale for the events only.
+        let events_only_ms = |pick: fn((f64, f64)) -> f64| -> Vec<f64> {
+            compared
+                .clone()
+                .filter_map(|i| events_only[i])
+                .map(|e| ms(pick(e)))
+                .collect()
+        };
+        let svg = BarChart::new(
+            &format!(
+                "Fig. 2-5(b): cost-map time per replan after the start, fig2-4, median of \
+                 {flights} flights or replays"
+            ),
+            &labels,
+            "cost-map time (ms)",
+        )
+        .series(
+            Bars::new(
+                "mission loop, from scratch",
+                compared.clone().map(|i| ms(scratch[i].cost_map)).collect(),
+            )
+            .colour(palette(0)),
+        )
+        .series(
+            Bars::new(
+                "mission loop, incremental",
+                compared
+                    .clone()
+                    .map(|i| ms(incremental[i].cost_map))
+                    .collect(),
+            )
+            .colour(palette(1)),
+        )
+        .series(
+            Bars::new(
+                "scenario events only (replayed), from scratch",
+                events_only_ms(|e| e.0),
+            )
+            .colour(palette(0))
+            .pale(),
+        )
+        .series(
+            Bars::new(
+                "scenario events only (replayed), incremental",
+                events_only_ms(|e| e.1),
+            )
+            .colour(palette(1))
+            .pale(),
+        )
+        .to_svg()?;
         let reduction = |scratch: f64, incremental: f64| 100.0 * (1.0 - incremental / scratch);
         let csv = csv::to_string(
             &[
@@ -162,7 +194,8 @@ impl Figure for Fig2_5b {
                 format!(
                     "Fig. 2-5(b) cost-map time reduction, scenario events only (no vehicle \
                      moves): the cost map alone replayed {flights} times, a measurement apart \
-                     from the flights; mean over {over}; CSV columns events_only_*"
+                     from the flights, drawn as the chart's pale bars; mean over {over}; CSV \
+                     columns events_only_*"
                 ),
                 "-90%",
                 format!(

@@ -15,6 +15,7 @@ use uavplan_mission::{
 
 use super::per_mode::PerMode;
 use super::statistics::{Summary, mean, median};
+use crate::chart::{BarChart, Bars};
 use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, chart, csv};
 
 /// Fig. 2-2: the cost map's share of the planning time.
@@ -447,22 +448,30 @@ impl Figure for Fig2_2 {
             ],
             "time (ms)",
         )?;
-        let share_labels: Vec<&str> = shares_by_scenario.iter().map(|(l, _)| l.as_str()).collect();
-        let shares = chart::grouped_bar_chart(
-            "(c) cost-map share of planning time, mean over replans (thesis, fig2-4: about 50%)",
+        // The thesis's share (sec. 2.1, fig2-4 from scratch) as a line the bars can be read
+        // against; ours are so much lower that the labels give them too.
+        let share_labels: Vec<String> = shares_by_scenario
+            .iter()
+            .map(|(label, [scratch, incremental])| {
+                format!("{label}: {scratch:.1}% / {incremental:.1}%")
+            })
+            .collect();
+        let shares = BarChart::new(
+            "(c) cost-map share of planning time, mean over replans (label: scratch / \
+             incremental)",
             &share_labels,
-            &[
-                (
-                    "from scratch",
-                    shares_by_scenario.iter().map(|(_, s)| s[0]).collect(),
-                ),
-                (
-                    "incremental",
-                    shares_by_scenario.iter().map(|(_, s)| s[1]).collect(),
-                ),
-            ],
             "share of planning time (%)",
-        )?;
+        )
+        .series(Bars::new(
+            "from scratch",
+            shares_by_scenario.iter().map(|(_, s)| s[0]).collect(),
+        ))
+        .series(Bars::new(
+            "incremental",
+            shares_by_scenario.iter().map(|(_, s)| s[1]).collect(),
+        ))
+        .horizontal_line(50.0, "thesis, fig2-4 from scratch: about 50%")
+        .to_svg()?;
         let svg = panel_grid(
             "Fig. 2-2: the cost map's share of planning time; (a), (b) fig2-4 per replan, cost \
              map from scratch; (c) three scenarios, both modes",

@@ -7,7 +7,8 @@ use anyhow::{Result, ensure};
 
 use super::statistics::median;
 use super::table3_2::{Experiment, GraphRun, Planner, experiment};
-use crate::{Context, Figure, FigureOutput, ReportRow, chart, csv};
+use crate::chart::{LineChart, Series};
+use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
 /// Fig. 3-9.
 pub(crate) struct Fig3_9;
@@ -47,7 +48,7 @@ impl GrowthFit {
     }
 
     /// The legend's short form: "N^1.3", "nearly constant", "N^2.0 (2 sizes)".
-    fn legend(&self) -> String {
+    pub(crate) fn legend(&self) -> String {
         if self.nearly_constant() {
             "nearly constant".to_owned()
         } else if self.standard_error.is_none() {
@@ -188,18 +189,23 @@ impl Figure for Fig3_9 {
             .iter()
             .map(|&curve| (curve, points(&experiment, curve)))
             .collect();
-        let mut chart_series = Vec::new();
+        // Log-log: a power law t = a N^k is a straight line of slope k, given in the legend.
+        let mut chart = LineChart::new(
+            self.title(),
+            "graph size N (nodes)",
+            "planning time (ms), median over graphs",
+        )
+        .log_x()
+        .log_y();
         let mut lines = Vec::new();
         let mut rows = Vec::new();
         let note = experiment.quick_note();
         for (curve, points) in &curves {
             let xy: Vec<(f64, f64)> = points.iter().map(|p| (p.nodes as f64, p.seconds)).collect();
             let fit = growth_fit(&xy)?;
-            chart_series.push((
+            chart = chart.series(Series::new(
                 format!("{}: {}", curve.name(), fit.legend()),
-                xy.iter()
-                    .map(|&(n, t)| (n.log10(), t.log10()))
-                    .collect::<Vec<_>>(),
+                xy.iter().map(|&(n, t)| (n, 1e3 * t)).collect(),
             ));
             for point in points {
                 lines.push(vec![
@@ -236,7 +242,7 @@ impl Figure for Fig3_9 {
                 })),
             );
         }
-        let svg = chart::line_chart(self.title(), "log10 nodes", "log10 seconds", &chart_series)?;
+        let svg = chart.to_svg()?;
         let csv = csv::to_string(
             &[
                 "planner",

@@ -14,6 +14,7 @@ use uavplan_rhta::{
 };
 
 use super::fig2_mission::load_scenario;
+use super::fig3_9::growth_fit;
 use super::statistics::{Summary, mean, median};
 use crate::chart::{LineChart, Series, Style};
 use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, build_profile, chart, csv};
@@ -464,7 +465,7 @@ impl Figure for RhtaScale {
     }
 
     fn title(&self) -> &'static str {
-        "RHTA (m = 2) solve time against problem size, up to the Fig. 5-4 scenario"
+        "RHTA (m = 2) solve time against problem size, up to the Fig. 5-4 scenario (log-log)"
     }
 
     fn run(&self, ctx: &Context) -> Result<FigureOutput> {
@@ -524,19 +525,28 @@ impl Figure for RhtaScale {
             sizes.first().context("at least one size")?,
             sizes.last().context("at least one size")?,
         );
-        // Each shipped scenario its own dot, not joined: they are separate problems, not a
-        // curve.
+        // Log-log, as Fig. 3-9: a power law t = a N^k is a straight line, its slope k (fitted
+        // to the medians, as there) in the key. Each shipped scenario its own dot, not joined:
+        // they are separate problems, not a curve.
         let mut chart = LineChart::new(
             self.title(),
             &format!(
-                "targets (random: {} vehicles x {} targets up to {} x {}; shipped: as in the key)",
+                "targets N (random: {} vehicles x {} targets up to {} x {}; shipped: as in the \
+                 key)",
                 smallest.0, smallest.1, largest.0, largest.1
             ),
             "solve time (ms), median",
         )
-        .series(Series::new("random, no timing", family(false)))
-        .series(Series::new("random, kinds + windows + after", family(true)))
-        .y_min(0.0);
+        .log_x()
+        .log_y();
+        for (name, timing) in [
+            ("random, no timing", false),
+            ("random, kinds + windows + after", true),
+        ] {
+            let points = family(timing);
+            let fit = growth_fit(&points)?;
+            chart = chart.series(Series::new(format!("{name}: {}", fit.legend()), points));
+        }
         for r in &shipped {
             chart = chart.series(
                 Series::new(
