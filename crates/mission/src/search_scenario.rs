@@ -482,6 +482,7 @@ mod tests {
                 level: 2.0,
                 max_range: -1.0,
                 margin: -1.0,
+                clear_on_reacquire: true,
             },
             ..SearchParameters::default()
         };

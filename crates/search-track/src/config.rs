@@ -174,6 +174,12 @@ pub struct SpreadingParameters {
     pub max_range: f64,
     /// Added to both ends of the fan's range for the target's position noise, cells.
     pub margin: f64,
+    /// When a UAV tracks the target again, every cell its fan raised since the target was
+    /// last tracked goes back to the P it had before the fan first raised it (or stays lower,
+    /// if the sensor has lowered it since; a confirmed cell stays confirmed): the target is
+    /// found again, so "the regions of suspicious presence ... are cleared up" (sec. 4.4.3).
+    /// `false`: the cells clear only as the sensor sweeps them.
+    pub clear_on_reacquire: bool,
 }
 
 impl Default for SpreadingParameters {
@@ -183,6 +189,7 @@ impl Default for SpreadingParameters {
             level: 0.7,
             max_range: 15.0,
             margin: 2.0,
+            clear_on_reacquire: false,
         }
     }
 }

@@ -17,7 +17,7 @@ use crate::waypoint_tree::{ClaimedCells, PlanningContext, TrackView, UavState, p
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
-use std::collections::VecDeque;
+use std::collections::{BTreeMap, VecDeque};
 
 /// Which planner flies the team.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
@@ -87,6 +87,9 @@ pub struct SearchSimulation {
     found_at: Vec<Option<u64>>,
     tracks: Vec<Option<TrackEstimate>>,
     tracked_now: Vec<bool>,
+    /// Per target: the P of every cell its fan raised since it was last tracked, from before
+    /// the fan first raised it ([`crate::SpreadingParameters::clear_on_reacquire`]).
+    raised_by_fan: Vec<BTreeMap<usize, f64>>,
     discs: Vec<DiscState>,
     step: u64,
     sensor_rng: ChaCha8Rng,
@@ -142,6 +145,7 @@ impl SearchSimulation {
             found_at: vec![None; world.targets.len()],
             tracks: vec![None; world.targets.len()],
             tracked_now: vec![false; world.targets.len()],
+            raised_by_fan: vec![BTreeMap::new(); world.targets.len()],
             discs: world
                 .discs
                 .iter()
@@ -380,9 +384,11 @@ impl SearchSimulation {
     }
 
     /// Eq. 4.12/4.13: found targets within tracking range of a UAV are measured; the others'
-    /// errors grow.
+    /// errors grow. A target tracked again clears what its fan raised while it was not
+    /// ([`crate::SpreadingParameters::clear_on_reacquire`]).
     fn track(&mut self, tracking: &TrackingParameters) {
         let gamma = self.parameters.confirmation_threshold;
+        let clear = self.parameters.spreading.clear_on_reacquire;
         for (i, target) in self.targets.iter().enumerate() {
             let Some(estimate) = &mut self.tracks[i] else {
                 self.tracked_now[i] = false;
@@ -394,6 +400,15 @@ impl SearchSimulation {
                 .any(|u| u.position.distance(target.position) <= tracking.range);
             self.tracked_now[i] = in_range;
             if in_range {
+                let raised = std::mem::take(&mut self.raised_by_fan[i]);
+                if clear {
+                    for (cell, before) in raised {
+                        let p = self.map.get(cell);
+                        if !is_confirmed(p, gamma) && p > before {
+                            self.map.set(cell, before);
+                        }
+                    }
+                }
                 estimate.measure(self.step, target.position, tracking);
                 // The tracking sensor sees it: its cell is confirmed.
                 if let Some(cell) = self.grid.cell_of(target.position) {
@@ -434,19 +449,22 @@ impl SearchSimulation {
     /// of its fan towards the spreading level, in proportion to the fan's density.
     fn spread_fans(&mut self) {
         let spreading = self.parameters.spreading.clone();
-        let fans: Vec<Fan> = self
+        let fans: Vec<(usize, Fan)> = self
             .tracks
             .iter()
             .zip(&self.tracked_now)
-            .filter_map(|(estimate, &tracked)| match estimate {
-                Some(e) if !tracked && e.may_move() => Some(e.fan(self.step, &spreading)),
+            .enumerate()
+            .filter_map(|(i, (estimate, &tracked))| match estimate {
+                Some(e) if !tracked && e.may_move() => Some((i, e.fan(self.step, &spreading))),
                 _ => None,
             })
             .collect();
-        for fan in fans {
+        for (i, fan) in fans {
             let map = &mut self.map;
+            let raised = &mut self.raised_by_fan[i];
             fan.for_cells(&self.grid, |cell, density| {
                 let p = map.get(cell);
+                raised.entry(cell).or_insert(p);
                 map.set(cell, p + spreading.rate * density * (spreading.level - p));
             });
         }
@@ -484,4 +502,100 @@ fn paint_disc(map: &mut ProbabilityMap, center: Position, radius: f64, value: im
             }
         },
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::{Motion, Road, TargetSpec, UavStart};
+
+    /// One UAV far from one found moving target that it has lost sight of.
+    fn lost_target(clear_on_reacquire: bool) -> SearchSimulation {
+        let world = SearchWorld {
+            grid: Grid {
+                width: 60,
+                height: 60,
+            },
+            prior: 0.2,
+            discs: vec![],
+            uavs: vec![UavStart {
+                position: Position(3.0, 3.0),
+                heading: 0.0,
+            }],
+            targets: vec![TargetSpec {
+                id: 1,
+                motion: Motion::Road(Road {
+                    waypoints: vec![Position(30.5, 30.5), Position(30.5, 55.5)],
+                    speed: 1.0,
+                    noise: 0.0,
+                }),
+            }],
+        };
+        let mut parameters = SearchParameters::moving_targets();
+        parameters.spreading.clear_on_reacquire = clear_on_reacquire;
+        let mut simulation =
+            SearchSimulation::new(&world, &parameters, PlannerKind::Tree, 1).unwrap();
+        let tracking = parameters.tracking.clone().unwrap();
+        simulation.found_at[0] = Some(0);
+        simulation.tracks[0] = Some(TrackEstimate::new(0, Position(30.5, 30.5), &tracking));
+        simulation
+    }
+
+    /// Spreads the lost target's fan for `steps` steps, then puts the UAV on the target and
+    /// tracks: the map before the fan, after it, and after the target is tracked again.
+    fn spread_then_reacquire(simulation: &mut SearchSimulation, steps: u64) -> [Vec<f64>; 3] {
+        let tracking = simulation.parameters.tracking.clone().unwrap();
+        let before = simulation.map.values().to_vec();
+        for _ in 0..steps {
+            simulation.step += 1;
+            simulation.track(&tracking);
+            simulation.spread_fans();
+        }
+        let spread = simulation.map.values().to_vec();
+        simulation.uavs[0].position = simulation.targets[0].position;
+        simulation.track(&tracking);
+        [before, spread, simulation.map.values().to_vec()]
+    }
+
+    #[test]
+    fn a_target_tracked_again_clears_what_its_fan_raised() {
+        let mut simulation = lost_target(true);
+        let gamma = simulation.parameters.confirmation_threshold;
+        let [before, spread, after] = spread_then_reacquire(&mut simulation, 20);
+        let raised: Vec<usize> = (0..before.len()).filter(|&c| spread[c] > before[c]).collect();
+        assert!(raised.len() > 50, "the fan raised {} cells", raised.len());
+        let target_cell = simulation.grid.cell_of(simulation.targets[0].position).unwrap();
+        for c in 0..before.len() {
+            if c == target_cell {
+                // The tracking sensor confirms the target's own cell.
+                assert!(after[c] >= gamma);
+            } else {
+                assert_eq!(after[c], before[c], "cell {c}: {} after the fan", spread[c]);
+            }
+        }
+        assert!(simulation.raised_by_fan[0].is_empty());
+    }
+
+    #[test]
+    fn clearing_keeps_what_the_sensor_lowered_and_can_be_turned_off() {
+        let mut simulation = lost_target(true);
+        let tracking = simulation.parameters.tracking.clone().unwrap();
+        for _ in 0..10 {
+            simulation.step += 1;
+            simulation.track(&tracking);
+            simulation.spread_fans();
+        }
+        // A swept cell of the fan, lowered below where the fan found it.
+        let (&swept, &first) = simulation.raised_by_fan[0].iter().next().unwrap();
+        simulation.map.set(swept, first / 2.0);
+        simulation.uavs[0].position = simulation.targets[0].position;
+        simulation.track(&tracking);
+        assert_eq!(simulation.map.get(swept), first / 2.0);
+
+        let mut kept = lost_target(false);
+        let [before, spread, after] = spread_then_reacquire(&mut kept, 20);
+        let raised = (0..before.len()).filter(|&c| spread[c] > before[c]);
+        assert!(raised.clone().count() > 50);
+        assert!(raised.into_iter().all(|c| after[c] >= spread[c]));
+    }
 }

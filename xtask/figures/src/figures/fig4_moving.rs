@@ -7,9 +7,9 @@ use anyhow::Result;
 use uavplan_search_track::PlannerKind;
 
 use super::fig4_runs::{
-    Axis, RANDOM_COLOUR, Runs, Step, TREE_COLOUR, TreeAgainstRandom, curves_csv, describe,
-    describe_first_step, finished_rows, first_steps, full_run_note, measured_at, runs, stride,
-    thinned, with_band, with_mean,
+    Axis, RANDOM_COLOUR, Reacquisition, Runs, Step, TREE_COLOUR, TreeAgainstRandom, curves_csv,
+    describe, describe_first_step, finished_rows, first_steps, full_run_note, measured_at, runs,
+    stride, thinned, with_band, with_mean,
 };
 use super::figure_label;
 use super::statistics::Summary;
@@ -125,6 +125,8 @@ struct UncertaintyFigure {
     more_than: Option<&'static str>,
     full_level: &'static str,
     full_oscillation: &'static str,
+    /// The full run's oscillation and level when a target tracked again clears its fan.
+    full_cleared: &'static str,
 }
 
 /// The uncertainty figure of a moving-target scenario and its settling rows.
@@ -144,11 +146,6 @@ fn uncertainty_figure(
     let figure = figure_label(title);
     let (tree, random) = (&both.tree, &both.random);
     let half = format!("steps {}-{}", tree.steps() / 2, tree.steps());
-    let level = |r: &[Step]| {
-        let half = second_half(r);
-        half.iter().map(|s| s.record.mean_uncertainty).sum::<f64>() / half.len() as f64
-    };
-    let oscillation = |r: &[Step]| trend_and_oscillation(r).1;
     let drift = |r: &[Step]| trend_and_oscillation(r).0;
     let (tree_osc, random_osc) = (
         tree.per_seed(oscillation).mean,
@@ -195,6 +192,7 @@ fn uncertainty_figure(
         both.describe_per_seed(raw_sd, 100.0, 1, " pts"),
     );
     let over = format!("over {half}");
+    let cleared_row = cleared_row(&both, spec, title, id, ctx)?;
     let rows = vec![
         ReportRow::new(
             format!(
@@ -226,7 +224,8 @@ fn uncertainty_figure(
                  random search is the thesis's as it describes it (each step one of the m headings, uniformly; it tracks whatever \
                  comes within range), but the thesis's mechanism for its swings, \"a significant drop in uncertainty when any \
                  target gets tracked ... more significant when there is a large time gap\", is weak in our model: tracking again \
-                 stops a target's fan from spreading, and its cells clear only as the sensor sweeps them. After the {events} \
+                 stops a target's fan from spreading, and its cells clear only as the sensor sweeps them (the next row \
+                 clears them when the target is tracked again). After the {events} \
                  times random search tracked a moving target again after {LONG_GAP} or more steps with none tracked, the \
                  uncertainty changed by {after:+.2} points over the next {DROP_STEPS} steps, against {baseline:+.2} over any \
                  {DROP_STEPS} steps; {}",
@@ -235,12 +234,97 @@ fn uncertainty_figure(
             ),
         )
         .with_verdict(Verdict::NotReproduced),
+        cleared_row,
     ];
     Ok(FigureOutput {
         svg,
         csv,
         rows: finished_rows(ctx, rows),
     })
+}
+
+/// Each seed's mean uncertainty over the second half of its run.
+fn level(records: &[Step]) -> f64 {
+    let half = second_half(records);
+    half.iter().map(|s| s.record.mean_uncertainty).sum::<f64>() / half.len() as f64
+}
+
+/// Each seed's sd about its straight-line trend over the second half.
+fn oscillation(records: &[Step]) -> f64 {
+    trend_and_oscillation(records).1
+}
+
+/// The row of the thesis's mechanism for random search's swings, switched on: a target
+/// tracked again clears what its fan raised while it was not (sec. 4.4.3, "the regions of
+/// suspicious presence of the targets are being cleared up"). `ours` are the scenario's own
+/// runs, without it, to compare with.
+fn cleared_row(
+    ours: &TreeAgainstRandom,
+    spec: &UncertaintyFigure,
+    title: &str,
+    id: &str,
+    ctx: &Context,
+) -> Result<ReportRow> {
+    let cleared = TreeAgainstRandom::with(spec.scenario, Reacquisition::Clears, ctx)?;
+    let half = format!(
+        "steps {}-{}",
+        cleared.tree.steps() / 2,
+        cleared.tree.steps()
+    );
+    let mean = |runs: &Runs, value: fn(&[Step]) -> f64| 100.0 * runs.per_seed(value).mean;
+    let ratio = mean(&cleared.random, oscillation) / mean(&cleared.tree, oscillation);
+    let (events, after, baseline) = reacquisition_drop(&cleared.random);
+    let (_, after_ours, _) = reacquisition_drop(&ours.random);
+    let drift = |runs: &Runs| mean(runs, |r| trend_and_oscillation(r).0);
+    let lead = |both: &TreeAgainstRandom| mean(&both.random, level) - mean(&both.tree, level);
+    let value = format!(
+        "{}; level {}",
+        cleared.describe_per_seed(oscillation, 100.0, 1, " pts"),
+        cleared.describe_per_seed(level, 100.0, 1, "%"),
+    );
+    let (lead_cleared, lead_ours) = (lead(&cleared), lead(ours));
+    let goes = if lead_cleared < lead_ours / 2.0 {
+        "mostly goes"
+    } else {
+        "shrinks"
+    };
+    let swings = if ratio >= 1.5 {
+        "the contrast the thesis draws in the swings"
+    } else {
+        "not the large amplitude the thesis describes"
+    };
+    let why = format!(
+        "{}with the thesis's mechanism on (`spreading.clear_on_reacquire`: a target tracked again puts every cell \
+         its fan raised back where it was, unless the sensor has lowered it since): after the \
+         {events} times random search tracked a moving target again after {LONG_GAP} or more steps with none \
+         tracked, the uncertainty changed by {after:+.2} points over the next {DROP_STEPS} steps (without it \
+         {after_ours:+.2}; over any {DROP_STEPS} steps {baseline:+.2}), and random search swings {ratio:.1} times \
+         as much as the tree, {swings}. But the curves still drift over {half} ({:+.1} and {:+.1} points), and the \
+         clearing lowers both levels, random search's most: random search ends {:.1} points above the tree with it \
+         and {:.1} without it, so the tree's lead in level, the contrast our runs without it do show, {goes}. The \
+         shipped scenarios keep it off; {}",
+        ours.tree.quick_note(ctx),
+        drift(&cleared.tree),
+        drift(&cleared.random),
+        lead_cleared,
+        lead_ours,
+        full_run_note(ctx, id, spec.full_cleared, &value, &format!("over {half}"))?,
+    );
+    let verdict = if ratio >= 1.5 {
+        Verdict::Differs
+    } else {
+        Verdict::NotReproduced
+    };
+    Ok(ReportRow::new(
+        format!(
+            "{} oscillation when a target tracked again clears what its fan raised: sd about each seed's trend over              {half}, tree (random); then each seed's mean level",
+            figure_label(title)
+        ),
+        spec.thesis_oscillation,
+        value,
+        why,
+    )
+    .with_verdict(verdict))
 }
 
 impl Figure for Fig4_13 {
@@ -263,6 +347,7 @@ impl Figure for Fig4_13 {
                 more_than: None,
                 full_level: "28.7% +- 4.7 [17.3, 36.4] (38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
                 full_oscillation: "1.3 pts +- 0.4 [0.6, 2.1] (1.8 pts +- 0.6 [1.0, 3.6]); trend left in: 2.6 pts +- 0.5 [1.9, 3.5] (2.8 pts +- 1.0 [1.4, 5.2]) over steps 500-1000",
+                full_cleared: "1.6 pts +- 0.5 [0.8, 2.3] (3.1 pts +- 0.7 [2.0, 4.6]); level 22.2% +- 5.1 [14.0, 29.3] (24.2% +- 4.8 [13.7, 32.4]) over steps 500-1000",
             },
             ctx,
         )
@@ -290,6 +375,7 @@ impl Figure for Fig4_18 {
                 more_than: Some(THREE_MOVING),
                 full_level: "31.0% +- 4.4 [24.9, 40.9] (42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
                 full_oscillation: "1.9 pts +- 0.5 [0.9, 2.9] (1.9 pts +- 0.4 [1.3, 2.9]); trend left in: 2.9 pts +- 0.7 [1.3, 3.9] (2.8 pts +- 0.9 [1.6, 4.7]) over steps 500-1000",
+                full_cleared: "2.5 pts +- 0.6 [1.4, 3.6] (3.3 pts +- 0.5 [2.7, 4.3]); level 24.2% +- 6.5 [7.6, 32.6] (26.6% +- 4.2 [16.8, 33.6]) over steps 500-1000",
             },
             ctx,
         )

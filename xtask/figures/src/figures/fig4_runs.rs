@@ -78,7 +78,18 @@ pub(crate) struct Runs {
     pub(crate) full_steps: u64,
 }
 
-type Key = (&'static str, bool, bool);
+/// How a target tracked again treats what its fan raised while it was not.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) enum Reacquisition {
+    /// As the scenario says (the shipped ones: the cells clear only as the sensor sweeps
+    /// them).
+    AsScenario,
+    /// The cells go back to where they were before the fan raised them
+    /// (`SpreadingParameters::clear_on_reacquire`, sec. 4.4.3's "cleared up").
+    Clears,
+}
+
+type Key = (&'static str, bool, bool, Reacquisition);
 
 fn cache() -> &'static Mutex<HashMap<Key, Arc<Runs>>> {
     static CACHE: OnceLock<Mutex<HashMap<Key, Arc<Runs>>>> = OnceLock::new();
@@ -104,11 +115,24 @@ pub(crate) fn steps(scenario: &SearchScenario, ctx: &Context) -> u64 {
 
 /// The runs of scenario `name` with `planner` (cached).
 pub(crate) fn runs(name: &'static str, planner: PlannerKind, ctx: &Context) -> Result<Arc<Runs>> {
-    let key = (name, planner == PlannerKind::Tree, ctx.quick);
+    runs_with(name, planner, Reacquisition::AsScenario, ctx)
+}
+
+/// The runs of scenario `name` with `planner` and `reacquisition` (cached).
+pub(crate) fn runs_with(
+    name: &'static str,
+    planner: PlannerKind,
+    reacquisition: Reacquisition,
+    ctx: &Context,
+) -> Result<Arc<Runs>> {
+    let key = (name, planner == PlannerKind::Tree, ctx.quick, reacquisition);
     if let Some(runs) = cache().lock().expect("no panic while locked").get(&key) {
         return Ok(Arc::clone(runs));
     }
-    let scenario = scenario(name)?;
+    let mut scenario = scenario(name)?;
+    if reacquisition == Reacquisition::Clears {
+        scenario.parameters.spreading.clear_on_reacquire = true;
+    }
     let world = scenario.world();
     let steps = steps(&scenario, ctx);
     let seeds = if ctx.quick { QUICK_SEEDS } else { SEEDS };
@@ -320,9 +344,18 @@ pub(crate) struct TreeAgainstRandom {
 impl TreeAgainstRandom {
     /// Both planners' runs of scenario `name` (cached).
     pub(crate) fn of(name: &'static str, ctx: &Context) -> Result<TreeAgainstRandom> {
+        TreeAgainstRandom::with(name, Reacquisition::AsScenario, ctx)
+    }
+
+    /// Both planners' runs of scenario `name` with `reacquisition` (cached).
+    pub(crate) fn with(
+        name: &'static str,
+        reacquisition: Reacquisition,
+        ctx: &Context,
+    ) -> Result<TreeAgainstRandom> {
         Ok(TreeAgainstRandom {
-            tree: runs(name, PlannerKind::Tree, ctx)?,
-            random: runs(name, PlannerKind::Random, ctx)?,
+            tree: runs_with(name, PlannerKind::Tree, reacquisition, ctx)?,
+            random: runs_with(name, PlannerKind::Random, reacquisition, ctx)?,
         })
     }
 
