@@ -240,6 +240,10 @@ impl CostMap {
     /// The shortest-path length from `from` to `to`; `None` when either is unknown, when
     /// no tree gives it (to a vehicle in a [`Roots::Targets`] map), or when `to` cannot be
     /// reached.
+    ///
+    /// The answer is for the graph at [`CostMap::version`]: after the graph changes, it is
+    /// stale until the change's delta is given to [`CostMap::refresh`]. This function takes
+    /// no graph, so it cannot check (unlike [`CostMap::path`] and [`CostMap::table`]).
     pub fn cost(&self, from: NodeKey, to: NodeKey) -> Option<f64> {
         let (tree, slot) = self.row(from, to)?;
         let d = tree.distance[slot as usize];

@@ -87,7 +87,8 @@ pub use greedy::greedy;
 pub use options::RhtaOptions;
 pub use petal::{Petal, PetalSet};
 pub use problem::{
-    AfterTarget, DEFAULT_KIND, Problem, TargetSpec, TimeWindow, UnassignedReason, VehicleSpec,
+    AfterTarget, DEFAULT_KIND, MAX_VALUE, Problem, TargetSpec, TimeWindow, UnassignedReason,
+    VehicleSpec,
 };
 pub use random_instance::{RandomInstance, RandomInstanceParams, random_instance};
 pub use rhta::plan;

@@ -338,6 +338,11 @@ impl Problem {
     /// The travel time, in seconds, of vehicle `vehicle` (an index into
     /// [`Problem::vehicles`]) from target `from` (an index into [`Problem::targets`]; `None`
     /// for the vehicle's start) to target `to`; infinite when the cost map has no path.
+    ///
+    /// # Panics
+    ///
+    /// When an index is not below the number of vehicles or targets (these are indices in
+    /// the lists the problem was made from, not ids).
     pub fn travel_time(&self, vehicle: usize, from: Option<usize>, to: usize) -> f64 {
         match from {
             None => self.start_travel(vehicle, to),
@@ -346,6 +351,10 @@ impl Problem {
     }
 
     /// Whether vehicle `vehicle` (index) is of a kind target `target` (index) allows.
+    ///
+    /// # Panics
+    ///
+    /// When an index is not below the number of vehicles or targets (indices, not ids).
     pub fn may_visit(&self, vehicle: usize, target: usize) -> bool {
         self.capable[vehicle][target]
     }
@@ -453,6 +462,11 @@ fn validate_vehicles(vehicles: &[VehicleSpec]) -> Result<(), RhtaError> {
     Ok(())
 }
 
+/// The largest value a target may have: far above any mission's (the thesis's are 100), and
+/// small enough that the values of any number of targets a MILP can hold sum to a finite
+/// score.
+pub const MAX_VALUE: f64 = 1e12;
+
 fn validate_targets(targets: &[TargetSpec]) -> Result<HashMap<u32, usize>, RhtaError> {
     let mut index = HashMap::new();
     for (j, t) in targets.iter().enumerate() {
@@ -467,15 +481,18 @@ fn validate_targets(targets: &[TargetSpec]) -> Result<HashMap<u32, usize>, RhtaE
             value,
             requirement,
         };
-        if !(t.value.is_finite() && t.value >= 0.0) {
-            return Err(invalid("value", t.value, "finite and >= 0"));
+        // Bounded so that the score, a sum of values, stays finite (and the MILP's numbers
+        // sane): a returned schedule must pass `verify`.
+        if !(t.value.is_finite() && (0.0..=MAX_VALUE).contains(&t.value)) {
+            return Err(invalid("value", t.value, "finite, >= 0 and <= 1e12"));
         }
         if let Some(w) = t.window {
-            if !w.open.is_finite() {
-                return Err(invalid("window.open", w.open, "finite"));
+            // Times start at 0 (availability times are >= 0): a window before it is a slip.
+            if !(w.open.is_finite() && w.open >= 0.0) {
+                return Err(invalid("window.open", w.open, "finite and >= 0"));
             }
-            if !w.close.is_finite() {
-                return Err(invalid("window.close", w.close, "finite"));
+            if !(w.close.is_finite() && w.close >= 0.0) {
+                return Err(invalid("window.close", w.close, "finite and >= 0"));
             }
             if w.close < w.open {
                 return Err(RhtaError::EmptyWindow {
@@ -593,7 +610,23 @@ mod tests {
         let mut t = TargetSpec::new(4, -1.0);
         let e = line_problem(vec![t.clone()]).unwrap_err();
         assert!(e.to_string().starts_with("target 4: value"), "{e}");
+        // Values whose sum overflows would give an infinite score that `verify` refuses.
+        t.value = 1e308;
+        let e = line_problem(vec![t.clone()]).unwrap_err();
+        assert!(e.to_string().contains("<= 1e12"), "{e}");
+        t.value = MAX_VALUE;
+        assert!(line_problem(vec![t.clone()]).is_ok());
         t.value = 1.0;
+        // Times start at 0.
+        for (open, close, field) in [(-10.0, -5.0, "window.open"), (0.0, -5.0, "window.close")] {
+            t.window = Some(TimeWindow { open, close });
+            let e = line_problem(vec![t.clone()]).unwrap_err();
+            assert!(
+                e.to_string().starts_with(&format!("target 4: {field}")),
+                "{e}"
+            );
+        }
+        t.window = None;
         t.after.push(after(9, 1.0));
         assert_eq!(
             line_problem(vec![t.clone()]).unwrap_err(),

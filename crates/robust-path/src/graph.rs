@@ -371,7 +371,8 @@ impl UncertainGraph {
             .map(|e| (e.node as usize, e.arc as usize))
     }
 
-    /// The arcs that can be travelled into `node`, as `(neighbour, arc index)`, in arc order.
+    /// The arcs that can be travelled into `node`, as `(neighbour, arc index)`, in arc order
+    /// (panics when `node` is not a node of the graph).
     pub fn incoming(&self, node: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
         self.incoming
             .of(node)

@@ -85,8 +85,9 @@ impl CostDistribution {
         }
     }
 
-    /// The `p`-quantile (`p` clamped to [0, 1]), interpolating linearly between order
-    /// statistics (Hyndman and Fan's type 7, the default of R and NumPy).
+    /// The `p`-quantile (`p` clamped to [0, 1]; a NaN `p` gives the median), interpolating
+    /// linearly between order statistics (Hyndman and Fan's type 7, the default of R and
+    /// NumPy).
     pub fn quantile(&self, p: f64) -> f64 {
         let p = if p.is_nan() { 0.5 } else { p.clamp(0.0, 1.0) };
         let h = p * (self.sorted.len() - 1) as f64;

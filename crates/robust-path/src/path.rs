@@ -54,7 +54,8 @@ impl Path {
     }
 
     /// The path through `nodes` in order, taking between each two the arc of smallest mean
-    /// (the lowest index among equals).
+    /// (the lowest index among equals). Errors: no nodes, a node the graph does not have
+    /// ([`PlanError::UnknownNode`]), or two consecutive nodes with no arc between them.
     pub fn from_nodes(graph: &UncertainGraph, nodes: Vec<usize>) -> Result<Path, PlanError> {
         let Some(&first) = nodes.first() else {
             return Err(PlanError::InvalidParameter {
@@ -64,18 +65,17 @@ impl Path {
             });
         };
         PlanError::check_node("origin", first, graph.node_count())?;
+        for &node in &nodes[1..] {
+            PlanError::check_node("path node", node, graph.node_count())?;
+        }
         let mut arcs = Vec::with_capacity(nodes.len().saturating_sub(1));
         for (step, pair) in nodes.windows(2).enumerate() {
             let (from, to) = (pair[0], pair[1]);
-            let best = if from < graph.node_count() {
-                graph
-                    .outgoing(from)
-                    .filter(|&(n, _)| n == to)
-                    .map(|(_, a)| a)
-                    .min_by(|&a, &b| graph.arc(a).mean().total_cmp(&graph.arc(b).mean()))
-            } else {
-                None
-            };
+            let best = graph
+                .outgoing(from)
+                .filter(|&(n, _)| n == to)
+                .map(|(_, a)| a)
+                .min_by(|&a, &b| graph.arc(a).mean().total_cmp(&graph.arc(b).mean()));
             match best {
                 Some(arc) => arcs.push(arc),
                 None => return Err(PlanError::NoArc { step, from, to }),
@@ -203,6 +203,10 @@ mod tests {
         check(
             vec![7],
             Err("the origin is node 7, but the graph's nodes are 0 to 2"),
+        );
+        check(
+            vec![0, 9],
+            Err("the path node is node 9, but the graph's nodes are 0 to 2"),
         );
     }
 

@@ -31,7 +31,7 @@ use crate::{MilpOptions, MilpRoute, Path, PlanError, UncertainGraph};
 /// shortest origin-goal length when its arcs are at upper cost and all others at lower cost.
 ///
 /// # Panics
-/// If `path` names an arc `graph` does not have.
+/// If `path` is not a path of `graph`: it names an arc or a node `graph` does not have.
 pub fn robust_deviation(graph: &UncertainGraph, path: &Path) -> f64 {
     let mut on_path = vec![false; graph.arc_count()];
     for &arc in path.arcs() {

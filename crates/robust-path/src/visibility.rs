@@ -29,6 +29,14 @@ impl UncertainGraph {
     /// order, see [`NodeKey`]), one arc per edge (in [`VisibilityGraph::edges`] order), with
     /// `(mean, sigma) = rule(a, b, length)` for the edge from `a` to `b`.
     ///
+    /// The edges are the visibility graph's, which keeps only the edges a *shortest* path
+    /// can use (between convex corners, tangent at both ends; see
+    /// `uavplan_costmap::VisibilityGraph`). That loses no shortest path, but when `rule`'s
+    /// variance is not proportional to length (a high-uncertainty region beside the
+    /// straight line), the robust optimum over every obstacle-free segment may use an edge
+    /// that is not here: a robust path planned on this graph is optimal among the paths
+    /// along its edges.
+    ///
     /// Errors: the rule gives a mean or sigma that [`UncertainGraph::new`] refuses; the error
     /// names the arc by its index in edge order.
     pub fn from_visibility_graph(

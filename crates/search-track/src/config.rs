@@ -387,10 +387,23 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
             ),
         );
     }
+    // Eq. 4.8 confirms a cell at P >= Gamma: a prior that high "finds" a target where no UAV
+    // has looked.
+    let gamma = parameters.confirmation_threshold;
+    let confirms = |p: f64| probability(gamma) && p >= gamma;
     if !probability(world.prior) {
         report(
             ConfigPart::Prior,
             format!("must be in [0, 1], not {:?}", world.prior),
+        );
+    } else if confirms(world.prior) {
+        report(
+            ConfigPart::Prior,
+            format!(
+                "{:?} is at or above confirmation_threshold {gamma:?}: every target would count as found \
+                 before a UAV looks",
+                world.prior
+            ),
         );
     }
     for (index, disc) in world.discs.iter().enumerate() {
@@ -408,6 +421,15 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
             report(
                 part,
                 format!("probability must be in [0, 1], not {:?}", disc.probability),
+            );
+        } else if confirms(disc.probability) {
+            report(
+                part,
+                format!(
+                    "probability {:?} is at or above confirmation_threshold {gamma:?}: a target inside \
+                     would count as found before a UAV looks",
+                    disc.probability
+                ),
             );
         }
         if !(disc.growth.is_finite() && disc.growth >= 0.0) {
@@ -593,6 +615,15 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
         ),
     );
     parameter(
+        p.tracking.is_none() || !probability(s.level) || !confirms(s.level),
+        "spreading",
+        format!(
+            "spreading level {:?} is at or above confirmation_threshold {gamma:?}: an untracked \
+             target's fan would confirm targets where no UAV looks",
+            s.level
+        ),
+    );
+    parameter(
         positive(s.max_range) && s.margin.is_finite() && s.margin >= 0.0,
         "spreading",
         format!(
@@ -722,6 +753,51 @@ mod tests {
                 "parameters: execution_horizon (N_e) must be in 1..=N_p = 3, not 4",
             ]
         );
+    }
+
+    /// A prior, a disc or a fan's level at or above Gamma would confirm cells no UAV has seen.
+    #[test]
+    fn beliefs_that_confirm_unseen_cells_are_refused() {
+        let world = SearchWorld {
+            grid: Grid {
+                width: 10,
+                height: 10,
+            },
+            prior: 0.9,
+            discs: vec![PriorDisc {
+                center: Position(5.0, 5.0),
+                radius: 2.0,
+                probability: 0.85,
+                growth: 0.0,
+            }],
+            uavs: vec![UavStart {
+                position: Position(1.0, 1.0),
+                heading: 0.0,
+            }],
+            targets: vec![],
+        };
+        let mut parameters = SearchParameters::moving_targets();
+        parameters.spreading.level = 0.9;
+        let text: Vec<String> = validate(&world, &parameters)
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        assert_eq!(
+            text,
+            [
+                "prior: 0.9 is at or above confirmation_threshold 0.85: every target would count as found before a UAV looks",
+                "disc 0: probability 0.85 is at or above confirmation_threshold 0.85: a target inside would count as found before a UAV looks",
+                "parameters: spreading level 0.9 is at or above confirmation_threshold 0.85: an untracked target's fan would confirm targets where no UAV looks",
+            ]
+        );
+        // Below Gamma, or a fan level without the tracking model (no fans), is fine.
+        let world = SearchWorld {
+            prior: 0.84,
+            discs: vec![],
+            ..world
+        };
+        parameters.tracking = None;
+        assert!(validate(&world, &parameters).is_empty());
     }
 
     /// An empty team is the `uavs` list's problem, not the grid's; a road of length 0 and a

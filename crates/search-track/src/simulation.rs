@@ -562,9 +562,14 @@ mod tests {
         let mut simulation = lost_target(true);
         let gamma = simulation.parameters.confirmation_threshold;
         let [before, spread, after] = spread_then_reacquire(&mut simulation, 20);
-        let raised: Vec<usize> = (0..before.len()).filter(|&c| spread[c] > before[c]).collect();
+        let raised: Vec<usize> = (0..before.len())
+            .filter(|&c| spread[c] > before[c])
+            .collect();
         assert!(raised.len() > 50, "the fan raised {} cells", raised.len());
-        let target_cell = simulation.grid.cell_of(simulation.targets[0].position).unwrap();
+        let target_cell = simulation
+            .grid
+            .cell_of(simulation.targets[0].position)
+            .unwrap();
         for c in 0..before.len() {
             if c == target_cell {
                 // The tracking sensor confirms the target's own cell.
