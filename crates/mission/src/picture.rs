@@ -8,7 +8,9 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
-use crate::{Event, MissionEnd, MissionReport, Position, SamRisk, Scenario};
+use crate::{
+    Event, LeftOutReason, MissionEnd, MissionReport, Position, ReplanRecord, SamRisk, Scenario,
+};
 
 /// The Okabe-Ito palette (readable by colour-blind readers), with Tol's wine in the place of
 /// its black, too near [`TARGET_COLOUR`]; vehicles cycle through it.
@@ -19,10 +21,14 @@ const PALETTE: [&str; 8] = [
 /// The colour of a target still to visit, its mark and its name.
 const TARGET_COLOUR: &str = "#222222";
 
+/// The colour of the slashed ring of a target left out of a plan: a dark red, for what an
+/// engineer must look at. Its id stays in [`TARGET_COLOUR`], which reads over a no-fly site.
+const LEFT_OUT_COLOUR: &str = "#b2182b";
+
 /// The colour of each phase of a replan in [`timing_svg`], in [`PHASES`] order.
 const PHASE_COLOURS: [&str; 4] = ["#0072b2", "#56b4e9", "#e69f00", "#009e73"];
 
-/// The phases of a replan, in the order their bars are stacked (bottom first).
+/// The phases of a replan, in the order of their bars in [`timing_svg`] (left to right).
 const PHASES: [&str; 4] = ["visibility graph", "Dijkstra", "assignment (RHTA)", "paths"];
 
 /// The longer side of the world, in pixels.
@@ -49,13 +55,21 @@ const HALO: &str =
 /// and those popped up, less those removed, by the scenario's events up to and including that
 /// time); the SAM sites (no-fly sites filled red, risk sites shaded and hatched) as the
 /// 16-sided polygons the planner uses; the uncertainty regions; the targets (found and not
-/// visited: filled; visited: hollow grey; each with its id); each vehicle's flown trajectory
-/// in its colour with a square where it is; a cross where a vehicle was lost; for a replan,
-/// each planned route dashed in the vehicle's colour with its targets numbered in visiting
-/// order (in a white halo), and with robust planning each route's nominal path thin, dashed
-/// and grey under it where the two differ. Regions and risk sites are shaded on one scale,
-/// darker for a larger sigma, and the legend shows the lightest and darkest shade of each
-/// kind. The title numbers the replan `k` from 0, as `uavplan run --out` names its file
+/// visited: filled; visited: hollow grey; left out: a dark red slashed ring; each with its
+/// id); each vehicle's flown trajectory in its colour with a square where it is; a cross where
+/// a vehicle was lost; for a replan, each planned route dashed in the vehicle's colour with
+/// its targets numbered in visiting order (in a white halo), and with robust planning each
+/// route's nominal path thin, dashed and grey under it where the two differ. Regions and risk
+/// sites are shaded on one scale, darker for a larger sigma, and the legend shows the
+/// lightest and darkest shade of each kind.
+///
+/// A target left out is one the replan could not assign (its [`ReplanRecord::unassigned`]:
+/// unreachable, a window no vehicle can make, a predecessor not found yet, ...) or, at the
+/// end, one the mission never visited ([`MissionReport::unassigned`], less those a mission
+/// still in flight may yet visit); its mark's tooltip says why, and the legend keys the mark
+/// on every panel of a run that leaves a target out.
+///
+/// The title numbers the replan `k` from 0, as `uavplan run --out` names its file
 /// `replan-<k>.svg`. `report` must come from `scenario`. A replan index past the last is
 /// drawn as the end of the mission.
 ///
@@ -142,14 +156,18 @@ pub fn trajectory_svg_with(
             (nominal.len() >= 2 && nominal != route.waypoints).then_some((route.vehicle, nominal))
         })
         .collect();
+    let left_out = left_out_targets(report, record.map(|(_, r)| r));
     let drawn = options
         .legend_of_what_is_drawn
-        .then(|| Drawn::at(report, time));
+        .then(|| Drawn::at(report, &world, time, &left_out));
     let legend = legend_entries(
         scenario,
         &colours,
-        record.is_some(),
-        !nominal.is_empty(),
+        Planned {
+            routes: record.is_some(),
+            nominal: !nominal.is_empty(),
+            left_out: leaves_targets_out(report),
+        },
         drawn.as_ref(),
     );
     let mut svg = String::new();
@@ -264,17 +282,23 @@ pub fn trajectory_svg_with(
         }
     }
 
-    draw_targets(&mut svg, report, &world, &frame, time);
+    draw_targets(&mut svg, report, &world, &frame, time, &left_out);
     draw_vehicles(&mut svg, report, &colours, &frame, time);
     draw_legend(&mut svg, &legend, &frame);
     svg.push_str("</svg>\n");
     svg
 }
 
-/// The timing plot of a mission run: one stacked bar per replan of its four phase times
-/// (visibility graph, Dijkstra, assignment, paths), numbered from 0 as the replans' panels,
-/// with axes and a legend. Times are in
-/// milliseconds, or seconds when a replan takes a second or more.
+/// The timing plot of a mission run: where each replan's time goes. Per replan, numbered from
+/// 0 as the replans' panels and with its mission time under the number, four bars side by
+/// side, one per phase (visibility graph, Dijkstra, assignment, paths, as [`PHASES`]), on a
+/// logarithmic time axis: the cost map's phases take microseconds where the assignment's
+/// MILPs take milliseconds, and on a linear axis they would not show. A black line across the
+/// bars marks the replan's total, written above it. Every phase's bar is at least
+/// [`MIN_BAR`] pixels tall: a phase of no time, or of less than the axis's bottom, is a stub
+/// that tall. The tick labels carry their unit (ns, µs, ms, s). The legend gives each phase's
+/// time over the whole run and its share of the run's planning time; each bar's tooltip its
+/// time and its share of its replan, each replan's the trigger and the total.
 ///
 /// ```
 /// use uavplan_mission::{MissionOptions, Scenario, run_mission, timing_svg};
@@ -299,23 +323,33 @@ pub fn timing_svg(report: &MissionReport) -> String {
                 .map(|v| if v.is_finite() { v.max(0.0) } else { 0.0 })
         })
         .collect();
-    let longest = phases
+    let totals: Vec<f64> = phases.iter().map(|p| p.iter().sum()).collect();
+    let smallest = phases
         .iter()
-        .map(|p| p.iter().sum::<f64>())
-        .fold(0.0, f64::max);
-    let (unit, per_second) = if longest >= 1.0 {
-        ("s", 1.0)
-    } else {
-        ("ms", 1e3)
-    };
-    let top = nice_ceiling(longest * per_second);
+        .flatten()
+        .copied()
+        .filter(|&seconds| seconds > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let longest = totals.iter().copied().fold(0.0, f64::max);
+    let (low, high) = log_decades(smallest, longest);
     let (left, right, plot_top, plot_bottom) = (80.0, 220.0, 50.0, 60.0);
-    let slot = 56.0;
-    let plot_width = (slot * phases.len() as f64).max(240.0);
+    let plot_width = (TIMING_SLOT * phases.len() as f64).max(240.0);
     let plot_height = 300.0;
+    let bottom = plot_top + plot_height;
     let width = left + plot_width + right;
     let height = plot_top + plot_height + plot_bottom;
-    let y_of = |value: f64| plot_top + plot_height * (1.0 - value / top);
+    // Decade `low` (in seconds) at the bottom, decade `high` at the top.
+    let y_of = |seconds: f64| {
+        let share = (seconds.log10() - f64::from(low)) / f64::from(high - low);
+        bottom - plot_height * share.clamp(0.0, 1.0)
+    };
+    let bar_top = |seconds: f64| {
+        if seconds > 0.0 {
+            y_of(seconds).min(bottom - MIN_BAR)
+        } else {
+            bottom - MIN_BAR
+        }
+    };
 
     let mut svg = String::new();
     open_svg(&mut svg, width, height);
@@ -333,19 +367,19 @@ pub fn timing_svg(report: &MissionReport) -> String {
         escape(&report.scenario)
     );
 
-    // Axes, with five ticks on the time axis.
+    // Axes, with a labelled line at every decade and a tick at each of its multiples.
     let _ = writeln!(
         svg,
         "<line x1=\"{l}\" y1=\"{t}\" x2=\"{l}\" y2=\"{b}\" stroke=\"#333\"/>\n<line x1=\"{l}\" \
          y1=\"{b}\" x2=\"{r}\" y2=\"{b}\" stroke=\"#333\"/>",
         l = num(left),
         t = num(plot_top),
-        b = num(plot_top + plot_height),
+        b = num(bottom),
         r = num(left + plot_width)
     );
-    for tick in 0..=5 {
-        let value = top * f64::from(tick) / 5.0;
-        let y = y_of(value);
+    for decade in low..=high {
+        let value = 10f64.powi(decade);
+        let y = num(y_of(value));
         let _ = writeln!(
             svg,
             "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#ddd\"/>\n<text x=\"{}\" \
@@ -353,15 +387,25 @@ pub fn timing_svg(report: &MissionReport) -> String {
             num(left),
             num(left + plot_width),
             num(left - 6.0),
-            num(y + 4.0),
-            tick_label(value),
-            y = num(y)
+            num(y_of(value) + 4.0),
+            duration_label(value)
         );
+        if decade < high {
+            for multiple in 2..=9 {
+                let y = num(y_of(f64::from(multiple) * value));
+                let _ = writeln!(
+                    svg,
+                    "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#999\"/>",
+                    num(left - 3.0),
+                    num(left)
+                );
+            }
+        }
     }
     let _ = writeln!(
         svg,
         "<text class=\"axis\" x=\"18\" y=\"{}\" font-size=\"13\" text-anchor=\"middle\" \
-         transform=\"rotate(-90 18 {})\">planning time ({unit})</text>",
+         transform=\"rotate(-90 18 {})\">planning time (log scale)</text>",
         num(plot_top + plot_height / 2.0),
         num(plot_top + plot_height / 2.0)
     );
@@ -381,63 +425,185 @@ pub fn timing_svg(report: &MissionReport) -> String {
         );
     }
 
-    for (index, (record, times)) in report.replans.iter().zip(&phases).enumerate() {
-        let x = left + slot * index as f64 + slot * 0.2;
+    let bars_width = 4.0 * BAR_WIDTH + 3.0 * BAR_GAP;
+    for (index, ((record, times), &total)) in
+        report.replans.iter().zip(&phases).zip(&totals).enumerate()
+    {
+        let centre = left + TIMING_SLOT * (index as f64 + 0.5);
+        let bars_left = centre - bars_width / 2.0;
         let _ = writeln!(
             svg,
-            "<g class=\"replan\"><title>replan {index} at t = {:.1} s: {}; total {} {unit}</title>",
+            "<g class=\"replan\"><title>replan {index} at t = {:.1} s: {}; total {}</title>",
             record.time,
             escape(&record.trigger),
-            tick_label(times.iter().sum::<f64>() * per_second)
+            duration_label(total)
         );
-        let mut base = 0.0;
         for (phase, &seconds) in times.iter().enumerate() {
-            let value = seconds * per_second;
-            let (y_top, y_bottom) = (y_of(base + value), y_of(base));
+            let y = bar_top(seconds);
             let _ = writeln!(
                 svg,
                 "<rect class=\"phase\" data-phase=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" \
-                 height=\"{}\" fill=\"{}\"/>",
+                 height=\"{}\" fill=\"{}\"><title>replan {index}, {}: {} ({} of the \
+                 replan)</title></rect>",
                 PHASES[phase],
-                num(x),
-                num(y_top),
-                num(slot * 0.6),
-                num(y_bottom - y_top),
-                PHASE_COLOURS[phase]
+                num(bars_left + (BAR_WIDTH + BAR_GAP) * phase as f64),
+                num(y),
+                num(BAR_WIDTH),
+                num(bottom - y),
+                PHASE_COLOURS[phase],
+                PHASES[phase],
+                duration_label(seconds),
+                escape(&share_label(seconds, total))
             );
-            base += value;
         }
         let _ = writeln!(
             svg,
-            "<text x=\"{}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\n<text \
-             x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"middle\">t={:.0}</text></g>",
-            num(x + slot * 0.3),
-            num(plot_top + plot_height + 16.0),
-            index,
-            num(x + slot * 0.3),
-            num(plot_top + plot_height + 29.0),
-            record.time
+            "<text x=\"{x}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{index}</text>\n\
+             <text x=\"{x}\" y=\"{}\" font-size=\"10\" text-anchor=\"middle\">t={:.0}</text>",
+            num(bottom + 16.0),
+            num(bottom + 29.0),
+            record.time,
+            x = num(centre)
         );
+        if total > 0.0 {
+            let y = y_of(total);
+            let _ = writeln!(
+                svg,
+                "<line class=\"total\" x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" \
+                 stroke=\"{TARGET_COLOUR}\" stroke-width=\"2\"/>\n<text class=\"total\" \
+                 x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"middle\">{}</text>",
+                num(bars_left - 4.0),
+                num(bars_left + bars_width + 4.0),
+                num(centre),
+                num(y - 5.0),
+                duration_label(total),
+                y = num(y)
+            );
+        }
+        svg.push_str("</g>\n");
     }
 
-    // The legend, top phase first as the bars stack.
+    // The legend, the phases in the order of their bars, each with its time over the run.
     let legend_x = left + plot_width + 20.0;
-    for (row, phase) in (0..PHASES.len()).rev().enumerate() {
-        let y = plot_top + 10.0 + 22.0 * row as f64;
+    let run_total: f64 = totals.iter().sum();
+    for (phase, name) in PHASES.iter().enumerate() {
+        let y = plot_top + 10.0 + 36.0 * phase as f64;
+        let seconds: f64 = phases.iter().map(|times| times[phase]).sum();
         let _ = writeln!(
             svg,
-            "<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"14\" fill=\"{}\"/>\n<text x=\"{}\" \
-             y=\"{}\" font-size=\"13\">{}</text>",
+            "<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"14\" fill=\"{}\"/>\n<text x=\"{x}\" \
+             y=\"{}\" font-size=\"13\">{name}</text>\n<text x=\"{x}\" y=\"{}\" font-size=\"11\" \
+             fill=\"#555\">{} in all, {}</text>",
             num(legend_x),
             num(y),
             PHASE_COLOURS[phase],
-            num(legend_x + 20.0),
             num(y + 12.0),
-            PHASES[phase]
+            num(y + 26.0),
+            duration_label(seconds),
+            escape(&share_label(seconds, run_total)),
+            x = num(legend_x + 20.0)
+        );
+    }
+    let y = plot_top + 10.0 + 36.0 * PHASES.len() as f64;
+    let _ = writeln!(
+        svg,
+        "<line x1=\"{}\" y1=\"{line}\" x2=\"{}\" y2=\"{line}\" stroke=\"{TARGET_COLOUR}\" \
+         stroke-width=\"2\"/>\n<text x=\"{}\" y=\"{}\" font-size=\"13\">total of a replan</text>",
+        num(legend_x - 2.0),
+        num(legend_x + 16.0),
+        num(legend_x + 20.0),
+        num(y + 12.0),
+        line = num(y + 7.0)
+    );
+    let floor = 10f64.powi(low);
+    if phases.iter().flatten().any(|&seconds| seconds <= floor) {
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#555\">a {} px stub: 0 or under \
+             {}</text>",
+            num(legend_x),
+            num(y + 36.0),
+            tick_label(MIN_BAR),
+            duration_label(floor)
         );
     }
     svg.push_str("</svg>\n");
     svg
+}
+
+/// The width of a replan's place on the timing plot's replan axis, in pixels.
+const TIMING_SLOT: f64 = 64.0;
+/// The width of a phase's bar on the timing plot, and the gap between two, in pixels.
+const BAR_WIDTH: f64 = 10.0;
+const BAR_GAP: f64 = 2.0;
+/// The height, in pixels, of the shortest bar of the timing plot: a phase of no time, or of
+/// less than the bottom of the axis, still shows.
+const MIN_BAR: f64 = 2.0;
+/// The most decades the timing plot's axis spans; a phase shorter than its bottom is a stub.
+const MAX_DECADES: i32 = 10;
+
+/// The decades (powers of ten of seconds) at the bottom and the top of the timing plot's
+/// axis: from at least 0.3 of a decade below `smallest` (the shortest phase, so that its bar
+/// stands 9 px or more) to the first at or above `longest` (the longest replan); at least 2
+/// decades, at most [`MAX_DECADES`]. Without a time, 1 µs to 1 s.
+fn log_decades(smallest: f64, longest: f64) -> (i32, i32) {
+    if !(longest > 0.0 && longest.is_finite()) {
+        return (-6, 0);
+    }
+    let high = longest.log10().ceil() as i32;
+    let low = if smallest > 0.0 && smallest.is_finite() {
+        (smallest.log10() - 0.3).floor() as i32
+    } else {
+        high - 2
+    };
+    (low.min(high - 2).max(high - MAX_DECADES), high)
+}
+
+/// A duration with its unit, to three significant digits, in the largest of s, ms, µs and
+/// ns that makes it at least 1 (`850 µs`, `31.7 ms`, `1 s`; a duration under a nanosecond in
+/// ns); `0 s` for none.
+fn duration_label(seconds: f64) -> String {
+    if !(seconds > 0.0 && seconds.is_finite()) {
+        return "0 s".to_owned();
+    }
+    // Rounded first, so that 999.7 ms is written 1 s. A value of three significant digits
+    // under 1 is at most 0.999: one at 0.9995 or more is 1, less the rounding of the division.
+    let step = 10f64.powf(seconds.log10().floor() - 2.0);
+    let rounded = (seconds / step).round() * step;
+    let units = [(1.0, "s"), (1e-3, "ms"), (1e-6, "\u{b5}s"), (1e-9, "ns")];
+    let (scale, unit) = units
+        .into_iter()
+        .find(|&(scale, _)| rounded / scale >= 0.9995)
+        .unwrap_or((1e-9, "ns"));
+    let value = rounded / scale;
+    let decimals = if value >= 99.95 {
+        0
+    } else if value >= 9.995 {
+        1
+    } else {
+        2
+    };
+    let text = format!("{value:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &text
+    };
+    format!("{text} {unit}")
+}
+
+/// `part` as a percentage of `whole`, with one decimal (a phase of 99.8 % is not all of it);
+/// `< 0.1 %` for a sliver (escape it for SVG); `0 %` for none.
+fn share_label(part: f64, whole: f64) -> String {
+    if !(part > 0.0 && whole > 0.0) {
+        return "0 %".to_owned();
+    }
+    let percent = 100.0 * part / whole;
+    if percent < 0.05 {
+        "< 0.1 %".to_owned()
+    } else {
+        format!("{percent:.1} %")
+    }
 }
 
 /// The world at one mission time, as the scenario's events have made it.
@@ -841,15 +1007,70 @@ fn mark_boxes(
     targets.chain(vehicles).collect()
 }
 
+/// The targets a panel marks as left out, by id, with why in words: those that replan
+/// `record` could not assign, or at the end (`None`) those the mission never visited, less
+/// those a mission still in flight may yet visit.
+fn left_out_targets(
+    report: &MissionReport,
+    record: Option<&ReplanRecord>,
+) -> BTreeMap<u32, String> {
+    record
+        .map_or(&report.unassigned, |r| &r.unassigned)
+        .iter()
+        .filter(|u| !matches!(u.reason, LeftOutReason::InFlight))
+        .map(|u| (u.target, u.reason.to_string()))
+        .collect()
+}
+
+/// Whether some panel of the run marks a target left out: a replan left one out, or the
+/// mission ended without visiting one.
+fn leaves_targets_out(report: &MissionReport) -> bool {
+    report.replans.iter().any(|r| !r.unassigned.is_empty())
+        || !left_out_targets(report, None).is_empty()
+}
+
+/// The mark of a target left out, centred on `(x, y)`: a ring with a slash through it (as a
+/// "no entry" sign), filled white and in a white halo so that it reads over any area.
+fn left_out_mark(x: f64, y: f64) -> String {
+    format!(
+        "<circle cx=\"{x}\" cy=\"{y}\" r=\"5.5\" fill=\"white\" stroke=\"white\" \
+         stroke-width=\"5\"/>\n<circle cx=\"{x}\" cy=\"{y}\" r=\"5.5\" fill=\"white\" \
+         stroke=\"{LEFT_OUT_COLOUR}\" stroke-width=\"2\"/>\n<path d=\"M{} {} L{} {}\" \
+         stroke=\"{LEFT_OUT_COLOUR}\" stroke-width=\"2\"/>",
+        num(x - 3.9),
+        num(y + 3.9),
+        num(x + 3.9),
+        num(y - 3.9),
+        x = num(x),
+        y = num(y)
+    )
+}
+
+/// Each target shown at `time`: filled, hollow grey if visited, or with [`left_out_mark`]
+/// (and why, as its tooltip) if `left_out` names it and it is not visited; and its id.
 fn draw_targets(
     svg: &mut String,
     report: &MissionReport,
     world: &WorldAt,
     frame: &Frame,
     time: f64,
+    left_out: &BTreeMap<u32, String>,
 ) {
     for (id, position, is_visited) in shown_targets(report, world, time) {
         let (x, y) = frame.px(position);
+        if let Some(reason) = left_out.get(&id).filter(|_| !is_visited) {
+            let _ = writeln!(
+                svg,
+                "<g class=\"target left-out\" data-target=\"{id}\"><title>target {id} left \
+                 out: {}</title>\n{}</g>\n<text x=\"{}\" y=\"{}\" font-size=\"11\" \
+                 fill=\"{TARGET_COLOUR}\">{id}</text>",
+                escape(reason),
+                left_out_mark(x, y),
+                num(x + 7.0),
+                num(y + 12.0)
+            );
+            continue;
+        }
         let (class, fill, stroke) = if is_visited {
             ("target visited", "none", "#8c8c8c")
         } else {
@@ -995,6 +1216,8 @@ enum Symbol {
     Line(&'static str, Stroke),
     /// A target marker, filled or hollow.
     Dot(bool),
+    /// The mark of a target left out.
+    LeftOut,
     /// The cross of a lost vehicle.
     Cross,
     /// A rectangle with these paint attributes.
@@ -1039,6 +1262,7 @@ impl Symbol {
                     "fill=\"none\" stroke=\"#8c8c8c\" stroke-width=\"1.5\""
                 }
             ),
+            Symbol::LeftOut => left_out_mark(x + 11.0, y),
             Symbol::Cross => format!(
                 "<path d=\"M{} {} L{} {} M{} {} L{} {}\" stroke=\"#444\" stroke-width=\"3\"/>",
                 num(x + 5.0),
@@ -1065,14 +1289,25 @@ impl Symbol {
     }
 }
 
+/// What of the plans a legend keys (with a legend of only what is drawn, [`Drawn`] has the
+/// last word).
+struct Planned {
+    /// The panel draws planned routes (it is a replan's).
+    routes: bool,
+    /// It draws nominal paths under them.
+    nominal: bool,
+    /// Some panel of the run marks a target left out ([`leaves_targets_out`]): the full
+    /// legend keys the mark on every panel of such a run, and only of such a run.
+    left_out: bool,
+}
+
 /// The legend's rows: each vehicle; the planned routes and the nominal paths if drawn; the
 /// markers; and each kind of area the scenario has, an uncertain kind with its lightest and
 /// darkest shade.
 fn legend_entries(
     scenario: &Scenario,
     colours: &BTreeMap<u32, &'static str>,
-    planned: bool,
-    nominal: bool,
+    planned: Planned,
     drawn: Option<&Drawn>,
 ) -> Vec<(Symbol, String)> {
     let mut entries: Vec<(Symbol, String)> = colours
@@ -1089,13 +1324,13 @@ fn legend_entries(
             )
         })
         .collect();
-    if planned {
+    if planned.routes {
         entries.push((
             Symbol::Line("#444", Stroke::Dashed),
             "planned route (1, 2, ...)".to_owned(),
         ));
     }
-    if nominal {
+    if planned.nominal {
         entries.push((
             Symbol::Line(NOMINAL_GREY, Stroke::Fine),
             "nominal path, same order".to_owned(),
@@ -1114,6 +1349,9 @@ fn legend_entries(
     entries.push((Symbol::Dot(true), "target".to_owned()));
     if drawn.is_none_or(|d| d.visit) {
         entries.push((Symbol::Dot(false), "visited target".to_owned()));
+    }
+    if planned.left_out && drawn.is_none_or(|d| d.left_out) {
+        entries.push((Symbol::LeftOut, "target left out".to_owned()));
     }
     if drawn.is_none_or(|d| d.loss) {
         entries.push((Symbol::Cross, "vehicle lost".to_owned()));
@@ -1157,11 +1395,21 @@ struct Drawn {
     loss: bool,
     /// Whether any vehicle has been moved by an event.
     jump: bool,
+    /// Whether a target shown is marked left out (`left_out` of [`left_out_targets`]).
+    left_out: bool,
 }
 
 impl Drawn {
-    fn at(report: &MissionReport, time: f64) -> Drawn {
+    fn at(
+        report: &MissionReport,
+        world: &WorldAt,
+        time: f64,
+        left_out: &BTreeMap<u32, String>,
+    ) -> Drawn {
         Drawn {
+            left_out: shown_targets(report, world, time)
+                .iter()
+                .any(|(id, _, is_visited)| !is_visited && left_out.contains_key(id)),
             flown: report
                 .trajectories
                 .iter()
@@ -1365,19 +1613,6 @@ fn num_with(value: f64, decimals: usize) -> String {
     }
 }
 
-/// The smallest of 1, 2, 2.5, 5 times a power of ten at or above `value` (1 for 0).
-fn nice_ceiling(value: f64) -> f64 {
-    if !(value > 0.0 && value.is_finite()) {
-        return 1.0;
-    }
-    let power = 10f64.powf(value.log10().floor());
-    [1.0, 2.0, 2.5, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * power)
-        .find(|&ceiling| ceiling >= value)
-        .unwrap_or(10.0 * power)
-}
-
 /// Text safe inside an SVG element or attribute.
 fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
@@ -1397,10 +1632,13 @@ fn escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::{
-        Frame, MARGIN, PanelOptions, TITLE_ROOM, centroid, escape, label_half_width, label_spot,
-        nice_ceiling, num, scale_bar_length, timing_svg, trajectory_svg, trajectory_svg_with,
+        Frame, LEFT_OUT_COLOUR, MARGIN, MIN_BAR, PanelOptions, TITLE_ROOM, centroid,
+        duration_label, escape, label_half_width, label_spot, log_decades, num, scale_bar_length,
+        share_label, timing_svg, trajectory_svg, trajectory_svg_with,
     };
-    use crate::{MissionOptions, MissionReport, Position, Scenario, run_mission};
+    use crate::{
+        MissionOptions, MissionReport, MissionState, Position, ReplanSeconds, Scenario, run_mission,
+    };
 
     /// Two vehicles (the second slow, so that the first gets both targets), two targets
     /// beyond an obstacle, every kind of area; vehicle 2 is lost at t=10 and an obstacle pops
@@ -1702,6 +1940,236 @@ mod tests {
         }
     }
 
+    /// The phases' bars of replan group `group` of a timing plot: `(x, y, height)` each.
+    fn phase_bars(group: &str) -> Vec<(f64, f64, f64)> {
+        group
+            .lines()
+            .filter(|l| l.starts_with("<rect class=\"phase\""))
+            .map(|l| {
+                let value =
+                    |name: &str| -> f64 { attribute(l, "class=\"phase\"", name).parse().unwrap() };
+                (value("x"), value("y"), value("height"))
+            })
+            .collect()
+    }
+
+    /// The cost map's phases take microseconds and the assignment milliseconds: on the old
+    /// linear stacked bar a 2 µs phase of a 20 ms replan was 0.02 px tall. Now each phase of
+    /// each replan has a bar of its own, side by side, on a log axis: each well visible, in the
+    /// order of the times, a phase of no time a stub; the total's line above the bars.
+    #[test]
+    fn every_phase_of_every_replan_has_a_visible_bar() {
+        let (_, mut report) = run(SCENARIO);
+        let seconds = [
+            [2e-6, 5e-6, 0.02, 1e-5],
+            [4e-5, 3e-6, 0.004, 0.0],
+            [1e-4, 2e-5, 0.021, 7e-6],
+        ];
+        assert_eq!(report.replans.len(), seconds.len());
+        for (replan, &[visibility, dijkstra, assignment, paths]) in
+            report.replans.iter_mut().zip(&seconds)
+        {
+            replan.seconds = ReplanSeconds {
+                visibility,
+                dijkstra,
+                assignment,
+                paths,
+            };
+        }
+        let svg = timing_svg(&report);
+        assert_well_formed(&svg);
+        let groups: Vec<&str> = svg
+            .split("<g class=\"replan\">")
+            .skip(1)
+            .map(|group| &group[..group.find("</g>").unwrap()])
+            .collect();
+        assert_eq!(groups.len(), seconds.len());
+        for (group, times) in groups.iter().zip(&seconds) {
+            let bars = phase_bars(group);
+            assert_eq!(bars.len(), 4, "{group}");
+            for (k, (&(x, y, height), &time)) in bars.iter().zip(times).enumerate() {
+                // A phase of microseconds stands 8 px or more; one of no time is a stub.
+                if time > 0.0 {
+                    assert!(height >= 8.0, "{time} s: {height} px\n{group}");
+                } else {
+                    assert_eq!(height, MIN_BAR);
+                }
+                // Side by side on one baseline, not stacked.
+                assert!((y + height - (bars[0].1 + bars[0].2)).abs() < 0.01);
+                if let Some(&(next_x, _, _)) = bars.get(k + 1) {
+                    assert!(x + 10.0 <= next_x, "{x} and {next_x}");
+                }
+            }
+            for (a, &time_a) in times.iter().enumerate() {
+                for (b, &time_b) in times.iter().enumerate() {
+                    if time_a < time_b {
+                        assert!(bars[a].2 < bars[b].2, "{times:?}: {bars:?}");
+                    }
+                }
+            }
+            let total: f64 = times.iter().sum();
+            let line: f64 = attribute(group, "line class=\"total\"", "y1")
+                .parse()
+                .unwrap();
+            assert!(bars.iter().all(|&(_, y, _)| line < y), "{group}");
+            assert!(group.contains(&format!(">{}</text>", duration_label(total))));
+        }
+        // Over the run: 45 ms of the 45.187 ms in the assignment.
+        assert!(svg.contains(">45 ms in all, 99.6 %</text>"), "{svg}");
+        assert!(
+            svg.contains(">17 \u{b5}s in all, &lt; 0.1 %</text>"),
+            "{svg}"
+        );
+        assert!(svg.contains(">a 2 px stub: 0 or under 1 \u{b5}s</text>"));
+        assert!(svg.contains(">1 \u{b5}s</text>") && svg.contains(">100 ms</text>"));
+        // Untimed, every bar is a stub, and the plot still draws.
+        let untimed = timing_svg(&report.untimed());
+        assert_well_formed(&untimed);
+        let bars = phase_bars(&untimed);
+        assert_eq!(bars.len(), 12);
+        assert!(bars.iter().all(|&(_, _, height)| height == MIN_BAR));
+        assert!(!untimed.contains("class=\"total\""));
+    }
+
+    /// Target 2 is walled in from the start and target 3's window closes before a vehicle
+    /// can get there; at t=10 walls pop up round target 4, which vehicle 2 flew to.
+    const LEFT_OUT: &str = r#"(
+      name: "left out",
+      world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+      vehicles: [
+        (id: 1, position: (10.0, 5.0), speed: 1.0),
+        (id: 2, position: (90.0, 5.0), speed: 1.0),
+      ],
+      targets: [
+        (id: 1, position: (50.0, 80.0), value: 100.0),
+        (id: 2, position: (80.0, 50.0), value: 100.0),
+        (id: 3, position: (20.0, 60.0), value: 100.0, window: (open: 0.0, close: 5.0)),
+        (id: 4, position: (60.0, 40.0), value: 100.0),
+      ],
+      obstacles: [
+        (id: 1, vertices: [(70.0, 40.0), (90.0, 40.0), (90.0, 43.0), (70.0, 43.0)]),
+        (id: 2, vertices: [(70.0, 57.0), (90.0, 57.0), (90.0, 60.0), (70.0, 60.0)]),
+        (id: 3, vertices: [(70.0, 40.0), (73.0, 40.0), (73.0, 60.0), (70.0, 60.0)]),
+        (id: 4, vertices: [(87.0, 40.0), (90.0, 40.0), (90.0, 60.0), (87.0, 60.0)]),
+      ],
+      events: [
+        (time: 10.0, event: PopUpObstacle((id: 5, vertices: [(50.0, 30.0), (70.0, 30.0), (70.0, 33.0), (50.0, 33.0)]))),
+        (time: 10.0, event: PopUpObstacle((id: 6, vertices: [(50.0, 47.0), (70.0, 47.0), (70.0, 50.0), (50.0, 50.0)]))),
+        (time: 10.0, event: PopUpObstacle((id: 7, vertices: [(50.0, 30.0), (53.0, 30.0), (53.0, 50.0), (50.0, 50.0)]))),
+        (time: 10.0, event: PopUpObstacle((id: 8, vertices: [(67.0, 30.0), (70.0, 30.0), (70.0, 50.0), (67.0, 50.0)]))),
+      ],
+    )"#;
+
+    /// The ids of the targets of `svg` drawn with the mark `<tag class="CLASS"`.
+    fn targets_drawn(svg: &str, tag_and_class: &str) -> Vec<u32> {
+        let marker = format!("{tag_and_class} data-target=\"");
+        svg.match_indices(&marker)
+            .map(|(at, _)| {
+                let id = &svg[at + marker.len()..];
+                id[..id.find('"').unwrap()].parse().unwrap()
+            })
+            .collect()
+    }
+
+    /// A target the assignment could not take was drawn as one still to plan: now it has its
+    /// own mark, a slashed ring whose tooltip says why, in the panel of each replan that left
+    /// it out and at the end, and the legend keys it.
+    #[test]
+    fn targets_left_out_get_their_own_mark() {
+        let (scenario, report) = run(LEFT_OUT);
+        let unassigned = |k: usize| -> Vec<u32> {
+            report.replans[k]
+                .unassigned
+                .iter()
+                .map(|u| u.target)
+                .collect()
+        };
+        assert_eq!((unassigned(0), unassigned(1)), (vec![2, 3], vec![2, 3, 4]));
+        let left_out = |svg: &str| targets_drawn(svg, "<g class=\"target left-out\"");
+        let to_visit = |svg: &str| targets_drawn(svg, "<circle class=\"target\"");
+        let start = trajectory_svg(&scenario, &report, Some(0));
+        let walled = trajectory_svg(&scenario, &report, Some(1));
+        let end = trajectory_svg(&scenario, &report, None);
+        assert_eq!(
+            (left_out(&start), to_visit(&start)),
+            (vec![2, 3], vec![1, 4])
+        );
+        assert_eq!(
+            (left_out(&walled), to_visit(&walled)),
+            (vec![2, 3, 4], vec![1])
+        );
+        assert_eq!((left_out(&end), to_visit(&end)), (vec![2, 3, 4], vec![]));
+        assert_eq!(targets_drawn(&end, "<circle class=\"target visited\""), [1]);
+        assert!(start.contains(
+            "<g class=\"target left-out\" data-target=\"2\"><title>target 2 left out: no \
+             allowed vehicle can reach it</title>"
+        ));
+        assert!(start.contains(
+            "<title>target 3 left out: no allowed vehicle can arrive before its window \
+             closes</title>"
+        ));
+        // The mark is centred on the target; the legend's key is the same mark.
+        let (x, y) = Frame::new(&scenario, TITLE_ROOM).px(Position(80.0, 50.0));
+        let ring = format!(
+            "<circle cx=\"{}\" cy=\"{}\" r=\"5.5\" fill=\"white\" stroke=\"{LEFT_OUT_COLOUR}\"",
+            num(x),
+            num(y)
+        );
+        assert!(start.contains(&ring), "{start}");
+        for (svg, marks) in [(&start, 2), (&walled, 3), (&end, 3)] {
+            assert!(svg.contains(">target left out</text>"));
+            let rings = format!("stroke=\"{LEFT_OUT_COLOUR}\" stroke-width=\"2\"/>\n<path");
+            assert_eq!(svg.matches(&rings).count(), marks + 1);
+            assert_well_formed(svg);
+        }
+        // A run that leaves nothing out keys no such mark.
+        let (scenario, report) = run(SCENARIO);
+        assert!(report.replans.iter().all(|r| r.unassigned.is_empty()));
+        for k in [Some(0), None] {
+            assert!(!trajectory_svg(&scenario, &report, k).contains("left out"));
+        }
+    }
+
+    /// Only the walls popped up at t=10 leave target 4 out. The full legend keys the mark on
+    /// every panel of the run, a legend of what is drawn only where it is drawn; and a mission
+    /// still in flight marks what its last replan left out, not what it may yet visit.
+    #[test]
+    fn the_left_out_mark_is_keyed_where_it_is_drawn() {
+        let text = LEFT_OUT
+            .replace("(id: 2, position: (80.0, 50.0), value: 100.0),", "")
+            .replace(
+                "(id: 3, position: (20.0, 60.0), value: 100.0, window: (open: 0.0, close: 5.0)),",
+                "",
+            );
+        assert_ne!(text, LEFT_OUT);
+        let (scenario, report) = run(&text);
+        assert!(report.replans[0].unassigned.is_empty());
+        let options = PanelOptions {
+            heading: true,
+            legend_of_what_is_drawn: true,
+        };
+        let keyed = |svg: &str| svg.contains(">target left out</text>");
+        assert!(keyed(&trajectory_svg(&scenario, &report, Some(0))));
+        assert!(!keyed(&trajectory_svg_with(
+            &scenario,
+            &report,
+            Some(0),
+            options
+        )));
+        let walled = trajectory_svg_with(&scenario, &report, Some(1), options);
+        assert!(keyed(&walled));
+        assert_eq!(targets_drawn(&walled, "<g class=\"target left-out\""), [4]);
+
+        let (scenario, _) = run(LEFT_OUT);
+        let in_flight = MissionState::start(&scenario, &MissionOptions::default())
+            .unwrap()
+            .report();
+        let end = trajectory_svg(&scenario, &in_flight, None);
+        assert!(end.contains("(in flight)</text>"));
+        assert_eq!(targets_drawn(&end, "<g class=\"target left-out\""), [2, 3]);
+        assert_eq!(targets_drawn(&end, "<circle class=\"target\""), [1, 4]);
+    }
+
     #[test]
     fn the_pictures_are_deterministic() {
         let (scenario, report) = run(SCENARIO);
@@ -1736,10 +2204,25 @@ mod tests {
         assert_eq!(num(-0.0001), "0.00");
         assert_eq!(num(1.0 / 3.0), "0.33");
         assert_eq!(num(f64::NAN), "0");
-        assert_eq!(nice_ceiling(0.0), 1.0);
-        assert_eq!(nice_ceiling(3.2), 5.0);
-        assert_eq!(nice_ceiling(0.021), 0.025);
-        assert_eq!(nice_ceiling(10.0), 10.0);
+        assert_eq!(duration_label(0.0), "0 s");
+        assert_eq!(duration_label(f64::NAN), "0 s");
+        assert_eq!(duration_label(8.4951e-4), "850 \u{b5}s");
+        assert_eq!(duration_label(0.031_66), "31.7 ms");
+        assert_eq!(duration_label(0.9997), "1 s");
+        assert_eq!(duration_label(1e-5), "10 \u{b5}s");
+        assert_eq!(duration_label(1.25), "1.25 s");
+        assert_eq!(duration_label(2e-10), "0.2 ns");
+        assert_eq!(share_label(1.0, 3.0), "33.3 %");
+        assert_eq!(share_label(998.0, 1000.0), "99.8 %");
+        assert_eq!(share_label(1.0, 4000.0), "< 0.1 %");
+        assert_eq!(share_label(0.0, 1.0), "0 %");
+        // The axis runs from 0.3 decade or more below the shortest phase to the first decade
+        // at or above the longest replan.
+        assert_eq!(log_decades(2e-6, 0.031), (-6, -1));
+        assert_eq!(log_decades(1.5e-6, 0.031), (-7, -1));
+        assert_eq!(log_decades(0.01, 0.02), (-3, -1));
+        assert_eq!(log_decades(1e-12, 2.0), (-9, 1));
+        assert_eq!(log_decades(f64::INFINITY, 0.0), (-6, 0));
     }
 
     /// Replan k is `replan-<k>.svg` of `uavplan run --out`: its panel and its bar in the
