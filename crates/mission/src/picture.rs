@@ -291,11 +291,11 @@ pub fn trajectory_svg_with(
 
 /// The timing plot of a mission run: where each replan's time goes. Per replan, numbered from
 /// 0 as the replans' panels and with its mission time under the number, four bars side by
-/// side, one per phase (visibility graph, Dijkstra, assignment, paths, as [`PHASES`]), on a
+/// side, one per phase (visibility graph, Dijkstra, assignment, paths), on a
 /// logarithmic time axis: the cost map's phases take microseconds where the assignment's
 /// MILPs take milliseconds, and on a linear axis they would not show. A black line across the
 /// bars marks the replan's total, written above it. Every phase's bar is at least
-/// [`MIN_BAR`] pixels tall: a phase of no time, or of less than the axis's bottom, is a stub
+/// 2 pixels tall: a phase of no time, or of less than the axis's bottom, is a stub
 /// that tall. The tick labels carry their unit (ns, µs, ms, s). The legend gives each phase's
 /// time over the whole run and its share of the run's planning time; each bar's tooltip its
 /// time and its share of its replan, each replan's the trigger and the total.
