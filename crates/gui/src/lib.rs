@@ -63,7 +63,7 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
 use uavplan_mission::{
-    MissionOptions, MissionReport, Scenario, ScenarioError, SearchScenario, TextPosition,
+    Format, MissionOptions, MissionReport, Scenario, ScenarioError, SearchScenario, TextPosition,
 };
 use uavplan_rhta::RhtaOptions;
 
@@ -261,22 +261,6 @@ fn body_error(position: TextPosition, message: impl fmt::Display) -> ApiError {
     )
 }
 
-/// serde_json's `error` in the form of every request-body error: its position in front,
-/// not at the end.
-fn json_error(error: &serde_json::Error) -> ApiError {
-    let (line, column) = (error.line(), error.column());
-    let message = error.to_string();
-    let suffix = format!(" at line {line} column {column}");
-    let message = message.strip_suffix(&suffix).unwrap_or(&message);
-    body_error(
-        TextPosition {
-            line: line.max(1),
-            column: column.max(1),
-        },
-        message,
-    )
-}
-
 /// The request body as text, with the body-size and encoding errors as JSON errors.
 fn body_text(body: Result<Bytes, BytesRejection>) -> Result<String, ApiError> {
     let bytes = body.map_err(|rejection| {
@@ -346,7 +330,6 @@ fn parse_scenario_within(text: &str) -> Result<Scenario, ApiError> {
                 let at = shifted(TextPosition { line, column }, start);
                 // The field's path from the body, which holds the scenario under `scenario`.
                 let field = Some(match field {
-                    Some(field) if field.starts_with('[') => format!("scenario{field}"),
                     Some(field) => format!("scenario.{field}"),
                     None => "scenario".to_owned(),
                 });
@@ -596,7 +579,19 @@ async fn run(
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
     let text = body_text(body)?;
-    let request: RunRequest = serde_json::from_str(&text).map_err(|e| json_error(&e))?;
+    let request: RunRequest = uavplan_mission::deserialize(&text, Format::Json).map_err(|e| {
+        body_error(
+            TextPosition {
+                line: e.line,
+                column: e.column,
+            },
+            format!(
+                "{}{}",
+                e.field.map(|f| f + ": ").unwrap_or_default(),
+                e.message
+            ),
+        )
+    })?;
     let until_error = |value: &serde_json::Value| {
         let at =
             TextPosition::of_field(&text, "until").unwrap_or(TextPosition { line: 1, column: 1 });

@@ -271,7 +271,7 @@ async fn request_body_errors_name_the_line_and_column_in_the_body_as_sent() {
         ),
         (
             "{\"scenario\": {},\n \"horizon\": -2}",
-            "request body:2:14: invalid value: integer `-2`, expected usize",
+            "request body:2:14: horizon: invalid value: integer `-2`, expected usize",
         ),
         (
             "{\"horizon\": 2,\n  \"scenario\": {\"name\": 1}}",

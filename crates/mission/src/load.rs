@@ -264,16 +264,33 @@ pub(crate) fn read_text(path: &Path) -> Result<(String, Format), ReadFailure> {
 }
 
 /// Where and why a text is not a value of the type it was read as ([`deserialize`]).
-pub(crate) struct SyntaxError {
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SyntaxError {
     /// Line of the fault, from 1.
-    pub(crate) line: usize,
+    pub line: usize,
     /// Column of the fault, from 1.
-    pub(crate) column: usize,
-    /// The field the parser was in, as far as known (`vehicles[0].id`).
-    pub(crate) field: Option<String>,
+    pub column: usize,
+    /// The field the parser was in, as far as it had read (`vehicles[0].id`); `None` at the
+    /// top level. A field the message names itself is not repeated here.
+    pub field: Option<String>,
     /// The parser's message, without a position.
-    pub(crate) message: String,
+    pub message: String,
 }
+
+impl fmt::Display for SyntaxError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}:{}: {}{}",
+            self.line,
+            self.column,
+            FieldPrefix(&self.field),
+            self.message
+        )
+    }
+}
+
+impl std::error::Error for SyntaxError {}
 
 /// `text` without its leading UTF-8 byte order mark, if it has one. Some Windows editors
 /// write one; neither parser skips it, and an editor does not show it, so a column counted
@@ -282,14 +299,25 @@ pub(crate) fn without_byte_order_mark(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
-/// Deserializes `text` as `format`, with the position of the fault on error.
+/// Deserializes `text` as `format`, with the position and the field of the fault on error:
+/// what the scenario loaders use, for any other value read from a text (the GUI's request
+/// bodies).
 ///
 /// RON is read with the `implicit_some` extension, so an optional field may be written as its
 /// bare value (`window: (open: 10, close: 20)`) as well as `Some(...)`.
-pub(crate) fn deserialize<T: DeserializeOwned>(
-    text: &str,
-    format: Format,
-) -> Result<T, SyntaxError> {
+///
+/// ```
+/// use uavplan_mission::{Format, deserialize};
+///
+/// #[derive(serde::Deserialize)]
+/// struct Request {
+///     horizon: usize,
+/// }
+/// let error = deserialize::<Request>("{\"horizon\": -2}", Format::Json).err().unwrap();
+/// assert_eq!(error.field.as_deref(), Some("horizon"));
+/// assert_eq!(error.to_string(), "1:14: horizon: invalid value: integer `-2`, expected usize");
+/// ```
+pub fn deserialize<T: DeserializeOwned>(text: &str, format: Format) -> Result<T, SyntaxError> {
     match format {
         Format::Ron => {
             let options = ron::Options::default()
@@ -355,7 +383,7 @@ fn field_path(path: Option<&FieldPath>, message: &str) -> Option<String> {
         .collect();
     let named_in_message = |segment: &Segment| match segment {
         Segment::Map { key } => message.contains(&format!("`{key}`")),
-        Segment::Enum { variant } => message.contains(variant.as_str()),
+        Segment::Enum { variant } => message.contains(&format!("`{variant}")),
         _ => false,
     };
     let shown = match known.split_last() {

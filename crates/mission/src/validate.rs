@@ -406,11 +406,11 @@ impl Checker {
         obstacles: &LiveObstacles,
     ) {
         self.check_position(entity, prefix, target.position, world, obstacles);
-        if !(target.value.is_finite() && target.value >= 0.0) {
-            let value = target.value;
+        if !(target.value.is_finite() && (0.0..=uavplan_rhta::MAX_VALUE).contains(&target.value)) {
+            let (value, max) = (target.value, uavplan_rhta::MAX_VALUE);
             self.report(
                 entity,
-                format!("{prefix}value must be finite and >= 0, not {value:?}"),
+                format!("{prefix}value must be finite, >= 0 and <= {max:e}, not {value:?}"),
             );
         }
         if target.kinds.iter().any(|kind| kind.trim().is_empty()) {
@@ -872,7 +872,7 @@ mod tests {
         check_field(
             "targets",
             "[(id: 1, position: (50.0, 80.0), value: -1.0)]",
-            "target 1: value must be finite and >= 0, not -1.0",
+            "target 1: value must be finite, >= 0 and <= 1e12, not -1.0",
         );
         check_field(
             "targets",
@@ -882,7 +882,19 @@ mod tests {
         check_field(
             "targets",
             "[(id: 1, position: (50.0, 80.0), value: NaN)]",
-            "target 1: value must be finite and >= 0, not NaN",
+            "target 1: value must be finite, >= 0 and <= 1e12, not NaN",
+        );
+        // RHTA's bound: values that add up to an infinite score are refused here, located,
+        // not at the first replan.
+        check_field(
+            "targets",
+            "[(id: 1, position: (50.0, 80.0), value: 1e13)]",
+            "target 1: value must be finite, >= 0 and <= 1e12, not 10000000000000.0",
+        );
+        check_field(
+            "targets",
+            "[(id: 1, position: (50.0, 80.0), value: 1e12)]",
+            "",
         );
         check_field(
             "targets",
@@ -1138,7 +1150,7 @@ mod tests {
         check_events(
             "[(time: 1.0, event: PopUpTarget((id: 3, position: (25.0, 25.0), value: -2.0)))]",
             "event 0 at t=1: target 3: position (25.0, 25.0) is inside obstacle 1\n\
-             event 0 at t=1: target 3: value must be finite and >= 0, not -2.0",
+             event 0 at t=1: target 3: value must be finite, >= 0 and <= 1e12, not -2.0",
         );
         check_events(
             "[(time: 1.0, event: VehicleMoved(id: 1, position: (101.0, 5.0)))]",

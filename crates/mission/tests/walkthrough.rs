@@ -39,7 +39,8 @@ fn a_popup_at_t0_over_a_vehicle_start_is_refused() {
 fn coordinates_of_1e300_are_refused_before_the_cost_map_overflows() {
     check_error(
         "huge-coordinates.ron",
-        "tests/walkthrough/huge-coordinates.ron:3:10: world: max (1e300, 1e300) is too far out: coordinates must be within +-1e9 (a million kilometres)",
+        "tests/walkthrough/huge-coordinates.ron:3:10: world: max (1e300, 1e300) is too far out: coordinates must be within +-1e9 (a million kilometres)\n\
+         tests/walkthrough/huge-coordinates.ron:5:13: target 1: value must be finite, >= 0 and <= 1e12, not 1e300",
     );
 }
 

@@ -484,7 +484,11 @@ fn validate_targets(targets: &[TargetSpec]) -> Result<HashMap<u32, usize>, RhtaE
         // Bounded so that the score, a sum of values, stays finite (and the MILP's numbers
         // sane): a returned schedule must pass `verify`.
         if !(t.value.is_finite() && (0.0..=MAX_VALUE).contains(&t.value)) {
-            return Err(invalid("value", t.value, "finite, >= 0 and <= 1e12"));
+            return Err(invalid(
+                "value",
+                t.value,
+                "finite, >= 0 and <= MAX_VALUE (1e12)",
+            ));
         }
         if let Some(w) = t.window {
             // Times start at 0 (availability times are >= 0): a window before it is a slip.

@@ -175,10 +175,11 @@ pub struct SpreadingParameters {
     /// Added to both ends of the fan's range for the target's position noise, cells.
     pub margin: f64,
     /// When a UAV tracks the target again, every cell its fan raised since the target was
-    /// last tracked goes back to the P it had before the fan first raised it (or stays lower,
-    /// if the sensor has lowered it since; a confirmed cell stays confirmed): the target is
-    /// found again, so "the regions of suspicious presence ... are cleared up" (sec. 4.4.3).
-    /// `false`: the cells clear only as the sensor sweeps them.
+    /// last tracked loses the fan's share: its P is divided by the factor the fan's raises
+    /// multiplied it by (a cell nothing else touched goes back to where it was; what the
+    /// sensor measured there since, up or down, stays; a confirmed cell stays confirmed). The
+    /// target is found again, so "the regions of suspicious presence ... are cleared up"
+    /// (sec. 4.4.3). `false`: the cells clear only as the sensor sweeps them.
     pub clear_on_reacquire: bool,
 }
 

@@ -87,8 +87,8 @@ pub struct SearchSimulation {
     found_at: Vec<Option<u64>>,
     tracks: Vec<Option<TrackEstimate>>,
     tracked_now: Vec<bool>,
-    /// Per target: the P of every cell its fan raised since it was last tracked, from before
-    /// the fan first raised it ([`crate::SpreadingParameters::clear_on_reacquire`]).
+    /// Per target, with [`crate::SpreadingParameters::clear_on_reacquire`]: every cell its fan
+    /// raised since it was last tracked, with the factor those raises multiplied its P by.
     raised_by_fan: Vec<BTreeMap<usize, f64>>,
     discs: Vec<DiscState>,
     step: u64,
@@ -388,7 +388,6 @@ impl SearchSimulation {
     /// ([`crate::SpreadingParameters::clear_on_reacquire`]).
     fn track(&mut self, tracking: &TrackingParameters) {
         let gamma = self.parameters.confirmation_threshold;
-        let clear = self.parameters.spreading.clear_on_reacquire;
         for (i, target) in self.targets.iter().enumerate() {
             let Some(estimate) = &mut self.tracks[i] else {
                 self.tracked_now[i] = false;
@@ -400,13 +399,13 @@ impl SearchSimulation {
                 .any(|u| u.position.distance(target.position) <= tracking.range);
             self.tracked_now[i] = in_range;
             if in_range {
-                let raised = std::mem::take(&mut self.raised_by_fan[i]);
-                if clear {
-                    for (cell, before) in raised {
-                        let p = self.map.get(cell);
-                        if !is_confirmed(p, gamma) && p > before {
-                            self.map.set(cell, before);
-                        }
+                // Empty unless `clear`: only then are the raises recorded.
+                for (cell, factor) in std::mem::take(&mut self.raised_by_fan[i]) {
+                    let p = self.map.get(cell);
+                    if !is_confirmed(p, gamma) {
+                        // An infinite factor is a raise from 0: back to 0.
+                        self.map
+                            .set(cell, if factor.is_finite() { p / factor } else { 0.0 });
                     }
                 }
                 estimate.measure(self.step, target.position, tracking);
@@ -464,8 +463,18 @@ impl SearchSimulation {
             let raised = &mut self.raised_by_fan[i];
             fan.for_cells(&self.grid, |cell, density| {
                 let p = map.get(cell);
-                raised.entry(cell).or_insert(p);
-                map.set(cell, p + spreading.rate * density * (spreading.level - p));
+                let spread = p + spreading.rate * density * (spreading.level - p);
+                map.set(cell, spread);
+                // The raises' factor, for clear_on_reacquire (a pull down from above the
+                // level is the cell's own evidence, not the fan's, and is not undone).
+                if spreading.clear_on_reacquire && spread > p {
+                    let factor = raised.entry(cell).or_insert(1.0);
+                    *factor = if p > 0.0 {
+                        *factor * (spread / p)
+                    } else {
+                        f64::INFINITY
+                    };
+                }
             });
         }
     }
@@ -575,32 +584,68 @@ mod tests {
                 // The tracking sensor confirms the target's own cell.
                 assert!(after[c] >= gamma);
             } else {
-                assert_eq!(after[c], before[c], "cell {c}: {} after the fan", spread[c]);
+                let back = (after[c] - before[c]).abs();
+                assert!(
+                    back < 1e-12,
+                    "cell {c}: {} after the fan, {} after",
+                    spread[c],
+                    after[c]
+                );
             }
         }
         assert!(simulation.raised_by_fan[0].is_empty());
     }
 
+    /// What the sensor found in a raised cell, up or down, outlives the clearing: it takes
+    /// off only the fan's share.
     #[test]
-    fn clearing_keeps_what_the_sensor_lowered_and_can_be_turned_off() {
+    fn clearing_keeps_what_the_sensor_measured() {
         let mut simulation = lost_target(true);
         let tracking = simulation.parameters.tracking.clone().unwrap();
+        let zeta = simulation.parameters.sensor_accuracy;
+        let before = simulation.map.values().to_vec();
         for _ in 0..10 {
             simulation.step += 1;
             simulation.track(&tracking);
             simulation.spread_fans();
         }
-        // A swept cell of the fan, lowered below where the fan found it.
-        let (&swept, &first) = simulation.raised_by_fan[0].iter().next().unwrap();
-        simulation.map.set(swept, first / 2.0);
+        let cells: Vec<usize> = simulation.raised_by_fan[0]
+            .keys()
+            .copied()
+            .take(2)
+            .collect();
+        let (detected, missed) = (cells[0], cells[1]);
+        for (cell, reading) in [(detected, true), (missed, false)] {
+            let p = simulation.map.get(cell);
+            simulation
+                .map
+                .set(cell, crate::bayes_update(p, zeta, reading));
+        }
         simulation.uavs[0].position = simulation.targets[0].position;
         simulation.track(&tracking);
-        assert_eq!(simulation.map.get(swept), first / 2.0);
+        // A detection after the raise: above where the cell was before the fan, by as much
+        // as one detection lifts that P. A miss: below it.
+        let lifted = crate::bayes_update(before[detected], zeta, true);
+        let p = simulation.map.get(detected);
+        assert!(
+            p > before[detected] && (p - lifted).abs() < 0.05,
+            "{p} against {lifted}"
+        );
+        assert!(simulation.map.get(missed) < before[missed]);
+    }
 
+    #[test]
+    fn without_clearing_the_raised_cells_stay_and_nothing_is_recorded() {
         let mut kept = lost_target(false);
         let [before, spread, after] = spread_then_reacquire(&mut kept, 20);
         let raised = (0..before.len()).filter(|&c| spread[c] > before[c]);
         assert!(raised.clone().count() > 50);
         assert!(raised.into_iter().all(|c| after[c] >= spread[c]));
+        let mut kept = lost_target(false);
+        let tracking = kept.parameters.tracking.clone().unwrap();
+        kept.step += 1;
+        kept.track(&tracking);
+        kept.spread_fans();
+        assert!(kept.raised_by_fan[0].is_empty());
     }
 }

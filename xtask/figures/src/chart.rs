@@ -565,7 +565,8 @@ impl LineChart {
 
     /// Draws the x axis on a logarithmic scale, for a quantity that grows by factors (a
     /// graph's size): ticked at the powers of ten, or at 1, 2 and 5 times them, or at every
-    /// whole multiple of them, whichever first gives three ticks in the data's span, each
+    /// whole multiple of them, whichever first gives three ticks in the data's span (two for
+    /// the whole multiples; a narrower span gets four ticks spread over it), each
     /// labelled with its value (`10`, `20`, `100`). A power law is a straight line on a log-log
     /// chart ([`LineChart::log_y`] too). Every x must be positive, and the ticks automatic
     /// ([`XTicks::Auto`]).
@@ -1059,10 +1060,25 @@ fn log_ticks(range: &std::ops::Range<f64>) -> Vec<f64> {
     };
     let ticks = multiples(&[1, 2, 5]);
     if ticks.len() >= 3 {
-        ticks
-    } else {
-        multiples(&[1, 2, 3, 4, 5, 6, 7, 8, 9])
+        return ticks;
     }
+    let ticks = multiples(&[1, 2, 3, 4, 5, 6, 7, 8, 9]);
+    if ticks.len() >= 2 {
+        return ticks;
+    }
+    // A span between two whole multiples (1.1 to 1.6): four ticks spread evenly over it on
+    // the log scale, each to two significant digits.
+    let mut spread: Vec<f64> = (0..4)
+        .map(|k| 10_f64.powf(low + (high - low) * (0.5 + k as f64) / 4.0))
+        .map(|tick| {
+            format!("{tick:.1e}")
+                .parse()
+                .expect("a formatted float parses")
+        })
+        .filter(|tick| range.contains(tick))
+        .collect();
+    spread.dedup();
+    spread
 }
 
 /// `mantissa` times 10 to the `exponent`, the double nearest to it (`2e-6`, not
@@ -1676,6 +1692,9 @@ mod tests {
             log_ticks(&(5.8..27.0)),
             vec![6.0, 7.0, 8.0, 9.0, 10.0, 20.0]
         );
+        // Between two whole multiples: spread over the span.
+        assert_eq!(log_ticks(&(1.08..1.69)), vec![1.1, 1.3, 1.4, 1.6]);
+        assert_eq!(log_ticks(&(108.0..169.0)), vec![110.0, 130.0, 140.0, 160.0]);
         // 61 powers of ten: every fourth.
         let many = log_ticks(&(1e-30..1e30));
         assert_eq!((many.len(), many[0], many[1]), (15, 1e-28, 1e-24));

@@ -283,31 +283,59 @@ fn cleared_row(
         cleared.describe_per_seed(level, 100.0, 1, "%"),
     );
     let (lead_cleared, lead_ours) = (lead(&cleared), lead(ours));
-    let goes = if lead_cleared < lead_ours / 2.0 {
-        "mostly goes"
-    } else {
-        "shrinks"
-    };
     let swings = if ratio >= 1.5 {
         "the contrast the thesis draws in the swings"
     } else {
         "not the large amplitude the thesis describes"
     };
+    let drop = if events == 0 {
+        format!(
+            "random search never tracked a moving target again after {LONG_GAP} or more steps with none tracked"
+        )
+    } else {
+        format!(
+            "after the {events} times random search tracked a moving target again after {LONG_GAP} or more steps with \
+             none tracked, the uncertainty changed by {after:+.2} points over the next {DROP_STEPS} steps (without it \
+             {after_ours:+.2}; over any {DROP_STEPS} steps {baseline:+.2})"
+        )
+    };
+    let (tree_drift, random_drift) = (drift(&cleared.tree), drift(&cleared.random));
+    let still = if tree_drift.abs().max(random_drift.abs()) > 2.0 {
+        "the curves still drift"
+    } else {
+        "the curves hardly drift"
+    };
+    let level_change = |runs: &Runs, before: &Runs| mean(runs, level) - mean(before, level);
+    let (tree_fall, random_fall) = (
+        level_change(&cleared.tree, &ours.tree),
+        level_change(&cleared.random, &ours.random),
+    );
+    let levels = format!(
+        "the clearing moves the tree's level by {tree_fall:+.1} points and random search's by {random_fall:+.1}"
+    );
+    let lead_words = |lead: f64| {
+        if lead >= 0.0 {
+            format!("{lead:.1} points above the tree")
+        } else {
+            format!("{:.1} points below the tree", -lead)
+        }
+    };
+    let goes = if lead_ours <= 0.0 {
+        "which our runs without it do not show either"
+    } else if lead_cleared < lead_ours / 2.0 {
+        "the contrast our runs without it do show, mostly goes"
+    } else {
+        "the contrast our runs without it do show, stays"
+    };
     let why = format!(
-        "{}with the thesis's mechanism on (`spreading.clear_on_reacquire`: a target tracked again puts every cell \
-         its fan raised back where it was, unless the sensor has lowered it since): after the \
-         {events} times random search tracked a moving target again after {LONG_GAP} or more steps with none \
-         tracked, the uncertainty changed by {after:+.2} points over the next {DROP_STEPS} steps (without it \
-         {after_ours:+.2}; over any {DROP_STEPS} steps {baseline:+.2}), and random search swings {ratio:.1} times \
-         as much as the tree, {swings}. But the curves still drift over {half} ({:+.1} and {:+.1} points), and the \
-         clearing lowers both levels, random search's most: random search ends {:.1} points above the tree with it \
-         and {:.1} without it, so the tree's lead in level, the contrast our runs without it do show, {goes}. The \
-         shipped scenarios keep it off; {}",
+        "{}with the thesis's mechanism on (`spreading.clear_on_reacquire`: a target tracked again takes its fan's \
+         share off every cell the fan raised, keeping what the sensor measured there since): {drop}, and random search \
+         swings {ratio:.1} times as much as the tree, {swings}. But {still} over {half} ({tree_drift:+.1} and \
+         {random_drift:+.1} points), and {levels}: random search ends {} with it and {} without it, so the tree's lead \
+         in level, {goes}. The shipped scenarios keep it off; {}",
         ours.tree.quick_note(ctx),
-        drift(&cleared.tree),
-        drift(&cleared.random),
-        lead_cleared,
-        lead_ours,
+        lead_words(lead_cleared),
+        lead_words(lead_ours),
         full_run_note(ctx, id, spec.full_cleared, &value, &format!("over {half}"))?,
     );
     let verdict = if ratio >= 1.5 {
@@ -317,7 +345,8 @@ fn cleared_row(
     };
     Ok(ReportRow::new(
         format!(
-            "{} oscillation when a target tracked again clears what its fan raised: sd about each seed's trend over              {half}, tree (random); then each seed's mean level",
+            "{} oscillation when a target tracked again clears what its fan raised: sd about each seed's trend \
+             over {half}, tree (random); then each seed's mean level",
             figure_label(title)
         ),
         spec.thesis_oscillation,
@@ -347,7 +376,7 @@ impl Figure for Fig4_13 {
                 more_than: None,
                 full_level: "28.7% +- 4.7 [17.3, 36.4] (38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
                 full_oscillation: "1.3 pts +- 0.4 [0.6, 2.1] (1.8 pts +- 0.6 [1.0, 3.6]); trend left in: 2.6 pts +- 0.5 [1.9, 3.5] (2.8 pts +- 1.0 [1.4, 5.2]) over steps 500-1000",
-                full_cleared: "1.6 pts +- 0.5 [0.8, 2.3] (3.1 pts +- 0.7 [2.0, 4.6]); level 22.2% +- 5.1 [14.0, 29.3] (24.2% +- 4.8 [13.7, 32.4]) over steps 500-1000",
+                full_cleared: "1.7 pts +- 0.6 [0.8, 2.8] (3.2 pts +- 0.7 [2.1, 4.9]); level 22.3% +- 5.6 [14.5, 29.5] (23.2% +- 4.8 [13.0, 30.8]) over steps 500-1000",
             },
             ctx,
         )
@@ -375,7 +404,7 @@ impl Figure for Fig4_18 {
                 more_than: Some(THREE_MOVING),
                 full_level: "31.0% +- 4.4 [24.9, 40.9] (42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
                 full_oscillation: "1.9 pts +- 0.5 [0.9, 2.9] (1.9 pts +- 0.4 [1.3, 2.9]); trend left in: 2.9 pts +- 0.7 [1.3, 3.9] (2.8 pts +- 0.9 [1.6, 4.7]) over steps 500-1000",
-                full_cleared: "2.5 pts +- 0.6 [1.4, 3.6] (3.3 pts +- 0.5 [2.7, 4.3]); level 24.2% +- 6.5 [7.6, 32.6] (26.6% +- 4.2 [16.8, 33.6]) over steps 500-1000",
+                full_cleared: "2.5 pts +- 0.6 [1.7, 4.0] (3.6 pts +- 0.5 [2.7, 4.8]); level 22.1% +- 6.3 [8.6, 32.0] (25.0% +- 4.3 [15.4, 31.4]) over steps 500-1000",
             },
             ctx,
         )
