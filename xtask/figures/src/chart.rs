@@ -1489,19 +1489,19 @@ mod tests {
         svg.split("<text")
             .skip(1)
             .filter(|element| element.contains(&format!("\n{text}\n</text>")))
-            .filter_map(|element| {
-                let attribute = |name: &str| -> Option<f64> {
-                    element
-                        .split(&format!(" {name}=\""))
-                        .nth(1)?
-                        .split('"')
-                        .next()?
-                        .parse()
-                        .ok()
-                };
-                Some((attribute("x")?, attribute("y")?))
-            })
+            .filter_map(|element| Some((attribute(element, "x")?, attribute(element, "y")?)))
             .collect()
+    }
+
+    /// The number in the attribute `name` of an SVG element's text.
+    fn attribute(element: &str, name: &str) -> Option<f64> {
+        element
+            .split(&format!(" {name}=\""))
+            .nth(1)?
+            .split('"')
+            .next()?
+            .parse()
+            .ok()
     }
 
     /// The position of the first `<text>` element whose content is `text`.
@@ -1534,18 +1534,7 @@ mod tests {
         svg.split("<circle")
             .skip(1)
             .filter(|element| element.contains(&format!("fill=\"{colour}\"")))
-            .filter_map(|element| {
-                let attribute = |name: &str| -> Option<f64> {
-                    element
-                        .split(&format!("{name}=\""))
-                        .nth(1)?
-                        .split('"')
-                        .next()?
-                        .parse()
-                        .ok()
-                };
-                Some((attribute("cx")?, attribute("cy")?))
-            })
+            .filter_map(|element| Some((attribute(element, "cx")?, attribute(element, "cy")?)))
             .collect()
     }
 
