@@ -617,7 +617,7 @@ mod tests {
         // Values whose sum overflows would give an infinite score that `verify` refuses.
         t.value = 1e308;
         let e = line_problem(vec![t.clone()]).unwrap_err();
-        assert!(e.to_string().contains("<= 1e12"), "{e}");
+        assert!(e.to_string().contains("<= MAX_VALUE (1e12)"), "{e}");
         t.value = MAX_VALUE;
         assert!(line_problem(vec![t.clone()]).is_ok());
         t.value = 1.0;
