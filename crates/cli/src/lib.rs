@@ -310,6 +310,39 @@ impl FileKind {
         }
     }
 
+    /// Whether `path` parses as a file of this kind, good or with validation problems (a
+    /// graph file counts only when good: its reader does not tell the two apart).
+    fn parses_as(self, path: &Path) -> bool {
+        match self {
+            FileKind::Mission => matches!(
+                Scenario::load(path),
+                Ok(_) | Err(uavplan_mission::ScenarioError::Invalid { .. })
+            ),
+            FileKind::Search => matches!(
+                SearchScenario::load(path),
+                Ok(_) | Err(uavplan_mission::SearchScenarioError::Invalid { .. })
+            ),
+            FileKind::Graph => self.holds(path),
+        }
+    }
+
+    /// What `path`, a file that parses as this kind but breaks its rules, is, and the command
+    /// that lists its problems.
+    fn faulty_note(self, path: &Path) -> String {
+        let shown = path.display();
+        match self {
+            FileKind::Mission => format!(
+                "{shown} reads as a mission scenario with problems: `uavplan check {shown}` lists \
+                 them"
+            ),
+            FileKind::Search => format!(
+                "{shown} reads as a search scenario (thesis ch. 4) with problems: `uavplan search \
+                 {shown}` lists them"
+            ),
+            FileKind::Graph => self.note(path),
+        }
+    }
+
     /// What `path`, a file of this kind, is, and the command that takes it.
     fn note(self, path: &Path) -> String {
         let path = path.display();
@@ -339,12 +372,17 @@ where
     E: std::fmt::Display + Into<anyhow::Error>,
 {
     loaded.map_err(|error| {
-        let other = FileKind::ALL
-            .into_iter()
-            .find(|&kind| kind != wanted && kind.holds(path));
-        match other {
-            Some(kind) => anyhow!("{error}\nnote: {}", kind.note(path)),
-            None => error.into(),
+        let others = || {
+            FileKind::ALL
+                .into_iter()
+                .filter(move |&kind| kind != wanted)
+        };
+        if let Some(kind) = others().find(|kind| kind.holds(path)) {
+            anyhow!("{error}\nnote: {}", kind.note(path))
+        } else if let Some(kind) = others().find(|kind| kind.parses_as(path)) {
+            anyhow!("{error}\nnote: {}", kind.faulty_note(path))
+        } else {
+            error.into()
         }
     })
 }

@@ -208,6 +208,33 @@ fn search_runs_each_shipped_search_scenario_and_rejects_other_files() {
             stderr(&wrong)
         );
     }
+    // A search scenario with a problem, or a mission scenario with one, given to the other
+    // kind's command: the note says which command lists its problems.
+    let faulty = std::env::temp_dir().join(format!("uavplan-faulty-{}.ron", std::process::id()));
+    let text = std::fs::read_to_string(root().join(search)).unwrap();
+    assert!(text.contains("prior: 0.5"));
+    std::fs::write(&faulty, text.replace("prior: 0.5", "prior: 0.9")).unwrap();
+    let faulty = faulty.to_str().unwrap();
+    let wrong = uavplan(&["check", faulty]);
+    assert!(
+        stderr(&wrong).ends_with(&format!(
+            "\nnote: {faulty} reads as a search scenario (thesis ch. 4) with problems: `uavplan search {faulty}` lists them\n"
+        )),
+        "{}",
+        stderr(&wrong)
+    );
+    let text = std::fs::read_to_string(root().join("scenarios/tiny.ron")).unwrap();
+    assert!(text.contains("speed: "));
+    std::fs::write(faulty, text.replacen("speed: ", "speed: -", 1)).unwrap();
+    let wrong = uavplan(&["search", faulty]);
+    assert!(
+        stderr(&wrong).ends_with(&format!(
+            "\nnote: {faulty} reads as a mission scenario with problems: `uavplan check {faulty}` lists them\n"
+        )),
+        "{}",
+        stderr(&wrong)
+    );
+    std::fs::remove_file(faulty).unwrap();
     // A file that is neither gets no note.
     let path = std::env::temp_dir().join(format!("uavplan-neither-{}.ron", std::process::id()));
     std::fs::write(&path, "(\n  name: \"neither\",\n)\n").unwrap();

@@ -436,6 +436,23 @@ fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
             "Risk takes a named field: write `Risk(sigma: {found})`, not `Risk({found})`"
         );
     }
+    if let ron::Error::SuggestRawIdentifier(found) = &error.code
+        && found.parse::<f64>().is_ok()
+    {
+        // A tuple written where a struct goes (`window: (60.0, 300.0)`): ron reads the
+        // number as a field name, and suggests `r#60.0`.
+        return format!(
+            "the fields here are written by name (`name: value`), not as a bare value `{found}`"
+        );
+    }
+    let before = text_before(text, error.span.start);
+    if matches!(error.code, ron::Error::ExpectedComma)
+        && before.ends_with(|c: char| c.is_ascii_digit())
+        && text[before.len()..].starts_with('.')
+    {
+        // `id: 1.5`: ron reads the whole number 1, then finds `.` where a comma goes.
+        return "a whole number is expected here, not a decimal".to_owned();
+    }
     error.code.to_string()
 }
 
@@ -578,6 +595,29 @@ mod tests {
             Format::Json,
             r#"{"name": "x", "world": {"min": [0.0, 0.0], "max": [1.0, true]}}"#,
             "bad.json:1:60: world.max[1]: invalid type: boolean `true`, expected f64",
+        );
+        // Unknown fields of an event's or a risk's own fields are refused too.
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "\n)",
+                "\n  events: [(time: 1.0, event: VehicleMoved(id: 1, position: (5.0, 5.0), sped: 2))],\n)",
+            ),
+            "bad.ron:6:73: events[0].event.VehicleMoved: Unexpected field named `sped` in `VehicleMoved`, expected either `id` or `position` instead",
+        );
+        // A tuple where a struct goes, a decimal where a whole number goes: said in words.
+        check(
+            Format::Ron,
+            &VALID.replace("value: 1.0)]", "value: 1.0, window: (60.0, 300.0))]"),
+            "bad.ron:5:64: targets[0].window: the fields here are written by name (`name: value`), not as a bare value `60.0`",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "(id: 1, position: (1.0, 1.0)",
+                "(id: 1.5, position: (1.0, 1.0)",
+            ),
+            "bad.ron:4:20: vehicles[0]: a whole number is expected here, not a decimal",
         );
         // A syntax error before the key is read ends the path at what holds it.
         check(

@@ -200,6 +200,7 @@ pub struct SamSite {
 
 /// What a SAM site does to paths that cross it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum SamRisk {
     /// No path may enter the disc: the planner sees it as an obstacle.
     #[default]
@@ -254,6 +255,7 @@ pub struct TimedEvent {
 /// A target whose position is updated is written as a [`Event::RemoveTarget`] followed by an
 /// [`Event::PopUpTarget`], as in thesis sec. 2.3.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum Event {
     /// A new obstacle appears.
     PopUpObstacle(Obstacle),
