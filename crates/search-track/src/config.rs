@@ -175,9 +175,10 @@ pub struct SpreadingParameters {
     /// Added to both ends of the fan's range for the target's position noise, cells.
     pub margin: f64,
     /// When a UAV tracks the target again, every cell its fan raised since the target was
-    /// last tracked loses the fan's share: its P is divided by the factor the fan's raises
-    /// multiplied it by (a cell nothing else touched goes back to where it was; what the
-    /// sensor measured there since, up or down, stays; a confirmed cell stays confirmed). The
+    /// last tracked loses the fan's share: its odds P / (1 - P) are divided by the factor the
+    /// fan's raises multiplied them by. Eq. 4.1 multiplies the odds by each reading's
+    /// likelihood ratio, so this is exact: the cell ends where the sensor's readings alone
+    /// would have taken it (nothing else touched: where it was; a confirmed cell stays). The
     /// target is found again, so "the regions of suspicious presence ... are cleared up"
     /// (sec. 4.4.3). `false`: the cells clear only as the sensor sweeps them.
     pub clear_on_reacquire: bool,

@@ -88,7 +88,7 @@ pub struct SearchSimulation {
     tracks: Vec<Option<TrackEstimate>>,
     tracked_now: Vec<bool>,
     /// Per target, with [`crate::SpreadingParameters::clear_on_reacquire`]: every cell its fan
-    /// raised since it was last tracked, with the factor those raises multiplied its P by.
+    /// raised since it was last tracked, with the factor those raises multiplied its odds by.
     raised_by_fan: Vec<BTreeMap<usize, f64>>,
     discs: Vec<DiscState>,
     step: u64,
@@ -399,13 +399,15 @@ impl SearchSimulation {
                 .any(|u| u.position.distance(target.position) <= tracking.range);
             self.tracked_now[i] = in_range;
             if in_range {
-                // Empty unless `clear`: only then are the raises recorded.
+                // Empty unless `clear`: only then are the raises recorded. Eq. 4.1 multiplies
+                // a cell's odds by each reading's likelihood ratio, so dividing the odds by the
+                // raises' factor takes off exactly the fan's share and keeps every reading.
                 for (cell, factor) in std::mem::take(&mut self.raised_by_fan[i]) {
                     let p = self.map.get(cell);
                     if !is_confirmed(p, gamma) {
                         // An infinite factor is a raise from 0: back to 0.
-                        self.map
-                            .set(cell, if factor.is_finite() { p / factor } else { 0.0 });
+                        let cleared = odds(p) / factor;
+                        self.map.set(cell, cleared / (1.0 + cleared));
                     }
                 }
                 estimate.measure(self.step, target.position, tracking);
@@ -465,12 +467,12 @@ impl SearchSimulation {
                 let p = map.get(cell);
                 let spread = p + spreading.rate * density * (spreading.level - p);
                 map.set(cell, spread);
-                // The raises' factor, for clear_on_reacquire (a pull down from above the
-                // level is the cell's own evidence, not the fan's, and is not undone).
+                // The raises' factor on the odds, for clear_on_reacquire (a pull down from
+                // above the level is the cell's own evidence, not the fan's, and stays).
                 if spreading.clear_on_reacquire && spread > p {
                     let factor = raised.entry(cell).or_insert(1.0);
                     *factor = if p > 0.0 {
-                        *factor * (spread / p)
+                        *factor * (odds(spread) / odds(p))
                     } else {
                         f64::INFINITY
                     };
@@ -496,6 +498,11 @@ impl SearchSimulation {
             });
         }
     }
+}
+
+/// The odds `p / (1 - p)` of a probability below 1.
+fn odds(p: f64) -> f64 {
+    p / (1.0 - p)
 }
 
 /// Sets every cell whose centre is within `radius` of `center` to `value(P)`.
@@ -597,7 +604,7 @@ mod tests {
     }
 
     /// What the sensor found in a raised cell, up or down, outlives the clearing: it takes
-    /// off only the fan's share.
+    /// off only the fan's share, exactly (eq. 4.1 and the clearing both act on the odds).
     #[test]
     fn clearing_keeps_what_the_sensor_measured() {
         let mut simulation = lost_target(true);
@@ -623,15 +630,12 @@ mod tests {
         }
         simulation.uavs[0].position = simulation.targets[0].position;
         simulation.track(&tracking);
-        // A detection after the raise: above where the cell was before the fan, by as much
-        // as one detection lifts that P. A miss: below it.
-        let lifted = crate::bayes_update(before[detected], zeta, true);
-        let p = simulation.map.get(detected);
-        assert!(
-            p > before[detected] && (p - lifted).abs() < 0.05,
-            "{p} against {lifted}"
-        );
-        assert!(simulation.map.get(missed) < before[missed]);
+        // Exactly where one detection, or one miss, takes the P the cell had before the fan.
+        for (cell, reading) in [(detected, true), (missed, false)] {
+            let alone = crate::bayes_update(before[cell], zeta, reading);
+            let p = simulation.map.get(cell);
+            assert!((p - alone).abs() < 1e-12, "{p} against {alone}");
+        }
     }
 
     #[test]

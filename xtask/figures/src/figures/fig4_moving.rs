@@ -45,6 +45,10 @@ const LONG_GAP: usize = 20;
 /// The steps over which the change after a re-acquisition is measured.
 const DROP_STEPS: usize = 6;
 
+/// How many times the tree's swing random search's must be to show the thesis's contrast
+/// ("no clear convergence ... oscillates with large amplitudes"), which it gives no number for.
+const CONTRAST: f64 = 1.5;
+
 /// The second half of a run, where the thesis reads its steady state.
 fn second_half(records: &[Step]) -> &[Step] {
     &records[records.len() / 2..]
@@ -127,6 +131,8 @@ struct UncertaintyFigure {
     full_oscillation: &'static str,
     /// The full run's oscillation and level when a target tracked again clears its fan.
     full_cleared: &'static str,
+    /// The level the thesis's tree settles at, percent.
+    thesis_level_percent: f64,
 }
 
 /// The uncertainty figure of a moving-target scenario and its settling rows.
@@ -272,7 +278,10 @@ fn cleared_row(
         cleared.tree.steps()
     );
     let mean = |runs: &Runs, value: fn(&[Step]) -> f64| 100.0 * runs.per_seed(value).mean;
-    let ratio = mean(&cleared.random, oscillation) / mean(&cleared.tree, oscillation);
+    // Rounded as printed, so that the words and the verdict follow the number shown.
+    let ratio = (100.0 * mean(&cleared.random, oscillation) / mean(&cleared.tree, oscillation))
+        .round()
+        / 100.0;
     let (events, after, baseline) = reacquisition_drop(&cleared.random);
     let (_, after_ours, _) = reacquisition_drop(&ours.random);
     let drift = |runs: &Runs| mean(runs, |r| trend_and_oscillation(r).0);
@@ -283,10 +292,10 @@ fn cleared_row(
         cleared.describe_per_seed(level, 100.0, 1, "%"),
     );
     let (lead_cleared, lead_ours) = (lead(&cleared), lead(ours));
-    let swings = if ratio >= 1.5 {
+    let swings = if ratio >= CONTRAST {
         "the contrast the thesis draws in the swings"
     } else {
-        "not the large amplitude the thesis describes"
+        "not the contrast the thesis draws"
     };
     let drop = if events == 0 {
         format!(
@@ -311,7 +320,10 @@ fn cleared_row(
         level_change(&cleared.random, &ours.random),
     );
     let levels = format!(
-        "the clearing moves the tree's level by {tree_fall:+.1} points and random search's by {random_fall:+.1}"
+        "the clearing moves the tree's level by {tree_fall:+.1} points, to {:.1}% (thesis: about {:.0}%), and random \
+         search's by {random_fall:+.1}",
+        mean(&cleared.tree, level),
+        spec.thesis_level_percent,
     );
     let lead_words = |lead: f64| {
         if lead >= 0.0 {
@@ -327,18 +339,30 @@ fn cleared_row(
     } else {
         "the contrast our runs without it do show, stays"
     };
+    let (tree_cleared, tree_ours) = (mean(&cleared.tree, level), mean(&ours.tree, level));
+    let thesis = spec.thesis_level_percent;
+    let keep = if (tree_ours - thesis).abs() < (tree_cleared - thesis).abs() {
+        format!(
+            "The shipped scenarios keep it off: without it the tree settles nearer the thesis's level, at {tree_ours:.1}%"
+        )
+    } else {
+        format!(
+            "The shipped scenarios keep it off, though with it the tree settles nearer the thesis's level ({tree_ours:.1}% \
+             without it)"
+        )
+    };
     let why = format!(
         "{}with the thesis's mechanism on (`spreading.clear_on_reacquire`: a target tracked again takes its fan's \
          share off every cell the fan raised, keeping what the sensor measured there since): {drop}, and random search \
-         swings {ratio:.1} times as much as the tree, {swings}. But {still} over {half} ({tree_drift:+.1} and \
+         swings {ratio:.2} times as much as the tree, {swings} (we take {CONTRAST} times or more for it). But {still} over {half} ({tree_drift:+.1} and \
          {random_drift:+.1} points), and {levels}: random search ends {} with it and {} without it, so the tree's lead \
-         in level, {goes}. The shipped scenarios keep it off; {}",
+         in level, {goes}. {keep}; {}",
         ours.tree.quick_note(ctx),
         lead_words(lead_cleared),
         lead_words(lead_ours),
         full_run_note(ctx, id, spec.full_cleared, &value, &format!("over {half}"))?,
     );
-    let verdict = if ratio >= 1.5 {
+    let verdict = if ratio >= CONTRAST {
         Verdict::Differs
     } else {
         Verdict::NotReproduced
@@ -376,7 +400,8 @@ impl Figure for Fig4_13 {
                 more_than: None,
                 full_level: "28.7% +- 4.7 [17.3, 36.4] (38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
                 full_oscillation: "1.3 pts +- 0.4 [0.6, 2.1] (1.8 pts +- 0.6 [1.0, 3.6]); trend left in: 2.6 pts +- 0.5 [1.9, 3.5] (2.8 pts +- 1.0 [1.4, 5.2]) over steps 500-1000",
-                full_cleared: "1.7 pts +- 0.6 [0.8, 2.8] (3.2 pts +- 0.7 [2.1, 4.9]); level 22.3% +- 5.6 [14.5, 29.5] (23.2% +- 4.8 [13.0, 30.8]) over steps 500-1000",
+                full_cleared: "1.9 pts +- 0.5 [0.8, 2.5] (3.2 pts +- 0.7 [2.1, 4.9]); level 22.4% +- 5.2 [14.1, 29.6] (23.2% +- 4.8 [13.0, 30.8]) over steps 500-1000",
+                thesis_level_percent: 30.0,
             },
             ctx,
         )
@@ -404,7 +429,8 @@ impl Figure for Fig4_18 {
                 more_than: Some(THREE_MOVING),
                 full_level: "31.0% +- 4.4 [24.9, 40.9] (42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
                 full_oscillation: "1.9 pts +- 0.5 [0.9, 2.9] (1.9 pts +- 0.4 [1.3, 2.9]); trend left in: 2.9 pts +- 0.7 [1.3, 3.9] (2.8 pts +- 0.9 [1.6, 4.7]) over steps 500-1000",
-                full_cleared: "2.5 pts +- 0.6 [1.7, 4.0] (3.6 pts +- 0.5 [2.7, 4.8]); level 22.1% +- 6.3 [8.6, 32.0] (25.0% +- 4.3 [15.4, 31.4]) over steps 500-1000",
+                full_cleared: "2.4 pts +- 0.5 [1.8, 3.5] (3.6 pts +- 0.5 [2.7, 4.8]); level 21.8% +- 5.9 [8.2, 30.8] (25.0% +- 4.3 [15.4, 31.3]) over steps 500-1000",
+                thesis_level_percent: 35.0,
             },
             ctx,
         )
