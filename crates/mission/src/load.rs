@@ -746,7 +746,7 @@ mod tests {
         check(
             Format::Ron,
             &with_risk("Risk(sgma: 0.4)"),
-            "bad.ron:5:78: sam_sites[0].risk: Unexpected missing field named `sigma` in `Risk`",
+            "bad.ron:5:69: sam_sites[0].risk.Risk: Unexpected field named `sgma` in `Risk`, expected `sigma` instead",
         );
     }
 
