@@ -349,7 +349,7 @@ pub fn deserialize<T: DeserializeOwned>(text: &str, format: Format) -> Result<T,
                 // serde_json appends the position to its message; we put it in front.
                 let message = error.to_string();
                 let suffix = format!(" at line {line} column {column}");
-                let message = message.strip_suffix(&suffix).unwrap_or(&message).to_owned();
+                let message = json_message(message.strip_suffix(&suffix).unwrap_or(&message));
                 SyntaxError {
                     line,
                     column: column.max(1),
@@ -454,6 +454,21 @@ fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
         return "a whole number is expected here, not a decimal".to_owned();
     }
     error.code.to_string()
+}
+
+/// serde_json's `message`, or a better one where it leaves the user guessing: `{"Risk": 0.4}`,
+/// a SAM site's risk written without its field name, is "expected struct variant".
+fn json_message(message: &str) -> String {
+    if message.ends_with("expected struct variant SamRisk::Risk")
+        && let Some(found) = message.split('`').nth(1)
+        && found.parse::<f64>().is_ok()
+    {
+        return format!(
+            "Risk takes a named field: write `{{\"Risk\": {{\"sigma\": {found}}}}}`, not \
+             `{{\"Risk\": {found}}}`"
+        );
+    }
+    message.to_owned()
 }
 
 /// The part of `text` before ron's `position` (1-based line, 1-based column in characters).
@@ -718,6 +733,16 @@ mod tests {
             Format::Ron,
             &with_window("(open: 300, close: 200)"),
             "bad.ron:5:13: target 1: window closes at 200.0 before it opens at 300.0",
+        );
+    }
+
+    #[test]
+    fn a_json_risk_without_its_field_name_says_how_to_write_it() {
+        check(
+            Format::Json,
+            r#"{"name": "x", "world": {"min": [0, 0], "max": [10, 10]}, "vehicles": [], "targets": [],
+ "sam_sites": [{"id": 5, "position": [5, 5], "radius": 1, "risk": {"Risk": 0.4}}]}"#,
+            r#"bad.json:2:78: sam_sites[0].risk.Risk: Risk takes a named field: write `{"Risk": {"sigma": 0.4}}`, not `{"Risk": 0.4}`"#,
         );
     }
 
