@@ -298,31 +298,46 @@ enum FileKind {
     Graph,
 }
 
+/// What a file is as a file of one kind.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Reading {
+    /// A good file of the kind.
+    Good,
+    /// It parses as the kind, but breaks its rules.
+    Faulty,
+    /// Not of the kind.
+    Neither,
+}
+
 impl FileKind {
     const ALL: [FileKind; 3] = [FileKind::Mission, FileKind::Search, FileKind::Graph];
 
-    /// Whether `path` is a good file of this kind.
-    fn holds(self, path: &Path) -> bool {
+    /// What `path` is as a file of this kind, read once: good, parsed but breaking its rules,
+    /// or neither (a graph file is good or neither: its reader does not tell them apart).
+    fn read_as(self, path: &Path) -> Reading {
+        let faulty = |invalid: bool| {
+            if invalid {
+                Reading::Faulty
+            } else {
+                Reading::Neither
+            }
+        };
         match self {
-            FileKind::Mission => Scenario::load(path).is_ok(),
-            FileKind::Search => SearchScenario::load(path).is_ok(),
-            FileKind::Graph => robust::read_graph(path).is_ok(),
-        }
-    }
-
-    /// Whether `path` parses as a file of this kind, good or with validation problems (a
-    /// graph file counts only when good: its reader does not tell the two apart).
-    fn parses_as(self, path: &Path) -> bool {
-        match self {
-            FileKind::Mission => matches!(
-                Scenario::load(path),
-                Ok(_) | Err(uavplan_mission::ScenarioError::Invalid { .. })
-            ),
-            FileKind::Search => matches!(
-                SearchScenario::load(path),
-                Ok(_) | Err(uavplan_mission::SearchScenarioError::Invalid { .. })
-            ),
-            FileKind::Graph => self.holds(path),
+            FileKind::Mission => match Scenario::load(path) {
+                Ok(_) => Reading::Good,
+                Err(e) => faulty(matches!(e, uavplan_mission::ScenarioError::Invalid { .. })),
+            },
+            FileKind::Search => match SearchScenario::load(path) {
+                Ok(_) => Reading::Good,
+                Err(e) => faulty(matches!(
+                    e,
+                    uavplan_mission::SearchScenarioError::Invalid { .. }
+                )),
+            },
+            FileKind::Graph => match robust::read_graph(path) {
+                Ok(_) => Reading::Good,
+                Err(_) => Reading::Neither,
+            },
         }
     }
 
@@ -372,14 +387,15 @@ where
     E: std::fmt::Display + Into<anyhow::Error>,
 {
     loaded.map_err(|error| {
-        let others = || {
-            FileKind::ALL
-                .into_iter()
-                .filter(move |&kind| kind != wanted)
-        };
-        if let Some(kind) = others().find(|kind| kind.holds(path)) {
+        let readings: Vec<(FileKind, Reading)> = FileKind::ALL
+            .into_iter()
+            .filter(|&kind| kind != wanted)
+            .map(|kind| (kind, kind.read_as(path)))
+            .collect();
+        let first = |wanted: Reading| readings.iter().find(|(_, r)| *r == wanted);
+        if let Some((kind, _)) = first(Reading::Good) {
             anyhow!("{error}\nnote: {}", kind.note(path))
-        } else if let Some(kind) = others().find(|kind| kind.parses_as(path)) {
+        } else if let Some((kind, _)) = first(Reading::Faulty) {
             anyhow!("{error}\nnote: {}", kind.faulty_note(path))
         } else {
             error.into()

@@ -417,8 +417,10 @@ impl fmt::Display for FieldPrefix<'_> {
     }
 }
 
-/// ron's message for `error`, or a better one where ron's misleads: `Risk(0.4)`, a SAM site's
-/// risk written without its field name, makes ron suggest the raw identifier `r#0.4`.
+/// ron's message for `error`, or a better one where ron's misleads: where ron suggests a raw
+/// identifier for a number (`Risk(0.4)`, a SAM site's risk without its field name; a tuple
+/// where a struct goes; a number where a variant's name goes), and where it expects a comma
+/// after a whole number that is a decimal.
 fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
     if let ron::Error::SuggestRawIdentifier(found) = &error.code
         && found.parse::<f64>().is_ok()
@@ -436,16 +438,20 @@ fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
             "Risk takes a named field: write `Risk(sigma: {found})`, not `Risk({found})`"
         );
     }
+    let before = text_before(text, error.span.start);
     if let ron::Error::SuggestRawIdentifier(found) = &error.code
         && found.parse::<f64>().is_ok()
     {
-        // A tuple written where a struct goes (`window: (60.0, 300.0)`): ron reads the
-        // number as a field name, and suggests `r#60.0`.
-        return format!(
-            "the fields here are written by name (`name: value`), not as a bare value `{found}`"
-        );
+        // ron reads the number as a name: of a field, after `(` or `,` (a tuple written
+        // where a struct goes, `window: (60.0, 300.0)`), or of a variant (`risk: 0.4`).
+        return if before.trim_end().ends_with(['(', ',']) {
+            format!(
+                "the fields here are written by name (`name: value`), not as a bare value `{found}`"
+            )
+        } else {
+            format!("the name of a variant is expected here, not the number `{found}`")
+        };
     }
-    let before = text_before(text, error.span.start);
     if matches!(error.code, ron::Error::ExpectedComma)
         && before.ends_with(|c: char| c.is_ascii_digit())
         && text[before.len()..].starts_with('.')
@@ -619,6 +625,15 @@ mod tests {
                 "\n  events: [(time: 1.0, event: VehicleMoved(id: 1, position: (5.0, 5.0), sped: 2))],\n)",
             ),
             "bad.ron:6:73: events[0].event.VehicleMoved: Unexpected field named `sped` in `VehicleMoved`, expected either `id` or `position` instead",
+        );
+        // A number where a variant's name goes.
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "\n)",
+                "\n  sam_sites: [(id: 5, position: (5.0, 5.0), radius: 1.0, risk: 0.4)],\n)",
+            ),
+            "bad.ron:6:64: sam_sites[0].risk: the name of a variant is expected here, not the number `0.4`",
         );
         // A tuple where a struct goes, a decimal where a whole number goes: said in words.
         check(

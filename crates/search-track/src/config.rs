@@ -176,7 +176,7 @@ pub struct SpreadingParameters {
     pub margin: f64,
     /// When a UAV tracks the target again, every cell its fan raised since the target was
     /// last tracked loses the fan's share: its odds P / (1 - P) are divided by the factor the
-    /// fan's raises multiplied them by. Eq. 4.1 multiplies the odds by each reading's
+    /// fan multiplied them by (its raises, and its pulls down to the level from above). Eq. 4.1 multiplies the odds by each reading's
     /// likelihood ratio, so this is exact: the cell ends where the sensor's readings alone
     /// would have taken it (nothing else touched: where it was; a confirmed cell stays). The
     /// target is found again, so "the regions of suspicious presence ... are cleared up"

@@ -88,7 +88,7 @@ pub struct SearchSimulation {
     tracks: Vec<Option<TrackEstimate>>,
     tracked_now: Vec<bool>,
     /// Per target, with [`crate::SpreadingParameters::clear_on_reacquire`]: every cell its fan
-    /// raised since it was last tracked, with the factor those raises multiplied its odds by.
+    /// raised since it was last tracked, with the factor the fan multiplied its odds by.
     raised_by_fan: Vec<BTreeMap<usize, f64>>,
     discs: Vec<DiscState>,
     step: u64,
@@ -399,9 +399,9 @@ impl SearchSimulation {
                 .any(|u| u.position.distance(target.position) <= tracking.range);
             self.tracked_now[i] = in_range;
             if in_range {
-                // Empty unless `clear`: only then are the raises recorded. Eq. 4.1 multiplies
-                // a cell's odds by each reading's likelihood ratio, so dividing the odds by the
-                // raises' factor takes off exactly the fan's share and keeps every reading.
+                // Empty unless `clear`: only then is the fan's factor recorded. Eq. 4.1
+                // multiplies a cell's odds by each reading's likelihood ratio, so dividing the
+                // odds by the fan's factor takes off exactly its share and keeps every reading.
                 for (cell, factor) in std::mem::take(&mut self.raised_by_fan[i]) {
                     let p = self.map.get(cell);
                     if !is_confirmed(p, gamma) {
@@ -467,9 +467,9 @@ impl SearchSimulation {
                 let p = map.get(cell);
                 let spread = p + spreading.rate * density * (spreading.level - p);
                 map.set(cell, spread);
-                // The raises' factor on the odds, for clear_on_reacquire (a pull down from
-                // above the level is the cell's own evidence, not the fan's, and stays).
-                if spreading.clear_on_reacquire && spread > p {
+                // The fan's factor on the odds, for clear_on_reacquire: its raises, and its
+                // pulls down towards the level from above, are all undone.
+                if spreading.clear_on_reacquire && spread != p {
                     let factor = raised.entry(cell).or_insert(1.0);
                     *factor = if p > 0.0 {
                         *factor * (odds(spread) / odds(p))
@@ -616,24 +616,44 @@ mod tests {
             simulation.track(&tracking);
             simulation.spread_fans();
         }
-        let cells: Vec<usize> = simulation.raised_by_fan[0]
-            .keys()
-            .copied()
-            .take(2)
-            .collect();
-        let (detected, missed) = (cells[0], cells[1]);
-        for (cell, reading) in [(detected, true), (missed, false)] {
-            let p = simulation.map.get(cell);
-            simulation
-                .map
-                .set(cell, crate::bayes_update(p, zeta, reading));
+        // Two cells the fan raised and will spread over again next step.
+        let spreading = simulation.parameters.spreading.clone();
+        let next_fan = simulation.tracks[0]
+            .as_ref()
+            .unwrap()
+            .fan(simulation.step + 1, &spreading);
+        let mut cells = Vec::new();
+        next_fan.for_cells(&simulation.grid, |cell, density| {
+            if density > 0.5 && simulation.raised_by_fan[0].contains_key(&cell) {
+                cells.push(cell);
+            }
+        });
+        let (detected, missed) = (cells[0], cells[cells.len() - 1]);
+        // Two detections take the first above the level, which the fan then pulls down; one
+        // miss lowers the other, which the fan raises again.
+        let readings = [(detected, vec![true, true]), (missed, vec![false])];
+        for (cell, seen) in &readings {
+            for &reading in seen {
+                let p = simulation.map.get(*cell);
+                simulation
+                    .map
+                    .set(*cell, crate::bayes_update(p, zeta, reading));
+            }
         }
+        assert!(simulation.map.get(detected) > spreading.level);
+        let high = simulation.map.get(detected);
+        simulation.step += 1;
+        simulation.track(&tracking);
+        simulation.spread_fans();
+        assert!(simulation.map.get(detected) < high, "the fan pulls it down");
         simulation.uavs[0].position = simulation.targets[0].position;
         simulation.track(&tracking);
-        // Exactly where one detection, or one miss, takes the P the cell had before the fan.
-        for (cell, reading) in [(detected, true), (missed, false)] {
-            let alone = crate::bayes_update(before[cell], zeta, reading);
-            let p = simulation.map.get(cell);
+        // Exactly where the readings alone take the P the cell had before the fan.
+        for (cell, seen) in &readings {
+            let alone = seen.iter().fold(before[*cell], |p, &reading| {
+                crate::bayes_update(p, zeta, reading)
+            });
+            let p = simulation.map.get(*cell);
             assert!((p - alone).abs() < 1e-12, "{p} against {alone}");
         }
     }

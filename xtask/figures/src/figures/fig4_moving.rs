@@ -278,10 +278,14 @@ fn cleared_row(
         cleared.tree.steps()
     );
     let mean = |runs: &Runs, value: fn(&[Step]) -> f64| 100.0 * runs.per_seed(value).mean;
-    // Rounded as printed, so that the words and the verdict follow the number shown.
-    let ratio = (100.0 * mean(&cleared.random, oscillation) / mean(&cleared.tree, oscillation))
-        .round()
-        / 100.0;
+    // Rounded as printed, so that the words and the verdict follow the number shown; a tree
+    // that does not swing at all leaves no ratio (0: no contrast claimed).
+    let tree_swing = mean(&cleared.tree, oscillation);
+    let ratio = if tree_swing > 0.0 {
+        (100.0 * mean(&cleared.random, oscillation) / tree_swing).round() / 100.0
+    } else {
+        0.0
+    };
     let (events, after, baseline) = reacquisition_drop(&cleared.random);
     let (_, after_ours, _) = reacquisition_drop(&ours.random);
     let drift = |runs: &Runs| mean(runs, |r| trend_and_oscillation(r).0);
@@ -400,7 +404,7 @@ impl Figure for Fig4_13 {
                 more_than: None,
                 full_level: "28.7% +- 4.7 [17.3, 36.4] (38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
                 full_oscillation: "1.3 pts +- 0.4 [0.6, 2.1] (1.8 pts +- 0.6 [1.0, 3.6]); trend left in: 2.6 pts +- 0.5 [1.9, 3.5] (2.8 pts +- 1.0 [1.4, 5.2]) over steps 500-1000",
-                full_cleared: "1.9 pts +- 0.5 [0.8, 2.5] (3.2 pts +- 0.7 [2.1, 4.9]); level 22.4% +- 5.2 [14.1, 29.6] (23.2% +- 4.8 [13.0, 30.8]) over steps 500-1000",
+                full_cleared: "1.7 pts +- 0.4 [0.8, 2.4] (3.2 pts +- 0.7 [2.1, 4.9]); level 23.3% +- 4.5 [14.6, 29.5] (23.3% +- 4.8 [13.2, 30.9]) over steps 500-1000",
                 thesis_level_percent: 30.0,
             },
             ctx,
@@ -429,7 +433,7 @@ impl Figure for Fig4_18 {
                 more_than: Some(THREE_MOVING),
                 full_level: "31.0% +- 4.4 [24.9, 40.9] (42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
                 full_oscillation: "1.9 pts +- 0.5 [0.9, 2.9] (1.9 pts +- 0.4 [1.3, 2.9]); trend left in: 2.9 pts +- 0.7 [1.3, 3.9] (2.8 pts +- 0.9 [1.6, 4.7]) over steps 500-1000",
-                full_cleared: "2.4 pts +- 0.5 [1.8, 3.5] (3.6 pts +- 0.5 [2.7, 4.8]); level 21.8% +- 5.9 [8.2, 30.8] (25.0% +- 4.3 [15.4, 31.3]) over steps 500-1000",
+                full_cleared: "2.5 pts +- 0.5 [1.5, 3.5] (3.6 pts +- 0.5 [2.7, 4.8]); level 23.3% +- 6.2 [8.5, 32.4] (25.2% +- 4.3 [15.6, 31.5]) over steps 500-1000",
                 thesis_level_percent: 35.0,
             },
             ctx,
