@@ -585,11 +585,7 @@ async fn run(
                 line: e.line,
                 column: e.column,
             },
-            format!(
-                "{}{}",
-                e.field.map(|f| f + ": ").unwrap_or_default(),
-                e.message
-            ),
+            e.described(),
         )
     })?;
     let until_error = |value: &serde_json::Value| {

@@ -277,16 +277,17 @@ pub struct SyntaxError {
     pub message: String,
 }
 
+impl SyntaxError {
+    /// The field and the message, without the position: `vehicles[0].id: Integer is out of
+    /// bounds`.
+    pub fn described(&self) -> String {
+        format!("{}{}", FieldPrefix(&self.field), self.message)
+    }
+}
+
 impl fmt::Display for SyntaxError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}:{}: {}{}",
-            self.line,
-            self.column,
-            FieldPrefix(&self.field),
-            self.message
-        )
+        write!(f, "{}:{}: {}", self.line, self.column, self.described())
     }
 }
 

@@ -54,6 +54,47 @@ fn drawing_error(error: impl std::fmt::Display) -> anyhow::Error {
     anyhow!("drawing the chart: {error}")
 }
 
+/// Refuses a reference line that is not a finite number, naming the chart and the line.
+fn check_reference_lines(kind: &str, title: &str, lines: &[(f64, String)]) -> Result<()> {
+    for (y, label) in lines {
+        ensure!(
+            y.is_finite(),
+            "{kind} chart `{title}`: line `{label}` is at {y}"
+        );
+    }
+    Ok(())
+}
+
+/// The dashed horizontal reference lines of a chart, across `x_span`, each named by a label
+/// above its right end.
+fn draw_reference_lines<X, Y>(
+    chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<X, Y>>,
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    lines: &[(f64, String)],
+    (x_start, x_end): (f64, f64),
+) -> Result<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (y, label) in lines {
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(x_start, *y), (x_end, *y)],
+                8,
+                5,
+                BLACK.mix(0.6).stroke_width(1),
+            ))
+            .map_err(drawing_error)?;
+        let style =
+            TextStyle::from((FONT, 13).into_font()).pos(Pos::new(HPos::Right, VPos::Bottom));
+        let (px, py) = chart.backend_coord(&(x_end, *y));
+        root.draw(&Text::new(label.as_str(), (px - 6, py - 3), style))
+            .map_err(drawing_error)?;
+    }
+    Ok(())
+}
+
 /// Draws on a fresh SVG canvas and returns the document.
 fn svg_document(
     draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>,
@@ -208,12 +249,7 @@ impl BarChart {
                 );
             }
         }
-        for (y, label) in &self.lines {
-            ensure!(
-                y.is_finite(),
-                "bar chart `{title}`: line `{label}` is at {y}"
-            );
-        }
+        check_reference_lines("bar", title, &self.lines)?;
         let all_values = series
             .iter()
             .flat_map(|bars| bars.values.iter().copied())
@@ -297,21 +333,7 @@ impl BarChart {
                 }
             }
 
-            for (y, label) in &self.lines {
-                chart
-                    .draw_series(DashedLineSeries::new(
-                        [(0.0, *y), (groups as f64, *y)],
-                        8,
-                        5,
-                        BLACK.mix(0.6).stroke_width(1),
-                    ))
-                    .map_err(drawing_error)?;
-                let style = TextStyle::from((FONT, 13).into_font())
-                    .pos(Pos::new(HPos::Right, VPos::Bottom));
-                let (px, py) = chart.backend_coord(&(groups as f64, *y));
-                root.draw(&Text::new(label.as_str(), (px - 6, py - 3), style))
-                    .map_err(drawing_error)?;
-            }
+            draw_reference_lines(&mut chart, root, &self.lines, (0.0, groups as f64))?;
 
             // The group labels, centred under their groups, in pixel coordinates of the canvas.
             let label_style =
@@ -663,12 +685,7 @@ impl LineChart {
                 );
             }
         }
-        for (y, label) in &self.lines {
-            ensure!(
-                y.is_finite(),
-                "line chart `{title}`: line `{label}` is at {y}"
-            );
-        }
+        check_reference_lines("line", title, &self.lines)?;
         let points = || {
             let series = self.series.iter().flat_map(|s| s.points.iter().copied());
             let bands = self.bands.iter().flat_map(|b| {
@@ -869,22 +886,8 @@ impl LineChart {
             }
         }
 
-        let (x_start, x_end) = (chart.x_range().start, chart.x_range().end);
-        for (y, label) in &self.lines {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [(x_start, *y), (x_end, *y)],
-                    8,
-                    5,
-                    BLACK.mix(0.6).stroke_width(1),
-                ))
-                .map_err(drawing_error)?;
-            let style =
-                TextStyle::from((FONT, 13).into_font()).pos(Pos::new(HPos::Right, VPos::Bottom));
-            let (px, py) = chart.backend_coord(&(x_end, *y));
-            root.draw(&Text::new(label.as_str(), (px - 6, py - 3), style))
-                .map_err(drawing_error)?;
-        }
+        let x_span = (chart.x_range().start, chart.x_range().end);
+        draw_reference_lines(&mut chart, root, &self.lines, x_span)?;
 
         for (series_index, series) in self.series.iter().enumerate() {
             let colour = series.colour.unwrap_or_else(|| palette(series_index));
