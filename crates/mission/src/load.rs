@@ -1,11 +1,15 @@
 //! Reading and writing scenario files (RON or JSON, chosen by extension), with errors that
 //! name the file, line and column.
 
-use crate::locate::TextPosition;
+mod requested;
+
+use crate::locate::{TextPosition, closing, offset_of, position_of, skip_blanks, unclosed_bracket};
 use crate::scenario::Scenario;
 use crate::validate::{EntityRef, Problem};
+use requested::{Recording, Requested};
 use serde::de::DeserializeOwned;
-use serde_path_to_error::Path as FieldPath;
+use serde_path_to_error::{Path as FieldPath, Segment};
+use std::cell::Cell;
 use std::fmt;
 use std::io::{self, Write as _};
 use std::path::{Path, PathBuf};
@@ -92,7 +96,7 @@ pub enum ScenarioError {
         /// The field the parser was in, as far as it had read (`vehicles[0].id`, `events[2]`);
         /// `None` at the top level. A field the message names itself is not repeated here.
         field: Option<String>,
-        /// The parser's message.
+        /// The parser's message, or a clearer one where it would mislead ([`deserialize`]).
         message: String,
     },
     /// The scenario parsed but breaks validation rules; one line per problem.
@@ -273,13 +277,12 @@ pub struct SyntaxError {
     /// The field the parser was in, as far as it had read (`vehicles[0].id`); `None` at the
     /// top level. A field the message names itself is not repeated here.
     pub field: Option<String>,
-    /// The parser's message, without a position.
+    /// The parser's message, or a clearer one where it would mislead, without a position.
     pub message: String,
 }
 
 impl SyntaxError {
-    /// The field and the message, without the position: `vehicles[0].id: Integer is out of
-    /// bounds`.
+    /// The field and the message, without the position: `vehicles[0].speed: Expected float`.
     pub fn described(&self) -> String {
         format!("{}{}", FieldPrefix(&self.field), self.message)
     }
@@ -307,6 +310,10 @@ pub(crate) fn without_byte_order_mark(text: &str) -> &str {
 /// RON is read with the `implicit_some` extension, so an optional field may be written as its
 /// bare value (`window: (open: 10, close: 20)`) as well as `Some(...)`.
 ///
+/// Where RON's message would mislead, it is replaced: an integer out of bounds gets its type's
+/// bounds, a bracket left open is named, an optional value's odd `Some` gets how to write it,
+/// and a few more (`docs/scenario-format.md`, "Errors").
+///
 /// ```
 /// use uavplan_mission::{Format, deserialize};
 ///
@@ -323,25 +330,20 @@ pub fn deserialize<T: DeserializeOwned>(text: &str, format: Format) -> Result<T,
         Format::Ron => {
             let options = ron::Options::default()
                 .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-            let ron_error = |error: ron::error::SpannedError, path: Option<&FieldPath>| {
-                let message = ron_message(text, &error);
-                SyntaxError {
-                    line: error.span.start.line,
-                    column: error.span.start.col,
-                    field: field_path(path, &message),
-                    message,
-                }
-            };
+            let requested = Cell::new(Requested::default());
             let mut deserializer = ron::Deserializer::from_str_with_options(text, &options)
-                .map_err(|error| ron_error(error, None))?;
-            let value = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
-                let path = error.path().clone();
-                let error = deserializer.span_error(error.into_inner());
-                ron_error(error, Some(&path))
+                .map_err(|error| ron_syntax_error(text, &error, None, Requested::default()))?;
+            let value =
+                serde_path_to_error::deserialize(Recording::new(&mut deserializer, &requested))
+                    .map_err(|error| {
+                        let path = error.path().clone();
+                        let error = deserializer.span_error(error.into_inner());
+                        ron_syntax_error(text, &error, Some(&path), requested.get())
+                    })?;
+            deserializer.end().map_err(|error| {
+                let error = deserializer.span_error(error);
+                ron_syntax_error(text, &error, None, Requested::default())
             })?;
-            deserializer
-                .end()
-                .map_err(|error| ron_error(deserializer.span_error(error), None))?;
             Ok(value)
         }
         Format::Json => {
@@ -376,12 +378,19 @@ pub fn deserialize<T: DeserializeOwned>(text: &str, format: Format) -> Result<T,
 /// or variant `message` names already (an unknown field, `sped`) is left off the path; an
 /// error at the top level has none.
 fn field_path(path: Option<&FieldPath>, message: &str) -> Option<String> {
-    use serde_path_to_error::Segment;
-    let known: Vec<&Segment> = path
-        .into_iter()
+    field_path_of(&known_segments(path), message)
+}
+
+/// The segments of `path` up to the first that serde_path_to_error could not name.
+fn known_segments(path: Option<&FieldPath>) -> Vec<&Segment> {
+    path.into_iter()
         .flatten()
         .take_while(|segment| !matches!(segment, Segment::Unknown))
-        .collect();
+        .collect()
+}
+
+/// [`field_path`] of known segments.
+fn field_path_of(known: &[&Segment], message: &str) -> Option<String> {
     let named_in_message = |segment: &Segment| match segment {
         Segment::Map { key } => message.contains(&format!("`{key}`")),
         Segment::Enum { variant } => message.contains(&format!("`{variant}")),
@@ -389,7 +398,7 @@ fn field_path(path: Option<&FieldPath>, message: &str) -> Option<String> {
     };
     let shown = match known.split_last() {
         Some((last, rest)) if named_in_message(last) => rest,
-        _ => &known[..],
+        _ => known,
     };
     let mut text = String::new();
     for segment in shown {
@@ -404,6 +413,160 @@ fn field_path(path: Option<&FieldPath>, message: &str) -> Option<String> {
         }
     }
     (!text.is_empty()).then_some(text)
+}
+
+/// A RON error as a [`SyntaxError`]: where the fault is, the field, and the message, in the
+/// file's words where ron's own would mislead ([`ron_fault`]).
+fn ron_syntax_error(
+    text: &str,
+    error: &ron::error::SpannedError,
+    path: Option<&FieldPath>,
+    requested: Requested,
+) -> SyntaxError {
+    let fault = ron_fault(text, error, requested);
+    let mut segments = known_segments(path);
+    if fault.no_entry_begun && matches!(segments.last(), Some(Segment::Seq { .. })) {
+        // The list's next entry, which the parser was about to read, is not there: the path
+        // ends at the list.
+        segments.pop();
+    }
+    SyntaxError {
+        line: fault.position.line,
+        column: fault.position.column,
+        field: field_path_of(&segments, &fault.message),
+        message: fault.message,
+    }
+}
+
+/// Where a RON error is and what to say of it.
+struct RonFault {
+    position: TextPosition,
+    message: String,
+    /// The fault stands where a list's next entry or its `]` goes, so the entry the parser
+    /// was about to read is not in the file.
+    no_entry_begun: bool,
+}
+
+/// Where `error` is, and its message, ron's or a better one:
+///
+/// - an integer out of bounds gets the bounds of the type it was read as, and its position is
+///   that of its sign;
+/// - a position in the blank before the value at fault (ron starts some spans there) moves to
+///   the value;
+/// - a closing bracket of the wrong kind, or a field name inside a list, says which bracket
+///   is still open ([`unclosed_bracket`]);
+/// - an optional value's `Some` written oddly (`some(...)`, `Some(open: ...)`) says how to
+///   write it;
+/// - otherwise [`ron_message`].
+fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested) -> RonFault {
+    let position = |p: ron::error::Position| TextPosition {
+        line: p.line,
+        column: p.col,
+    };
+    let (start, end) = (position(error.span.start), position(error.span.end));
+    let plain = |position: TextPosition, message: String| RonFault {
+        position,
+        message,
+        no_entry_begun: false,
+    };
+    if matches!(error.code, ron::Error::IntegerOutOfBounds)
+        && let Some(integer) = requested.integer
+        && let Some((at, written)) = integer_literal(text, start, end)
+    {
+        let (min, max) = integer.bounds();
+        return plain(
+            at,
+            format!("must be a whole number from {min} to {max}, not {written}"),
+        );
+    }
+    let at = skip_blanks(text, start, end);
+    if let Some((bracket, opened_at)) = unclosed_bracket(text, at) {
+        let what = match bracket {
+            '[' => "the list".to_owned(),
+            _ => format!("the `{bracket}`"),
+        };
+        return RonFault {
+            position: at,
+            message: format!(
+                "{what} opened at {opened_at} is not closed before here: a `{}` may be missing",
+                closing(bracket)
+            ),
+            no_entry_begun: bracket == '[',
+        };
+    }
+    if requested.in_option
+        && let Some(message) = option_message(text, at)
+    {
+        return plain(at, message);
+    }
+    plain(at, ron_message(text, error))
+}
+
+/// The integer literal whose digits ron's span `start..end` covers, with its sign and base
+/// prefix (ron's span leaves them out): where it begins, and its text.
+fn integer_literal(
+    text: &str,
+    start: TextPosition,
+    end: TextPosition,
+) -> Option<(TextPosition, &str)> {
+    let end = offset_of(text, end);
+    let mut start = offset_of(text, start);
+    if ["0x", "0o", "0b"]
+        .iter()
+        .any(|prefix| text[..start].ends_with(prefix))
+    {
+        start -= 2;
+    }
+    if text[..start].ends_with(['-', '+']) {
+        start -= 1;
+    }
+    let written = text.get(start..end)?.trim_end();
+    (!written.is_empty()).then(|| (position_of(text, start), written))
+}
+
+/// How to write an optional value, when what stands at `at`, where an `Option`'s content
+/// failed to parse, shows its `Some` or `None` written oddly: `some(...)` or `NONE`, the
+/// content of `Some(...)` without its own brackets (`Some(open: 10, close: 20)` for a struct),
+/// or `Some` without brackets.
+fn option_message(text: &str, at: TextPosition) -> Option<String> {
+    let offset = offset_of(text, at);
+    let (before, rest) = text.split_at(offset);
+    let word: String = rest
+        .chars()
+        .take_while(|&c| c.is_alphanumeric() || c == '_')
+        .collect();
+    if word.eq_ignore_ascii_case("some") && word != "Some" {
+        return Some(format!(
+            "`{word}` is not `Some`: write `Some(...)`, with a capital S, or the value alone"
+        ));
+    }
+    if word.eq_ignore_ascii_case("none") && word != "None" {
+        return Some(format!(
+            "`{word}` is not `None`: write `None`, with a capital N"
+        ));
+    }
+    let ends_with_some = |text: &str| {
+        text.trim_end()
+            .strip_suffix("Some")
+            .is_some_and(|rest| !rest.ends_with(|c: char| c.is_alphanumeric() || c == '_'))
+    };
+    let before = before.trim_end();
+    if let Some(inside) = before.strip_suffix('(')
+        && ends_with_some(inside)
+        && !word.is_empty()
+        && rest[word.len()..].trim_start().starts_with(':')
+    {
+        return Some(format!(
+            "`Some(...)` holds the whole value, in its own brackets: write \
+             `Some(({word}: ...))`, or the value alone, `({word}: ...)`"
+        ));
+    }
+    if ends_with_some(before) {
+        return Some(
+            "`Some` takes its value in brackets: write `Some(...)`, or the value alone".to_owned(),
+        );
+    }
+    None
 }
 
 /// Shows a parse error's field as the prefix of its message: `vehicles[0].id: `, or nothing.
@@ -480,20 +643,11 @@ fn json_message(message: &str) -> String {
 
 /// The part of `text` before ron's `position` (1-based line, 1-based column in characters).
 fn text_before(text: &str, position: ron::error::Position) -> &str {
-    let mut line = 1;
-    let mut column = 1;
-    for (offset, character) in text.char_indices() {
-        if (line, column) >= (position.line, position.col) {
-            return &text[..offset];
-        }
-        if character == '\n' {
-            line += 1;
-            column = 1;
-        } else {
-            column += 1;
-        }
-    }
-    text
+    let position = TextPosition {
+        line: position.line,
+        column: position.col,
+    };
+    &text[..offset_of(text, position)]
 }
 
 /// Sorts validation problems into the order a user reads the file in: by line and column,
@@ -603,7 +757,7 @@ mod tests {
                 "(id: 1, position: (9.0, 9.0)",
                 "(id: -1, position: (9.0, 9.0)",
             ),
-            "bad.ron:5:19: targets[0].id: Integer is out of bounds",
+            "bad.ron:5:18: targets[0].id: must be a whole number from 0 to 4294967295, not -1",
         );
         check(
             Format::Ron,
@@ -658,6 +812,108 @@ mod tests {
         );
     }
 
+    /// ron's "Integer is out of bounds" said neither the bounds nor the number, and pointed
+    /// past a minus sign.
+    #[test]
+    fn an_integer_out_of_bounds_gives_the_bounds_of_its_type() {
+        check(
+            Format::Ron,
+            &VALID.replace("(id: 1, position: (1.0", "(id: 4294967296, position: (1.0"),
+            "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not 4294967296",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "(id: 1, position: (1.0",
+                "(id: 0x1_0000_0000, position: (1.0",
+            ),
+            "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not 0x1_0000_0000",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "\n)",
+                "\n  events: [(time: 1.0, event: RemoveTarget(-1))],\n)",
+            ),
+            "bad.ron:6:44: events[0].event.RemoveTarget: must be a whole number from 0 to 4294967295, not -1",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "value: 1.0)]",
+                "value: 1.0, after: [(target: -2, gap: 0.0)])]",
+            ),
+            "bad.ron:5:72: targets[0].after[0].target: must be a whole number from 0 to 4294967295, not -2",
+        );
+        // The bounds are the type's, signed or not, for any value read.
+        #[derive(Debug, serde::Deserialize)]
+        struct Small {
+            #[expect(dead_code, reason = "only its bounds are tested")]
+            small: i8,
+        }
+        let error = deserialize::<Small>("(small: -129)", Format::Ron).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "1:9: small: must be a whole number from -128 to 127, not -129"
+        );
+    }
+
+    /// ron starts the span of some type errors at the blank before the value, one column
+    /// early, or at the end of the line before.
+    #[test]
+    fn a_wrong_value_is_located_where_it_begins() {
+        check(
+            Format::Ron,
+            &VALID.replace("speed: 1.0)]", "speed:\n    \"fast\")]"),
+            "bad.ron:5:5: vehicles[0].speed: Expected float",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "(id: 1, position: (1.0",
+                "(id: /* one */ \"x\", position: (1.0",
+            ),
+            "bad.ron:4:29: vehicles[0].id: Expected integer",
+        );
+    }
+
+    /// A list whose `]` was missing was reported at an entry it does not have: `vehicles[3]:
+    /// Expected struct `Vehicle` but found `targets``, for a list of three.
+    #[test]
+    fn a_missing_closing_bracket_names_the_open_list() {
+        let three = |last: &str| {
+            VALID.replace(
+                "  vehicles: [(id: 1, position: (1.0, 1.0), speed: 1.0)],\n",
+                &format!(
+                    "  vehicles: [\n    (id: 1, position: (1.0, 1.0), speed: 1.0),\n    \
+                     (id: 2, position: (2.0, 1.0), speed: 1.0),\n    \
+                     (id: 3, position: (3.0, 1.0), speed: 1.0){last}\n\n"
+                ),
+            )
+        };
+        let unclosed = "bad.ron:9:3: vehicles: the list opened at 4:13 is not closed before here: \
+                        a `]` may be missing";
+        check(Format::Ron, &three(","), unclosed);
+        check(Format::Ron, &three(""), unclosed);
+        check(Format::Ron, &three("],"), "");
+        check(
+            Format::Ron,
+            &VALID.replace("value: 1.0)],", "value: 1.0),"),
+            "bad.ron:6:1: targets: the list opened at 5:12 is not closed before here: a `]` may be missing",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace("speed: 1.0)],", "speed: 1.0],"),
+            "bad.ron:4:54: vehicles[0]: the `(` opened at 4:14 is not closed before here: a `)` may be missing",
+        );
+        // A comma missing between two fields is still that.
+        check(
+            Format::Ron,
+            &VALID.replace("(1.0, 1.0), speed", "(1.0, 1.0) speed"),
+            "bad.ron:4:43: vehicles[0]: Expected comma",
+        );
+    }
+
     #[test]
     fn json_parse_errors_have_a_position() {
         check(
@@ -699,12 +955,12 @@ mod tests {
         check(
             Format::Ron,
             "(name: 1)",
-            "bad.ron:1:7: name: Expected string",
+            "bad.ron:1:8: name: Expected string",
         );
         check(
             Format::Ron,
             "\u{feff}(name: 1)",
-            "bad.ron:1:7: name: Expected string",
+            "bad.ron:1:8: name: Expected string",
         );
         check(
             Format::Ron,
@@ -752,6 +1008,45 @@ mod tests {
         );
     }
 
+    /// An optional value's `Some` written oddly got ron's message about the value's type:
+    /// ``Expected struct `TimeWindow` but found `some` ``.
+    #[test]
+    fn an_oddly_written_some_says_how_to_write_it() {
+        let with_window = |window: &str| {
+            VALID.replace(
+                "value: 1.0)",
+                &format!("value: 1.0,\n    window: {window})"),
+            )
+        };
+        check(
+            Format::Ron,
+            &with_window("some((open: 100, close: 200))"),
+            "bad.ron:6:13: targets[0].window: `some` is not `Some`: write `Some(...)`, with a capital S, or the value alone",
+        );
+        check(
+            Format::Ron,
+            &with_window("NONE"),
+            "bad.ron:6:13: targets[0].window: `NONE` is not `None`: write `None`, with a capital N",
+        );
+        check(
+            Format::Ron,
+            &with_window("Some(open: 100, close: 200)"),
+            "bad.ron:6:18: targets[0].window: `Some(...)` holds the whole value, in its own brackets: \
+             write `Some((open: ...))`, or the value alone, `(open: ...)`",
+        );
+        check(
+            Format::Ron,
+            &with_window("Some 3"),
+            "bad.ron:6:18: targets[0].window: `Some` takes its value in brackets: write `Some(...)`, or the value alone",
+        );
+        // Where no option goes, ron's message stays.
+        check(
+            Format::Ron,
+            &VALID.replace("world: (min", "world: some(min"),
+            "bad.ron:3:10: world: Expected struct `World` but found `some`",
+        );
+    }
+
     #[test]
     fn a_json_risk_without_its_field_name_says_how_to_write_it() {
         check(
@@ -781,7 +1076,7 @@ mod tests {
         check(
             Format::Ron,
             &with_risk("Risk( -1 )"),
-            "bad.ron:5:69: sam_sites[0].risk: Risk takes a named field: write `Risk(sigma: -1)`, not `Risk(-1)`",
+            "bad.ron:5:70: sam_sites[0].risk: Risk takes a named field: write `Risk(sigma: -1)`, not `Risk(-1)`",
         );
         // Other misspellings keep ron's message.
         check(

@@ -85,6 +85,116 @@ impl TextPosition {
     }
 }
 
+/// The first position from `start` that is not blank (whitespace or a comment), but not past
+/// `end`. ron starts the span of some errors at the blank before the value at fault (`name: 3`
+/// is "Expected string" at the space after the colon), and this is where the value begins.
+pub(crate) fn skip_blanks(text: &str, start: TextPosition, end: TextPosition) -> TextPosition {
+    let end_offset = offset_of(text, end);
+    let mut offset = offset_of(text, start);
+    while offset < end_offset {
+        let rest = &text[offset..];
+        let skipped = if let Some(c) = rest.chars().next().filter(|c| c.is_whitespace()) {
+            c.len_utf8()
+        } else if rest.starts_with("//") {
+            rest.find('\n').unwrap_or(rest.len())
+        } else if rest.starts_with("/*") {
+            block_comment_length(rest)
+        } else {
+            break;
+        };
+        offset += skipped;
+    }
+    position_of(text, offset.min(end_offset))
+}
+
+/// The length in bytes of the RON block comment (which nests) that `text` begins with.
+fn block_comment_length(text: &str) -> usize {
+    let mut depth = 0usize;
+    let mut offset = 0;
+    while offset < text.len() {
+        let rest = &text[offset..];
+        if rest.starts_with("/*") {
+            depth += 1;
+            offset += 2;
+        } else if rest.starts_with("*/") {
+            depth -= 1;
+            offset += 2;
+            if depth == 0 {
+                return offset;
+            }
+        } else {
+            offset += rest.chars().next().map_or(1, char::len_utf8);
+        }
+    }
+    text.len()
+}
+
+/// The byte offset of `position` in `text` (its end when the position is past it).
+pub(crate) fn offset_of(text: &str, position: TextPosition) -> usize {
+    let mut at = TextPosition { line: 1, column: 1 };
+    for (offset, c) in text.char_indices() {
+        if at >= position {
+            return offset;
+        }
+        if c == '\n' {
+            at.line += 1;
+            at.column = 1;
+        } else {
+            at.column += 1;
+        }
+    }
+    text.len()
+}
+
+/// The position of byte `offset` of `text`.
+pub(crate) fn position_of(text: &str, offset: usize) -> TextPosition {
+    let before = &text[..offset];
+    TextPosition {
+        line: before.matches('\n').count() + 1,
+        column: before.rsplit('\n').next().unwrap_or("").chars().count() + 1,
+    }
+}
+
+/// The innermost bracket open at `position` (and where it is), when what stands there shows
+/// that it was not closed: a closing bracket of another kind (`)` while a `[` is open), or,
+/// while a list's `[` is open, a field name with its colon (`targets:`), which no entry of a
+/// list begins with. `None` otherwise, and when no token begins at `position`.
+///
+/// The text before `position` is taken to have parsed, so its brackets pair up.
+pub(crate) fn unclosed_bracket(text: &str, position: TextPosition) -> Option<(char, TextPosition)> {
+    let tokens = tokenize(text);
+    let mut open: Vec<(char, TextPosition)> = Vec::new();
+    let mut here = 0;
+    while let Some(token) = tokens.get(here).filter(|token| token.position < position) {
+        match token.kind {
+            TokenKind::Open(bracket) => open.push((bracket, token.position)),
+            TokenKind::Close(_) => {
+                open.pop();
+            }
+            _ => {}
+        }
+        here += 1;
+    }
+    let &(bracket, at) = open.last()?;
+    let token = tokens
+        .get(here)
+        .filter(|token| token.position == position)?;
+    let closes_another = matches!(token.kind, TokenKind::Close(close) if close != closing(bracket));
+    let names_a_field = bracket == '['
+        && matches!(token.kind, TokenKind::Key(_))
+        && tokens.get(here + 1).map(|t| &t.kind) == Some(&TokenKind::Colon);
+    (closes_another || names_a_field).then_some((bracket, at))
+}
+
+/// The bracket that closes `open`.
+pub(crate) fn closing(open: char) -> char {
+    match open {
+        '(' => ')',
+        '[' => ']',
+        _ => '}',
+    }
+}
+
 /// The index of the first token of the value of top-level field `field`.
 fn field_value_index(tokens: &[Token], field: &str) -> Option<usize> {
     let mut depth = 0usize;
@@ -422,6 +532,42 @@ mod tests {
         assert_eq!(TextPosition::of_field(text, "min"), None);
         assert_eq!(TextPosition::of_field(text, "vehicles"), None);
         assert_eq!(TextPosition::of_element(text, "name", 0), None);
+    }
+
+    /// The position of the first `$` in `text`, and the text without it.
+    fn marked(text: &str) -> (TextPosition, String) {
+        let offset = text.find('$').expect("a mark");
+        (position_of(text, offset), text.replacen('$', "", 1))
+    }
+
+    #[test]
+    fn unclosed_brackets() {
+        let open_at = |text: &str| {
+            let (at, clean) = marked(text);
+            unclosed_bracket(&clean, at)
+        };
+        let at = |line, column| TextPosition { line, column };
+        assert_eq!(open_at("(a: [1, 2$)"), Some(('[', at(1, 5))));
+        assert_eq!(open_at("(a: [(x: 1),\n $y: 2])"), Some(('[', at(1, 5))));
+        assert_eq!(open_at("(a: [(x: 1$])"), Some(('(', at(1, 6))));
+        assert_eq!(open_at("(a: [\"])\", /* ) */ $)"), Some(('[', at(1, 5))));
+        // A bracket that closes what is open, a field name inside a struct, a value.
+        assert_eq!(open_at("(a: [1, 2]$)"), None);
+        assert_eq!(open_at("(a: (x: 1, $y: 2)"), None);
+        assert_eq!(open_at("(a: [1, $x])"), None);
+        assert_eq!(open_at("(a: [1, 2] $"), None);
+    }
+
+    #[test]
+    fn blanks_are_skipped_up_to_the_end() {
+        let skip = |text: &str, end: TextPosition| {
+            let (start, clean) = marked(text);
+            skip_blanks(&clean, start, end)
+        };
+        let at = |line, column| TextPosition { line, column };
+        assert_eq!(skip("(a:$  /* c /* d */ */ // e\n  3)", at(9, 9)), at(2, 3));
+        assert_eq!(skip("(a:$   3)", at(1, 6)), at(1, 6));
+        assert_eq!(skip("(a: $-3)", at(1, 7)), at(1, 5));
     }
 
     /// `text` marks the expected start of the value at `path` with `$` (none: not found).

@@ -146,7 +146,7 @@ pub enum SearchScenarioError {
         /// The field the parser was in, as far as it had read (`uavs[0]`); `None` at the top
         /// level. A field the message names itself is not repeated here.
         field: Option<String>,
-        /// The parser's message.
+        /// The parser's message, or a clearer one where it would mislead ([`deserialize`]).
         message: String,
     },
     /// The scenario parsed but breaks rules; one line per problem.
@@ -380,6 +380,26 @@ mod tests {
             Format::Json,
             "{\"name\": \"x\",\n \"steps\": 1, \"grid\": {\"width\": 5}}",
             "bad.json:2:33: grid: missing field `height`",
+        );
+    }
+
+    /// The messages of a scenario file's parse errors are a search scenario's too: the
+    /// bounds of an integer, an optional value's `Some`.
+    #[test]
+    fn parse_errors_say_how_to_write_the_value() {
+        check(
+            Format::Ron,
+            &VALID.replace("steps: 10", "steps: -10"),
+            "bad.ron:3:10: steps: must be a whole number from 0 to 18446744073709551615, not -10",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "],\n)",
+                "],\n  parameters: (tracking: Some(range: 5.0)),\n)",
+            ),
+            "bad.ron:7:31: parameters.tracking: `Some(...)` holds the whole value, in its own \
+             brackets: write `Some((range: ...))`, or the value alone, `(range: ...)`",
         );
     }
 

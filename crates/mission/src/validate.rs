@@ -76,7 +76,7 @@ impl fmt::Display for EntityRef {
             EntityRef::SamSite { id, .. } => write!(f, "SAM site {id}"),
             EntityRef::UncertaintyRegion { id, .. } => write!(f, "uncertainty region {id}"),
             EntityRef::Event { index, time } => {
-                write!(f, "event {index} at t={}", ShortNumber(*time))
+                write!(f, "event {index} at t={}", Time(*time))
             }
         }
     }
@@ -100,6 +100,57 @@ pub struct Problem {
 impl fmt::Display for Problem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}: {}", self.entity, self.message)
+    }
+}
+
+/// From this magnitude up, validation messages write a number with an exponent. Every bound
+/// they state is at most this ([`uavplan_rhta::MAX_VALUE`], a target's value; coordinates
+/// are held to 1e9), so a number this large is the absurd one at fault, and sixteen digits
+/// of it (`5000000000000000.0`, as `{:?}` writes `5e15`) only hide its size.
+const EXPONENT_FROM: f64 = 1e12;
+
+/// Whether `x` is written with an exponent: from [`EXPONENT_FROM`] up, and below `1e-4` as
+/// `{:?}` and [`ShortNumber`] do.
+fn wants_exponent(x: f64) -> bool {
+    x != 0.0 && x.is_finite() && !(1e-4..EXPONENT_FROM).contains(&x.abs())
+}
+
+/// A number as validation messages write it: as a scenario file does (`{:?}`: `10.0`,
+/// `-0.25`, `NaN`, `inf`), with an exponent from [`EXPONENT_FROM`] up (`5e15`) and below
+/// `1e-4` (`2.5e-7`). Either way the text reads back as the same number.
+struct Number(f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if wants_exponent(self.0) {
+            fmt::LowerExp::fmt(&self.0, f)
+        } else {
+            fmt::Debug::fmt(&self.0, f)
+        }
+    }
+}
+
+/// A position as validation messages write it: `(10.0, 5.0)`, each coordinate a [`Number`]
+/// (`(5e15, 0.0)`, where the position's own `Display` writes every digit).
+struct Coordinates(Position);
+
+impl fmt::Display for Coordinates {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "({}, {})", Number(self.0.0), Number(self.0.1))
+    }
+}
+
+/// An event's time as its label writes it (`t=5`, `t=1.5`): a [`ShortNumber`], with the
+/// exponent from [`EXPONENT_FROM`] up like [`Number`] (`t=5e15`).
+struct Time(f64);
+
+impl fmt::Display for Time {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if wants_exponent(self.0) {
+            fmt::LowerExp::fmt(&self.0, f)
+        } else {
+            fmt::Display::fmt(&ShortNumber(self.0), f)
+        }
     }
 }
 
@@ -166,7 +217,7 @@ impl Checker {
         let obstacle_ids: BTreeSet<u32> = live_obstacles.keys().copied().collect();
         for site in scenario.sam_sites.iter().filter(|s| s.is_no_fly()) {
             if !obstacle_ids.contains(&site.id) {
-                let polygon = sam_site_is_usable(site)
+                let polygon = sam_site_is_usable(site, world)
                     .then(|| site.polygon().ok())
                     .flatten();
                 live_obstacles
@@ -188,7 +239,7 @@ impl Checker {
                 let speed = vehicle.speed;
                 self.report(
                     entity,
-                    format!("speed must be finite and > 0, not {speed:?}"),
+                    format!("speed must be finite and > 0, not {}", Number(speed)),
                 );
             }
             if vehicle.kind.trim().is_empty() {
@@ -198,7 +249,7 @@ impl Checker {
                 let time = vehicle.available_at;
                 self.report(
                     entity,
-                    format!("available_at must be finite and >= 0, not {time:?}"),
+                    format!("available_at must be finite and >= 0, not {}", Number(time)),
                 );
             }
             live_vehicles.entry(vehicle.id).or_insert(vehicle.position);
@@ -266,7 +317,7 @@ impl Checker {
             if !(time.is_finite() && time >= 0.0) {
                 self.report(
                     entity,
-                    format!("time must be finite and >= 0, not {time:?}"),
+                    format!("time must be finite and >= 0, not {}", Number(time)),
                 );
             } else {
                 if let Some((previous_index, previous_time)) = previous
@@ -278,7 +329,7 @@ impl Checker {
                         format!(
                             "comes after event {previous_index} at t={}: \
                              events must be in non-decreasing time order",
-                            ShortNumber(previous_time)
+                            Time(previous_time)
                         ),
                     );
                     order_reported = true;
@@ -295,15 +346,19 @@ impl Checker {
         let mut usable = true;
         for (name, corner) in [("min", world.min), ("max", world.max)] {
             if !corner.is_finite() {
-                self.report(EntityRef::World, format!("{name} {corner} is not finite"));
+                self.report(
+                    EntityRef::World,
+                    format!("{name} {} is not finite", Coordinates(corner)),
+                );
                 usable = false;
             } else if !is_within_coordinate_range(corner.0, corner.1) {
                 // Still usable: what lies outside it is worth reporting too.
                 self.report(
                     EntityRef::World,
                     format!(
-                        "{name} {corner} is too far out: coordinates must be within +-1e9 \
-                         (a million kilometres)"
+                        "{name} {} is too far out: coordinates must be within +-1e9 \
+                         (a million kilometres)",
+                        Coordinates(corner)
                     ),
                 );
             }
@@ -313,7 +368,8 @@ impl Checker {
                 EntityRef::World,
                 format!(
                     "min {} must be below and to the left of max {}",
-                    world.min, world.max
+                    Coordinates(world.min),
+                    Coordinates(world.max)
                 ),
             );
             usable = false;
@@ -352,7 +408,10 @@ impl Checker {
         obstacles: &LiveObstacles,
     ) {
         if !position.is_finite() {
-            self.report(entity, format!("{prefix}position {position} is not finite"));
+            self.report(
+                entity,
+                format!("{prefix}position {} is not finite", Coordinates(position)),
+            );
             return;
         }
         if let Some(world) = world
@@ -361,8 +420,10 @@ impl Checker {
             self.report(
                 entity,
                 format!(
-                    "{prefix}position {position} is outside the world {}-{}",
-                    world.min, world.max
+                    "{prefix}position {} is outside the world {}-{}",
+                    Coordinates(position),
+                    Coordinates(world.min),
+                    Coordinates(world.max)
                 ),
             );
             return;
@@ -393,7 +454,10 @@ impl Checker {
         };
         self.report(
             entity,
-            format!("{prefix}position {position} is inside {what}"),
+            format!(
+                "{prefix}position {} is inside {what}",
+                Coordinates(position)
+            ),
         );
     }
 
@@ -410,7 +474,10 @@ impl Checker {
             let (value, max) = (target.value, uavplan_rhta::MAX_VALUE);
             self.report(
                 entity,
-                format!("{prefix}value must be finite, >= 0 and <= {max:e}, not {value:?}"),
+                format!(
+                    "{prefix}value must be finite, >= 0 and <= {max:e}, not {}",
+                    Number(value)
+                ),
             );
         }
         if target.kinds.iter().any(|kind| kind.trim().is_empty()) {
@@ -422,13 +489,19 @@ impl Checker {
                 self.report(
                     entity,
                     format!(
-                        "{prefix}window must be finite and start at >= 0, not {open:?}..{close:?}"
+                        "{prefix}window must be finite and start at >= 0, not {}..{}",
+                        Number(open),
+                        Number(close)
                     ),
                 );
             } else if close < open {
                 self.report(
                     entity,
-                    format!("{prefix}window closes at {close:?} before it opens at {open:?}"),
+                    format!(
+                        "{prefix}window closes at {} before it opens at {}",
+                        Number(close),
+                        Number(open)
+                    ),
                 );
             }
         }
@@ -441,8 +514,9 @@ impl Checker {
                 self.report(
                     entity,
                     format!(
-                        "{prefix}gap after target {} must be finite and >= 0, not {gap:?}",
-                        after.target
+                        "{prefix}gap after target {} must be finite and >= 0, not {}",
+                        after.target,
+                        Number(gap)
                     ),
                 );
             }
@@ -463,13 +537,16 @@ impl Checker {
         if !(radius.is_finite() && radius > 0.0) {
             self.report(
                 entity,
-                format!("radius must be finite and > 0, not {radius:?}"),
+                format!("radius must be finite and > 0, not {}", Number(radius)),
             );
         } else if radius > MAX_COORDINATE {
             // The disc's corners are coordinates too (see MAX_COORDINATE).
             self.report(
                 entity,
-                format!("radius must be at most 1e9 (a million kilometres), not {radius:?}"),
+                format!(
+                    "radius must be at most 1e9 (a million kilometres), not {}",
+                    Number(radius)
+                ),
             );
         }
         match site.risk {
@@ -491,7 +568,8 @@ impl Checker {
                 entity,
                 format!(
                     "sigma must be finite and in [0, 0.57735] (1/sqrt(3): a uniform cost \
-                     around the length stays >= 0), not {sigma:?}"
+                     around the length stays >= 0), not {}",
+                    Number(sigma)
                 ),
             );
         }
@@ -593,8 +671,10 @@ impl Checker {
                     self.report(
                         entity,
                         format!(
-                            "{prefix}vertex {k} {vertex} is outside the world {}-{}",
-                            world.min, world.max
+                            "{prefix}vertex {k} {} is outside the world {}-{}",
+                            Coordinates(vertex),
+                            Coordinates(world.min),
+                            Coordinates(world.max)
                         ),
                     );
                 }
@@ -641,7 +721,10 @@ impl Checker {
                         if position.is_finite() && polygon.contains_strictly(position.point()) {
                             self.report(
                                 entity,
-                                format!("{prefix}covers {kind} {covered_id} at {position}"),
+                                format!(
+                                    "{prefix}covers {kind} {covered_id} at {}",
+                                    Coordinates(*position)
+                                ),
                             );
                         }
                     }
@@ -695,9 +778,17 @@ impl Checker {
     }
 }
 
-/// Whether a SAM site's numbers make a polygon worth building.
-fn sam_site_is_usable(site: &SamSite) -> bool {
-    site.position.is_finite() && site.radius.is_finite() && site.radius > 0.0
+/// Whether a SAM site passes the checks of its position and radius
+/// ([`Checker::check_sam_site`]), so that its disc takes part in the position checks. A site
+/// at fault (a radius of 2e9, a centre outside the world) is reported once, for its fault,
+/// not also for every vehicle and target its disc happens to cover, as an obstacle whose
+/// polygon is invalid is.
+fn sam_site_is_usable(site: &SamSite, world: Option<World>) -> bool {
+    site.position.is_finite()
+        && world.is_none_or(|world| world.contains(site.position))
+        && site.radius.is_finite()
+        && site.radius > 0.0
+        && site.radius <= MAX_COORDINATE
 }
 
 /// A cycle of the precedence graph (`target -> the targets it comes after`), if any, as the
@@ -889,7 +980,7 @@ mod tests {
         check_field(
             "targets",
             "[(id: 1, position: (50.0, 80.0), value: 1e13)]",
-            "target 1: value must be finite, >= 0 and <= 1e12, not 10000000000000.0",
+            "target 1: value must be finite, >= 0 and <= 1e12, not 1e13",
         );
         check_field(
             "targets",
@@ -1020,6 +1111,69 @@ mod tests {
                 "events: [(time: 1.0, event: RemoveObstacle(9)), (time: 2.0, event: PopUpObstacle((id: 9, vertices: [(40.0, 40.0), (45.0, 40.0), (45.0, 45.0)])))],",
             ),
             "",
+        );
+    }
+
+    /// A SAM site whose disc is at fault reported every vehicle and target its disc covers,
+    /// before its own fault (a vehicle comes before the site in the file).
+    #[test]
+    fn a_sam_site_at_fault_is_reported_once() {
+        let site = |position: &str, radius: &str| {
+            BASE.replace(
+                "events: [],",
+                &format!(
+                    "sam_sites: [(id: 9, position: {position}, radius: {radius})],\n events: [],"
+                ),
+            )
+        };
+        check(
+            &site("(50.0, 50.0)", "2e9"),
+            "SAM site 9: radius must be at most 1e9 (a million kilometres), not 2000000000.0",
+        );
+        check(
+            &site("(50.0, 500.0)", "1000.0"),
+            "SAM site 9: position (50.0, 500.0) is outside the world (0.0, 0.0)-(100.0, 100.0)",
+        );
+        // A site of its own valid covers what it covers.
+        check(
+            &site("(50.0, 50.0)", "1000.0"),
+            "vehicle 1: position (10.0, 5.0) is inside SAM site 9\n\
+             target 1: position (50.0, 80.0) is inside SAM site 9\n\
+             target 2: position (60.0, 80.0) is inside SAM site 9",
+        );
+    }
+
+    /// `{:?}` writes every digit up to 1e16: a target's value of 5e15 was
+    /// `5000000000000000.0`.
+    #[test]
+    fn large_numbers_are_written_with_an_exponent() {
+        check_field(
+            "targets",
+            "[(id: 1, position: (50.0, 80.0), value: 5e15), (id: 2, position: (60.0, 80.0), value: 1.5e13)]",
+            "target 1: value must be finite, >= 0 and <= 1e12, not 5e15\n\
+             target 2: value must be finite, >= 0 and <= 1e12, not 1.5e13",
+        );
+        check_field(
+            "vehicles",
+            "[(id: 1, position: (5e15, 5.0), speed: 1.0), (id: 2, position: (999999999999.0, 5.0), speed: 1.0)]",
+            "vehicle 1: position (5e15, 5.0) is outside the world (0.0, 0.0)-(100.0, 100.0)\n\
+             vehicle 2: position (999999999999.0, 5.0) is outside the world (0.0, 0.0)-(100.0, 100.0)",
+        );
+        check_field(
+            "world",
+            "(min: (0.0, 0.0), max: (1e13, 100.0))",
+            "world: max (1e13, 100.0) is too far out: coordinates must be within +-1e9 (a million kilometres)",
+        );
+        check_events(
+            "[(time: 5e15, event: RemoveTarget(7)), (time: 1e12, event: RemoveTarget(8))]",
+            "event 0 at t=5e15: target 7 is not in the scenario at that time\n\
+             event 1 at t=1e12: comes after event 0 at t=5e15: events must be in non-decreasing time order\n\
+             event 1 at t=1e12: target 8 is not in the scenario at that time",
+        );
+        check_field(
+            "vehicles",
+            "[(id: 1, position: (10.0, 5.0), speed: 1.0, available_at: -1e12)]",
+            "vehicle 1: available_at must be finite and >= 0, not -1e12",
         );
     }
 

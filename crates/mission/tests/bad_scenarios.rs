@@ -39,7 +39,36 @@ fn structure_errors() {
     );
     check(
         "bad-wrong-type.ron",
-        "tests/data/bad-wrong-type.ron:5:20: vehicles[0].id: Integer is out of bounds",
+        "tests/data/bad-wrong-type.ron:5:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not -1",
+    );
+    check(
+        "bad-some.ron",
+        "tests/data/bad-some.ron:6:67: targets[0].window: `some` is not `Some`: write `Some(...)`, \
+         with a capital S, or the value alone",
+    );
+}
+
+/// A list of three vehicles without its `]` was reported at a fourth: `vehicles[3]:
+/// Expected struct `Vehicle` but found `targets``.
+#[test]
+fn an_unclosed_list() {
+    check(
+        "bad-unclosed-list.ron",
+        "tests/data/bad-unclosed-list.ron:9:3: vehicles: the list opened at 5:13 is not closed \
+         before here: a `]` may be missing",
+    );
+}
+
+/// The vehicles and the target inside the oversized site were reported first, one line each,
+/// and the value as `5000000000000000.0`.
+#[test]
+fn a_sam_site_too_large_is_reported_once() {
+    check(
+        "bad-sam-site-too-large.ron",
+        "
+tests/data/bad-sam-site-too-large.ron:10:13: target 1: value must be finite, >= 0 and <= 1e12, not 5e15
+tests/data/bad-sam-site-too-large.ron:11:15: SAM site 7: radius must be at most 1e9 (a million kilometres), not 5e12
+",
     );
 }
 

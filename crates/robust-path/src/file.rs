@@ -3,6 +3,7 @@
 
 use ron::extensions::Extensions;
 use serde::{Deserialize, Serialize};
+use serde_path_to_error::{Path as FieldPath, Segment};
 use uavplan_geom::Point;
 
 use crate::{ArcCost, ArcInput, GraphError, MAX_NODES, RobustProblem, UncertainGraph};
@@ -40,36 +41,56 @@ struct ArcRecord {
 
 impl RobustProblem {
     /// Parses a graph file in JSON. Errors give the line and column of a syntax or shape
-    /// error, or name the arc (or node) at fault.
+    /// error, with the field at fault (`arcs[2].lower: ...`), or name the arc (or node) at
+    /// fault.
     pub fn from_json_str(text: &str) -> Result<RobustProblem, GraphError> {
-        let file: GraphFile = serde_json::from_str(text).map_err(|e| {
+        let json_error = |e: serde_json::Error, path: Option<&FieldPath>| {
             let message = e.to_string();
             // serde_json appends " at line L column C"; the error carries them already.
             let message = match message.rfind(" at line ") {
                 Some(at) => message[..at].to_string(),
                 None => message,
             };
-            let message = in_file_words(&message);
             GraphError::Parse {
                 format: "JSON",
                 line: e.line().max(1),
                 // serde_json says column 0 before the line's first character (an empty text).
                 column: e.column().max(1),
-                message,
+                message: with_field(path, &in_file_words(&message)),
             }
+        };
+        let mut deserializer = serde_json::Deserializer::from_str(text);
+        let file: GraphFile = serde_path_to_error::deserialize(&mut deserializer).map_err(|e| {
+            let path = e.path().clone();
+            json_error(e.into_inner(), Some(&path))
         })?;
+        deserializer.end().map_err(|e| json_error(e, None))?;
         file.into_problem()
     }
 
     /// Parses a graph file in RON (optional fields may be written without `Some(..)`).
+    /// Errors give the line and column, with the field at fault, as [`Self::from_json_str`]'s.
     pub fn from_ron_str(text: &str) -> Result<RobustProblem, GraphError> {
         let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
-        let file: GraphFile = options.from_str(text).map_err(|e| GraphError::Parse {
-            format: "RON",
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: in_file_words(&e.code.to_string()),
+        let ron_error = |e: ron::error::SpannedError, path: Option<&FieldPath>| {
+            let at = ron_position(text, &e.span);
+            GraphError::Parse {
+                format: "RON",
+                line: at.line,
+                column: at.col,
+                message: with_field(path, &in_file_words(&e.code.to_string())),
+            }
+        };
+        let mut deserializer = ron::Deserializer::from_str_with_options(text, &options)
+            .map_err(|e| ron_error(e, None))?;
+        let file: GraphFile = serde_path_to_error::deserialize(&mut deserializer).map_err(|e| {
+            let path = e.path().clone();
+            let e = deserializer.span_error(e.into_inner());
+            ron_error(e, Some(&path))
         })?;
+        deserializer
+            .end()
+            .map_err(|e| ron_error(deserializer.span_error(e), None))?;
         file.into_problem()
     }
 
@@ -118,6 +139,66 @@ fn in_file_words(message: &str) -> String {
     .fold(message.to_owned(), |message, (serde, file)| {
         message.replace(serde, file)
     })
+}
+
+/// Where a RON error is: the start of ron's span, or its end when the span is blank. ron
+/// starts the span of some errors (a value of the wrong type) at the blank before the value
+/// at fault, one column early or at the end of the line before; the value begins where the
+/// blank ends.
+fn ron_position(text: &str, span: &ron::error::Span) -> ron::error::Position {
+    let offset = |position: &ron::error::Position| {
+        let (mut line, mut column) = (1, 1);
+        for (offset, c) in text.char_indices() {
+            if (line, column) >= (position.line, position.col) {
+                return offset;
+            }
+            if c == '\n' {
+                (line, column) = (line + 1, 1);
+            } else {
+                column += 1;
+            }
+        }
+        text.len()
+    };
+    let (start, end) = (offset(&span.start), offset(&span.end));
+    if start < end && text[start..end].trim().is_empty() {
+        span.end
+    } else {
+        span.start
+    }
+}
+
+/// `message` after the path of the field the parser was in (`arcs[2].lower: Expected
+/// float`), as far as it had read: the path ends before a part it could not name, and before
+/// a last field the message names itself (an unknown field, `` `uper` ``). An error at the
+/// top level, or outside any value, is the message alone.
+fn with_field(path: Option<&FieldPath>, message: &str) -> String {
+    let known: Vec<&Segment> = path
+        .into_iter()
+        .flatten()
+        .take_while(|segment| !matches!(segment, Segment::Unknown))
+        .collect();
+    let shown = match known.split_last() {
+        Some((Segment::Map { key }, rest)) if message.contains(&format!("`{key}`")) => rest,
+        _ => &known[..],
+    };
+    let mut field = String::new();
+    for segment in shown {
+        match segment {
+            Segment::Seq { index } => field.push_str(&format!("[{index}]")),
+            named => {
+                if !field.is_empty() {
+                    field.push('.');
+                }
+                field.push_str(&named.to_string());
+            }
+        }
+    }
+    if field.is_empty() {
+        message.to_owned()
+    } else {
+        format!("{field}: {message}")
+    }
 }
 
 impl GraphFile {
@@ -297,8 +378,8 @@ mod tests {
         check_json(
             "{\"node_count\":2,\n \"arcs\":[{\"from\":0,\"to\":1,\"uper\":1}],\"origin\":0,\"goal\":1}",
             Err(
-                "JSON line 2, column 32: unknown field `uper`, expected one of `from`, `to`, \
-                 `lower`, `upper`, `mean`, `sigma`",
+                "JSON line 2, column 32: arcs[0]: unknown field `uper`, expected one of `from`, \
+                 `to`, `lower`, `upper`, `mean`, `sigma`",
             ),
         );
         // serde_json says column 0 for an empty text; columns count from 1.
@@ -389,12 +470,12 @@ mod tests {
             ),
             (
                 "(node_count: 2, origin: 0, goal: 1, arcs: [(from: 0, to: 1, lowr: 1)])",
-                "Unexpected field named `lowr` in an arc, expected one of `from`, `to`, \
-                 `lower`, `upper`, `mean`, or `sigma` instead",
+                "arcs[0]: Unexpected field named `lowr` in an arc, expected one of `from`, \
+                 `to`, `lower`, `upper`, `mean`, or `sigma` instead",
             ),
             (
                 "(node_count: 2, origin: 0, goal: 1, arcs: [(to: 1, lower: 1, upper: 2)])",
-                "Unexpected missing field named `from` in an arc",
+                "arcs[0]: Unexpected missing field named `from` in an arc",
             ),
             ("[1]", "Expected opening `(` for the graph file"),
             (
@@ -408,7 +489,7 @@ mod tests {
             ),
             (
                 "(node_count: 2, origin: 0, goal: 1, arcs: [Bar(from: 0, to: 1)])",
-                "Expected an arc but found `Bar`",
+                "arcs[0]: Expected an arc but found `Bar`",
             ),
         ] {
             match RobustProblem::from_ron_str(text) {
@@ -420,7 +501,7 @@ mod tests {
             ("1", "invalid type: integer `1`, expected the graph file"),
             (
                 r#"{"node_count": 2, "origin": 0, "goal": 1, "arcs": [1]}"#,
-                "invalid type: integer `1`, expected an arc",
+                "arcs[0]: invalid type: integer `1`, expected an arc",
             ),
         ] {
             match RobustProblem::from_json_str(text) {
@@ -428,6 +509,50 @@ mod tests {
                 other => panic!("{text}: {other:?}"),
             }
         }
+    }
+
+    /// A value of the wrong type deep in the file was reported by its position alone, at
+    /// the blank before it (`RON line 2, column 70: Expected float`): the message now names
+    /// the field, as a scenario file's does, and the position is the value's.
+    #[test]
+    fn parse_errors_name_the_field_at_fault() {
+        let ron = |text: &str| RobustProblem::from_ron_str(text).unwrap_err().to_string();
+        let json = |text: &str| RobustProblem::from_json_str(text).unwrap_err().to_string();
+        assert_eq!(
+            ron(
+                "(node_count: 2, origin: 0, goal: 1,\n arcs: [(from: 0, to: 1, lower: 1, upper: 2), (from: 1, to: 0, lower: \"a\", upper: 2)])"
+            ),
+            "RON line 2, column 71: arcs[1].lower: Expected float",
+        );
+        assert_eq!(
+            ron("(nodes: [(0.0, 0.0), (1.0, x)], origin: 0, goal: 1, arcs: [])"),
+            "RON line 1, column 28: nodes[1][1]: Expected float",
+        );
+        assert_eq!(
+            ron("(node_count: 2, origin: 0, goal: 1,\n  directed:\n    1, arcs: [])"),
+            "RON line 3, column 5: directed: Expected boolean",
+        );
+        assert_eq!(
+            json(r#"{"nodes": [[0, 0], [1, true]], "origin": 0, "goal": 1, "arcs": []}"#),
+            "JSON line 1, column 27: nodes[1][1]: invalid type: boolean `true`, expected f64",
+        );
+        assert_eq!(
+            json(r#"{"node_count": 2, "origin": 0, "goal": 1, "arcs": [{"from": 0, "to": -1}]}"#),
+            "JSON line 1, column 71: arcs[0].to: invalid value: integer `-1`, expected usize",
+        );
+        // Outside any field, and at the top level, there is none to name.
+        assert_eq!(
+            json(r#"{"node_count": 2, "origin": 0, "goal": 1, "arcs": []} x"#),
+            "JSON line 1, column 55: trailing characters",
+        );
+        assert_eq!(
+            ron("(node_count: 2, origin: 0, goal: 1, arcs: []) x"),
+            "RON line 1, column 47: Non-whitespace trailing characters",
+        );
+        assert_eq!(
+            json("1"),
+            "JSON line 1, column 1: invalid type: integer `1`, expected the graph file",
+        );
     }
 
     #[test]

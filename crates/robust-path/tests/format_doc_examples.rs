@@ -73,11 +73,12 @@ fn documented_errors_are_the_librarys() {
         "(node_count: 2, origin: 0, goal: 1, arcs: [(from: 0, to: 1, lowr: 1)])",
     ] {
         let message = RobustProblem::from_ron_str(text).unwrap_err().to_string();
-        // The prose shows the start of the message, wrapped.
-        let start: String = message
-            .split(": ")
-            .nth(1)
-            .unwrap()
+        // The prose shows the start of the parser's message, wrapped, without the position
+        // and the field (`arcs[0]: `) in front of it.
+        let (_, after_position) = message.split_once(": ").unwrap();
+        let start: String = after_position
+            .strip_prefix("arcs[0]: ")
+            .unwrap_or(after_position)
             .chars()
             .take(40)
             .collect();
