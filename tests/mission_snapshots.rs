@@ -1,6 +1,6 @@
 //! Snapshots of the replan timeline that `uavplan run --horizon 1` flies for every shipped
-//! scenario: the triggers, the assignments, the visits and what was left (never the measured
-//! seconds).
+//! scenario, and `uavplan run --assigner greedy`: the triggers, the assignments, the visits,
+//! what they earned and what was left (never the measured seconds).
 //!
 //! A snapshot must not depend on the machine, so every MILP must be solved to optimality
 //! (the test fails otherwise), with a time limit no solve comes near. The horizon is 1 to keep
@@ -10,7 +10,7 @@
 
 use serde_json::Value;
 use uavplan::run::run_document;
-use uavplan_mission::{MissionOptions, Scenario, run_mission};
+use uavplan_mission::{Assigner, MissionOptions, Scenario, run_mission};
 use uavplan_rhta::RhtaOptions;
 use uavplan_tests::rounded;
 
@@ -53,6 +53,22 @@ fn mission_timeline_of_every_shipped_scenario() {
         let scenario = Scenario::load(path).unwrap();
         let name = format!("{}-mission", path.file_stem().unwrap().to_string_lossy());
         insta::assert_json_snapshot!(name, timeline(&scenario, &options(None)));
+    });
+}
+
+#[test]
+fn greedy_mission_timeline_of_every_shipped_scenario() {
+    insta::glob!("../scenarios", "*.ron", |path| {
+        let scenario = Scenario::load(path).unwrap();
+        let options = MissionOptions {
+            assigner: Assigner::Greedy,
+            ..options(None)
+        };
+        let name = format!(
+            "{}-mission-greedy",
+            path.file_stem().unwrap().to_string_lossy()
+        );
+        insta::assert_json_snapshot!(name, timeline(&scenario, &options));
     });
 }
 

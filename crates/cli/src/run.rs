@@ -16,8 +16,8 @@ use clap::ValueEnum;
 use serde::Serialize;
 use uavplan_geom::ShortNumber;
 use uavplan_mission::{
-    CostMapMode, LostVehicle, MissionEnd, MissionOptions, MissionReport, ReplanRecord,
-    ReplanSeconds, Scenario, Visit, run_mission, timing_svg, trajectory_svg,
+    Assigner, CostMapMode, Earned, LostVehicle, MissionEnd, MissionOptions, MissionReport,
+    ReplanRecord, ReplanSeconds, Scenario, Visit, run_mission, timing_svg, trajectory_svg,
 };
 use uavplan_rhta::{SolveRecord, SolveStatus};
 
@@ -40,6 +40,29 @@ impl From<CostMapArg> for CostMapMode {
     }
 }
 
+/// The task assigner of every replan.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum AssignerArg {
+    /// RHTA: petals of up to --horizon targets, one MILP per horizon (the thesis's).
+    #[default]
+    Rhta,
+    /// The greedy baseline: each vehicle takes its best next target, round by round.
+    Greedy,
+    /// The exact baseline: one MILP over every ordered subset of targets (small problems
+    /// only; past its limits a replan falls back to greedy, with a warning).
+    Exact,
+}
+
+impl From<AssignerArg> for Assigner {
+    fn from(assigner: AssignerArg) -> Assigner {
+        match assigner {
+            AssignerArg::Rhta => Assigner::Rhta,
+            AssignerArg::Greedy => Assigner::Greedy,
+            AssignerArg::Exact => Assigner::Exact,
+        }
+    }
+}
+
 /// The arguments of `uavplan run`.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
@@ -55,6 +78,9 @@ pub struct RunArgs {
         value_parser = crate::option_value::non_negative_number
     )]
     pub alpha: Option<f64>,
+    /// The task assigner of every replan (compare them by what the visits earned).
+    #[arg(long, value_enum, default_value_t)]
+    pub assigner: AssignerArg,
     /// Horizon, discount and time limit of the task assignment.
     #[command(flatten)]
     pub rhta: RhtaArgs,
@@ -75,10 +101,14 @@ pub struct RunDoc<'a> {
     pub scenario: &'a str,
     /// The alpha of robust planning (`--alpha`); `null` for nominal paths.
     pub alpha: Option<f64>,
+    /// The task assigner (`--assigner`): `rhta`, `greedy` or `exact`.
+    pub assigner: Assigner,
     /// Each replan.
     pub replans: Vec<ReplanDoc<'a>>,
-    /// Each visit.
+    /// Each visit, with the target's value.
     pub visited: &'a [Visit],
+    /// What the visits earned: their values' sum, and the same discounted to the start.
+    pub earned: Earned,
     /// The ids of the targets never visited.
     pub unassigned: Vec<u32>,
     /// Why each was not: the reason's code and the same in words.
@@ -106,6 +136,8 @@ pub struct ReplanDoc<'a> {
     pub seconds: ReplanSeconds,
     /// Each MILP's status.
     pub solves: Vec<&'static str>,
+    /// Why the replan fell back to the greedy assignment (`null` when it did not).
+    pub fallback: Option<&'a str>,
     /// RHTA's score.
     pub score: f64,
     /// Each vehicle's route: its mean cost and variance.
@@ -137,6 +169,7 @@ pub fn run_document(report: &MissionReport) -> RunDoc<'_> {
     RunDoc {
         scenario: &report.scenario,
         alpha: report.alpha,
+        assigner: report.assigner,
         replans: report
             .replans
             .iter()
@@ -146,6 +179,7 @@ pub fn run_document(report: &MissionReport) -> RunDoc<'_> {
                 assignment: &r.assignment,
                 seconds: r.seconds,
                 solves: r.solves.iter().map(|s| s.status.as_str()).collect(),
+                fallback: r.fallback.as_deref(),
                 score: r.score,
                 routes: r
                     .routes
@@ -159,6 +193,7 @@ pub fn run_document(report: &MissionReport) -> RunDoc<'_> {
             })
             .collect(),
         visited: &report.visited,
+        earned: report.earned,
         unassigned: report.unassigned.iter().map(|u| u.target).collect(),
         unassigned_reasons: report
             .unassigned
@@ -187,6 +222,9 @@ pub fn run_text(report: &MissionReport) -> String {
             " (robust paths: ARSP, alpha = {})",
             ShortNumber(alpha)
         );
+    }
+    if report.assigner != Assigner::default() {
+        let _ = write!(text, " (assigner: {})", report.assigner);
     }
     text.push('\n');
     let mut visits = report.visited.iter().peekable();
@@ -220,7 +258,18 @@ pub fn run_text(report: &MissionReport) -> String {
     for (target, time) in &report.removed {
         let _ = writeln!(text, "removed: target {target} at t={time:.1}s");
     }
-    let _ = writeln!(text, "visited: {}", count(report.visited.len(), "target"));
+    let _ = write!(text, "visited: {}", count(report.visited.len(), "target"));
+    let earned = report.earned;
+    if !report.visited.is_empty() {
+        let _ = write!(
+            text,
+            ", value {} ({:.1} discounted to the start, {} per second)",
+            ShortNumber(earned.value),
+            earned.discounted,
+            ShortNumber(earned.discount)
+        );
+    }
+    text.push('\n');
     for unassigned in &report.unassigned {
         let _ = writeln!(
             text,
@@ -274,6 +323,9 @@ fn write_replan(text: &mut String, k: usize, replan: &ReplanRecord, robust: bool
     }
     if let Some(statuses) = solve_trouble(&replan.solves) {
         let _ = writeln!(text, "  solves: {statuses}");
+    }
+    if let Some(why) = &replan.fallback {
+        let _ = writeln!(text, "  greedy assignment: {why}");
     }
 }
 
@@ -366,6 +418,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     let options = MissionOptions {
         costmap: args.costmap.into(),
         alpha: args.alpha,
+        assigner: args.assigner.into(),
         rhta,
     };
     let report =

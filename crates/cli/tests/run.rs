@@ -79,7 +79,52 @@ fn text_output_is_the_timeline() {
     let visits = text.matches(" visited by vehicle ").count();
     assert!(visits > 10, "{text}");
     assert!(
-        text.contains(&format!("\nvisited: {visits} targets\nend: complete at t=")),
+        text.contains(&format!("\nvisited: {visits} targets, value 1500 (")),
+        "{text}"
+    );
+    assert!(
+        text.contains(" discounted to the start, 0.995 per second)\nend: complete at t="),
+        "{text}"
+    );
+}
+
+#[test]
+fn each_assigner_flies_and_the_document_says_what_the_visits_earned() {
+    let mut earned = Vec::new();
+    for assigner in ["rhta", "greedy", "exact"] {
+        let doc = json(&uavplan(&[
+            "run",
+            "scenarios/tiny.ron",
+            "--assigner",
+            assigner,
+            "--format",
+            "json",
+        ]));
+        assert_eq!(doc["assigner"], assigner);
+        let visited = doc["visited"].as_array().unwrap();
+        let value: f64 = visited.iter().map(|v| v["value"].as_f64().unwrap()).sum();
+        let discounted: f64 = visited
+            .iter()
+            .map(|v| v["value"].as_f64().unwrap() * 0.995f64.powf(v["time"].as_f64().unwrap()))
+            .sum();
+        assert_eq!(doc["earned"]["value"].as_f64().unwrap(), value);
+        assert!((doc["earned"]["discounted"].as_f64().unwrap() - discounted).abs() < 1e-9);
+        assert_eq!(doc["earned"]["discount"].as_f64().unwrap(), 0.995);
+        assert!(doc["replans"][0]["fallback"].is_null());
+        earned.push(doc["earned"]["discounted"].as_f64().unwrap());
+    }
+    // No events: each flies its first plan, and none beats the exact one.
+    assert!(
+        earned[2] >= earned[0] - 1e-9 && earned[2] >= earned[1] - 1e-9,
+        "{earned:?}"
+    );
+
+    let text = String::from_utf8_lossy(
+        &uavplan(&["run", "scenarios/tiny.ron", "--assigner", "greedy"]).stdout,
+    )
+    .into_owned();
+    assert!(
+        text.starts_with("mission tiny (assigner: greedy)\n"),
         "{text}"
     );
 }
@@ -406,7 +451,7 @@ fn removed_targets_are_in_the_end_summary() {
     let text = stdout(&output);
     assert!(
         text.contains(
-            "\nremoved: target 8 at t=80.0s\nremoved: target 10 at t=80.0s\nvisited: 15 targets\n"
+            "\nremoved: target 8 at t=80.0s\nremoved: target 10 at t=80.0s\nvisited: 15 targets, value 1500 ("
         ),
         "{text}"
     );

@@ -546,7 +546,8 @@ async function startRun(keepT, until = keepT ? state.t : 0) {
   Object.assign(state, { busy: true, rest: false, abort });
   updateControls();
   const alpha = $('robust').checked ? Number($('alpha').value) : null;
-  const request = { scenario: state.scenario, alpha, horizon: 2, until, stream: true };
+  const assigner = $('assigner').value;
+  const request = { scenario: state.scenario, alpha, assigner, horizon: 2, until, stream: true };
   let events, res;
   try {
     res = await fetch('/api/run', {
@@ -605,7 +606,8 @@ function drawRun(resp, keepT) {
     return;
   }
   say('ok', `Run: ${rep.end} at t = ${fmt(rep.end_time)} s; ` +
-    `${count(rep.replans.length, 'replan')}, ${count(rep.visited.length, 'visit')}, ` +
+    `${count(rep.replans.length, 'replan')}, ${count(rep.visited.length, 'visit')} ` +
+    `(value ${fmt(rep.earned.value)}, ${fmt(rep.earned.discounted)} discounted to the start), ` +
     `${rep.lost.length} lost, ${rep.unassigned.length} unassigned.`,
     rep.unassigned.map((u) => `target ${u.target}: ${u.reason}`));
 }
@@ -1013,6 +1015,8 @@ function alphaChanged() {
 $('alpha').addEventListener('input', () => { $('alpha-value').textContent = fmt($('alpha').value); });
 $('alpha').addEventListener('change', alphaChanged);
 $('robust').addEventListener('change', alphaChanged);
+// Another assigner replays the run too.
+$('assigner').addEventListener('change', () => { if (state.report && !state.busy) startRun(true); });
 
 $('export-scenario').addEventListener('click', () => download(`${baseName()}.json`, state.scenario));
 $('export-run').addEventListener('click', () => { if (state.run) download(`${baseName()}-run.json`, state.run); });

@@ -24,7 +24,7 @@
 //! | `GET /api/scenarios/{file}` | `{"file": file, "scenario": SCENARIO}` |
 //! | `PUT /api/scenarios/{file}` | body `SCENARIO`: validated, then saved as RON; `{"file": file}` |
 //! | `POST /api/check` | body `SCENARIO`: `{"ok": bool, "problems": [message, ...]}` |
-//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "horizon": M, "until": T or null, "stream": bool}`: `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` (seconds >= 0) stopped it; with `"stream": true`, server-sent `report` events instead, the run so far as it flies (the first at `until`), the whole run last |
+//! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "assigner": "rhta" or "greedy" or "exact", "horizon": M, "until": T or null, "stream": bool}` (`assigner` optional, `"rhta"` by default): `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` (seconds >= 0) stopped it; with `"stream": true`, server-sent `report` events instead, the run so far as it flies (the first at `until`), the whole run last |
 //!
 //! `SCENARIO` is the JSON form of [`uavplan_mission::Scenario`] (`docs/scenario-format.md`),
 //! `REPORT` of [`uavplan_mission::MissionReport`]. Every error is JSON, `{"error": message}`,
@@ -63,7 +63,8 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
 use uavplan_mission::{
-    Format, MissionOptions, MissionReport, Scenario, ScenarioError, SearchScenario, TextPosition,
+    Assigner, Format, MissionOptions, MissionReport, Scenario, ScenarioError, SearchScenario,
+    TextPosition,
 };
 use uavplan_rhta::RhtaOptions;
 
@@ -551,6 +552,8 @@ struct RunRequest {
     _scenario: serde::de::IgnoredAny,
     #[serde(default)]
     alpha: Option<f64>,
+    #[serde(default)]
+    assigner: Assigner,
     #[serde(default = "default_horizon")]
     horizon: usize,
     /// Fly only through the moments at or before this time (a number of seconds; read
@@ -608,6 +611,7 @@ async fn run(
     let scenario = parse_scenario_within(&text)?;
     let options = MissionOptions {
         alpha: request.alpha,
+        assigner: request.assigner,
         rhta: RhtaOptions {
             horizon: request.horizon,
             ..RhtaOptions::default()

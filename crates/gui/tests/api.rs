@@ -263,7 +263,7 @@ async fn request_body_errors_name_the_line_and_column_in_the_body_as_sent() {
         (
             "{\"scenario\": 1, \"x\": 2}",
             "request body:1:19: unknown field `x`, expected one of `scenario`, `alpha`, \
-             `horizon`, `until`, `stream`",
+             `assigner`, `horizon`, `until`, `stream`",
         ),
         (
             "{\"horizon\": 2}",

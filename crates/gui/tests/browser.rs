@@ -767,7 +767,7 @@ async fn design_a_scenario_from_scratch(page: &Page) {
     );
     page.wait_for(
         "the designed run's summary, counted in words",
-        "return document.getElementById('messages').textContent.includes('; 1 replan, 2 visits, ');",
+        "return document.getElementById('messages').textContent.includes('; 1 replan, 2 visits (value 200.0, ');",
     )
     .await;
     page.click("#pause").await;

@@ -63,9 +63,9 @@ mod validate;
 pub use load::{Format, ScenarioError, SyntaxError, deserialize, write_atomically};
 pub use locate::TextPosition;
 pub use mission_run::{
-    CostMapMode, LeftOutReason, LostVehicle, MissionEnd, MissionError, MissionOptions,
-    MissionReport, MissionState, PlannedRoute, ReplanRecord, ReplanSeconds, Trajectory,
-    UnassignedTarget, Visit, run_mission, start_assignment_problem,
+    Assigner, CostMapMode, Earned, LeftOutReason, LostVehicle, MissionEnd, MissionError,
+    MissionOptions, MissionReport, MissionState, PlannedRoute, ReplanRecord, ReplanSeconds,
+    Trajectory, UnassignedTarget, Visit, run_mission, start_assignment_problem,
 };
 pub use picture::{
     PanelOptions, label_half_width, label_spot, timing_svg, trajectory_svg, trajectory_svg_with,

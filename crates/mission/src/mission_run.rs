@@ -26,14 +26,14 @@ use std::collections::{BTreeMap, BTreeSet, HashMap, VecDeque};
 use std::sync::Arc;
 use std::time::Instant;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use uavplan_costmap::{
     CostMap, CostmapError, GraphDelta, NodeKey, Scene, VisibilityGraph, WorldChange,
 };
 use uavplan_geom::{Point, Polygon, ShortNumber};
 use uavplan_rhta::{
-    Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, TargetSpec, UnassignedReason,
-    VehicleSpec,
+    Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, SolveStatus, TargetSpec,
+    UnassignedReason, VehicleSpec,
 };
 use uavplan_robust_path::{ArspTree, KeyedUncertainGraph, arsp};
 
@@ -52,6 +52,50 @@ pub enum CostMapMode {
     Scratch,
 }
 
+/// The task assigner a replan calls. All three take the same problem and
+/// [`RhtaOptions`], so a mission flown with each compares them in the loop, by what the
+/// visits earned ([`MissionReport::earned`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Assigner {
+    /// RHTA ([`uavplan_rhta::plan`]): petals of up to [`RhtaOptions::horizon`] targets, one
+    /// MILP per horizon (the thesis's planner).
+    #[default]
+    Rhta,
+    /// The greedy baseline ([`uavplan_rhta::greedy`]): round by round, each vehicle takes
+    /// its best next target. No MILP.
+    Greedy,
+    /// The exact baseline ([`uavplan_rhta::exact`]): one MILP over every ordered subset of
+    /// the targets. Only small problems are practical: past [`RhtaOptions::max_petals`] or
+    /// [`RhtaOptions::time_limit`] before any choice, the replan falls back to greedy.
+    Exact,
+}
+
+impl Assigner {
+    /// Its name on the command line and in the JSON: `rhta`, `greedy` or `exact`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Assigner::Rhta => "rhta",
+            Assigner::Greedy => "greedy",
+            Assigner::Exact => "exact",
+        }
+    }
+
+    fn assign(self, problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
+        match self {
+            Assigner::Rhta => uavplan_rhta::plan(problem, options),
+            Assigner::Greedy => uavplan_rhta::greedy(problem, options),
+            Assigner::Exact => uavplan_rhta::exact(problem, options),
+        }
+    }
+}
+
+impl std::fmt::Display for Assigner {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// The parameters of a mission run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MissionOptions {
@@ -59,6 +103,8 @@ pub struct MissionOptions {
     pub costmap: CostMapMode,
     /// `None`: nominal shortest paths. `Some(alpha)`: ARSP with this alpha (`>= 0`).
     pub alpha: Option<f64>,
+    /// The task assigner of every replan.
+    pub assigner: Assigner,
     /// The task assignment's parameters (horizon, discount, time limit).
     pub rhta: RhtaOptions,
 }
@@ -68,6 +114,7 @@ impl Default for MissionOptions {
         MissionOptions {
             costmap: CostMapMode::Incremental,
             alpha: None,
+            assigner: Assigner::Rhta,
             rhta: RhtaOptions::default(),
         }
     }
@@ -228,6 +275,10 @@ pub struct ReplanRecord {
     pub seconds: ReplanSeconds,
     /// RHTA's MILP solves.
     pub solves: Vec<SolveRecord>,
+    /// Why the replan fell back to the greedy assignment, when its assigner failed (say, the
+    /// exact assigner's petals past [`RhtaOptions::max_petals`]): the assigner and its error.
+    /// Its [`ReplanRecord::solves`] then end with a [`SolveStatus::Fallback`] record.
+    pub fallback: Option<String>,
     /// Nodes and edges of the visibility graph.
     pub graph_size: (usize, usize),
 }
@@ -241,6 +292,34 @@ pub struct Visit {
     pub vehicle: u32,
     /// Mission time of the visit.
     pub time: f64,
+    /// The target's value.
+    pub value: f64,
+}
+
+/// What a mission's visits earned.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Earned {
+    /// The sum of the visited targets' values.
+    pub value: f64,
+    /// The same, each visit discounted to the mission's start as RHTA scores a visit:
+    /// `value * discount^time` ([`RhtaOptions::discount`], time in seconds from 0).
+    pub discounted: f64,
+    /// The discount used.
+    pub discount: f64,
+}
+
+impl Earned {
+    /// What `visits` earned, discounted by `discount` per second from time 0.
+    pub fn of(visits: &[Visit], discount: f64) -> Earned {
+        // Folds from +0 (an empty `sum` of floats is -0).
+        Earned {
+            value: visits.iter().fold(0.0, |sum, v| sum + v.value),
+            discounted: visits
+                .iter()
+                .fold(0.0, |sum, v| sum + v.value * discount.powf(v.time)),
+            discount,
+        }
+    }
 }
 
 /// A vehicle lost during the mission.
@@ -299,6 +378,10 @@ pub struct MissionReport {
     pub lost: Vec<LostVehicle>,
     /// The alpha of robust planning ([`MissionOptions::alpha`]); `None` for nominal paths.
     pub alpha: Option<f64>,
+    /// The task assigner of the replans ([`MissionOptions::assigner`]).
+    pub assigner: Assigner,
+    /// What the visits earned.
+    pub earned: Earned,
     /// How it ended.
     pub end: MissionEnd,
     /// Mission time of the end: the last visit, event or loss. A mission ends when its last
@@ -965,6 +1048,7 @@ impl Mission {
                 target: target.id,
                 vehicle: vehicle_id,
                 time: self.now,
+                value: target.value,
             });
         }
         self.pending.push(WorldChange::RemoveTarget(target.id));
@@ -1108,12 +1192,24 @@ impl Mission {
 
         let start = Instant::now();
         let (problem, mut left_out) = self.problem()?;
-        let assignment = match uavplan_rhta::plan(&problem, &self.options.rhta) {
+        let assigner = self.options.assigner;
+        let mut fallback = None;
+        let assignment = match assigner.assign(&problem, &self.options.rhta) {
             Ok(assignment) => assignment,
-            Err(error) => {
-                tracing::warn!(%error, "RHTA failed: falling back to the greedy assignment");
-                uavplan_rhta::greedy(&problem, &self.options.rhta)?
+            Err(error) if assigner != Assigner::Greedy => {
+                tracing::warn!(%error, %assigner, "the assigner failed: falling back to the greedy assignment");
+                let mut assignment = uavplan_rhta::greedy(&problem, &self.options.rhta)?;
+                assignment.solves.push(SolveRecord {
+                    seconds: start.elapsed().as_secs_f64(),
+                    status: SolveStatus::Fallback,
+                    petals: 0,
+                    rounds: 0,
+                    gap: None,
+                });
+                fallback = Some(format!("{assigner}: {error}"));
+                assignment
             }
+            Err(error) => return Err(error.into()),
         };
         seconds.assignment = start.elapsed().as_secs_f64();
 
@@ -1138,6 +1234,7 @@ impl Mission {
             score: assignment.score,
             seconds,
             solves: assignment.solves.clone(),
+            fallback,
             graph_size: self.planning.as_deref().map_or((0, 0), |(graph, _)| {
                 (graph.node_count(), graph.edge_count())
             }),
@@ -1458,6 +1555,8 @@ impl Mission {
             removed: self.removed.clone(),
             lost: self.lost.clone(),
             alpha: self.options.alpha,
+            assigner: self.options.assigner,
+            earned: Earned::of(&self.visits, self.options.rhta.discount),
             end,
             end_time,
             trajectories,

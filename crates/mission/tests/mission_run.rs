@@ -11,7 +11,8 @@ mod common;
 use common::shipped;
 use proptest::prelude::*;
 use uavplan_mission::{
-    CostMapMode, Event, MissionEnd, MissionOptions, MissionReport, Position, Scenario, run_mission,
+    Assigner, CostMapMode, Event, MissionEnd, MissionOptions, MissionReport, Position, Scenario,
+    run_mission,
 };
 
 fn parse(text: &str) -> Scenario {
@@ -453,6 +454,46 @@ fn a_milp_that_hits_its_time_limit_still_gives_a_plan_and_the_loop_goes_on() {
 }
 
 #[test]
+fn an_exact_assigner_past_its_petal_cap_falls_back_to_greedy_and_says_why() {
+    let scenario = shipped("tiny.ron");
+    let fly = |assigner, max_petals| {
+        let options = MissionOptions {
+            assigner,
+            rhta: uavplan_rhta::RhtaOptions {
+                max_petals,
+                ..uavplan_rhta::RhtaOptions::default()
+            },
+            ..MissionOptions::default()
+        };
+        run_mission(&scenario, &options).unwrap()
+    };
+    // One vehicle and two targets: 4 ordered subsets, past a cap of 3.
+    let capped = fly(Assigner::Exact, 3);
+    let replan = &capped.replans[0];
+    let why = replan
+        .fallback
+        .as_deref()
+        .expect("the exact assigner fails");
+    assert!(why.starts_with("exact: "), "{why}");
+    let statuses: Vec<&str> = replan.solves.iter().map(|s| s.status.as_str()).collect();
+    assert_eq!(statuses, ["fallback"]);
+    // The greedy plan is flown, as the greedy assigner would fly it.
+    let greedy = fly(Assigner::Greedy, 3);
+    assert_eq!(capped.visited, greedy.visited);
+    assert!(greedy.replans[0].fallback.is_none());
+    // Under the cap the exact assigner plans itself.
+    let exact = fly(Assigner::Exact, 2_000_000);
+    assert!(exact.replans[0].fallback.is_none());
+    assert!(
+        exact.replans[0]
+            .solves
+            .iter()
+            .all(|s| s.status.as_str() == "optimal")
+    );
+    assert_eq!(exact.visited.len(), 2);
+}
+
+#[test]
 fn bad_options_are_errors() {
     let scenario = shipped("tiny.ron");
     let options = MissionOptions {
@@ -651,4 +692,36 @@ fn robust_routes_carry_the_nominal_paths_of_the_same_plan() {
     // The same plan's nominal paths, when the nominal plan is the same, are its paths.
     assert_eq!(nominal.replans[0].routes[0].targets, route.targets);
     assert_eq!(twin, &nominal.replans[0].routes[0].waypoints);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
+    /// Without events the team flies its first plan as planned, so the exact assigner's
+    /// optimum earns at least what RHTA's and the greedy plans earn, discounted as they
+    /// score; and what the report says was earned is the sum over its visits.
+    #[test]
+    fn the_exact_assigner_earns_the_most_when_nothing_changes(text in random_mission()) {
+        let mut scenario = parse(&text);
+        scenario.events.clear();
+        let fly = |assigner| {
+            let options = MissionOptions { assigner, ..MissionOptions::default() };
+            run_mission(&scenario, &options).unwrap()
+        };
+        let exact = fly(Assigner::Exact);
+        prop_assert_eq!(exact.assigner, Assigner::Exact);
+        prop_assert!(exact.replans[0].solves.iter().all(|s| s.status.as_str() == "optimal"));
+        for assigner in [Assigner::Rhta, Assigner::Greedy] {
+            let other = fly(assigner);
+            prop_assert!(
+                exact.earned.discounted >= other.earned.discounted - 1e-9,
+                "{}: exact earned {} < {}", assigner, exact.earned.discounted, other.earned.discounted
+            );
+        }
+        let values: BTreeMap<u32, f64> = scenario.targets.iter().map(|t| (t.id, t.value)).collect();
+        let value: f64 = exact.visited.iter().map(|v| values[&v.target]).sum();
+        prop_assert!((exact.earned.value - value).abs() < 1e-9);
+        let discounted: f64 = exact.visited.iter().map(|v| v.value * 0.995f64.powf(v.time)).sum();
+        prop_assert!((exact.earned.discounted - discounted).abs() < 1e-9);
+    }
 }
