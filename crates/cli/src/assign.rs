@@ -1,5 +1,5 @@
 //! `uavplan assign`: the task assignment of a scenario's start (thesis sec. 1.1.2), by RHTA
-//! or by the exact baseline, printed as each vehicle's targets and arrival times, the score,
+//! or by the greedy or exact baseline, printed as each vehicle's targets and arrival times, the score,
 //! the targets left out and why, and a record of every MILP solve.
 
 use std::fmt::Write as _;
@@ -7,8 +7,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
+use clap::ValueEnum;
 use serde::Serialize;
-use uavplan_mission::{LeftOutReason, MissionOptions, UnassignedTarget, start_assignment_problem};
+use uavplan_mission::{
+    Assigner, LeftOutReason, MissionOptions, UnassignedTarget, start_assignment_problem,
+};
 use uavplan_rhta::{Assignment, RhtaOptions, VehiclePlan};
 
 use crate::Format;
@@ -61,14 +64,40 @@ impl RhtaArgs {
     }
 }
 
+/// The task assigner (`run`: of every replan).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum AssignerArg {
+    /// RHTA: petals of up to --horizon targets, one MILP per horizon (the thesis's).
+    #[default]
+    Rhta,
+    /// The greedy baseline: each vehicle takes its best next target, round by round.
+    Greedy,
+    /// The exact baseline: one MILP over every ordered subset of targets (small problems
+    /// only; past its limits a replan falls back to greedy, with a warning).
+    Exact,
+}
+
+impl From<AssignerArg> for Assigner {
+    fn from(assigner: AssignerArg) -> Assigner {
+        match assigner {
+            AssignerArg::Rhta => Assigner::Rhta,
+            AssignerArg::Greedy => Assigner::Greedy,
+            AssignerArg::Exact => Assigner::Exact,
+        }
+    }
+}
+
 /// The arguments of `uavplan assign`.
 #[derive(Debug, clap::Args)]
 pub struct AssignArgs {
     /// The scenario (.ron or .json).
     pub scenario: PathBuf,
-    /// Solve the exact full-permutation baseline instead of RHTA (small scenarios only;
-    /// --horizon is then ignored).
-    #[arg(long)]
+    /// The assigner: RHTA, or the greedy or the exact baseline.
+    #[arg(long, value_enum, default_value_t)]
+    pub assigner: AssignerArg,
+    /// The same as --assigner exact: the exact full-permutation baseline (small scenarios
+    /// only; --horizon is then ignored).
+    #[arg(long, conflicts_with = "assigner")]
     pub exact: bool,
     /// Horizon, discount and time limit.
     #[command(flatten)]
@@ -90,7 +119,8 @@ pub struct AssignDoc<'a> {
     pub unassigned: Vec<u32>,
     /// Why each was not.
     pub unassigned_reasons: Vec<ReasonDoc>,
-    /// One record per MILP solve (one per horizon; one in all with --exact).
+    /// One record per MILP solve (one per horizon; one in all with the exact assigner, none
+    /// with greedy).
     pub solves: Vec<SolveDoc>,
 }
 
@@ -222,12 +252,12 @@ pub fn run(args: &AssignArgs) -> Result<ExitCode> {
     };
     let (problem, kept_out) =
         start_assignment_problem(&scenario, &options).with_context(context)?;
-    let assignment = if args.exact {
-        uavplan_rhta::exact(&problem, &rhta)
+    let assigner = if args.exact {
+        Assigner::Exact
     } else {
-        uavplan_rhta::plan(&problem, &rhta)
-    }
-    .with_context(context)?;
+        args.assigner.into()
+    };
+    let assignment = assigner.assign(&problem, &rhta).with_context(context)?;
     match args.format {
         Format::Json => crate::print_json(&assign_document(&assignment, &kept_out))?,
         Format::Text => crate::print_text(&assign_text(&assignment, &kept_out))?,

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use crate::Format;
-use crate::assign::RhtaArgs;
+use crate::assign::{AssignerArg, RhtaArgs};
 use crate::output::count;
 use anyhow::{Context, Result};
 use clap::ValueEnum;
@@ -36,29 +36,6 @@ impl From<CostMapArg> for CostMapMode {
         match mode {
             CostMapArg::Incremental => CostMapMode::Incremental,
             CostMapArg::Scratch => CostMapMode::Scratch,
-        }
-    }
-}
-
-/// The task assigner of every replan.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
-pub enum AssignerArg {
-    /// RHTA: petals of up to --horizon targets, one MILP per horizon (the thesis's).
-    #[default]
-    Rhta,
-    /// The greedy baseline: each vehicle takes its best next target, round by round.
-    Greedy,
-    /// The exact baseline: one MILP over every ordered subset of targets (small problems
-    /// only; past its limits a replan falls back to greedy, with a warning).
-    Exact,
-}
-
-impl From<AssignerArg> for Assigner {
-    fn from(assigner: AssignerArg) -> Assigner {
-        match assigner {
-            AssignerArg::Rhta => Assigner::Rhta,
-            AssignerArg::Greedy => Assigner::Greedy,
-            AssignerArg::Exact => Assigner::Exact,
         }
     }
 }

@@ -29,8 +29,9 @@ fn ids(values: &Value) -> Vec<u64> {
 /// Checks `doc` against the scenario's start: the JSON shape of the issue, every initial
 /// target assigned once or listed unassigned, kinds, windows and "after" gaps kept at the
 /// reported arrivals, and the reported score equal to the sum of discounted values, each
-/// arrival measured from the planning moment (the first vehicle's availability).
-fn check_schedule(path: &str, doc: &Value, discount: f64) {
+/// arrival measured from the planning moment (the first vehicle's availability); and its
+/// solves: none when `greedy`, else at least one, each with a known status.
+fn check_schedule(path: &str, doc: &Value, discount: f64, greedy: bool) {
     let scenario = Scenario::load(&root().join(path)).unwrap();
     let planning_time = scenario
         .vehicles
@@ -108,7 +109,8 @@ fn check_schedule(path: &str, doc: &Value, discount: f64) {
         "{reported} vs {score}"
     );
     let solves = doc["solves"].as_array().unwrap();
-    assert!(!solves.is_empty());
+    // Every MILP assigner solves at least once; the greedy one never.
+    assert_eq!(solves.is_empty(), greedy, "{path}: {solves:?}");
     for solve in solves {
         assert!(solve["seconds"].as_f64().unwrap() >= 0.0);
         let status = solve["status"].as_str().unwrap();
@@ -127,7 +129,7 @@ fn shipped_scenarios_get_feasible_schedules_in_the_json_contract() {
         "scenarios/tiny.ron",
     ] {
         let doc = json(&uavplan(&["assign", path, "--format", "json"]));
-        check_schedule(path, &doc, 0.995);
+        check_schedule(path, &doc, 0.995, false);
         assert!(doc["unassigned"].as_array().unwrap().is_empty(), "{path}");
     }
 }
@@ -144,7 +146,7 @@ fn strike_targets_wait_for_their_reconnaissance() {
         "--discount",
         "0.99",
     ]));
-    check_schedule("scenarios/fig5-4.ron", &doc, 0.99);
+    check_schedule("scenarios/fig5-4.ron", &doc, 0.99, false);
     for plan in doc["vehicles"].as_array().unwrap() {
         let strike = [3, 6].contains(&plan["id"].as_u64().unwrap());
         for target in ids(&plan["targets"]) {
@@ -159,7 +161,7 @@ fn strike_targets_wait_for_their_reconnaissance() {
 fn the_exact_baseline_equals_rhta_with_the_whole_horizon_and_beats_a_short_one() {
     let path = "scenarios/touching-obstacles.ron";
     let exact = json(&uavplan(&["assign", path, "--exact", "--format", "json"]));
-    check_schedule(path, &exact, 0.995);
+    check_schedule(path, &exact, 0.995, false);
     assert_eq!(exact["solves"].as_array().unwrap().len(), 1);
     let whole = json(&uavplan(&[
         "assign",
@@ -180,6 +182,28 @@ fn the_exact_baseline_equals_rhta_with_the_whole_horizon_and_beats_a_short_one()
     let score = |doc: &Value| doc["score"].as_f64().unwrap();
     assert!((score(&exact) - score(&whole)).abs() <= 1e-5 * score(&exact));
     assert!(score(&short) <= score(&exact) * (1.0 + 1e-9));
+    // --exact is --assigner exact; the greedy baseline solves no MILP and scores no more.
+    let named = json(&uavplan(&[
+        "assign",
+        path,
+        "--assigner",
+        "exact",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(score(&named), score(&exact));
+    let greedy = json(&uavplan(&[
+        "assign",
+        path,
+        "--assigner",
+        "greedy",
+        "--format",
+        "json",
+    ]));
+    check_schedule(path, &greedy, 0.995, true);
+    assert!(score(&greedy) <= score(&exact) * (1.0 + 1e-9));
+    let both = uavplan(&["assign", path, "--exact", "--assigner", "greedy"]);
+    assert_eq!(both.status.code(), Some(2), "{}", stderr(&both));
 }
 
 #[test]
@@ -271,7 +295,7 @@ fn a_target_far_into_the_mission_is_assigned_and_scored_from_the_planning_moment
         let mut all = vec!["assign", path.as_str(), "--format", "json"];
         all.extend(args);
         let doc = json(&uavplan(&all));
-        check_schedule(&path, &doc, 0.995);
+        check_schedule(&path, &doc, 0.995, false);
         assert!(doc["unassigned"].as_array().unwrap().is_empty(), "{doc}");
         assert_eq!(ids(&doc["vehicles"][0]["targets"]), vec![3]);
         let score = doc["score"].as_f64().unwrap();

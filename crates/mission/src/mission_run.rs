@@ -81,7 +81,9 @@ impl Assigner {
         }
     }
 
-    fn assign(self, problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
+    /// The assignment of `problem` by this assigner, without the mission's fallback: an
+    /// assigner that fails (the exact one past its petal cap, say) returns its error.
+    pub fn assign(self, problem: &Problem, options: &RhtaOptions) -> Result<Assignment, RhtaError> {
         match self {
             Assigner::Rhta => uavplan_rhta::plan(problem, options),
             Assigner::Greedy => uavplan_rhta::greedy(problem, options),
