@@ -73,7 +73,8 @@ pub enum AssignerArg {
     /// The greedy baseline: each vehicle takes its best next target, round by round.
     Greedy,
     /// The exact baseline: one MILP over every ordered subset of targets (small problems
-    /// only; past its limits a replan falls back to greedy, with a warning).
+    /// only: past its petal cap, `assign` stops with the error and a replan of `run` falls
+    /// back to greedy, saying why).
     Exact,
 }
 

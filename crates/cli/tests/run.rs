@@ -113,11 +113,10 @@ fn each_assigner_flies_and_the_document_says_what_the_visits_earned() {
         assert!(doc["replans"][0]["fallback"].is_null());
         earned.push(doc["earned"]["discounted"].as_f64().unwrap());
     }
-    // No events: each flies its first plan, and none beats the exact one.
-    assert!(
-        earned[2] >= earned[0] - 1e-9 && earned[2] >= earned[1] - 1e-9,
-        "{earned:?}"
-    );
+    // No events: each flies its first plan, and none beats the exact one (which HiGHS
+    // proves optimal to a relative gap of 1e-6).
+    let at_least = |other: f64| earned[2] >= other * (1.0 - 1e-6);
+    assert!(at_least(earned[0]) && at_least(earned[1]), "{earned:?}");
 
     let text = String::from_utf8_lossy(
         &uavplan(&["run", "scenarios/tiny.ron", "--assigner", "greedy"]).stdout,

@@ -844,7 +844,10 @@ function updateControls() {
   $('stop').disabled = !running;
   $('export-run').disabled = !state.run || state.rest;
   $('finish-polygon').disabled = state.pending.length < 3;
-  $('alpha').disabled = !$('robust').checked;
+  // The planner's options wait for the first part of a run (their change flies it again).
+  $('robust').disabled = busy;
+  $('alpha').disabled = busy || !$('robust').checked;
+  $('assigner').disabled = busy;
   $('editor').disabled = play;
   document.body.classList.toggle('running', running);
   document.body.classList.toggle('busy', busy);

@@ -552,8 +552,10 @@ struct RunRequest {
     _scenario: serde::de::IgnoredAny,
     #[serde(default)]
     alpha: Option<f64>,
+    /// `"rhta"` (the default, also for `null`), `"greedy"` or `"exact"` (read apart so that a
+    /// wrong one is named).
     #[serde(default)]
-    assigner: Assigner,
+    assigner: Option<serde_json::Value>,
     #[serde(default = "default_horizon")]
     horizon: usize,
     /// Fly only through the moments at or before this time (a number of seconds; read
@@ -608,10 +610,21 @@ async fn run(
                 .ok_or_else(|| until_error(value))?,
         ),
     };
+    let assigner = match &request.assigner {
+        None | Some(serde_json::Value::Null) => Assigner::default(),
+        Some(value) => serde_json::from_value(value.clone()).map_err(|_| {
+            let at = TextPosition::of_field(&text, "assigner")
+                .unwrap_or(TextPosition { line: 1, column: 1 });
+            body_error(
+                at,
+                format!("assigner must be \"rhta\", \"greedy\" or \"exact\", not {value}"),
+            )
+        })?,
+    };
     let scenario = parse_scenario_within(&text)?;
     let options = MissionOptions {
         alpha: request.alpha,
-        assigner: request.assigner,
+        assigner,
         rhta: RhtaOptions {
             horizon: request.horizon,
             ..RhtaOptions::default()

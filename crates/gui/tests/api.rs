@@ -281,6 +281,14 @@ async fn request_body_errors_name_the_line_and_column_in_the_body_as_sent() {
             "{\"scenario\": {\"name\": \"x\"}}",
             "request body:1:26: scenario: missing field `world`",
         ),
+        (
+            "{\"scenario\": {},\n \"assigner\": \"Greedy\"}",
+            "request body:2:14: assigner must be \"rhta\", \"greedy\" or \"exact\", not \"Greedy\"",
+        ),
+        (
+            "{\"scenario\": {}, \"assigner\": 1}",
+            "request body:1:30: assigner must be \"rhta\", \"greedy\" or \"exact\", not 1",
+        ),
     ] {
         let answer = error_of(body).await;
         assert_eq!(answer, json!({"error": error}), "{body}");
@@ -530,6 +538,22 @@ async fn a_run_flies_the_scenario_and_an_injected_kill_replans() {
     )
     .await;
     assert_eq!(status, StatusCode::OK, "{body}");
+    assert_eq!(body["report"]["assigner"], "rhta");
+    let (status, greedy) = send_json(
+        &app,
+        Method::POST,
+        "/api/run",
+        Some(json!({"scenario": scenario.clone(), "assigner": "greedy"})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{greedy}");
+    assert_eq!(greedy["report"]["assigner"], "greedy");
+    assert!(
+        greedy["report"]["replans"][0]["solves"]
+            .as_array()
+            .unwrap()
+            .is_empty()
+    );
     let replans = body["report"]["replans"].as_array().unwrap();
     assert_eq!(replans[0]["trigger"], "start");
     assert_eq!(replans[1]["trigger"], "VehicleLost(2)");

@@ -66,8 +66,10 @@ pub enum Assigner {
     /// its best next target. No MILP.
     Greedy,
     /// The exact baseline ([`uavplan_rhta::exact`]): one MILP over every ordered subset of
-    /// the targets. Only small problems are practical: past [`RhtaOptions::max_petals`] or
-    /// [`RhtaOptions::time_limit`] before any choice, the replan falls back to greedy.
+    /// the targets. Only small problems are practical: past [`RhtaOptions::max_petals`] it
+    /// fails and the replan falls back to greedy ([`ReplanRecord::fallback`]); at
+    /// [`RhtaOptions::time_limit`] before any choice it falls back to greedy itself (a
+    /// fallback solve).
     Exact,
 }
 
@@ -277,9 +279,12 @@ pub struct ReplanRecord {
     pub seconds: ReplanSeconds,
     /// RHTA's MILP solves.
     pub solves: Vec<SolveRecord>,
-    /// Why the replan fell back to the greedy assignment, when its assigner failed (say, the
-    /// exact assigner's petals past [`RhtaOptions::max_petals`]): the assigner and its error.
-    /// Its [`ReplanRecord::solves`] then end with a [`SolveStatus::Fallback`] record.
+    /// Why the replan fell back to the greedy assignment, when its assigner returned an error
+    /// (say, the exact assigner's petals past [`RhtaOptions::max_petals`]): the assigner and
+    /// its error. Its [`ReplanRecord::solves`] then end with a [`SolveStatus::Fallback`]
+    /// record, timing the greedy assignment. A fallback inside the assigner (a time limit
+    /// reached before any choice, HiGHS failing: `docs/rhta.md`, "Robustness") is only a
+    /// fallback solve; this stays `None`.
     pub fallback: Option<String>,
     /// Nodes and edges of the visibility graph.
     pub graph_size: (usize, usize),
@@ -1200,9 +1205,10 @@ impl Mission {
             Ok(assignment) => assignment,
             Err(error) if assigner != Assigner::Greedy => {
                 tracing::warn!(%error, %assigner, "the assigner failed: falling back to the greedy assignment");
+                let greedy_start = Instant::now();
                 let mut assignment = uavplan_rhta::greedy(&problem, &self.options.rhta)?;
                 assignment.solves.push(SolveRecord {
-                    seconds: start.elapsed().as_secs_f64(),
+                    seconds: greedy_start.elapsed().as_secs_f64(),
                     status: SolveStatus::Fallback,
                     petals: 0,
                     rounds: 0,

@@ -714,7 +714,8 @@ proptest! {
         for assigner in [Assigner::Rhta, Assigner::Greedy] {
             let other = fly(assigner);
             prop_assert!(
-                exact.earned.discounted >= other.earned.discounted - 1e-9,
+                // HiGHS proves optimality to a relative gap of 1e-6.
+                exact.earned.discounted >= other.earned.discounted * (1.0 - 1e-6),
                 "{}: exact earned {} < {}", assigner, exact.earned.discounted, other.earned.discounted
             );
         }

@@ -104,7 +104,7 @@ pub enum RhtaError {
     /// Petal enumeration would exceed the limit (a horizon too long for the instance; the
     /// exact baseline on too many targets).
     #[error(
-        "vehicle {vehicle}: more than {limit} petals for horizon {horizon}; use a shorter horizon or fewer targets"
+        "vehicle {vehicle}: more than {limit} petals of up to {horizon} targets (max_petals): RHTA needs a shorter horizon, the exact baseline fewer targets"
     )]
     TooManyPetals {
         /// The vehicle whose petals overflowed.
