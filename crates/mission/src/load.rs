@@ -3,7 +3,10 @@
 
 mod requested;
 
-use crate::locate::{TextPosition, closing, offset_of, position_of, skip_blanks, unclosed_bracket};
+use crate::locate::{
+    LastToken, TextPosition, Unclosed, closing, offset_of, position_of, skip_blanks,
+    unclosed_bracket,
+};
 use crate::scenario::Scenario;
 use crate::validate::{EntityRef, Problem};
 use requested::{Recording, Requested};
@@ -453,8 +456,10 @@ struct RonFault {
 ///   that of its sign;
 /// - a position in the blank before the value at fault (ron starts some spans there) moves to
 ///   the value;
-/// - a closing bracket of the wrong kind, or a field name inside a list, says which bracket
-///   is still open ([`unclosed_bracket`]);
+/// - where the parser wanted a separator or a closing bracket (not a value of some type), a
+///   closing bracket of the wrong kind, or a field name where a list's next entry goes, says
+///   which bracket is still open; so does the end of the file with one open
+///   ([`unclosed_bracket`]);
 /// - an optional value's `Some` written oddly (`some(...)`, `Some(open: ...)`) says how to
 ///   write it;
 /// - otherwise [`ron_message`].
@@ -480,17 +485,71 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
         );
     }
     let at = skip_blanks(text, start, end);
-    if let Some((bracket, opened_at)) = unclosed_bracket(text, at) {
-        let what = match bracket {
-            '[' => "the list".to_owned(),
-            _ => format!("the `{bracket}`"),
-        };
+    let structural = matches!(
+        error.code,
+        ron::Error::ExpectedComma
+            | ron::Error::ExpectedArrayEnd
+            | ron::Error::ExpectedStructLikeEnd
+            | ron::Error::ExpectedMapEnd
+    );
+    let entry_expected = matches!(
+        error.code,
+        ron::Error::ExpectedComma
+            | ron::Error::ExpectedArrayEnd
+            | ron::Error::ExpectedDifferentStructName { .. }
+            | ron::Error::ExpectedNamedStructLike(_)
+            | ron::Error::ExpectedStructLike
+    );
+    let what = |bracket: char| match bracket {
+        '[' => "the list".to_owned(),
+        _ => format!("the `{bracket}`"),
+    };
+    let unclosed = match unclosed_bracket(text, at) {
+        Some(Unclosed::ClosedByAnother {
+            open,
+            at: opened_at,
+            found,
+        }) if structural || entry_expected => Some((
+            open,
+            format!(
+                "{} opened at {opened_at} is not closed before this `{found}`: a `{}` may be \
+                 missing, or the `{found}` is one too many",
+                what(open),
+                closing(open)
+            ),
+        )),
+        Some(Unclosed::FieldInList { at: opened_at }) if entry_expected => Some((
+            '[',
+            format!(
+                "the list opened at {opened_at} is not closed before here: a `]` may be missing"
+            ),
+        )),
+        Some(Unclosed::AtEnd {
+            open,
+            at: opened_at,
+            error_at,
+        }) if match error_at {
+            LastToken::Past => true,
+            LastToken::Bracket => structural || entry_expected,
+            LastToken::Value => structural,
+        } =>
+        {
+            Some((
+                open,
+                format!(
+                    "{} opened at {opened_at} is not closed by the end of the file: a `{}` may \
+                     be missing",
+                    what(open),
+                    closing(open)
+                ),
+            ))
+        }
+        _ => None,
+    };
+    if let Some((bracket, message)) = unclosed {
         return RonFault {
             position: at,
-            message: format!(
-                "{what} opened at {opened_at} is not closed before here: a `{}` may be missing",
-                closing(bracket)
-            ),
+            message,
             no_entry_begun: bracket == '[',
         };
     }
@@ -502,15 +561,16 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
     plain(at, ron_message(text, error))
 }
 
-/// The integer literal whose digits ron's span `start..end` covers, with its sign and base
-/// prefix (ron's span leaves them out): where it begins, and its text.
+/// The number literal whose digits ron's span `start..end` begins in, as written: from its
+/// sign and base prefix (which ron's span leaves out) to its end, a fraction or exponent
+/// included (`-1.5`, `4294967296.5`). `None` for a literal with a type suffix (`300u8`,
+/// which ron read as that type, not the field's) or none at all.
 fn integer_literal(
     text: &str,
     start: TextPosition,
     end: TextPosition,
 ) -> Option<(TextPosition, &str)> {
-    let end = offset_of(text, end);
-    let mut start = offset_of(text, start);
+    let mut start = offset_of(text, start).min(offset_of(text, end));
     if ["0x", "0o", "0b"]
         .iter()
         .any(|prefix| text[..start].ends_with(prefix))
@@ -520,8 +580,23 @@ fn integer_literal(
     if text[..start].ends_with(['-', '+']) {
         start -= 1;
     }
-    let written = text.get(start..end)?.trim_end();
-    (!written.is_empty()).then(|| (position_of(text, start), written))
+    let mut end = start;
+    let mut previous = '\0';
+    for c in text[start..].chars() {
+        let sign_of_exponent = matches!(c, '+' | '-') && matches!(previous, 'e' | 'E');
+        let first_sign = end == start && matches!(c, '+' | '-');
+        if !(c.is_ascii_alphanumeric() || matches!(c, '_' | '.') || sign_of_exponent || first_sign)
+        {
+            break;
+        }
+        previous = c;
+        end += c.len_utf8();
+    }
+    let written = &text[start..end];
+    // No digit of any base is an `i` or a `u`: one of them starts a type suffix.
+    let suffixed = written.contains(['i', 'u']);
+    let has_digit = written.chars().any(|c| c.is_ascii_digit());
+    (has_digit && !suffixed).then(|| (position_of(text, start), written))
 }
 
 /// How to write an optional value, when what stands at `at`, where an `Option`'s content
@@ -845,6 +920,24 @@ mod tests {
             ),
             "bad.ron:5:72: targets[0].after[0].target: must be a whole number from 0 to 4294967295, not -2",
         );
+        // The number is quoted as written, a fraction included; one with a type suffix was
+        // read as that type, whose bounds ron's message does not give either.
+        check(
+            Format::Ron,
+            &VALID.replace("(id: 1, position: (1.0", "(id: -1.5, position: (1.0"),
+            "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not -1.5",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace("(id: 1, position: (1.0", "(id: 4294967296.5, position: (1.0"),
+            "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not \
+             4294967296.5",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace("(id: 1, position: (1.0", "(id: 300u8, position: (1.0"),
+            "bad.ron:4:22: vehicles[0].id: Integer is out of bounds",
+        );
         // The bounds are the type's, signed or not, for any value read.
         #[derive(Debug, serde::Deserialize)]
         struct Small {
@@ -899,18 +992,77 @@ mod tests {
         check(
             Format::Ron,
             &VALID.replace("value: 1.0)],", "value: 1.0),"),
-            "bad.ron:6:1: targets: the list opened at 5:12 is not closed before here: a `]` may be missing",
+            "bad.ron:6:1: targets: the list opened at 5:12 is not closed before this `)`: a `]` \
+             may be missing, or the `)` is one too many",
         );
         check(
             Format::Ron,
             &VALID.replace("speed: 1.0)],", "speed: 1.0],"),
-            "bad.ron:4:54: vehicles[0]: the `(` opened at 4:14 is not closed before here: a `)` may be missing",
+            "bad.ron:4:54: vehicles[0]: the `(` opened at 4:14 is not closed before this `]`: a \
+             `)` may be missing, or the `]` is one too many",
+        );
+        // One `)` too many.
+        check(
+            Format::Ron,
+            &VALID.replace("speed: 1.0)],", "speed: 1.0))],"),
+            "bad.ron:4:55: vehicles: the list opened at 4:13 is not closed before this `)`: a `]` \
+             may be missing, or the `)` is one too many",
         );
         // A comma missing between two fields is still that.
         check(
             Format::Ron,
             &VALID.replace("(1.0, 1.0), speed", "(1.0, 1.0) speed"),
             "bad.ron:4:43: vehicles[0]: Expected comma",
+        );
+        // A value missing, an entry's brackets left out, a string list holding a field: the
+        // brackets are fine, and ron's message stays.
+        check(
+            Format::Ron,
+            &VALID.replace("value: 1.0)", "value: )"),
+            "bad.ron:5:50: targets[0].value: Expected float",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "[(id: 1, position: (1.0, 1.0), speed: 1.0)]",
+                "[id: 1, position: (1.0, 1.0), speed: 1.0]",
+            ),
+            "bad.ron:4:14: vehicles[0]: Expected struct `Vehicle` but found `id`",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace("value: 1.0)", "value: 1.0, kinds: [kind: \"uav\"])"),
+            "bad.ron:5:63: targets[0].kinds[0]: Expected string",
+        );
+    }
+
+    #[test]
+    fn a_file_that_ends_with_a_bracket_open_names_it() {
+        // The last `)` missing; a list left open at the end; a `Some(` at the very end.
+        check(
+            Format::Ron,
+            VALID.trim_end_matches(')'),
+            "bad.ron:6:1: the `(` opened at 1:1 is not closed by the end of the file: a `)` may \
+             be missing",
+        );
+        check(
+            Format::Ron,
+            &VALID[..VALID.find("  targets").unwrap()].replace("speed: 1.0)],", "speed: 1.0),"),
+            "bad.ron:5:1: vehicles: the list opened at 4:13 is not closed by the end of the file: \
+             a `]` may be missing",
+        );
+        check(
+            Format::Ron,
+            &VALID[..VALID.find(")],\n)").unwrap()]
+                .replace("value: 1.0", "value: 1.0, window: Some("),
+            "bad.ron:5:67: targets[0].window: the `(` opened at 5:67 is not closed by the end of \
+             the file: a `)` may be missing",
+        );
+        // A wrong last value is that, not the bracket.
+        check(
+            Format::Ron,
+            "(name: \"x\", world: 3",
+            "bad.ron:1:20: world: Expected opening `(` for struct `World`",
         );
     }
 

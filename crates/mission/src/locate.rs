@@ -4,7 +4,8 @@
 //!
 //! This is a scanner, not a parser: it splits the text into brackets, separators, keys and
 //! other atoms, skipping strings, character literals and comments, and tracks bracket depth.
-//! It runs only on text that has already parsed, so it never has to report an error; on text
+//! It runs on text that has already parsed, or (for [`unclosed_bracket`]) on the part of it
+//! the parser read before its error, so it never has to report an error of its own; on text
 //! it does not understand it finds nothing rather than something wrong.
 
 use std::fmt;
@@ -155,13 +156,47 @@ pub(crate) fn position_of(text: &str, offset: usize) -> TextPosition {
     }
 }
 
-/// The innermost bracket open at `position` (and where it is), when what stands there shows
-/// that it was not closed: a closing bracket of another kind (`)` while a `[` is open), or,
-/// while a list's `[` is open, a field name with its colon (`targets:`), which no entry of a
-/// list begins with. `None` otherwise, and when no token begins at `position`.
+/// A bracket left open, as the text at a parse error shows it ([`unclosed_bracket`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Unclosed {
+    /// A closing bracket of another kind, `found`, stands at the error: `open` (opened at
+    /// `at`) may be missing its closing bracket, or `found` is one too many.
+    ClosedByAnother {
+        open: char,
+        at: TextPosition,
+        found: char,
+    },
+    /// A field name with its colon (`targets:`) stands where the next entry of the list
+    /// opened at `at` goes, after a finished entry: no entry of a list begins so, so the
+    /// list's `]` is missing.
+    FieldInList { at: TextPosition },
+    /// The text ends at the error with `open` (opened at `at`) still open: the error stands
+    /// past the last token, or at it (ron points at the last token it read when the text
+    /// ends too soon, but also at a last token that is wrong in itself).
+    AtEnd {
+        open: char,
+        at: TextPosition,
+        error_at: LastToken,
+    },
+}
+
+/// Where a parse error at the end of a text stands ([`Unclosed::AtEnd`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum LastToken {
+    /// Past the last token: only blanks and comments follow it.
+    Past,
+    /// At the last token, a bracket or a comma.
+    Bracket,
+    /// At the last token, a value or a name.
+    Value,
+}
+
+/// The innermost bracket open at `position`, when what stands there shows that it was not
+/// closed (see [`Unclosed`]); `None` otherwise.
 ///
-/// The text before `position` is taken to have parsed, so its brackets pair up.
-pub(crate) fn unclosed_bracket(text: &str, position: TextPosition) -> Option<(char, TextPosition)> {
+/// The text before `position` is taken to have parsed (it is what the parser read before
+/// its error), so its brackets pair up.
+pub(crate) fn unclosed_bracket(text: &str, position: TextPosition) -> Option<Unclosed> {
     let tokens = tokenize(text);
     let mut open: Vec<(char, TextPosition)> = Vec::new();
     let mut here = 0;
@@ -176,14 +211,52 @@ pub(crate) fn unclosed_bracket(text: &str, position: TextPosition) -> Option<(ch
         here += 1;
     }
     let &(bracket, at) = open.last()?;
-    let token = tokens
-        .get(here)
-        .filter(|token| token.position == position)?;
-    let closes_another = matches!(token.kind, TokenKind::Close(close) if close != closing(bracket));
-    let names_a_field = bracket == '['
-        && matches!(token.kind, TokenKind::Key(_))
-        && tokens.get(here + 1).map(|t| &t.kind) == Some(&TokenKind::Colon);
-    (closes_another || names_a_field).then_some((bracket, at))
+    let Some(token) = tokens.get(here) else {
+        return Some(Unclosed::AtEnd {
+            open: bracket,
+            at,
+            error_at: LastToken::Past,
+        });
+    };
+    if token.position != position {
+        return None;
+    }
+    match token.kind {
+        TokenKind::Close(found) if found != closing(bracket) => Some(Unclosed::ClosedByAnother {
+            open: bracket,
+            at,
+            found,
+        }),
+        // The last token (ron points at it when the text ends too soon): what it leaves open.
+        _ if here + 1 == tokens.len() => {
+            match token.kind {
+                TokenKind::Open(bracket) => open.push((bracket, token.position)),
+                TokenKind::Close(_) => {
+                    open.pop();
+                }
+                _ => {}
+            }
+            let error_at = match token.kind {
+                TokenKind::Open(_) | TokenKind::Close(_) | TokenKind::Comma => LastToken::Bracket,
+                _ => LastToken::Value,
+            };
+            let &(open, at) = open.last()?;
+            Some(Unclosed::AtEnd { open, at, error_at })
+        }
+        TokenKind::Key(_) if bracket == '[' => {
+            let colon_follows = tokens.get(here + 1).map(|t| &t.kind) == Some(&TokenKind::Colon);
+            // The token before: the comma after an entry, or an entry's closing bracket (the
+            // comma left out too); not the list's own `[`.
+            let after_an_entry = here > 0
+                && matches!(
+                    tokens[here - 1].kind,
+                    TokenKind::Comma | TokenKind::Close(_)
+                )
+                && tokens[here - 1].position > at;
+            (colon_follows && after_an_entry).then_some(Unclosed::FieldInList { at })
+        }
+        _ => None,
+    }
 }
 
 /// The bracket that closes `open`.
@@ -547,15 +620,45 @@ mod tests {
             unclosed_bracket(&clean, at)
         };
         let at = |line, column| TextPosition { line, column };
-        assert_eq!(open_at("(a: [1, 2$)"), Some(('[', at(1, 5))));
-        assert_eq!(open_at("(a: [(x: 1),\n $y: 2])"), Some(('[', at(1, 5))));
-        assert_eq!(open_at("(a: [(x: 1$])"), Some(('(', at(1, 6))));
-        assert_eq!(open_at("(a: [\"])\", /* ) */ $)"), Some(('[', at(1, 5))));
-        // A bracket that closes what is open, a field name inside a struct, a value.
+        let another = |open, at, found| Some(Unclosed::ClosedByAnother { open, at, found });
+        assert_eq!(open_at("(a: [1, 2$)"), another('[', at(1, 5), ')'));
+        assert_eq!(open_at("(a: [(x: 1$])"), another('(', at(1, 6), ']'));
+        assert_eq!(
+            open_at("(a: [\"])\", /* ) */ $)"),
+            another('[', at(1, 5), ')')
+        );
+        // A field name after a finished entry of a list, with or without its comma.
+        let field = |at| Some(Unclosed::FieldInList { at });
+        assert_eq!(open_at("(a: [(x: 1),\n $y: 2])"), field(at(1, 5)));
+        assert_eq!(open_at("(a: [(x: 1)\n $y: 2])"), field(at(1, 5)));
+        // The end of the text with brackets open: the innermost.
+        let end = |open, at| {
+            Some(Unclosed::AtEnd {
+                open,
+                at,
+                error_at: LastToken::Past,
+            })
+        };
+        let last = |open, at, error_at| Some(Unclosed::AtEnd { open, at, error_at });
+        assert_eq!(open_at("(a: [1, 2] $"), end('(', at(1, 1)));
+        assert_eq!(
+            open_at("(a: [(x: 1),\n  // a comment\n$"),
+            end('[', at(1, 5))
+        );
+        assert_eq!(open_at("(a: [1, 2]$"), end('(', at(1, 1)));
+        // ron points at the last token when the text ends too soon.
+        assert_eq!(
+            open_at("(a: [1, 2$]"),
+            last('(', at(1, 1), LastToken::Bracket)
+        );
+        assert_eq!(open_at("(a: [1, $2"), last('[', at(1, 5), LastToken::Value));
+        assert_eq!(open_at("(a: [1, 2$])"), None);
+        // A bracket that closes what is open, a field name inside a struct or first in a
+        // list (a struct written without its brackets), a value.
         assert_eq!(open_at("(a: [1, 2]$)"), None);
         assert_eq!(open_at("(a: (x: 1, $y: 2)"), None);
+        assert_eq!(open_at("(a: [$x: 1])"), None);
         assert_eq!(open_at("(a: [1, $x])"), None);
-        assert_eq!(open_at("(a: [1, 2] $"), None);
     }
 
     #[test]

@@ -213,16 +213,25 @@ impl Checker {
                 .entry(obstacle.id)
                 .or_insert(("obstacle", polygon));
         }
-        // No-fly SAM sites are obstacles to the planner, under their own ids.
+        // No-fly SAM sites are obstacles to the planner, under their own ids. A site at fault
+        // (a radius of 2e9, a centre outside the world) has no disc, like an obstacle whose
+        // polygon is invalid: it is reported once, for its fault, not also for every vehicle
+        // and target its disc would cover.
         let obstacle_ids: BTreeSet<u32> = live_obstacles.keys().copied().collect();
-        for site in scenario.sam_sites.iter().filter(|s| s.is_no_fly()) {
-            if !obstacle_ids.contains(&site.id) {
-                let polygon = sam_site_is_usable(site, world)
-                    .then(|| site.polygon().ok())
-                    .flatten();
-                live_obstacles
-                    .entry(site.id)
-                    .or_insert(("SAM site", polygon));
+        let (discs, mut sam_problems): (Vec<Option<Polygon>>, Vec<Vec<Problem>>) = scenario
+            .sam_sites
+            .iter()
+            .enumerate()
+            .map(|(index, site)| {
+                let entity = EntityRef::SamSite { id: site.id, index };
+                let mut checker = Checker::default();
+                let disc = checker.check_sam_site(entity, site, world, &obstacle_ids);
+                (disc, checker.problems)
+            })
+            .unzip();
+        for (site, disc) in scenario.sam_sites.iter().zip(discs) {
+            if site.is_no_fly() && !obstacle_ids.contains(&site.id) {
+                live_obstacles.entry(site.id).or_insert(("SAM site", disc));
             }
         }
 
@@ -281,7 +290,7 @@ impl Checker {
         for (index, site) in scenario.sam_sites.iter().enumerate() {
             let entity = EntityRef::SamSite { id: site.id, index };
             self.check_duplicate(entity, "SAM site", &mut first_index, site.id, index);
-            self.check_sam_site(entity, site, world, &obstacle_ids);
+            self.problems.append(&mut sam_problems[index]);
         }
 
         let mut first_index = BTreeMap::new();
@@ -524,13 +533,15 @@ impl Checker {
     }
 
     /// Checks a SAM site's numbers and, for a no-fly site, that its id is not an obstacle's.
+    /// Returns the polygon of its disc when its position and radius pass.
     fn check_sam_site(
         &mut self,
         entity: EntityRef,
         site: &SamSite,
         world: Option<World>,
         obstacle_ids: &BTreeSet<u32>,
-    ) {
+    ) -> Option<Polygon> {
+        let problems_before = self.problems.len();
         let no_obstacles = LiveObstacles::new();
         self.check_position(entity, "", site.position, world, &no_obstacles);
         let radius = site.radius;
@@ -549,6 +560,9 @@ impl Checker {
                 ),
             );
         }
+        let disc = (self.problems.len() == problems_before)
+            .then(|| site.polygon().ok())
+            .flatten();
         match site.risk {
             SamRisk::Risk { sigma } => self.check_sigma(entity, sigma),
             SamRisk::NoFly if obstacle_ids.contains(&site.id) => self.report(
@@ -560,6 +574,7 @@ impl Checker {
             ),
             SamRisk::NoFly => {}
         }
+        disc
     }
 
     fn check_sigma(&mut self, entity: EntityRef, sigma: f64) {
@@ -776,19 +791,6 @@ impl Checker {
             }
         }
     }
-}
-
-/// Whether a SAM site passes the checks of its position and radius
-/// ([`Checker::check_sam_site`]), so that its disc takes part in the position checks. A site
-/// at fault (a radius of 2e9, a centre outside the world) is reported once, for its fault,
-/// not also for every vehicle and target its disc happens to cover, as an obstacle whose
-/// polygon is invalid is.
-fn sam_site_is_usable(site: &SamSite, world: Option<World>) -> bool {
-    site.position.is_finite()
-        && world.is_none_or(|world| world.contains(site.position))
-        && site.radius.is_finite()
-        && site.radius > 0.0
-        && site.radius <= MAX_COORDINATE
 }
 
 /// A cycle of the precedence graph (`target -> the targets it comes after`), if any, as the
