@@ -56,8 +56,9 @@ const HALO: &str =
 /// time); the SAM sites (no-fly sites filled red, risk sites shaded and hatched) as the
 /// 16-sided polygons the planner uses; the uncertainty regions; the targets (found and not
 /// visited: filled; visited: hollow grey; left out: a dark red slashed ring; each with its
-/// id); each vehicle's flown trajectory in its colour with a square where it is; a cross where
-/// a vehicle was lost; for a replan, each planned route dashed in the vehicle's colour with
+/// id), over the flights; each vehicle's flown trajectory in its colour with a hollow square
+/// where it is, over the targets and wide enough that a target it stands on shows inside it; a
+/// cross where a vehicle was lost; for a replan, each planned route dashed in the vehicle's colour with
 /// its targets numbered in visiting order (in a white halo), and with robust planning each
 /// route's nominal path thin, dashed and grey under it where the two differ. Regions and risk
 /// sites are shaded on one scale, darker for a larger sigma, and the legend shows the
@@ -66,8 +67,9 @@ const HALO: &str =
 /// A target left out is one the replan could not assign (its [`ReplanRecord::unassigned`]:
 /// unreachable, a window no vehicle can make, a predecessor not found yet, ...) or, at the
 /// end, one the mission never visited ([`MissionReport::unassigned`], less those a mission
-/// still in flight may yet visit); its mark's tooltip says why, and the legend keys the mark
-/// on every panel of a run that leaves a target out.
+/// still in flight may yet visit); its mark's tooltip says why, and so does a note under the
+/// legend (the panel's left-out targets by reason), and the legend keys the mark on every panel
+/// of a run that leaves a target out.
 ///
 /// The title numbers the replan `k` from 0, as `uavplan run --out` names its file
 /// `replan-<k>.svg`. `report` must come from `scenario`. A replan index past the last is
@@ -157,9 +159,11 @@ pub fn trajectory_svg_with(
         })
         .collect();
     let left_out = left_out_targets(report, record.map(|(_, r)| r));
+    let marked = marked_left_out(report, &world, time, &left_out);
+    let note = left_out_note(&marked);
     let drawn = options
         .legend_of_what_is_drawn
-        .then(|| Drawn::at(report, &world, time, &left_out));
+        .then(|| Drawn::at(report, time, &marked));
     let legend = legend_entries(
         scenario,
         &colours,
@@ -172,9 +176,10 @@ pub fn trajectory_svg_with(
     );
     let mut svg = String::new();
 
-    // As tall as the world, or as the legend if it is taller.
-    // The legend's rows and the scale bar under them.
-    let legend_height = frame.top + 8.0 + 20.0 * (legend.len() + 1) as f64 + MARGIN;
+    // As tall as the world, or as the legend if it is taller: the legend's rows, the scale
+    // bar under them and the note of why targets are left out under that.
+    let legend_height =
+        frame.top + 8.0 + 20.0 * (legend.len() + 1) as f64 + note_height(note.len()) + MARGIN;
     let (width, height) = (frame.width + LEGEND_WIDTH, frame.height.max(legend_height));
     open_svg(&mut svg, width, height);
     svg.push_str(
@@ -255,7 +260,7 @@ pub fn trajectory_svg_with(
     }
     if let Some((_, record)) = record {
         for route in &record.routes {
-            let colour = colours.get(&route.vehicle).copied().unwrap_or("#000000");
+            let colour = vehicle_colour(&colours, route.vehicle);
             if route.waypoints.len() >= 2 {
                 let _ = writeln!(
                     svg,
@@ -282,9 +287,14 @@ pub fn trajectory_svg_with(
         }
     }
 
+    // The flights under the targets, and the vehicles' marks over both: a vehicle's square
+    // is hollow and wider than a target's mark, so that a target it stands on (the last it
+    // visited, at the end) shows inside it.
+    draw_flights(&mut svg, report, &colours, &frame, time);
     draw_targets(&mut svg, report, &world, &frame, time, &left_out);
-    draw_vehicles(&mut svg, report, &colours, &frame, time);
+    draw_vehicle_marks(&mut svg, report, &colours, &frame, time);
     draw_legend(&mut svg, &legend, &frame);
+    draw_left_out_note(&mut svg, &note, &frame, legend.len());
     svg.push_str("</svg>\n");
     svg
 }
@@ -761,6 +771,11 @@ fn vehicle_colours(scenario: &Scenario, report: &MissionReport) -> BTreeMap<u32,
         .collect()
 }
 
+/// Vehicle `id`'s colour of [`vehicle_colours`] (black for one not among them).
+fn vehicle_colour(colours: &BTreeMap<u32, &'static str>, id: u32) -> &'static str {
+    colours.get(&id).copied().unwrap_or("#000000")
+}
+
 /// The sigmas of the risk SAM sites.
 fn risk_sigmas(scenario: &Scenario) -> impl Iterator<Item = f64> + '_ {
     scenario
@@ -968,8 +983,9 @@ fn shown_targets(report: &MissionReport, world: &WorldAt, time: f64) -> Vec<(u32
 /// The boxes, in world units, of the marks a panel at `time` writes a label beside, for the
 /// sigma labels to keep clear of: each target shown (its dot, its id right below it and its
 /// order number on a route left above it) and each vehicle (its square or cross and its name
-/// right above it). The offsets are those `draw_targets`, `draw_vehicles` and the route
-/// numbers draw with, in pixels; a character is some 6.5 px at 11 px.
+/// right above it). The offsets are those the targets, the vehicles and the route
+/// numbers draw with (`draw_targets`, `draw_vehicle_marks`), in pixels; a character is some
+/// 6.5 px at 11 px.
 fn mark_boxes(
     report: &MissionReport,
     world: &WorldAt,
@@ -992,15 +1008,17 @@ fn mark_boxes(
     let targets = shown_targets(report, world, time)
         .into_iter()
         .map(|(id, p, _)| boxed(p, (16.0, 7.0 + 6.5 * digits(id), 20.0, 14.0)));
+    // The square with its edge, and the name above its right corner (11 px tall).
+    let square = VEHICLE_HALF_SIDE + VEHICLE_EDGE / 2.0;
     let vehicles = report.trajectories.iter().filter_map(|trajectory| {
         let &p = flown_until(&trajectory.points, time).last()?;
         Some(boxed(
             p,
             (
-                8.0,
-                8.0 + 6.5 * (1.0 + digits(trajectory.vehicle)),
-                17.0,
-                8.0,
+                square,
+                VEHICLE_HALF_SIDE + 3.0 + 6.5 * (1.0 + digits(trajectory.vehicle)),
+                VEHICLE_HALF_SIDE + 1.0 + 11.0,
+                square,
             ),
         ))
     });
@@ -1020,6 +1038,95 @@ fn left_out_targets(
         .filter(|u| !matches!(u.reason, LeftOutReason::InFlight))
         .map(|u| (u.target, u.reason.to_string()))
         .collect()
+}
+
+/// The targets a panel at `time` draws with the left-out mark, with why: those shown, not
+/// visited, that `left_out` names; by id.
+fn marked_left_out<'a>(
+    report: &MissionReport,
+    world: &WorldAt,
+    time: f64,
+    left_out: &'a BTreeMap<u32, String>,
+) -> Vec<(u32, &'a str)> {
+    shown_targets(report, world, time)
+        .into_iter()
+        .filter(|&(_, _, is_visited)| !is_visited)
+        .filter_map(|(id, _, _)| Some((id, left_out.get(&id)?.as_str())))
+        .collect()
+}
+
+/// The font size and line height of the note of why targets are left out, pixels, and the
+/// most characters of a line (some 0.55 em each, across the legend's column).
+const NOTE_FONT: f64 = 11.0;
+const NOTE_LINE: f64 = 14.0;
+const NOTE_CHARACTERS: usize = ((LEGEND_WIDTH - 8.0) / (0.55 * NOTE_FONT)) as usize;
+
+/// The note under the legend of why the `marked` targets ([`marked_left_out`]) are left out,
+/// as lines: a heading, then each reason after the ids of the targets it leaves out (in the
+/// order of their first id), broken at spaces into lines of at most [`NOTE_CHARACTERS`];
+/// nothing when none is. Each line with whether it continues the one before (drawn indented).
+fn left_out_note(marked: &[(u32, &str)]) -> Vec<(String, bool)> {
+    let mut reasons: Vec<(&str, Vec<u32>)> = Vec::new();
+    for &(id, reason) in marked {
+        match reasons.iter_mut().find(|(r, _)| *r == reason) {
+            Some((_, ids)) => ids.push(id),
+            None => reasons.push((reason, vec![id])),
+        }
+    }
+    if reasons.is_empty() {
+        return Vec::new();
+    }
+    let mut lines = vec![("why targets are left out:".to_owned(), false)];
+    for (reason, ids) in reasons {
+        let ids: Vec<String> = ids.iter().map(u32::to_string).collect();
+        let text = format!("{}: {reason}", ids.join(", "));
+        let mut line = String::new();
+        let mut first = true;
+        for word in text.split_whitespace() {
+            if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > NOTE_CHARACTERS
+            {
+                lines.push((std::mem::take(&mut line), !first));
+                first = false;
+            }
+            if !line.is_empty() {
+                line.push(' ');
+            }
+            line.push_str(word);
+        }
+        lines.push((line, !first));
+    }
+    lines
+}
+
+/// The height the note of `lines` lines takes under the scale bar, pixels.
+fn note_height(lines: usize) -> f64 {
+    if lines == 0 {
+        0.0
+    } else {
+        8.0 + NOTE_LINE * lines as f64
+    }
+}
+
+/// The note ([`left_out_note`]) under the legend of `rows` rows and its scale bar.
+fn draw_left_out_note(svg: &mut String, note: &[(String, bool)], frame: &Frame, rows: usize) {
+    let x = frame.width + 4.0;
+    // The scale bar's row, then a gap.
+    let top = frame.top + 8.0 + 20.0 * (rows + 1) as f64 + 8.0;
+    for (index, (line, continued)) in note.iter().enumerate() {
+        let _ = writeln!(
+            svg,
+            "<text class=\"left-out-note\" x=\"{}\" y=\"{}\" font-size=\"{}\" fill=\"{}\">{}</text>",
+            num(if *continued { x + 10.0 } else { x }),
+            num(top + NOTE_LINE * index as f64),
+            num(NOTE_FONT),
+            if index == 0 {
+                LEFT_OUT_COLOUR
+            } else {
+                TARGET_COLOUR
+            },
+            escape(line)
+        );
+    }
 }
 
 /// Whether some panel of the run marks a target left out: a replan left one out, or the
@@ -1089,28 +1196,23 @@ fn draw_targets(
     }
 }
 
-fn draw_vehicles(
+/// Half the side of a vehicle's square, in pixels, and the width of its edge: the square's
+/// inside (half a side less half the edge) clears a target's mark (radius 5, edge 1.5), so
+/// that a target under a vehicle still shows.
+const VEHICLE_HALF_SIDE: f64 = 8.0;
+const VEHICLE_EDGE: f64 = 2.5;
+
+/// Each vehicle's flight by `time`, in its colour.
+fn draw_flights(
     svg: &mut String,
     report: &MissionReport,
     colours: &BTreeMap<u32, &'static str>,
     frame: &Frame,
     time: f64,
 ) {
-    let lost: BTreeMap<u32, f64> = report
-        .lost
-        .iter()
-        .filter(|l| l.time <= time)
-        .map(|l| (l.vehicle, l.time))
-        .collect();
     for trajectory in &report.trajectories {
-        let colour = colours
-            .get(&trajectory.vehicle)
-            .copied()
-            .unwrap_or("#000000");
+        let colour = vehicle_colour(colours, trajectory.vehicle);
         let flown = flown_until(&trajectory.points, time);
-        let Some(&last) = flown.last() else {
-            continue;
-        };
         // The flight, cut where a `VehicleMoved` event put the vehicle elsewhere (two
         // recorded points of the same time); each such jump is drawn thin and dotted.
         let mut piece_start = 0;
@@ -1139,8 +1241,31 @@ fn draw_vehicles(
                 );
             }
         }
+    }
+}
+
+/// Where each vehicle is at `time`: a hollow square, or a cross where it was lost; and its
+/// name.
+fn draw_vehicle_marks(
+    svg: &mut String,
+    report: &MissionReport,
+    colours: &BTreeMap<u32, &'static str>,
+    frame: &Frame,
+    time: f64,
+) {
+    let lost: BTreeSet<u32> = report
+        .lost
+        .iter()
+        .filter(|l| l.time <= time)
+        .map(|l| l.vehicle)
+        .collect();
+    for trajectory in &report.trajectories {
+        let colour = vehicle_colour(colours, trajectory.vehicle);
+        let Some(&last) = flown_until(&trajectory.points, time).last() else {
+            continue;
+        };
         let (x, y) = frame.px(last);
-        if lost.contains_key(&trajectory.vehicle) {
+        if lost.contains(&trajectory.vehicle) {
             let _ = writeln!(
                 svg,
                 "<path class=\"lost\" data-vehicle=\"{}\" d=\"M{} {} L{} {} M{} {} L{} {}\" \
@@ -1158,19 +1283,21 @@ fn draw_vehicles(
         } else {
             let _ = writeln!(
                 svg,
-                "<rect class=\"vehicle\" data-vehicle=\"{}\" x=\"{}\" y=\"{}\" width=\"10\" \
-                 height=\"10\" fill=\"white\" stroke=\"{colour}\" stroke-width=\"2.5\"/>",
+                "<rect class=\"vehicle\" data-vehicle=\"{}\" x=\"{}\" y=\"{}\" width=\"{side}\" \
+                 height=\"{side}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{}\"/>",
                 trajectory.vehicle,
-                num(x - 5.0),
-                num(y - 5.0)
+                num(x - VEHICLE_HALF_SIDE),
+                num(y - VEHICLE_HALF_SIDE),
+                num(VEHICLE_EDGE),
+                side = num(2.0 * VEHICLE_HALF_SIDE)
             );
         }
         let _ = writeln!(
             svg,
             "<text x=\"{}\" y=\"{}\" font-size=\"11\" font-weight=\"bold\" fill=\"{colour}\" {HALO}>V{}\
              </text>",
-            num(x + 8.0),
-            num(y - 6.0),
+            num(x + VEHICLE_HALF_SIDE + 3.0),
+            num(y - VEHICLE_HALF_SIDE - 1.0),
             trajectory.vehicle
         );
     }
@@ -1395,21 +1522,16 @@ struct Drawn {
     loss: bool,
     /// Whether any vehicle has been moved by an event.
     jump: bool,
-    /// Whether a target shown is marked left out (`left_out` of [`left_out_targets`]).
+    /// Whether a target shown is marked left out ([`marked_left_out`]).
     left_out: bool,
 }
 
 impl Drawn {
-    fn at(
-        report: &MissionReport,
-        world: &WorldAt,
-        time: f64,
-        left_out: &BTreeMap<u32, String>,
-    ) -> Drawn {
+    /// What a panel at `time` draws, of which `marked` ([`marked_left_out`]) with the
+    /// left-out mark.
+    fn at(report: &MissionReport, time: f64, marked: &[(u32, &str)]) -> Drawn {
         Drawn {
-            left_out: shown_targets(report, world, time)
-                .iter()
-                .any(|(id, _, is_visited)| !is_visited && left_out.contains_key(id)),
+            left_out: !marked.is_empty(),
             flown: report
                 .trajectories
                 .iter()
@@ -1632,9 +1754,9 @@ fn escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::{
-        Frame, LEFT_OUT_COLOUR, MARGIN, MIN_BAR, PanelOptions, TITLE_ROOM, centroid,
-        duration_label, escape, label_half_width, label_spot, log_decades, num, scale_bar_length,
-        share_label, timing_svg, trajectory_svg, trajectory_svg_with,
+        Frame, LEFT_OUT_COLOUR, MARGIN, MIN_BAR, NOTE_CHARACTERS, PanelOptions, TITLE_ROOM,
+        centroid, duration_label, escape, label_half_width, label_spot, left_out_note, log_decades,
+        num, scale_bar_length, share_label, timing_svg, trajectory_svg, trajectory_svg_with,
     };
     use crate::{
         MissionOptions, MissionReport, MissionState, Position, ReplanSeconds, Scenario, run_mission,
@@ -2168,6 +2290,126 @@ mod tests {
         assert!(end.contains("(in flight)</text>"));
         assert_eq!(targets_drawn(&end, "<g class=\"target left-out\""), [2, 3]);
         assert_eq!(targets_drawn(&end, "<circle class=\"target\""), [1, 4]);
+    }
+
+    /// The lines of the note under the legend, and their `y`.
+    fn note_lines(svg: &str) -> Vec<(String, f64)> {
+        svg.lines()
+            .filter(|l| l.starts_with("<text class=\"left-out-note\""))
+            .map(|l| {
+                let text = &l[l.find('>').unwrap() + 1..l.find("</text>").unwrap()];
+                let y = attribute(l, "<text", "y").parse().unwrap();
+                (text.to_owned(), y)
+            })
+            .collect()
+    }
+
+    /// Why a target is left out was only in its mark's tooltip: now a note under the legend
+    /// says it on the picture, the targets of one reason together, and the picture is tall
+    /// enough for it.
+    #[test]
+    fn the_reasons_for_leaving_targets_out_are_written_under_the_legend() {
+        let (scenario, report) = run(LEFT_OUT);
+        let walled = trajectory_svg(&scenario, &report, Some(1));
+        let lines: Vec<String> = note_lines(&walled).into_iter().map(|l| l.0).collect();
+        assert_eq!(
+            lines,
+            [
+                "why targets are left out:",
+                "2, 4: no allowed vehicle can",
+                "reach it",
+                "3: no allowed vehicle can",
+                "arrive before its window",
+                "closes",
+            ],
+            "{walled}"
+        );
+        let height: f64 = attribute(&walled, "<svg", "height").parse().unwrap();
+        let (_, last) = *note_lines(&walled).last().unwrap();
+        assert!(last + 4.0 < height, "{last} in {height}");
+        // Under the scale bar, continued lines indented.
+        let scale = walled.find("class=\"scale\"").unwrap();
+        assert!(scale < walled.find("class=\"left-out-note\"").unwrap());
+        let xs: Vec<f64> = walled
+            .lines()
+            .filter(|l| l.starts_with("<text class=\"left-out-note\""))
+            .map(|l| attribute(l, "<text", "x").parse().unwrap())
+            .collect();
+        assert!(xs[2] > xs[1] && xs[1] == xs[0] && xs[3] == xs[0], "{xs:?}");
+        // A panel names only the targets it marks: at the start, target 4 is still planned.
+        let start = trajectory_svg(&scenario, &report, Some(0));
+        let start_lines: Vec<String> = note_lines(&start).into_iter().map(|l| l.0).collect();
+        assert_eq!(start_lines[1..3], ["2: no allowed vehicle can", "reach it"]);
+        assert!(
+            !start_lines.iter().any(|l| l.contains('4')),
+            "{start_lines:?}"
+        );
+        // A run that leaves nothing out has no note.
+        let (scenario, report) = run(SCENARIO);
+        assert!(note_lines(&trajectory_svg(&scenario, &report, None)).is_empty());
+    }
+
+    #[test]
+    fn the_note_breaks_long_reasons_at_spaces() {
+        assert!(left_out_note(&[]).is_empty());
+        let long = "vehicle 12 reached it at t=1234.567, after its window closed at 1000";
+        let note = left_out_note(&[(7, long), (9, "no vehicle got to it"), (8, long)]);
+        assert_eq!(note[0], ("why targets are left out:".to_owned(), false));
+        assert!(note[1].0.starts_with("7, 8: vehicle 12") && !note[1].1);
+        assert!(
+            note.iter()
+                .all(|(l, _)| l.chars().count() <= NOTE_CHARACTERS)
+        );
+        let joined: Vec<&str> = note[1..note.len() - 1]
+            .iter()
+            .map(|l| l.0.as_str())
+            .collect();
+        assert_eq!(joined.join(" "), format!("7, 8: {long}"));
+        assert!(note[2..note.len() - 1].iter().all(|l| l.1));
+        assert_eq!(
+            note.last().unwrap(),
+            &("9: no vehicle got to it".to_owned(), false)
+        );
+    }
+
+    /// At the end a vehicle stands on the last target it visited, and its white square hid
+    /// the target's mark: now the square is hollow, drawn after the targets and wide enough
+    /// that the mark shows inside it.
+    #[test]
+    fn a_target_under_a_vehicle_shows_inside_its_square() {
+        let (scenario, report) = run(SCENARIO);
+        let end = trajectory_svg(&scenario, &report, None);
+        let value = |line: &str, name: &str| -> f64 { attribute(line, "<", name).parse().unwrap() };
+        let squares: Vec<(usize, &str)> = end
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| l.starts_with("<rect class=\"vehicle\""))
+            .collect();
+        let marks: Vec<(usize, &str)> = end
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| l.starts_with("<circle class=\"target"))
+            .collect();
+        let mut under = 0;
+        for &(square_line, square) in &squares {
+            assert_eq!(attribute(square, "<rect", "fill"), "none");
+            let half = value(square, "width") / 2.0;
+            let inside = half - value(square, "stroke-width") / 2.0;
+            let centre = (value(square, "x") + half, value(square, "y") + half);
+            for &(mark_line, mark) in &marks {
+                if (value(mark, "cx"), value(mark, "cy")) != centre {
+                    continue;
+                }
+                under += 1;
+                assert!(mark_line < square_line, "the square is drawn first");
+                let outside = value(mark, "r") + value(mark, "stroke-width") / 2.0;
+                assert!(
+                    outside < inside,
+                    "{outside} reaches the square's edge {inside}"
+                );
+            }
+        }
+        assert!(under >= 1, "no vehicle ends on a target:\n{end}");
     }
 
     #[test]

@@ -4,8 +4,9 @@
 //! output never changes: per-series style ([`Style`]: dashed, points only), colour and width,
 //! shaded [`Band`]s (a range over seeds), y limits at a physical floor or maximum, whole-number
 //! or labelled x ticks ([`XTicks`]), logarithmic axes ticked with real values, dashed reference
-//! lines, and the legend's place. Likewise [`grouped_bar_chart`] is [`BarChart`] without its
-//! options: per-series colour, pale bars ([`Bars`]) and dashed reference lines.
+//! lines, a y span shared with charts beside it, and the legend's place. Likewise
+//! [`grouped_bar_chart`] is [`BarChart`] without its options: per-series colour, pale bars
+//! ([`Bars`]) and dashed reference lines, across the chart or one group of bars.
 //!
 //! plotters is built without its `ttf` feature, so it needs no system fonts: its "naive" font
 //! only estimates text extents for the layout, and the SVG backend writes every label as a
@@ -55,7 +56,11 @@ fn drawing_error(error: impl std::fmt::Display) -> anyhow::Error {
 }
 
 /// Refuses a reference line that is not a finite number, naming the chart and the line.
-fn check_reference_lines(kind: &str, title: &str, lines: &[(f64, String)]) -> Result<()> {
+fn check_reference_lines<'a>(
+    kind: &str,
+    title: &str,
+    lines: impl IntoIterator<Item = &'a (f64, String)>,
+) -> Result<()> {
     for (y, label) in lines {
         ensure!(
             y.is_finite(),
@@ -200,6 +205,8 @@ pub struct BarChart {
     y_label: String,
     series: Vec<Bars>,
     lines: Vec<(f64, String)>,
+    /// Lines across one group only: (group, (y, label)).
+    group_lines: Vec<(usize, (f64, String))>,
 }
 
 impl BarChart {
@@ -211,6 +218,7 @@ impl BarChart {
             y_label: y_label.to_owned(),
             series: Vec::new(),
             lines: Vec::new(),
+            group_lines: Vec::new(),
         }
     }
 
@@ -227,10 +235,19 @@ impl BarChart {
         self
     }
 
+    /// Adds a dashed horizontal reference line at `y` across the bars of group `group` (the
+    /// index of its x label) only: a value that belongs to that group alone, such as the
+    /// thesis's figure for one of several scenarios. Labelled above its right end, as
+    /// [`BarChart::horizontal_line`]; keep the label short enough for one group's width.
+    pub fn group_line(mut self, group: usize, y: f64, label: impl Into<String>) -> BarChart {
+        self.group_lines.push((group, (y, label.into())));
+        self
+    }
+
     /// Draws the chart.
     ///
     /// Fails when there is no label or no series, when a series does not have one value per
-    /// label, or when a value or a line is not finite.
+    /// label, when a value or a line is not finite, or when a group line names no group.
     pub fn to_svg(&self) -> Result<String> {
         let (title, x_labels, series) = (&self.title, &self.x_labels, &self.series);
         ensure!(!x_labels.is_empty(), "bar chart `{title}`: no x labels");
@@ -249,11 +266,28 @@ impl BarChart {
                 );
             }
         }
-        check_reference_lines("bar", title, &self.lines)?;
+        check_reference_lines(
+            "bar",
+            title,
+            self.lines
+                .iter()
+                .chain(self.group_lines.iter().map(|(_, line)| line)),
+        )?;
+        if let Some((group, (_, label))) = self
+            .group_lines
+            .iter()
+            .find(|(group, _)| *group >= x_labels.len())
+        {
+            bail!(
+                "bar chart `{title}`: line `{label}` is over group {group} of {}",
+                x_labels.len()
+            );
+        }
         let all_values = series
             .iter()
             .flat_map(|bars| bars.values.iter().copied())
-            .chain(self.lines.iter().map(|&(y, _)| y));
+            .chain(self.lines.iter().map(|&(y, _)| y))
+            .chain(self.group_lines.iter().map(|&(_, (y, _))| y));
         let (low, high) = all_values.fold((0.0_f64, 0.0_f64), |(low, high), value| {
             (low.min(value), high.max(value))
         });
@@ -334,6 +368,16 @@ impl BarChart {
             }
 
             draw_reference_lines(&mut chart, root, &self.lines, (0.0, groups as f64))?;
+            // A group's line reaches a little past its bars (which fill 0.1 to 0.9 of its slot).
+            for (group, line) in &self.group_lines {
+                let start = *group as f64;
+                draw_reference_lines(
+                    &mut chart,
+                    root,
+                    std::slice::from_ref(line),
+                    (start + 0.04, start + 0.96),
+                )?;
+            }
 
             // The group labels, centred under their groups, in pixel coordinates of the canvas.
             let label_style =
@@ -517,6 +561,8 @@ pub struct LineChart {
     lines: Vec<(f64, String)>,
     y_min: Option<f64>,
     y_max: Option<f64>,
+    /// Values the y axis reaches whatever the data (see [`LineChart::y_covers`]).
+    y_covers: Vec<f64>,
     x_ticks: XTicks,
     log_x: bool,
     log_y: bool,
@@ -536,6 +582,7 @@ impl LineChart {
             lines: Vec::new(),
             y_min: None,
             y_max: None,
+            y_covers: Vec::new(),
             x_ticks: XTicks::Auto,
             log_x: false,
             log_y: false,
@@ -576,6 +623,15 @@ impl LineChart {
     /// ([`LineChart::legend`]).
     pub fn y_max(mut self, y_max: f64) -> LineChart {
         self.y_max = Some(y_max);
+        self
+    }
+
+    /// Makes the y axis reach from `low` to `high` (with its padding) whatever the data, so
+    /// that charts drawn side by side, each with its own data, share one scale: give each the
+    /// lowest and highest value of all. [`LineChart::y_min`] and [`LineChart::y_max`] still
+    /// cap the padding.
+    pub fn y_covers(mut self, low: f64, high: f64) -> LineChart {
+        self.y_covers.extend([low, high]);
         self
     }
 
@@ -686,6 +742,9 @@ impl LineChart {
             }
         }
         check_reference_lines("line", title, &self.lines)?;
+        if let Some(y) = self.y_covers.iter().find(|y| !y.is_finite()) {
+            bail!("line chart `{title}`: the y axis cannot cover {y}");
+        }
         let points = || {
             let series = self.series.iter().flat_map(|s| s.points.iter().copied());
             let bands = self.bands.iter().flat_map(|b| {
@@ -706,7 +765,11 @@ impl LineChart {
             }
         }
         if self.log_y {
-            let limits = self.y_min.into_iter().chain(self.y_max);
+            let limits = self
+                .y_min
+                .into_iter()
+                .chain(self.y_max)
+                .chain(self.y_covers.iter().copied());
             let lines = self.lines.iter().map(|&(y, _)| y);
             if let Some(y) = points()
                 .map(|(_, y)| y)
@@ -746,6 +809,7 @@ impl LineChart {
             points()
                 .map(|(_, y)| y)
                 .chain(self.lines.iter().map(|&(y, _)| y))
+                .chain(self.y_covers.iter().copied())
                 .map(y_axis)
         };
         let padded = padded_range(ys(), below, above);
@@ -1592,6 +1656,79 @@ mod tests {
             .to_svg()
             .unwrap_err();
         assert!(error.to_string().contains("line `thesis`"));
+    }
+
+    /// A line that belongs to one group (the thesis's value for one scenario of three) spans
+    /// that group's bars only, at its value, and is labelled at its right end.
+    #[test]
+    fn a_group_line_spans_its_group_only() {
+        let svg = BarChart::new("share", &["fig2-4", "city-40", "fig5-4"], "share (%)")
+            .series(Bars::new("from scratch", vec![0.2, 7.8, 0.6]))
+            .series(Bars::new("incremental", vec![0.1, 3.2, 8.3]))
+            .group_line(0, 50.0, "thesis: about 50%")
+            .to_svg()
+            .unwrap();
+        assert_svg(&svg);
+        let dashes = polyline_points(&svg, "opacity=\"0.6\"");
+        let (_, tick_y) = text_at(&svg, "50").unwrap();
+        assert!(!dashes.is_empty() && dashes.iter().all(|&(_, y)| y == tick_y));
+        // The groups' labels are centred under them: the line covers the first group's
+        // centre and stops short of the second's, half-way at the most.
+        let (first, _) = text_at(&svg, "fig2-4").unwrap();
+        let (second, _) = text_at(&svg, "city-40").unwrap();
+        let (left, right) = dashes
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, r), &(x, _)| (l.min(x), r.max(x)));
+        assert!(
+            left < first && first < right,
+            "{left}..{right} against {first}"
+        );
+        assert!(
+            right < (first + second) / 2.0,
+            "{right} reaches group 2 ({second})"
+        );
+        let (label_x, label_y) = text_at(&svg, "thesis: about 50%").unwrap();
+        assert!((tick_y - 10.0..tick_y).contains(&label_y) && label_x > right - 20.0);
+        // The axis reaches it as for a line across the chart.
+        assert!(numbers(&svg).iter().any(|&v| v > 50.0));
+        let error = BarChart::new("t", &["a"], "y")
+            .series(Bars::new("s", vec![1.0]))
+            .group_line(1, 5.0, "thesis")
+            .to_svg()
+            .unwrap_err();
+        assert!(
+            error
+                .to_string()
+                .contains("line `thesis` is over group 1 of 1"),
+            "{error}"
+        );
+    }
+
+    /// Two charts of different data given the same cover share their y ticks.
+    #[test]
+    fn charts_that_cover_one_span_share_their_y_ticks() {
+        let chart = |points: Vec<(f64, f64)>| {
+            LineChart::new("u", "step", "%")
+                .series(Series::new("mean", points))
+                .y_min(0.0)
+                .y_max(100.0)
+                .y_covers(20.0, 100.0)
+        };
+        let high = chart(vec![(0.0, 100.0), (10.0, 60.0)]).to_svg().unwrap();
+        let low = chart(vec![(0.0, 100.0), (10.0, 20.0)]).to_svg().unwrap();
+        assert_eq!(numbers(&high), numbers(&low));
+        assert!(numbers(&high).contains(&20.0), "{:?}", numbers(&high));
+        // Without it, the first chart's axis stops above 20.
+        let alone = LineChart::new("u", "step", "%")
+            .series(Series::new("mean", vec![(0.0, 100.0), (10.0, 60.0)]))
+            .to_svg()
+            .unwrap();
+        assert_ne!(numbers(&alone), numbers(&high));
+        let error = chart(vec![(0.0, 1.0)])
+            .y_covers(f64::NAN, 1.0)
+            .to_svg()
+            .unwrap_err();
+        assert!(error.to_string().contains("cannot cover NaN"), "{error}");
     }
 
     #[test]

@@ -9,7 +9,7 @@ use uavplan_mission::{Replan, ReplayReport, replay};
 use super::fig2_mission::{
     CH2_MACHINES, after_start, fig2_4_flights, load_scenario, ms, replan_label,
 };
-use super::statistics::{mean, median};
+use super::statistics::{Summary, mean, median};
 use crate::chart::{BarChart, Bars, palette};
 use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
 
@@ -163,6 +163,14 @@ impl Figure for Fig2_5b {
             mean(compared.clone().filter_map(|i| events_only[i]).map(|e| e.0)),
             mean(compared.clone().filter_map(|i| events_only[i]).map(|e| e.1)),
         );
+        // The same rebuild from scratch measured twice, in the loop and in the replay: per
+        // replan, the loop's time over the replay's.
+        let rebuilds = Summary::of(
+            &compared
+                .clone()
+                .filter_map(|i| Some(scratch[i].cost_map / events_only[i]?.0))
+                .collect::<Vec<_>>(),
+        );
         let scratch_mean = mean(compared.clone().map(|i| scratch[i].cost_map));
         let incremental_mean = mean(compared.clone().map(|i| incremental[i].cost_map));
         let over = after_start(scratch.len());
@@ -204,7 +212,17 @@ impl Figure for Fig2_5b {
                     ms(replay_scratch),
                     ms(replay_incremental)
                 ),
-                "the events alone touch few nodes; the moved vehicles are what the loop adds",
+                format!(
+                    "the events alone touch few nodes; the moved vehicles are what the loop adds. \
+                     Compare each measurement's own pair of bars, not the bars across the two: \
+                     the same rebuild from scratch (the same obstacles and targets, the \
+                     vehicles elsewhere) takes {:.2} to {:.2} times as long in the loop as in \
+                     the replay, replan by replan (mean {:.2}): the work is alike, the \
+                     conditions are not. In the loop each rebuild follows the flight and the \
+                     last replan's RHTA solve, which leave the caches cold; the replay rebuilds \
+                     step after step with nothing else between",
+                    rebuilds.min, rebuilds.max, rebuilds.mean
+                ),
             )
             .with_verdict(Verdict::Differs),
         ];

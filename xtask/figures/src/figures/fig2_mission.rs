@@ -278,6 +278,58 @@ pub(super) fn panel_grid(
     Ok(out)
 }
 
+/// The cost map's share of one mode's planning time over the replans of a flight (each
+/// replan's medians), and its times.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct CostMapShare {
+    /// The mean of the replans' shares: each replan weighs alike.
+    mean_of_shares: f64,
+    /// The mean cost-map, total and assignment time of a replan.
+    cost_map: f64,
+    total: f64,
+    assignment: f64,
+}
+
+impl CostMapShare {
+    fn of(medians: &[MedianSeconds]) -> CostMapShare {
+        CostMapShare {
+            mean_of_shares: mean(medians.iter().map(|s| s.cost_map / s.total)),
+            cost_map: mean(medians.iter().map(|s| s.cost_map)),
+            total: mean(medians.iter().map(|s| s.total)),
+            assignment: mean(medians.iter().map(|s| s.phases.assignment)),
+        }
+    }
+
+    /// The share of the summed times: each replan weighs by its time.
+    fn of_sums(&self) -> f64 {
+        self.cost_map / self.total
+    }
+
+    /// Why the two shares differ, where they do by more than a quarter of the larger, from
+    /// the replans (`medians`, these shares' own): the longest replan's weight in the sum and
+    /// its own share.
+    fn why_they_differ(&self, medians: &[MedianSeconds]) -> Option<String> {
+        let (mean_of_shares, of_sums) = (self.mean_of_shares, self.of_sums());
+        if (mean_of_shares - of_sums).abs() <= 0.25 * mean_of_shares.max(of_sums) {
+            return None;
+        }
+        let (index, longest) = medians
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total.total_cmp(&b.1.total))?;
+        let summed: f64 = medians.iter().map(|s| s.total).sum();
+        Some(format!(
+            "the mean of the replans' shares ({:.1}% from scratch) weighs each replan alike, \
+             the share of the summed times ({:.1}%) each by its time: the longest, replan \
+             {index}, is {:.0}% of the summed time, with a share of {:.1}%",
+            100.0 * self.mean_of_shares,
+            100.0 * self.of_sums(),
+            100.0 * longest.total / summed,
+            100.0 * longest.cost_map / longest.total
+        ))
+    }
+}
+
 /// The CSV lines of one scenario's flights in Fig. 2-2: one per mode and replan (from 0).
 fn fig2_2_lines(name: &str, mode: CostMapMode, runs: &TimedRuns) -> Vec<Vec<String>> {
     runs.report()
@@ -335,26 +387,28 @@ impl Figure for Fig2_2 {
             let mut shares = Vec::new();
             for (flights, mode) in runs.iter().zip(modes) {
                 table.extend(fig2_2_lines(name, mode, flights));
-                let medians = &flights.medians;
-                shares.push((
-                    mean(medians.iter().map(|s| s.cost_map / s.total)),
-                    mean(medians.iter().map(|s| s.cost_map)),
-                    mean(medians.iter().map(|s| s.total)),
-                    mean(medians.iter().map(|s| s.phases.assignment)),
-                ));
+                shares.push(CostMapShare::of(&flights.medians));
             }
+            let (scratch, incremental) = (shares[0], shares[1]);
             let report = runs[0].report();
             let size = report.replans.first().map_or((0, 0), |r| r.graph_size);
             shares_by_scenario.push((
                 format!("{name} ({} nodes)", size.0),
-                [100.0 * shares[0].0, 100.0 * shares[1].0],
+                [
+                    100.0 * scratch.mean_of_shares,
+                    100.0 * incremental.mean_of_shares,
+                ],
             ));
             let ours = format!(
-                "{:.1}% from scratch (cost map {:.3} of {:.2} ms), {:.1}% incremental",
-                100.0 * shares[0].0,
-                ms(shares[0].1),
-                ms(shares[0].2),
-                100.0 * shares[1].0
+                "mean of the replans' shares {:.1}% from scratch, {:.1}% incremental; share of \
+                 the summed times {:.1}% from scratch (cost map {:.3} of {:.2} ms a replan), \
+                 {:.1}% incremental",
+                100.0 * scratch.mean_of_shares,
+                100.0 * incremental.mean_of_shares,
+                100.0 * scratch.of_sums(),
+                ms(scratch.cost_map),
+                ms(scratch.total),
+                100.0 * incremental.of_sums()
             );
             let (thesis, why) = if name == "fig2-4" {
                 (
@@ -364,8 +418,8 @@ impl Figure for Fig2_2 {
                          takes {:.3} ms a replan from scratch on 3 obstacles, RHTA's MILPs on \
                          HiGHS {:.2} ms; in the thesis the cost map took as long as the rest \
                          (\"a limiting factor\", sec. 2.1), by means it does not describe",
-                        ms(shares[0].1),
-                        ms(shares[0].3)
+                        ms(scratch.cost_map),
+                        ms(scratch.assignment)
                     ),
                 )
             } else {
@@ -376,23 +430,34 @@ impl Figure for Fig2_2 {
                 )
             };
             let replans = report.replans.len();
-            rows.push(ReportRow::new(
-                format!(
-                    "Fig. 2-2 cost-map share of planning time, {name} ({} nodes, {} edges), mean \
-                     over replans 0-{} (all {replans}; 0 is the start), each the median of {} \
-                     flight{}",
-                    size.0,
-                    size.1,
-                    replans - 1,
-                    runs[0].reports.len(),
-                    if runs[0].reports.len() == 1 { "" } else { "s" }
+            rows.push(
+                ReportRow::new(
+                    format!(
+                        "Fig. 2-2 cost-map share of planning time, {name} ({} nodes, {} edges), \
+                         over replans 0-{} (all {replans}; 0 is the start), each the median of \
+                         {} flight{}: the mean of the replans' shares (chart (c)), then the \
+                         share of their summed times",
+                        size.0,
+                        size.1,
+                        replans - 1,
+                        runs[0].reports.len(),
+                        if runs[0].reports.len() == 1 { "" } else { "s" }
+                    ),
+                    thesis,
+                    ours,
+                    match scratch.why_they_differ(&runs[0].medians) {
+                        Some(differ) => format!("{why}; {differ}"),
+                        None => why,
+                    },
+                )
+                // The thesis's "about 50%": within 15 points, both ways, agrees.
+                .differs_if(
+                    name == "fig2-4"
+                        && [scratch.mean_of_shares, scratch.of_sums()]
+                            .iter()
+                            .any(|share| (100.0 * share - 50.0).abs() > 15.0),
                 ),
-                thesis,
-                ours,
-                why,
-            )
-            // The thesis's "about 50%": within 15 points agrees.
-            .differs_if(name == "fig2-4" && (100.0 * shares[0].0 - 50.0).abs() > 15.0));
+            );
         }
 
         // (a) and (b): fig2-4 from scratch, per replan; (c) the share of every scenario.
@@ -448,8 +513,8 @@ impl Figure for Fig2_2 {
             ],
             "time (ms)",
         )?;
-        // The thesis's share (sec. 2.1, fig2-4 from scratch) as a line the bars can be read
-        // against; ours are so much lower that the labels give them too.
+        // The thesis's share (sec. 2.1, fig2-4 from scratch) as a line over fig2-4's bars; ours
+        // are so much lower that the labels give them too.
         let share_labels: Vec<String> = shares_by_scenario
             .iter()
             .map(|(label, [scratch, incremental])| {
@@ -457,8 +522,8 @@ impl Figure for Fig2_2 {
             })
             .collect();
         let shares = BarChart::new(
-            "(c) cost-map share of planning time, mean over replans (label: scratch / \
-             incremental)",
+            "(c) cost-map share of planning time, mean of the replans' shares (label: scratch \
+             / incremental)",
             &share_labels,
             "share of planning time (%)",
         )
@@ -470,7 +535,8 @@ impl Figure for Fig2_2 {
             "incremental",
             shares_by_scenario.iter().map(|(_, s)| s[1]).collect(),
         ))
-        .horizontal_line(50.0, "thesis, fig2-4 from scratch: about 50%")
+        // The thesis's 50% is of the Fig. 2-4 scenario (the first group) alone.
+        .group_line(0, 50.0, "thesis, from scratch: about 50%")
         .to_svg()?;
         let svg = panel_grid(
             "Fig. 2-2: the cost map's share of planning time; (a), (b) fig2-4 per replan, cost \
@@ -930,7 +996,33 @@ impl Figure for Fig2_5a {
 
 #[cfg(test)]
 mod tests {
-    use super::{panel_grid, root_dimension};
+    use super::{CostMapShare, MedianSeconds, panel_grid, root_dimension};
+
+    /// A short replan with a large share and a long one with a small share: the mean of the
+    /// shares weighs them alike, the share of the sums by their times, and the row says which
+    /// replan pulls the two apart.
+    #[test]
+    fn the_two_shares_weigh_the_replans_differently() {
+        let replan = |cost_map: f64, total: f64| MedianSeconds {
+            cost_map,
+            total,
+            ..MedianSeconds::default()
+        };
+        let medians = [replan(1.0, 10.0), replan(1.0, 100.0)];
+        let share = CostMapShare::of(&medians);
+        assert!((share.mean_of_shares - 0.055).abs() < 1e-12);
+        assert!((share.of_sums() - 2.0 / 110.0).abs() < 1e-12);
+        let why = share.why_they_differ(&medians).unwrap();
+        assert!(
+            why.contains("(5.5% from scratch)")
+                && why.contains("(1.8%)")
+                && why.contains("replan 1, is 91% of the summed time, with a share of 1.0%"),
+            "{why}"
+        );
+        // Alike, they need no explaining.
+        let alike = [replan(1.0, 10.0), replan(2.0, 20.0)];
+        assert_eq!(CostMapShare::of(&alike).why_they_differ(&alike), None);
+    }
 
     #[test]
     fn panels_are_nested_in_a_grid_with_their_captions() {

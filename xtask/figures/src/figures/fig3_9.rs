@@ -1,13 +1,14 @@
 //! Fig. 3-9 (sec. 3.6.3): planning time of the four planners against graph size (the thesis
 //! plots the mean; we take the median over graphs), from the shared experiment of
 //! [`super::table3_2`], and the growth exponent of each fitted by least squares on log time
-//! against log size, with its standard error.
+//! against log size, with its standard error; each curve drawn beside a guide of the growth
+//! the thesis fitted (N^2, N^2, N^5, N^6) from the curve's first point.
 
 use anyhow::{Result, ensure};
 
 use super::statistics::median;
 use super::table3_2::{Experiment, GraphRun, Planner, experiment};
-use crate::chart::{LineChart, Series};
+use crate::chart::{LineChart, Series, Style, palette};
 use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
 /// Fig. 3-9.
@@ -87,6 +88,19 @@ pub(crate) fn growth_fit(points: &[(f64, f64)]) -> Result<GrowthFit> {
         standard_error,
         sizes: logs.len(),
     })
+}
+
+/// The thesis's growth `t = a N^exponent` through the first of `points` (size, time), at each
+/// of their sizes: the guide a measured curve is read against on a log-log chart, where it is
+/// a straight line of slope `exponent`.
+fn thesis_guide(points: &[(f64, f64)], exponent: f64) -> Vec<(f64, f64)> {
+    let Some(&(first_size, first_time)) = points.first() else {
+        return Vec::new();
+    };
+    points
+        .iter()
+        .map(|&(size, _)| (size, first_time * (size / first_size).powf(exponent)))
+        .collect()
 }
 
 /// Which curve of Fig. 3-9: a planner, or the unpruned Bertsimas-Sim timed beside them.
@@ -189,25 +203,43 @@ impl Figure for Fig3_9 {
             .iter()
             .map(|&curve| (curve, points(&experiment, curve)))
             .collect();
-        // Log-log: a power law t = a N^k is a straight line of slope k, given in the legend.
+        // Log-log: a power law t = a N^k is a straight line of slope k, given in the legend;
+        // beside each curve, dashed in its colour, the thesis's growth from its first point.
+        // The legend goes below: each curve on the left, its guide on the right.
         let mut chart = LineChart::new(
             self.title(),
             "graph size N (nodes)",
             "planning time (ms), median over graphs",
         )
         .log_x()
-        .log_y();
+        .log_y()
+        .legend_below();
         let mut lines = Vec::new();
         let mut rows = Vec::new();
         let note = experiment.quick_note();
-        for (curve, points) in &curves {
+        let in_ms = |points: &[(f64, f64)]| points.iter().map(|&(n, t)| (n, 1e3 * t)).collect();
+        for (index, (curve, points)) in curves.iter().enumerate() {
             let xy: Vec<(f64, f64)> = points.iter().map(|p| (p.nodes as f64, p.seconds)).collect();
             let fit = growth_fit(&xy)?;
-            chart = chart.series(Series::new(
-                format!("{}: {}", curve.name(), fit.legend()),
-                xy.iter().map(|&(n, t)| (n, 1e3 * t)).collect(),
-            ));
-            for point in points {
+            let guide = thesis_guide(&xy, curve.thesis_exponent());
+            chart = chart
+                .series(
+                    Series::new(format!("{}: {}", curve.name(), fit.legend()), in_ms(&xy))
+                        .colour(palette(index)),
+                )
+                .series(
+                    Series::new(
+                        format!(
+                            "thesis: N^{}, from our first point",
+                            curve.thesis_exponent()
+                        ),
+                        in_ms(&guide),
+                    )
+                    .style(Style::Dashed)
+                    .colour(palette(index))
+                    .width(1),
+                );
+            for (point, &(_, guide_seconds)) in points.iter().zip(&guide) {
                 lines.push(vec![
                     curve.name().to_owned(),
                     point.nodes.to_string(),
@@ -218,6 +250,8 @@ impl Figure for Fig3_9 {
                     format!("{:.3}", fit.exponent),
                     fit.standard_error
                         .map_or(String::new(), |error| format!("{error:.3}")),
+                    curve.thesis_exponent().to_string(),
+                    format!("{guide_seconds:.3e}"),
                 ]);
             }
             let sizes = format!(
@@ -251,6 +285,8 @@ impl Figure for Fig3_9 {
                 "median_subproblems",
                 "fitted_exponent",
                 "exponent_standard_error",
+                "thesis_exponent",
+                "thesis_guide_seconds",
             ],
             lines,
         );
@@ -407,6 +443,22 @@ mod tests {
         // Noise that multiplies by a constant changes only the prefactor.
         let scaled: Vec<(f64, f64)> = points.iter().map(|&(n, t)| (n, 7.0 * t)).collect();
         assert!((growth_fit(&scaled).unwrap().exponent - 2.5).abs() < 1e-12);
+    }
+
+    /// The guide starts at the measured first point and grows as the thesis's power: its
+    /// fitted exponent is the thesis's, whatever the curve does.
+    #[test]
+    fn the_thesis_guide_grows_from_the_first_point() {
+        let measured = [(50.0, 2e-3), (80.0, 3e-3), (200.0, 9e-3)];
+        let guide = thesis_guide(&measured, 5.0);
+        assert_eq!(guide[0], measured[0]);
+        assert_eq!(
+            guide.iter().map(|p| p.0).collect::<Vec<_>>(),
+            [50.0, 80.0, 200.0]
+        );
+        assert!((guide[2].1 - 2e-3 * 4_f64.powi(5)).abs() < 1e-12);
+        assert!((growth_fit(&guide).unwrap().exponent - 5.0).abs() < 1e-12);
+        assert!(thesis_guide(&[], 2.0).is_empty());
     }
 
     #[test]

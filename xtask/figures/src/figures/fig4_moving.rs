@@ -6,10 +6,11 @@
 use anyhow::Result;
 use uavplan_search_track::PlannerKind;
 
+use super::fig2_mission::panel_grid;
 use super::fig4_runs::{
-    Axis, RANDOM_COLOUR, Reacquisition, Runs, Step, TREE_COLOUR, TreeAgainstRandom, curves_csv,
-    describe, describe_first_step, finished_rows, first_steps, full_run_note, measured_at, runs,
-    stride, thinned, with_band, with_mean,
+    Axis, Curves, RANDOM_COLOUR, Reacquisition, Runs, Step, TREE_COLOUR, TreeAgainstRandom,
+    curves_csv, describe, describe_first_step, finished_rows, first_steps, full_run_note,
+    measured_at, runs, stride, thinned, with_band, with_mean,
 };
 use super::figure_label;
 use super::statistics::Summary;
@@ -89,33 +90,61 @@ fn raw_sd(records: &[Step]) -> f64 {
 }
 
 /// The thesis's mechanism for random search's swings: "a significant drop in uncertainty"
-/// when a target is tracked again, larger after a long gap. Over the second halves of all
-/// seeds: the number of re-acquisitions of a moving target after [`LONG_GAP`] steps, the mean
-/// change of the uncertainty over [`DROP_STEPS`] steps from the step before one, and the mean
-/// change over any [`DROP_STEPS`] steps, in percentage points.
-fn reacquisition_drop(runs: &Runs) -> (usize, f64, f64) {
-    let (mut events, mut after, mut all, mut windows) = (0, 0.0, 0.0, 0);
-    for record in &runs.records {
-        let start = record.len() / 2;
-        let mut gap = 0;
-        for k in 1..record.len() {
-            let tracked = record[k].moving_tracked > 0;
-            if k >= start && k + DROP_STEPS <= record.len() {
-                let change = 100.0
-                    * (record[k - 1 + DROP_STEPS].record.mean_uncertainty
-                        - record[k - 1].record.mean_uncertainty);
-                all += change;
-                windows += 1;
-                if tracked && gap >= LONG_GAP {
-                    events += 1;
-                    after += change;
+/// when a target is tracked again, larger after a long gap; measured over the steps from
+/// some step on of every seed, in percentage points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Reacquisitions {
+    /// How many times a moving target was tracked again after [`LONG_GAP`] or more steps
+    /// with none tracked.
+    events: usize,
+    /// The mean change of the uncertainty over [`DROP_STEPS`] steps from the step before one.
+    after: f64,
+    /// The change over any [`DROP_STEPS`] steps: its mean and its sd, the spread a drop must
+    /// stand out of ([`Reacquisitions::stands_out`]).
+    baseline: f64,
+    window_sd: f64,
+}
+
+impl Reacquisitions {
+    /// The re-acquisitions of `runs` from step `from` of each seed's run on.
+    fn of(runs: &Runs, from: usize) -> Reacquisitions {
+        let (mut after, mut windows) = (Vec::new(), Vec::new());
+        for record in &runs.records {
+            let mut gap = 0;
+            for k in 1..record.len() {
+                let tracked = record[k].moving_tracked > 0;
+                if k >= from && k + DROP_STEPS <= record.len() {
+                    let change = 100.0
+                        * (record[k - 1 + DROP_STEPS].record.mean_uncertainty
+                            - record[k - 1].record.mean_uncertainty);
+                    windows.push(change);
+                    if tracked && gap >= LONG_GAP {
+                        after.push(change);
+                    }
                 }
+                gap = if tracked { 0 } else { gap + 1 };
             }
-            gap = if tracked { 0 } else { gap + 1 };
+        }
+        let windows = Summary::of(&windows);
+        Reacquisitions {
+            events: after.len(),
+            after: Summary::of(&after).mean,
+            baseline: windows.mean,
+            window_sd: windows.sd,
         }
     }
-    let mean = |sum: f64, n: usize| if n > 0 { sum / n as f64 } else { f64::NAN };
-    (events, mean(after, events), mean(all, windows))
+
+    /// Over the second half of each seed's run, where the thesis reads its steady state.
+    fn second_half(runs: &Runs) -> Reacquisitions {
+        Reacquisitions::of(runs, runs.records.first().map_or(0, |r| r.len() / 2))
+    }
+
+    /// Whether the drop after a re-acquisition is the thesis's "significant drop", one a
+    /// run's curve shows: below the change over any [`DROP_STEPS`] steps by more than the sd
+    /// of those changes.
+    fn stands_out(&self) -> bool {
+        self.events > 0 && self.after - self.baseline < -self.window_sd
+    }
 }
 
 /// What differs between the two uncertainty figures: the scenario, the thesis's cells, a
@@ -143,12 +172,46 @@ fn uncertainty_figure(
     ctx: &Context,
 ) -> Result<FigureOutput> {
     let both = TreeAgainstRandom::of(spec.scenario, ctx)?;
-    let (svg, csv) = both.curve_figure(
-        title,
-        Axis::uncertainty_percent(),
-        |s| s.record.mean_uncertainty,
-        100.0,
+    let cleared = TreeAgainstRandom::with(spec.scenario, Reacquisition::Clears, ctx)?;
+    // (a) the scenario as it ships, the thesis's figure; (b) the clearing runs of the last
+    // row, on the same scale.
+    let uncertainty = |s: &Step| s.record.mean_uncertainty;
+    let (ours_curves, cleared_curves) = (both.curves(uncertainty), cleared.curves(uncertainty));
+    let (low, high) = {
+        let (a, b) = (ours_curves.span(100.0), cleared_curves.span(100.0));
+        (a.0.min(b.0), a.1.max(b.1))
+    };
+    let axis = Axis::uncertainty_percent();
+    let panel = |curves: &Curves, caption: &str| {
+        curves
+            .chart(caption, &axis, 100.0)
+            .y_covers(low, high)
+            .to_svg()
+    };
+    let svg = panel_grid(
+        &format!("{title}; (a) as the scenario ships, (b) with clear_on_reacquire"),
+        &[
+            (
+                String::new(),
+                panel(
+                    &ours_curves,
+                    "(a) as shipped: the fans' cells clear as the sensor sweeps them",
+                )?,
+            ),
+            (
+                String::new(),
+                panel(
+                    &cleared_curves,
+                    "(b) clear_on_reacquire: a target tracked again clears its fan",
+                )?,
+            ),
+        ],
+        2,
     )?;
+    let csv = curves_csv(
+        &[ours_curves.named(""), cleared_curves.named("clearing_")].concat(),
+        100.0,
+    );
     let figure = figure_label(title);
     let (tree, random) = (&both.tree, &both.random);
     let half = format!("steps {}-{}", tree.steps() / 2, tree.steps());
@@ -158,7 +221,12 @@ fn uncertainty_figure(
         random.per_seed(oscillation).mean,
     );
     let ratio = random_osc / tree_osc;
-    let (events, after, baseline) = reacquisition_drop(random);
+    let Reacquisitions {
+        events,
+        after,
+        baseline,
+        ..
+    } = Reacquisitions::second_half(random);
     let (tree_drift, random_drift) = (tree.per_seed(drift).mean, random.per_seed(drift).mean);
     let direction = if ratio > 1.1 {
         "in the thesis's direction, but not the large amplitude it describes"
@@ -198,7 +266,7 @@ fn uncertainty_figure(
         both.describe_per_seed(raw_sd, 100.0, 1, " pts"),
     );
     let over = format!("over {half}");
-    let cleared_row = cleared_row(&both, spec, title, id, ctx)?;
+    let cleared_row = cleared_row(&both, &cleared, spec, title, id, ctx)?;
     let rows = vec![
         ReportRow::new(
             format!(
@@ -262,16 +330,16 @@ fn oscillation(records: &[Step]) -> f64 {
 
 /// The row of the thesis's mechanism for random search's swings, switched on: a target
 /// tracked again clears what its fan raised while it was not (sec. 4.4.3, "the regions of
-/// suspicious presence of the targets are being cleared up"). `ours` are the scenario's own
-/// runs, without it, to compare with.
+/// suspicious presence of the targets are being cleared up"): the runs `cleared`, drawn as
+/// the figure's panel (b). `ours` are the scenario's own runs, without it, to compare with.
 fn cleared_row(
     ours: &TreeAgainstRandom,
+    cleared: &TreeAgainstRandom,
     spec: &UncertaintyFigure,
     title: &str,
     id: &str,
     ctx: &Context,
 ) -> Result<ReportRow> {
-    let cleared = TreeAgainstRandom::with(spec.scenario, Reacquisition::Clears, ctx)?;
     let half = format!(
         "steps {}-{}",
         cleared.tree.steps() / 2,
@@ -286,8 +354,13 @@ fn cleared_row(
     } else {
         0.0
     };
-    let (events, after, baseline) = reacquisition_drop(&cleared.random);
-    let (_, after_ours, _) = reacquisition_drop(&ours.random);
+    let Reacquisitions {
+        events,
+        after,
+        baseline,
+        ..
+    } = Reacquisitions::second_half(&cleared.random);
+    let after_ours = Reacquisitions::second_half(&ours.random).after;
     let drift = |runs: &Runs| mean(runs, |r| trend_and_oscillation(r).0);
     let lead = |both: &TreeAgainstRandom| mean(&both.random, level) - mean(&both.tree, level);
     let value = format!(
@@ -295,7 +368,7 @@ fn cleared_row(
         cleared.describe_per_seed(oscillation, 100.0, 1, " pts"),
         cleared.describe_per_seed(level, 100.0, 1, "%"),
     );
-    let (lead_cleared, lead_ours) = (lead(&cleared), lead(ours));
+    let (lead_cleared, lead_ours) = (lead(cleared), lead(ours));
     let swings = if ratio >= CONTRAST {
         "the contrast the thesis draws in the swings"
     } else {
@@ -373,8 +446,8 @@ fn cleared_row(
     };
     Ok(ReportRow::new(
         format!(
-            "{} oscillation when a target tracked again clears what its fan raised: sd about each seed's trend \
-             over {half}, tree (random); then each seed's mean level",
+            "{} oscillation when a target tracked again clears what its fan raised (panel (b); CSV columns \
+             clearing_*): sd about each seed's trend over {half}, tree (random); then each seed's mean level",
             figure_label(title)
         ),
         spec.thesis_oscillation,
@@ -466,10 +539,7 @@ impl Figure for Fig4_14 {
         let random_firsts = Summary::of(&first_steps(random, every));
         // The tree's lead over random search, in standard errors of the difference of the
         // two means (over the seeds that find every target).
-        let standard_error = (firsts.sd.powi(2) / firsts.count.max(1) as f64
-            + random_firsts.sd.powi(2) / random_firsts.count.max(1) as f64)
-            .sqrt();
-        let lead = (random_firsts.mean - firsts.mean) / standard_error;
+        let lead = firsts.standard_errors_to(&random_firsts);
         let (tree_never, random_never) = (
             tree.seeds() - firsts.count,
             random.seeds() - random_firsts.count,
@@ -887,8 +957,17 @@ fn tracking_figure(
         describe(moving, 100.0, 1, "%"),
         describe(gap, 1.0, 0, "")
     );
+    // Random search's history against the thesis's three marks of it; the tree's row keeps
+    // the verdict of its thesis cell.
+    let (verdict, marks) = match planner {
+        PlannerKind::Tree => (None, String::new()),
+        PlannerKind::Random => {
+            let (verdict, marks) = random_history(&all, &other, from);
+            (Some(verdict), marks)
+        }
+    };
     let over = format!("over {window}");
-    let rows = vec![ReportRow::new(
+    let row = ReportRow::new(
         format!(
             "{figure} {planner_name} only: share of {window} with a target under track (any; a moving one), \
              and the longest stretch with no moving target under track; over {} seeds",
@@ -897,16 +976,75 @@ fn tracking_figure(
         thesis,
         ours.clone(),
         format!(
-            "{}{window_note}{reason}{contrast}{}",
+            "{}{window_note}{reason}{contrast}{marks}{}",
             all.quick_note(ctx),
             full_run_note(ctx, id, full, &ours, &over)?
         ),
-    )];
+    );
+    let rows = vec![match verdict {
+        Some(verdict) => row.with_verdict(verdict),
+        None => row,
+    }];
     Ok(FigureOutput {
         svg,
         csv,
         rows: finished_rows(ctx, rows),
     })
+}
+
+/// The thesis's three marks of random search's tracking history (Fig. 4-17, sec. 4.4.3), each
+/// against a stated bar, from step `from` on of `random`'s runs (and the `tree`'s, to compare
+/// with): long gaps between tracks, a significant drop in uncertainty at each re-acquisition,
+/// and a large fluctuation. The verdict: all three shown agrees, none not reproduced, else
+/// differs; and the row's clause that says so, ending in "; ".
+fn random_history(random: &Runs, tree: &Runs, from: usize) -> (Verdict, String) {
+    let shown = |yes: bool| if yes { "shown" } else { "not shown" };
+    let (gap, tree_gap) = (longest_gap(random, from), longest_gap(tree, from));
+    let apart = tree_gap.standard_errors_to(&gap);
+    let long_gaps = apart >= 2.0;
+    let drop = Reacquisitions::of(random, from);
+    let significant = drop.stands_out();
+    let drop_words = if drop.events == 0 {
+        format!(
+            "random search never tracked a moving target again after {LONG_GAP} or more steps with none tracked"
+        )
+    } else {
+        format!(
+            "after the {} times random search tracked a moving target again after {LONG_GAP} or more steps with none \
+             tracked, the uncertainty changed by {:+.2} points over the next {DROP_STEPS} steps, against {:+.2} over \
+             any {DROP_STEPS} steps, whose changes spread by {:.2} (sd; the bar: a drop below that mean by more than \
+             the sd, one that stands out of a run's curve)",
+            drop.events, drop.after, drop.baseline, drop.window_sd
+        )
+    };
+    // Rounded as printed, so that the words follow the number shown.
+    let swing = |runs: &Runs| runs.per_seed(oscillation).mean;
+    let ratio = (100.0 * swing(random) / swing(tree)).round() / 100.0;
+    let large = ratio >= CONTRAST;
+    let verdict = match [long_gaps, significant, large]
+        .iter()
+        .filter(|&&m| m)
+        .count()
+    {
+        3 => Verdict::Agrees,
+        0 => Verdict::NotReproduced,
+        _ => Verdict::Differs,
+    };
+    let clause = format!(
+        "against the thesis's three marks of random search's history, each with a bar (all three shown: agrees; \
+         none: not reproduced; else differs): (1) long \
+         gaps: its longest stretch with no moving target under track is {:.0} steps on average against the tree's \
+         {:.0}, {apart:.1} standard errors of the difference longer (the bar: 2): {}; (2) a significant drop at \
+         each re-acquisition: {drop_words}: {}; (3) a large fluctuation: about its straight-line trend over the \
+         second half of its run it swings {ratio:.2} times as much as the tree (the bar: {CONTRAST}, as for Fig. \
+         4-13): {}; ",
+        gap.mean,
+        tree_gap.mean,
+        shown(long_gaps),
+        shown(significant),
+        shown(large),
+    );
+    (verdict, clause)
 }
 
 impl Figure for Fig4_16 {
@@ -946,5 +1084,124 @@ impl Figure for Fig4_17 {
             "any 48.6% +- 2.8 [43.1, 52.6]; moving 19.8% +- 2.9 [14.4, 23.3]; longest gap 56 +- 19 [37, 116] steps over steps 301-1000",
             ctx,
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use uavplan_search_track::StepRecord;
+
+    use super::{Reacquisitions, Runs, Step, Verdict, random_history};
+
+    /// Runs of one step record per (mean uncertainty, a moving target tracked) of each seed.
+    fn runs(seeds: Vec<Vec<(f64, bool)>>) -> Runs {
+        let records = seeds
+            .into_iter()
+            .map(|steps| {
+                steps
+                    .into_iter()
+                    .enumerate()
+                    .map(|(k, (mean_uncertainty, tracked))| Step {
+                        record: StepRecord {
+                            step: k as u64,
+                            mean_uncertainty,
+                            found: 0,
+                            classified: 0,
+                            classified_static: 0,
+                            tracked: usize::from(tracked),
+                        },
+                        static_called_static: 0,
+                        moving_called_static: 0,
+                        static_called_moving: 0,
+                        moving_tracked: usize::from(tracked),
+                    })
+                    .collect()
+            })
+            .collect();
+        Runs {
+            records,
+            targets: 1,
+            static_targets: 0,
+            full_steps: 400,
+        }
+    }
+
+    /// Four seeds of random search as the thesis tells it: a moving target tracked every
+    /// 50 to 53 steps, the uncertainty rising 0.05 points a step in between and falling back
+    /// at each track (`sawtooth`), or staying level but for a 0.02-point flicker.
+    fn random_search(sawtooth: bool) -> Runs {
+        runs(
+            (0..4)
+                .map(|seed| {
+                    let period = 50 + seed;
+                    (0..400)
+                        .map(|k| {
+                            let since = k % period;
+                            let u = if sawtooth {
+                                0.6 + 0.0005 * since as f64
+                            } else {
+                                0.6 + 0.0002 * (k % 2) as f64
+                            };
+                            (u, k > 0 && since == 0)
+                        })
+                        .collect()
+                })
+                .collect(),
+        )
+    }
+
+    /// The tree as the thesis tells it: a target under track every step, the uncertainty
+    /// falling smoothly.
+    fn tree() -> Runs {
+        runs(
+            (0..4)
+                .map(|_| {
+                    (0..400)
+                        .map(|k| (0.6 - 0.0001 * k as f64 + 0.0002 * (k % 2) as f64, true))
+                        .collect()
+                })
+                .collect(),
+        )
+    }
+
+    /// A drop after a re-acquisition counts only where it stands out of the changes over
+    /// any six steps by more than their sd; a level curve's does not.
+    #[test]
+    fn a_drop_counts_where_it_exceeds_the_spread_of_the_curve() {
+        let drops = Reacquisitions::of(&random_search(true), 1);
+        assert_eq!(drops.events, 7 + 7 + 7 + 7, "{drops:?}");
+        assert!(
+            drops.after < -2.0 && drops.baseline.abs() < 0.2,
+            "{drops:?}"
+        );
+        assert!(drops.stands_out(), "{drops:?}");
+        let level = Reacquisitions::of(&random_search(false), 1);
+        assert_eq!(level.events, drops.events);
+        assert!(!level.stands_out(), "{level:?}");
+        // No re-acquisition at all: nothing to stand out.
+        assert!(!Reacquisitions::of(&tree(), 1).stands_out());
+    }
+
+    /// Random search that shows all three marks against a tree that shows none agrees; the
+    /// same search against itself shows only the drop, and differs; a level search against
+    /// itself shows none.
+    #[test]
+    fn the_random_history_verdict_takes_all_three_marks() {
+        let (verdict, clause) = random_history(&random_search(true), &tree(), 1);
+        assert_eq!(verdict, Verdict::Agrees, "{clause}");
+        assert_eq!(clause.matches(": shown").count(), 3, "{clause}");
+        let sawtooth = random_search(true);
+        let (verdict, clause) = random_history(&sawtooth, &sawtooth, 1);
+        assert_eq!(verdict, Verdict::Differs, "{clause}");
+        assert!(
+            clause.contains("(the bar: 2): not shown")
+                && clause.contains("one that stands out of a run's curve): shown")
+                && clause.contains("swings 1.00 times as much as the tree"),
+            "{clause}"
+        );
+        let level = random_search(false);
+        let (verdict, clause) = random_history(&level, &level, 1);
+        assert_eq!(verdict, Verdict::NotReproduced, "{clause}");
+        assert!(clause.ends_with("; "), "{clause}");
     }
 }

@@ -274,11 +274,11 @@ pub(crate) fn with_mean(
 
 /// The CSV of per-step spreads: `step`, then `<name>_mean`, `_sd`, `_min`, `_max` of each
 /// named curve, `scale`d.
-pub(crate) fn curves_csv(curves: &[(&str, &[Summary])], scale: f64) -> String {
+pub(crate) fn curves_csv<Name: AsRef<str>>(curves: &[(Name, &[Summary])], scale: f64) -> String {
     let mut header = vec!["step".to_owned()];
     for (name, _) in curves {
         for statistic in ["mean", "sd", "min", "max"] {
-            header.push(format!("{name}_{statistic}"));
+            header.push(format!("{}_{statistic}", name.as_ref()));
         }
     }
     let steps = curves.iter().map(|(_, c)| c.len()).min().unwrap_or(0);
@@ -359,10 +359,8 @@ impl TreeAgainstRandom {
         })
     }
 
-    /// A chart and CSV of `value` against the step for both planners: the mean over seeds
-    /// on top of the band of the smallest and largest seed, and seed 0's run dashed (the one
-    /// run the thesis draws; `<planner>_seed_0_*` in the CSV), each `scale`d (100 for
-    /// percent).
+    /// A chart and CSV of `value` against the step for both planners ([`Curves::chart`],
+    /// [`Curves::named`]), each `scale`d (100 for percent).
     pub(crate) fn curve_figure(
         &self,
         title: &str,
@@ -370,57 +368,24 @@ impl TreeAgainstRandom {
         value: impl Fn(&Step) -> f64 + Copy,
         scale: f64,
     ) -> Result<(String, String)> {
-        let tree_curve = self.tree.per_step(value);
-        let random_curve = self.random.per_step(value);
-        let mut chart = LineChart::new(title, "step", axis.label)
-            .y_min(0.0)
-            .y_max(axis.max);
-        chart = match axis.legend {
-            Some(corner) => chart.legend(corner),
-            None => chart.legend_below(),
-        };
-        chart = with_band(chart, "tree", &tree_curve, TREE_COLOUR, scale);
-        chart = with_band(chart, "random", &random_curve, RANDOM_COLOUR, scale);
-        // The thesis draws one run: seed 0's, thin and dashed, under the means (the mean over
-        // seeds averages its swings away).
+        let curves = self.curves(value);
+        let svg = curves.chart(title, &axis, scale).to_svg()?;
+        Ok((svg, curves_csv(&curves.named(""), scale)))
+    }
+
+    /// Both planners' curves of `value` against the step.
+    pub(crate) fn curves(&self, value: impl Fn(&Step) -> f64 + Copy) -> Curves {
         let seed_0 = |runs: &Runs| -> Vec<Summary> {
             runs.records.first().map_or(Vec::new(), |record| {
                 record.iter().map(|s| Summary::of(&[value(s)])).collect()
             })
         };
-        let (tree_seed_0, random_seed_0) = (seed_0(&self.tree), seed_0(&self.random));
-        for (name, run, colour) in [
-            ("tree", &tree_seed_0, TREE_COLOUR),
-            ("random", &random_seed_0, RANDOM_COLOUR),
-        ] {
-            let points: Vec<(f64, f64)> = run
-                .iter()
-                .enumerate()
-                .map(|(step, s)| (step as f64, scale * s.mean))
-                .collect();
-            chart = chart.series(
-                Series::new(format!("{name}, one run (seed 0)"), points)
-                    .style(Style::Dashed)
-                    .colour(colour)
-                    .width(1),
-            );
+        Curves {
+            tree: self.tree.per_step(value),
+            random: self.random.per_step(value),
+            tree_seed_0: seed_0(&self.tree),
+            random_seed_0: seed_0(&self.random),
         }
-        chart = with_mean(chart, "tree", &tree_curve, TREE_COLOUR, scale);
-        chart = with_mean(chart, "random", &random_curve, RANDOM_COLOUR, scale);
-        if let Some((y, label)) = axis.line {
-            chart = chart.horizontal_line(y, label);
-        }
-        let svg = chart.to_svg()?;
-        let csv = curves_csv(
-            &[
-                ("tree", &tree_curve),
-                ("random", &random_curve),
-                ("tree_seed_0", &tree_seed_0),
-                ("random_seed_0", &random_seed_0),
-            ],
-            scale,
-        );
-        Ok((svg, csv))
     }
 
     /// `tree (random)`: the spread over seeds of `value` of each seed's whole record, for the
@@ -437,6 +402,85 @@ impl TreeAgainstRandom {
             describe(self.tree.per_seed(value), scale, digits, unit),
             describe(self.random.per_seed(value), scale, digits, unit)
         )
+    }
+}
+
+/// Both planners' curves of one quantity against the step: the spread over seeds at each
+/// step, and seed 0's run (the one run the thesis draws).
+pub(crate) struct Curves {
+    tree: Vec<Summary>,
+    random: Vec<Summary>,
+    tree_seed_0: Vec<Summary>,
+    random_seed_0: Vec<Summary>,
+}
+
+impl Curves {
+    /// The chart: the mean over seeds on top of the band of the smallest and largest seed,
+    /// and seed 0's run dashed, each `scale`d.
+    pub(crate) fn chart(&self, title: &str, axis: &Axis<'_>, scale: f64) -> LineChart {
+        let mut chart = LineChart::new(title, "step", axis.label)
+            .y_min(0.0)
+            .y_max(axis.max);
+        chart = match &axis.legend {
+            Some(corner) => chart.legend(corner.clone()),
+            None => chart.legend_below(),
+        };
+        chart = with_band(chart, "tree", &self.tree, TREE_COLOUR, scale);
+        chart = with_band(chart, "random", &self.random, RANDOM_COLOUR, scale);
+        // The thesis draws one run: seed 0's, thin and dashed, under the means (the mean over
+        // seeds averages its swings away).
+        for (name, run, colour) in [
+            ("tree", &self.tree_seed_0, TREE_COLOUR),
+            ("random", &self.random_seed_0, RANDOM_COLOUR),
+        ] {
+            let points: Vec<(f64, f64)> = run
+                .iter()
+                .enumerate()
+                .map(|(step, s)| (step as f64, scale * s.mean))
+                .collect();
+            chart = chart.series(
+                Series::new(format!("{name}, one run (seed 0)"), points)
+                    .style(Style::Dashed)
+                    .colour(colour)
+                    .width(1),
+            );
+        }
+        chart = with_mean(chart, "tree", &self.tree, TREE_COLOUR, scale);
+        chart = with_mean(chart, "random", &self.random, RANDOM_COLOUR, scale);
+        if let Some((y, label)) = &axis.line {
+            chart = chart.horizontal_line(*y, label.clone());
+        }
+        chart
+    }
+
+    /// The curves as [`curves_csv`] takes them: `<prefix>tree`, `<prefix>random`,
+    /// `<prefix>tree_seed_0` and `<prefix>random_seed_0`.
+    pub(crate) fn named(&self, prefix: &str) -> Vec<(String, &[Summary])> {
+        [
+            ("tree", &self.tree),
+            ("random", &self.random),
+            ("tree_seed_0", &self.tree_seed_0),
+            ("random_seed_0", &self.random_seed_0),
+        ]
+        .into_iter()
+        .map(|(name, curve)| (format!("{prefix}{name}"), curve.as_slice()))
+        .collect()
+    }
+
+    /// The lowest and highest value the chart draws (the bands' edges and seed 0's runs),
+    /// `scale`d: for charts beside it to share its scale ([`LineChart::y_covers`]).
+    pub(crate) fn span(&self, scale: f64) -> (f64, f64) {
+        [
+            &self.tree,
+            &self.random,
+            &self.tree_seed_0,
+            &self.random_seed_0,
+        ]
+        .into_iter()
+        .flatten()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(low, high), s| {
+            (low.min(scale * s.min), high.max(scale * s.max))
+        })
     }
 }
 

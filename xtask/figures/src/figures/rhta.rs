@@ -16,7 +16,7 @@ use uavplan_rhta::{
 use super::fig2_mission::load_scenario;
 use super::fig3_9::growth_fit;
 use super::statistics::{Summary, mean, median};
-use crate::chart::{LineChart, Series, Style};
+use crate::chart::{LineChart, Series, Style, palette};
 use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, build_profile, chart, csv};
 
 /// The horizons compared.
@@ -30,6 +30,15 @@ fn unproven(assignment: &Assignment) -> usize {
         .solves
         .iter()
         .filter(|s| s.status != SolveStatus::Optimal)
+        .count()
+}
+
+/// How many solves the time limit stopped (of the [`unproven`]; the rest fell back).
+fn time_limited(assignment: &Assignment) -> usize {
+    assignment
+        .solves
+        .iter()
+        .filter(|s| s.status == SolveStatus::TimeLimit)
         .count()
 }
 
@@ -412,6 +421,8 @@ struct ScaleRow {
     seconds: Vec<f64>,
     horizons: usize,
     unproven: usize,
+    /// Of the unproven horizons, those the time limit stopped.
+    time_limited: usize,
 }
 
 impl ScaleRow {
@@ -448,7 +459,178 @@ fn scale_row(
         seconds,
         horizons: assignment.solves.len(),
         unproven: unproven(&assignment),
+        time_limited: time_limited(&assignment),
     })
+}
+
+/// The growth of one family's median solve time with its size, read two ways: the fit to
+/// every instance's time and the fit to the proven-optimal ones', and the steepest step
+/// between two sizes (of the medians of every instance), which one exponent summarises.
+struct ScaleGrowth {
+    /// (targets, median ms) of every instance, and of the proven-optimal ones only (a size
+    /// whose every instance is unproven has no point).
+    all: Vec<(f64, f64)>,
+    proven: Vec<(f64, f64)>,
+    /// The instances, and the unproven ones' sizes.
+    instances: usize,
+    unproven_sizes: Vec<usize>,
+    /// Whether the time limit stopped every unproven horizon (none fell back).
+    all_time_limited: bool,
+}
+
+impl ScaleGrowth {
+    /// The family of random instances `rows` (of one family), at `sizes` (targets).
+    fn of(rows: &[&ScaleRow], sizes: &[usize]) -> ScaleGrowth {
+        let medians = |proven_only: bool| -> Vec<(f64, f64)> {
+            sizes
+                .iter()
+                .filter_map(|&targets| {
+                    let seconds: Vec<f64> = rows
+                        .iter()
+                        .filter(|r| r.targets == targets && (!proven_only || r.unproven == 0))
+                        .map(|r| r.median_seconds())
+                        .collect();
+                    (!seconds.is_empty()).then(|| (targets as f64, 1e3 * median(seconds)))
+                })
+                .collect()
+        };
+        ScaleGrowth {
+            all: medians(false),
+            proven: medians(true),
+            instances: rows.len(),
+            unproven_sizes: rows
+                .iter()
+                .filter(|r| r.unproven > 0)
+                .map(|r| r.targets)
+                .collect(),
+            all_time_limited: rows.iter().all(|r| r.time_limited == r.unproven),
+        }
+    }
+
+    /// The exponent between each two sizes in a row, as (from, to, exponent).
+    fn steps(&self) -> Vec<(f64, f64, f64)> {
+        self.all
+            .windows(2)
+            .map(|pair| {
+                let ((n0, t0), (n1, t1)) = (pair[0], pair[1]);
+                (n0, n1, (t1 / t0).ln() / (n1 / n0).ln())
+            })
+            .collect()
+    }
+
+    /// The report's cell: the fit to every instance, and without the unproven ones where
+    /// there are any.
+    fn describe(&self) -> Result<String> {
+        let all = growth_fit(&self.all)?;
+        let cut = self.unproven_sizes.len();
+        if cut == 0 {
+            return Ok(format!("{}; every instance proven optimal", all.describe()));
+        }
+        let without = if self.proven.len() >= 2 {
+            growth_fit(&self.proven)?.describe()
+        } else {
+            "no fit (fewer than two sizes left)".to_owned()
+        };
+        Ok(format!(
+            "{} over every instance; {without} without the {cut} of {} not proven optimal",
+            all.describe(),
+            self.instances
+        ))
+    }
+
+    /// The key's short form: the fit to every instance, and without the unproven ones.
+    fn legend(&self) -> Result<String> {
+        let all = growth_fit(&self.all)?.legend();
+        let cut = self.unproven_sizes.len();
+        Ok(if cut > 0 && self.proven.len() >= 2 {
+            format!(
+                "{all} ({} without the {cut} cut)",
+                growth_fit(&self.proven)?.legend()
+            )
+        } else {
+            all
+        })
+    }
+
+    /// What the one exponent hides: the steepest step between two sizes against the others,
+    /// and what the unproven instances' times are. The exponent summarises a jump where that
+    /// one step makes more than half the whole rise of log time.
+    fn why(&self, limit: &str) -> String {
+        let steps = self.steps();
+        let steepest = steps.iter().copied().max_by(|a, b| a.2.total_cmp(&b.2));
+        let uneven = match steepest {
+            Some((from, to, exponent)) if steps.len() > 1 => {
+                let others = Summary::of(
+                    &steps
+                        .iter()
+                        .filter(|step| step.0 != from)
+                        .map(|step| step.2)
+                        .collect::<Vec<_>>(),
+                );
+                let others = if format!("{:.1}", others.min) == format!("{:.1}", others.max) {
+                    format!("N^{:.1}", others.min)
+                } else {
+                    format!("N^{:.1} to N^{:.1}", others.min, others.max)
+                };
+                // The step's share of the whole rise of log time (a power law's steps share it
+                // as their log sizes do: 6 to 9 targets, the widest, 28% of 6 to 26).
+                let (first, last) = (self.all[0], self.all[self.all.len() - 1]);
+                let whole = (last.1 / first.1).ln();
+                let share = exponent * (to / from).ln() / whole;
+                let share = if whole > 0.0 {
+                    format!(
+                        "; that step is {:.0}% of the whole rise of log time from {:.0} to {:.0} \
+                         targets{}",
+                        100.0 * share,
+                        first.0,
+                        last.0,
+                        if share > 0.5 {
+                            ", so the one exponent summarises a jump more than a power law"
+                        } else {
+                            ""
+                        }
+                    )
+                } else {
+                    String::new()
+                };
+                format!(
+                    "the medians grow from {from:.0} to {to:.0} targets as N^{exponent:.1}, \
+                     between the other sizes as {others}{share}"
+                )
+            }
+            _ => String::new(),
+        };
+        let cut = if self.unproven_sizes.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "{} of {} instances were not proven optimal (at {} targets; drawn as black dots, \
+                 `unproven` and `time_limited` in the CSV): a horizon {}, so their time holds \
+                 a horizon cut short, a floor of what solving it would take, and the fit over \
+                 every instance rests on it; the second fit leaves them out",
+                self.unproven_sizes.len(),
+                self.instances,
+                self.unproven_sizes
+                    .iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                if self.all_time_limited {
+                    format!("stopped at the {limit} limit")
+                } else {
+                    format!(
+                        "stopped at the {limit} limit or fell back (HiGHS failed or found no \
+                         choice in time)"
+                    )
+                }
+            )
+        };
+        [uneven, cut]
+            .into_iter()
+            .filter(|part| !part.is_empty())
+            .collect::<Vec<_>>()
+            .join("; ")
+    }
 }
 
 /// The start problem of a shipped scenario.
@@ -507,19 +689,19 @@ impl Figure for RhtaScale {
                 SHIPPED_REPEATS,
             )?);
         }
-        let family = |timing: bool| -> Vec<(f64, f64)> {
-            sizes
+        let targets: Vec<usize> = sizes.iter().map(|&(_, t)| t).collect();
+        let family = |timing: bool| -> ScaleGrowth {
+            let members: Vec<&ScaleRow> = rows
                 .iter()
-                .map(|&(_, t)| {
-                    let seconds: Vec<f64> = rows
-                        .iter()
-                        .filter(|r| r.is_random() && r.timing == timing && r.targets == t)
-                        .map(ScaleRow::median_seconds)
-                        .collect();
-                    (t as f64, 1e3 * median(seconds))
-                })
-                .collect()
+                .filter(|r| r.is_random() && r.timing == timing)
+                .collect();
+            ScaleGrowth::of(&members, &targets)
         };
+        let limit = RhtaOptions::default()
+            .time_limit
+            .map_or("no".to_owned(), |limit| {
+                format!("{} s", limit.as_secs_f64())
+            });
         let shipped: Vec<&ScaleRow> = rows.iter().filter(|r| !r.is_random()).collect();
         let (smallest, largest) = (
             sizes.first().context("at least one size")?,
@@ -527,7 +709,8 @@ impl Figure for RhtaScale {
         );
         // Log-log, as Fig. 3-9: a power law t = a N^k is a straight line, its slope k (fitted
         // to the medians, as there) in the key. Each shipped scenario its own dot, not joined:
-        // they are separate problems, not a curve.
+        // they are separate problems, not a curve. Under the curves, a black dot at each
+        // instance not proven optimal (its own time), which the medians include.
         let mut chart = LineChart::new(
             self.title(),
             &format!(
@@ -539,15 +722,39 @@ impl Figure for RhtaScale {
         )
         .log_x()
         .log_y();
-        for (name, timing) in [
+        let unproven: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| r.is_random() && r.unproven > 0)
+            .map(|r| (r.targets as f64, 1e3 * r.median_seconds()))
+            .collect();
+        if !unproven.is_empty() {
+            chart = chart.series(
+                Series::new(
+                    format!(
+                        "instance not proven optimal: a horizon cut at the {limit} limit (its \
+                         own time)"
+                    ),
+                    unproven,
+                )
+                .style(Style::Points)
+                .colour(palette(7))
+                .width(4),
+            );
+        }
+        for (index, (name, timing)) in [
             ("random, no timing", false),
             ("random, kinds + windows + after", true),
-        ] {
-            let points = family(timing);
-            let fit = growth_fit(&points)?;
-            chart = chart.series(Series::new(format!("{name}: {}", fit.legend()), points));
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let growth = family(timing);
+            chart = chart.series(
+                Series::new(format!("{name}: {}", growth.legend()?), growth.all)
+                    .colour(palette(index)),
+            );
         }
-        for r in &shipped {
+        for (index, r) in shipped.iter().enumerate() {
             chart = chart.series(
                 Series::new(
                     format!(
@@ -558,7 +765,8 @@ impl Figure for RhtaScale {
                     ),
                     vec![(r.targets as f64, 1e3 * r.median_seconds())],
                 )
-                .style(Style::Points),
+                .style(Style::Points)
+                .colour(palette(2 + index)),
             );
         }
         let svg = chart.to_svg()?;
@@ -575,6 +783,7 @@ impl Figure for RhtaScale {
                 "max_seconds",
                 "horizons",
                 "unproven",
+                "time_limited",
             ],
             rows.iter().map(|r| {
                 let range = Summary::of(&r.seconds);
@@ -590,6 +799,7 @@ impl Figure for RhtaScale {
                     format!("{:.5}", range.max),
                     r.horizons.to_string(),
                     r.unproven.to_string(),
+                    r.time_limited.to_string(),
                 ]
             }),
         );
@@ -696,7 +906,29 @@ impl Figure for RhtaScale {
                 ),
                 format!(
                     "{setting}random instances are solved in parallel, one per core; a solve \
-                     not proven optimal reached the 10 s horizon limit"
+                     not proven optimal reached the {limit} horizon limit"
+                ),
+            ));
+        }
+        for (timing, name) in [(false, ""), (true, ", kinds + windows + after")] {
+            let growth = family(timing);
+            report.push(ReportRow::new(
+                format!(
+                    "RHTA m = 2 growth of the median solve time with the targets, random \
+                     instances{name}, {} to {} targets ({seeds} seed{} a size; the key's fit)",
+                    smallest.1,
+                    largest.1,
+                    if seeds == 1 { "" } else { "s" }
+                ),
+                "-",
+                growth.describe()?,
+                format!(
+                    "{setting}least squares on log median time against log targets, as Fig. \
+                     3-9's{}",
+                    match growth.why(&limit) {
+                        why if why.is_empty() => String::new(),
+                        why => format!("; {why}"),
+                    }
                 ),
             ));
         }
@@ -705,5 +937,74 @@ impl Figure for RhtaScale {
             csv,
             rows: report,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ScaleGrowth, ScaleRow};
+
+    fn row(targets: usize, seconds: f64, unproven: usize) -> ScaleRow {
+        ScaleRow {
+            instance: format!("random seed {targets}"),
+            vehicles: targets / 3,
+            targets,
+            timing: true,
+            seconds: vec![seconds],
+            horizons: 3,
+            unproven,
+            time_limited: unproven,
+        }
+    }
+
+    /// Times that grow as N^2 but for one instance cut at the limit, which lifts its size's
+    /// median (of it and a proven one): both fits are given, the cut instance is counted with
+    /// its size, and the jump it makes is named as such.
+    #[test]
+    fn a_cut_instance_is_counted_and_fitted_both_ways() {
+        let sizes = [6, 9, 12, 15];
+        let quadratic = |n: usize| 1e-3 * (n * n) as f64;
+        let mut rows: Vec<ScaleRow> = sizes.iter().map(|&n| row(n, quadratic(n), 0)).collect();
+        rows.push(row(15, 10.0, 1));
+        let members: Vec<&ScaleRow> = rows.iter().collect();
+        let growth = ScaleGrowth::of(&members, &sizes);
+        assert_eq!(growth.unproven_sizes, [15]);
+        assert_eq!(growth.proven.len(), 4);
+        let describe = growth.describe().unwrap();
+        assert!(
+            describe.ends_with("without the 1 of 5 not proven optimal")
+                && describe.contains("over every instance; N^2.00 +- 0.00"),
+            "{describe}"
+        );
+        assert!(
+            growth
+                .legend()
+                .unwrap()
+                .contains("(N^2.0 without the 1 cut)")
+        );
+        let why = growth.why("10 s");
+        assert!(
+            why.contains("from 12 to 15 targets as N^")
+                && why.contains("that step is 72% of the whole rise of log time from 6 to 15")
+                && why.contains("summarises a jump")
+                && why.contains("1 of 5 instances were not proven optimal (at 15 targets")
+                && why.contains("stopped at the 10 s limit"),
+            "{why}"
+        );
+        // Without the cut instance: one fit, no jump, nothing cut.
+        rows.pop();
+        let members: Vec<&ScaleRow> = rows.iter().collect();
+        let growth = ScaleGrowth::of(&members, &sizes);
+        assert!(
+            growth
+                .describe()
+                .unwrap()
+                .ends_with("; every instance proven optimal")
+        );
+        let why = growth.why("10 s");
+        assert!(
+            !why.contains("jump") && !why.contains("not proven"),
+            "{why}"
+        );
     }
 }

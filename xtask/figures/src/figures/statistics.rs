@@ -68,6 +68,14 @@ impl Summary {
             self.mean, self.sd, self.min, self.max, self.count
         )
     }
+
+    /// How far `other`'s mean lies above this one's, in standard errors of the difference of
+    /// the two means (each of sd / sqrt(count), a count of 0 taken as 1): Welch's t. NaN
+    /// where both spreads are 0 and the means equal.
+    pub(crate) fn standard_errors_to(&self, other: &Summary) -> f64 {
+        let variance = |s: &Summary| s.sd.powi(2) / s.count.max(1) as f64;
+        (other.mean - self.mean) / (variance(self) + variance(other)).sqrt()
+    }
 }
 
 #[cfg(test)]
@@ -82,6 +90,25 @@ mod tests {
         assert_eq!(s.describe(1, "%"), "+3.0% +- 2.2 [+1.0, +6.0] (n = 4)");
         assert_eq!(Summary::of(&[5.0]).sd, 0.0);
         assert!(Summary::of(&[]).mean.is_nan());
+    }
+
+    #[test]
+    fn a_difference_of_means_in_standard_errors() {
+        // Means 10 and 13, each of sd 2 over 4 values: standard errors 1 each, sqrt(2) of
+        // the difference.
+        let (a, b) = (
+            Summary::of(&[8.0, 8.0, 12.0, 12.0]),
+            Summary::of(&[11.0, 11.0, 15.0, 15.0]),
+        );
+        let sd = (16.0_f64 / 3.0).sqrt();
+        let expected = 3.0 / (2.0 * sd * sd / 4.0).sqrt();
+        assert!((a.standard_errors_to(&b) - expected).abs() < 1e-12);
+        assert!((b.standard_errors_to(&a) + expected).abs() < 1e-12);
+        assert!(
+            Summary::of(&[1.0])
+                .standard_errors_to(&Summary::of(&[1.0]))
+                .is_nan()
+        );
     }
 
     #[test]
