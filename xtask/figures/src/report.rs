@@ -60,7 +60,15 @@ const QUICK_CHANGES: &[(&[&str], &str)] = &[
     ),
     (
         &[
-            "fig2-4", "fig3-1", "fig3-4", "fig4-2", "fig4-3", "fig4-6", "fig4-12", "fig5-5",
+            "fig2-4",
+            "fig3-1",
+            "fig3-4",
+            "fig4-2",
+            "fig4-3",
+            "fig4-6",
+            "fig4-12",
+            "fig5-5",
+            "rhta-mission",
         ],
         "nothing: the quick run is the full run",
     ),

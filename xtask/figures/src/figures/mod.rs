@@ -24,6 +24,7 @@ mod fig4_static;
 mod fig5_5;
 mod per_mode;
 mod rhta;
+mod rhta_mission;
 mod statistics;
 mod table3_2;
 mod table3_3;
@@ -73,6 +74,7 @@ pub fn all() -> Vec<Box<dyn Figure>> {
         Box::new(fig5_5::Fig5_5),
         Box::new(rhta::RhtaHorizon),
         Box::new(rhta::RhtaScale),
+        Box::new(rhta_mission::RhtaMission),
     ]
 }
 

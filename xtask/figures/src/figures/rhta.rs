@@ -1,6 +1,6 @@
 //! The task assignment's two studies (thesis sec. 1.1.2 recommends m = 2, after its ref. [15],
 //! without a table): `rhta-horizon`, RHTA's score loss against the exact baseline and its solve time
-//! for m = 1..4 on random instances, and `rhta-scale`, RHTA's solve time against the
+//! for m = 1..4 on random instances, with the greedy baseline beside them, and `rhta-scale`, RHTA's solve time against the
 //! problem's size up to the Fig. 5-4 scenario.
 
 use std::time::{Duration, Instant};
@@ -9,7 +9,7 @@ use anyhow::{Context as _, Result, ensure};
 use rayon::prelude::*;
 use uavplan_mission::{MissionOptions, start_assignment_problem};
 use uavplan_rhta::{
-    Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, exact, plan,
+    Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, exact, greedy, plan,
     random_instance,
 };
 
@@ -55,13 +55,15 @@ pub(crate) struct RhtaHorizon;
 /// How many times each RHTA solve of the studies is timed; a solve's time is the median.
 const TIMING_REPEATS: usize = 3;
 
-/// One instance of the horizon study: the exact score and time, and per horizon the loss
-/// (percent of the exact score), the time (median of [`TIMING_REPEATS`] solves), the horizons
-/// RHTA solved and their petal columns.
+/// One instance of the horizon study: the exact score and time, the greedy baseline's loss
+/// and time, and per horizon the loss (percent of the exact score), the time (median of
+/// [`TIMING_REPEATS`] solves), the horizons RHTA solved and their petal columns.
 struct HorizonRow {
     seed: u64,
     exact_score: f64,
     exact_seconds: f64,
+    greedy_loss_percent: f64,
+    greedy_seconds: f64,
     loss_percent: Vec<f64>,
     seconds: Vec<f64>,
     horizons: Vec<usize>,
@@ -123,10 +125,13 @@ impl Figure for RhtaHorizon {
                 })
                 .problem()?;
                 let (best, exact_seconds) = timed(|| Ok(exact(&problem, &exact_options)?))?;
+                let baseline = greedy(&problem, &RhtaOptions::default())?;
                 let mut row = HorizonRow {
                     seed,
                     exact_score: best.score,
                     exact_seconds,
+                    greedy_loss_percent: 100.0 * (best.score - baseline.score) / best.score,
+                    greedy_seconds: 0.0,
                     loss_percent: Vec::new(),
                     seconds: Vec::new(),
                     horizons: Vec::new(),
@@ -158,6 +163,12 @@ impl Figure for RhtaHorizon {
                 }
             }
             row.seconds = samples.into_iter().map(median).collect();
+            let mut greedy_samples = Vec::with_capacity(TIMING_REPEATS);
+            for _ in 0..TIMING_REPEATS {
+                let (_, seconds) = timed(|| Ok(greedy(&problem, &RhtaOptions::default())?))?;
+                greedy_samples.push(seconds);
+            }
+            row.greedy_seconds = median(greedy_samples);
             rows.push(row);
         }
         let unproven: usize = rows.iter().map(|r| r.unproven).sum();
@@ -181,12 +192,17 @@ impl Figure for RhtaHorizon {
         let petals: Vec<Vec<f64>> = (0..HORIZONS.len())
             .map(|k| rows.iter().map(|r| r.petals[k] as f64).collect())
             .collect();
-        // Loss bars, with each horizon's median solve time in its label.
+        let greedy_losses: Vec<f64> = rows.iter().map(|r| r.greedy_loss_percent).collect();
+        let greedy_time = median(rows.iter().map(|r| r.greedy_seconds).collect());
+        // Loss bars, with each horizon's median solve time in its label, and the greedy
+        // baseline's last.
         let labels: Vec<String> = HORIZONS
             .iter()
             .zip(&times)
             .map(|(m, t)| format!("m = {m} ({:.1} ms)", 1e3 * median(t.clone())))
+            .chain([format!("greedy ({:.2} ms)", 1e3 * greedy_time)])
             .collect();
+        let worst = |l: &[f64]| l.iter().copied().fold(0.0, f64::max);
         let svg = chart::grouped_bar_chart(
             &format!(
                 "RHTA's horizon m: score loss against the exact assignment, {instances} \
@@ -196,19 +212,30 @@ impl Figure for RhtaHorizon {
             &[
                 (
                     "mean",
-                    losses.iter().map(|l| mean(l.iter().copied())).collect(),
+                    losses
+                        .iter()
+                        .chain([&greedy_losses])
+                        .map(|l| mean(l.iter().copied()))
+                        .collect(),
                 ),
                 (
                     "worst",
                     losses
                         .iter()
-                        .map(|l| l.iter().copied().fold(0.0, f64::max))
+                        .chain([&greedy_losses])
+                        .map(|l| worst(l))
                         .collect(),
                 ),
             ],
             "score loss against the exact assignment (%)",
         )?;
-        let mut headers = vec!["seed".to_owned(), "exact_score".into(), "exact_s".into()];
+        let mut headers = vec![
+            "seed".to_owned(),
+            "exact_score".into(),
+            "exact_s".into(),
+            "loss_pct_greedy".into(),
+            "seconds_greedy".into(),
+        ];
         for m in HORIZONS {
             headers.push(format!("loss_pct_m{m}"));
             headers.push(format!("seconds_m{m}"));
@@ -223,6 +250,8 @@ impl Figure for RhtaHorizon {
                     r.seed.to_string(),
                     format!("{:.4}", r.exact_score),
                     format!("{:.4}", r.exact_seconds),
+                    format!("{:.4}", r.greedy_loss_percent),
+                    format!("{:.6}", r.greedy_seconds),
                 ];
                 for k in 0..HORIZONS.len() {
                     cells.push(format!("{:.4}", r.loss_percent[k]));
@@ -381,6 +410,43 @@ impl Figure for RhtaHorizon {
                 .differs_if(differs(k)),
             );
         }
+        let m2 = HORIZONS
+            .iter()
+            .position(|&m| m == 2)
+            .context("rhta-horizon: m = 2 is among the horizons")?;
+        let rhta_better = rows
+            .iter()
+            .filter(|r| r.loss_percent[m2] < r.greedy_loss_percent - 1e-9)
+            .count();
+        let greedy_better = rows
+            .iter()
+            .filter(|r| r.greedy_loss_percent < r.loss_percent[m2] - 1e-9)
+            .count();
+        report.push(ReportRow::new(
+            format!(
+                "Greedy baseline: score loss vs exact and solve time over the same {instances} \
+                 instances: mean [min, max] loss, median [min, max] time"
+            ),
+            "-",
+            format!(
+                "loss {}; solve {}",
+                mean_and_range(&greedy_losses, 1.0, 2, "%"),
+                median_and_range(
+                    &rows.iter().map(|r| r.greedy_seconds).collect::<Vec<_>>(),
+                    1e3,
+                    3,
+                    " ms"
+                ),
+            ),
+            format!(
+                "{setting}each vehicle takes its best next target by discounted score, round by \
+                 round (`uavplan_rhta::greedy`: RHTA's fallback, and `uavplan run --assigner \
+                 greedy`); RHTA at m = 2 loses less than greedy on {rhta_better} of {instances} \
+                 instances and more on {greedy_better} (mean loss {:.2}% against {:.2}%)",
+                mean_loss[m2],
+                mean(greedy_losses.iter().copied())
+            ),
+        ));
         report.push(ReportRow::new(
             format!("Exact baseline solve time, {instances} instances"),
             "-",
