@@ -929,7 +929,10 @@ mod tests {
         );
         check(
             Format::Ron,
-            &VALID.replace("(id: 1, position: (1.0", "(id: 4294967296.5, position: (1.0"),
+            &VALID.replace(
+                "(id: 1, position: (1.0",
+                "(id: 4294967296.5, position: (1.0",
+            ),
             "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not \
              4294967296.5",
         );
