@@ -957,14 +957,10 @@ fn tracking_figure(
         describe(moving, 100.0, 1, "%"),
         describe(gap, 1.0, 0, "")
     );
-    // Random search's history against the thesis's three marks of it; the tree's row keeps
-    // the verdict of its thesis cell.
+    // Each planner's history against the thesis's marks of it.
     let (verdict, marks) = match planner {
-        PlannerKind::Tree => (None, String::new()),
-        PlannerKind::Random => {
-            let (verdict, marks) = random_history(&all, &other, from);
-            (Some(verdict), marks)
-        }
+        PlannerKind::Tree => tree_history(&all, &other, from),
+        PlannerKind::Random => random_history(&all, &other, from),
     };
     let over = format!("over {window}");
     let row = ReportRow::new(
@@ -981,15 +977,52 @@ fn tracking_figure(
             full_run_note(ctx, id, full, &ours, &over)?
         ),
     );
-    let rows = vec![match verdict {
-        Some(verdict) => row.with_verdict(verdict),
-        None => row,
-    }];
+    let rows = vec![row.with_verdict(verdict)];
     Ok(FigureOutput {
         svg,
         csv,
         rows: finished_rows(ctx, rows),
     })
+}
+
+/// The verdict of `marks`, each shown or not: all shown agrees, none not reproduced, else
+/// differs.
+fn verdict_of(marks: &[bool]) -> Verdict {
+    match marks.iter().filter(|&&m| m).count() {
+        n if n == marks.len() => Verdict::Agrees,
+        0 => Verdict::NotReproduced,
+        _ => Verdict::Differs,
+    }
+}
+
+/// The thesis's two marks of the tree planner's tracking history (Fig. 4-16, sec. 4.4.3),
+/// each against a stated bar, from step `from` on of `tree`'s runs against `random`'s: "a more
+/// efficient tracking history" (a moving target under track on more of the steps, and a
+/// shorter longest stretch without one, each by 2 standard errors of the difference), and
+/// "the fluctuation in information is small" (random search swings at least [`CONTRAST`]
+/// times as much about its trend, the bar of Figs. 4-13 and 4-17). The verdict as
+/// [`verdict_of`], and the row's clause that says so, ending in "; ".
+fn tree_history(tree: &Runs, random: &Runs, from: usize) -> (Verdict, String) {
+    let shown = |yes: bool| if yes { "shown" } else { "not shown" };
+    let moving = |runs: &Runs| share(runs, from, |s| s.moving_tracked > 0);
+    let more_tracked = moving(random).standard_errors_to(&moving(tree));
+    let shorter_gap = longest_gap(tree, from).standard_errors_to(&longest_gap(random, from));
+    let efficient = more_tracked >= 2.0 && shorter_gap >= 2.0;
+    // Rounded as printed, so that the words follow the number shown.
+    let swing = |runs: &Runs| runs.per_seed(oscillation).mean;
+    let ratio = (100.0 * swing(random) / swing(tree)).round() / 100.0;
+    let small = ratio >= CONTRAST;
+    let clause = format!(
+        "against the thesis's two marks of the tree's history, each with a bar (both shown: agrees; none: not \
+         reproduced; else differs): (1) a more efficient tracking history: a moving target under track on more \
+         of these steps than random search, {more_tracked:.1} standard errors of the difference, and a longest \
+         stretch without one shorter, by {shorter_gap:.1} (the bar: 2 each): {}; (2) a small fluctuation: about \
+         its straight-line trend over the second half of its run random search swings {ratio:.2} times as much as \
+         the tree (the bar: {CONTRAST}, as for Figs. 4-13 and 4-17): {}; ",
+        shown(efficient),
+        shown(small),
+    );
+    (verdict_of(&[efficient, small]), clause)
 }
 
 /// The thesis's three marks of random search's tracking history (Fig. 4-17, sec. 4.4.3), each
@@ -1021,15 +1054,7 @@ fn random_history(random: &Runs, tree: &Runs, from: usize) -> (Verdict, String) 
     let swing = |runs: &Runs| runs.per_seed(oscillation).mean;
     let ratio = (100.0 * swing(random) / swing(tree)).round() / 100.0;
     let large = ratio >= CONTRAST;
-    let verdict = match [long_gaps, significant, large]
-        .iter()
-        .filter(|&&m| m)
-        .count()
-    {
-        3 => Verdict::Agrees,
-        0 => Verdict::NotReproduced,
-        _ => Verdict::Differs,
-    };
+    let verdict = verdict_of(&[long_gaps, significant, large]);
     let clause = format!(
         "against the thesis's three marks of random search's history, each with a bar (all three shown: agrees; \
          none: not reproduced; else differs): (1) long \
@@ -1091,7 +1116,7 @@ impl Figure for Fig4_17 {
 mod tests {
     use uavplan_search_track::StepRecord;
 
-    use super::{Reacquisitions, Runs, Step, Verdict, random_history};
+    use super::{Reacquisitions, Runs, Step, Verdict, random_history, tree_history};
 
     /// Runs of one step record per (mean uncertainty, a moving target tracked) of each seed.
     fn runs(seeds: Vec<Vec<(f64, bool)>>) -> Runs {
@@ -1202,6 +1227,19 @@ mod tests {
         let level = random_search(false);
         let (verdict, clause) = random_history(&level, &level, 1);
         assert_eq!(verdict, Verdict::NotReproduced, "{clause}");
+        assert!(clause.ends_with("; "), "{clause}");
+    }
+
+    /// The tree as the thesis tells it, against random search with its sawtooth, shows both
+    /// marks; against itself, neither.
+    #[test]
+    fn the_tree_history_verdict_takes_both_marks() {
+        let (verdict, clause) = tree_history(&tree(), &random_search(true), 1);
+        assert_eq!(verdict, Verdict::Agrees, "{clause}");
+        assert_eq!(clause.matches(": shown").count(), 2, "{clause}");
+        let (verdict, clause) = tree_history(&tree(), &tree(), 1);
+        assert_eq!(verdict, Verdict::NotReproduced, "{clause}");
+        assert!(clause.contains("swings 1.00 times as much"), "{clause}");
         assert!(clause.ends_with("; "), "{clause}");
     }
 }
