@@ -1173,7 +1173,7 @@ fn draw_targets(
                  fill=\"{TARGET_COLOUR}\">{id}</text>",
                 escape(reason),
                 left_out_mark(x, y),
-                num(x + 7.0),
+                num(x + TARGET_LABEL_DX),
                 num(y + 12.0)
             );
             continue;
@@ -1190,11 +1190,15 @@ fn draw_targets(
              font-size=\"11\" fill=\"{stroke}\">{id}</text>",
             num(x),
             num(y),
-            num(x + 7.0),
+            num(x + TARGET_LABEL_DX),
             num(y + 12.0)
         );
     }
 }
+
+/// How far right of its target a target's id is written: clear of a vehicle's square on the
+/// target (half its side and half its edge) by 1.5 px.
+const TARGET_LABEL_DX: f64 = VEHICLE_HALF_SIDE + VEHICLE_EDGE / 2.0 + 1.5;
 
 /// Half the side of a vehicle's square, in pixels, and the width of its edge: the square's
 /// inside (half a side less half the edge) clears a target's mark (radius 5, edge 1.5), so
@@ -2385,8 +2389,10 @@ mod tests {
             .enumerate()
             .filter(|(_, l)| l.starts_with("<rect class=\"vehicle\""))
             .collect();
-        let marks: Vec<(usize, &str)> = end
-            .lines()
+        let lines: Vec<&str> = end.lines().collect();
+        let marks: Vec<(usize, &str)> = lines
+            .iter()
+            .copied()
             .enumerate()
             .filter(|(_, l)| l.starts_with("<circle class=\"target"))
             .collect();
@@ -2401,11 +2407,19 @@ mod tests {
                     continue;
                 }
                 under += 1;
-                assert!(mark_line < square_line, "the square is drawn first");
+                assert!(mark_line < square_line, "the target is drawn first");
                 let outside = value(mark, "r") + value(mark, "stroke-width") / 2.0;
                 assert!(
                     outside < inside,
                     "{outside} reaches the square's edge {inside}"
+                );
+                // The target's id, on the next line, starts right of the square's edge.
+                let label = lines[mark_line + 1];
+                let edge = centre.0 + half + value(square, "stroke-width") / 2.0;
+                assert!(
+                    value(label, "x") > edge,
+                    "the id at {} is inside the square's edge {edge}: {label}",
+                    value(label, "x")
                 );
             }
         }

@@ -171,6 +171,10 @@ impl Figure for Fig2_5b {
                 .filter_map(|i| Some(scratch[i].cost_map / events_only[i]?.0))
                 .collect::<Vec<_>>(),
         );
+        let loop_faster = compared
+            .clone()
+            .filter(|&i| events_only[i].is_some_and(|e| scratch[i].cost_map < e.0))
+            .count();
         let scratch_mean = mean(compared.clone().map(|i| scratch[i].cost_map));
         let incremental_mean = mean(compared.clone().map(|i| incremental[i].cost_map));
         let over = after_start(scratch.len());
@@ -197,7 +201,8 @@ impl Figure for Fig2_5b {
                  update's fixed costs (every live vehicle has moved since the last replan and \
                  is joined again; the map's repair) weigh more",
             )
-            .with_verdict(Verdict::Differs),
+            // The thesis's 90%: within 15 points agrees, as fig2-2's 50%.
+            .differs_if((reduction(scratch_mean, incremental_mean) - 90.0).abs() > 15.0),
             ReportRow::new(
                 format!(
                     "Fig. 2-5(b) cost-map time reduction, scenario events only (no vehicle \
@@ -215,16 +220,17 @@ impl Figure for Fig2_5b {
                 format!(
                     "the events alone touch few nodes; the moved vehicles are what the loop adds. \
                      Compare each measurement's own pair of bars, not the bars across the two: \
-                     the same rebuild from scratch (the same obstacles and targets, the \
-                     vehicles elsewhere) takes {:.2} to {:.2} times as long in the loop as in \
-                     the replay, replan by replan (mean {:.2}): the work is alike, the \
-                     conditions are not. In the loop each rebuild follows the flight and the \
-                     last replan's RHTA solve, which leave the caches cold; the replay rebuilds \
-                     step after step with nothing else between",
-                    rebuilds.min, rebuilds.max, rebuilds.mean
+                     the rebuild from scratch of the same obstacles and targets (the vehicles \
+                     elsewhere, so not the same graph) takes {:.2} to {:.2} times as long in \
+                     the loop as in the replay, replan by replan (mean {:.2}; the loop's is the \
+                     faster at {loop_faster} of {} replans). Not measured apart here, but \
+                     likely: in the loop each rebuild follows the flight and the last replan's \
+                     RHTA solve, which leave the caches cold, where the replay rebuilds step \
+                     after step with nothing else between",
+                    rebuilds.min, rebuilds.max, rebuilds.mean, rebuilds.count
                 ),
             )
-            .with_verdict(Verdict::Differs),
+            .differs_if((reduction(replay_scratch, replay_incremental) - 90.0).abs() > 15.0),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }

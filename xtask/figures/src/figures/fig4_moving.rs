@@ -50,6 +50,16 @@ const DROP_STEPS: usize = 6;
 /// ("no clear convergence ... oscillates with large amplitudes"), which it gives no number for.
 const CONTRAST: f64 = 1.5;
 
+/// How many standard errors of the difference of two means make a difference shown, in the
+/// tracking histories' marks (Figs. 4-16 and 4-17).
+const APART: f64 = 2.0;
+
+/// `x` rounded to one decimal, as the rows print it, so that a mark's words follow the
+/// number shown.
+fn as_printed(x: f64) -> f64 {
+    (10.0 * x).round() / 10.0
+}
+
 /// The second half of a run, where the thesis reads its steady state.
 fn second_half(records: &[Step]) -> &[Step] {
     &records[records.len() / 2..]
@@ -1005,9 +1015,10 @@ fn verdict_of(marks: &[bool]) -> Verdict {
 fn tree_history(tree: &Runs, random: &Runs, from: usize) -> (Verdict, String) {
     let shown = |yes: bool| if yes { "shown" } else { "not shown" };
     let moving = |runs: &Runs| share(runs, from, |s| s.moving_tracked > 0);
-    let more_tracked = moving(random).standard_errors_to(&moving(tree));
-    let shorter_gap = longest_gap(tree, from).standard_errors_to(&longest_gap(random, from));
-    let efficient = more_tracked >= 2.0 && shorter_gap >= 2.0;
+    let more_tracked = as_printed(moving(random).standard_errors_to(&moving(tree)));
+    let shorter_gap =
+        as_printed(longest_gap(tree, from).standard_errors_to(&longest_gap(random, from)));
+    let efficient = more_tracked >= APART && shorter_gap >= APART;
     // Rounded as printed, so that the words follow the number shown.
     let swing = |runs: &Runs| runs.per_seed(oscillation).mean;
     let ratio = (100.0 * swing(random) / swing(tree)).round() / 100.0;
@@ -1016,7 +1027,7 @@ fn tree_history(tree: &Runs, random: &Runs, from: usize) -> (Verdict, String) {
         "against the thesis's two marks of the tree's history, each with a bar (both shown: agrees; none: not \
          reproduced; else differs): (1) a more efficient tracking history: a moving target under track on more \
          of these steps than random search, {more_tracked:.1} standard errors of the difference, and a longest \
-         stretch without one shorter, by {shorter_gap:.1} (the bar: 2 each): {}; (2) a small fluctuation: about \
+         stretch without one shorter, by {shorter_gap:.1} (the bar: {APART} each): {}; (2) a small fluctuation: about \
          its straight-line trend over the second half of its run random search swings {ratio:.2} times as much as \
          the tree (the bar: {CONTRAST}, as for Figs. 4-13 and 4-17): {}; ",
         shown(efficient),
@@ -1034,7 +1045,8 @@ fn random_history(random: &Runs, tree: &Runs, from: usize) -> (Verdict, String) 
     let shown = |yes: bool| if yes { "shown" } else { "not shown" };
     let (gap, tree_gap) = (longest_gap(random, from), longest_gap(tree, from));
     let apart = tree_gap.standard_errors_to(&gap);
-    let long_gaps = apart >= 2.0;
+    let apart = as_printed(apart);
+    let long_gaps = apart >= APART;
     let drop = Reacquisitions::of(random, from);
     let significant = drop.stands_out();
     let drop_words = if drop.events == 0 {
@@ -1059,7 +1071,7 @@ fn random_history(random: &Runs, tree: &Runs, from: usize) -> (Verdict, String) 
         "against the thesis's three marks of random search's history, each with a bar (all three shown: agrees; \
          none: not reproduced; else differs): (1) long \
          gaps: its longest stretch with no moving target under track is {:.0} steps on average against the tree's \
-         {:.0}, {apart:.1} standard errors of the difference longer (the bar: 2): {}; (2) a significant drop at \
+         {:.0}, {apart:.1} standard errors of the difference longer (the bar: {APART}): {}; (2) a significant drop at \
          each re-acquisition: {drop_words}: {}; (3) a large fluctuation: about its straight-line trend over the \
          second half of its run it swings {ratio:.2} times as much as the tree (the bar: {CONTRAST}, as for Fig. \
          4-13): {}; ",

@@ -638,15 +638,18 @@ impl ScaleGrowth {
                 } else {
                     format!("N^{:.1} to N^{:.1}", others.min, others.max)
                 };
-                // The step's share of the whole rise of log time (a power law's steps share it
-                // as their log sizes do: 6 to 9 targets, the widest, 28% of 6 to 26).
+                // The step's share of the rise of log time, summed over the steps that rise
+                // (a power law's steps share it as their log sizes do: 6 to 9 targets, the
+                // widest, 28% of 6 to 26); a step that falls takes nothing back, so no share
+                // passes 100%.
                 let (first, last) = (self.all[0], self.all[self.all.len() - 1]);
-                let whole = (last.1 / first.1).ln();
-                let share = exponent * (to / from).ln() / whole;
-                let share = if whole > 0.0 {
+                let rise = |(n0, n1, exponent): (f64, f64, f64)| exponent * (n1 / n0).ln();
+                let whole: f64 = steps.iter().map(|&step| rise(step).max(0.0)).sum();
+                let share = rise((from, to, exponent)) / whole;
+                let share = if whole > 0.0 && exponent > 0.0 {
                     format!(
-                        "; that step is {:.0}% of the whole rise of log time from {:.0} to {:.0} \
-                         targets{}",
+                        "; that step is {:.0}% of the rise of log time from {:.0} to {:.0} \
+                         targets (summed over the steps that rise){}",
                         100.0 * share,
                         first.0,
                         last.0,
@@ -796,10 +799,17 @@ impl Figure for RhtaScale {
         if !unproven.is_empty() {
             chart = chart.series(
                 Series::new(
-                    format!(
-                        "instance not proven optimal: a horizon cut at the {limit} limit (its \
-                         own time)"
-                    ),
+                    if rows.iter().all(|r| r.time_limited == r.unproven) {
+                        format!(
+                            "instance not proven optimal: a horizon cut at the {limit} limit \
+                             (its own time)"
+                        )
+                    } else {
+                        format!(
+                            "instance not proven optimal: a horizon cut at the {limit} limit, or \
+                             one that fell back (its own time)"
+                        )
+                    },
                     unproven,
                 )
                 .style(Style::Points)
@@ -971,8 +981,15 @@ impl Figure for RhtaScale {
                     at_largest.iter().map(|r| r.unproven).sum::<usize>()
                 ),
                 format!(
-                    "{setting}random instances are solved in parallel, one per core; a solve \
-                     not proven optimal reached the {limit} horizon limit"
+                    "{setting}random instances are solved in parallel, one per core; {}",
+                    if at_largest.iter().all(|r| r.time_limited == r.unproven) {
+                        format!("a solve not proven optimal reached the {limit} horizon limit")
+                    } else {
+                        format!(
+                            "a solve not proven optimal reached the {limit} horizon limit or \
+                             fell back (HiGHS failed or found no choice in time)"
+                        )
+                    }
                 ),
             ));
         }
@@ -1026,6 +1043,20 @@ mod tests {
     /// Times that grow as N^2 but for one instance cut at the limit, which lifts its size's
     /// median (of it and a proven one): both fits are given, the cut instance is counted with
     /// its size, and the jump it makes is named as such.
+    /// Medians that fall somewhere: the rising step's share is of the rises alone, so it
+    /// stays at most 100%.
+    #[test]
+    fn a_share_of_the_rise_ignores_steps_that_fall() {
+        let rows = [row(6, 0.010, 0), row(9, 0.030, 0), row(12, 0.012, 0)];
+        let growth = ScaleGrowth::of(&rows.iter().collect::<Vec<_>>(), &[6, 9, 12]);
+        let why = growth.why("10 s");
+        assert!(
+            why.contains("from 6 to 9 targets as N^2.7")
+                && why.contains("that step is 100% of the rise of log time from 6 to 12"),
+            "{why}"
+        );
+    }
+
     #[test]
     fn a_cut_instance_is_counted_and_fitted_both_ways() {
         let sizes = [6, 9, 12, 15];
@@ -1051,7 +1082,7 @@ mod tests {
         let why = growth.why("10 s");
         assert!(
             why.contains("from 12 to 15 targets as N^")
-                && why.contains("that step is 72% of the whole rise of log time from 6 to 15")
+                && why.contains("that step is 72% of the rise of log time from 6 to 15")
                 && why.contains("summarises a jump")
                 && why.contains("1 of 5 instances were not proven optimal (at 15 targets")
                 && why.contains("stopped at the 10 s limit"),

@@ -82,7 +82,23 @@ impl Figure for RhtaMission {
                     .filter(|f| f.report.earned.discounted >= best(of) - 1e-9)
                     .map(|f| f.assigner.name())
                     .collect();
-                format!("{name} (best: {} {:.1})", best_by.join(" and "), best(of))
+                let fell_back: String = of
+                    .iter()
+                    .filter(|f| f.fallbacks() > 0)
+                    .map(|f| {
+                        format!(
+                            "; {} fell back {}/{}",
+                            f.assigner,
+                            f.fallbacks(),
+                            f.report.replans.len()
+                        )
+                    })
+                    .collect();
+                format!(
+                    "{name}: best {} {:.1}{fell_back}",
+                    best_by.join(" and "),
+                    best(of)
+                )
             })
             .collect();
         // Every assigner is flown on every scenario, in ASSIGNERS order.
@@ -99,7 +115,7 @@ impl Figure for RhtaMission {
             .collect();
         let svg = chart::grouped_bar_chart(
             "What the visits earned, discounted to the start: each assigner short of the \
-             scenario's best",
+             scenario's best (no bar: the best)",
             &labels,
             &series,
             "short of the best assigner's earnings (%)",
@@ -112,6 +128,7 @@ impl Figure for RhtaMission {
                 "visits",
                 "value",
                 "discounted",
+                "first_plan_score",
                 "replans",
                 "fallbacks",
                 "seconds",
@@ -124,9 +141,10 @@ impl Figure for RhtaMission {
                         f.report.visited.len().to_string(),
                         format!("{:.3}", f.report.earned.value),
                         format!("{:.4}", f.report.earned.discounted),
+                        format!("{:.4}", first_plan(&f.report)),
                         f.report.replans.len().to_string(),
                         f.fallbacks().to_string(),
-                        format!("{:.3}", f.seconds),
+                        format!("{:.6}", f.seconds),
                     ]
                 })
             }),
@@ -152,13 +170,14 @@ impl Figure for RhtaMission {
                         f.assigner,
                         f.report.earned.discounted,
                         f.report.visited.len(),
-                        f.report.replans.first().map_or(0.0, |r| r.score),
+                        first_plan(&f.report),
                         duration(f.seconds)
                     )
                 })
                 .collect();
+            let horizon = MissionOptions::default().rhta.horizon;
             let mut notes = vec![format!(
-                "{build}; default options (RHTA m = 2, discount {discount} per second); earned: \
+                "{build}; default options (RHTA m = {horizon}, discount {discount} per second); earned: \
                  each visit's value times discount^t, t from the start; first plan: the score \
                  of the start's plan, as the assigner measured it; the greedy assigner takes each \
                  vehicle's best next target by discounted score, round by round; the exact one \
@@ -210,9 +229,16 @@ impl Figure for RhtaMission {
     }
 }
 
+/// The score of the start's plan, as its assigner measured it.
+fn first_plan(report: &MissionReport) -> f64 {
+    report.replans.first().map_or(0.0, |r| r.score)
+}
+
 /// A wall time: milliseconds below a second.
 fn duration(seconds: f64) -> String {
-    if seconds < 1.0 {
+    if seconds < 0.01 {
+        format!("{:.2} ms", 1e3 * seconds)
+    } else if seconds < 1.0 {
         format!("{:.0} ms", 1e3 * seconds)
     } else {
         format!("{seconds:.1} s")
