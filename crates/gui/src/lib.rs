@@ -313,7 +313,7 @@ fn parse_scenario_within(text: &str) -> Result<Scenario, ApiError> {
     // The body has parsed, so its `scenario` field is written, and is one JSON value.
     let start = TextPosition::of_field(text, "scenario")
         .ok_or_else(|| ApiError::new(StatusCode::BAD_REQUEST, format!("{BODY}: no scenario")))?;
-    let offset = byte_offset(text, start);
+    let offset = start.offset_in(text);
     let mut values =
         serde_json::Deserializer::from_str(&text[offset..]).into_iter::<serde::de::IgnoredAny>();
     let _ = values.next();
@@ -357,23 +357,6 @@ fn parse_scenario_within(text: &str) -> Result<Scenario, ApiError> {
         };
         ApiError::scenario(error)
     })
-}
-
-/// The byte offset in `text` of `position` (line and column in characters).
-fn byte_offset(text: &str, position: TextPosition) -> usize {
-    let mut at = TextPosition { line: 1, column: 1 };
-    for (offset, c) in text.char_indices() {
-        if at == position {
-            return offset;
-        }
-        if c == '\n' {
-            at.line += 1;
-            at.column = 1;
-        } else {
-            at.column += 1;
-        }
-    }
-    text.len()
 }
 
 /// A scenario from JSON text, validated; errors name `origin`, the line and the column.

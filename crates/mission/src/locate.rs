@@ -27,6 +27,20 @@ impl fmt::Display for TextPosition {
 }
 
 impl TextPosition {
+    /// The byte offset of this position in `text` (the end of `text` when the position is
+    /// past it).
+    ///
+    /// ```
+    /// use uavplan_mission::TextPosition;
+    ///
+    /// let text = "(name: \"é\",\n world: 3)";
+    /// assert_eq!(TextPosition { line: 1, column: 11 }.offset_in(text), 11);
+    /// assert_eq!(TextPosition { line: 2, column: 2 }.offset_in(text), 14);
+    /// ```
+    pub fn offset_in(self, text: &str) -> usize {
+        offset_of(text, self)
+    }
+
     /// Where the value of the top-level field `field` begins, in RON (`world: (...)`) or JSON
     /// (`"world": {...}`) text.
     pub fn of_field(text: &str, field: &str) -> Option<TextPosition> {
