@@ -201,8 +201,9 @@ impl Figure for Fig2_5b {
                  update's fixed costs (every live vehicle has moved since the last replan and \
                  is joined again; the map's repair) weigh more",
             )
-            // The thesis's 90%: within 15 points agrees, as fig2-2's 50%.
-            .differs_if((reduction(scratch_mean, incremental_mean) - 90.0).abs() > 15.0),
+            // The thesis's 90%: within 5 points agrees (fig2-2's 15 points about its 50%
+            // would let a reduction that leaves twice the thesis's 10% agree).
+            .differs_if((reduction(scratch_mean, incremental_mean) - 90.0).abs() > 5.0),
             ReportRow::new(
                 format!(
                     "Fig. 2-5(b) cost-map time reduction, scenario events only (no vehicle \
@@ -230,7 +231,7 @@ impl Figure for Fig2_5b {
                     rebuilds.min, rebuilds.max, rebuilds.mean, rebuilds.count
                 ),
             )
-            .differs_if((reduction(replay_scratch, replay_incremental) - 90.0).abs() > 15.0),
+            .differs_if((reduction(replay_scratch, replay_incremental) - 90.0).abs() > 5.0),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }
