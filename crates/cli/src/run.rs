@@ -115,7 +115,7 @@ pub struct ReplanDoc<'a> {
     pub solves: Vec<&'static str>,
     /// Why the replan fell back to the greedy assignment (`null` when it did not).
     pub fallback: Option<&'a str>,
-    /// RHTA's score.
+    /// The assignment's score, as its assigner measures it (from the replan's time).
     pub score: f64,
     /// Each vehicle's route: its mean cost and variance.
     pub routes: Vec<RouteDoc>,

@@ -273,11 +273,11 @@ pub struct ReplanRecord {
     pub routes: Vec<PlannedRoute>,
     /// The targets left out, with why.
     pub unassigned: Vec<UnassignedTarget>,
-    /// RHTA's total score.
+    /// The assignment's total score, as its assigner measures it (from the replan's time).
     pub score: f64,
     /// Time of each phase.
     pub seconds: ReplanSeconds,
-    /// RHTA's MILP solves.
+    /// The assigner's MILP solves (none for the greedy one).
     pub solves: Vec<SolveRecord>,
     /// Why the replan fell back to the greedy assignment, when its assigner returned an error
     /// (say, the exact assigner's petals past [`RhtaOptions::max_petals`]): the assigner and
