@@ -88,13 +88,18 @@ impl<'r, D> Recording<'r, D> {
     }
 }
 
-/// The methods that take only a visitor: record, then pass the call on.
+/// The deserializer's methods: record what the value was asked for as (an integer type, or
+/// `None`), then pass the call on with its arguments and a recording visitor.
 macro_rules! forward {
-    ($($method:ident => $integer:expr),* $(,)?) => {$(
-        fn $method<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, D::Error> {
+    ($($method:ident($($argument:ident: $type:ty),*) => $integer:expr),* $(,)?) => {$(
+        fn $method<V: Visitor<'de>>(
+            self,
+            $($argument: $type,)*
+            visitor: V,
+        ) -> Result<V::Value, D::Error> {
             self.record($integer);
             let visitor = self.visitor(visitor);
-            self.inner.$method(visitor)
+            self.inner.$method($($argument,)* visitor)
         }
     )*};
 }
@@ -103,94 +108,37 @@ impl<'de, D: Deserializer<'de>> Deserializer<'de> for Recording<'_, D> {
     type Error = D::Error;
 
     forward! {
-        deserialize_any => None,
-        deserialize_bool => None,
-        deserialize_i8 => Some(IntegerType::I8),
-        deserialize_i16 => Some(IntegerType::I16),
-        deserialize_i32 => Some(IntegerType::I32),
-        deserialize_i64 => Some(IntegerType::I64),
-        deserialize_i128 => Some(IntegerType::I128),
-        deserialize_u8 => Some(IntegerType::U8),
-        deserialize_u16 => Some(IntegerType::U16),
-        deserialize_u32 => Some(IntegerType::U32),
-        deserialize_u64 => Some(IntegerType::U64),
-        deserialize_u128 => Some(IntegerType::U128),
-        deserialize_f32 => None,
-        deserialize_f64 => None,
-        deserialize_char => None,
-        deserialize_str => None,
-        deserialize_string => None,
-        deserialize_bytes => None,
-        deserialize_byte_buf => None,
-        deserialize_option => None,
-        deserialize_unit => None,
-        deserialize_seq => None,
-        deserialize_map => None,
-        deserialize_identifier => None,
-        deserialize_ignored_any => None,
-    }
-
-    fn deserialize_unit_struct<V: Visitor<'de>>(
-        self,
-        name: &'static str,
-        visitor: V,
-    ) -> Result<V::Value, D::Error> {
-        self.record(None);
-        let visitor = self.visitor(visitor);
-        self.inner.deserialize_unit_struct(name, visitor)
-    }
-
-    fn deserialize_newtype_struct<V: Visitor<'de>>(
-        self,
-        name: &'static str,
-        visitor: V,
-    ) -> Result<V::Value, D::Error> {
-        self.record(None);
-        let visitor = self.visitor(visitor);
-        self.inner.deserialize_newtype_struct(name, visitor)
-    }
-
-    fn deserialize_tuple<V: Visitor<'de>>(
-        self,
-        len: usize,
-        visitor: V,
-    ) -> Result<V::Value, D::Error> {
-        self.record(None);
-        let visitor = self.visitor(visitor);
-        self.inner.deserialize_tuple(len, visitor)
-    }
-
-    fn deserialize_tuple_struct<V: Visitor<'de>>(
-        self,
-        name: &'static str,
-        len: usize,
-        visitor: V,
-    ) -> Result<V::Value, D::Error> {
-        self.record(None);
-        let visitor = self.visitor(visitor);
-        self.inner.deserialize_tuple_struct(name, len, visitor)
-    }
-
-    fn deserialize_struct<V: Visitor<'de>>(
-        self,
-        name: &'static str,
-        fields: &'static [&'static str],
-        visitor: V,
-    ) -> Result<V::Value, D::Error> {
-        self.record(None);
-        let visitor = self.visitor(visitor);
-        self.inner.deserialize_struct(name, fields, visitor)
-    }
-
-    fn deserialize_enum<V: Visitor<'de>>(
-        self,
-        name: &'static str,
-        variants: &'static [&'static str],
-        visitor: V,
-    ) -> Result<V::Value, D::Error> {
-        self.record(None);
-        let visitor = self.visitor(visitor);
-        self.inner.deserialize_enum(name, variants, visitor)
+        deserialize_any() => None,
+        deserialize_bool() => None,
+        deserialize_i8() => Some(IntegerType::I8),
+        deserialize_i16() => Some(IntegerType::I16),
+        deserialize_i32() => Some(IntegerType::I32),
+        deserialize_i64() => Some(IntegerType::I64),
+        deserialize_i128() => Some(IntegerType::I128),
+        deserialize_u8() => Some(IntegerType::U8),
+        deserialize_u16() => Some(IntegerType::U16),
+        deserialize_u32() => Some(IntegerType::U32),
+        deserialize_u64() => Some(IntegerType::U64),
+        deserialize_u128() => Some(IntegerType::U128),
+        deserialize_f32() => None,
+        deserialize_f64() => None,
+        deserialize_char() => None,
+        deserialize_str() => None,
+        deserialize_string() => None,
+        deserialize_bytes() => None,
+        deserialize_byte_buf() => None,
+        deserialize_option() => None,
+        deserialize_unit() => None,
+        deserialize_seq() => None,
+        deserialize_map() => None,
+        deserialize_identifier() => None,
+        deserialize_ignored_any() => None,
+        deserialize_unit_struct(name: &'static str) => None,
+        deserialize_newtype_struct(name: &'static str) => None,
+        deserialize_tuple(len: usize) => None,
+        deserialize_tuple_struct(name: &'static str, len: usize) => None,
+        deserialize_struct(name: &'static str, fields: &'static [&'static str]) => None,
+        deserialize_enum(name: &'static str, variants: &'static [&'static str]) => None,
     }
 
     fn is_human_readable(&self) -> bool {

@@ -995,6 +995,14 @@ fn tracking_figure(
     })
 }
 
+/// How many times the tree's swing about its trend random search's is (each the mean over
+/// seeds of [`oscillation`]), rounded to two decimals as the rows print it, so that the words
+/// follow the number shown.
+fn swing_ratio(random: &Runs, tree: &Runs) -> f64 {
+    let swing = |runs: &Runs| runs.per_seed(oscillation).mean;
+    (100.0 * swing(random) / swing(tree)).round() / 100.0
+}
+
 /// The verdict of `marks`, each shown or not: all shown agrees, none not reproduced, else
 /// differs.
 fn verdict_of(marks: &[bool]) -> Verdict {
@@ -1019,9 +1027,7 @@ fn tree_history(tree: &Runs, random: &Runs, from: usize) -> (Verdict, String) {
     let shorter_gap =
         as_printed(longest_gap(tree, from).standard_errors_to(&longest_gap(random, from)));
     let efficient = more_tracked >= APART && shorter_gap >= APART;
-    // Rounded as printed, so that the words follow the number shown.
-    let swing = |runs: &Runs| runs.per_seed(oscillation).mean;
-    let ratio = (100.0 * swing(random) / swing(tree)).round() / 100.0;
+    let ratio = swing_ratio(random, tree);
     let small = ratio >= CONTRAST;
     let clause = format!(
         "against the thesis's two marks of the tree's history, each with a bar (both shown: agrees; none: not \
@@ -1062,9 +1068,7 @@ fn random_history(random: &Runs, tree: &Runs, from: usize) -> (Verdict, String) 
             drop.events, drop.after, drop.baseline, drop.window_sd
         )
     };
-    // Rounded as printed, so that the words follow the number shown.
-    let swing = |runs: &Runs| runs.per_seed(oscillation).mean;
-    let ratio = (100.0 * swing(random) / swing(tree)).round() / 100.0;
+    let ratio = swing_ratio(random, tree);
     let large = ratio >= CONTRAST;
     let verdict = verdict_of(&[long_gaps, significant, large]);
     let clause = format!(
