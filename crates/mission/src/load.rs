@@ -4,12 +4,12 @@
 mod requested;
 
 use crate::locate::{
-    LastToken, TextPosition, Unclosed, closing, offset_of, position_of, skip_blanks,
-    unclosed_bracket,
+    LastToken, TextPosition, Unclosed, closing, is_identifier_char, offset_of, position_of,
+    skip_blanks, unclosed_bracket,
 };
 use crate::scenario::Scenario;
 use crate::validate::{EntityRef, Problem};
-use requested::{Recording, Requested};
+use requested::{IntegerType, Recording, Requested};
 use serde::de::DeserializeOwned;
 use serde_path_to_error::{Path as FieldPath, Segment};
 use std::cell::Cell;
@@ -427,12 +427,14 @@ fn ron_syntax_error(
     requested: Requested,
 ) -> SyntaxError {
     let fault = ron_fault(text, error, requested);
+    let field = fault.field.clone().map(|key| Segment::Map { key });
     let mut segments = known_segments(path);
     if fault.no_entry_begun && matches!(segments.last(), Some(Segment::Seq { .. })) {
         // The list's next entry, which the parser was about to read, is not there: the path
         // ends at the list.
         segments.pop();
     }
+    segments.extend(&field);
     SyntaxError {
         line: fault.position.line,
         column: fault.position.column,
@@ -448,12 +450,16 @@ struct RonFault {
     /// The fault stands where a list's next entry or its `]` goes, so the entry the parser
     /// was about to read is not in the file.
     no_entry_begun: bool,
+    /// The field whose value is at fault, when ron failed after reading it, so that the
+    /// path ends at the field's struct.
+    field: Option<String>,
 }
 
 /// Where `error` is, and its message, ron's or a better one:
 ///
-/// - an integer out of bounds gets the bounds of the type it was read as, and its position is
-///   that of its sign;
+/// - an integer out of bounds, or a decimal where a whole number goes, gets the bounds of the
+///   type it was read as (the field's, or its suffix's in `300u8`), and its position is that
+///   of its sign;
 /// - a position in the blank before the value at fault (ron starts some spans there) moves to
 ///   the value;
 /// - where the parser wanted a separator or a closing bracket (not a value of some type), a
@@ -473,16 +479,54 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
         position,
         message,
         no_entry_begun: false,
+        field: None,
+    };
+    let whole_number = |integer: IntegerType, written: &str| {
+        let (min, max) = integer.bounds();
+        format!("must be a whole number from {min} to {max}, not {written}")
     };
     if matches!(error.code, ron::Error::IntegerOutOfBounds)
+        && let Some((at, written)) = integer_literal(text, start, end)
+    {
+        match written.find(['i', 'u']) {
+            // No digit of any base is an `i` or a `u`: one of them starts a type suffix,
+            // which ron read the number as.
+            Some(suffix_at) => {
+                if let Some(suffix) = IntegerType::of_suffix(&written[suffix_at..]) {
+                    let (min, max) = suffix.bounds();
+                    let suffix = &written[suffix_at..];
+                    return plain(
+                        at,
+                        format!(
+                            "`{written}` does not fit its suffix's type, {suffix}, which holds \
+                             {min} to {max}: write the number without the suffix"
+                        ),
+                    );
+                }
+            }
+            None => {
+                if let Some(integer) = requested.integer {
+                    return plain(at, whole_number(integer, written));
+                }
+            }
+        }
+    }
+    if matches!(error.code, ron::Error::InvalidIntegerDigit { .. })
         && let Some(integer) = requested.integer
         && let Some((at, written)) = integer_literal(text, start, end)
     {
-        let (min, max) = integer.bounds();
-        return plain(
-            at,
-            format!("must be a whole number from {min} to {max}, not {written}"),
-        );
+        // `id: 1e3`: ron read a whole number and found a letter in it.
+        return plain(at, whole_number(integer, written));
+    }
+    if matches!(error.code, ron::Error::ExpectedComma)
+        && let Some(integer) = requested.integer
+        && let Some((at, written, field)) = decimal_read_as_integer(text, start)
+    {
+        // `id: 1.5`: ron read the whole number 1 and found `.` where a comma goes.
+        return RonFault {
+            field,
+            ..plain(at, whole_number(integer, written))
+        };
     }
     let at = skip_blanks(text, start, end);
     let structural = matches!(
@@ -524,6 +568,20 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
                 "the list opened at {opened_at} is not closed before here: a `]` may be missing"
             ),
         )),
+        Some(Unclosed::EntryInStruct { at: opened_at })
+            if matches!(
+                error.code,
+                ron::Error::ExpectedIdentifier | ron::Error::ExpectedComma
+            ) =>
+        {
+            Some((
+                '(',
+                format!(
+                    "the `(` opened at {opened_at} is not closed before this `(`, which begins \
+                     the list's next entry: a `)` may be missing"
+                ),
+            ))
+        }
         Some(Unclosed::AtEnd {
             open,
             at: opened_at,
@@ -551,6 +609,7 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
             position: at,
             message,
             no_entry_begun: bracket == '[',
+            field: None,
         };
     }
     if requested.in_option
@@ -571,6 +630,11 @@ fn integer_literal(
     end: TextPosition,
 ) -> Option<(TextPosition, &str)> {
     let mut start = offset_of(text, start).min(offset_of(text, end));
+    // The span of a suffixed literal's error starts at its suffix: back to its digits.
+    start -= text[..start].len()
+        - text[..start]
+            .trim_end_matches(|c: char| c.is_ascii_alphanumeric() || matches!(c, '_' | '.'))
+            .len();
     if ["0x", "0o", "0b"]
         .iter()
         .any(|prefix| text[..start].ends_with(prefix))
@@ -593,10 +657,36 @@ fn integer_literal(
         end += c.len_utf8();
     }
     let written = &text[start..end];
-    // No digit of any base is an `i` or a `u`: one of them starts a type suffix.
-    let suffixed = written.contains(['i', 'u']);
     let has_digit = written.chars().any(|c| c.is_ascii_digit());
-    (has_digit && !suffixed).then(|| (position_of(text, start), written))
+    has_digit.then(|| (position_of(text, start), written))
+}
+
+/// A decimal number (`1.5`) where ron, reading a whole number, stopped at the `.` at
+/// `stop`: the number as written ([`integer_literal`]), and the name of the field it is the
+/// value of (`id` in `id: 1.5`), if any.
+fn decimal_read_as_integer(
+    text: &str,
+    stop: TextPosition,
+) -> Option<(TextPosition, &str, Option<String>)> {
+    let stop = offset_of(text, stop);
+    let after = text[stop..].strip_prefix('.')?;
+    let before = &text[..stop];
+    let digits = before.len()
+        - before
+            .trim_end_matches(|c: char| c.is_ascii_digit() || c == '_')
+            .len();
+    if digits == 0 || !after.starts_with(|c: char| c.is_ascii_digit()) {
+        return None;
+    }
+    let digits_start = position_of(text, stop - digits);
+    let (at, written) = integer_literal(text, digits_start, digits_start)?;
+    let before_value = text[..offset_of(text, at)].trim_end();
+    let field = before_value.strip_suffix(':').map(|name| {
+        let name = name.trim_end();
+        let length = name.len() - name.trim_end_matches(is_identifier_char).len();
+        name[name.len() - length..].to_owned()
+    });
+    Some((at, written, field.filter(|name| !name.is_empty())))
 }
 
 /// How to write an optional value, when what stands at `at`, where an `Option`'s content
@@ -658,8 +748,7 @@ impl fmt::Display for FieldPrefix<'_> {
 
 /// ron's message for `error`, or a better one where ron's misleads: where ron suggests a raw
 /// identifier for a number (`Risk(0.4)`, a SAM site's risk without its field name; a tuple
-/// where a struct goes; a number where a variant's name goes), and where it expects a comma
-/// after a whole number that is a decimal.
+/// where a struct goes; a number where a variant's name goes).
 fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
     if let ron::Error::SuggestRawIdentifier(found) = &error.code
         && found.parse::<f64>().is_ok()
@@ -690,13 +779,6 @@ fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
         } else {
             format!("the name of a variant is expected here, not the number `{found}`")
         };
-    }
-    if matches!(error.code, ron::Error::ExpectedComma)
-        && before.ends_with(|c: char| c.is_ascii_digit())
-        && text[before.len()..].starts_with('.')
-    {
-        // `id: 1.5`: ron reads the whole number 1, then finds `.` where a comma goes.
-        return "a whole number is expected here, not a decimal".to_owned();
     }
     error.code.to_string()
 }
@@ -877,7 +959,15 @@ mod tests {
                 "(id: 1, position: (1.0, 1.0)",
                 "(id: 1.5, position: (1.0, 1.0)",
             ),
-            "bad.ron:4:20: vehicles[0]: a whole number is expected here, not a decimal",
+            "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not 1.5",
+        );
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "(id: 1, position: (1.0, 1.0)",
+                "(id: 1e3, position: (1.0, 1.0)",
+            ),
+            "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not 1e3",
         );
         // A syntax error before the key is read ends the path at what holds it.
         check(
@@ -939,7 +1029,8 @@ mod tests {
         check(
             Format::Ron,
             &VALID.replace("(id: 1, position: (1.0", "(id: 300u8, position: (1.0"),
-            "bad.ron:4:22: vehicles[0].id: Integer is out of bounds",
+            "bad.ron:4:19: vehicles[0].id: `300u8` does not fit its suffix's type, u8, which \
+             holds 0 to 255: write the number without the suffix",
         );
         // The bounds are the type's, signed or not, for any value read.
         #[derive(Debug, serde::Deserialize)]
@@ -1004,6 +1095,17 @@ mod tests {
             "bad.ron:4:54: vehicles[0]: the `(` opened at 4:14 is not closed before this `]`: a \
              `)` may be missing, or the `]` is one too many",
         );
+        // An entry's `)` missing before the next entry, with or without its comma.
+        let entry_unclosed = "bad.ron:7:5: vehicles[1]: the `(` opened at 6:5 is not closed \
+                              before this `(`, which begins the list's next entry: a `)` may be \
+                              missing";
+        for (from, to) in [
+            ("speed: 1.0),\n    (id: 3", "speed: 1.0,\n    (id: 3"),
+            ("speed: 1.0),\n    (id: 3", "speed: 1.0\n    (id: 3"),
+        ] {
+            let text = three("],").replacen(from, to, 1);
+            check(Format::Ron, &text, entry_unclosed);
+        }
         // One `)` too many.
         check(
             Format::Ron,

@@ -184,6 +184,10 @@ pub(crate) enum Unclosed {
     /// opened at `at` goes, after a finished entry: no entry of a list begins so, so the
     /// list's `]` is missing.
     FieldInList { at: TextPosition },
+    /// A `(` that begins a struct (`(id: ...`) stands where the next field of the struct
+    /// opened at `at` goes, and that struct is itself an entry of a list: the list's next
+    /// entry has begun, so the struct's `)` is missing.
+    EntryInStruct { at: TextPosition },
     /// The text ends at the error with `open` (opened at `at`) still open: the error stands
     /// past the last token, or at it (ron points at the last token it read when the text
     /// ends too soon, but also at a last token that is wrong in itself).
@@ -256,6 +260,18 @@ pub(crate) fn unclosed_bracket(text: &str, position: TextPosition) -> Option<Unc
             };
             let &(open, at) = open.last()?;
             Some(Unclosed::AtEnd { open, at, error_at })
+        }
+        TokenKind::Open('(')
+            if bracket == '('
+                && open.len() >= 2
+                && open[open.len() - 2].0 == '['
+                && matches!(
+                    tokens.get(here + 1).map(|t| &t.kind),
+                    Some(TokenKind::Key(_))
+                )
+                && tokens.get(here + 2).map(|t| &t.kind) == Some(&TokenKind::Colon) =>
+        {
+            Some(Unclosed::EntryInStruct { at })
         }
         TokenKind::Key(_) if bracket == '[' => {
             let colon_follows = tokens.get(here + 1).map(|t| &t.kind) == Some(&TokenKind::Colon);
@@ -449,7 +465,7 @@ impl Cursor<'_> {
     }
 }
 
-fn is_identifier_char(c: char) -> bool {
+pub(crate) fn is_identifier_char(c: char) -> bool {
     c.is_alphanumeric() || c == '_'
 }
 
@@ -645,6 +661,14 @@ mod tests {
         let field = |at| Some(Unclosed::FieldInList { at });
         assert_eq!(open_at("(a: [(x: 1),\n $y: 2])"), field(at(1, 5)));
         assert_eq!(open_at("(a: [(x: 1)\n $y: 2])"), field(at(1, 5)));
+        // A struct's next entry in a list where its own next field goes, with or without
+        // the comma after the last field; not a struct that is no list's entry, nor a
+        // bracket that begins no struct.
+        let entry = |at| Some(Unclosed::EntryInStruct { at });
+        assert_eq!(open_at("[(x: 1,\n $(x: 2)]"), entry(at(1, 2)));
+        assert_eq!(open_at("[(x: 1\n $(x: 2)]"), entry(at(1, 2)));
+        assert_eq!(open_at("(a: (x: 1, $(x: 2)))"), None);
+        assert_eq!(open_at("[(x: 1, $(2.0, 3.0))]"), None);
         // The end of the text with brackets open: the innermost.
         let end = |open, at| {
             Some(Unclosed::AtEnd {

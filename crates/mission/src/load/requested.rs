@@ -24,6 +24,23 @@ pub(super) enum IntegerType {
 }
 
 impl IntegerType {
+    /// The type a literal's suffix names (`u8` in `300u8`).
+    pub(super) fn of_suffix(suffix: &str) -> Option<Self> {
+        Some(match suffix {
+            "i8" => IntegerType::I8,
+            "i16" => IntegerType::I16,
+            "i32" => IntegerType::I32,
+            "i64" => IntegerType::I64,
+            "i128" => IntegerType::I128,
+            "u8" => IntegerType::U8,
+            "u16" => IntegerType::U16,
+            "u32" => IntegerType::U32,
+            "u64" => IntegerType::U64,
+            "u128" => IntegerType::U128,
+            _ => return None,
+        })
+    }
+
     /// The smallest and the largest value of the type, in decimal.
     pub(super) fn bounds(self) -> (String, String) {
         fn pair(min: impl ToString, max: impl ToString) -> (String, String) {
