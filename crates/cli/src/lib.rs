@@ -10,6 +10,7 @@
 
 pub mod assign;
 pub mod gui;
+mod out_dir;
 pub mod output;
 pub mod robust;
 pub mod rover;
@@ -27,6 +28,8 @@ use clap::{CommandFactory as _, Parser, Subcommand, ValueEnum};
 use uavplan_costmap::{CostMap, VisibilityGraph};
 use uavplan_geom::ShortNumber;
 use uavplan_mission::{Scenario, SearchScenario};
+
+pub(crate) use out_dir::{check_out_directory, write_out_files};
 
 /// Robust multi-UAV planning: scenarios, visibility graphs and cost maps.
 #[derive(Debug, Parser)]
@@ -409,44 +412,6 @@ fn graph_of(scenario: &Scenario, path: &Path) -> Result<VisibilityGraph> {
         .map_err(|(id, e)| anyhow::anyhow!("obstacle {id}: {e}"))
         .with_context(|| path.display().to_string())?;
     VisibilityGraph::build(&scene).with_context(|| path.display().to_string())
-}
-
-/// Checks that `--out` `directory` can take files named `names`, before any is written: the
-/// directory, if it exists, is a directory, and no name in it is taken by a directory (a link
-/// is replaced, not followed: only a directory itself is in the way).
-pub(crate) fn check_out_directory(directory: &Path, names: &[String]) -> Result<()> {
-    match std::fs::metadata(directory) {
-        Ok(metadata) if !metadata.is_dir() => {
-            bail!("--out {}: not a directory", directory.display())
-        }
-        Ok(_) => {
-            for name in names {
-                let path = directory.join(name);
-                if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
-                    bail!("cannot write {}: it is a directory", path.display());
-                }
-            }
-        }
-        // Not there yet (or not to be looked at: creating it says why).
-        Err(_) => {}
-    }
-    Ok(())
-}
-
-/// Writes `files` (name, text) into `--out` `directory`: every destination is checked first
-/// ([`check_out_directory`]), so that nothing is written when one cannot be; then the
-/// directory is created and each file written atomically.
-pub(crate) fn write_out_files(directory: &Path, files: &[(String, String)]) -> Result<()> {
-    let names: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
-    check_out_directory(directory, &names)?;
-    std::fs::create_dir_all(directory)
-        .with_context(|| format!("cannot create {}", directory.display()))?;
-    for (name, text) in files {
-        let path = directory.join(name);
-        uavplan_mission::write_atomically(&path, text.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    Ok(())
 }
 
 /// Writes a command's output to stdout: the one way the commands print. A reader that stops

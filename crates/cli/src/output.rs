@@ -210,7 +210,12 @@ pub fn replay_text(report: &ReplayReport) -> String {
         "-edges"
     );
     for step in &report.steps {
-        let speedup = step.scratch.total() / step.incremental.total().max(f64::MIN_POSITIVE);
+        // A step with nothing to update (an ignored event) takes no incremental time: no ratio.
+        let speedup = if step.incremental.total() > 0.0 {
+            format!("{:.1}x", step.scratch.total() / step.incremental.total())
+        } else {
+            "-".to_owned()
+        };
         let equal = match step.equal {
             Some(true) => "yes",
             Some(false) => "NO",
@@ -218,7 +223,7 @@ pub fn replay_text(report: &ReplayReport) -> String {
         };
         let _ = writeln!(
             out,
-            "{:>8.1}  {:<20} {:>11.3} {:>11.3} {:>11.3} {:>11.3} {:>7.1}x {:>6} {:>6}  {}",
+            "{:>8.1}  {:<20} {:>11.3} {:>11.3} {:>11.3} {:>11.3} {:>8} {:>6} {:>6}  {}",
             step.time,
             step.event,
             ms(step.incremental.visibility),

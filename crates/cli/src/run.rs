@@ -335,11 +335,9 @@ fn write_loss(text: &mut String, lost: &LostVehicle) {
 }
 
 /// Writes the pictures of `--out` into `directory`: `replan-<k>.svg` for every replan,
-/// `final.svg` and `timing.svg`. Every picture is drawn, and every destination checked (the
-/// directory, if it exists, is a directory; no picture's name is taken by a directory),
-/// before anything is written; then each file is written atomically, and the
-/// `replan-<k>.svg` files of an earlier run with `k` at or past this run's count are removed.
-/// Returns the names removed.
+/// `final.svg` and `timing.svg`. Every picture is drawn, then all are written or none
+/// ([`crate::write_out_files`]), and the `replan-<k>.svg` files of an earlier run with `k` at
+/// or past this run's count are removed. Returns the names removed.
 pub fn write_pictures(
     directory: &Path,
     scenario: &Scenario,
@@ -400,6 +398,11 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     };
     let report =
         run_mission(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
+    // The timeline first: the mission was flown, whether or not its pictures can be written.
+    match args.format {
+        Format::Json => crate::print_json(&run_document(&report))?,
+        Format::Text => crate::print_text(&run_text(&report))?,
+    }
     if let Some(directory) = &args.out {
         let stale = write_pictures(directory, &scenario, &report)?;
         let replans = match report.replans.len() {
@@ -420,10 +423,6 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
                 stale.join(", ")
             );
         }
-    }
-    match args.format {
-        Format::Json => crate::print_json(&run_document(&report))?,
-        Format::Text => crate::print_text(&run_text(&report))?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -113,6 +113,22 @@ fn unreachable_pairs_are_null_not_infinity() {
     assert!(stdout(&text).contains('-'));
 }
 
+/// An event that changes nothing takes no incremental time: its speedup is `-`, not the
+/// 300-digit quotient of a division by the smallest positive number.
+#[test]
+fn a_replay_step_with_nothing_to_update_has_no_speedup() {
+    let out = uavplan(&["replay", "crates/cli/tests/data/lost-in-popup.ron"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let step = text
+        .lines()
+        .find(|line| line.contains("VehicleLost(1)"))
+        .unwrap_or_else(|| panic!("no VehicleLost(1) step in\n{text}"));
+    let columns: Vec<&str> = step.split_whitespace().collect();
+    assert_eq!(columns[6], "-", "{step}");
+    assert!(text.contains("nothing to update"), "{text}");
+}
+
 /// Each bad file fails with exit 1 and the message that names file, line and fault.
 #[test]
 fn bad_scenarios_fail_with_located_errors() {

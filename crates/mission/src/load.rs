@@ -544,6 +544,9 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
             | ron::Error::ExpectedNamedStructLike(_)
             | ron::Error::ExpectedStructLike
     );
+    // A struct's next field name: after the comma that ends a field, a closing bracket of
+    // another kind is the struct's `)` missing.
+    let field_expected = matches!(error.code, ron::Error::ExpectedIdentifier);
     let what = |bracket: char| match bracket {
         '[' => "the list".to_owned(),
         _ => format!("the `{bracket}`"),
@@ -553,7 +556,7 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
             open,
             at: opened_at,
             found,
-        }) if structural || entry_expected => Some((
+        }) if structural || entry_expected || field_expected => Some((
             open,
             format!(
                 "{} opened at {opened_at} is not closed before this `{found}`: a `{}` may be \
@@ -767,6 +770,23 @@ fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
         );
     }
     let before = text_before(text, error.span.start);
+    if let ron::Error::ExpectedDifferentStructName { expected, found } = &error.code
+        && let Some(inside) = before.trim_end().strip_suffix('(')
+        && let variant = inside.trim_end()
+        && let variant = &variant
+            [variant.len() - (variant.len() - variant.trim_end_matches(is_identifier_char).len())..]
+        && !variant.is_empty()
+        && text[before.len()..]
+            .trim_start()
+            .strip_prefix(found.as_str())
+            .is_some_and(|rest| rest.trim_start().starts_with(':'))
+    {
+        // `PopUpTarget(id: 14, ...)`: the variant's brackets taken for the struct's.
+        return format!(
+            "`{variant}(...)` holds a whole {expected}, in its own brackets: write \
+             `{variant}(({found}: ...))`"
+        );
+    }
     if let ron::Error::SuggestRawIdentifier(found) = &error.code
         && found.parse::<f64>().is_ok()
     {
@@ -969,6 +989,16 @@ mod tests {
             ),
             "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not 1e3",
         );
+        // A pop-up event's struct written without its own brackets.
+        check(
+            Format::Ron,
+            &VALID.replace(
+                "\n)",
+                "\n  events: [(time: 1.0, event: PopUpTarget(id: 2, position: (5.0, 5.0), value: 1.0))],\n)",
+            ),
+            "bad.ron:6:43: events[0].event: `PopUpTarget(...)` holds a whole Target, in its own \
+             brackets: write `PopUpTarget((id: ...))`",
+        );
         // A syntax error before the key is read ends the path at what holds it.
         check(
             Format::Ron,
@@ -1106,6 +1136,13 @@ mod tests {
             let text = three("],").replacen(from, to, 1);
             check(Format::Ron, &text, entry_unclosed);
         }
+        // An entry's `)` missing before the list's `]`, with the comma after its last field.
+        check(
+            Format::Ron,
+            &VALID.replace("speed: 1.0)],", "speed: 1.0,],"),
+            "bad.ron:4:55: vehicles[0]: the `(` opened at 4:14 is not closed before this `]`: a \
+             `)` may be missing, or the `]` is one too many",
+        );
         // One `)` too many.
         check(
             Format::Ron,
@@ -1194,7 +1231,7 @@ mod tests {
             Format::Ron,
             &text,
             "bad.ron:3:10: world: min (0.0, 0.0) must be below and to the left of max (10.0, 0.0)\n\
-             bad.ron:4:14: vehicle 1: speed must be finite and > 0, not 0.0",
+             bad.ron:4:14: vehicle 1: speed must be finite and >= 0.001, not 0.0",
         );
     }
 
@@ -1227,7 +1264,7 @@ mod tests {
         check(
             Format::Ron,
             &format!("\u{feff}{}", VALID.replace("speed: 1.0", "speed: 0.0")),
-            "bad.ron:4:14: vehicle 1: speed must be finite and > 0, not 0.0",
+            "bad.ron:4:14: vehicle 1: speed must be finite and >= 0.001, not 0.0",
         );
     }
 

@@ -8,8 +8,11 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
+use uavplan_geom::ShortNumber;
+
 use crate::{
-    Event, LeftOutReason, MissionEnd, MissionReport, Position, ReplanRecord, SamRisk, Scenario,
+    Assigner, Event, LeftOutReason, MissionEnd, MissionReport, Position, ReplanRecord, SamRisk,
+    Scenario,
 };
 
 /// The Okabe-Ito palette (readable by colour-blind readers), with Tol's wine in the place of
@@ -25,11 +28,37 @@ const TARGET_COLOUR: &str = "#222222";
 /// engineer must look at. Its id stays in [`TARGET_COLOUR`], which reads over a no-fly site.
 const LEFT_OUT_COLOUR: &str = "#b2182b";
 
-/// The colour of each phase of a replan in [`timing_svg`], in [`PHASES`] order.
+/// The colour of each phase of a replan in [`timing_svg`], in [`phase_names`] order.
 const PHASE_COLOURS: [&str; 4] = ["#0072b2", "#56b4e9", "#e69f00", "#009e73"];
 
-/// The phases of a replan, in the order of their bars in [`timing_svg`] (left to right).
-const PHASES: [&str; 4] = ["visibility graph", "Dijkstra", "assignment (RHTA)", "paths"];
+/// The phases of a replan, in the order of their bars in [`timing_svg`] (left to right),
+/// the assignment's named by the report's assigner.
+fn phase_names(assigner: Assigner) -> [&'static str; 4] {
+    let assignment = match assigner {
+        Assigner::Rhta => "assignment (RHTA)",
+        Assigner::Greedy => "assignment (greedy)",
+        Assigner::Exact => "assignment (exact)",
+    };
+    ["visibility graph", "Dijkstra", assignment, "paths"]
+}
+
+/// The scenario's name as a picture's title writes it: with the planner of `report`, where
+/// it is not the default one (RHTA with nominal paths), so that pictures of runs that differ
+/// only in `--assigner` or `--alpha` tell which is which: `fig2-4 (greedy, alpha = 1)`.
+fn titled_name(name: &str, report: &MissionReport) -> String {
+    let mut planner = Vec::new();
+    if report.assigner != Assigner::Rhta {
+        planner.push(report.assigner.name().to_owned());
+    }
+    if let Some(alpha) = report.alpha {
+        planner.push(format!("alpha = {}", ShortNumber(alpha)));
+    }
+    if planner.is_empty() {
+        name.to_owned()
+    } else {
+        format!("{name} ({})", planner.join(", "))
+    }
+}
 
 /// The longer side of the world, in pixels.
 const PLOT_SIDE: f64 = 560.0;
@@ -196,11 +225,13 @@ pub fn trajectory_svg_with(
     let title = match record {
         Some((k, r)) => format!(
             "{}: replan {k} at t = {:.1} s ({})",
-            scenario.name, r.time, r.trigger
+            titled_name(&scenario.name, report),
+            r.time,
+            r.trigger
         ),
         None => format!(
             "{}: end of mission at t = {:.1} s ({})",
-            scenario.name,
+            titled_name(&scenario.name, report),
             report.end_time,
             match report.end {
                 MissionEnd::Complete => "complete",
@@ -374,8 +405,9 @@ pub fn timing_svg(report: &MissionReport) -> String {
         "<text class=\"title\" x=\"{}\" y=\"28\" font-size=\"16\">{}: planning time per \
          replan</text>",
         num(left),
-        escape(&report.scenario)
+        escape(&titled_name(&report.scenario, report))
     );
+    let phase_names = phase_names(report.assigner);
 
     // Axes, with a labelled line at every decade and a tick at each of its multiples.
     let _ = writeln!(
@@ -455,13 +487,13 @@ pub fn timing_svg(report: &MissionReport) -> String {
                 "<rect class=\"phase\" data-phase=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" \
                  height=\"{}\" fill=\"{}\"><title>replan {index}, {}: {} ({} of the \
                  replan)</title></rect>",
-                PHASES[phase],
+                phase_names[phase],
                 num(bars_left + (BAR_WIDTH + BAR_GAP) * phase as f64),
                 num(y),
                 num(BAR_WIDTH),
                 num(bottom - y),
                 PHASE_COLOURS[phase],
-                PHASES[phase],
+                phase_names[phase],
                 duration_label(seconds),
                 escape(&share_label(seconds, total))
             );
@@ -496,7 +528,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
     // The legend, the phases in the order of their bars, each with its time over the run.
     let legend_x = left + plot_width + 20.0;
     let run_total: f64 = totals.iter().sum();
-    for (phase, name) in PHASES.iter().enumerate() {
+    for (phase, name) in phase_names.iter().enumerate() {
         let y = plot_top + 10.0 + 36.0 * phase as f64;
         let seconds: f64 = phases.iter().map(|times| times[phase]).sum();
         let _ = writeln!(
@@ -514,7 +546,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
             x = num(legend_x + 20.0)
         );
     }
-    let y = plot_top + 10.0 + 36.0 * PHASES.len() as f64;
+    let y = plot_top + 10.0 + 36.0 * phase_names.len() as f64;
     let _ = writeln!(
         svg,
         "<line x1=\"{}\" y1=\"{line}\" x2=\"{}\" y2=\"{line}\" stroke=\"{TARGET_COLOUR}\" \
@@ -1763,7 +1795,8 @@ mod tests {
         num, scale_bar_length, share_label, timing_svg, trajectory_svg, trajectory_svg_with,
     };
     use crate::{
-        MissionOptions, MissionReport, MissionState, Position, ReplanSeconds, Scenario, run_mission,
+        Assigner, MissionOptions, MissionReport, MissionState, Position, ReplanSeconds, Scenario,
+        run_mission,
     };
 
     /// Two vehicles (the second slow, so that the first gets both targets), two targets
@@ -2479,6 +2512,36 @@ mod tests {
         assert_eq!(log_decades(0.01, 0.02), (-3, -1));
         assert_eq!(log_decades(1e-12, 2.0), (-9, 1));
         assert_eq!(log_decades(f64::INFINITY, 0.0), (-6, 0));
+    }
+
+    /// The timing plot said "assignment (RHTA)" whatever the assigner, and no title told a
+    /// greedy or robust run's pictures from the default run's.
+    #[test]
+    fn pictures_name_the_planner_where_it_is_not_the_default() {
+        let scenario = Scenario::from_ron_str(SCENARIO, "picture.ron").unwrap();
+        let fly = |assigner, alpha| {
+            let options = MissionOptions {
+                assigner,
+                alpha,
+                ..MissionOptions::default()
+            };
+            run_mission(&scenario, &options).unwrap()
+        };
+        let default = fly(Assigner::Rhta, None);
+        assert!(timing_svg(&default).contains(">assignment (RHTA)</text>"));
+        assert!(
+            trajectory_svg(&scenario, &default, None).contains(">picture test: end of mission")
+        );
+        let greedy = fly(Assigner::Greedy, Some(1.0));
+        let timing = timing_svg(&greedy);
+        assert!(timing.contains(">assignment (greedy)</text>"), "{timing}");
+        assert!(!timing.contains("RHTA"), "{timing}");
+        assert!(timing.contains(">picture test (greedy, alpha = 1): planning time per replan<"));
+        let panel = trajectory_svg(&scenario, &greedy, Some(1));
+        assert!(panel.contains(">picture test (greedy, alpha = 1): replan 1 at t = 10.0 s"));
+        let exact = fly(Assigner::Exact, None);
+        assert!(timing_svg(&exact).contains(">assignment (exact)</text>"));
+        assert!(trajectory_svg(&scenario, &exact, None).contains(">picture test (exact): end of"));
     }
 
     /// Replan k is `replan-<k>.svg` of `uavplan run --out`: its panel and its bar in the

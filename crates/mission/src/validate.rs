@@ -14,6 +14,22 @@ pub const MAX_COORDINATE: f64 = uavplan_geom::MAX_COORDINATE;
 
 pub(crate) use uavplan_geom::is_within_coordinate_range;
 
+/// The latest time a scenario may state, in seconds: an event's time, a vehicle's
+/// `available_at`, a window's ends, a gap after a target. Some 31,700 years, far beyond any
+/// mission, so that the times a mission reports stay numbers of a few digits (a time of
+/// 1e300 would print as 301 of them).
+pub const MAX_TIME: f64 = 1e12;
+
+/// The least speed of a vehicle, in metres per second: a millimetre a second. With every
+/// coordinate within [`MAX_COORDINATE`], such a vehicle crosses any world within some 3e12 s,
+/// where a speed of 1e-300 would take 1e309 s, beyond any `f64`.
+pub const MIN_SPEED: f64 = 1e-3;
+
+/// Whether `time` is a time a scenario may state: finite, at least 0 and at most [`MAX_TIME`].
+fn is_stated_time(time: f64) -> bool {
+    (0.0..=MAX_TIME).contains(&time)
+}
+
 /// The part of a scenario that a [`Problem`] is about.
 ///
 /// Indices are 0-based positions in the scenario's lists, as written in the file; they are
@@ -244,21 +260,29 @@ impl Checker {
             };
             self.check_duplicate(entity, "vehicle", &mut first_index, vehicle.id, index);
             self.check_position(entity, "", vehicle.position, world, &live_obstacles);
-            if !(vehicle.speed.is_finite() && vehicle.speed > 0.0) {
+            if !(vehicle.speed.is_finite() && vehicle.speed >= MIN_SPEED) {
                 let speed = vehicle.speed;
                 self.report(
                     entity,
-                    format!("speed must be finite and > 0, not {}", Number(speed)),
+                    format!(
+                        "speed must be finite and >= {}, not {}",
+                        Number(MIN_SPEED),
+                        Number(speed)
+                    ),
                 );
             }
             if vehicle.kind.trim().is_empty() {
                 self.report(entity, "kind must not be empty");
             }
-            if !(vehicle.available_at.is_finite() && vehicle.available_at >= 0.0) {
+            if !is_stated_time(vehicle.available_at) {
                 let time = vehicle.available_at;
                 self.report(
                     entity,
-                    format!("available_at must be finite and >= 0, not {}", Number(time)),
+                    format!(
+                        "available_at must be finite, >= 0 and <= {}, not {}",
+                        Number(MAX_TIME),
+                        Number(time)
+                    ),
                 );
             }
             live_vehicles.entry(vehicle.id).or_insert(vehicle.position);
@@ -323,10 +347,14 @@ impl Checker {
         for (index, timed) in scenario.events.iter().enumerate() {
             let time = timed.time;
             let entity = EntityRef::Event { index, time };
-            if !(time.is_finite() && time >= 0.0) {
+            if !is_stated_time(time) {
                 self.report(
                     entity,
-                    format!("time must be finite and >= 0, not {}", Number(time)),
+                    format!(
+                        "time must be finite, >= 0 and <= {}, not {}",
+                        Number(MAX_TIME),
+                        Number(time)
+                    ),
                 );
             } else {
                 if let Some((previous_index, previous_time)) = previous
@@ -494,11 +522,13 @@ impl Checker {
         }
         if let Some(window) = target.window {
             let (open, close) = (window.open, window.close);
-            if !(open.is_finite() && close.is_finite() && open >= 0.0) {
+            if !(is_stated_time(open) && close.is_finite() && close <= MAX_TIME) {
                 self.report(
                     entity,
                     format!(
-                        "{prefix}window must be finite and start at >= 0, not {}..{}",
+                        "{prefix}window must be finite, open at >= 0 and close at <= {}, not \
+                         {}..{}",
+                        Number(MAX_TIME),
                         Number(open),
                         Number(close)
                     ),
@@ -518,13 +548,14 @@ impl Checker {
             if after.target == target.id {
                 self.report(entity, format!("{prefix}cannot come after itself"));
             }
-            if !(after.gap.is_finite() && after.gap >= 0.0) {
+            if !is_stated_time(after.gap) {
                 let gap = after.gap;
                 self.report(
                     entity,
                     format!(
-                        "{prefix}gap after target {} must be finite and >= 0, not {}",
+                        "{prefix}gap after target {} must be finite, >= 0 and <= {}, not {}",
                         after.target,
+                        Number(MAX_TIME),
                         Number(gap)
                     ),
                 );
@@ -916,12 +947,12 @@ mod tests {
         check_field(
             "vehicles",
             "[(id: 1, position: (10.0, 5.0), speed: 0.0)]",
-            "vehicle 1: speed must be finite and > 0, not 0.0",
+            "vehicle 1: speed must be finite and >= 0.001, not 0.0",
         );
         check_field(
             "vehicles",
             "[(id: 1, position: (10.0, 5.0), speed: inf)]",
-            "vehicle 1: speed must be finite and > 0, not inf",
+            "vehicle 1: speed must be finite and >= 0.001, not inf",
         );
         check_field(
             "vehicles",
@@ -1017,7 +1048,7 @@ mod tests {
             "vehicles",
             r#"[(id: 1, position: (10.0, 5.0), speed: 1.0, kind: " ", available_at: -1.0)]"#,
             "vehicle 1: kind must not be empty\n\
-             vehicle 1: available_at must be finite and >= 0, not -1.0",
+             vehicle 1: available_at must be finite, >= 0 and <= 1e12, not -1.0",
         );
     }
 
@@ -1034,13 +1065,13 @@ mod tests {
             "target 1: kinds must not hold an empty name\n\
              target 1: window closes at 10.0 before it opens at 20.0\n\
              target 1: cannot come after itself\n\
-             target 1: gap after target 1 must be finite and >= 0, not -1.0\n\
+             target 1: gap after target 1 must be finite, >= 0 and <= 1e12, not -1.0\n\
              target 1: comes after target 9, which the scenario never has",
         );
         check_field(
             "targets",
             "[(id: 1, position: (50.0, 80.0), value: 1.0, window: Some((open: -1.0, close: inf)))]",
-            "target 1: window must be finite and start at >= 0, not -1.0..inf",
+            "target 1: window must be finite, open at >= 0 and close at <= 1e12, not -1.0..inf",
         );
     }
 
@@ -1168,14 +1199,39 @@ mod tests {
         );
         check_events(
             "[(time: 5e15, event: RemoveTarget(7)), (time: 1e12, event: RemoveTarget(8))]",
-            "event 0 at t=5e15: target 7 is not in the scenario at that time\n\
-             event 1 at t=1e12: comes after event 0 at t=5e15: events must be in non-decreasing time order\n\
+            "event 0 at t=5e15: time must be finite, >= 0 and <= 1e12, not 5e15\n\
+             event 0 at t=5e15: target 7 is not in the scenario at that time\n\
              event 1 at t=1e12: target 8 is not in the scenario at that time",
         );
         check_field(
             "vehicles",
             "[(id: 1, position: (10.0, 5.0), speed: 1.0, available_at: -1e12)]",
-            "vehicle 1: available_at must be finite and >= 0, not -1e12",
+            "vehicle 1: available_at must be finite, >= 0 and <= 1e12, not -1e12",
+        );
+    }
+
+    /// A time of 1e300 or a speed of 1e-300 validated, and the mission's report wrote its
+    /// times in 301 digits.
+    #[test]
+    fn times_and_speeds_are_bounded() {
+        check_field(
+            "vehicles",
+            "[(id: 1, position: (10.0, 5.0), speed: 1e-300, available_at: 1e300), \
+             (id: 2, position: (20.0, 5.0), speed: 0.001, available_at: 1e12)]",
+            "vehicle 1: speed must be finite and >= 0.001, not 1e-300\n\
+             vehicle 1: available_at must be finite, >= 0 and <= 1e12, not 1e300",
+        );
+        check_field(
+            "targets",
+            "[(id: 1, position: (50.0, 80.0), value: 1.0, window: Some((open: 0.0, close: 1e13))), \
+             (id: 2, position: (60.0, 80.0), value: 1.0, after: [(target: 1, gap: 1e300)]), \
+             (id: 3, position: (70.0, 80.0), value: 1.0, window: Some((open: 1e12, close: 1e12)))]",
+            "target 1: window must be finite, open at >= 0 and close at <= 1e12, not 0.0..1e13\n\
+             target 2: gap after target 1 must be finite, >= 0 and <= 1e12, not 1e300",
+        );
+        check_events(
+            "[(time: 1e12, event: RemoveTarget(1)), (time: 1e300, event: VehicleLost(1))]",
+            "event 1 at t=1e300: time must be finite, >= 0 and <= 1e12, not 1e300",
         );
     }
 
@@ -1231,7 +1287,7 @@ mod tests {
             "vehicles",
             "[(id: 1, position: (25.0, 25.0), speed: -1.0), (id: 1, position: (-1.0, 5.0), speed: 1.0)]",
             "vehicle 1: position (25.0, 25.0) is inside obstacle 1\n\
-             vehicle 1: speed must be finite and > 0, not -1.0\n\
+             vehicle 1: speed must be finite and >= 0.001, not -1.0\n\
              vehicle 1: duplicate id: the vehicle at index 0 has id 1 too\n\
              vehicle 1: position (-1.0, 5.0) is outside the world (0.0, 0.0)-(100.0, 100.0)",
         );
@@ -1246,16 +1302,16 @@ mod tests {
     fn event_times() {
         check_events(
             "[(time: -1.0, event: VehicleLost(1))]",
-            "event 0 at t=-1: time must be finite and >= 0, not -1.0",
+            "event 0 at t=-1: time must be finite, >= 0 and <= 1e12, not -1.0",
         );
         check_events(
             "[(time: NaN, event: VehicleLost(1))]",
-            "event 0 at t=NaN: time must be finite and >= 0, not NaN",
+            "event 0 at t=NaN: time must be finite, >= 0 and <= 1e12, not NaN",
         );
         // A huge time is written short, not as 301 digits.
         check_events(
             "[(time: -1e300, event: VehicleLost(1))]",
-            "event 0 at t=-1e300: time must be finite and >= 0, not -1e300",
+            "event 0 at t=-1e300: time must be finite, >= 0 and <= 1e12, not -1e300",
         );
         // Equal times are in order; only the first event out of order is named.
         check_events(

@@ -95,7 +95,7 @@ fn every_bad_entity_is_reported() {
         "
 tests/data/bad-entities.ron:7:5: vehicle 2: position (110.0, 5.0) is outside the world (0.0, 0.0)-(100.0, 100.0)
 tests/data/bad-entities.ron:8:5: vehicle 1: duplicate id: the vehicle at index 0 has id 1 too
-tests/data/bad-entities.ron:8:5: vehicle 1: speed must be finite and > 0, not 0.0
+tests/data/bad-entities.ron:8:5: vehicle 1: speed must be finite and >= 0.001, not 0.0
 tests/data/bad-entities.ron:11:5: target 1: position (25.0, 25.0) is inside obstacle 1
 tests/data/bad-entities.ron:13:5: target 3: value must be finite, >= 0 and <= 1e12, not -10.0
 tests/data/bad-entities.ron:17:5: obstacle 2: vertex 1 (105.0, 50.0) is outside the world (0.0, 0.0)-(100.0, 100.0)
@@ -116,7 +116,7 @@ tests/data/bad-events.ron:20:5: event 3 at t=30: target 1 is already in the scen
 tests/data/bad-events.ron:21:5: event 4 at t=40: vehicle 1: position (25.0, 25.0) is inside obstacle 1
 tests/data/bad-events.ron:22:5: event 5 at t=50: obstacle 2: covers target 2 at (70.0, 80.0)
 tests/data/bad-events.ron:23:5: event 6 at t=45: comes after event 5 at t=50: events must be in non-decreasing time order
-tests/data/bad-events.ron:24:5: event 7 at t=-5: time must be finite and >= 0, not -5.0
+tests/data/bad-events.ron:24:5: event 7 at t=-5: time must be finite, >= 0 and <= 1e12, not -5.0
 tests/data/bad-events.ron:24:5: event 7 at t=-5: obstacle 1 is not in the scenario at that time
 ",
     );

@@ -40,6 +40,7 @@ fn coordinates_of_1e300_are_refused_before_the_cost_map_overflows() {
     check_error(
         "huge-coordinates.ron",
         "tests/walkthrough/huge-coordinates.ron:3:10: world: max (1e300, 1e300) is too far out: coordinates must be within +-1e9 (a million kilometres)\n\
+         tests/walkthrough/huge-coordinates.ron:4:14: vehicle 1: speed must be finite and >= 0.001, not 1e-300\n\
          tests/walkthrough/huge-coordinates.ron:5:13: target 1: value must be finite, >= 0 and <= 1e12, not 1e300",
     );
 }
@@ -98,7 +99,7 @@ fn bad_after_constraints_are_listed_where_the_file_writes_them() {
         "problems-in-file-order.ron",
         "
 tests/walkthrough/problems-in-file-order.ron:7:5: target 2: comes after target 9, which the scenario never has
-tests/walkthrough/problems-in-file-order.ron:9:5: target 4: gap after target 8 must be finite and >= 0, not -1.0
+tests/walkthrough/problems-in-file-order.ron:9:5: target 4: gap after target 8 must be finite, >= 0 and <= 1e12, not -1.0
 tests/walkthrough/problems-in-file-order.ron:9:5: target 4: comes after target 8, which the scenario never has
 tests/walkthrough/problems-in-file-order.ron:11:15: SAM site 5: radius must be finite and > 0, not 0.0
 tests/walkthrough/problems-in-file-order.ron:12:25: uncertainty region 1: sigma must be finite and in [0, 0.57735] (1/sqrt(3): a uniform cost around the length stays >= 0), not 0.9
