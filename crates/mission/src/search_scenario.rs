@@ -432,7 +432,7 @@ mod tests {
             Format::Ron,
             &text,
             "bad.ron:11:23: parameters: planning_horizon (N_p) must be in 1..=8, not 0\n\
-             bad.ron:12:15: parameters: max_turn must be in [0, pi], not 10.0\n\
+             bad.ron:12:15: parameters: max_turn must be 0 or in [0.001, pi], not 10.0\n\
              bad.ron:13:22: parameters: sensor_accuracy must be in (0.5, 1] (at 0.5 a reading says nothing, below it a detection lowers P), not 7.5\n\
              bad.ron:14:28: parameters: tracking range must be finite and > 0, not -1.0\n\
              bad.ron:15:16: parameters: spreading rate and level must be in [0, 1], not 2.0 and 0.7",

@@ -78,12 +78,14 @@ fn world(moving: bool) -> SearchWorld {
                 radius: 12.0,
                 probability: 0.6,
                 growth: 0.0,
+                target: None,
             },
             PriorDisc {
                 center: Position(75.0, 30.0),
                 radius: 12.0,
                 probability: 0.6,
                 growth: 0.0,
+                target: None,
             },
         ],
         uavs: [(3.0, 3.0), (6.0, 3.0), (3.0, 6.0)]

@@ -25,10 +25,17 @@ pub struct SearchWorld {
     pub targets: Vec<TargetSpec>,
 }
 
+/// The least non-zero `max_turn`, radians per step: a UAV circling at it closes its circle
+/// in some 6,300 steps, which [`crate::is_viable`] walks for every leaf (at
+/// 1e-300 the count overflowed, and at 1e-9 it was billions of steps).
+pub const MIN_TURN: f64 = 1e-3;
+
 /// A disc of prior belief: cells whose centre is within `radius` of `center` start at
 /// `probability`. A disc with `growth > 0` stands for a moving target of unknown heading
 /// (sec. 4.4.3): its radius grows by `growth` per step, and its cells drift back towards
-/// `probability`, until a target is confirmed inside it.
+/// `probability`, until its target is found ("the circles ... grow radially in all
+/// directions before Targets 7, 8, and 9 are found"): the target `target` names, wherever it
+/// is confirmed, or without a `target`, any target confirmed inside the disc.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PriorDisc {
@@ -41,6 +48,11 @@ pub struct PriorDisc {
     /// Radial growth per step (0: a static prior).
     #[serde(default)]
     pub growth: f64,
+    /// The id of the target the disc stands for: the disc stops growing when that target is
+    /// found, inside the disc or out of it (a moving target may have driven far out of it by
+    /// then). `None`: when any target is found inside the disc.
+    #[serde(default)]
+    pub target: Option<u32>,
 }
 
 /// A UAV at the start of the mission.
@@ -440,6 +452,11 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
                 format!("growth must be finite and >= 0, not {:?}", disc.growth),
             );
         }
+        if let Some(id) = disc.target
+            && !world.targets.iter().any(|target| target.id == id)
+        {
+            report(part, format!("target {id} is not one of the targets"));
+        }
     }
     if world.uavs.is_empty() {
         report(ConfigPart::Team, "the team has no UAV".to_owned());
@@ -504,10 +521,17 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
                         format!("speed must be finite and > 0, not {:?}", road.speed),
                     );
                 }
-                if !(road.noise.is_finite() && road.noise >= 0.0) {
+                // Noise beyond the world's larger side moves a target no further (it is held
+                // to the world), and a noise of 1e308 overflows the draw's range.
+                let largest_noise = grid.width.max(grid.height) as f64;
+                if !(road.noise.is_finite() && (0.0..=largest_noise).contains(&road.noise)) {
                     report(
                         part,
-                        format!("noise must be finite and >= 0, not {:?}", road.noise),
+                        format!(
+                            "noise must be finite, >= 0 and <= {largest_noise:?} (the world's \
+                             larger side), not {:?}",
+                            road.noise
+                        ),
                     );
                 }
             }
@@ -529,9 +553,12 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
         ),
     );
     parameter(
-        p.max_turn.is_finite() && (0.0..=PI).contains(&p.max_turn),
+        p.max_turn == 0.0 || (MIN_TURN..=PI).contains(&p.max_turn),
         "max_turn",
-        format!("max_turn must be in [0, pi], not {:?}", p.max_turn),
+        format!(
+            "max_turn must be 0 or in [{MIN_TURN:?}, pi], not {:?}",
+            p.max_turn
+        ),
     );
     parameter(
         (1..=9).contains(&p.headings),
@@ -757,6 +784,68 @@ mod tests {
         );
     }
 
+    /// A road noise of 1e308 validated and then overflowed the first draw (a panic); a
+    /// max_turn of 1e-300 overflowed the viability walk's count; a disc could name a target
+    /// that is not there.
+    #[test]
+    fn numbers_that_break_the_simulation_are_refused() {
+        let world = SearchWorld {
+            grid: Grid {
+                width: 10,
+                height: 20,
+            },
+            prior: 0.5,
+            discs: vec![PriorDisc {
+                center: Position(5.0, 5.0),
+                radius: 2.0,
+                probability: 0.6,
+                growth: 0.1,
+                target: Some(9),
+            }],
+            uavs: vec![UavStart {
+                position: Position(1.0, 1.0),
+                heading: 0.0,
+            }],
+            targets: vec![TargetSpec {
+                id: 1,
+                motion: Motion::Road(Road {
+                    waypoints: vec![Position(1.0, 1.0), Position(8.0, 1.0)],
+                    speed: 1.0,
+                    noise: 1e308,
+                }),
+            }],
+        };
+        let parameters = SearchParameters {
+            max_turn: 1e-300,
+            ..SearchParameters::default()
+        };
+        let text: Vec<String> = validate(&world, &parameters)
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        assert_eq!(
+            text,
+            [
+                "disc 0: target 9 is not one of the targets",
+                "target 1: noise must be finite, >= 0 and <= 20.0 (the world's larger side), not 1e308",
+                "parameters: max_turn must be 0 or in [0.001, pi], not 1e-300",
+            ]
+        );
+        // At the bounds, nothing is refused.
+        let mut world = world;
+        world.discs[0].target = Some(1);
+        if let Motion::Road(road) = &mut world.targets[0].motion {
+            road.noise = 20.0;
+        }
+        for max_turn in [0.0, MIN_TURN, PI] {
+            let parameters = SearchParameters {
+                max_turn,
+                ..SearchParameters::default()
+            };
+            assert!(validate(&world, &parameters).is_empty(), "{max_turn}");
+        }
+    }
+
     /// A prior, a disc or a fan's level at or above Gamma would confirm cells no UAV has seen.
     #[test]
     fn beliefs_that_confirm_unseen_cells_are_refused() {
@@ -771,6 +860,7 @@ mod tests {
                 radius: 2.0,
                 probability: 0.85,
                 growth: 0.0,
+                target: None,
             }],
             uavs: vec![UavStart {
                 position: Position(1.0, 1.0),

@@ -17,7 +17,7 @@
 //! let world = SearchWorld {
 //!     grid: Grid { width: 40, height: 40 },
 //!     prior: 0.5,
-//!     discs: vec![PriorDisc { center: Position(20.0, 20.0), radius: 6.0, probability: 0.6, growth: 0.0 }],
+//!     discs: vec![PriorDisc { center: Position(20.0, 20.0), radius: 6.0, probability: 0.6, growth: 0.0, target: None }],
 //!     uavs: vec![UavStart { position: Position(2.0, 2.0), heading: 0.785 }],
 //!     targets: vec![TargetSpec { id: 1, motion: Motion::Static(Position(21.0, 19.0)) }],
 //! };
@@ -43,9 +43,9 @@ mod uncertainty;
 mod waypoint_tree;
 
 pub use config::{
-    ConfigPart, ConfigProblem, Cooperation, Motion, Normalisation, PriorDisc, Road, SearchError,
-    SearchParameters, SearchWorld, SpreadingParameters, TargetSpec, TrackingParameters, UavStart,
-    validate,
+    ConfigPart, ConfigProblem, Cooperation, MIN_TURN, Motion, Normalisation, PriorDisc, Road,
+    SearchError, SearchParameters, SearchWorld, SpreadingParameters, TargetSpec,
+    TrackingParameters, UavStart, validate,
 };
 pub use grid::{Grid, Position, wrap_angle};
 pub use objectives::{

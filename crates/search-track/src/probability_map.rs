@@ -79,6 +79,7 @@ impl ProbabilityMap {
     /// # Panics
     /// If `index` is not a cell of the grid (`index >= grid.cells()`).
     pub fn set(&mut self, index: usize, p: f64) {
+        debug_assert!(!p.is_nan(), "a probability of NaN for cell {index}");
         self.values[index] = p.clamp(0.0, 1.0);
     }
 

@@ -405,9 +405,7 @@ impl SearchSimulation {
                 for (cell, factor) in std::mem::take(&mut self.raised_by_fan[i]) {
                     let p = self.map.get(cell);
                     if !is_confirmed(p, gamma) {
-                        // An infinite factor is a raise from 0: back to 0.
-                        let cleared = odds(p) / factor;
-                        self.map.set(cell, cleared / (1.0 + cleared));
+                        self.map.set(cell, without_factor(p, factor));
                     }
                 }
                 estimate.measure(self.step, target.position, tracking);
@@ -439,7 +437,11 @@ impl SearchSimulation {
                 self.tracks[i] = Some(TrackEstimate::new(self.step, target.position, tracking));
             }
             for disc in &mut self.discs {
-                if disc.growing && disc.disc.center.distance(target.position) <= disc.radius {
+                let its_target = match disc.disc.target {
+                    Some(id) => id == target.id,
+                    None => disc.disc.center.distance(target.position) <= disc.radius,
+                };
+                if disc.growing && its_target {
                     disc.growing = false;
                 }
             }
@@ -520,14 +522,31 @@ fn paint_disc(map: &mut ProbabilityMap, center: Position, radius: f64, value: im
     );
 }
 
+/// The probability `p` with a fan's `factor` on its odds taken off (Eq. 4.1 multiplies the
+/// odds by each reading's likelihood ratio, so dividing by the fan's factor keeps every
+/// reading). A factor of infinity is a raise from P = 0, undone back to 0; a factor of 0 a
+/// pull down from P = 1, undone back to 1. Where a certain reading since (a perfect sensor,
+/// `sensor_accuracy` 1) meets a certain raise or pull the other way (0 / 0 or infinity /
+/// infinity on the odds), the reading stands: `p` is kept.
+fn without_factor(p: f64, factor: f64) -> f64 {
+    let cleared = odds(p) / factor;
+    if cleared.is_nan() {
+        p
+    } else if cleared.is_infinite() {
+        1.0
+    } else {
+        cleared / (1.0 + cleared)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::config::{Motion, Road, TargetSpec, UavStart};
 
-    /// One UAV far from one found moving target that it has lost sight of.
-    fn lost_target(clear_on_reacquire: bool) -> SearchSimulation {
-        let world = SearchWorld {
+    /// One UAV in a corner, one target on a road across the middle.
+    fn one_road_target() -> SearchWorld {
+        SearchWorld {
             grid: Grid {
                 width: 60,
                 height: 60,
@@ -546,7 +565,12 @@ mod tests {
                     noise: 0.0,
                 }),
             }],
-        };
+        }
+    }
+
+    /// One UAV far from one found moving target that it has lost sight of.
+    fn lost_target(clear_on_reacquire: bool) -> SearchSimulation {
+        let world = one_road_target();
         let mut parameters = SearchParameters::moving_targets();
         parameters.spreading.clear_on_reacquire = clear_on_reacquire;
         let mut simulation =
@@ -571,6 +595,51 @@ mod tests {
         simulation.uavs[0].position = simulation.targets[0].position;
         simulation.track(&tracking);
         [before, spread, simulation.map.values().to_vec()]
+    }
+
+    /// A disc that stands for a moving target stops growing when its target is found, far
+    /// out of the disc too: it kept pulling its cells back towards its probability for the
+    /// rest of the mission, since a target on a long road is seldom found inside its disc.
+    #[test]
+    fn a_disc_stops_growing_when_its_target_is_found_outside_it() {
+        let grown = |target: Option<u32>| {
+            let mut world = one_road_target();
+            world.discs = vec![PriorDisc {
+                center: Position(30.5, 30.5),
+                radius: 8.0,
+                probability: 0.7,
+                growth: 0.1,
+                target,
+            }];
+            let parameters = SearchParameters::moving_targets();
+            let mut simulation =
+                SearchSimulation::new(&world, &parameters, PlannerKind::Tree, 1).unwrap();
+            // The target has driven 20 cells up its road, out of the disc, and is seen.
+            simulation.targets[0].position = Position(30.5, 50.5);
+            let cell = simulation
+                .grid
+                .cell_of(simulation.targets[0].position)
+                .unwrap();
+            simulation.map.set(cell, 0.95);
+            simulation.confirm();
+            assert_eq!(simulation.found_at[0], Some(0));
+            simulation.discs[0].growing
+        };
+        assert!(!grown(Some(1)));
+        // A disc that names no target stops only for a target found inside it.
+        assert!(grown(None));
+    }
+
+    /// With a perfect sensor, a cell that the fan pulled down from P = 1 and the sensor then
+    /// read empty came back as NaN (0 / 0 on the odds), and so did any other cell pulled
+    /// down from 1.
+    #[test]
+    fn taking_a_fans_factor_off_keeps_a_probability() {
+        assert_eq!(without_factor(0.0, 0.0), 0.0);
+        assert_eq!(without_factor(1.0, f64::INFINITY), 1.0);
+        assert_eq!(without_factor(0.4, 0.0), 1.0);
+        assert_eq!(without_factor(0.4, f64::INFINITY), 0.0);
+        assert!((without_factor(0.5, 2.0) - 1.0 / 3.0).abs() < 1e-15);
     }
 
     #[test]

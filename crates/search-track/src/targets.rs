@@ -92,25 +92,18 @@ impl TargetState {
             return;
         };
         let total = progress.total();
-        let mut along = progress.along
-            + if progress.forward {
-                progress.road.speed
-            } else {
-                -progress.road.speed
-            };
-        // Bounce off the ends (a road shorter than a step just bounces again).
-        for _ in 0..4 {
-            if along > total {
-                along = 2.0 * total - along;
-                progress.forward = false;
-            } else if along < 0.0 {
-                along = -along;
-                progress.forward = true;
-            } else {
-                break;
-            }
-        }
-        progress.along = along.clamp(0.0, total);
+        // Back and forth along the road is forward along the road unfolded into a loop of
+        // twice its length (out, then back): a step of any length, even many times the
+        // road's, lands where the bounces off the ends would.
+        let period = 2.0 * total;
+        let unfolded = if progress.forward {
+            progress.along
+        } else {
+            period - progress.along
+        };
+        let u = (unfolded + progress.road.speed).rem_euclid(period);
+        progress.forward = u <= total;
+        progress.along = if progress.forward { u } else { period - u }.clamp(0.0, total);
         let nominal = progress.point_at(progress.along);
         let noise = progress.road.noise;
         let offset = if noise > 0.0 {
@@ -162,6 +155,38 @@ mod tests {
                 Position(1.0, 0.0),
                 Position(2.0, 0.0),
             ]
+        );
+    }
+
+    /// A step of more than about three times the road bounced four times and then stuck
+    /// the target at an end, still counted as moving.
+    #[test]
+    fn a_step_longer_than_the_road_still_bounces() {
+        let grid = Grid {
+            width: 20,
+            height: 20,
+        };
+        let spec = TargetSpec {
+            id: 1,
+            motion: Motion::Road(Road {
+                waypoints: vec![Position(5.0, 5.0), Position(15.0, 5.0)],
+                speed: 93.0,
+                noise: 0.0,
+            }),
+        };
+        let mut target = TargetState::new(&spec);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut seen = Vec::new();
+        for _ in 0..3 {
+            target.step(&grid, &mut rng);
+            seen.push(target.position);
+        }
+        // A step of 93 is 4 round trips of 20 and 13 more: from the start, 10 out and 3
+        // back (x = 12); then 7 back, the round trips and 6 out (x = 11); then 4 out, the
+        // round trips and 9 back (x = 6).
+        assert_eq!(
+            seen,
+            [Position(12.0, 5.0), Position(11.0, 5.0), Position(6.0, 5.0)]
         );
     }
 }

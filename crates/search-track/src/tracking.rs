@@ -114,8 +114,14 @@ impl TrackEstimate {
         self.class != Some(TargetClass::Static)
     }
 
-    /// The nominal predicted position in step `step` (eq. 4.13's f(x0, y0, v, theta)).
+    /// The nominal predicted position in step `step` (eq. 4.13's f(x0, y0, v, theta)). With
+    /// no heading known (a heading error of pi: a target found but not yet measured, or one
+    /// that has coasted long), the target may have gone any way, and the prediction is the
+    /// centre of the fan's ring, its last position: not a drift along a heading of 0.
     pub fn predicted_position(&self, step: u64, spreading: &SpreadingParameters) -> Position {
+        if self.heading_error >= PI {
+            return self.last_position;
+        }
         let t = self.effective_time(step, spreading);
         self.last_position.advanced(self.heading, self.speed * t)
     }
@@ -194,6 +200,22 @@ mod tests {
         let predicted = estimate.predicted_position(7, &spreading);
         assert!((predicted.0 - 24.0).abs() < 1e-9);
         assert_eq!(fan.density(predicted), 1.0);
+    }
+
+    /// A target found but not yet measured was predicted to drive east (heading 0) at the
+    /// prior speed, and J6 drew the UAVs there.
+    #[test]
+    fn a_target_of_unknown_heading_is_predicted_where_it_was_seen() {
+        let parameters = TrackingParameters::default();
+        let spreading = SpreadingParameters::default();
+        let estimate = TrackEstimate::new(10, Position(50.0, 50.0), &parameters);
+        assert_eq!(estimate.heading_error, PI);
+        for step in [10, 11, 13, 40] {
+            assert_eq!(
+                estimate.predicted_position(step, &spreading),
+                Position(50.0, 50.0)
+            );
+        }
     }
 
     #[test]

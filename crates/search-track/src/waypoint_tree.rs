@@ -57,7 +57,7 @@ pub fn is_viable(grid: &Grid, state: UavState, parameters: &SearchParameters) ->
     if turn <= 0.0 || parameters.headings < 2 {
         return false;
     }
-    let steps = (TAU / turn).ceil() as usize + 1;
+    let steps = ((TAU / turn).ceil() as usize).saturating_add(1);
     [turn, -turn].into_iter().any(|signed| {
         let mut s = state;
         (0..steps).all(|_| {

@@ -20,6 +20,7 @@ fn static_world() -> SearchWorld {
             radius: 8.0,
             probability: 0.6,
             growth: 0.0,
+            target: None,
         }],
         uavs: vec![
             UavStart {
@@ -125,6 +126,7 @@ fn a_found_moving_target_is_tracked_and_classified() {
             radius: 6.0,
             probability: 0.7,
             growth: 0.1,
+            target: None,
         }],
         uavs: vec![UavStart {
             position: Position(30.0, 15.0),

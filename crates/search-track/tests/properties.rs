@@ -58,6 +58,7 @@ fn mission() -> impl Strategy<Value = (SearchWorld, SearchParameters)> {
                         radius: 5.0,
                         probability: 0.7,
                         growth: 0.2,
+                        target: None,
                     }],
                     uavs,
                     targets: vec![

@@ -50,6 +50,11 @@ const DROP_STEPS: usize = 6;
 /// ("no clear convergence ... oscillates with large amplitudes"), which it gives no number for.
 const CONTRAST: f64 = 1.5;
 
+/// How far, in points, the tree's steady-state level may lie from the thesis's (30% with
+/// three moving targets, 35% with four) and agree: a sixth of the thesis's 30%, beside the
+/// 1-2 points its seeds' mean levels spread by.
+const LEVEL_TOLERANCE: f64 = 5.0;
+
 /// How many standard errors of the difference of two means make a difference shown, in the
 /// tracking histories' marks (Figs. 4-16 and 4-17).
 const APART: f64 = 2.0;
@@ -276,6 +281,18 @@ fn uncertainty_figure(
         both.describe_per_seed(raw_sd, 100.0, 1, " pts"),
     );
     let over = format!("over {half}");
+    let tree_level = 100.0 * tree.per_seed(level).mean;
+    let level_gap = tree_level - spec.thesis_level_percent;
+    let level_verdict = if level_gap.abs() > LEVEL_TOLERANCE {
+        format!(
+            "the tree settles {:.1} points {} the thesis's {:.0}% (the bar: {LEVEL_TOLERANCE:.0} points); ",
+            level_gap.abs(),
+            if level_gap < 0.0 { "below" } else { "above" },
+            spec.thesis_level_percent
+        )
+    } else {
+        String::new()
+    };
     let cleared_row = cleared_row(&both, &cleared, spec, title, id, ctx)?;
     let rows = vec![
         ReportRow::new(
@@ -286,7 +303,7 @@ fn uncertainty_figure(
             spec.thesis_level,
             ours_level.clone(),
             format!(
-                "{}neither of our curves is flat over {half}: each seed's straight-line trend there moves {} (random {}) points; \
+                "{}{level_verdict}neither of our curves is flat over {half}: each seed's straight-line trend there moves {} (random {}) points; \
                  the spreading model of an untracked target (rate 0.05 towards P = 0.7 over a fan \
                  of at most 15 cells) is ours: the thesis gives its shape, not its size; {}",
                 tree.quick_note(ctx),
@@ -294,7 +311,8 @@ fn uncertainty_figure(
                 describe(random.per_seed(drift), 100.0, 1, ""),
                 full_run_note(ctx, id, spec.full_level, &ours_level, &over)?,
             ),
-        ),
+        )
+        .differs_if(!level_verdict.is_empty()),
         ReportRow::new(
             format!(
                 "{figure} oscillation: sd of each seed's uncertainty about its straight-line trend over {half}, tree (random); \
@@ -485,9 +503,9 @@ impl Figure for Fig4_13 {
                 thesis_level: "settles near 30% (random: no clear convergence)",
                 thesis_oscillation: "tree settles; random: no clear convergence, oscillates with large amplitude (curve only)",
                 more_than: None,
-                full_level: "28.7% +- 4.7 [17.3, 36.4] (38.3% +- 3.2 [32.6, 44.1]) over steps 500-1000",
-                full_oscillation: "1.3 pts +- 0.4 [0.6, 2.1] (1.8 pts +- 0.6 [1.0, 3.6]); trend left in: 2.6 pts +- 0.5 [1.9, 3.5] (2.8 pts +- 1.0 [1.4, 5.2]) over steps 500-1000",
-                full_cleared: "1.7 pts +- 0.4 [0.8, 2.4] (3.2 pts +- 0.7 [2.1, 4.9]); level 23.3% +- 4.5 [14.6, 29.5] (23.3% +- 4.8 [13.2, 30.9]) over steps 500-1000",
+                full_level: "12.4% +- 1.2 [10.1, 14.9] (32.9% +- 1.9 [29.0, 36.0]) over steps 500-1000",
+                full_oscillation: "1.4 pts +- 0.5 [0.7, 2.5] (1.9 pts +- 0.7 [1.0, 3.4]); trend left in: 3.2 pts +- 0.8 [1.6, 4.8] (3.2 pts +- 1.1 [1.6, 5.3]) over steps 500-1000",
+                full_cleared: "1.8 pts +- 0.6 [1.1, 2.9] (3.5 pts +- 0.6 [2.6, 4.9]); level 7.4% +- 1.0 [5.6, 9.8] (15.0% +- 1.8 [11.7, 17.9]) over steps 500-1000",
                 thesis_level_percent: 30.0,
             },
             ctx,
@@ -514,9 +532,9 @@ impl Figure for Fig4_18 {
                 thesis_oscillation: "tree settles, oscillating more than with 3 moving targets; random does not keep a \
                                      constant level (curve only)",
                 more_than: Some(THREE_MOVING),
-                full_level: "31.0% +- 4.4 [24.9, 40.9] (42.5% +- 2.8 [36.5, 47.5]) over steps 500-1000",
-                full_oscillation: "1.9 pts +- 0.5 [0.9, 2.9] (1.9 pts +- 0.4 [1.3, 2.9]); trend left in: 2.9 pts +- 0.7 [1.3, 3.9] (2.8 pts +- 0.9 [1.6, 4.7]) over steps 500-1000",
-                full_cleared: "2.5 pts +- 0.5 [1.5, 3.5] (3.6 pts +- 0.5 [2.7, 4.8]); level 23.3% +- 6.2 [8.5, 32.4] (25.2% +- 4.3 [15.6, 31.5]) over steps 500-1000",
+                full_level: "16.4% +- 1.5 [12.9, 19.3] (37.1% +- 2.5 [31.2, 41.0]) over steps 500-1000",
+                full_oscillation: "1.6 pts +- 0.6 [0.9, 2.8] (2.0 pts +- 0.6 [1.1, 3.1]); trend left in: 3.8 pts +- 0.9 [1.9, 5.2] (3.1 pts +- 1.2 [1.1, 5.6]) over steps 500-1000",
+                full_cleared: "2.2 pts +- 0.4 [1.3, 2.8] (3.7 pts +- 0.5 [2.8, 4.8]); level 8.5% +- 0.6 [7.2, 9.2] (17.1% +- 1.6 [14.7, 20.2]) over steps 500-1000",
                 thesis_level_percent: 35.0,
             },
             ctx,
@@ -610,7 +628,7 @@ impl Figure for Fig4_14 {
                     full_run_note(
                         ctx,
                         self.id(),
-                        "8.9 +- 0.3 [8.0, 9.0] (8.9 +- 0.2 [8.0, 9.0]) by step 1000",
+                        "9.0 +- 0.0 [9.0, 9.0] (8.9 +- 0.2 [8.0, 9.0]) by step 1000",
                         &ours_found,
                         &format!("by step {}", tree.steps()),
                     )?
@@ -626,7 +644,7 @@ impl Figure for Fig4_14 {
                     full_run_note(
                         ctx,
                         self.id(),
-                        "step 372 +- 223 [106, 937] over 18 seeds; never by step 1000 in 2 of 20 (step 485 +- 236 [171, 951] over 19 seeds; never by step 1000 in 1 of 20)",
+                        "step 385 +- 186 [118, 860] over 20 seeds (step 485 +- 236 [171, 951] over 19 seeds; never by step 1000 in 1 of 20)",
                         &ours_first,
                         "",
                     )?
@@ -776,7 +794,7 @@ impl Figure for Fig4_15 {
                     full_run_note(
                         ctx,
                         self.id(),
-                        "step 393 +- 225 [120, 943] over 18 seeds; never by step 1000 in 2 of 20 (step 537 +- 235 [213, 974] over 18 seeds; never by step 1000 in 2 of 20)",
+                        "step 391 +- 195 [163, 868] over 20 seeds (step 537 +- 235 [213, 974] over 18 seeds; never by step 1000 in 2 of 20)",
                         &ours_first,
                         "",
                     )?
@@ -796,7 +814,7 @@ impl Figure for Fig4_15 {
                     full_run_note(
                         ctx,
                         self.id(),
-                        "0.05 moving called static, 0.00 static called moving (mean per seed), in 1 of 20 seeds (0.00 moving called static, 0.00 static called moving (mean per seed), in 0 of 20 seeds) at step 1000",
+                        "0.00 moving called static, 0.00 static called moving (mean per seed), in 0 of 20 seeds (0.00 moving called static, 0.00 static called moving (mean per seed), in 0 of 20 seeds) at step 1000",
                         &ours_wrong,
                         &format!("at step {}", tree.steps()),
                     )?
@@ -1102,7 +1120,7 @@ impl Figure for Fig4_16 {
             self.title(),
             self.id(),
             PlannerKind::Tree,
-            "any 61.6% +- 3.6 [53.1, 66.3]; moving 41.7% +- 3.3 [35.3, 47.7]; longest gap 30 +- 7 [18, 48] steps over steps 301-1000",
+            "any 65.8% +- 3.5 [58.0, 70.0]; moving 44.9% +- 3.0 [39.0, 49.9]; longest gap 27 +- 8 [15, 40] steps over steps 301-1000",
             ctx,
         )
     }
