@@ -25,6 +25,12 @@ pub struct SearchWorld {
     pub targets: Vec<TargetSpec>,
 }
 
+/// The most paths the waypoint tree may have, m^N_p (the thesis's: 3^3 = 27). A review's
+/// probe (release build, one UAV) planned 9^4 = 6,561 paths in 33 ms a step, 9^5 = 59,049 in
+/// 346 ms and 9^6 = 531,441 in 3.0 s with 161 MB; 9^8, which validation allowed before, would
+/// take minutes and some 13 GB a step.
+pub const MAX_TREE_PATHS: u64 = 100_000;
+
 /// The least non-zero `max_turn`, radians per step: a UAV circling at it closes its circle
 /// in some 6,300 steps, which [`crate::is_viable`] walks for every leaf (at
 /// 1e-300 the count overflowed, and at 1e-9 it was billions of steps).
@@ -573,6 +579,18 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
             p.planning_horizon
         ),
     );
+    // m^N_p paths per UAV per step: 9^8 (43 million) took minutes and gigabytes a step.
+    let paths = (p.headings as u64).saturating_pow(p.planning_horizon as u32);
+    parameter(
+        !((1..=9).contains(&p.headings) && (1..=8).contains(&p.planning_horizon))
+            || paths <= MAX_TREE_PATHS,
+        "planning_horizon",
+        format!(
+            "headings^planning_horizon (m^N_p, the waypoint tree's paths) must be at most \
+             {MAX_TREE_PATHS}, not {}^{} = {paths}",
+            p.headings, p.planning_horizon
+        ),
+    );
     parameter(
         (1..=p.planning_horizon.max(1)).contains(&p.execution_horizon),
         "execution_horizon",
@@ -830,6 +848,21 @@ mod tests {
                 "target 1: noise must be finite, >= 0 and <= 20.0 (the world's larger side), not 1e308",
                 "parameters: max_turn must be 0 or in [0.001, pi], not 1e-300",
             ]
+        );
+        // The waypoint tree is held to 100,000 paths.
+        let huge = SearchParameters {
+            headings: 9,
+            planning_horizon: 8,
+            execution_horizon: 1,
+            ..SearchParameters::default()
+        };
+        let text: Vec<String> = validate(&world, &huge)
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        assert!(
+            text.contains(&"parameters: headings^planning_horizon (m^N_p, the waypoint tree's paths) must be at most 100000, not 9^8 = 43046721".to_owned()),
+            "{text:?}"
         );
         // At the bounds, nothing is refused.
         let mut world = world;

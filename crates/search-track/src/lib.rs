@@ -43,8 +43,8 @@ mod uncertainty;
 mod waypoint_tree;
 
 pub use config::{
-    ConfigPart, ConfigProblem, Cooperation, MIN_TURN, Motion, Normalisation, PriorDisc, Road,
-    SearchError, SearchParameters, SearchWorld, SpreadingParameters, TargetSpec,
+    ConfigPart, ConfigProblem, Cooperation, MAX_TREE_PATHS, MIN_TURN, Motion, Normalisation,
+    PriorDisc, Road, SearchError, SearchParameters, SearchWorld, SpreadingParameters, TargetSpec,
     TrackingParameters, UavStart, validate,
 };
 pub use grid::{Grid, Position, wrap_angle};
