@@ -153,7 +153,7 @@ pub(crate) fn solve_horizon(
     let scale = petals
         .petals
         .iter()
-        .map(|p| p.objective())
+        .map(|p| p.objective().abs())
         .fold(0.0f64, f64::max)
         .max(f64::MIN_POSITIVE);
     let tolerance = 1e-9 * scale;

@@ -33,7 +33,9 @@ pub struct Petal {
     /// Sum of `value * discount^(arrival - t0)` over its targets, `t0` the
     /// [`Problem::planning_time`].
     pub score: f64,
-    /// Its cost-to-go (see `docs/rhta.md`), already weighted.
+    /// Its cost-to-go (see `docs/rhta.md`), already weighted, counted from what the
+    /// vehicle's empty petal earns (the cost-to-go from where it stands): negative for a
+    /// petal that ends where less is left to collect than where the vehicle stands.
     pub cost_to_go: f64,
 }
 
@@ -237,6 +239,13 @@ impl Context<'_> {
             time: self.state.ready[v],
             score: 0.0,
         };
+        // What the vehicle's empty petal (no petal chosen) earns: the cost-to-go from where
+        // it stands. Every petal's cost-to-go is counted relative to it (see `petal`).
+        let idle = if self.cost_to_go > 0.0 {
+            self.cost_to_go * self.best_next_value(v, &start, &[])
+        } else {
+            0.0
+        };
         let mut layer: Vec<Label> = vec![start];
         // Best petal per set (insensitive sets) and every petal (sensitive sets).
         let mut best: HashMap<Vec<u16>, Petal> = HashMap::new();
@@ -303,7 +312,7 @@ impl Context<'_> {
                         let work = (entries, labels, layer, best, every);
                         return Err(abandon(EnumerationStop::Deadline, work));
                     }
-                    let petal = self.petal(v, &label, &set);
+                    let petal = self.petal(v, &label, &set, idle);
                     if sensitive {
                         every.push(petal);
                     } else {
@@ -374,14 +383,18 @@ impl Context<'_> {
         Some(next)
     }
 
-    fn petal(&self, v: usize, label: &Label, set: &[u16]) -> Petal {
+    /// The petal of `label`; `idle` is the cost-to-go of the vehicle's empty petal, which
+    /// the MILP earns when it chooses no petal of `v`: the petal's cost-to-go is counted
+    /// relative to it, so that a vehicle is not paid a second estimate of the future only
+    /// for being given a target.
+    fn petal(&self, v: usize, label: &Label, set: &[u16], idle: f64) -> Petal {
         let targets: Vec<usize> = label
             .sequence
             .iter()
             .map(|&c| self.open[c as usize])
             .collect();
         let cost_to_go = if self.cost_to_go > 0.0 {
-            self.cost_to_go * self.best_next_value(v, label, set)
+            self.cost_to_go * self.best_next_value(v, label, set) - idle
         } else {
             0.0
         };

@@ -251,6 +251,37 @@ mod tests {
     }
 
     #[test]
+    fn a_vehicle_left_idle_keeps_its_cost_to_go() {
+        // Vehicle 1 reaches target 2 at t = 44 by way of target 1; slow vehicle 2 only at
+        // t = 64.4. The empty petal earned no cost-to-go, so giving vehicle 2 a petal paid
+        // it a second estimate of the future (33.9, for going back to target 1, which
+        // vehicle 1 visits) on top of vehicle 1's (44.1, for target 2 itself): the MILP chose
+        // [1] and [2] (objective 273.5 against 226.4), and the plan scored 302.0 instead of
+        // the optimal 310.6.
+        let problem = plane_problem(
+            vec![
+                (vehicle(1), (0.0, 0.0)),
+                (VehicleSpec::new(2, 0.75), (20.0, 0.0)),
+                (VehicleSpec::new(3, 0.75), (35.0, 0.0)),
+            ],
+            vec![
+                (TargetSpec::new(1, 120.0), (0.0, 7.0)),
+                (TargetSpec::new(2, 110.0), (0.0, 44.0)),
+                (TargetSpec::new(3, 70.0), (35.0, 15.0)),
+                (TargetSpec::new(4, 50.0), (40.0, 20.0)),
+            ],
+        );
+        let options = RhtaOptions::default();
+        let assignment = check(&problem, &options);
+        assert_eq!(
+            planned(&assignment),
+            vec![(1, vec![1, 2]), (2, vec![]), (3, vec![3, 4])]
+        );
+        let best = exact(&problem, &options).unwrap();
+        assert!((assignment.score - best.score).abs() <= 1e-9 * best.score);
+    }
+
+    #[test]
     fn a_target_that_demands_a_kind_gets_that_kind_even_from_afar() {
         let mut rover = vehicle(2);
         rover.kind = "rover".into();
