@@ -1061,17 +1061,28 @@ impl Mission {
         self.pending.push(WorldChange::RemoveTarget(target.id));
     }
 
-    /// Applies every event of the next event time, then replans.
+    /// Applies every event of the next event time, then replans, unless none of them
+    /// changed the world (a target removed after its visit, a vehicle lost twice): then the
+    /// plan stands.
     fn fire_events(&mut self) -> Result<(), MissionError> {
         let time = self.scenario.events[self.next_event].time;
         let mut labels = Vec::new();
+        let mut changed = false;
         while let Some(timed) = self.scenario.events.get(self.next_event)
             && timed.time == time
         {
             let event = timed.event.clone();
             self.next_event += 1;
             labels.push(event.label());
-            self.apply(&event)?;
+            changed |= self.apply(&event)?;
+        }
+        if !changed {
+            tracing::info!(
+                time,
+                events = %labels.join(", "),
+                "the events change nothing the plan knows: no replan"
+            );
+            return Ok(());
         }
         if self.vehicles.is_empty() {
             tracing::warn!(time, "every vehicle is lost: the mission ends");
@@ -1084,8 +1095,10 @@ impl Mission {
         self.replan(labels.join(", "))
     }
 
-    fn apply(&mut self, event: &Event) -> Result<(), MissionError> {
-        match event {
+    /// Applies `event` to the world; whether it changed anything.
+    fn apply(&mut self, event: &Event) -> Result<bool, MissionError> {
+        let pending = self.pending.len();
+        let moved = match event {
             Event::PopUpObstacle(obstacle) => {
                 let polygon = obstacle
                     .polygon()
@@ -1112,11 +1125,13 @@ impl Mission {
                     id: obstacle.id,
                     polygon,
                 });
+                false
             }
             Event::RemoveObstacle(id) => {
                 if self.obstacles.remove(id).is_some() {
                     self.pending.push(WorldChange::RemoveObstacle(*id));
                 }
+                false
             }
             Event::PopUpTarget(target) => {
                 if let std::collections::btree_map::Entry::Vacant(entry) =
@@ -1130,6 +1145,7 @@ impl Mission {
                         position: target.position.point(),
                     });
                 }
+                false
             }
             Event::RemoveTarget(id) => {
                 if self.targets.remove(id).is_some() {
@@ -1138,6 +1154,7 @@ impl Mission {
                 } else {
                     tracing::debug!(target = id, "removed target was already visited or missed");
                 }
+                false
             }
             Event::VehicleLost(id) => {
                 if self.vehicles.contains_key(id) {
@@ -1148,6 +1165,7 @@ impl Mission {
                     );
                     self.lose(*id, "VehicleLost event".to_owned());
                 }
+                false
             }
             Event::VehicleMoved { id, position } => {
                 if let Some(vehicle) = self.vehicles.get_mut(id) {
@@ -1162,10 +1180,14 @@ impl Mission {
                     }
                     vehicle.position = position.point();
                     vehicle.legs.clear();
+                    true
+                } else {
+                    false
                 }
             }
-        }
-        Ok(())
+        };
+        // A change the cost map takes, or a vehicle moved (which it finds for itself).
+        Ok(moved || self.pending.len() > pending)
     }
 
     fn lose(&mut self, id: u32, cause: String) {

@@ -744,9 +744,18 @@ impl Checker {
         match event {
             Event::PopUpObstacle(obstacle) => {
                 let id = obstacle.id;
-                let duplicate = timeline.obstacles.contains_key(&id);
-                if duplicate {
-                    self.report(entity, already_live("obstacle", id));
+                let holder = timeline.obstacles.get(&id).map(|(kind, _)| *kind);
+                let duplicate = holder.is_some();
+                match holder {
+                    Some("SAM site") => self.report(
+                        entity,
+                        format!(
+                            "obstacle {id}: id {id} is a no-fly SAM site's, in the scenario at that \
+                             time: no-fly SAM sites and obstacles share one id space"
+                        ),
+                    ),
+                    Some(_) => self.report(entity, already_live("obstacle", id)),
+                    None => {}
                 }
                 let prefix = format!("obstacle {id}: ");
                 let polygon =
@@ -1345,6 +1354,12 @@ mod tests {
         check_events(
             "[(time: 1.0, event: PopUpObstacle((id: 1, vertices: [(40.0, 40.0), (45.0, 40.0), (45.0, 45.0)])))]",
             "event 0 at t=1: obstacle 1 is already in the scenario at that time",
+        );
+        // An id taken by a no-fly SAM site says so: it read as an obstacle of that id.
+        check_field(
+            "events",
+            "[(time: 1.0, event: PopUpObstacle((id: 10, vertices: [(40.0, 40.0), (45.0, 40.0), (45.0, 45.0)])))],\n        sam_sites: [(id: 10, position: (80.0, 20.0), radius: 5.0)]",
+            "event 0 at t=1: obstacle 10: id 10 is a no-fly SAM site's, in the scenario at that time: no-fly SAM sites and obstacles share one id space",
         );
     }
 

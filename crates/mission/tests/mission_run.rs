@@ -131,6 +131,42 @@ fn a_lost_vehicle_gives_its_targets_back_to_the_pool() {
     );
 }
 
+/// Events that change nothing the plan knows (a target removed after its visit, a vehicle
+/// lost after a popped-up obstacle took it: what validation cannot foresee)
+/// replanned as if the world had changed.
+#[test]
+fn events_that_change_nothing_do_not_replan() {
+    let scenario = parse(
+        r#"(
+        name: "no-op events",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 0.0), speed: 1.0), (id: 2, position: (90.0, 5.0), speed: 0.1)],
+        targets: [(id: 1, position: (10.0, 20.0), value: 10.0), (id: 2, position: (90.0, 80.0), value: 10.0)],
+        events: [
+            (time: 5.0, event: PopUpObstacle((id: 1, vertices: [(80.0, 0.2), (99.0, 0.2), (99.0, 10.0), (80.0, 10.0)]))),
+            (time: 6.0, event: VehicleLost(2)),
+            (time: 30.0, event: RemoveTarget(1)),
+        ],
+    )"#,
+    );
+    let report = run(&scenario);
+    let triggers: Vec<(f64, &str)> = report
+        .replans
+        .iter()
+        .map(|r| (r.time, r.trigger.as_str()))
+        .collect();
+    assert_eq!(triggers, [(0.0, "start"), (5.0, "PopUpObstacle(1)")]);
+    assert_eq!(report.lost.len(), 1, "{:?}", report.lost);
+    assert_eq!(report.visited.len(), 2);
+    assert!(
+        report
+            .visited
+            .iter()
+            .any(|v| v.target == 1 && v.time < 30.0)
+    );
+    assert!(report.removed.is_empty(), "target 1 was visited at t=20");
+}
+
 #[test]
 fn losing_every_vehicle_ends_the_mission_with_a_report() {
     let scenario = parse(
