@@ -68,7 +68,6 @@ pub struct ReportRow {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Verdict {
     /// Ours bears the thesis's value or claim out (within the spread the row gives).
-    #[default]
     Agrees,
     /// Ours differs from the thesis's value, or supports its claim only weakly; the row says
     /// why.
@@ -78,6 +77,11 @@ pub enum Verdict {
     /// Nothing to compare: the thesis gives no value (or only a curve), or an absolute time
     /// of its own machine.
     NoComparison,
+    /// The thesis gives a value or a claim, but the row's code does not compare ours with it:
+    /// what a row says until its figure decides ([`ReportRow::differs_if`],
+    /// [`ReportRow::with_verdict`]), so that no row agrees by default.
+    #[default]
+    NotJudged,
 }
 
 impl Verdict {
@@ -88,6 +92,7 @@ impl Verdict {
             Verdict::Differs => "differs",
             Verdict::NotReproduced => "NOT REPRODUCED",
             Verdict::NoComparison => "no comparison",
+            Verdict::NotJudged => "not judged",
         }
     }
 }
@@ -95,7 +100,8 @@ impl Verdict {
 impl ReportRow {
     /// A row from its four cells. Its verdict is [`Verdict::NoComparison`] when the thesis
     /// cell gives no value ("-", "(not in the thesis ...)", "not reported ...", "plotted, not
-    /// printed"), else [`Verdict::Agrees`]; [`ReportRow::with_verdict`] says otherwise.
+    /// printed"), else [`Verdict::NotJudged`] until the figure compares ours with the
+    /// thesis's ([`ReportRow::differs_if`], [`ReportRow::with_verdict`]).
     pub fn new(
         item: impl Into<String>,
         thesis: impl Into<String>,
@@ -120,7 +126,7 @@ impl ReportRow {
             verdict: if no_value {
                 Verdict::NoComparison
             } else {
-                Verdict::Agrees
+                Verdict::NotJudged
             },
         }
     }
@@ -131,12 +137,15 @@ impl ReportRow {
         self
     }
 
-    /// The row with [`Verdict::Differs`] when `differs`, else as it is.
+    /// The row judged by the comparison `differs` of ours with the thesis's: [`Verdict::Differs`]
+    /// when it holds, else [`Verdict::Agrees`]. A row with nothing to compare stays so.
     pub fn differs_if(self, differs: bool) -> Self {
-        if differs {
+        if self.verdict == Verdict::NoComparison {
+            self
+        } else if differs {
             self.with_verdict(Verdict::Differs)
         } else {
-            self
+            self.with_verdict(Verdict::Agrees)
         }
     }
 }

@@ -209,10 +209,17 @@ fn push_summary(out: &mut String, rows: &[TableRow]) {
         0 => String::new(),
         n => format!(", and {n} are of figures that failed"),
     };
+    let not_judged = match count(Some(Verdict::NotJudged)) {
+        0 => String::new(),
+        n => format!(
+            ", {n} are not judged (the thesis gives a value or a claim that the row does not \
+             yet compare ours with)"
+        ),
+    };
     out.push_str(&format!(
         "Of the table's {} rows, {} agree with the thesis, {} differ from it, {} are not \
          reproduced, {} have nothing to compare (the thesis prints no value for them, or an \
-         absolute time of its own machine){failed}.\n\n",
+         absolute time of its own machine){not_judged}{failed}.\n\n",
         rows.len(),
         count(Some(Verdict::Agrees)),
         count(Some(Verdict::Differs)),
@@ -222,6 +229,7 @@ fn push_summary(out: &mut String, rows: &[TableRow]) {
     for (verdict, label) in [
         (Verdict::Differs, "Differ"),
         (Verdict::NotReproduced, "Not reproduced"),
+        (Verdict::NotJudged, "Not judged"),
     ] {
         if count(Some(verdict)) > 0 {
             out.push_str(&format!("- {label}: {}.\n", figures(verdict)));
@@ -265,9 +273,10 @@ mod tests {
                 id: "fig2-5b",
                 title: "Fig. 2-5(b)",
                 outcome: Ok(vec![
-                    ReportRow::new("cost map", "-90%", "-93%", ""),
+                    ReportRow::new("cost map", "-90%", "-93%", "").differs_if(false),
                     ReportRow::new("total | all", "-50%", "-41%", "our MILP is\nfaster")
                         .with_verdict(Verdict::Differs),
+                    ReportRow::new("level", "30%", "12%", ""),
                 ]),
             },
             FigureResult {
@@ -293,6 +302,7 @@ mod tests {
                 "| --- | --- | --- | --- | --- | --- |",
                 "| fig2-5b | cost map | -90% | -93% | agrees |  |",
                 "| fig2-5b | total \\| all | -50% | -41% | differs | our MILP is faster |",
+                "| fig2-5b | level | 30% | 12% | not judged |  |",
                 "| table3-2 | Table 3.2 |  | FAILED: HiGHS: infeasible | - |  |",
                 "| fig3-9 | Fig. 3-9 |  | see fig3-9.svg | no comparison |  |",
             ]
@@ -300,11 +310,13 @@ mod tests {
         assert!(report.contains("Mode: quick"));
         assert!(report.contains("Figures: 3 run, 1 failed."));
         assert!(report.contains(
-            "Of the table's 4 rows, 1 agree with the thesis, 1 differ from it, 0 are not \
+            "Of the table's 5 rows, 1 agree with the thesis, 1 differ from it, 0 are not \
              reproduced, 1 have nothing to compare (the thesis prints no value for them, or an \
-             absolute time of its own machine), and 1 are of figures that failed."
+             absolute time of its own machine), 1 are not judged (the thesis gives a value or a \
+             claim that the row does not yet compare ours with), and 1 are of figures that failed."
         ));
         assert!(report.contains("- Differ: fig2-5b.\n"));
+        assert!(report.contains("- Not judged: fig2-5b.\n"));
         assert!(!report.contains("- Not reproduced:"));
         assert_eq!(report, render(&results, true), "deterministic");
     }

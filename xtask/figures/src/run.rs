@@ -207,12 +207,10 @@ mod tests {
                 Behaviour::Succeed => Ok(FigureOutput {
                     svg: format!("<svg id=\"{}\"/>", self.id),
                     csv: crate::csv::to_string(&["quick"], [[ctx.quick.to_string()]]),
-                    rows: vec![ReportRow::new(
-                        format!("{} item", self.id),
-                        "1.0",
-                        "1.1",
-                        "rounding",
-                    )],
+                    rows: vec![
+                        ReportRow::new(format!("{} item", self.id), "1.0", "1.1", "rounding")
+                            .differs_if(false),
+                    ],
                 }),
                 Behaviour::Fail => Err(anyhow::anyhow!("solver gave up").context("solving")),
                 Behaviour::Panic => panic!("index out of bounds"),

@@ -748,6 +748,21 @@ fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
             k
         )
     });
+    // The first replan that assigned each late target (replan k is the thesis's
+    // re-assignment k, the start being 0).
+    let first_assigned: Vec<Option<usize>> = [14, 15, 16, 17]
+        .iter()
+        .map(|id| {
+            report
+                .replans
+                .iter()
+                .position(|r| r.assignment.values().any(|ts| ts.contains(id)))
+        })
+        .collect();
+    let every_other_visited = report.unassigned.is_empty()
+        && report.visited.len() == to_visit
+        && removed.contains(&8)
+        && removed.contains(&10);
     // Each late target: the replan that found it, the first that assigned it, and its visit.
     let late = [14, 15, 16, 17]
         .iter()
@@ -784,7 +799,8 @@ fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
                 report.replans.len().saturating_sub(1)
             ),
             "",
-        ),
+        )
+        .differs_if(report.replans.len() != 6),
         ReportRow::new(
             format!("Fig. 2-4 targets visited (our panel ({end_panel}), the whole trajectories)"),
             "every target but 8 and 10, whose positions were updated (thesis Fig. 2-4(n))",
@@ -800,19 +816,22 @@ fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
                 report.end_time
             ),
             "",
-        ),
+        )
+        .differs_if(!every_other_visited),
         ReportRow::new(
             "Fig. 2-4 vehicle 2 lost",
             "soon after the start (re-assignment 1)",
             format!("{lost}{lost_targets_moved}"),
             "",
-        ),
+        )
+        .differs_if(lost_replan != Some(1)),
         ReportRow::new(
             "Fig. 2-4 targets 14-17 assigned after they appear",
             "14, 15 at re-assignment 3; 16 at 4; 17 at 5",
             late,
             "",
-        ),
+        )
+        .differs_if(first_assigned != [Some(3), Some(3), Some(4), Some(5)]),
     ]
 }
 
@@ -988,7 +1007,8 @@ impl Figure for Fig2_5a {
                     }
                 ),
             )
-            .with_verdict(Verdict::Differs),
+            // Within 5 points of the thesis's 50%, as Fig. 2-5(b)'s rows weigh theirs.
+            .differs_if((reduction_total - 50.0).abs() > 5.0),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -204,6 +204,13 @@ impl Figure for Fig3_1 {
                     nominal.cost.inside
                 ),
                 "",
+            )
+            // The shortest of the sweep's routes, and through the region.
+            .differs_if(
+                nominal.cost.inside <= 0.0
+                    || sweep
+                        .iter()
+                        .any(|(_, run)| run.cost.length < nominal.cost.length - 1e-9),
             ),
             ReportRow::new(
                 format!("Fig. 3-1 robust path (ARSP, alpha = {ROBUST_ALPHA}): the same"),
@@ -217,7 +224,9 @@ impl Figure for Fig3_1 {
                     robust.cost.inside
                 ),
                 "",
-            ),
+            )
+            // Out of the region, and longer than the nominal path.
+            .differs_if(robust.cost.inside > 0.0 || robust.cost.length <= nominal.cost.length),
             ReportRow::new(
                 "Fig. 3-1 smallest alpha of the sweep that avoids the region",
                 "(not in the thesis: \"the choice depends on the trade-off\")",

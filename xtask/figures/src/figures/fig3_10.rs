@@ -11,7 +11,7 @@ use super::fig2_mission::panel_grid;
 use super::statistics::{Summary, median};
 use super::table3_2::{ALPHA, interleaved_medians};
 use crate::chart::{LineChart, Series, Style, XTicks, palette};
-use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, build_profile, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, build_profile, csv};
 
 /// Fig. 3-10.
 pub(crate) struct Fig3_10;
@@ -131,10 +131,11 @@ impl Figure for Fig3_10 {
             ),
             format!(
                 "{quick}ARSP is the same heap Dijkstra with two more labels (M and V) per node; \
-                 the thesis does not say how its ARSP was implemented"
+                 the thesis does not say how its ARSP was implemented; within a quarter of the \
+                 thesis's ratio agrees (a ratio of two times on different machines and code)"
             ),
         )
-        .with_verdict(Verdict::Differs)];
+        .differs_if((summary.mean / THESIS_RATIO - 1.0).abs() > 0.25)];
         Ok(FigureOutput { svg, csv, rows })
     }
 }

@@ -112,6 +112,15 @@ fn gap_excess_note(
     }
 }
 
+/// Whether a panel's largest gap is above [`THESIS_GAP`]: the exact one where the panel has
+/// it, else the simulated one by more than its `standard_error`.
+fn gap_above_thesis(exact: Option<Gap>, simulated: Gap, standard_error: f64) -> bool {
+    match exact {
+        Some(exact) => exact.value > THESIS_GAP,
+        None => simulated.value > THESIS_GAP + standard_error,
+    }
+}
+
 impl Figure for Fig3_2 {
     fn id(&self) -> &'static str {
         "fig3-2"
@@ -248,6 +257,11 @@ impl Figure for Fig3_2 {
                     if holds_b { "holds" } else { "VIOLATED" }
                 ),
                 why.join("; "),
+            )
+            .differs_if(
+                !(holds_a && holds_b)
+                    || gap_above_thesis(exact_gap_a, simulated_gap_a, standard_error)
+                    || gap_above_thesis(None, simulated_gap_b, standard_error),
             ),
             ReportRow::new(
                 "Fig. 3-2 bound and simulated error at n = 12 (identical)",

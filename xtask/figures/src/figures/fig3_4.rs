@@ -121,8 +121,11 @@ impl Figure for Fig3_4 {
                     index_through(0.04, 1)?,
                     index_through(0.04, 0)?
                 ),
-                "",
-            ),
+                "propagation's choice of path 2 at node 1 is ours by construction (the graph's \
+                 means and sigmas); what is measured is that path 1 is better end to end at \
+                 sigma_3 = 0.04, so keeping path 2 is wrong",
+            )
+            .differs_if(index_through(0.04, 0)? >= index_through(0.04, 1)?),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -7,9 +7,9 @@ use anyhow::Result;
 use super::figure_label;
 use super::table3_2::{
     ARSP_SCALE_WHY, Planner, change_row, distribution_chart, experiment, nominal_cost_summaries,
-    thesis_change,
+    nominal_differs, thesis_change,
 };
-use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
+use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
 /// One cost-distribution figure: its id, title and graph size.
 pub(crate) struct CostFigure {
@@ -116,22 +116,26 @@ impl Figure for CostFigure {
         };
         let label = figure_label(self.title);
         let (means, sds) = nominal_cost_summaries(&runs);
-        let mut rows = vec![ReportRow::new(
-            format!(
-                "{label} nominal mean and sd of path cost, {} nodes",
-                self.nodes
-            ),
-            if self.nodes == 200 {
-                "mean 3.53-4.39, sd 0.08-0.24"
-            } else {
-                "plotted, not printed"
-            },
-            format!(
-                "mean {:.3} [{:.3}, {:.3}], sd {:.4} [{:.4}, {:.4}]",
-                means.mean, means.min, means.max, sds.mean, sds.min, sds.max,
-            ),
-            note.trim_end_matches("; ").to_owned(),
-        )];
+        let mut rows = vec![
+            ReportRow::new(
+                format!(
+                    "{label} nominal mean and sd of path cost, {} nodes",
+                    self.nodes
+                ),
+                if self.nodes == 200 {
+                    "mean 3.53-4.39, sd 0.08-0.24"
+                } else {
+                    "plotted, not printed"
+                },
+                format!(
+                    "mean {:.3} [{:.3}, {:.3}], sd {:.4} [{:.4}, {:.4}]",
+                    means.mean, means.min, means.max, sds.mean, sds.min, sds.max,
+                ),
+                note.trim_end_matches("; ").to_owned(),
+            )
+            // At 200 nodes, our averages against Table 3.2's ranges; elsewhere nothing to compare.
+            .differs_if(nominal_differs(means, sds)),
+        ];
         for planner in Planner::ROBUST {
             let why = if planner == Planner::Arsp {
                 ARSP_SCALE_WHY
@@ -150,11 +154,7 @@ impl Figure for CostFigure {
                 &note,
                 why,
             );
-            rows.push(if self.nodes == 200 && planner == Planner::BertsimasSim {
-                row.with_verdict(Verdict::Differs)
-            } else {
-                row
-            });
+            rows.push(row);
         }
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -74,19 +74,22 @@ impl Figure for Fig4_2 {
         let main = &curves[1];
         let gains: Vec<f64> = main.windows(2).map(|w| w[1] - w[0]).collect();
         let shrinking = gains.windows(2).all(|w| w[1] < w[0]);
+        let rising = gains.iter().all(|&gain| gain > 0.0);
         let rows = vec![
             ReportRow::new(
                 "Fig. 4-2 P after 1, 2, 3 detections (zeta = 0.75)",
                 "rising, each step less (curve only)",
                 format!("{:.3}, {:.3}, {:.3}", main[1], main[2], main[3]),
                 "",
-            ),
+            )
+            .differs_if(!(rising && shrinking)),
             ReportRow::new(
                 "Fig. 4-2 the gain of each detection shrinks",
                 "yes",
                 if shrinking { "yes" } else { "no" },
                 "",
-            ),
+            )
+            .differs_if(!shrinking),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }
@@ -143,17 +146,15 @@ impl Figure for Fig4_3 {
             .iter()
             .map(|&p| (gap(p), p))
             .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        let u = |p: f64| UncertaintyMeasure::Quadratic.of(p);
         let rows = vec![
             ReportRow::new(
                 "Fig. 4-3 U at P = 0.5 and at P = 0, 1",
                 "1 and 0",
-                format!(
-                    "{} and {}",
-                    UncertaintyMeasure::Quadratic.of(0.5),
-                    UncertaintyMeasure::Quadratic.of(0.0)
-                ),
+                format!("{} and {}, {}", u(0.5), u(0.0), u(1.0)),
                 "",
-            ),
+            )
+            .differs_if(!((u(0.5) - 1.0).abs() < 1e-12 && u(0.0) == 0.0 && u(1.0) == 0.0)),
             ReportRow::new(
                 "Fig. 4-3 eq. 4.3 is flatter at both ends than eq. 4.4",
                 "yes",
@@ -168,7 +169,8 @@ impl Figure for Fig4_3 {
                     "no".to_owned()
                 },
                 "",
-            ),
+            )
+            .differs_if(!below_elsewhere),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }

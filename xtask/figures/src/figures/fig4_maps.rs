@@ -60,12 +60,15 @@ impl Figure for Fig4_6 {
 
     fn run(&self, _ctx: &Context) -> Result<FigureOutput> {
         let (svg, csv, mean) = initial_map(&scenario("fig4-5")?, self.title())?;
-        let rows = vec![ReportRow::new(
+        let rows =
+            vec![ReportRow::new(
             "Fig. 4-6/4-7 mean uncertainty at the start",
             "99.5%",
             format!("{:.1}%", 100.0 * mean),
-            "our own layout of four prior discs at P = 0.6",
-        )];
+            "our own layout of four prior discs at P = 0.6 (only their area sets the level); \
+             within 1 point agrees",
+        )
+        .differs_if((100.0 * mean - 99.5).abs() > 1.0)];
         Ok(FigureOutput { svg, csv, rows })
     }
 }
@@ -81,12 +84,15 @@ impl Figure for Fig4_12 {
 
     fn run(&self, _ctx: &Context) -> Result<FigureOutput> {
         let (svg, csv, mean) = initial_map(&scenario("fig4-11")?, self.title())?;
-        let rows = vec![ReportRow::new(
-            "Fig. 4-12/4-13 mean uncertainty at the start",
-            "about 100% (curve only)",
-            format!("{:.1}%", 100.0 * mean),
-            "",
-        )];
+        let rows = vec![
+            ReportRow::new(
+                "Fig. 4-12/4-13 mean uncertainty at the start",
+                "about 100% (curve only)",
+                format!("{:.1}%", 100.0 * mean),
+                "\"about\", read off a curve from 0 to 100%: within 2 points agrees",
+            )
+            .differs_if(100.0 * mean < 98.0),
+        ];
         Ok(FigureOutput { svg, csv, rows })
     }
 }

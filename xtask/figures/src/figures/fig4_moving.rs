@@ -633,6 +633,11 @@ impl Figure for Fig4_14 {
                         &format!("by step {}", tree.steps()),
                     )?
                 ),
+            )
+            // The tree finds every target in every seed, random search in some (the
+            // thesis's one run of it did).
+            .differs_if(
+                !(tree.per_seed(found).min == all as f64 && random.per_seed(found).max == all as f64),
             ),
             ReportRow::new(
                 "Fig. 4-14 first step at which every target is found, tree (random)",
@@ -781,6 +786,30 @@ impl Figure for Fig4_15 {
             describe_first_step(random, all_correct)
         );
         let ours_wrong = format!("{} ({})", wrong(tree), wrong(random));
+        // Earlier for the tree, as Fig. 4-14's row weighs it: a lead of APART standard
+        // errors of the difference of the means (over the seeds that get there), and no more
+        // seeds that never do.
+        let (firsts, random_firsts) = (
+            Summary::of(&first_steps(tree, all_correct)),
+            Summary::of(&first_steps(random, all_correct)),
+        );
+        let lead = firsts.standard_errors_to(&random_firsts);
+        let (tree_never, random_never) = (
+            tree.seeds() - firsts.count,
+            random.seeds() - random_firsts.count,
+        );
+        let earlier = firsts.count > 0
+            && (random_firsts.count == 0 || (lead >= APART && tree_never <= random_never));
+        let lead_words = if firsts.count > 0 && random_firsts.count > 0 {
+            format!(
+                "the tree gets there {:.0} steps earlier on average, {lead:.1} standard errors of the difference \
+                 (the bar: {APART:.0}), and never in {tree_never} of {} seeds against random search's {random_never}; ",
+                random_firsts.mean - firsts.mean,
+                tree.seeds()
+            )
+        } else {
+            String::new()
+        };
         let rows = vec![
             ReportRow::new(
                 format!(
@@ -789,7 +818,7 @@ impl Figure for Fig4_15 {
                 "earlier for the tree (curve only)",
                 ours_first.clone(),
                 format!(
-                    "{}{}",
+                    "{}{lead_words}{}",
                     tree.quick_note(ctx),
                     full_run_note(
                         ctx,
@@ -799,7 +828,8 @@ impl Figure for Fig4_15 {
                         "",
                     )?
                 ),
-            ),
+            )
+            .differs_if(!earlier),
             ReportRow::new(
                 format!(
                     "Fig. 4-15 wrong classifications at {}, tree (random)",

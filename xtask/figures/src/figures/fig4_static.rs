@@ -6,7 +6,7 @@ use anyhow::Result;
 use super::fig4_runs::{
     Axis, Runs, Step, TreeAgainstRandom, finished_rows, full_run_note, measured_at,
 };
-use crate::{Context, Figure, FigureOutput, ReportRow, Verdict};
+use crate::{Context, Figure, FigureOutput, ReportRow};
 
 /// Fig. 4-7.
 pub(crate) struct Fig4_7;
@@ -63,7 +63,12 @@ impl Figure for Fig4_7 {
                 full_run_note(ctx, self.id(), FULL_UNCERTAINTY, &ours, &at)?,
             ),
         )
-        .with_verdict(Verdict::Differs)];
+        // The thesis's one run of each planner within our seeds' range.
+        .differs_if({
+            let (tree_end, random_end) = (tree.per_seed(end), both.random.per_seed(end));
+            !((tree_end.min..=tree_end.max).contains(&0.075)
+                && (random_end.min..=random_end.max).contains(&0.23))
+        })];
         Ok(FigureOutput {
             svg,
             csv,
@@ -120,7 +125,13 @@ impl Figure for Fig4_8 {
                     tree.quick_note(ctx),
                     full_run_note(ctx, self.id(), FULL_FOUND, &ours_found, &by)?,
                 ),
-            ),
+            )
+            // The thesis's one run of each planner within our seeds' range.
+            .differs_if({
+                let (tree_found, random_found) = (tree.per_seed(found), random.per_seed(found));
+                !((tree_found.min..=tree_found.max).contains(&8.0)
+                    && (random_found.min..=random_found.max).contains(&6.0))
+            }),
             ReportRow::new(
                 format!(
                     "Fig. 4-8 seeds in which every target is found by {}, tree (random)",

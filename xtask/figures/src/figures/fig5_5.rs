@@ -233,12 +233,15 @@ impl Figure for Fig5_5 {
             } else {
                 format!("ARSP picked the {ours} route; the scenario's sigmas need retuning")
             };
-            rows.push(ReportRow::new(
-                format!("Fig. 5-5({letter}) route at alpha = {alpha}"),
-                format!("{thesis_route} route"),
-                cell,
-                why,
-            ));
+            rows.push(
+                ReportRow::new(
+                    format!("Fig. 5-5({letter}) route at alpha = {alpha}"),
+                    format!("{thesis_route} route"),
+                    cell,
+                    why,
+                )
+                .differs_if(ours != thesis_route),
+            );
         }
         let worst = runs
             .iter()

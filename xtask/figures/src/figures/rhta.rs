@@ -281,9 +281,11 @@ impl Figure for RhtaHorizon {
             .unwrap_or(0);
         // Against "smaller m, less load": m = 1 is not the fastest, or a longer horizon is
         // no slower than the one before (m = 2's row quotes the trade-off instead).
+        // m = 2 "the best trade-off": no other horizon both loses less and is faster.
         let differs = |k: usize| match k {
             0 => fastest != 0,
-            _ if HORIZONS[k] == 2 => false,
+            _ if HORIZONS[k] == 2 => (0..HORIZONS.len())
+                .any(|j| j != k && mean_loss[j] < mean_loss[k] && median_time[j] < median_time[k]),
             _ => median_time[k] <= median_time[k - 1],
         };
         let against_previous = |k: usize| -> String {

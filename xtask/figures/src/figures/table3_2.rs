@@ -514,27 +514,28 @@ impl Figure for Table3_2 {
                 s.max,
                 graphs(m.count)
             ),
-            format!("{note}{COST_SCALE_WHY}"),
-        ));
+            format!(
+                "{note}our graphs' averages (mean {:.2}, sd {:.3}) against the thesis's ranges; {COST_SCALE_WHY}",
+                m.mean, s.mean
+            ),
+        )
+        .differs_if(nominal_differs(m, s)));
         for planner in Planner::ROBUST {
             let why = match planner {
                 Planner::Arsp => format!("{}; and {ARSP_SCALE_WHY}", change_why(planner)),
                 _ => change_why(planner).to_owned(),
             };
-            rows.push(
-                change_row(
-                    &format!(
-                        "Table 3.2 {} change from nominal, 200 nodes",
-                        planner.name()
-                    ),
-                    thesis_change(planner),
-                    planner,
-                    &runs,
-                    &note,
-                    &why,
-                )
-                .differs_if(planner == Planner::BertsimasSim),
-            );
+            rows.push(change_row(
+                &format!(
+                    "Table 3.2 {} change from nominal, 200 nodes",
+                    planner.name()
+                ),
+                thesis_change(planner),
+                planner,
+                &runs,
+                &note,
+                &why,
+            ));
         }
         let keeps = |run: &&&GraphRun| {
             run.outcomes[&Planner::Arsp].path == run.outcomes[&Planner::Nominal].path
@@ -626,6 +627,17 @@ fn change_why(planner: Planner) -> &'static str {
 }
 
 /// The summaries over `runs` of the nominal path's Monte Carlo mean and sd of cost.
+/// Table 3.2's ranges of the nominal path's mean and sd of cost over its 8 graphs.
+pub(crate) const THESIS_NOMINAL_MEAN: (f64, f64) = (3.53, 4.39);
+pub(crate) const THESIS_NOMINAL_SD: (f64, f64) = (0.08, 0.24);
+
+/// Whether our graphs' average nominal mean and sd lie outside Table 3.2's ranges over its
+/// graphs (the costs' scale is calibrated, their spread is not).
+pub(crate) fn nominal_differs(means: Summary, sds: Summary) -> bool {
+    let within = |x: f64, (low, high): (f64, f64)| (low..=high).contains(&x);
+    !(within(means.mean, THESIS_NOMINAL_MEAN) && within(sds.mean, THESIS_NOMINAL_SD))
+}
+
 pub(crate) fn nominal_cost_summaries(runs: &[&GraphRun]) -> (Summary, Summary) {
     let of = |pick: fn(&Outcome) -> f64| -> Summary {
         let values: Vec<f64> = runs
@@ -660,17 +672,49 @@ pub(crate) fn change_row(
     }
     let means: Vec<f64> = changes.iter().map(|c| c.0).collect();
     let sds: Vec<f64> = changes.iter().map(|c| c.1).collect();
-    ReportRow::new(
+    let (mean_summary, sd_summary) = (Summary::of(&means), Summary::of(&sds));
+    // Each average against the thesis's, as two means apart by more than APART standard
+    // errors of their difference: ours over our graphs, the thesis's over its 8, taken to
+    // spread as ours do.
+    let apart = |ours: Summary, thesis: f64| {
+        let error = ours.sd * (1.0 / ours.count.max(1) as f64 + 1.0 / THESIS_GRAPHS as f64).sqrt();
+        let gap = (ours.mean - thesis).abs();
+        (gap > APART * error, gap / error.max(f64::MIN_POSITIVE))
+    };
+    let judged = thesis_table_3_2_average(planner).map(|(thesis_mean, thesis_sd)| {
+        let (mean_apart, mean_errors) = apart(mean_summary, thesis_mean);
+        let (sd_apart, sd_errors) = apart(sd_summary, thesis_sd);
+        (
+            mean_apart || sd_apart,
+            format!(
+                "the mean change is {mean_errors:.1} and the sd change {sd_errors:.1} standard errors of the \
+                 difference from the thesis's (the bar: {APART:.0}; the thesis's 8 graphs taken to spread as ours); "
+            ),
+        )
+    });
+    let row = ReportRow::new(
         item,
         thesis,
         format!(
             "mean {}, sd {}",
-            Summary::of(&means).describe(2, "%"),
-            Summary::of(&sds).describe(2, "%")
+            mean_summary.describe(2, "%"),
+            sd_summary.describe(2, "%")
         ),
-        format!("{note}{why}").trim_end_matches("; ").to_owned(),
-    )
+        format!(
+            "{note}{}{why}",
+            judged.as_ref().map_or("", |(_, words)| words.as_str())
+        )
+        .trim_end_matches("; ")
+        .to_owned(),
+    );
+    match judged {
+        Some((differs, _)) => row.differs_if(differs),
+        None => row,
+    }
 }
+
+/// How many standard errors of the difference two means may lie apart and agree.
+const APART: f64 = 2.0;
 
 /// The chart of Figs. 3-7, 3-8, 3-14 to 3-17(b) and Table 3.2: per robust planner, the
 /// change of mean and of sd from nominal on every graph, and their average over the graphs.

@@ -305,29 +305,33 @@ impl Figure for Table3_3 {
         );
         let note = quick_note(ctx);
         let samples = base_mc.costs.len();
-        let mut rows = vec![ReportRow::new(
-            format!(
-                "Table 3.3 distinct paths for alpha in [0, 50], seed {}",
-                shown.seed
-            ),
-            "4 (alpha 0, 1.125, 4.5, 5.625)",
-            format!(
-                "{} (alpha {})",
-                shown.solutions.len(),
-                shown
-                    .solutions
-                    .iter()
-                    .map(|s| s.alpha.to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            format!(
-                "{note}the thesis's graph and regions are only drawn (Fig. 3-11); ours are \
+        let mut rows = vec![
+            ReportRow::new(
+                format!(
+                    "Table 3.3 distinct paths for alpha in [0, 50], seed {}",
+                    shown.seed
+                ),
+                "4 (alpha 0, 1.125, 4.5, 5.625)",
+                format!(
+                    "{} (alpha {})",
+                    shown.solutions.len(),
+                    shown
+                        .solutions
+                        .iter()
+                        .map(|s| s.alpha.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+                format!(
+                    "{note}the thesis's graph and regions are only drawn (Fig. 3-11); ours are \
                  generated with the thesis's numbers (250 nodes, means 0.19 -+ 0.0285, sigma \
                  0.0089, ten times on uncertain arcs) and our own layout of arcs and regions, \
                  so the alphas of the switches differ"
-            ),
-        )];
+                ),
+            )
+            // On our own graph only the count of distinct paths compares.
+            .differs_if(shown.solutions.len() != THESIS_TABLE_3_3.len()),
+        ];
         for (k, s) in shown.solutions.iter().enumerate() {
             let thesis = THESIS_TABLE_3_3
                 .get(k)
@@ -408,8 +412,21 @@ impl Figure for Table3_3 {
                 Summary::of(&means).describe(2, "%"),
                 Summary::of(&sds).describe(2, "%")
             ),
-            format!("{note}beyond the thesis: the same generator with other seeds"),
-        ));
+            format!(
+                "{note}beyond the thesis: the same generator with other seeds; the thesis's graph taken \
+                 as one draw of it, each of its three numbers within our graphs' range agrees"
+            ),
+        )
+        .differs_if({
+            let within = |x: f64, values: &[f64]| {
+                let range = Summary::of(values);
+                (range.min..=range.max).contains(&x)
+            };
+            let number = |text: &str| text.parse::<f64>().unwrap_or(f64::NAN);
+            !(within(THESIS_TABLE_3_3.len() as f64, &counts)
+                && within(number(last.mean_increase), &means)
+                && within(-number(last.sd_reduction), &sds))
+        }));
         Ok(FigureOutput { svg, csv, rows })
     }
 }
@@ -462,20 +479,23 @@ impl Figure for Fig3_12 {
         let monotone = shown.solutions.windows(2).all(|w| {
             w[1].stats.mean >= w[0].stats.mean && w[1].stats.variance <= w[0].stats.variance
         });
-        let rows = vec![ReportRow::new(
-            "Fig. 3-12 mean against variance along the sweep",
-            "4 solutions; variance falls as the mean rises",
-            format!(
-                "{} solutions; {}",
-                shown.solutions.len(),
-                if monotone {
-                    "variance falls as the mean rises"
-                } else {
-                    "NOT monotone"
-                }
-            ),
-            quick_note(ctx),
-        )];
+        let rows = vec![
+            ReportRow::new(
+                "Fig. 3-12 mean against variance along the sweep",
+                "4 solutions; variance falls as the mean rises",
+                format!(
+                    "{} solutions; {}",
+                    shown.solutions.len(),
+                    if monotone {
+                        "variance falls as the mean rises"
+                    } else {
+                        "NOT monotone"
+                    }
+                ),
+                quick_note(ctx),
+            )
+            .differs_if(!monotone),
+        ];
         Ok(FigureOutput { svg, csv, rows })
     }
 }
@@ -546,18 +566,23 @@ impl Figure for Fig3_13 {
             &shown.solutions[0].cost,
             &shown.solutions[shown.solutions.len() - 1].cost,
         );
-        let rows = vec![ReportRow::new(
-            "Fig. 3-13 worst realization, nominal against most robust path",
-            "the robust path is protected against the worst case",
-            format!(
-                "nominal max {:.3}, robust max {:.3} (95th percentile {:.3} against {:.3})",
-                first.max,
-                last.max,
-                first.quantile(0.95),
-                last.quantile(0.95)
-            ),
-            quick_note(ctx),
-        )];
+        let rows = vec![
+            ReportRow::new(
+                "Fig. 3-13 worst realization, nominal against most robust path",
+                "the robust path is protected against the worst case",
+                format!(
+                    "nominal max {:.3}, robust max {:.3} (95th percentile {:.3} against {:.3})",
+                    first.max,
+                    last.max,
+                    first.quantile(0.95),
+                    last.quantile(0.95)
+                ),
+                quick_note(ctx),
+            )
+            // Protected: its worst and its 95th percentile below the nominal's, over the same
+            // realizations.
+            .differs_if(!(last.max < first.max && last.quantile(0.95) < first.quantile(0.95))),
+        ];
         Ok(FigureOutput { svg, csv, rows })
     }
 }
