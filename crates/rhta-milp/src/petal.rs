@@ -426,7 +426,23 @@ impl Context<'_> {
                     At::Target(i) => problem.target_travel(v, i, k),
                 },
             };
-            let arrival = (label.time + travel).max(problem.window(k).0);
+            let mut arrival = (label.time + travel).max(problem.window(k).0);
+            // Its "after" constraints whose predecessor's visit is timed, committed or in the
+            // petal: the gap after it. A predecessor still open elsewhere, whose visit is not
+            // timed yet, is not waited for, as before (ruling such targets out made RHTA
+            // worse on more random instances with "after" constraints than it made it better:
+            // 18 against 9 of 60).
+            for &(pred, gap) in &problem.predecessors[k] {
+                if let Some((_, t)) = self.state.committed[pred] {
+                    arrival = arrival.max(t + gap);
+                } else if let Some(position) = label
+                    .sequence
+                    .iter()
+                    .position(|&b| self.open[b as usize] == pred)
+                {
+                    arrival = arrival.max(label.arrivals[position] + gap);
+                }
+            }
             if arrival.is_finite() && arrival <= self.state.deadline[k] + TIME_TOLERANCE {
                 best = best.max(problem.visit_score(k, arrival, self.discount));
             }
@@ -503,6 +519,46 @@ mod tests {
         };
         let petals = enumerate(&problem, &state, 3, &enough, None).unwrap();
         assert!(!petals.is_empty());
+    }
+
+    /// The cost-to-go waits for a gap after a predecessor in the petal: target 2 must come
+    /// 50 s after target 1, so after the petal [1] the best next visit is at t = 60, not at
+    /// t = 20 when the vehicle could first reach it (which valued it at its bare arrival).
+    #[test]
+    fn the_cost_to_go_keeps_the_gap_after_a_predecessor_in_the_petal() {
+        let mut follower = TargetSpec::new(2, 100.0);
+        follower.after = vec![crate::AfterTarget {
+            target: 1,
+            gap: 50.0,
+        }];
+        let problem = plane_problem(
+            vec![(VehicleSpec::new(1, 1.0), (0.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (10.0, 0.0)),
+                (follower, (20.0, 0.0)),
+                (TargetSpec::new(3, 1.0), (30.0, 0.0)),
+            ],
+        );
+        let options = RhtaOptions {
+            horizon: 1,
+            ..RhtaOptions::default()
+        };
+        let state = PlanState::new(&problem);
+        let petals = enumerate(&problem, &state, 1, &options, None).unwrap();
+        let first = petals
+            .petals
+            .iter()
+            .find(|p| p.targets == [0])
+            .expect("the petal [1]");
+        let (w, lambda) = (options.cost_to_go, options.discount);
+        // What the empty petal earns, from the start: target 1 at t = 10 is the best.
+        let idle = w * 100.0 * lambda.powf(10.0);
+        let expected = w * 100.0 * lambda.powf(60.0) - idle;
+        assert!(
+            (first.cost_to_go - expected).abs() < 1e-9,
+            "{} against {expected}",
+            first.cost_to_go
+        );
     }
 
     /// An overflow stops only the vehicles after it, so that the first vehicle in order to
