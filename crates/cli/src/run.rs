@@ -335,9 +335,10 @@ fn write_loss(text: &mut String, lost: &LostVehicle) {
 }
 
 /// Writes the pictures of `--out` into `directory`: `replan-<k>.svg` for every replan,
-/// `final.svg` and `timing.svg`. Every picture is drawn, then all are written or none
-/// ([`crate::write_out_files`]), and the `replan-<k>.svg` files of an earlier run with `k` at
-/// or past this run's count are removed. Returns the names removed.
+/// `final.svg` and `timing.svg`. Every picture is drawn, then all are written or none (each
+/// to a temporary file, the earlier files set aside, then all renamed into place:
+/// `docs/mission.md`, "Output"), and the `replan-<k>.svg` files of an earlier run with `k`
+/// at or past this run's count are removed. Returns the names removed.
 pub fn write_pictures(
     directory: &Path,
     scenario: &Scenario,
