@@ -358,19 +358,13 @@ impl Context<'_> {
         let (open_time, _) = problem.window(j);
         let mut arrival = (label.time + travel).max(open_time);
         for &(k, gap) in &problem.predecessors[j] {
-            if let Some((_, t)) = self.state.committed[k] {
-                arrival = arrival.max(t + gap);
-            } else if let Some(position) = label
-                .sequence
-                .iter()
-                .position(|&b| self.open[b as usize] == k)
-            {
-                arrival = arrival.max(label.arrivals[position] + gap);
-            } else if !self.state.is_open(problem, k) {
-                return None;
+            match self.timed_visit(label, k) {
+                Some(t) => arrival = arrival.max(t + gap),
+                None if !self.state.is_open(problem, k) => return None,
+                // `k` is open: another vehicle's petal must visit it first, which the MILP
+                // enforces (a precedence row and the timing cuts).
+                None => {}
             }
-            // Otherwise `k` is open: another vehicle's petal must visit it first, which
-            // the MILP enforces (a precedence row and the timing cuts).
         }
         if !arrival.is_finite() || arrival > self.state.deadline[j] + TIME_TOLERANCE {
             return None;
@@ -381,6 +375,18 @@ impl Context<'_> {
         next.time = arrival;
         next.score += problem.visit_score(j, arrival, self.discount);
         Some(next)
+    }
+
+    /// When target `k` is visited, where that is timed for a petal at `label`: committed
+    /// before this horizon, or earlier in the petal.
+    fn timed_visit(&self, label: &Label, k: usize) -> Option<f64> {
+        self.state.committed[k].map(|(_, t)| t).or_else(|| {
+            label
+                .sequence
+                .iter()
+                .position(|&b| self.open[b as usize] == k)
+                .map(|position| label.arrivals[position])
+        })
     }
 
     /// The petal of `label`; `idle` is the cost-to-go of the vehicle's empty petal, which
@@ -433,14 +439,8 @@ impl Context<'_> {
             // worse on more random instances with "after" constraints than it made it better:
             // 18 against 9 of 60).
             for &(pred, gap) in &problem.predecessors[k] {
-                if let Some((_, t)) = self.state.committed[pred] {
+                if let Some(t) = self.timed_visit(label, pred) {
                     arrival = arrival.max(t + gap);
-                } else if let Some(position) = label
-                    .sequence
-                    .iter()
-                    .position(|&b| self.open[b as usize] == pred)
-                {
-                    arrival = arrival.max(label.arrivals[position] + gap);
                 }
             }
             if arrival.is_finite() && arrival <= self.state.deadline[k] + TIME_TOLERANCE {
