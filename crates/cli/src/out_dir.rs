@@ -1,6 +1,6 @@
-//! The `--out` folder of `run`, `search` and `rover`: its files are written all or none, so
-//! that the folder holds one run's pictures, never some of this run's beside an earlier
-//! run's.
+//! The `--out` folder of `run`, `search` and `rover`: a command's files are written all or
+//! none, so that its pictures are never some of this run's beside an earlier run's of the
+//! same names.
 
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -33,64 +33,85 @@ pub(crate) fn check_out_directory(directory: &Path, names: &[String]) -> Result<
 /// Writes `files` (name, text) into `--out` `directory`, all of them or none: every
 /// destination is checked first ([`check_out_directory`]) and the directory created; then
 ///
-/// 1. each text is written to a temporary file beside its destination (and synced);
-/// 2. each destination that exists is renamed aside, so that one that cannot be replaced
-///    (a file of another user in a sticky directory, say) stops the write before any
-///    destination has changed;
-/// 3. the temporary files are renamed into place, and the set-aside files removed.
+/// 1. each text is written to a new temporary file beside its destination (and synced);
+/// 2. each destination that exists is kept aside under a second name (a hard link, or a copy
+///    where links are refused), so that it can be put back;
+/// 3. each temporary file is renamed over its destination (a destination is never missing,
+///    even after a crash), and the kept files are removed.
 ///
-/// On an error in steps 1 to 3 every temporary file is removed, every set-aside file put
-/// back, and every installed one removed: the folder is as it was. Only a crash in between
-/// leaves temporary (`.NAME.PID-N.tmp`) or set-aside (`.NAME.PID-N.old`) files behind.
+/// On an error in steps 1 to 3 (a destination that cannot be replaced, such as another
+/// user's file in a sticky folder, fails its rename) every installed file is put back from
+/// what was kept (or removed, where nothing was there), and every temporary and kept file
+/// removed: the folder's files are as they were. Only a crash in between leaves temporary
+/// (`.NAME.PID-N.tmp`) or kept (`.NAME.PID-N.old`) files behind. A destination that was a
+/// link may come back as a copy of what it pointed to.
 pub(crate) fn write_out_files(directory: &Path, files: &[(String, String)]) -> Result<()> {
     let names: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
     check_out_directory(directory, &names)?;
     std::fs::create_dir_all(directory)
         .with_context(|| format!("cannot create {}", directory.display()))?;
-    let mut write = OutWrite::default();
-    let written = write.all(directory, files);
+    let mut write = StagedWrite::default();
+    let written = write.write_all(directory, files);
     if written.is_err() {
         write.undo();
     }
     written
 }
 
+/// One destination of [`write_out_files`], and what has been done for it so far.
+struct Staged {
+    /// The new text's temporary file.
+    temporary: PathBuf,
+    /// Where it goes.
+    destination: PathBuf,
+    /// The destination's earlier file, kept under this name; `None` where there was none.
+    kept: Option<PathBuf>,
+}
+
 /// What [`write_out_files`] has done so far, to undo it.
 #[derive(Default)]
-struct OutWrite {
-    /// (temporary file, its destination), in the order of the files.
-    staged: Vec<(PathBuf, PathBuf)>,
-    /// (destination, where its earlier file was set aside).
-    set_aside: Vec<(PathBuf, PathBuf)>,
+struct StagedWrite {
+    /// In the order of the files.
+    staged: Vec<Staged>,
     /// How many of `staged` are in place.
     installed: usize,
 }
 
-impl OutWrite {
-    fn all(&mut self, directory: &Path, files: &[(String, String)]) -> Result<()> {
+impl StagedWrite {
+    fn write_all(&mut self, directory: &Path, files: &[(String, String)]) -> Result<()> {
         for (name, text) in files {
-            let path = directory.join(name);
-            let temporary = sibling(&path, "tmp");
-            self.staged.push((temporary.clone(), path.clone()));
+            let destination = directory.join(name);
+            let temporary = sibling(&destination, "tmp");
+            self.staged.push(Staged {
+                temporary: temporary.clone(),
+                destination: destination.clone(),
+                kept: None,
+            });
             stage(&temporary, text.as_bytes())
-                .with_context(|| format!("cannot write {}", path.display()))?;
+                .with_context(|| format!("cannot write {}", destination.display()))?;
         }
-        for (_, path) in &self.staged {
-            if std::fs::symlink_metadata(path).is_ok() {
-                let aside = sibling(path, "old");
-                std::fs::rename(path, &aside)
-                    .with_context(|| format!("cannot replace {}", path.display()))?;
-                self.set_aside.push((path.clone(), aside));
+        for staged in &mut self.staged {
+            if std::fs::symlink_metadata(&staged.destination).is_ok() {
+                let kept = sibling(&staged.destination, "old");
+                std::fs::hard_link(&staged.destination, &kept)
+                    .or_else(|_| std::fs::copy(&staged.destination, &kept).map(|_| ()))
+                    .with_context(|| {
+                        format!(
+                            "cannot keep {} to put it back",
+                            staged.destination.display()
+                        )
+                    })?;
+                staged.kept = Some(kept);
             }
         }
-        for (temporary, path) in &self.staged {
-            std::fs::rename(temporary, path)
-                .with_context(|| format!("cannot write {}", path.display()))?;
+        for staged in &self.staged {
+            std::fs::rename(&staged.temporary, &staged.destination)
+                .with_context(|| format!("cannot replace {}", staged.destination.display()))?;
             self.installed += 1;
         }
-        for (_, aside) in std::mem::take(&mut self.set_aside) {
+        for kept in self.staged.iter().filter_map(|s| s.kept.as_ref()) {
             // Best effort: every file of this run is in place.
-            let _ = std::fs::remove_file(aside);
+            let _ = std::fs::remove_file(kept);
         }
         Ok(())
     }
@@ -98,23 +119,34 @@ impl OutWrite {
     /// Puts the folder back as it was (best effort: the error being returned is the one that
     /// matters).
     fn undo(&mut self) {
-        for (index, (temporary, path)) in self.staged.iter().enumerate() {
-            let _ = std::fs::remove_file(if index < self.installed {
-                path
-            } else {
-                temporary
-            });
-        }
-        for (path, aside) in &self.set_aside {
-            let _ = std::fs::rename(aside, path);
+        for (index, staged) in self.staged.iter().enumerate() {
+            let installed = index < self.installed;
+            match (&staged.kept, installed) {
+                (Some(kept), true) => {
+                    let _ = std::fs::rename(kept, &staged.destination);
+                }
+                (None, true) => {
+                    let _ = std::fs::remove_file(&staged.destination);
+                }
+                (kept, false) => {
+                    let _ = std::fs::remove_file(&staged.temporary);
+                    if let Some(kept) = kept {
+                        let _ = std::fs::remove_file(kept);
+                    }
+                }
+            }
         }
     }
 }
 
-/// Writes and syncs `bytes` to a new file `path`.
+/// Writes and syncs `bytes` to a new file `path` (never one that is there already, nor
+/// through a link someone left at the name).
 fn stage(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     use std::io::Write as _;
-    let mut file = std::fs::File::create(path)?;
+    let mut file = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(path)?;
     file.write_all(bytes)?;
     file.sync_all()
 }
@@ -183,30 +215,41 @@ mod tests {
         std::fs::remove_dir_all(&directory).unwrap();
     }
 
-    /// An error after some destinations were set aside and some installed puts every one
-    /// back.
+    /// An error after the earlier files were kept and some new ones installed puts every
+    /// earlier file back and removes the new ones, whichever step it came at.
     #[test]
-    fn undo_puts_back_what_was_set_aside_and_removes_what_was_installed() {
+    fn undo_puts_back_what_was_kept_and_removes_what_is_new() {
         let directory = std::env::temp_dir().join(format!("uavplan-out-{}-c", std::process::id()));
-        let _ = std::fs::remove_dir_all(&directory);
-        write_out_files(&directory, &files(&["a.svg", "b.svg"], "earlier")).unwrap();
-        let mut write = OutWrite::default();
-        for name in ["a.svg", "b.svg", "c.svg"] {
-            let path = directory.join(name);
-            let temporary = sibling(&path, "tmp");
-            stage(&temporary, b"later").unwrap();
-            write.staged.push((temporary, path));
+        for installed in 0..=3 {
+            let _ = std::fs::remove_dir_all(&directory);
+            write_out_files(&directory, &files(&["a.svg", "b.svg"], "earlier")).unwrap();
+            let mut write = StagedWrite::default();
+            for name in ["a.svg", "b.svg", "c.svg"] {
+                let destination = directory.join(name);
+                let temporary = sibling(&destination, "tmp");
+                stage(&temporary, b"later").unwrap();
+                let kept = (name != "c.svg").then(|| {
+                    let kept = sibling(&destination, "old");
+                    std::fs::hard_link(&destination, &kept).unwrap();
+                    kept
+                });
+                write.staged.push(Staged {
+                    temporary,
+                    destination,
+                    kept,
+                });
+            }
+            for staged in &write.staged[..installed] {
+                std::fs::rename(&staged.temporary, &staged.destination).unwrap();
+            }
+            write.installed = installed;
+            write.undo();
+            assert_eq!(
+                listing(&directory),
+                files(&["a.svg", "b.svg"], "earlier"),
+                "{installed} installed"
+            );
         }
-        for name in ["a.svg", "b.svg"] {
-            let (path, aside) = (directory.join(name), sibling(&directory.join(name), "old"));
-            std::fs::rename(&path, &aside).unwrap();
-            write.set_aside.push((path, aside));
-        }
-        let (temporary, path) = &write.staged[0];
-        std::fs::rename(temporary, path).unwrap();
-        write.installed = 1;
-        write.undo();
-        assert_eq!(listing(&directory), files(&["a.svg", "b.svg"], "earlier"));
         std::fs::remove_dir_all(&directory).unwrap();
     }
 }

@@ -494,6 +494,11 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
     }
     let report =
         run_rover(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
+    // The result first: the drive is done whatever happens to its picture.
+    match args.format {
+        Format::Json => crate::print_json(&RoverDoc::of(&report))?,
+        Format::Text => crate::print_text(&rover_text(&report))?,
+    }
     if let Some(directory) = &args.out {
         let clearance = if report.plan.clearance > 0.0 {
             format!(", clearance {} m", report.plan.clearance)
@@ -511,10 +516,6 @@ pub fn run(args: &RoverArgs) -> Result<ExitCode> {
         );
         let svg = scenario_svg(&scenario, Some(&report), &title, 720.0, true);
         crate::write_out_files(directory, &[("rover.svg".to_owned(), svg)])?;
-    }
-    match args.format {
-        Format::Json => crate::print_json(&RoverDoc::of(&report))?,
-        Format::Text => crate::print_text(&rover_text(&report))?,
     }
     Ok(ExitCode::SUCCESS)
 }

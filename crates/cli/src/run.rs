@@ -397,6 +397,11 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         assigner: args.assigner.into(),
         rhta,
     };
+    // An --out that cannot take the pictures is said before the flight, not after it (and
+    // checked again before anything is written).
+    if let Some(directory) = &args.out {
+        crate::check_out_directory(directory, &[])?;
+    }
     let report =
         run_mission(&scenario, &options).with_context(|| args.scenario.display().to_string())?;
     // The timeline first: the mission was flown, whether or not its pictures can be written.

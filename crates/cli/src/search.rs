@@ -704,6 +704,11 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
     }
     let run = search_run(&scenario, args.planner, steps, args.seed, &heatmap_steps)
         .with_context(|| args.scenario.display().to_string())?;
+    // The result first: the run is done whatever happens to its pictures.
+    match args.format {
+        Format::Json => crate::print_json(&run.doc)?,
+        Format::Text => crate::print_text(&search_text(&run.doc))?,
+    }
     if let Some(directory) = &args.out {
         let title = format!("{} ({})", run.doc.scenario, run.doc.planner);
         let roads = roads(&scenario);
@@ -730,10 +735,6 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
             directory.display(),
             names.join(", ")
         );
-    }
-    match args.format {
-        Format::Json => crate::print_json(&run.doc)?,
-        Format::Text => crate::print_text(&search_text(&run.doc))?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -463,9 +463,9 @@ struct RonFault {
 /// - a position in the blank before the value at fault (ron starts some spans there) moves to
 ///   the value;
 /// - where the parser wanted a separator or a closing bracket (not a value of some type), a
-///   closing bracket of the wrong kind, or a field name where a list's next entry goes, says
-///   which bracket is still open; so does the end of the file with one open
-///   ([`unclosed_bracket`]);
+///   closing bracket of the wrong kind, a field name where a list's next entry goes, or a
+///   list's next entry where a struct's next field goes, says which bracket is still open; so
+///   does the end of the file with one open ([`unclosed_bracket`]);
 /// - an optional value's `Some` written oddly (`some(...)`, `Some(open: ...)`) says how to
 ///   write it;
 /// - otherwise [`ron_message`].
@@ -518,8 +518,14 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
         // `id: 1e3`: ron read a whole number and found a letter in it.
         return plain(at, whole_number(integer, written));
     }
-    if matches!(error.code, ron::Error::ExpectedComma)
-        && let Some(integer) = requested.integer
+    // After the last value in brackets (`RemoveTarget(8.5)`, `ids: [1.5]`) ron wants the
+    // closing bracket where a comma goes elsewhere.
+    if matches!(
+        error.code,
+        ron::Error::ExpectedComma
+            | ron::Error::ExpectedStructLikeEnd
+            | ron::Error::ExpectedArrayEnd
+    ) && let Some(integer) = requested.integer
         && let Some((at, written, field)) = decimal_read_as_integer(text, start)
     {
         // `id: 1.5`: ron read the whole number 1 and found `.` where a comma goes.
@@ -625,8 +631,8 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
 
 /// The number literal whose digits ron's span `start..end` begins in, as written: from its
 /// sign and base prefix (which ron's span leaves out) to its end, a fraction or exponent
-/// included (`-1.5`, `4294967296.5`). `None` for a literal with a type suffix (`300u8`,
-/// which ron read as that type, not the field's) or none at all.
+/// included (`-1.5`, `4294967296.5`), and a type suffix (`300u8`, which ron read as that
+/// type, not the field's); `None` where no number stands there.
 fn integer_literal(
     text: &str,
     start: TextPosition,
@@ -684,12 +690,15 @@ fn decimal_read_as_integer(
     let digits_start = position_of(text, stop - digits);
     let (at, written) = integer_literal(text, digits_start, digits_start)?;
     let before_value = text[..offset_of(text, at)].trim_end();
-    let field = before_value.strip_suffix(':').map(|name| {
-        let name = name.trim_end();
-        let length = name.len() - name.trim_end_matches(is_identifier_char).len();
-        name[name.len() - length..].to_owned()
-    });
+    let field = before_value
+        .strip_suffix(':')
+        .map(|name| trailing_identifier(name.trim_end()).to_owned());
     Some((at, written, field.filter(|name| !name.is_empty())))
+}
+
+/// The identifier `text` ends with (`PopUpTarget` of `event: PopUpTarget`), maybe empty.
+fn trailing_identifier(text: &str) -> &str {
+    &text[text.trim_end_matches(is_identifier_char).len()..]
 }
 
 /// How to write an optional value, when what stands at `at`, where an `Option`'s content
@@ -772,9 +781,7 @@ fn ron_message(text: &str, error: &ron::error::SpannedError) -> String {
     let before = text_before(text, error.span.start);
     if let ron::Error::ExpectedDifferentStructName { expected, found } = &error.code
         && let Some(inside) = before.trim_end().strip_suffix('(')
-        && let variant = inside.trim_end()
-        && let variant = &variant
-            [variant.len() - (variant.len() - variant.trim_end_matches(is_identifier_char).len())..]
+        && let variant = trailing_identifier(inside.trim_end())
         && !variant.is_empty()
         && text[before.len()..]
             .trim_start()
@@ -989,6 +996,22 @@ mod tests {
             ),
             "bad.ron:4:19: vehicles[0].id: must be a whole number from 0 to 4294967295, not 1e3",
         );
+        // The last value in brackets: ron wants the bracket where a comma goes elsewhere.
+        for (variant, written) in [("RemoveTarget", "8.5"), ("VehicleLost", "1e3")] {
+            let event = format!("{variant}({written})");
+            check(
+                Format::Ron,
+                &VALID.replace(
+                    "\n)",
+                    &format!("\n  events: [(time: 1.0, event: {event})],\n)"),
+                ),
+                &format!(
+                    "bad.ron:6:{}: events[0].event.{variant}: must be a whole number from 0 to \
+                     4294967295, not {written}",
+                    32 + variant.len()
+                ),
+            );
+        }
         // A pop-up event's struct written without its own brackets.
         check(
             Format::Ron,

@@ -1,5 +1,5 @@
-//! A scenario file with a typo anywhere: loading it never panics, and a parse error points
-//! into the file, at a line and column that exist.
+//! A scenario file with a typo anywhere, ASCII or not: loading it never panics, and a parse
+//! error points into the file, at a line and column (in characters) that exist.
 
 use proptest::prelude::*;
 use std::path::Path;
@@ -18,19 +18,27 @@ struct Typo {
 
 impl Typo {
     fn apply(&self, text: &str) -> String {
-        let at = self.at.min(text.len());
-        let end = (at + self.length).min(text.len());
+        let boundary = |mut i: usize| {
+            i = i.min(text.len());
+            while !text.is_char_boundary(i) {
+                i -= 1;
+            }
+            i
+        };
+        let at = boundary(self.at);
+        let end = boundary(at + self.length);
         format!("{}{}{}", &text[..at], self.with, &text[end..])
     }
 }
 
-/// What a typist's slip puts in: brackets, separators, parts of numbers and names.
+/// What a typist's slip puts in: brackets, separators, parts of numbers and names, and a few
+/// characters of more than one byte.
 fn typo() -> impl Strategy<Value = Typo> {
     let piece = prop_oneof![
         Just(String::new()),
         prop::sample::select(vec![
             "(", ")", "[", "]", ",", ":", ".", "-", "+", "_", "e", "u8", "i", "0", "9", "1.5", "x",
-            "Some", "\"", "//", "/*", " ", "\n",
+            "Some", "\"", "//", "/*", " ", "\n", "\u{e9}", "\u{b5}", "\u{201c}",
         ])
         .prop_map(str::to_owned),
     ];
@@ -41,13 +49,12 @@ proptest! {
     #[test]
     fn a_typo_gives_an_error_inside_the_file(typos in prop::collection::vec(typo(), 1..3)) {
         let text = typos.iter().fold(SHIPPED.to_owned(), |text, typo| typo.apply(&text));
-        // The shipped file is ASCII and so is every typo: every byte is a character.
-        prop_assert!(text.is_ascii());
         match Scenario::parse(&text, Format::Ron, Path::new("typo.ron")) {
             Err(ScenarioError::Parse { line, column, ref message, .. }) => {
                 let lines: Vec<&str> = text.split('\n').collect();
                 prop_assert!((1..=lines.len()).contains(&line), "line {line} of {}", lines.len());
-                let width = lines[line - 1].len();
+                // Columns count characters (a typo may be `\u{201c}`, three bytes).
+                let width = lines[line - 1].chars().count();
                 prop_assert!(
                     (1..=width + 1).contains(&column),
                     "column {column} of a line of {width}: {message}"

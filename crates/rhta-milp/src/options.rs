@@ -15,7 +15,8 @@ pub struct RhtaOptions {
     /// second.
     pub discount: f64,
     /// Weight of the cost-to-go in [0, 1] (see `docs/rhta.md`): each petal also earns this
-    /// share of the best discounted value its vehicle could still collect after the petal.
+    /// share of the best discounted value its vehicle could still collect after the petal,
+    /// counted from what its vehicle could collect from where it stands (the empty petal's).
     /// 0 turns the cost-to-go off; it is always off once the horizon covers every
     /// remaining target. Default 0.5.
     pub cost_to_go: f64,

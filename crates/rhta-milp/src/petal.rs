@@ -241,7 +241,7 @@ impl Context<'_> {
         };
         // What the vehicle's empty petal (no petal chosen) earns: the cost-to-go from where
         // it stands. Every petal's cost-to-go is counted relative to it (see `petal`).
-        let idle = if self.cost_to_go > 0.0 {
+        let idle_cost_to_go = if self.cost_to_go > 0.0 {
             self.cost_to_go * self.best_next_value(v, &start, &[])
         } else {
             0.0
@@ -312,7 +312,7 @@ impl Context<'_> {
                         let work = (entries, labels, layer, best, every);
                         return Err(abandon(EnumerationStop::Deadline, work));
                     }
-                    let petal = self.petal(v, &label, &set, idle);
+                    let petal = self.petal(v, &label, &set, idle_cost_to_go);
                     if sensitive {
                         every.push(petal);
                     } else {
@@ -389,18 +389,18 @@ impl Context<'_> {
         })
     }
 
-    /// The petal of `label`; `idle` is the cost-to-go of the vehicle's empty petal, which
+    /// The petal of `label`; `idle_cost_to_go` is the cost-to-go of the vehicle's empty petal, which
     /// the MILP earns when it chooses no petal of `v`: the petal's cost-to-go is counted
     /// relative to it, so that a vehicle is not paid a second estimate of the future only
     /// for being given a target.
-    fn petal(&self, v: usize, label: &Label, set: &[u16], idle: f64) -> Petal {
+    fn petal(&self, v: usize, label: &Label, set: &[u16], idle_cost_to_go: f64) -> Petal {
         let targets: Vec<usize> = label
             .sequence
             .iter()
             .map(|&c| self.open[c as usize])
             .collect();
         let cost_to_go = if self.cost_to_go > 0.0 {
-            self.cost_to_go * self.best_next_value(v, label, set) - idle
+            self.cost_to_go * self.best_next_value(v, label, set) - idle_cost_to_go
         } else {
             0.0
         };

@@ -3,7 +3,7 @@
 //! panels, and the total planning time per replan with the cost map rebuilt from scratch
 //! against updated incrementally.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -759,22 +759,23 @@ fn fig2_4_rows(scenario: &Scenario, report: &MissionReport) -> Vec<ReportRow> {
                 .position(|r| r.assignment.values().any(|ts| ts.contains(id)))
         })
         .collect();
-    let every_other_visited = report.unassigned.is_empty()
-        && report.visited.len() == to_visit
-        && removed.contains(&8)
-        && removed.contains(&10);
+    // Every target found but 8 and 10, each visited once.
+    let visited: BTreeSet<u32> = report.visited.iter().map(|v| v.target).collect();
+    let expected: BTreeSet<u32> = found
+        .iter()
+        .copied()
+        .filter(|id| ![8, 10].contains(id))
+        .collect();
+    let every_other_visited = visited == expected && report.visited.len() == expected.len();
     // Each late target: the replan that found it, the first that assigned it, and its visit.
     let late = [14, 15, 16, 17]
         .iter()
-        .map(|&id| {
+        .zip(&first_assigned)
+        .map(|(&id, &assigned)| {
             let popped = scenario.events.iter().find_map(|e| match &e.event {
                 Event::PopUpTarget(t) if t.id == id => Some(e.time),
                 _ => None,
             });
-            let assigned = report
-                .replans
-                .iter()
-                .position(|r| r.assignment.values().any(|ts| ts.contains(&id)));
             let visit = visits.get(&id).map_or("not visited".to_owned(), |(v, t)| {
                 format!("visited by {v} at t={t:.0}")
             });

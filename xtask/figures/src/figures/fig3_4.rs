@@ -123,9 +123,11 @@ impl Figure for Fig3_4 {
                 ),
                 "propagation's choice of path 2 at node 1 is ours by construction (the graph's \
                  means and sigmas); what is measured is that path 1 is better end to end at \
-                 sigma_3 = 0.04, so keeping path 2 is wrong",
+                 sigma_3 = 0.04, so keeping path 2 is wrong, and that ARSP picks path 1",
             )
-            .differs_if(index_through(0.04, 0)? >= index_through(0.04, 1)?),
+            // Measured: path 1 is better end to end there, and ARSP with eq. 3.11's alpha
+            // finds it where the propagation does not.
+            .differs_if(index_through(0.04, 0)? >= index_through(0.04, 1)? || arsp_first != 1),
         ];
         Ok(FigureOutput { svg, csv, rows })
     }

@@ -7,7 +7,7 @@ use anyhow::Result;
 use super::figure_label;
 use super::table3_2::{
     ARSP_SCALE_WHY, Planner, change_row, distribution_chart, experiment, nominal_cost_summaries,
-    nominal_differs, thesis_change,
+    nominal_differs, thesis_change, thesis_nominal,
 };
 use crate::{Context, Figure, FigureOutput, ReportRow, csv};
 
@@ -123,9 +123,9 @@ impl Figure for CostFigure {
                     self.nodes
                 ),
                 if self.nodes == 200 {
-                    "mean 3.53-4.39, sd 0.08-0.24"
+                    thesis_nominal()
                 } else {
-                    "plotted, not printed"
+                    "plotted, not printed".to_owned()
                 },
                 format!(
                     "mean {:.3} [{:.3}, {:.3}], sd {:.4} [{:.4}, {:.4}]",
@@ -153,6 +153,7 @@ impl Figure for CostFigure {
                 &runs,
                 &note,
                 why,
+                self.nodes == 200,
             );
             rows.push(row);
         }

@@ -283,7 +283,8 @@ fn uncertainty_figure(
     let over = format!("over {half}");
     let tree_level = 100.0 * tree.per_seed(level).mean;
     let level_gap = tree_level - spec.thesis_level_percent;
-    let level_verdict = if level_gap.abs() > LEVEL_TOLERANCE {
+    let level_differs = level_gap.abs() > LEVEL_TOLERANCE;
+    let level_verdict = if level_differs {
         format!(
             "the tree settles {:.1} points {} the thesis's {:.0}% (the bar: {LEVEL_TOLERANCE:.0} points); ",
             level_gap.abs(),
@@ -312,7 +313,7 @@ fn uncertainty_figure(
                 full_run_note(ctx, id, spec.full_level, &ours_level, &over)?,
             ),
         )
-        .differs_if(!level_verdict.is_empty()),
+        .differs_if(level_differs),
         ReportRow::new(
             format!(
                 "{figure} oscillation: sd of each seed's uncertainty about its straight-line trend over {half}, tree (random); \
@@ -582,7 +583,7 @@ impl Figure for Fig4_14 {
                 "random search finds every target in no seed; ".to_owned(),
             )
         } else {
-            let weakly = lead.is_nan() || lead < 2.0 || tree_never > random_never;
+            let weakly = lead.is_nan() || lead < APART || tree_never > random_never;
             let support = format!(
                 "the tree finds every target {:.0} steps earlier on average, {lead:.1} \
                  standard errors of the difference, and misses one in {tree_never} of {} seeds \

@@ -280,12 +280,14 @@ impl Figure for RhtaHorizon {
             .min_by(|&a, &b| median_time[a].total_cmp(&median_time[b]))
             .unwrap_or(0);
         // Against "smaller m, less load": m = 1 is not the fastest, or a longer horizon is
-        // no slower than the one before (m = 2's row quotes the trade-off instead).
-        // m = 2 "the best trade-off": no other horizon both loses less and is faster.
+        // no slower than the one before. Against m = 2's "best trade-off", a stated bar: it
+        // takes off at least three quarters of m = 1's loss, at no more than twice the
+        // fastest horizon's median time.
         let differs = |k: usize| match k {
             0 => fastest != 0,
-            _ if HORIZONS[k] == 2 => (0..HORIZONS.len())
-                .any(|j| j != k && mean_loss[j] < mean_loss[k] && median_time[j] < median_time[k]),
+            _ if HORIZONS[k] == 2 => {
+                mean_loss[k] > mean_loss[0] / 4.0 || median_time[k] > 2.0 * median_time[fastest]
+            }
             _ => median_time[k] <= median_time[k - 1],
         };
         let against_previous = |k: usize| -> String {
@@ -375,7 +377,18 @@ impl Figure for RhtaHorizon {
                     mean_petals[k - 1]
                 )
             };
-            format!("{loss}; {time}. ")
+            let bar = if m == 2 {
+                format!(
+                    " Against the thesis's \"best trade-off\", the bar: m = 2 takes off at least \
+                     three quarters of m = 1's loss ({:.0}% here) at no more than twice the fastest \
+                     horizon's median time ({:.1} times here).",
+                    100.0 * (1.0 - mean_loss[k] / mean_loss[0]),
+                    median_time[k] / median_time[fastest]
+                )
+            } else {
+                String::new()
+            };
+            format!("{loss}; {time}.{bar} ")
         };
         let mut report = Vec::new();
         for (k, m) in HORIZONS.iter().enumerate() {

@@ -505,7 +505,7 @@ impl Figure for Table3_2 {
         let (m, s) = nominal_cost_summaries(&runs);
         rows.push(ReportRow::new(
             "Table 3.2 nominal path: mean cost, sd of cost (range over graphs)",
-            "mean 3.53-4.39, sd 0.08-0.24 (8 graphs)",
+            format!("{} (8 graphs)", thesis_nominal()),
             format!(
                 "mean {:.2}-{:.2}, sd {:.3}-{:.3} ({})",
                 m.min,
@@ -515,7 +515,8 @@ impl Figure for Table3_2 {
                 graphs(m.count)
             ),
             format!(
-                "{note}our graphs' averages (mean {:.2}, sd {:.3}) against the thesis's ranges; {COST_SCALE_WHY}",
+                "{note}our graphs' averages (mean {:.2}, sd {:.3}) against the thesis's ranges (the mean's by \
+                 calibration, the sd's measured); {COST_SCALE_WHY}",
                 m.mean, s.mean
             ),
         )
@@ -535,6 +536,7 @@ impl Figure for Table3_2 {
                 &runs,
                 &note,
                 &why,
+                true,
             ));
         }
         let keeps = |run: &&&GraphRun| {
@@ -626,18 +628,26 @@ fn change_why(planner: Planner) -> &'static str {
     }
 }
 
-/// The summaries over `runs` of the nominal path's Monte Carlo mean and sd of cost.
 /// Table 3.2's ranges of the nominal path's mean and sd of cost over its 8 graphs.
-pub(crate) const THESIS_NOMINAL_MEAN: (f64, f64) = (3.53, 4.39);
-pub(crate) const THESIS_NOMINAL_SD: (f64, f64) = (0.08, 0.24);
+const THESIS_NOMINAL_MEAN: (f64, f64) = (3.53, 4.39);
+const THESIS_NOMINAL_SD: (f64, f64) = (0.08, 0.24);
+
+/// Table 3.2's nominal ranges as a report cell: `mean 3.53-4.39, sd 0.08-0.24`.
+pub(crate) fn thesis_nominal() -> String {
+    format!(
+        "mean {}-{}, sd {}-{}",
+        THESIS_NOMINAL_MEAN.0, THESIS_NOMINAL_MEAN.1, THESIS_NOMINAL_SD.0, THESIS_NOMINAL_SD.1
+    )
+}
 
 /// Whether our graphs' average nominal mean and sd lie outside Table 3.2's ranges over its
-/// graphs (the costs' scale is calibrated, their spread is not).
+/// graphs. Only the sd can: the costs' scale is calibrated on the mean ([`COST_SCALE_WHY`]).
 pub(crate) fn nominal_differs(means: Summary, sds: Summary) -> bool {
     let within = |x: f64, (low, high): (f64, f64)| (low..=high).contains(&x);
     !(within(means.mean, THESIS_NOMINAL_MEAN) && within(sds.mean, THESIS_NOMINAL_SD))
 }
 
+/// The summaries over `runs` of the nominal path's Monte Carlo mean and sd of cost.
 pub(crate) fn nominal_cost_summaries(runs: &[&GraphRun]) -> (Summary, Summary) {
     let of = |pick: fn(&Outcome) -> f64| -> Summary {
         let values: Vec<f64> = runs
@@ -651,7 +661,8 @@ pub(crate) fn nominal_cost_summaries(runs: &[&GraphRun]) -> (Summary, Summary) {
 
 /// A report row of one robust planner's change from nominal over `runs`, beside Table 3.2's
 /// averages; its why is `note` (the quick run's, or empty) and then `why` where the planner
-/// ran, or why it did not.
+/// ran, or why it did not. With `judged_at_200_nodes` (the row is of Table 3.2's size, so its
+/// thesis cell holds the averages) the averages decide its verdict.
 pub(crate) fn change_row(
     item: &str,
     thesis: String,
@@ -659,6 +670,7 @@ pub(crate) fn change_row(
     runs: &[&GraphRun],
     note: &str,
     why: &str,
+    judged_at_200_nodes: bool,
 ) -> ReportRow {
     let changes: Vec<(f64, f64)> = runs.iter().filter_map(|r| r.change(planner)).collect();
     if changes.is_empty() {
@@ -681,7 +693,8 @@ pub(crate) fn change_row(
         let gap = (ours.mean - thesis).abs();
         (gap > APART * error, gap / error.max(f64::MIN_POSITIVE))
     };
-    let judged = thesis_table_3_2_average(planner).map(|(thesis_mean, thesis_sd)| {
+    let thesis_average = thesis_table_3_2_average(planner).filter(|_| judged_at_200_nodes);
+    let judged = thesis_average.map(|(thesis_mean, thesis_sd)| {
         let (mean_apart, mean_errors) = apart(mean_summary, thesis_mean);
         let (sd_apart, sd_errors) = apart(sd_summary, thesis_sd);
         (
