@@ -50,6 +50,42 @@ const DROP_STEPS: usize = 6;
 /// ("no clear convergence ... oscillates with large amplitudes"), which it gives no number for.
 const CONTRAST: f64 = 1.5;
 
+/// The first step at which something holds, tree against random search (Figs. 4-14 and
+/// 4-15): each one's steps over the seeds that get there, the tree's lead in standard errors
+/// of the difference of the two means, and how many seeds of each never get there.
+#[derive(Clone, Copy)]
+struct FirstSteps {
+    tree: Summary,
+    random: Summary,
+    lead: f64,
+    tree_never: usize,
+    random_never: usize,
+}
+
+impl FirstSteps {
+    fn of(tree: &Runs, random: &Runs, reached: impl Fn(&Step) -> bool) -> FirstSteps {
+        let (tree_firsts, random_firsts) = (
+            Summary::of(&first_steps(tree, &reached)),
+            Summary::of(&first_steps(random, &reached)),
+        );
+        FirstSteps {
+            tree: tree_firsts,
+            random: random_firsts,
+            lead: tree_firsts.standard_errors_to(&random_firsts),
+            tree_never: tree.seeds() - tree_firsts.count,
+            random_never: random.seeds() - random_firsts.count,
+        }
+    }
+
+    /// Clearly earlier for the tree: it gets there in some seed, and random search in none,
+    /// or the tree leads by APART standard errors with no more seeds that never get there.
+    fn clearly_earlier_for_the_tree(&self) -> bool {
+        self.tree.count > 0
+            && (self.random.count == 0
+                || (self.lead >= APART && self.tree_never <= self.random_never))
+    }
+}
+
 /// How far, in points, the tree's steady-state level may lie from the thesis's (30% with
 /// three moving targets, 35% with four) and agree: a sixth of the thesis's 30%, beside the
 /// 1-2 points its seeds' mean levels spread by.
@@ -564,27 +600,23 @@ impl Figure for Fig4_14 {
         )?;
         let found = |r: &[Step]| r.last().map_or(0.0, |s| s.record.found as f64);
         let every = |s: &Step| s.record.found == all;
-        let firsts = Summary::of(&first_steps(tree, every));
-        let random_firsts = Summary::of(&first_steps(random, every));
-        // The tree's lead over random search, in standard errors of the difference of the
-        // two means (over the seeds that find every target).
-        let lead = firsts.standard_errors_to(&random_firsts);
-        let (tree_never, random_never) = (
-            tree.seeds() - firsts.count,
-            random.seeds() - random_firsts.count,
-        );
+        let earlier = FirstSteps::of(tree, random, every);
+        let FirstSteps {
+            tree: firsts,
+            random: random_firsts,
+            lead,
+            tree_never,
+            random_never,
+        } = earlier;
+        let weakly = !earlier.clearly_earlier_for_the_tree();
         // Without a seed of each that finds every target there is no lead to measure (and
         // NaN is not clear support).
-        let (weakly, support) = if firsts.count == 0 {
-            (true, "the tree finds every target in no seed; ".to_owned())
+        let support = if firsts.count == 0 {
+            "the tree finds every target in no seed; ".to_owned()
         } else if random_firsts.count == 0 {
-            (
-                false,
-                "random search finds every target in no seed; ".to_owned(),
-            )
+            "random search finds every target in no seed; ".to_owned()
         } else {
-            let weakly = lead.is_nan() || lead < APART || tree_never > random_never;
-            let support = format!(
+            format!(
                 "the tree finds every target {:.0} steps earlier on average, {lead:.1} \
                  standard errors of the difference, and misses one in {tree_never} of {} seeds \
                  against random search's {random_never}: {} support for \"at an earlier \
@@ -592,8 +624,7 @@ impl Figure for Fig4_14 {
                 random_firsts.mean - firsts.mean,
                 tree.seeds(),
                 if weakly { "weak" } else { "clear" },
-            );
-            (weakly, support)
+            )
         };
         let short = if tree.steps() < 500 {
             "the thesis's step 500 is past this run's end, so a seed that finds every target later shows as never; "
@@ -787,20 +818,16 @@ impl Figure for Fig4_15 {
             describe_first_step(random, all_correct)
         );
         let ours_wrong = format!("{} ({})", wrong(tree), wrong(random));
-        // Earlier for the tree, as Fig. 4-14's row weighs it: a lead of APART standard
-        // errors of the difference of the means (over the seeds that get there), and no more
-        // seeds that never do.
-        let (firsts, random_firsts) = (
-            Summary::of(&first_steps(tree, all_correct)),
-            Summary::of(&first_steps(random, all_correct)),
-        );
-        let lead = firsts.standard_errors_to(&random_firsts);
-        let (tree_never, random_never) = (
-            tree.seeds() - firsts.count,
-            random.seeds() - random_firsts.count,
-        );
-        let earlier = firsts.count > 0
-            && (random_firsts.count == 0 || (lead >= APART && tree_never <= random_never));
+        // Earlier for the tree, as Fig. 4-14's row weighs it.
+        let first_steps = FirstSteps::of(tree, random, all_correct);
+        let earlier = first_steps.clearly_earlier_for_the_tree();
+        let FirstSteps {
+            tree: firsts,
+            random: random_firsts,
+            lead,
+            tree_never,
+            random_never,
+        } = first_steps;
         let lead_words = if firsts.count > 0 && random_firsts.count > 0 {
             format!(
                 "the tree gets there {:.0} steps earlier on average, {lead:.1} standard errors of the difference \
