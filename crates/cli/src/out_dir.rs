@@ -2,11 +2,10 @@
 //! none, so that its pictures are never some of this run's beside an earlier run's of the
 //! same names.
 
-use std::ffi::OsString;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{Context, Result, bail};
+use uavplan_mission::hidden_sibling;
 
 /// Checks that `--out` `directory` can take files named `names`, before any is written: the
 /// directory, if it exists, is a directory, and no name in it is taken by a directory (a link
@@ -81,7 +80,8 @@ impl StagedWrite {
     fn write_all(&mut self, directory: &Path, files: &[(String, String)]) -> Result<()> {
         for (name, text) in files {
             let destination = directory.join(name);
-            let temporary = sibling(&destination, "tmp");
+            let temporary = hidden_sibling(&destination, "tmp")
+                .with_context(|| format!("cannot write {}", destination.display()))?;
             self.staged.push(Staged {
                 temporary: temporary.clone(),
                 destination: destination.clone(),
@@ -92,7 +92,12 @@ impl StagedWrite {
         }
         for staged in &mut self.staged {
             if std::fs::symlink_metadata(&staged.destination).is_ok() {
-                let kept = sibling(&staged.destination, "old");
+                let kept = hidden_sibling(&staged.destination, "old").with_context(|| {
+                    format!(
+                        "cannot keep {} to put it back",
+                        staged.destination.display()
+                    )
+                })?;
                 std::fs::hard_link(&staged.destination, &kept)
                     .or_else(|_| std::fs::copy(&staged.destination, &kept).map(|_| ()))
                     .with_context(|| {
@@ -149,20 +154,6 @@ fn stage(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         .open(path)?;
     file.write_all(bytes)?;
     file.sync_all()
-}
-
-/// A hidden name beside `path` for this process: `.NAME.PID-N.SUFFIX`.
-fn sibling(path: &Path, suffix: &str) -> PathBuf {
-    // Distinguishes the files of one write from each other; the pid, from other processes.
-    static FILES: AtomicU64 = AtomicU64::new(0);
-    let mut name = OsString::from(".");
-    name.push(path.file_name().unwrap_or_default());
-    name.push(format!(
-        ".{}-{}.{suffix}",
-        std::process::id(),
-        FILES.fetch_add(1, Ordering::Relaxed)
-    ));
-    path.with_file_name(name)
 }
 
 #[cfg(test)]
@@ -226,10 +217,10 @@ mod tests {
             let mut write = StagedWrite::default();
             for name in ["a.svg", "b.svg", "c.svg"] {
                 let destination = directory.join(name);
-                let temporary = sibling(&destination, "tmp");
+                let temporary = hidden_sibling(&destination, "tmp").unwrap();
                 stage(&temporary, b"later").unwrap();
                 let kept = (name != "c.svg").then(|| {
-                    let kept = sibling(&destination, "old");
+                    let kept = hidden_sibling(&destination, "old").unwrap();
                     std::fs::hard_link(&destination, &kept).unwrap();
                     kept
                 });

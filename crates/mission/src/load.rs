@@ -863,26 +863,31 @@ fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
     problems
 }
 
-/// Writes `bytes` to a fresh temporary file beside `path`, flushes it to disk, and renames it
-/// over `path`, so a reader sees the old file or the whole new one, never half of it.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
-    // Distinguishes concurrent saves from this process; the pid, from other processes.
-    static SAVES: AtomicU64 = AtomicU64::new(0);
-    let name = path
-        .file_name()
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the path names no file"))?;
+/// A hidden name beside `path` that no other call of this process gives: `.NAME.PID-N.SUFFIX`
+/// (the pid tells processes apart, the count the calls of one). `None` for a path that names
+/// no file. Temporary files of [`write_atomically`] and of the CLI's `--out` are named so.
+pub fn hidden_sibling(path: &Path, suffix: &str) -> Option<PathBuf> {
+    static CALLS: AtomicU64 = AtomicU64::new(0);
+    let name = path.file_name()?;
     let directory = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
     };
-    let mut temporary_name = std::ffi::OsString::from(".");
-    temporary_name.push(name);
-    temporary_name.push(format!(
-        ".{}-{}.tmp",
+    let mut hidden = std::ffi::OsString::from(".");
+    hidden.push(name);
+    hidden.push(format!(
+        ".{}-{}.{suffix}",
         std::process::id(),
-        SAVES.fetch_add(1, Ordering::Relaxed)
+        CALLS.fetch_add(1, Ordering::Relaxed)
     ));
-    let temporary = directory.join(temporary_name);
+    Some(directory.join(hidden))
+}
+
+/// Writes `bytes` to a fresh temporary file beside `path`, flushes it to disk, and renames it
+/// over `path`, so a reader sees the old file or the whole new one, never half of it.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let temporary = hidden_sibling(path, "tmp")
+        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the path names no file"))?;
     let written = (|| {
         let mut file = std::fs::File::create(&temporary)?;
         file.write_all(bytes)?;
