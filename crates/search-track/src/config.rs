@@ -31,6 +31,12 @@ pub struct SearchWorld {
 /// take minutes and some 13 GB a step.
 pub const MAX_TREE_PATHS: u64 = 100_000;
 
+/// The most cells a grid may have (2,000 x 2,000, the thesis's 100 x 100 four hundred times
+/// over). The simulation keeps some 45 bytes a cell (the probability and uncertainty maps,
+/// their caches, the tree's stamps), so this is some 180 MB; 10,000 x 10,000, which
+/// validation allowed before, took 4.4 GB before the first step.
+pub const MAX_CELLS: usize = 4_000_000;
+
 /// The least non-zero `max_turn`, radians per step: a UAV circling at it closes its circle
 /// in some 6,300 steps, which [`crate::is_viable`] walks for every leaf (at
 /// 1e-300 the count overflowed, and at 1e-9 it was billions of steps).
@@ -404,6 +410,17 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
             format!(
                 "width and height must be in 1..=10000, not {} x {}",
                 grid.width, grid.height
+            ),
+        );
+    } else if grid.cells() > MAX_CELLS {
+        report(
+            ConfigPart::Grid,
+            format!(
+                "width x height must be at most {MAX_CELLS} cells (some 45 bytes each), not \
+                 {} x {} = {}",
+                grid.width,
+                grid.height,
+                grid.cells()
             ),
         );
     }
@@ -848,6 +865,27 @@ mod tests {
                 "target 1: noise must be finite, >= 0 and <= 20.0 (the world's larger side), not 1e308",
                 "parameters: max_turn must be 0 or in [0.001, pi], not 1e-300",
             ]
+        );
+        // A grid is held to MAX_CELLS in all, each side within its range.
+        let mut wide = world.clone();
+        wide.grid = Grid {
+            width: 10_000,
+            height: 401,
+        };
+        let text: Vec<String> = validate(&wide, &SearchParameters::default())
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        assert!(
+            text.contains(&"grid: width x height must be at most 4000000 cells (some 45 bytes each), not 10000 x 401 = 4010000".to_owned()),
+            "{text:?}"
+        );
+        wide.grid.height = 400;
+        assert!(
+            !validate(&wide, &SearchParameters::default())
+                .iter()
+                .any(|p| p.part == ConfigPart::Grid),
+            "10000 x 400 is within the bound"
         );
         // The waypoint tree is held to 100,000 paths.
         let huge = SearchParameters {

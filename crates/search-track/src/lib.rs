@@ -43,9 +43,9 @@ mod uncertainty;
 mod waypoint_tree;
 
 pub use config::{
-    ConfigPart, ConfigProblem, Cooperation, MAX_TREE_PATHS, MIN_TURN, Motion, Normalisation,
-    PriorDisc, Road, SearchError, SearchParameters, SearchWorld, SpreadingParameters, TargetSpec,
-    TrackingParameters, UavStart, validate,
+    ConfigPart, ConfigProblem, Cooperation, MAX_CELLS, MAX_TREE_PATHS, MIN_TURN, Motion,
+    Normalisation, PriorDisc, Road, SearchError, SearchParameters, SearchWorld,
+    SpreadingParameters, TargetSpec, TrackingParameters, UavStart, validate,
 };
 pub use grid::{Grid, Position, wrap_angle};
 pub use objectives::{
