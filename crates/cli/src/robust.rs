@@ -8,8 +8,10 @@ use anyhow::{Context, Result, anyhow, bail};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use uavplan_geom::ShortNumber;
-use uavplan_mission::TextPosition;
-use uavplan_robust_path::generators::{Thesis36Params, Thesis37Params, thesis_3_6, thesis_3_7};
+use uavplan_mission::{TextPosition, without_byte_order_mark};
+use uavplan_robust_path::generators::{
+    MAX_GENERATED_NODES, Thesis36Params, Thesis37Params, thesis_3_6, thesis_3_7,
+};
 use uavplan_robust_path::{
     FilePart, GraphError, MAX_SAMPLES, MilpOptions, MilpStatus, Path, PlanError, RobustProblem,
     UncertainGraph, arsp_for_beta, arsp_route, bertsimas_sim_pruned, evaluate_paths, nominal_path,
@@ -126,11 +128,11 @@ pub struct GenGraphArgs {
     /// Which graph.
     #[arg(long, value_enum)]
     pub kind: GraphKind,
-    /// Number of nodes, at least 2 (thesis-3.6 only, default 50; thesis-3.7 has 250).
+    /// Number of nodes, from 2 to 5000 (thesis-3.6 only, default 50; thesis-3.7 has 250).
     #[arg(
         long,
         allow_negative_numbers = true,
-        value_parser = crate::option_value::whole_number(2..=usize::MAX)
+        value_parser = crate::option_value::whole_number(2..=MAX_GENERATED_NODES)
     )]
     pub nodes: Option<usize>,
     /// Seed.
@@ -180,14 +182,16 @@ pub fn load_graph(path: &FilePath) -> Result<RobustProblem> {
 /// [`load_graph`] without the note.
 pub(crate) fn read_graph(path: &FilePath) -> Result<RobustProblem> {
     let text = std::fs::read_to_string(path)
-        .with_context(|| format!("{}: cannot read", path.display()))?;
+        .with_context(|| format!("{}: cannot read the file", path.display()))?;
+    // Skipped here too, so that the positions found in the text below are the parser's.
+    let text = without_byte_order_mark(&text);
     let extension = path
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
     let parsed = match extension.as_deref() {
-        Some("json") => RobustProblem::from_json_str(&text),
-        Some("ron") => RobustProblem::from_ron_str(&text),
+        Some("json") => RobustProblem::from_json_str(text),
+        Some("ron") => RobustProblem::from_ron_str(text),
         _ => bail!(
             "{}: unknown graph format: expected a .json or .ron file",
             path.display()
@@ -211,9 +215,9 @@ pub(crate) fn read_graph(path: &FilePath) -> Result<RobustProblem> {
             ),
             _ => (
                 error.file_part().and_then(|part| match part {
-                    FilePart::Arc(index) => TextPosition::of_element(&text, "arcs", index),
-                    FilePart::Node(index) => TextPosition::of_element(&text, "nodes", index),
-                    FilePart::Field(field) => TextPosition::of_field(&text, field),
+                    FilePart::Arc(index) => TextPosition::of_element(text, "arcs", index),
+                    FilePart::Node(index) => TextPosition::of_element(text, "nodes", index),
+                    FilePart::Field(field) => TextPosition::of_field(text, field),
                 }),
                 error.to_string(),
             ),

@@ -575,7 +575,7 @@ fn a_bad_option_value_is_a_usage_error_naming_the_option() {
     let graph = "no-such-graph.json";
     let non_negative = "must be a finite number >= 0";
     let seconds = "must be a number of seconds > 0";
-    let cases: [(&[&str], &str, &str, &str); 25] = [
+    let cases: [(&[&str], &str, &str, &str); 26] = [
         (
             &["run", tiny, "--alpha"],
             "-1",
@@ -688,19 +688,25 @@ fn a_bad_option_value_is_a_usage_error_naming_the_option() {
             &["gen-graph", "--kind", "thesis-3.6", "--nodes"],
             "0",
             "--nodes <NODES>",
-            "must be a whole number >= 2",
+            "must be a whole number from 2 to 5000",
         ),
         (
             &["gen-graph", "--kind", "thesis-3.6", "--nodes"],
             "1",
             "--nodes <NODES>",
-            "must be a whole number >= 2",
+            "must be a whole number from 2 to 5000",
+        ),
+        (
+            &["gen-graph", "--kind", "thesis-3.6", "--nodes"],
+            "20000000",
+            "--nodes <NODES>",
+            "must be a whole number from 2 to 5000",
         ),
         (
             &["gen-graph", "--kind", "thesis-3.6", "--nodes"],
             "-5",
             "--nodes <NODES>",
-            "must be a whole number >= 2",
+            "must be a whole number from 2 to 5000",
         ),
         (
             &["robust-compare", graph, "--samples"],

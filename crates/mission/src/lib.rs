@@ -60,7 +60,10 @@ mod search_scenario;
 mod uncertainty;
 mod validate;
 
-pub use load::{Format, ScenarioError, SyntaxError, deserialize, hidden_sibling, write_atomically};
+pub use load::{
+    Format, ScenarioError, SyntaxError, deserialize, hidden_sibling, without_byte_order_mark,
+    write_atomically,
+};
 pub use locate::TextPosition;
 pub use mission_run::{
     Assigner, CostMapMode, Earned, LeftOutReason, LostVehicle, MissionEnd, MissionError,

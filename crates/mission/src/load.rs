@@ -302,7 +302,7 @@ impl std::error::Error for SyntaxError {}
 /// `text` without its leading UTF-8 byte order mark, if it has one. Some Windows editors
 /// write one; neither parser skips it, and an editor does not show it, so a column counted
 /// after it is the column the user sees.
-pub(crate) fn without_byte_order_mark(text: &str) -> &str {
+pub fn without_byte_order_mark(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 

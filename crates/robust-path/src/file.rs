@@ -43,7 +43,11 @@ impl RobustProblem {
     /// Parses a graph file in JSON. Errors give the line and column of a syntax or shape
     /// error, with the field at fault (`arcs[2].lower: ...`), or name the arc (or node) at
     /// fault.
+    ///
+    /// A leading UTF-8 byte order mark is skipped (some Windows editors write one), and
+    /// columns on the first line are counted after it, as an editor shows them.
     pub fn from_json_str(text: &str) -> Result<RobustProblem, GraphError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let json_error = |e: serde_json::Error, path: Option<&FieldPath>| {
             let message = e.to_string();
             // serde_json appends " at line L column C"; the error carries them already.
@@ -69,10 +73,24 @@ impl RobustProblem {
     }
 
     /// Parses a graph file in RON (optional fields may be written without `Some(..)`).
-    /// Errors give the line and column, with the field at fault, as [`Self::from_json_str`]'s.
+    /// Errors give the line and column, with the field at fault, as [`Self::from_json_str`]'s;
+    /// a leading byte order mark is skipped as there.
     pub fn from_ron_str(text: &str) -> Result<RobustProblem, GraphError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
         let ron_error = |e: ron::error::SpannedError, path: Option<&FieldPath>| {
+            if let Some(fault) = misread_whole_number(text, &e) {
+                return GraphError::Parse {
+                    format: "RON",
+                    line: fault.at.line,
+                    column: fault.at.col,
+                    message: format!(
+                        "{}: must be a whole number (0, 1, 2, ...), not {}",
+                        field_path(path, fault.field),
+                        fault.written
+                    ),
+                };
+            }
             let at = ron_position(text, &e.span);
             GraphError::Parse {
                 format: "RON",
@@ -146,21 +164,7 @@ fn in_file_words(message: &str) -> String {
 /// at fault, one column early or at the end of the line before; the value begins where the
 /// blank ends.
 fn ron_position(text: &str, span: &ron::error::Span) -> ron::error::Position {
-    let offset = |position: &ron::error::Position| {
-        let (mut line, mut column) = (1, 1);
-        for (offset, c) in text.char_indices() {
-            if (line, column) >= (position.line, position.col) {
-                return offset;
-            }
-            if c == '\n' {
-                (line, column) = (line + 1, 1);
-            } else {
-                column += 1;
-            }
-        }
-        text.len()
-    };
-    let (start, end) = (offset(&span.start), offset(&span.end));
+    let (start, end) = (offset_of(text, &span.start), offset_of(text, &span.end));
     if start < end && text[start..end].trim().is_empty() {
         span.end
     } else {
@@ -168,22 +172,131 @@ fn ron_position(text: &str, span: &ron::error::Span) -> ron::error::Position {
     }
 }
 
+/// The byte offset of a line and column (counted in characters, from 1) in `text`; the end
+/// of the text for a position past it.
+fn offset_of(text: &str, position: &ron::error::Position) -> usize {
+    let (mut line, mut column) = (1, 1);
+    for (offset, c) in text.char_indices() {
+        if (line, column) >= (position.line, position.col) {
+            return offset;
+        }
+        if c == '\n' {
+            (line, column) = (line + 1, 1);
+        } else {
+            column += 1;
+        }
+    }
+    text.len()
+}
+
+/// The line and column of a byte offset in `text`.
+fn position_of(text: &str, offset: usize) -> ron::error::Position {
+    let before = &text[..offset];
+    let line_start = before.rfind('\n').map_or(0, |newline| newline + 1);
+    ron::error::Position {
+        line: before.matches('\n').count() + 1,
+        col: before[line_start..].chars().count() + 1,
+    }
+}
+
+/// The fields of a graph file that hold a whole number: a node count or a node's index.
+const WHOLE_NUMBER_FIELDS: [&str; 5] = ["node_count", "origin", "goal", "from", "to"];
+
+/// A decimal or negative number where a whole number goes.
+struct MisreadWholeNumber<'t> {
+    field: &'t str,
+    written: &'t str,
+    /// Where the number begins, its sign included.
+    at: ron::error::Position,
+}
+
+/// A decimal (`0.5`, `1e3`) or a negative number written as the value of one of the
+/// [`WHOLE_NUMBER_FIELDS`]. ron reads a decimal's leading digits as the whole number and
+/// then stops at the `.` or the `e` (wanting a comma, a closing bracket, or another digit),
+/// and reads `-1` as out of bounds: its own message names neither the field nor the number.
+fn misread_whole_number<'t>(
+    text: &'t str,
+    error: &ron::error::SpannedError,
+) -> Option<MisreadWholeNumber<'t>> {
+    if !matches!(
+        error.code,
+        ron::Error::ExpectedComma
+            | ron::Error::ExpectedStructLikeEnd
+            | ron::Error::ExpectedArrayEnd
+            | ron::Error::IntegerOutOfBounds
+            | ron::Error::InvalidIntegerDigit { .. }
+    ) {
+        return None;
+    }
+    let stop = offset_of(text, &error.span.start);
+    let in_number = |c: char| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '+' | '-');
+    let start = text[..stop].trim_end_matches(in_number).len();
+    let end = text[stop..]
+        .find(|c: char| !in_number(c))
+        .map_or(text.len(), |length| stop + length);
+    let written = &text[start..end];
+    let numeric = written
+        .trim_start_matches(['-', '+'])
+        .starts_with(|c: char| c.is_ascii_digit());
+    if !numeric || !(written.starts_with('-') || written.contains(['.', 'e', 'E'])) {
+        return None;
+    }
+    let name = text[..start].trim_end().strip_suffix(':')?.trim_end();
+    let field = &name[name
+        .trim_end_matches(|c: char| c.is_ascii_alphanumeric() || c == '_')
+        .len()..];
+    WHOLE_NUMBER_FIELDS
+        .contains(&field)
+        .then(|| MisreadWholeNumber {
+            field,
+            written,
+            at: position_of(text, start),
+        })
+}
+
 /// `message` after the path of the field the parser was in (`arcs[2].lower: Expected
 /// float`), as far as it had read: the path ends before a part it could not name, and before
 /// a last field the message names itself (an unknown field, `` `uper` ``). An error at the
 /// top level, or outside any value, is the message alone.
 fn with_field(path: Option<&FieldPath>, message: &str) -> String {
-    let known: Vec<&Segment> = path
-        .into_iter()
-        .flatten()
-        .take_while(|segment| !matches!(segment, Segment::Unknown))
-        .collect();
+    let known = known_segments(path);
     let shown = match known.split_last() {
         Some((Segment::Map { key }, rest)) if message.contains(&format!("`{key}`")) => rest,
         _ => &known[..],
     };
+    let field = written_path(shown);
+    if field.is_empty() {
+        message.to_owned()
+    } else {
+        format!("{field}: {message}")
+    }
+}
+
+/// The path to `field`, a field whose value the parser had read when it failed: the path
+/// it was in (`arcs[0]`, or nothing at the top level), with `field` after it unless it ends
+/// there already.
+fn field_path(path: Option<&FieldPath>, field: &str) -> String {
+    let known = known_segments(path);
+    let written = written_path(&known);
+    match known.last() {
+        Some(Segment::Map { key }) if key == field => written,
+        Some(_) => format!("{written}.{field}"),
+        None => field.to_owned(),
+    }
+}
+
+/// The segments of `path` up to the first the parser could not name.
+fn known_segments(path: Option<&FieldPath>) -> Vec<&Segment> {
+    path.into_iter()
+        .flatten()
+        .take_while(|segment| !matches!(segment, Segment::Unknown))
+        .collect()
+}
+
+/// Segments as a file's reader writes them: `arcs[2].lower`.
+fn written_path(segments: &[&Segment]) -> String {
     let mut field = String::new();
-    for segment in shown {
+    for segment in segments {
         match segment {
             Segment::Seq { index } => field.push_str(&format!("[{index}]")),
             named => {
@@ -194,11 +307,7 @@ fn with_field(path: Option<&FieldPath>, message: &str) -> String {
             }
         }
     }
-    if field.is_empty() {
-        message.to_owned()
-    } else {
-        format!("{field}: {message}")
-    }
+    field
 }
 
 impl GraphFile {
@@ -346,6 +455,33 @@ mod tests {
             r#"{"node_count":2,"arcs":[{"from":0,"to":1,"lower":1,"upper":1}],
                 "origin":1,"goal":0}"#,
             Ok((2, 1)),
+        );
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped_and_columns_count_after_it() {
+        let json = r#"{"node_count":2,"arcs":[{"from":0,"to":1,"lower":1,"upper":1}],"origin":0,"goal":1}"#;
+        let ron =
+            "(node_count: 2, arcs: [(from: 0, to: 1, lower: 1, upper: 1)], origin: 0, goal: 1)";
+        let plain = RobustProblem::from_json_str(json).unwrap();
+        assert_eq!(
+            RobustProblem::from_json_str(&format!("\u{feff}{json}")).unwrap(),
+            plain
+        );
+        assert_eq!(
+            RobustProblem::from_ron_str(&format!("\u{feff}{ron}")).unwrap(),
+            plain
+        );
+        let bad = RobustProblem::from_json_str("\u{feff}{\"node_count\": x}").unwrap_err();
+        assert_eq!(
+            bad.to_string(),
+            "JSON line 1, column 16: node_count: expected value"
+        );
+        let bad = RobustProblem::from_ron_str("\u{feff}(node_count: x)").unwrap_err();
+        assert!(
+            bad.to_string()
+                .starts_with("RON line 1, column 14: node_count: "),
+            "{bad}"
         );
     }
 
@@ -552,6 +688,52 @@ mod tests {
         assert_eq!(
             json("1"),
             "JSON line 1, column 1: invalid type: integer `1`, expected the graph file",
+        );
+    }
+
+    #[test]
+    fn a_decimal_or_negative_node_number_is_named_with_its_field() {
+        let ron = |text: &str| RobustProblem::from_ron_str(text).unwrap_err().to_string();
+        let whole = "must be a whole number (0, 1, 2, ...)";
+        for (text, said) in [
+            (
+                "(node_count: 2, origin: 0.5, goal: 1, arcs: [])",
+                format!("RON line 1, column 25: origin: {whole}, not 0.5"),
+            ),
+            (
+                "(node_count: 2, origin: -1, goal: 1, arcs: [])",
+                format!("RON line 1, column 25: origin: {whole}, not -1"),
+            ),
+            (
+                "(node_count: 2.5, origin: 0, goal: 1, arcs: [])",
+                format!("RON line 1, column 14: node_count: {whole}, not 2.5"),
+            ),
+            (
+                "(node_count: 2, origin: 0, goal: 1,\n arcs: [(from: 0.0, to: 1, lower: 1, upper: 2)])",
+                format!("RON line 2, column 16: arcs[0].from: {whole}, not 0.0"),
+            ),
+            (
+                "(node_count: 2, origin: 0, goal: 1, arcs: [(from: 0, lower: 1, upper: 2, to: 1.5)])",
+                format!("RON line 1, column 78: arcs[0].to: {whole}, not 1.5"),
+            ),
+            (
+                "(node_count: 2, origin: 0, goal: 1, arcs: [(from: 1e3, to: 1, lower: 1, upper: 2)])",
+                format!("RON line 1, column 51: arcs[0].from: {whole}, not 1e3"),
+            ),
+        ] {
+            assert_eq!(ron(text), said, "{text}");
+        }
+        // A decimal where a decimal goes is no fault, and a field that is not a whole
+        // number keeps ron's own message.
+        assert!(
+            RobustProblem::from_ron_str(
+                "(node_count: 2, origin: 0, goal: 1, arcs: [(from: 0, to: 1, lower: 1.5, upper: 2)])"
+            )
+            .is_ok()
+        );
+        assert_eq!(
+            ron("(node_count: 2, origin: 0, goal: 1, directed: 1.5, arcs: [])"),
+            "RON line 1, column 47: directed: Expected boolean"
         );
     }
 

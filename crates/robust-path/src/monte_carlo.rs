@@ -169,7 +169,12 @@ pub fn evaluate_paths(
             for _ in 0..count {
                 draw_realization(graph, &mut rng, &mut realization);
                 for (path, out) in paths.iter().zip(costs.iter_mut()) {
-                    out.push(path.arcs().iter().map(|&a| realization[a]).sum());
+                    // From +0: `sum()` of no arcs (a path that stays at its origin) is -0.
+                    out.push(
+                        path.arcs()
+                            .iter()
+                            .fold(0.0, |cost, &a| cost + realization[a]),
+                    );
                 }
             }
             costs
@@ -247,6 +252,15 @@ mod tests {
         check(vec![0, 1, 2], 4.0, 2.0 / 12f64.sqrt());
         check(vec![0, 2], 5.0, 10.0 / 12f64.sqrt());
         check(vec![1], 0.0, 0.0);
+    }
+
+    #[test]
+    fn a_path_that_stays_at_its_origin_costs_plus_zero() {
+        let g = graph();
+        let d = evaluate_path(&g, &Path::from_nodes(&g, vec![1]).unwrap(), 10, 1).unwrap();
+        for cost in [d.mean, d.sd, d.min, d.max] {
+            assert!(cost == 0.0 && cost.is_sign_positive(), "{cost:?}");
+        }
     }
 
     #[test]

@@ -15,3 +15,4 @@ pub use thesis_3_6::{
     table_3_1_arc_count, thesis_3_6,
 };
 pub use thesis_3_7::{Thesis37Params, thesis_3_7};
+pub use unit_square::MAX_GENERATED_NODES;

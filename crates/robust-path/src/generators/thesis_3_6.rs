@@ -181,6 +181,15 @@ mod tests {
         }
         assert_ne!(problem, thesis_3_6(&Thesis36Params::new(50, 4)).unwrap());
         assert!(thesis_3_6(&Thesis36Params::new(1, 0)).is_err());
+        // The pair list is O(n^2): refused before it is allocated.
+        let too_many = thesis_3_6(&Thesis36Params::new(
+            super::super::MAX_GENERATED_NODES + 1,
+            0,
+        ));
+        assert_eq!(
+            too_many.unwrap_err().to_string(),
+            "nodes is 5001, but it must be from 2 to 5000"
+        );
     }
 
     #[test]

@@ -9,13 +9,19 @@ use uavplan_geom::Point;
 use super::connect::spanning_tree_plus_shortest_pairs;
 use crate::{ArcCost, ArcInput, PlanError, RobustProblem, UncertainGraph};
 
-/// Checks that a unit-square graph has room for its origin and goal: at least 2 nodes.
+/// The most nodes a unit-square graph may have. Its connection rule looks at every pair
+/// ([`spanning_tree_plus_shortest_pairs`] sorts them by length: O(n^2) memory, some 300 MB at
+/// 5,000 nodes, 1.2 GB at 10,000); the thesis's graphs have at most 300.
+pub const MAX_GENERATED_NODES: usize = 5_000;
+
+/// Checks that a unit-square graph has room for its origin and goal (at least 2 nodes) and
+/// at most [`MAX_GENERATED_NODES`].
 pub(super) fn check_node_count(nodes: usize) -> Result<(), PlanError> {
-    if nodes < 2 {
+    if !(2..=MAX_GENERATED_NODES).contains(&nodes) {
         return Err(PlanError::InvalidParameter {
             name: "nodes",
             value: nodes as f64,
-            requirement: "at least 2",
+            requirement: "from 2 to 5000",
         });
     }
     Ok(())
