@@ -27,13 +27,18 @@ pub struct FollowerParams {
     pub goal_tolerance: f64,
 }
 
+/// The largest goal tolerance [`FollowerParams::for_vehicle`] gives, metres: a tenth of the
+/// default 0.5 m turning radius. A tenth of a 100 m radius was 10 m, and a drive ended,
+/// "at the goal", as soon as its last leg began.
+pub const MAX_GOAL_TOLERANCE: f64 = 0.05;
+
 impl FollowerParams {
     /// Our tuning for `vehicle`: a lookahead of twice the turning radius, a goal tolerance
-    /// of a tenth of it.
+    /// of a tenth of it, at most [`MAX_GOAL_TOLERANCE`].
     pub fn for_vehicle(vehicle: &VehicleParams) -> Self {
         Self {
             lookahead: 2.0 * vehicle.min_turn_radius,
-            goal_tolerance: 0.1 * vehicle.min_turn_radius,
+            goal_tolerance: (0.1 * vehicle.min_turn_radius).min(MAX_GOAL_TOLERANCE),
         }
     }
 }

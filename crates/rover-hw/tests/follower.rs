@@ -159,3 +159,14 @@ fn a_drive_cut_short_by_its_budget_is_not_finished() {
     assert_eq!(report.poses.len(), 100);
     assert!(!follower.is_finished());
 }
+
+#[test]
+fn the_goal_tolerance_is_a_tenth_of_the_radius_up_to_five_centimetres() {
+    let tolerance = |radius: f64| {
+        FollowerParams::for_vehicle(&VehicleParams::new(0.25, radius).unwrap()).goal_tolerance
+    };
+    assert_eq!(tolerance(0.2), 0.1 * 0.2);
+    assert_eq!(tolerance(0.5), uavplan_rover_hw::MAX_GOAL_TOLERANCE);
+    // A 100 m radius gave 10 m: the drive "arrived" as soon as its last leg began.
+    assert_eq!(tolerance(100.0), 0.05);
+}
