@@ -12,7 +12,7 @@ use serde::Serialize;
 use uavplan_mission::{
     Assigner, LeftOutReason, MissionOptions, UnassignedTarget, start_assignment_problem,
 };
-use uavplan_rhta::{Assignment, RhtaOptions, VehiclePlan};
+use uavplan_rhta::{Assignment, RhtaOptions, SolveStatus, VehiclePlan};
 
 use crate::Format;
 
@@ -239,6 +239,44 @@ pub fn assign_text(assignment: &Assignment, kept_out: &[UnassignedTarget]) -> St
             statuses.join(", ")
         );
     }
+    let of_status = |status: SolveStatus| {
+        assignment
+            .solves
+            .iter()
+            .filter(|s| s.status == status)
+            .count()
+    };
+    let (stopped, fell_back) = (
+        of_status(SolveStatus::TimeLimit),
+        of_status(SolveStatus::Fallback),
+    );
+    // "the solve", "all 3 solves", "1 of the 5 solves".
+    let which = |count: usize| match (count, statuses.len()) {
+        (1, 1) => "the solve".to_owned(),
+        (count, all) if count == all => format!("all {all} solves"),
+        (count, all) => format!("{count} of the {all} solves"),
+    };
+    if fell_back > 0 {
+        let _ = writeln!(
+            text,
+            "note: {} fell back (the time limit ran out before any MILP choice, or HiGHS \
+             failed): {}, but the previous plan's or greedy's; --time-limit gives each solve \
+             more time",
+            which(fell_back),
+            if fell_back == statuses.len() {
+                "the plan is not the MILP's"
+            } else {
+                "those horizons are not the MILP's choice"
+            }
+        );
+    }
+    if stopped > 0 {
+        let _ = writeln!(
+            text,
+            "note: {} stopped at the time limit, with the best choice found, not proven optimal",
+            which(stopped)
+        );
+    }
     text
 }
 
@@ -276,6 +314,52 @@ mod tests {
 
     fn reasons(unassigned: &[UnassignedTarget]) -> serde_json::Value {
         serde_json::to_value(unassigned.iter().map(ReasonDoc::of).collect::<Vec<_>>()).unwrap()
+    }
+
+    #[test]
+    fn a_solve_that_fell_back_or_stopped_at_the_limit_is_said_in_words() {
+        let record = |status| uavplan_rhta::SolveRecord {
+            seconds: 1.0,
+            status,
+            petals: 10,
+            rounds: 1,
+            gap: None,
+        };
+        let text = |statuses: &[SolveStatus]| {
+            let assignment = Assignment {
+                vehicles: Vec::new(),
+                score: 0.0,
+                discount: 0.995,
+                unassigned: Vec::new(),
+                solves: statuses.iter().map(|&s| record(s)).collect(),
+            };
+            let text = assign_text(&assignment, &[]);
+            text.lines()
+                .filter(|line| line.starts_with("note: "))
+                .map(|line| line.split(" (").next().unwrap().split(',').next().unwrap())
+                .map(str::to_owned)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(text(&[SolveStatus::Optimal]), Vec::<String>::new());
+        assert_eq!(
+            text(&[SolveStatus::Fallback]),
+            ["note: the solve fell back"]
+        );
+        assert_eq!(
+            text(&[
+                SolveStatus::TimeLimit,
+                SolveStatus::Fallback,
+                SolveStatus::TimeLimit
+            ]),
+            [
+                "note: 1 of the 3 solves fell back",
+                "note: 2 of the 3 solves stopped at the time limit",
+            ]
+        );
+        assert_eq!(
+            text(&[SolveStatus::TimeLimit, SolveStatus::TimeLimit]),
+            ["note: all 2 solves stopped at the time limit"]
+        );
     }
 
     #[test]
