@@ -10,7 +10,7 @@
 //! `PlanState::timing_sensitive`) keep every order: another vehicle's visit may delay
 //! them, and which order suffers least depends on the other petals.
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -248,7 +248,7 @@ impl Context<'_> {
         };
         let mut layer: Vec<Label> = vec![start];
         // Best petal per set (insensitive sets) and every petal (sensitive sets).
-        let mut best: HashMap<Vec<u16>, Petal> = HashMap::new();
+        let mut best: BTreeMap<Vec<u16>, Petal> = BTreeMap::new();
         let mut every: Vec<Petal> = Vec::new();
         // Petals of the finished layers, and of the layer being built: every partial petal
         // is a petal, so their sum is what `max_petals` caps, checked as each one is found.
@@ -270,7 +270,7 @@ impl Context<'_> {
             processed.is_multiple_of(LABELS_PER_CHECK) && self.should_stop(v)
         };
         for _ in 0..self.horizon {
-            let mut next: HashMap<(Vec<u16>, u16), Vec<Label>> = HashMap::new();
+            let mut next: BTreeMap<(Vec<u16>, u16), Vec<Label>> = BTreeMap::new();
             let mut held = 0usize;
             let mut stop = None;
             'extend: for label in &layer {
@@ -649,5 +649,33 @@ mod tests {
             enumerate(&problem, &state, 2, &options, past).unwrap_err(),
             EnumerationStop::Deadline
         );
+    }
+
+    #[test]
+    fn tied_petals_are_chosen_the_same_way_every_time() {
+        // Two targets of one value at one point: both orders tie. The petals of one set
+        // were kept by a hash map's order, which differs between maps, so the plan flipped
+        // between [1, 2] and [2, 1] from run to run (and on random scenarios the number of
+        // targets a horizon took changed with it).
+        let problem = plane_problem(
+            vec![(VehicleSpec::new(1, 1.0), (0.0, 0.0))],
+            vec![
+                (TargetSpec::new(1, 100.0), (5.0, 0.0)),
+                (TargetSpec::new(2, 100.0), (5.0, 0.0)),
+                (TargetSpec::new(3, 100.0), (5.0, 4.0)),
+            ],
+        );
+        let options = RhtaOptions {
+            horizon: 3,
+            ..RhtaOptions::default()
+        };
+        let state = PlanState::new(&problem);
+        let first = enumerate(&problem, &state, 3, &options, None).unwrap().petals;
+        let plan = crate::plan(&problem, &options).unwrap();
+        for _ in 0..40 {
+            let again = enumerate(&problem, &state, 3, &options, None).unwrap().petals;
+            assert_eq!(again, first);
+            assert_eq!(crate::plan(&problem, &options).unwrap().vehicles, plan.vehicles);
+        }
     }
 }
