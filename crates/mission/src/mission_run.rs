@@ -1283,28 +1283,8 @@ impl Mission {
         let robust = self.options.alpha.is_some();
         let planning = match self.planning.take().map(Arc::unwrap_or_clone) {
             Some((mut graph, mut costs)) if self.options.costmap == CostMapMode::Incremental => {
-                // Visits and losses are gathered into one update, with the moves after
-                // the last other change; any other change is applied in its turn.
-                let mut removed = Vec::new();
-                for change in std::mem::take(&mut self.pending) {
-                    match change {
-                        WorldChange::RemoveTarget(id) => removed.push(NodeKey::Target(id)),
-                        WorldChange::VehicleLost(id) => removed.push(NodeKey::Vehicle(id)),
-                        change => {
-                            if !removed.is_empty() {
-                                timed_update(&mut graph, &mut costs, seconds, |graph| {
-                                    graph.update_terminals(&removed, &[])
-                                })?;
-                                removed.clear();
-                            }
-                            timed_update(&mut graph, &mut costs, seconds, |graph| {
-                                graph.apply(&change)
-                            })?;
-                        }
-                    }
-                }
                 // Every vehicle that has moved since the cost map last saw it.
-                let moves: Vec<(u32, Point)> = self
+                let mut moves: Vec<(u32, Point)> = self
                     .vehicles
                     .iter()
                     .filter(|(id, vehicle)| {
@@ -1315,6 +1295,33 @@ impl Mission {
                     })
                     .map(|(&id, vehicle)| (id, vehicle.position))
                     .collect();
+                // Visits and losses are gathered into one update with the moves, which go
+                // before the first popped-up obstacle (it may cover where a vehicle was at
+                // the last replan, which the graph still holds) or else after the last
+                // other change; any other change is applied in its turn.
+                let mut removed = Vec::new();
+                for change in std::mem::take(&mut self.pending) {
+                    match change {
+                        WorldChange::RemoveTarget(id) => removed.push(NodeKey::Target(id)),
+                        WorldChange::VehicleLost(id) => removed.push(NodeKey::Vehicle(id)),
+                        change => {
+                            let now_moved = if matches!(change, WorldChange::PopUpObstacle { .. }) {
+                                std::mem::take(&mut moves)
+                            } else {
+                                Vec::new()
+                            };
+                            if !removed.is_empty() || !now_moved.is_empty() {
+                                timed_update(&mut graph, &mut costs, seconds, |graph| {
+                                    graph.update_terminals(&removed, &now_moved)
+                                })?;
+                                removed.clear();
+                            }
+                            timed_update(&mut graph, &mut costs, seconds, |graph| {
+                                graph.apply(&change)
+                            })?;
+                        }
+                    }
+                }
                 if !removed.is_empty() || !moves.is_empty() {
                     timed_update(&mut graph, &mut costs, seconds, |graph| {
                         graph.update_terminals(&removed, &moves)

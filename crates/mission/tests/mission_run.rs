@@ -14,6 +14,7 @@ use uavplan_mission::{
     Assigner, CostMapMode, Event, MissionEnd, MissionOptions, MissionReport, Position, Scenario,
     run_mission,
 };
+use uavplan_rhta::SolveStatus;
 
 fn parse(text: &str) -> Scenario {
     Scenario::from_ron_str(text, "test.ron").unwrap()
@@ -241,6 +242,30 @@ fn an_obstacle_that_pops_up_over_a_vehicle_takes_it() {
     assert_eq!(report.lost[0].cause, "inside obstacle 1 when it popped up");
     assert_eq!(report.visited.len(), 1);
     assert_eq!(report.visited[0].vehicle, 2);
+}
+
+#[test]
+fn an_obstacle_that_pops_up_where_a_vehicle_was_at_the_last_replan_is_no_fault() {
+    // The cost map still held the vehicle at its start, (10, 10), when the obstacle popped
+    // up over it there at t = 20: the incremental update refused the obstacle ("vehicle 1
+    // lies inside obstacle 1") although the vehicle was 20 m away by then.
+    let scenario = parse(
+        r#"(
+        name: "where it was",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+        targets: [(id: 1, position: (90.0, 10.0), value: 100.0)],
+        events: [(time: 20.0, event: PopUpObstacle((id: 1, vertices: [(5.0, 5.0), (15.0, 5.0), (15.0, 15.0), (5.0, 15.0)])))],
+    )"#,
+    );
+    let incremental = with_mode(&scenario, CostMapMode::Incremental);
+    assert_eq!(
+        incremental.untimed(),
+        with_mode(&scenario, CostMapMode::Scratch).untimed()
+    );
+    assert!(incremental.lost.is_empty());
+    assert_eq!(incremental.visited.len(), 1);
+    assert_eq!(incremental.visited[0].time, 80.0);
 }
 
 #[test]
@@ -542,9 +567,10 @@ fn bad_options_are_errors() {
 
 /// A random mission: up to 3 vehicles of two kinds, up to 5 targets with random windows,
 /// kinds and "after" constraints (only on lower ids, so no cycle), a square obstacle, and
-/// a few events.
+/// a few events: a vehicle lost, and a square popping up between the vehicles and the
+/// targets (over a vehicle, where it was, or where it flies).
 fn random_mission() -> impl Strategy<Value = String> {
-    let vehicle = (0.0..100.0f64, 0.5..2.0f64, any::<bool>());
+    let vehicle = (0.0..100.0f64, 0.0..15.0f64, 0.5..2.0f64, any::<bool>());
     let target = (
         0.0..100.0f64,
         55.0..100.0f64,
@@ -556,14 +582,15 @@ fn random_mission() -> impl Strategy<Value = String> {
         prop::collection::vec(vehicle, 1..4),
         prop::collection::vec(target, 1..6),
         prop::option::of(0.0..200.0f64),
+        prop::option::of((1.0..200.0f64, 0.0..80.0f64, 0.0..30.0f64, 2.0..20.0f64)),
     )
-        .prop_map(|(vehicles, targets, lose_at)| {
+        .prop_map(|(vehicles, targets, lose_at, pop_up)| {
             let vehicles: Vec<String> = vehicles
                 .iter()
                 .enumerate()
-                .map(|(i, (x, speed, strike))| {
+                .map(|(i, (x, y, speed, strike))| {
                     let kind = if *strike { r#", kind: "strike""# } else { "" };
-                    format!("(id: {}, position: ({x:?}, 0.0), speed: {speed:?}{kind})", i + 1)
+                    format!("(id: {}, position: ({x:?}, {y:?}), speed: {speed:?}{kind})", i + 1)
                 })
                 .collect();
             let targets: Vec<String> = targets
@@ -586,10 +613,26 @@ fn random_mission() -> impl Strategy<Value = String> {
                     text + ")"
                 })
                 .collect();
-            let events = match lose_at {
-                Some(t) if vehicles.len() > 1 => format!("[(time: {t:?}, event: VehicleLost(1))]"),
-                _ => "[]".to_owned(),
-            };
+            let mut events: Vec<(f64, String)> = Vec::new();
+            match lose_at {
+                Some(t) if vehicles.len() > 1 => events.push((t, "VehicleLost(1)".to_owned())),
+                _ => {}
+            }
+            if let Some((t, x, y, side)) = pop_up {
+                let (x1, y1) = (x + side, y + side);
+                events.push((
+                    t,
+                    format!(
+                        "PopUpObstacle((id: 2, vertices: [({x:?}, {y:?}), ({x1:?}, {y:?}), ({x1:?}, {y1:?}), ({x:?}, {y1:?})]))"
+                    ),
+                ));
+            }
+            events.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let events: Vec<String> = events
+                .iter()
+                .map(|(t, event)| format!("(time: {t:?}, event: {event})"))
+                .collect();
+            let events = format!("[{}]", events.join(", "));
             format!(
                 r#"(name: "random", world: (min: (0.0, 0.0), max: (100.0, 100.0)),
                 vehicles: [{}], targets: [{}],
@@ -638,7 +681,16 @@ proptest! {
             let reported = report.unassigned.iter().any(|u| u.target == target.id);
             prop_assert_eq!(reported, !visits.contains_key(&target.id));
         }
-        prop_assert_eq!(report.untimed(), with_mode(&scenario, CostMapMode::Scratch).untimed());
+        // A MILP stopped by its time limit keeps the best choice found by then, which
+        // depends on the machine's speed: only runs whose every solve was proven optimal
+        // must agree.
+        let scratch = with_mode(&scenario, CostMapMode::Scratch);
+        let proven = |report: &MissionReport| {
+            report.replans.iter().flat_map(|r| &r.solves).all(|s| s.status == SolveStatus::Optimal)
+        };
+        if proven(&report) && proven(&scratch) {
+            prop_assert_eq!(report.untimed(), scratch.untimed());
+        }
     }
 }
 
