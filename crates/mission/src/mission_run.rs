@@ -749,6 +749,44 @@ fn position_of(p: Point) -> Position {
     Position(p.x, p.y)
 }
 
+/// How many units in the last place [`within_rounding_outside`] looks at, along each axis.
+const ROUNDING_ULPS: u32 = 4;
+
+/// `p` if no polygon of `obstacles` holds it strictly inside; else the nearest point at most
+/// [`ROUNDING_ULPS`] units in the last place away along each axis that none does, if there
+/// is one (`None`: `p` lies deeper inside). A vehicle flying along an obstacle's side, as the
+/// visibility graph's edges may, is on the side, but the point interpolated on its leg can
+/// round a hair inside, which the cost map refuses and a popped-up obstacle took for a
+/// vehicle under it.
+fn within_rounding_outside<'a>(
+    p: Point,
+    obstacles: impl Iterator<Item = &'a Polygon> + Clone,
+) -> Option<Point> {
+    let outside = |q: Point| obstacles.clone().all(|o| !o.contains_strictly(q));
+    if outside(p) {
+        return Some(p);
+    }
+    let shifted = |x: f64, steps: i32| {
+        (0..steps.unsigned_abs()).fold(x, |x, _| {
+            if steps > 0 {
+                x.next_up()
+            } else {
+                x.next_down()
+            }
+        })
+    };
+    let reach = ROUNDING_ULPS as i32;
+    let mut candidates: Vec<(i32, i32)> = (-reach..=reach)
+        .flat_map(|dx| (-reach..=reach).map(move |dy| (dx, dy)))
+        .filter(|&offset| offset != (0, 0))
+        .collect();
+    candidates.sort_by_key(|&(dx, dy)| (dx.abs().max(dy.abs()), dx.abs() + dy.abs()));
+    candidates
+        .into_iter()
+        .map(|(dx, dy)| Point::new(shifted(p.x, dx), shifted(p.y, dy)))
+        .find(|&q| outside(q))
+}
+
 /// The cost map in use: nominal (the cost map's table) or robust (one ARSP tree per target).
 #[derive(Clone)]
 enum Costs {
@@ -1005,6 +1043,9 @@ impl Mission {
                 .get_mut(id)
                 .expect("every vehicle has one");
             vehicle.advance(self.now, time, trajectory);
+            if let Some(free) = within_rounding_outside(vehicle.position, self.obstacles.values()) {
+                vehicle.position = free;
+            }
         }
         self.now = time;
     }
@@ -1103,12 +1144,18 @@ impl Mission {
                 let polygon = obstacle
                     .polygon()
                     .map_err(|e| MissionError::Polygon(obstacle.id, e))?;
-                let covered: Vec<u32> = self
-                    .vehicles
-                    .iter()
-                    .filter(|(_, v)| polygon.contains_strictly(v.position))
-                    .map(|(&id, _)| id)
-                    .collect();
+                // A vehicle on the new obstacle's side, inside it only by rounding, stays.
+                let mut covered = Vec::new();
+                for (&id, vehicle) in &mut self.vehicles {
+                    if !polygon.contains_strictly(vehicle.position) {
+                        continue;
+                    }
+                    let all = self.obstacles.values().chain(std::iter::once(&polygon));
+                    match within_rounding_outside(vehicle.position, all) {
+                        Some(free) => vehicle.position = free,
+                        None => covered.push(id),
+                    }
+                }
                 for id in covered {
                     tracing::warn!(
                         vehicle = id,

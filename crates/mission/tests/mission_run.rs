@@ -269,6 +269,49 @@ fn an_obstacle_that_pops_up_where_a_vehicle_was_at_the_last_replan_is_no_fault()
 }
 
 #[test]
+fn a_vehicle_flying_along_an_obstacle_side_replans_anywhere_on_it() {
+    // The leg from (20, 20) to (80, 31) is the triangle's side. A replan in mid-leg put the
+    // vehicle at the point interpolated on it, which for most times rounds a hair inside
+    // the triangle: the cost map refused it ("vehicle 1 lies inside obstacle 1").
+    for time in (1..=45).step_by(2) {
+        let scenario = parse(&format!(
+            r#"(
+            name: "along a side",
+            world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+            vehicles: [(id: 1, position: (20.0, 20.0), speed: 1.0)],
+            targets: [(id: 1, position: (80.0, 31.0), value: 100.0)],
+            obstacles: [(id: 1, vertices: [(20.0, 20.0), (80.0, 31.0), (50.0, 80.0)])],
+            events: [(time: {time}.0, event: PopUpTarget((id: 2, position: (5.0, 95.0), value: 100.0)))],
+        )"#
+        ));
+        for mode in [CostMapMode::Incremental, CostMapMode::Scratch] {
+            let report = run_mission(
+                &scenario,
+                &MissionOptions {
+                    costmap: mode,
+                    ..MissionOptions::default()
+                },
+            )
+            .unwrap_or_else(|e| panic!("event at t = {time}, {mode:?}: {e}"));
+            assert_eq!(report.visited.len(), 2, "t = {time}");
+        }
+    }
+    // A side popping up along the vehicle's flight line is under the vehicle, not over it.
+    let scenario = parse(
+        r#"(
+        name: "a side pops up under it",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+        targets: [(id: 1, position: (50.0, 90.0), value: 100.0)],
+        events: [(time: 6.0, event: PopUpObstacle((id: 1, vertices: [(10.0, 10.0), (50.0, 90.0), (0.0, 90.0)])))],
+    )"#,
+    );
+    let report = run(&scenario);
+    assert!(report.lost.is_empty(), "{:?}", report.lost);
+    assert_eq!(report.visited.len(), 1);
+}
+
+#[test]
 fn windows_after_constraints_and_kinds_hold_at_the_flown_visits() {
     let scenario = parse(
         r#"(

@@ -670,12 +670,19 @@ mod tests {
             ..RhtaOptions::default()
         };
         let state = PlanState::new(&problem);
-        let first = enumerate(&problem, &state, 3, &options, None).unwrap().petals;
+        let first = enumerate(&problem, &state, 3, &options, None)
+            .unwrap()
+            .petals;
         let plan = crate::plan(&problem, &options).unwrap();
         for _ in 0..40 {
-            let again = enumerate(&problem, &state, 3, &options, None).unwrap().petals;
+            let again = enumerate(&problem, &state, 3, &options, None)
+                .unwrap()
+                .petals;
             assert_eq!(again, first);
-            assert_eq!(crate::plan(&problem, &options).unwrap().vehicles, plan.vehicles);
+            assert_eq!(
+                crate::plan(&problem, &options).unwrap().vehicles,
+                plan.vehicles
+            );
         }
     }
 }
