@@ -21,6 +21,10 @@ pub(crate) const SQRT_3: f64 = 1.732_050_807_568_877_2;
 /// terabytes.
 pub const MAX_NODES: usize = 10_000_000;
 
+/// How far below zero, relative to the mean, the lower bound of moments may round and still
+/// be taken as zero: a few units in the last place of the mean.
+const ROUNDING_BELOW_ZERO: f64 = 4.0 * f64::EPSILON;
+
 /// The largest arc cost: every `lower`, `upper`, `mean` and `sigma`, given or derived, is at
 /// most `1e10`.
 ///
@@ -515,8 +519,13 @@ fn validate_arc(
             non_negative("mean", mean)?;
             non_negative("sigma", sigma)?;
             let half_width = SQRT_3 * sigma;
-            let (lower, upper) = (mean - half_width, mean + half_width);
+            let (mut lower, upper) = (mean - half_width, mean + half_width);
             finite("upper (mean + sqrt(3) sigma)", upper)?;
+            // sigma = mean / sqrt(3), the widest interval, gives a lower bound of zero but for
+            // rounding (`-1.8e-15` for a mean of 12.38): that much below zero is zero.
+            if lower < 0.0 && lower >= -ROUNDING_BELOW_ZERO * mean {
+                lower = 0.0;
+            }
             if lower < 0.0 {
                 return Err(GraphError::UniformBelowZero {
                     arc,
@@ -645,6 +654,18 @@ mod tests {
             },
             Err("arc 0 (0 -> 2): sigma is inf, not a finite number"),
         );
+        // The widest interval, sigma = mean / sqrt(3), starts at zero (or rounds just above
+        // it) whatever the rounding; the means of the first six rounded below zero.
+        for mean in [12.38, 22.38, 33.7, 55.55, 70.07, 89.9, 1e-300, 1e9] {
+            let sigma = mean / 3f64.sqrt();
+            let graph = UncertainGraph::from_moments(2, true, &[(0, 1, mean, sigma)])
+                .unwrap_or_else(|e| panic!("mean {mean}: {e}"));
+            let lower = graph.arc(0).lower();
+            assert!(
+                (0.0..=ROUNDING_BELOW_ZERO * mean).contains(&lower),
+                "mean {mean}: {lower}"
+            );
+        }
         let e = UncertainGraph::from_moments(2, true, &[(0, 1, 1.0, 1.0)]).unwrap_err();
         assert!(
             matches!(e, GraphError::UniformBelowZero { arc: 0, .. }),
