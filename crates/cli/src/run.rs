@@ -241,7 +241,7 @@ pub fn run_text(report: &MissionReport) -> String {
         let _ = write!(
             text,
             ", value {} ({:.1} discounted to the start, {} per second)",
-            ShortNumber(earned.value),
+            ShortNumber(significant(earned.value)),
             earned.discounted,
             ShortNumber(earned.discount)
         );
@@ -266,6 +266,12 @@ pub fn run_text(report: &MissionReport) -> String {
 /// Replan `k`'s block: its time, trigger, number and phase times; each vehicle's targets
 /// (with a robust run, its route's mean and variance); the targets left out; and the solves'
 /// statuses when any is not optimal.
+/// `x` to 12 significant digits: a sum of values as the scenario writes them, without the
+/// rounding of the additions (`943.59`, not `943.5899999999999`).
+fn significant(x: f64) -> f64 {
+    format!("{x:.11e}").parse().unwrap_or(x)
+}
+
 fn write_replan(text: &mut String, k: usize, replan: &ReplanRecord, robust: bool) {
     let s = replan.seconds;
     let _ = writeln!(

@@ -523,3 +523,27 @@ fn robust_runs_show_alpha_and_each_routes_mean_and_variance() {
     assert!(nominal.starts_with("mission fig3-1\n") && !nominal.contains("  mean "));
     std::fs::remove_dir_all(&directory).unwrap();
 }
+
+#[test]
+fn the_value_earned_is_written_as_the_scenario_writes_values() {
+    let directory = out_directory("value-sum");
+    let path = directory.join("sum.ron");
+    std::fs::write(
+        &path,
+        r#"(
+  name: "sum",
+  world: (min: (0.0, 0.0), max: (20.0, 20.0)),
+  vehicles: [(id: 1, position: (0.0, 0.0), speed: 1.0)],
+  targets: [(id: 1, position: (5.0, 0.0), value: 0.1), (id: 2, position: (10.0, 0.0), value: 0.2)],
+)"#,
+    )
+    .unwrap();
+    let output = uavplan(&["run", path.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    // 0.1 + 0.2 is 0.30000000000000004 in floating point.
+    assert!(
+        stdout(&output).contains("\nvisited: 2 targets, value 0.3 ("),
+        "{}",
+        stdout(&output)
+    );
+}
