@@ -54,20 +54,20 @@ pub fn run(args: &GuiArgs) -> Result<ExitCode> {
         ),
         other => other.into(),
     })?;
-    if !args.listen.ip().is_loopback() {
-        eprintln!(
-            "warning: listening on {}, which is not a loopback address: other machines can \
-             open and save the scenarios in {}",
-            args.listen,
-            args.dir.display()
-        );
-    }
     let runtime = tokio::runtime::Runtime::new().context("cannot start the async runtime")?;
     runtime.block_on(async {
         let listener = tokio::net::TcpListener::bind(args.listen)
             .await
             .with_context(|| format!("cannot listen on {}", args.listen))?;
+        // The bound address, with the port the system chose for port 0.
         let address = listener.local_addr()?;
+        if !address.ip().is_loopback() {
+            eprintln!(
+                "warning: listening on {address}, which is not a loopback address: other \
+                 machines can open and save the scenarios in {}",
+                args.dir.display()
+            );
+        }
         crate::print_text(&format!(
             "uavplan gui: open http://{address}/ (scenarios in {}; Ctrl-C stops)\n",
             args.dir.display()

@@ -7,6 +7,35 @@ use std::process::{Command, Stdio};
 
 use common::*;
 
+/// The warning of an address other machines can reach names the port the system chose for
+/// port 0, as the line to open does (it said "listening on 0.0.0.0:0").
+#[test]
+fn the_warning_of_an_open_address_names_the_bound_port() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args(["gui", "--listen", "0.0.0.0:0"])
+        .current_dir(root())
+        .env_remove("RUST_LOG")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut line = String::new();
+    let read = BufReader::new(child.stdout.take().expect("piped")).read_line(&mut line);
+    child.kill().expect("the server is still running");
+    let output = child.wait_with_output().expect("the server ends");
+    assert!(read.is_ok(), "{}", stderr(&output));
+    let port = line
+        .strip_prefix("uavplan gui: open http://0.0.0.0:")
+        .and_then(|rest| rest.split('/').next())
+        .unwrap_or_else(|| panic!("{line}"));
+    assert_ne!(port, "0");
+    assert!(
+        stderr(&output).starts_with(&format!("warning: listening on 0.0.0.0:{port}, which")),
+        "{}",
+        stderr(&output)
+    );
+}
+
 /// `gui --listen localhost:8080` was refused ("invalid socket address syntax").
 #[test]
 fn listen_takes_a_host_name() {

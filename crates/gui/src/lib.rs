@@ -14,22 +14,24 @@
 //! ever cloned), and a save replaces its file atomically.
 //!
 //! Files: the server reads and writes scenarios only inside the folder it was given. A name
-//! is a plain file name ending in `.ron` (letters, digits, `-`, `_`, `.`); anything else,
-//! `..`, and a symbolic link are refused.
+//! is a plain file name ending in `.ron` (letters, digits, `-`, `_`, `.`, at most 128 of
+//! them, not starting with `.` and without `..`, so no hidden file and no way out of the
+//! folder); anything else, and a symbolic link, are refused.
 //!
 //! | route | what |
 //! | --- | --- |
 //! | `GET /` , `/app.js`, `/style.css` | the page (built into the binary) |
 //! | `GET /api/scenarios` | `{"scenarios": [file, ...], "unopenable": [{"file": file, "kind": "search" or "invalid", "error": message}, ...]}`: every plain `.ron` name, and those of them that do not open as a mission scenario, with why |
 //! | `GET /api/scenarios/{file}` | `{"file": file, "scenario": SCENARIO}` |
-//! | `PUT /api/scenarios/{file}` | body `SCENARIO`: validated, then saved as RON; `{"file": file}` |
+//! | `PUT /api/scenarios/{file}` | body `SCENARIO`: validated, then saved as RON, over an earlier file of that name unless it is a search scenario (409); `{"file": file}` |
 //! | `POST /api/check` | body `SCENARIO`: `{"ok": bool, "problems": [message, ...]}` |
 //! | `POST /api/run` | body `{"scenario": SCENARIO, "alpha": A or null, "assigner": "rhta" or "greedy" or "exact", "horizon": M, "until": T or null, "stream": bool}` (`assigner` optional, `"rhta"` by default): `{"report": REPORT}`, whose `end` is `"in_flight"` when `until` (seconds >= 0) stopped it; with `"stream": true`, server-sent `report` events instead, the run so far as it flies (the first at `until`), the whole run last |
 //!
 //! `SCENARIO` is the JSON form of [`uavplan_mission::Scenario`] (`docs/scenario-format.md`),
 //! `REPORT` of [`uavplan_mission::MissionReport`]. Every error is JSON, `{"error": message}`,
 //! with status 400 (bad request), 403 (a link), 404 (no such file or route), 405 (a route
-//! without that method) or 413 (a body over [`BODY_LIMIT`]). A request body that is not
+//! without that method), 409 (a save over a search scenario) or 413 (a body over
+//! [`BODY_LIMIT`]). A request body that is not
 //! what the route takes is named with the line and column of the fault:
 //! `request body:LINE:COLUMN: message` (for `/api/run`, in the body as sent, the scenario
 //! within it too). `"problems"`, the list of `POST /api/check`'s messages, is there when,
@@ -62,6 +64,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::{Deserialize, Serialize};
+use uavplan_geom::ShortNumber;
 use uavplan_mission::{
     Assigner, Format, MissionOptions, MissionReport, Scenario, ScenarioError, SearchScenario,
     TextPosition,
@@ -173,6 +176,7 @@ impl Folder {
     /// The path of scenario `file` in the folder, if `file` is a plain scenario name that
     /// is not a link.
     fn resolve(&self, file: &str) -> Result<PathBuf, ApiError> {
+        // The rule of the module docs.
         let plain = file.len() > ".ron".len()
             && file.len() <= 128
             && file.ends_with(".ron")
@@ -186,7 +190,7 @@ impl Folder {
                 StatusCode::BAD_REQUEST,
                 format!(
                     "`{file}` is not a scenario name: a file name in the scenario folder, of \
-                     letters, digits, '-', '_' and '.', ending in .ron"
+                     letters, digits, '-', '_' and '.', not starting with '.', ending in .ron"
                 ),
             ));
         }
@@ -495,6 +499,18 @@ async fn save(
 ) -> Result<Json<SavedBody>, ApiError> {
     let path = folder.resolve(&file)?;
     let scenario = parse_scenario(&body_text(body)?, BODY)?;
+    // A search scenario is not one the GUI edits: saving over it would lose it.
+    if path.is_file()
+        && let Err(Unread { search: true, .. }) = folder.read(&file)
+    {
+        return Err(ApiError::new(
+            StatusCode::CONFLICT,
+            format!(
+                "{file} is a search scenario (thesis ch. 4), which the GUI does not edit: save \
+                 the mission scenario under another name"
+            ),
+        ));
+    }
     scenario
         .save(&path)
         .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, format!("{file}: {e}")))?;
@@ -576,13 +592,11 @@ async fn run(
             e.described(),
         )
     })?;
-    let until_error = |value: &serde_json::Value| {
+    // A 400 about one field of the body, at the field.
+    let field_error = |field: &str, message: String| {
         let at =
-            TextPosition::of_field(&text, "until").unwrap_or(TextPosition { line: 1, column: 1 });
-        body_error(
-            at,
-            format!("until must be a number of seconds >= 0, not {value}"),
-        )
+            TextPosition::of_field(&text, field).unwrap_or(TextPosition { line: 1, column: 1 });
+        body_error(at, message)
     };
     let until = match &request.until {
         None | Some(serde_json::Value::Null) => None,
@@ -590,28 +604,45 @@ async fn run(
             value
                 .as_f64()
                 .filter(|t| t.is_finite() && *t >= 0.0)
-                .ok_or_else(|| until_error(value))?,
+                .ok_or_else(|| {
+                    field_error(
+                        "until",
+                        format!("until must be a number of seconds >= 0, not {value}"),
+                    )
+                })?,
         ),
     };
     let assigner = match &request.assigner {
         None | Some(serde_json::Value::Null) => Assigner::default(),
         Some(value) => serde_json::from_value(value.clone()).map_err(|_| {
-            let at = TextPosition::of_field(&text, "assigner")
-                .unwrap_or(TextPosition { line: 1, column: 1 });
-            body_error(
-                at,
+            field_error(
+                "assigner",
                 format!("assigner must be \"rhta\", \"greedy\" or \"exact\", not {value}"),
             )
         })?,
     };
+    if let Some(alpha) = request.alpha
+        && !(alpha.is_finite() && alpha >= 0.0)
+    {
+        return Err(field_error(
+            "alpha",
+            format!(
+                "alpha must be a number >= 0 or null, not {}",
+                ShortNumber(alpha)
+            ),
+        ));
+    }
+    let rhta = RhtaOptions {
+        horizon: request.horizon,
+        ..RhtaOptions::default()
+    };
+    rhta.validate()
+        .map_err(|e| field_error("horizon", e.to_string()))?;
     let scenario = parse_scenario_within(&text)?;
     let options = MissionOptions {
         alpha: request.alpha,
         assigner,
-        rhta: RhtaOptions {
-            horizon: request.horizon,
-            ..RhtaOptions::default()
-        },
+        rhta,
         ..MissionOptions::default()
     };
     if request.stream {

@@ -187,6 +187,33 @@ async fn search_scenarios_and_invalid_files_are_marked_and_their_errors_say_why(
             .contains("missing field")
     );
     assert!(!unopenable[0]["error"].as_str().unwrap().contains("note:"));
+
+    // Saving a mission scenario over the search scenario is refused, and the file stays;
+    // over the invalid file it is a save like any other.
+    let before = std::fs::read(dir.join("s1.ron")).unwrap();
+    let mission = scenario_json(&dir, "tiny.ron");
+    let (status, answer) = send_json(
+        &app,
+        Method::PUT,
+        "/api/scenarios/s1.ron",
+        Some(mission.clone()),
+    )
+    .await;
+    assert_eq!(status, StatusCode::CONFLICT, "{answer}");
+    assert_eq!(
+        answer["error"],
+        "s1.ron is a search scenario (thesis ch. 4), which the GUI does not edit: save the \
+         mission scenario under another name"
+    );
+    assert_eq!(std::fs::read(dir.join("s1.ron")).unwrap(), before);
+    let (status, answer) = send_json(
+        &app,
+        Method::PUT,
+        "/api/scenarios/broken.ron",
+        Some(mission),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{answer}");
 }
 
 /// Unknown routes answered 404 with an empty body, against "every error is JSON".
@@ -708,8 +735,13 @@ async fn a_streamed_run_sends_the_run_so_far_then_the_whole_run() {
         "{text}"
     );
 
-    // A run that cannot fly once the stream has started sends one `error` event.
-    let body = json!({"scenario": scenario_json(&dir, "tiny.ron"), "alpha": -1.0, "stream": true});
+    // A run that cannot fly once the stream has started sends one `error` event: an alpha
+    // whose weights overflow on the scenario's uncertain arcs.
+    let mut uncertain = scenario_json(&dir, "tiny.ron");
+    uncertain["uncertainty_regions"] = json!([
+        {"id": 1, "vertices": [[0.0, 0.0], [20.0, 0.0], [20.0, 20.0], [0.0, 20.0]], "sigma": 0.5}
+    ]);
+    let body = json!({"scenario": uncertain, "alpha": 1e308, "stream": true});
     let (status, content_type, text) =
         send(&app, Method::POST, "/api/run", Some(body.to_string())).await;
     assert_eq!(status, StatusCode::OK, "{text}");
@@ -725,8 +757,11 @@ async fn a_streamed_run_sends_the_run_so_far_then_the_whole_run() {
         .find_map(|l| l.strip_prefix("data: "))
         .unwrap();
     let error: Value = serde_json::from_str(data).unwrap();
-    assert_eq!(
-        error["error"], "alpha must be finite and >= 0, not -1",
+    assert!(
+        error["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("robust path: alpha 1e308 is too large for this graph"),
         "{text}"
     );
 }
@@ -779,6 +814,33 @@ async fn a_run_of_an_invalid_scenario_says_what_is_wrong() {
             .starts_with("vehicle 1: "),
         "{body}"
     );
+}
+
+/// A bad alpha or horizon is named at its place in the body, as a bad `until` is (they
+/// came back from the planner without the body's position).
+#[tokio::test]
+async fn a_bad_alpha_or_horizon_is_named_at_its_place_in_the_body() {
+    let dir = folder("badoptions");
+    let server = app(&dir);
+    let scenario = scenario_json(&dir, "tiny.ron");
+    for (field, value, says) in [
+        (
+            "alpha",
+            "-1",
+            "request body:1:11: alpha must be a number >= 0 or null, not -1",
+        ),
+        (
+            "horizon",
+            "0",
+            "request body:1:13: horizon = 0 is invalid (>= 1)",
+        ),
+    ] {
+        let text = format!("{{\"{field}\": {value}, \"scenario\": {scenario}}}");
+        let (status, _, answer) = send(&server, Method::POST, "/api/run", Some(text)).await;
+        assert_eq!(status, StatusCode::BAD_REQUEST, "{answer}");
+        let answer: Value = serde_json::from_str(&answer).unwrap();
+        assert_eq!(answer, json!({"error": says}));
+    }
 }
 
 #[test]
