@@ -7,8 +7,11 @@ use serde::Serialize;
 use crate::dijkstra::single_pair;
 use crate::{ArspRoute, Path, PlanError, UncertainGraph, arsp_route, nominal_path, path_stats};
 
-/// The minimum-variance path from `origin` to `goal` (eq. 3.8: Dijkstra on `sigma^2`), the
-/// limit of ARSP as alpha grows; None when there is no path.
+/// The minimum-variance path from `origin` to `goal` (eq. 3.8: Dijkstra on `sigma^2`); None
+/// when there is no path. Its variance is the limit of ARSP's as alpha grows; its path is
+/// ARSP's limit only when one path has the least variance: among paths of equal variance
+/// it is any one, not the one of least mean that ARSP at a large alpha takes (all
+/// zero-variance paths tie, whatever their lengths). Eq. 3.11 reads only its sigma.
 pub fn minimum_variance_path(
     graph: &UncertainGraph,
     origin: usize,

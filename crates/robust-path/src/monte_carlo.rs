@@ -200,10 +200,16 @@ pub fn evaluate_path(
     Ok(all.remove(0))
 }
 
+/// The first of the streams the chunks draw on: the upper half of ChaCha's stream numbers.
+/// The graph generators draw on stream 0 of `ChaCha8Rng::seed_from_u64(seed)`, so with the
+/// graph's own seed the first chunk used to replay the generator's numbers (its first
+/// realization was a function of the node coordinates and the arcs' gammas).
+const MONTE_CARLO_STREAMS: u64 = 1 << 63;
+
 /// The random stream of chunk `chunk`.
 fn chunk_rng(seed: u64, chunk: usize) -> ChaCha8Rng {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(chunk as u64);
+    rng.set_stream(MONTE_CARLO_STREAMS | chunk as u64);
     rng
 }
 
@@ -260,6 +266,20 @@ mod tests {
         let d = evaluate_path(&g, &Path::from_nodes(&g, vec![1]).unwrap(), 10, 1).unwrap();
         for cost in [d.mean, d.sd, d.min, d.max] {
             assert!(cost == 0.0 && cost.is_sign_positive(), "{cost:?}");
+        }
+    }
+
+    #[test]
+    fn the_chunks_do_not_replay_a_generator_seeded_alike() {
+        // The generators draw on stream 0 of the seed; every chunk on a stream of its own.
+        for seed in [0, 5, 2004] {
+            let mut generator = ChaCha8Rng::seed_from_u64(seed);
+            let drawn: Vec<u64> = (0..8).map(|_| generator.next_u64()).collect();
+            for chunk in 0..4 {
+                let mut rng = chunk_rng(seed, chunk);
+                let ours: Vec<u64> = (0..8).map(|_| rng.next_u64()).collect();
+                assert_ne!(ours, drawn, "seed {seed}, chunk {chunk}");
+            }
         }
     }
 
