@@ -193,6 +193,8 @@ type LiveObstacles = BTreeMap<u32, (&'static str, Option<Polygon>)>;
 #[derive(Default)]
 struct Checker {
     problems: Vec<Problem>,
+    /// The kinds of the scenario's vehicles, for the targets' kinds.
+    vehicle_kinds: BTreeSet<String>,
 }
 
 impl Checker {
@@ -274,6 +276,7 @@ impl Checker {
             if vehicle.kind.trim().is_empty() {
                 self.report(entity, "kind must not be empty");
             }
+            self.vehicle_kinds.insert(vehicle.kind.clone());
             if !is_stated_time(vehicle.available_at) {
                 let time = vehicle.available_at;
                 self.report(
@@ -519,6 +522,22 @@ impl Checker {
         }
         if target.kinds.iter().any(|kind| kind.trim().is_empty()) {
             self.report(entity, format!("{prefix}kinds must not hold an empty name"));
+        }
+        // A kind no vehicle has is allowed (the target is then left out, with its reason),
+        // but one that is a vehicle's kind but for its case is a slip.
+        for kind in &target.kinds {
+            if let Some(vehicles) = self
+                .vehicle_kinds
+                .iter()
+                .find(|v| *v != kind && v.eq_ignore_ascii_case(kind))
+                .filter(|_| !self.vehicle_kinds.contains(kind))
+            {
+                let message = format!(
+                    "{prefix}kind {kind:?} is no vehicle's, but {vehicles:?} is: kinds are \
+                     case-sensitive"
+                );
+                self.report(entity, message);
+            }
         }
         if let Some(window) = target.window {
             let (open, close) = (window.open, window.close);
@@ -1059,6 +1078,26 @@ mod tests {
             "vehicle 1: kind must not be empty\n\
              vehicle 1: available_at must be finite, >= 0 and <= 1e12, not -1.0",
         );
+    }
+
+    #[test]
+    fn a_target_kind_that_is_a_vehicle_kind_but_for_its_case_is_named() {
+        let scenario = BASE.replace(
+            "speed: 0.25)]",
+            r#"speed: 0.25, kind: "UAV"), (id: 2, position: (12.0, 5.0), speed: 0.25, kind: "strike")]"#,
+        );
+        let with_kinds = |kinds: &str| {
+            scenario.replace(
+                "(id: 1, position: (50.0, 80.0), value: 100.0)",
+                &format!("(id: 1, position: (50.0, 80.0), value: 100.0, kinds: {kinds})"),
+            )
+        };
+        check(
+            &with_kinds(r#"["uav", "strike"]"#),
+            r#"target 1: kind "uav" is no vehicle's, but "UAV" is: kinds are case-sensitive"#,
+        );
+        // A kind no vehicle has in any case is allowed: the target is left out, with why.
+        check(&with_kinds(r#"["UAV", "bomber"]"#), "");
     }
 
     #[test]

@@ -538,15 +538,23 @@ pub fn validate(world: &SearchWorld, parameters: &SearchParameters) -> Vec<Confi
                         );
                     }
                 }
-                if !(road.speed.is_finite() && road.speed > 0.0) {
+                // A step longer than the world is no motion anyone could track, and at 1e300
+                // cells a step the distance along the road lost every digit: the target
+                // never left its start.
+                let larger_side = grid.width.max(grid.height) as f64;
+                if !(road.speed.is_finite() && road.speed > 0.0 && road.speed <= larger_side) {
                     report(
                         part,
-                        format!("speed must be finite and > 0, not {:?}", road.speed),
+                        format!(
+                            "speed must be finite, > 0 and <= {larger_side:?} (the world's \
+                             larger side, cells per step), not {:?}",
+                            road.speed
+                        ),
                     );
                 }
                 // Noise beyond the world's larger side moves a target no further (it is held
                 // to the world), and a noise of 1e308 overflows the draw's range.
-                let largest_noise = grid.width.max(grid.height) as f64;
+                let largest_noise = larger_side;
                 if !(road.noise.is_finite() && (0.0..=largest_noise).contains(&road.noise)) {
                     report(
                         part,
@@ -813,7 +821,7 @@ mod tests {
                 "uav 0: position (11.0, 0.0) is outside the world",
                 "target 1: duplicate id: also target number 0 of the list",
                 "target 1: a road needs at least two waypoints",
-                "target 1: speed must be finite and > 0, not 0.0",
+                "target 1: speed must be finite, > 0 and <= 10.0 (the world's larger side, cells per step), not 0.0",
                 "parameters: execution_horizon (N_e) must be in 1..=N_p = 3, not 4",
             ]
         );
@@ -845,7 +853,7 @@ mod tests {
                 id: 1,
                 motion: Motion::Road(Road {
                     waypoints: vec![Position(1.0, 1.0), Position(8.0, 1.0)],
-                    speed: 1.0,
+                    speed: 1e300,
                     noise: 1e308,
                 }),
             }],
@@ -862,6 +870,7 @@ mod tests {
             text,
             [
                 "disc 0: target 9 is not one of the targets",
+                "target 1: speed must be finite, > 0 and <= 20.0 (the world's larger side, cells per step), not 1e300",
                 "target 1: noise must be finite, >= 0 and <= 20.0 (the world's larger side), not 1e308",
                 "parameters: max_turn must be 0 or in [0.001, pi], not 1e-300",
             ]
@@ -907,6 +916,7 @@ mod tests {
         world.discs[0].target = Some(1);
         if let Motion::Road(road) = &mut world.targets[0].motion {
             road.noise = 20.0;
+            road.speed = 20.0;
         }
         for max_turn in [0.0, MIN_TURN, PI] {
             let parameters = SearchParameters {
