@@ -196,6 +196,10 @@ pub fn replay_text(report: &ReplayReport) -> String {
         ms(report.initial.visibility),
         ms(report.initial.dijkstra)
     );
+    if report.steps.is_empty() {
+        out.push_str("no events: nothing to replay (the scenario's `events` list is empty)\n");
+        return out;
+    }
     let _ = writeln!(
         out,
         "{:>8}  {:<20} {:>11} {:>11} {:>11} {:>11} {:>8} {:>6} {:>6}  equal",

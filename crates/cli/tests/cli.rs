@@ -129,6 +129,19 @@ fn a_replay_step_with_nothing_to_update_has_no_speedup() {
     assert!(text.contains("nothing to update"), "{text}");
 }
 
+/// A scenario without events printed the table's header and nothing under it.
+#[test]
+fn a_replay_without_events_says_so() {
+    let out = uavplan(&["replay", "scenarios/tiny.ron", "--verify"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.ends_with("\nno events: nothing to replay (the scenario's `events` list is empty)\n"),
+        "{text}"
+    );
+    assert!(!text.contains("speedup"), "{text}");
+}
+
 /// Each bad file fails with exit 1 and the message that names file, line and fault.
 #[test]
 fn bad_scenarios_fail_with_located_errors() {
