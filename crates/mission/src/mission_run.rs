@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 use uavplan_costmap::{
     CostMap, CostmapError, GraphDelta, NodeKey, Scene, VisibilityGraph, WorldChange,
 };
-use uavplan_geom::{Point, Polygon, ShortNumber};
+use uavplan_geom::{Point, Polygon, ShortNumber, segment_enters_interior};
 use uavplan_rhta::{
     Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, SolveStatus, TargetSpec,
     UnassignedReason, VehicleSpec,
@@ -692,6 +692,10 @@ fn check_options(options: &MissionOptions) -> Result<(), MissionError> {
 struct LiveVehicle {
     spec: Vehicle,
     position: Point,
+    /// Where the straight flight to the next waypoint began: the position at the last
+    /// replan, or the last waypoint reached. The vehicle is on the segment from it to the
+    /// next waypoint (in exact terms; `position` is that point rounded).
+    segment_start: Point,
     /// The legs still to fly: each the waypoints to one target, the target last.
     legs: VecDeque<Leg>,
 }
@@ -719,7 +723,19 @@ impl LiveVehicle {
 
     /// Flies from `from` to `to` (mission times) along the current leg, stopping at its
     /// target; records each waypoint passed.
-    fn advance(&mut self, from: f64, to: f64, trajectory: &mut Vec<(f64, Position)>) {
+    ///
+    /// A point in mid-segment is rounded, and along an obstacle's side (which the visibility
+    /// graph's edges may follow) it can round a hair inside: it is moved out within
+    /// rounding ([`within_rounding_outside`]), and where no point near it is outside every
+    /// obstacle (a seam two obstacles share, of zero width) the vehicle stays where this
+    /// flight began, a point known to be outside: it loses that stretch's progress.
+    fn advance<'a>(
+        &mut self,
+        from: f64,
+        to: f64,
+        trajectory: &mut Vec<(f64, Position)>,
+        obstacles: impl Iterator<Item = &'a Polygon> + Clone,
+    ) {
         let start = from.max(self.spec.available_at);
         if to <= start {
             return;
@@ -735,13 +751,27 @@ impl LiveVehicle {
                 budget -= step;
                 clock += step / self.spec.speed;
                 self.position = next;
+                self.segment_start = next;
                 leg.waypoints.pop_front();
                 trajectory.push((clock, position_of(next)));
             } else {
-                self.position += (next - self.position) * (budget / step);
+                let along = self.position + (next - self.position) * (budget / step);
+                if let Some(free) = within_rounding_outside(along, obstacles) {
+                    self.position = free;
+                }
                 break;
             }
         }
+    }
+
+    /// Whether the vehicle flies along a side of `polygon` rather than into it: its
+    /// current segment does not enter the polygon's interior (exactly), though its rounded
+    /// position may lie a hair inside.
+    fn flies_along(&self, polygon: &Polygon) -> bool {
+        self.legs
+            .front()
+            .and_then(|leg| leg.waypoints.front())
+            .is_some_and(|&next| !segment_enters_interior(self.segment_start, next, polygon))
     }
 }
 
@@ -916,6 +946,7 @@ impl Mission {
                 let live = LiveVehicle {
                     spec: v.clone(),
                     position: v.position.point(),
+                    segment_start: v.position.point(),
                     legs: VecDeque::new(),
                 };
                 (v.id, live)
@@ -1042,10 +1073,7 @@ impl Mission {
                 .trajectories
                 .get_mut(id)
                 .expect("every vehicle has one");
-            vehicle.advance(self.now, time, trajectory);
-            if let Some(free) = within_rounding_outside(vehicle.position, self.obstacles.values()) {
-                vehicle.position = free;
-            }
+            vehicle.advance(self.now, time, trajectory, self.obstacles.values());
         }
         self.now = time;
     }
@@ -1144,7 +1172,9 @@ impl Mission {
                 let polygon = obstacle
                     .polygon()
                     .map_err(|e| MissionError::Polygon(obstacle.id, e))?;
-                // A vehicle on the new obstacle's side, inside it only by rounding, stays.
+                // A vehicle on the new obstacle's side, inside it only by rounding, stays:
+                // moved out within rounding, or, on a seam with another obstacle, back to
+                // where its flight along the side began.
                 let mut covered = Vec::new();
                 for (&id, vehicle) in &mut self.vehicles {
                     if !polygon.contains_strictly(vehicle.position) {
@@ -1153,6 +1183,9 @@ impl Mission {
                     let all = self.obstacles.values().chain(std::iter::once(&polygon));
                     match within_rounding_outside(vehicle.position, all) {
                         Some(free) => vehicle.position = free,
+                        None if vehicle.flies_along(&polygon) => {
+                            vehicle.position = vehicle.segment_start;
+                        }
                         None => covered.push(id),
                     }
                 }
@@ -1526,6 +1559,7 @@ impl Mission {
         let mut routes = Vec::new();
         for (&id, vehicle) in &mut self.vehicles {
             vehicle.legs.clear();
+            vehicle.segment_start = vehicle.position;
             let mut route = PlannedRoute {
                 vehicle: id,
                 targets: Vec::new(),

@@ -312,6 +312,50 @@ fn a_vehicle_flying_along_an_obstacle_side_replans_anywhere_on_it() {
 }
 
 #[test]
+fn a_vehicle_flying_a_seam_two_obstacles_share_replans_and_survives_a_pop_up() {
+    // The side (84, 37)-(50, 93) is shared by two triangles: a zero-width seam a path may
+    // follow. No point within rounding of a point in mid-seam is outside both, so a replan
+    // there was refused ("vehicle 1 lies inside obstacle 1"), and a triangle popping up on
+    // the other side of the side a vehicle flies along took it for lost. The vehicle now
+    // stays where its flight along the seam began and flies it again.
+    let seam = |time: u32, obstacles: &str, event: &str| {
+        parse(&format!(
+            r#"(
+            name: "seam",
+            world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+            vehicles: [(id: 1, position: (84.0, 37.0), speed: 1.0)],
+            targets: [(id: 1, position: (50.0, 93.0), value: 100.0)],
+            obstacles: [{obstacles}],
+            events: [(time: {time}.0, event: {event})],
+        )"#
+        ))
+    };
+    let first = "(id: 1, vertices: [(84.0, 37.0), (50.0, 93.0), (88.0, 72.0)])";
+    let second = "(id: 2, vertices: [(84.0, 37.0), (50.0, 93.0), (46.0, 58.0)])";
+    let side = (34f64.powi(2) + 56f64.powi(2)).sqrt();
+    for time in (1..=61).step_by(4) {
+        let replan = seam(
+            time,
+            &format!("{first}, {second}"),
+            "PopUpTarget((id: 2, position: (10.0, 10.0), value: 100.0))",
+        );
+        for mode in [CostMapMode::Incremental, CostMapMode::Scratch] {
+            let report = with_mode(&replan, mode);
+            assert_eq!(report.visited.len(), 2, "t = {time}, {mode:?}");
+        }
+        let pop_up = seam(time, first, &format!("PopUpObstacle({second})"));
+        let report = run(&pop_up);
+        assert!(report.lost.is_empty(), "t = {time}: {:?}", report.lost);
+        // The side again from where the flight along it began: at most the time flown.
+        let visit = report.visited[0].time;
+        assert!(
+            visit >= side - 1e-9 && visit <= side + f64::from(time) + 1e-9,
+            "t = {time}: {visit}"
+        );
+    }
+}
+
+#[test]
 fn windows_after_constraints_and_kinds_hold_at_the_flown_visits() {
     let scenario = parse(
         r#"(
