@@ -173,7 +173,12 @@ pub fn trajectory_svg_with(
 ) -> String {
     let record = replan.and_then(|k| report.replans.get(k).map(|r| (k, r)));
     let time = record.map_or(report.end_time, |(_, r)| r.time);
-    let world = WorldAt::new(scenario, time);
+    // The start replan comes before every event, those at t = 0 too.
+    let world = if replan == Some(0) {
+        WorldAt::new(scenario, f64::NEG_INFINITY)
+    } else {
+        WorldAt::new(scenario, time)
+    };
     // A panel without its heading starts at the margin.
     let top = if options.heading { TITLE_ROOM } else { MARGIN };
     let frame = Frame::new(scenario, top);
@@ -670,7 +675,7 @@ struct TargetLife {
 
 impl WorldAt {
     /// The world after every event at or before `time` (the events of a replan's moment fire
-    /// before it).
+    /// before it; for the start's replan, which comes before any, `time` is minus infinity).
     fn new(scenario: &Scenario, time: f64) -> WorldAt {
         let mut world = WorldAt {
             obstacles: scenario
@@ -2542,6 +2547,27 @@ mod tests {
         let exact = fly(Assigner::Exact, None);
         assert!(timing_svg(&exact).contains(">assignment (exact)</text>"));
         assert!(trajectory_svg(&scenario, &exact, None).contains(">picture test (exact): end of"));
+    }
+
+    /// The start's replan comes before the events at t = 0: its panel drew an obstacle that
+    /// pops up at t = 0, with the straight route through it.
+    #[test]
+    fn the_start_panel_shows_no_obstacle_of_an_event_at_t_0() {
+        let (scenario, report) = run(r#"(
+            name: "t0",
+            world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+            vehicles: [(id: 1, position: (10.0, 50.0), speed: 1.0)],
+            targets: [(id: 1, position: (90.0, 50.0), value: 100.0)],
+            events: [(time: 0.0, event: PopUpObstacle((id: 1, vertices: [(40.0, 40.0), (60.0, 40.0), (60.0, 60.0), (40.0, 60.0)])))],
+        )"#);
+        assert_eq!(report.replans.len(), 2);
+        let grey = |k: usize| {
+            trajectory_svg(&scenario, &report, Some(k))
+                .matches("fill=\"#9a9a9a\"")
+                .count()
+        };
+        // The legend's swatch, and the obstacle once it is there.
+        assert_eq!((grey(0), grey(1)), (1, 2));
     }
 
     /// Replan k is `replan-<k>.svg` of `uavplan run --out`: its panel and its bar in the
