@@ -547,3 +547,32 @@ fn the_value_earned_is_written_as_the_scenario_writes_values() {
         stdout(&output)
     );
 }
+
+/// A target that pops up where a vehicle stands is visited at once, at the time of the replan
+/// that assigned it: the visit was printed before that replan.
+#[test]
+fn a_visit_comes_after_the_replan_that_assigned_it() {
+    let directory = out_directory("visit-after-replan");
+    let path = directory.join("here.ron");
+    std::fs::write(
+        &path,
+        r#"(
+  name: "here",
+  world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+  vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+  targets: [(id: 1, position: (90.0, 10.0), value: 100.0)],
+  events: [(time: 20.0, event: PopUpTarget((id: 2, position: (30.0, 10.0), value: 100.0)))],
+)"#,
+    )
+    .unwrap();
+    let output = uavplan(&["run", path.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let replan = text
+        .find("t=20.0s  replan 1 on PopUpTarget(2)")
+        .expect("the replan");
+    let visit = text
+        .find("t=20.0s  target 2 visited by vehicle 1")
+        .expect("the visit");
+    assert!(replan < visit, "{text}");
+}
