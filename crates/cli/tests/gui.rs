@@ -11,19 +11,7 @@ use common::*;
 /// port 0, as the line to open does (it said "listening on 0.0.0.0:0").
 #[test]
 fn the_warning_of_an_open_address_names_the_bound_port() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args(["gui", "--listen", "0.0.0.0:0"])
-        .current_dir(root())
-        .env_remove("RUST_LOG")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
-    let mut line = String::new();
-    let read = BufReader::new(child.stdout.take().expect("piped")).read_line(&mut line);
-    child.kill().expect("the server is still running");
-    let output = child.wait_with_output().expect("the server ends");
-    assert!(read.is_ok(), "{}", stderr(&output));
+    let (line, output) = first_line_of_gui("0.0.0.0:0");
     let port = line
         .strip_prefix("uavplan gui: open http://0.0.0.0:")
         .and_then(|rest| rest.split('/').next())
@@ -36,11 +24,11 @@ fn the_warning_of_an_open_address_names_the_bound_port() {
     );
 }
 
-/// `gui --listen localhost:8080` was refused ("invalid socket address syntax").
-#[test]
-fn listen_takes_a_host_name() {
+/// The first line `uavplan gui --listen ADDRESS` prints, and its output once stopped (the
+/// server runs until stopped: this stops it after that line).
+fn first_line_of_gui(address: &str) -> (String, std::process::Output) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args(["gui", "--listen", "localhost:0"])
+        .args(["gui", "--listen", address])
         .current_dir(root())
         .env_remove("RUST_LOG")
         .stdout(Stdio::piped())
@@ -49,10 +37,16 @@ fn listen_takes_a_host_name() {
         .expect("the binary runs");
     let mut line = String::new();
     let read = BufReader::new(child.stdout.take().expect("piped")).read_line(&mut line);
-    // The server runs until stopped: this test stops it.
     child.kill().expect("the server is still running");
     let output = child.wait_with_output().expect("the server ends");
     assert!(read.is_ok(), "{}", stderr(&output));
+    (line, output)
+}
+
+/// `gui --listen localhost:8080` was refused ("invalid socket address syntax").
+#[test]
+fn listen_takes_a_host_name() {
+    let (line, output) = first_line_of_gui("localhost:0");
     assert!(
         line.starts_with("uavplan gui: open http://127.0.0.1:"),
         "{line}{}",

@@ -524,38 +524,37 @@ fn robust_runs_show_alpha_and_each_routes_mean_and_variance() {
     std::fs::remove_dir_all(&directory).unwrap();
 }
 
+/// The text `uavplan run` prints for the scenario `text`, written to a file of its own
+/// first; the run must succeed.
+fn run_text_of(name: &str, text: &str) -> String {
+    let path = out_directory(name).join(format!("{name}.ron"));
+    std::fs::write(&path, text).unwrap();
+    let output = uavplan(&["run", path.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    stdout(&output)
+}
+
 #[test]
 fn the_value_earned_is_written_as_the_scenario_writes_values() {
-    let directory = out_directory("value-sum");
-    let path = directory.join("sum.ron");
-    std::fs::write(
-        &path,
+    let text = run_text_of(
+        "value-sum",
         r#"(
   name: "sum",
   world: (min: (0.0, 0.0), max: (20.0, 20.0)),
   vehicles: [(id: 1, position: (0.0, 0.0), speed: 1.0)],
   targets: [(id: 1, position: (5.0, 0.0), value: 0.1), (id: 2, position: (10.0, 0.0), value: 0.2)],
 )"#,
-    )
-    .unwrap();
-    let output = uavplan(&["run", path.to_str().unwrap()]);
-    assert!(output.status.success(), "{}", stderr(&output));
-    // 0.1 + 0.2 is 0.30000000000000004 in floating point.
-    assert!(
-        stdout(&output).contains("\nvisited: 2 targets, value 0.3 ("),
-        "{}",
-        stdout(&output)
     );
+    // 0.1 + 0.2 is 0.30000000000000004 in floating point.
+    assert!(text.contains("\nvisited: 2 targets, value 0.3 ("), "{text}");
 }
 
 /// A target that pops up where a vehicle stands is visited at once, at the time of the replan
 /// that assigned it: the visit was printed before that replan.
 #[test]
 fn a_visit_comes_after_the_replan_that_assigned_it() {
-    let directory = out_directory("visit-after-replan");
-    let path = directory.join("here.ron");
-    std::fs::write(
-        &path,
+    let text = run_text_of(
+        "visit-after-replan",
         r#"(
   name: "here",
   world: (min: (0.0, 0.0), max: (100.0, 100.0)),
@@ -563,11 +562,7 @@ fn a_visit_comes_after_the_replan_that_assigned_it() {
   targets: [(id: 1, position: (90.0, 10.0), value: 100.0)],
   events: [(time: 20.0, event: PopUpTarget((id: 2, position: (30.0, 10.0), value: 100.0)))],
 )"#,
-    )
-    .unwrap();
-    let output = uavplan(&["run", path.to_str().unwrap()]);
-    assert!(output.status.success(), "{}", stderr(&output));
-    let text = stdout(&output);
+    );
     let replan = text
         .find("t=20.0s  replan 1 on PopUpTarget(2)")
         .expect("the replan");
