@@ -270,15 +270,16 @@ pub fn run_text(report: &MissionReport) -> String {
     text
 }
 
-/// Replan `k`'s block: its time, trigger, number and phase times; each vehicle's targets
-/// (with a robust run, its route's mean and variance); the targets left out; and the solves'
-/// statuses when any is not optimal.
 /// `x` to 12 significant digits: a sum of values as the scenario writes them, without the
-/// rounding of the additions (`943.59`, not `943.5899999999999`).
+/// rounding of the additions (`943.59`, not `943.5899999999999`). A sum with more digits
+/// than that is rounded in the text; the JSON keeps every digit.
 fn significant(x: f64) -> f64 {
     format!("{x:.11e}").parse().unwrap_or(x)
 }
 
+/// Replan `k`'s block: its time, trigger, number and phase times; each vehicle's targets
+/// (with a robust run, its route's mean and variance); the targets left out; and the solves'
+/// statuses when any is not optimal.
 fn write_replan(text: &mut String, k: usize, replan: &ReplanRecord, robust: bool) {
     let s = replan.seconds;
     let _ = writeln!(

@@ -3,7 +3,8 @@
 //! Obstacles are convex polygons of 3 to 8 vertices around random centres, kept apart by
 //! their bounding circles so that vehicles and targets fit between them; the world grows
 //! with the square root of the obstacle count so the density stays the same (about 5% of the
-//! area covered: 4.8 to 5.3% over 20 seeds at each of 5 to 200 obstacles). Vehicles start along the bottom edge, targets anywhere free.
+//! area covered: 4.8 to 5.3% over 20 seeds at each of 5 to 200 obstacles). Vehicles start
+//! along the bottom edge, targets anywhere free.
 
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -59,7 +59,7 @@ pub use obstacles::Obstacles;
 pub use polygon::{PointLocation, Polygon, PolygonError};
 pub use predicates::{Orientation, orientation};
 pub use view::View;
-pub use visibility::segment_enters_interior;
+pub use visibility::{ROUNDING_ULPS, segment_enters_interior, within_rounding_outside};
 
 /// A point of the plane, in world units (metres in the thesis's scenarios).
 pub type Point = nalgebra::Point2<f64>;

@@ -67,6 +67,65 @@ fn endpoint_enters(from: Point, towards: Point, polygon: &Polygon) -> bool {
     }
 }
 
+/// How many units in the last place [`within_rounding_outside`] looks at, along each axis:
+/// a point interpolated on a segment lies within a few of the exact segment.
+pub const ROUNDING_ULPS: u32 = 4;
+
+/// `p` if no polygon of `polygons` holds it strictly inside; else a point at most
+/// [`ROUNDING_ULPS`] units in the last place from it along each axis that none does, the
+/// first by the larger of its two offsets and then their sum, if there is one (`None`: `p`
+/// lies deeper inside, or on a seam two polygons share, where no point off the seam is
+/// outside both).
+///
+/// A point on a polygon's side, computed in floating point (a vehicle's position in
+/// mid-flight along an edge of the visibility graph), can round a hair inside; this is the
+/// one tolerance that takes such a point back out.
+///
+/// ```
+/// use uavplan_geom::{Point, Polygon, within_rounding_outside};
+///
+/// let triangle = Polygon::new(vec![
+///     Point::new(20.0, 20.0),
+///     Point::new(80.0, 31.0),
+///     Point::new(50.0, 80.0),
+/// ])?;
+/// // A point interpolated on the side (20, 20)-(80, 31) that rounds inside.
+/// let a = Point::new(20.0, 20.0);
+/// let on_side = a + (Point::new(80.0, 31.0) - a) * (5.0 / 61.0);
+/// assert!(triangle.contains_strictly(on_side));
+/// let out = within_rounding_outside(on_side, [&triangle].into_iter()).unwrap();
+/// assert!(!triangle.contains_strictly(out) && (out - on_side).norm() < 1e-13);
+/// # Ok::<(), uavplan_geom::PolygonError>(())
+/// ```
+pub fn within_rounding_outside<'a>(
+    p: Point,
+    polygons: impl Iterator<Item = &'a Polygon> + Clone,
+) -> Option<Point> {
+    let outside = |q: Point| polygons.clone().all(|o| !o.contains_strictly(q));
+    if outside(p) {
+        return Some(p);
+    }
+    let shifted = |x: f64, steps: i32| {
+        (0..steps.unsigned_abs()).fold(x, |x, _| {
+            if steps > 0 {
+                x.next_up()
+            } else {
+                x.next_down()
+            }
+        })
+    };
+    let reach = ROUNDING_ULPS as i32;
+    let mut offsets: Vec<(i32, i32)> = (-reach..=reach)
+        .flat_map(|dx| (-reach..=reach).map(move |dy| (dx, dy)))
+        .filter(|&offset| offset != (0, 0))
+        .collect();
+    offsets.sort_by_key(|&(dx, dy)| (dx.abs().max(dy.abs()), dx.abs() + dy.abs()));
+    offsets
+        .into_iter()
+        .map(|(dx, dy)| Point::new(shifted(p.x, dx), shifted(p.y, dy)))
+        .find(|&q| outside(q))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

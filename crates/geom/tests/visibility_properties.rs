@@ -5,7 +5,9 @@ mod common;
 
 use common::{convex_polygon, star_polygon};
 use proptest::prelude::*;
-use uavplan_geom::{Obstacles, Point, Polygon, segment_enters_interior};
+use uavplan_geom::{
+    Obstacles, Point, Polygon, ROUNDING_ULPS, segment_enters_interior, within_rounding_outside,
+};
 
 fn scene() -> impl Strategy<Value = Vec<Polygon>> {
     prop::collection::vec(prop_oneof![convex_polygon(), star_polygon()], 1..6)
@@ -125,6 +127,45 @@ proptest! {
                 prop_assert_eq!(translated.is_visible(moved(a), moved(b)), seen);
                 prop_assert_eq!(rescaled.is_visible(scaled(a), scaled(b)), seen);
             }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// A point interpolated on a side of one convex polygon is taken outside it within
+    /// rounding, and what `within_rounding_outside` returns is always outside every polygon
+    /// and within [`ROUNDING_ULPS`] of the point along each axis.
+    #[test]
+    fn a_point_rounded_on_a_side_is_taken_out_within_rounding(
+        polygon in convex_polygon(),
+        side in 0usize..16,
+        t in 0.0f64..1.0,
+        others in scene(),
+    ) {
+        let n = polygon.len();
+        let (a, b) = (polygon.vertex(side % n), polygon.vertex((side + 1) % n));
+        let p = a + (b - a) * t;
+        let free = within_rounding_outside(p, std::iter::once(&polygon));
+        prop_assert!(free.is_some(), "{p:?} on {a:?}-{b:?}");
+        let within = |q: Point| {
+            let ulps = |x: f64, y: f64| {
+                let (lo, hi) = if x <= y { (x, y) } else { (y, x) };
+                let mut steps = 0;
+                let mut z = lo;
+                while z < hi && steps <= ROUNDING_ULPS {
+                    z = z.next_up();
+                    steps += 1;
+                }
+                steps
+            };
+            ulps(q.x, p.x) <= ROUNDING_ULPS && ulps(q.y, p.y) <= ROUNDING_ULPS
+        };
+        let all: Vec<&Polygon> = others.iter().chain(std::iter::once(&polygon)).collect();
+        if let Some(q) = within_rounding_outside(p, all.iter().copied()) {
+            prop_assert!(all.iter().all(|o| !o.contains_strictly(q)));
+            prop_assert!(within(q));
         }
     }
 }

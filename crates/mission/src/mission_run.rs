@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 use uavplan_costmap::{
     CostMap, CostmapError, GraphDelta, NodeKey, Scene, VisibilityGraph, WorldChange,
 };
-use uavplan_geom::{Point, Polygon, ShortNumber, segment_enters_interior};
+use uavplan_geom::{Point, Polygon, ShortNumber, segment_enters_interior, within_rounding_outside};
 use uavplan_rhta::{
     Assignment, Problem, RhtaError, RhtaOptions, SolveRecord, SolveStatus, TargetSpec,
     UnassignedReason, VehicleSpec,
@@ -721,14 +721,22 @@ impl LiveVehicle {
         length
     }
 
+    /// Puts the vehicle at `point`, a point of its path known exactly (its start, a
+    /// waypoint, a visited target, where an event moved it): the straight flight from there
+    /// to its next waypoint begins there.
+    fn place(&mut self, point: Point) {
+        self.position = point;
+        self.segment_start = point;
+    }
+
     /// Flies from `from` to `to` (mission times) along the current leg, stopping at its
     /// target; records each waypoint passed.
     ///
     /// A point in mid-segment is rounded, and along an obstacle's side (which the visibility
     /// graph's edges may follow) it can round a hair inside: it is moved out within
     /// rounding ([`within_rounding_outside`]), and where no point near it is outside every
-    /// obstacle (a seam two obstacles share, of zero width) the vehicle stays where this
-    /// flight began, a point known to be outside: it loses that stretch's progress.
+    /// obstacle (a seam two obstacles share, of zero width) the vehicle stays where it was,
+    /// a point known to be outside: it loses the progress of this flight's last stretch.
     fn advance<'a>(
         &mut self,
         from: f64,
@@ -750,6 +758,7 @@ impl LiveVehicle {
             if step <= budget {
                 budget -= step;
                 clock += step / self.spec.speed;
+                // `place`, with the leg borrowed.
                 self.position = next;
                 self.segment_start = next;
                 leg.waypoints.pop_front();
@@ -777,44 +786,6 @@ impl LiveVehicle {
 
 fn position_of(p: Point) -> Position {
     Position(p.x, p.y)
-}
-
-/// How many units in the last place [`within_rounding_outside`] looks at, along each axis.
-const ROUNDING_ULPS: u32 = 4;
-
-/// `p` if no polygon of `obstacles` holds it strictly inside; else the nearest point at most
-/// [`ROUNDING_ULPS`] units in the last place away along each axis that none does, if there
-/// is one (`None`: `p` lies deeper inside). A vehicle flying along an obstacle's side, as the
-/// visibility graph's edges may, is on the side, but the point interpolated on its leg can
-/// round a hair inside, which the cost map refuses and a popped-up obstacle took for a
-/// vehicle under it.
-fn within_rounding_outside<'a>(
-    p: Point,
-    obstacles: impl Iterator<Item = &'a Polygon> + Clone,
-) -> Option<Point> {
-    let outside = |q: Point| obstacles.clone().all(|o| !o.contains_strictly(q));
-    if outside(p) {
-        return Some(p);
-    }
-    let shifted = |x: f64, steps: i32| {
-        (0..steps.unsigned_abs()).fold(x, |x, _| {
-            if steps > 0 {
-                x.next_up()
-            } else {
-                x.next_down()
-            }
-        })
-    };
-    let reach = ROUNDING_ULPS as i32;
-    let mut candidates: Vec<(i32, i32)> = (-reach..=reach)
-        .flat_map(|dx| (-reach..=reach).map(move |dy| (dx, dy)))
-        .filter(|&offset| offset != (0, 0))
-        .collect();
-    candidates.sort_by_key(|&(dx, dy)| (dx.abs().max(dy.abs()), dx.abs() + dy.abs()));
-    candidates
-        .into_iter()
-        .map(|(dx, dy)| Point::new(shifted(p.x, dx), shifted(p.y, dy)))
-        .find(|&q| outside(q))
 }
 
 /// The cost map in use: nominal (the cost map's table) or robust (one ARSP tree per target).
@@ -1093,7 +1064,7 @@ impl Mission {
             return;
         };
         // The flight there may end a rounding error short: the vehicle is at the target.
-        vehicle.position = target.position.point();
+        vehicle.place(target.position.point());
         if let Some(trajectory) = self.trajectories.get_mut(&vehicle_id)
             && trajectory.last().is_none_or(|&(_, p)| p != target.position)
         {
@@ -1258,7 +1229,7 @@ impl Mission {
                         }
                         trajectory.push((self.now, *position));
                     }
-                    vehicle.position = position.point();
+                    vehicle.place(position.point());
                     vehicle.legs.clear();
                     true
                 } else {
@@ -1360,81 +1331,122 @@ impl Mission {
     }
 
     fn update_cost_map(&mut self, seconds: &mut ReplanSeconds) -> Result<(), MissionError> {
-        let robust = self.options.alpha.is_some();
-        let planning = match self.planning.take().map(Arc::unwrap_or_clone) {
-            Some((mut graph, mut costs)) if self.options.costmap == CostMapMode::Incremental => {
-                // Every vehicle that has moved since the cost map last saw it.
-                let mut moves: Vec<(u32, Point)> = self
-                    .vehicles
-                    .iter()
-                    .filter(|(id, vehicle)| {
-                        graph
-                            .index(NodeKey::Vehicle(**id))
-                            .and_then(|slot| graph.position(slot))
-                            .is_some_and(|p| p != vehicle.position)
-                    })
-                    .map(|(&id, vehicle)| (id, vehicle.position))
-                    .collect();
-                // Visits and losses are gathered into one update with the moves, which go
-                // before the first popped-up obstacle (it may cover where a vehicle was at
-                // the last replan, which the graph still holds) or else after the last
-                // other change; any other change is applied in its turn.
-                let mut removed = Vec::new();
-                for change in std::mem::take(&mut self.pending) {
-                    match change {
-                        WorldChange::RemoveTarget(id) => removed.push(NodeKey::Target(id)),
-                        WorldChange::VehicleLost(id) => removed.push(NodeKey::Vehicle(id)),
-                        change => {
-                            let now_moved = if matches!(change, WorldChange::PopUpObstacle { .. }) {
-                                std::mem::take(&mut moves)
-                            } else {
-                                Vec::new()
-                            };
-                            if !removed.is_empty() || !now_moved.is_empty() {
-                                timed_update(&mut graph, &mut costs, seconds, |graph| {
-                                    graph.update_terminals(&removed, &now_moved)
-                                })?;
-                                removed.clear();
-                            }
-                            timed_update(&mut graph, &mut costs, seconds, |graph| {
-                                graph.apply(&change)
-                            })?;
-                        }
+        let kept = self.planning.take().map(Arc::unwrap_or_clone);
+        let (graph, mut costs) = match kept {
+            Some((graph, costs)) if self.options.costmap == CostMapMode::Incremental => {
+                let pending = std::mem::take(&mut self.pending);
+                match self.incremental_update(graph, costs, pending, seconds) {
+                    Ok(updated) => updated,
+                    // The changes of a moment in an order the graph refuses (a vehicle moved
+                    // by an event into room an obstacle removed at that moment leaves, from a
+                    // place an obstacle popped up over at that moment): the world itself is
+                    // valid, so a rebuild takes it.
+                    Err(MissionError::Costmap(error)) => {
+                        tracing::warn!(
+                            %error,
+                            time = self.now,
+                            "the incremental cost map cannot take this moment's changes in \
+                             order: rebuilt from scratch"
+                        );
+                        *seconds = ReplanSeconds::default();
+                        return self.rebuild_cost_map(seconds);
                     }
+                    Err(error) => return Err(error),
                 }
-                if !removed.is_empty() || !moves.is_empty() {
-                    timed_update(&mut graph, &mut costs, seconds, |graph| {
-                        graph.update_terminals(&removed, &moves)
-                    })?;
-                }
-                (graph, costs)
             }
-            _ => {
-                // The first replan, or every replan from scratch.
-                self.pending.clear();
-                let scene = self.scene();
-                let start = Instant::now();
-                let graph = VisibilityGraph::build(&scene)?;
-                seconds.visibility = start.elapsed().as_secs_f64();
-                let start = Instant::now();
-                let costs = if robust {
-                    self.robust_costs(&graph)?
-                } else {
-                    Costs::Nominal(CostMap::to_targets(&graph))
-                };
-                seconds.dijkstra = start.elapsed().as_secs_f64();
-                self.planning = Some(Arc::new((graph, costs)));
-                return Ok(());
-            }
+            // The first replan, or every replan from scratch.
+            _ => return self.rebuild_cost_map(seconds),
         };
-        let (graph, mut costs) = planning;
-        if robust {
+        if self.options.alpha.is_some() {
             let start = Instant::now();
             costs = self.robust_costs(&graph)?;
             seconds.dijkstra = start.elapsed().as_secs_f64();
         }
         self.planning = Some(Arc::new((graph, costs)));
         Ok(())
+    }
+
+    /// The cost map built from the scene, as the first replan and every replan from
+    /// scratch do.
+    fn rebuild_cost_map(&mut self, seconds: &mut ReplanSeconds) -> Result<(), MissionError> {
+        self.pending.clear();
+        let scene = self.scene();
+        let start = Instant::now();
+        let graph = VisibilityGraph::build(&scene)?;
+        seconds.visibility = start.elapsed().as_secs_f64();
+        let start = Instant::now();
+        let costs = if self.options.alpha.is_some() {
+            self.robust_costs(&graph)?
+        } else {
+            Costs::Nominal(CostMap::to_targets(&graph))
+        };
+        seconds.dijkstra = start.elapsed().as_secs_f64();
+        self.planning = Some(Arc::new((graph, costs)));
+        Ok(())
+    }
+
+    /// The kept graph and costs brought up to date by `pending`, the world's changes since
+    /// the last replan, and the vehicles' moves.
+    fn incremental_update(
+        &self,
+        mut graph: VisibilityGraph,
+        mut costs: Costs,
+        pending: Vec<WorldChange>,
+        seconds: &mut ReplanSeconds,
+    ) -> Result<(VisibilityGraph, Costs), MissionError> {
+        // Every vehicle that has moved since the cost map last saw it.
+        let mut moves: Vec<(u32, Point)> = self
+            .vehicles
+            .iter()
+            .filter(|(id, vehicle)| {
+                graph
+                    .index(NodeKey::Vehicle(**id))
+                    .and_then(|slot| graph.position(slot))
+                    .is_some_and(|p| p != vehicle.position)
+            })
+            .map(|(&id, vehicle)| (id, vehicle.position))
+            .collect();
+        // Visits and losses are gathered into one update with the moves. The moves go before
+        // the first popped-up obstacle (it may cover where a vehicle was at the last replan,
+        // which the graph still holds), those to places free then; the others, and all of
+        // them when nothing pops up, after the last other change (an obstacle removed at
+        // this moment may free a vehicle's new place). Any other change is applied in its
+        // turn.
+        let mut removed = Vec::new();
+        for change in pending {
+            match change {
+                WorldChange::RemoveTarget(id) => removed.push(NodeKey::Target(id)),
+                WorldChange::VehicleLost(id) => removed.push(NodeKey::Vehicle(id)),
+                change => {
+                    let now_moved: Vec<(u32, Point)> =
+                        if matches!(change, WorldChange::PopUpObstacle { .. }) {
+                            let free_now = |&(_, p): &(u32, Point)| {
+                                graph.polygons().all(|(_, o)| !o.contains_strictly(p))
+                            };
+                            let (now, later) = moves.into_iter().partition(free_now);
+                            moves = later;
+                            now
+                        } else {
+                            Vec::new()
+                        };
+                    if !removed.is_empty() || !now_moved.is_empty() {
+                        timed_update(&mut graph, &mut costs, seconds, |graph| {
+                            graph.update_terminals(&removed, &now_moved)
+                        })?;
+                        removed.clear();
+                    }
+                    timed_update(&mut graph, &mut costs, seconds, |graph| {
+                        graph.apply(&change)
+                    })?;
+                }
+            }
+        }
+        if !removed.is_empty() || !moves.is_empty() {
+            timed_update(&mut graph, &mut costs, seconds, |graph| {
+                graph.update_terminals(&removed, &moves)
+            })?;
+        }
+        Ok((graph, costs))
     }
 
     /// ARSP's trees, one rooted at each live target, on the graph made uncertain by the
@@ -1559,7 +1571,8 @@ impl Mission {
         let mut routes = Vec::new();
         for (&id, vehicle) in &mut self.vehicles {
             vehicle.legs.clear();
-            vehicle.segment_start = vehicle.position;
+            // Its new legs start here.
+            vehicle.place(vehicle.position);
             let mut route = PlannedRoute {
                 vehicle: id,
                 targets: Vec::new(),

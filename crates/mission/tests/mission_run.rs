@@ -269,6 +269,45 @@ fn an_obstacle_that_pops_up_where_a_vehicle_was_at_the_last_replan_is_no_fault()
 }
 
 #[test]
+fn a_moment_that_removes_an_obstacle_and_moves_a_vehicle_into_its_room_replans() {
+    // At t = 5 obstacle 2 pops up, obstacle 1 goes, and vehicle 1 is moved to (50, 50),
+    // inside obstacle 1's square. The moves went into the cost map before the pop-up, while
+    // obstacle 1 was still there ("vehicle 1 at (50, 50) lies inside obstacle 1").
+    let moment = |pop_up: &str| {
+        parse(&format!(
+            r#"(
+            name: "room",
+            world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+            vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+            targets: [(id: 1, position: (90.0, 90.0), value: 100.0)],
+            obstacles: [(id: 1, vertices: [(40.0, 40.0), (60.0, 40.0), (60.0, 60.0), (40.0, 60.0)])],
+            events: [
+                (time: 5.0, event: PopUpObstacle((id: 2, vertices: {pop_up}))),
+                (time: 5.0, event: RemoveObstacle(1)),
+                (time: 5.0, event: VehicleMoved(id: 1, position: (50.0, 50.0))),
+            ],
+        )"#
+        ))
+    };
+    // The pop-up elsewhere, then over where the vehicle was at the start: then no order of
+    // the changes suits the graph, and the replan rebuilds it.
+    for pop_up in [
+        "[(70.0, 10.0), (80.0, 10.0), (80.0, 20.0), (70.0, 20.0)]",
+        "[(5.0, 5.0), (12.0, 5.0), (12.0, 12.0), (5.0, 12.0)]",
+    ] {
+        let scenario = moment(pop_up);
+        let incremental = with_mode(&scenario, CostMapMode::Incremental);
+        assert_eq!(
+            incremental.untimed(),
+            with_mode(&scenario, CostMapMode::Scratch).untimed(),
+            "{pop_up}"
+        );
+        assert!(incremental.lost.is_empty(), "{pop_up}");
+        assert_eq!(incremental.visited.len(), 1, "{pop_up}");
+    }
+}
+
+#[test]
 fn a_vehicle_flying_along_an_obstacle_side_replans_anywhere_on_it() {
     // The leg from (20, 20) to (80, 31) is the triangle's side. A replan in mid-leg put the
     // vehicle at the point interpolated on it, which for most times rounds a hair inside

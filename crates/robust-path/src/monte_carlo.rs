@@ -3,8 +3,8 @@
 //! under the same realizations.
 //!
 //! Realizations are drawn in fixed chunks of [`REALIZATIONS_PER_CHUNK`]; chunk `k` uses
-//! ChaCha8 seeded with the seed on stream `k`, and draws every arc of the graph in index
-//! order. So the costs depend only on the seed and the graph: not on the thread count, and
+//! ChaCha8 seeded with the seed on stream `2^63 + k` (the graph generators draw on stream
+//! 0), and draws every arc of the graph in index order. So the costs depend only on the seed and the graph: not on the thread count, and
 //! not on which other paths are evaluated alongside.
 
 use rand::{Rng, RngExt, SeedableRng};

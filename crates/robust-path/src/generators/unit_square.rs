@@ -14,6 +14,9 @@ use crate::{ArcCost, ArcInput, PlanError, RobustProblem, UncertainGraph};
 /// 5,000 nodes, 1.2 GB at 10,000); the thesis's graphs have at most 300.
 pub const MAX_GENERATED_NODES: usize = 5_000;
 
+// `check_node_count`'s message writes the bound out.
+const _: () = assert!(MAX_GENERATED_NODES == 5_000);
+
 /// Checks that a unit-square graph has room for its origin and goal (at least 2 nodes) and
 /// at most [`MAX_GENERATED_NODES`].
 pub(super) fn check_node_count(nodes: usize) -> Result<(), PlanError> {
