@@ -47,7 +47,7 @@ impl RobustProblem {
     /// A leading UTF-8 byte order mark is skipped (some Windows editors write one), and
     /// columns on the first line are counted after it, as an editor shows them.
     pub fn from_json_str(text: &str) -> Result<RobustProblem, GraphError> {
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let text = without_byte_order_mark(text);
         let json_error = |e: serde_json::Error, path: Option<&FieldPath>| {
             let message = e.to_string();
             // serde_json appends " at line L column C"; the error carries them already.
@@ -76,7 +76,7 @@ impl RobustProblem {
     /// Errors give the line and column, with the field at fault, as [`Self::from_json_str`]'s;
     /// a leading byte order mark is skipped as there.
     pub fn from_ron_str(text: &str) -> Result<RobustProblem, GraphError> {
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let text = without_byte_order_mark(text);
         let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
         let ron_error = |e: ron::error::SpannedError, path: Option<&FieldPath>| {
             if let Some(fault) = misread_whole_number(text, &e) {
@@ -138,6 +138,12 @@ impl RobustProblem {
             }
         })
     }
+}
+
+/// `text` without its leading UTF-8 byte order mark, if it has one (as the mission's
+/// scenario files, `uavplan_mission::without_byte_order_mark`, which this crate is below).
+fn without_byte_order_mark(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
 /// A parser's message in the file's words: RON and serde_json name the serde types

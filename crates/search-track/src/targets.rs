@@ -124,27 +124,44 @@ mod tests {
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
+    /// The positions of a noiseless target on the road `waypoints` at `speed`, after each of
+    /// `steps` steps.
+    fn road_positions(
+        grid: &Grid,
+        waypoints: Vec<Position>,
+        speed: f64,
+        steps: usize,
+    ) -> Vec<Position> {
+        let spec = TargetSpec {
+            id: 1,
+            motion: Motion::Road(Road {
+                waypoints,
+                speed,
+                noise: 0.0,
+            }),
+        };
+        let mut target = TargetState::new(&spec);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        (0..steps)
+            .map(|_| {
+                target.step(grid, &mut rng);
+                target.position
+            })
+            .collect()
+    }
+
     #[test]
     fn a_road_is_driven_back_and_forth() {
         let grid = Grid {
             width: 20,
             height: 20,
         };
-        let spec = TargetSpec {
-            id: 1,
-            motion: Motion::Road(Road {
-                waypoints: vec![Position(0.0, 0.0), Position(4.0, 0.0), Position(4.0, 4.0)],
-                speed: 3.0,
-                noise: 0.0,
-            }),
-        };
-        let mut target = TargetState::new(&spec);
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
-        let mut seen = Vec::new();
-        for _ in 0..6 {
-            target.step(&grid, &mut rng);
-            seen.push(target.position);
-        }
+        let seen = road_positions(
+            &grid,
+            vec![Position(0.0, 0.0), Position(4.0, 0.0), Position(4.0, 4.0)],
+            3.0,
+            6,
+        );
         assert_eq!(
             seen,
             [
@@ -166,21 +183,12 @@ mod tests {
             width: 20,
             height: 20,
         };
-        let spec = TargetSpec {
-            id: 1,
-            motion: Motion::Road(Road {
-                waypoints: vec![Position(5.0, 5.0), Position(15.0, 5.0)],
-                speed: 93.0,
-                noise: 0.0,
-            }),
-        };
-        let mut target = TargetState::new(&spec);
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
-        let mut seen = Vec::new();
-        for _ in 0..3 {
-            target.step(&grid, &mut rng);
-            seen.push(target.position);
-        }
+        let seen = road_positions(
+            &grid,
+            vec![Position(5.0, 5.0), Position(15.0, 5.0)],
+            93.0,
+            3,
+        );
         // A step of 93 is 4 round trips of 20 and 13 more: from the start, 10 out and 3
         // back (x = 12); then 7 back, the round trips and 6 out (x = 11); then 4 out, the
         // round trips and 9 back (x = 6).
