@@ -3,7 +3,7 @@
 //! visits, and what was left; with `--out`, the trajectory panels of Fig. 2-4 and the timing
 //! plot as SVG.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -205,13 +205,9 @@ pub fn run_text(report: &MissionReport) -> String {
     }
     text.push('\n');
     let mut visits = report.visited.iter().peekable();
-    // The visits up to `time`, those at `time` only of targets planned before then (`planned`):
-    // a target that pops up where a vehicle stands is visited at the time of the replan
-    // that assigned it, after that replan.
-    let mut write_visits_until = |text: &mut String, time: f64, planned: &BTreeSet<u32>| {
-        while let Some(visit) =
-            visits.next_if(|v| v.time < time || (v.time == time && planned.contains(&v.target)))
-        {
+    // The visits that flew a plan before replan `k` (all of them with `usize::MAX`).
+    let mut write_visits_before = |text: &mut String, k: usize| {
+        while let Some(visit) = visits.next_if(|v| v.plan < k) {
             let _ = writeln!(
                 text,
                 "t={:.1}s  target {} visited by vehicle {}",
@@ -219,19 +215,14 @@ pub fn run_text(report: &MissionReport) -> String {
             );
         }
     };
-    let mut planned = BTreeSet::new();
     for (k, replan) in report.replans.iter().enumerate() {
-        // Nothing comes before the start (replan 0), not even what happens at its time.
-        if k > 0 {
-            write_visits_until(&mut text, replan.time, &planned);
-        }
-        planned.extend(replan.assignment.values().flatten().copied());
+        write_visits_before(&mut text, k);
         for lost in report.lost.iter().filter(|l| l.replan == Some(k)) {
             write_loss(&mut text, lost);
         }
         write_replan(&mut text, k, replan, report.alpha.is_some());
     }
-    write_visits_until(&mut text, f64::INFINITY, &planned);
+    write_visits_before(&mut text, usize::MAX);
     // The losses no replan followed: the last vehicles.
     let replans = report.replans.len();
     for lost in &report.lost {

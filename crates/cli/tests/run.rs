@@ -571,3 +571,31 @@ fn a_visit_comes_after_the_replan_that_assigned_it() {
         .expect("the visit");
     assert!(replan < visit, "{text}");
 }
+
+/// A target moved to where its vehicle stands (removed and popped up again under its id) is
+/// visited twice, the second time at the replan that assigned it again, and after it: the
+/// timeline, ordering by which targets had been planned, printed it before.
+#[test]
+fn a_second_visit_of_an_id_comes_after_the_replan_that_assigned_it_again() {
+    let text = run_text_of(
+        "visit-again-after-replan",
+        r#"(
+  name: "again",
+  world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+  vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+  targets: [(id: 1, position: (20.0, 10.0), value: 100.0)],
+  events: [
+    (time: 30.0, event: RemoveTarget(1)),
+    (time: 30.0, event: PopUpTarget((id: 1, position: (20.0, 10.0), value: 100.0))),
+  ],
+)"#,
+    );
+    let first = text
+        .find("t=10.0s  target 1 visited by vehicle 1")
+        .expect("the first visit");
+    let replan = text.find("t=30.0s  replan 1 on ").expect("the replan");
+    let second = text
+        .find("t=30.0s  target 1 visited by vehicle 1")
+        .expect("the second visit");
+    assert!(first < replan && replan < second, "{text}");
+}

@@ -301,6 +301,9 @@ pub struct Visit {
     pub time: f64,
     /// The target's value.
     pub value: f64,
+    /// The replan whose plan the vehicle flew (its index in [`MissionReport::replans`]): a
+    /// visit at the time of a replan came after it exactly when this is that replan.
+    pub plan: usize,
 }
 
 /// What a mission's visits earned.
@@ -1096,6 +1099,11 @@ impl Mission {
                 vehicle: vehicle_id,
                 time: self.now,
                 value: target.value,
+                plan: self
+                    .replans
+                    .len()
+                    .checked_sub(1)
+                    .expect("visits follow the start's replan"),
             });
         }
         self.pending.push(WorldChange::RemoveTarget(target.id));

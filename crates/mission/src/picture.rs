@@ -12,7 +12,7 @@ use uavplan_geom::ShortNumber;
 
 use crate::{
     Assigner, Event, LeftOutReason, MissionEnd, MissionReport, Position, ReplanRecord, SamRisk,
-    Scenario,
+    Scenario, Visit,
 };
 
 /// The Okabe-Ito palette (readable by colour-blind readers), with Tol's wine in the place of
@@ -173,6 +173,14 @@ pub fn trajectory_svg_with(
 ) -> String {
     let record = replan.and_then(|k| report.replans.get(k).map(|r| (k, r)));
     let time = record.map_or(report.end_time, |(_, r)| r.time);
+    // The visits before the panel: a replan's shows those flown on earlier plans (a target
+    // visited at the time of replan k, right after it, is still to visit on k's), the end's
+    // all of them.
+    let visits: Vec<&Visit> = report
+        .visited
+        .iter()
+        .filter(|v| record.is_none_or(|(k, _)| v.plan < k))
+        .collect();
     // The start replan comes before every event, those at t = 0 too.
     let world = if replan == Some(0) {
         WorldAt::new(scenario, f64::NEG_INFINITY)
@@ -193,11 +201,11 @@ pub fn trajectory_svg_with(
         })
         .collect();
     let left_out = left_out_targets(report, record.map(|(_, r)| r));
-    let marked = marked_left_out(report, &world, time, &left_out);
+    let marked = marked_left_out(&visits, &world, &left_out);
     let note = left_out_note(&marked);
     let drawn = options
         .legend_of_what_is_drawn
-        .then(|| Drawn::at(report, time, &marked));
+        .then(|| Drawn::at(report, time, &visits, &marked));
     let legend = legend_entries(
         scenario,
         &colours,
@@ -281,7 +289,7 @@ pub fn trajectory_svg_with(
             frame.points(vertices)
         );
     }
-    let marks = mark_boxes(report, &world, &frame, time);
+    let marks = mark_boxes(report, &visits, &world, &frame, time);
     label_sigmas(&mut svg, scenario, &world, &frame, &marks);
 
     // The planned routes under the flown trajectories, so that a flown leg stays visible, and
@@ -327,7 +335,7 @@ pub fn trajectory_svg_with(
     // is hollow and wider than a target's mark, so that a target it stands on (the last it
     // visited, at the end) shows inside it.
     draw_flights(&mut svg, report, &colours, &frame, time);
-    draw_targets(&mut svg, report, &world, &frame, time, &left_out);
+    draw_targets(&mut svg, &visits, &world, &frame, &left_out);
     draw_vehicle_marks(&mut svg, report, &colours, &frame, time);
     draw_legend(&mut svg, &legend, &frame);
     draw_left_out_note(&mut svg, &note, &frame, legend.len());
@@ -989,13 +997,14 @@ fn draw_sam_sites(svg: &mut String, scenario: &Scenario, world: &WorldAt, frame:
     }
 }
 
-/// The targets a panel at `time` shows, with where they are and whether they are visited,
-/// by id: each appearance that is live, or was visited (by `time`), and not those removed
-/// without a visit. A target visited, then moved (removed and popped up again under its id),
-/// shows twice: visited where it was, and where it is now, to be visited again.
-fn shown_targets(report: &MissionReport, world: &WorldAt, time: f64) -> Vec<(u32, Position, bool)> {
+/// The targets a panel shows, with where they are and whether they are visited, by id, given
+/// the visits before the panel (`visits`): each appearance that is live, or was visited, and
+/// not those removed without a visit. A target visited, then moved (removed and popped up
+/// again under its id), shows twice: visited where it was, and where it is now, to be visited
+/// again.
+fn shown_targets(visits: &[&Visit], world: &WorldAt) -> Vec<(u32, Position, bool)> {
     let mut visited = vec![false; world.targets.len()];
-    for visit in report.visited.iter().filter(|v| v.time <= time) {
+    for visit in visits {
         // A visit at the moment of a removal came first: events fire after the visits.
         let life = world.targets.iter().position(|life| {
             life.id == visit.target
@@ -1025,6 +1034,7 @@ fn shown_targets(report: &MissionReport, world: &WorldAt, time: f64) -> Vec<(u32
 /// 6.5 px at 11 px.
 fn mark_boxes(
     report: &MissionReport,
+    visits: &[&Visit],
     world: &WorldAt,
     frame: &Frame,
     time: f64,
@@ -1042,7 +1052,7 @@ fn mark_boxes(
             Position(x0, y1),
         ]
     };
-    let targets = shown_targets(report, world, time)
+    let targets = shown_targets(visits, world)
         .into_iter()
         .map(|(id, p, _)| boxed(p, (16.0, 7.0 + 6.5 * digits(id), 20.0, 14.0)));
     // The square with its edge, and the name above its right corner (11 px tall).
@@ -1077,15 +1087,14 @@ fn left_out_targets(
         .collect()
 }
 
-/// The targets a panel at `time` draws with the left-out mark, with why: those shown, not
-/// visited, that `left_out` names; by id.
+/// The targets a panel draws with the left-out mark, with why: those shown, not visited (by
+/// `visits`, those before the panel), that `left_out` names; by id.
 fn marked_left_out<'a>(
-    report: &MissionReport,
+    visits: &[&Visit],
     world: &WorldAt,
-    time: f64,
     left_out: &'a BTreeMap<u32, String>,
 ) -> Vec<(u32, &'a str)> {
-    shown_targets(report, world, time)
+    shown_targets(visits, world)
         .into_iter()
         .filter(|&(_, _, is_visited)| !is_visited)
         .filter_map(|(id, _, _)| Some((id, left_out.get(&id)?.as_str())))
@@ -1190,17 +1199,17 @@ fn left_out_mark(x: f64, y: f64) -> String {
     )
 }
 
-/// Each target shown at `time`: filled, hollow grey if visited, or with [`left_out_mark`]
-/// (and why, as its tooltip) if `left_out` names it and it is not visited; and its id.
+/// Each target shown: filled, hollow grey if visited (by `visits`, those before the panel),
+/// or with [`left_out_mark`] (and why, as its tooltip) if `left_out` names it and it is not
+/// visited; and its id.
 fn draw_targets(
     svg: &mut String,
-    report: &MissionReport,
+    visits: &[&Visit],
     world: &WorldAt,
     frame: &Frame,
-    time: f64,
     left_out: &BTreeMap<u32, String>,
 ) {
-    for (id, position, is_visited) in shown_targets(report, world, time) {
+    for (id, position, is_visited) in shown_targets(visits, world) {
         let (x, y) = frame.px(position);
         if let Some(reason) = left_out.get(&id).filter(|_| !is_visited) {
             let _ = writeln!(
@@ -1568,9 +1577,9 @@ struct Drawn {
 }
 
 impl Drawn {
-    /// What a panel at `time` draws, of which `marked` ([`marked_left_out`]) with the
-    /// left-out mark.
-    fn at(report: &MissionReport, time: f64, marked: &[(u32, &str)]) -> Drawn {
+    /// What a panel at `time` draws, after `visits`, of which `marked` ([`marked_left_out`])
+    /// with the left-out mark.
+    fn at(report: &MissionReport, time: f64, visits: &[&Visit], marked: &[(u32, &str)]) -> Drawn {
         Drawn {
             left_out: !marked.is_empty(),
             flown: report
@@ -1579,7 +1588,7 @@ impl Drawn {
                 .filter(|t| flown_until(&t.points, time).len() >= 2)
                 .map(|t| t.vehicle)
                 .collect(),
-            visit: report.visited.iter().any(|v| v.time <= time),
+            visit: !visits.is_empty(),
             loss: report.lost.iter().any(|l| l.time <= time),
             jump: report.trajectories.iter().any(|t| {
                 (1..t.points.len()).any(|k| t.points[k].0 <= time && is_jump(&t.points, k))
@@ -2233,6 +2242,40 @@ mod tests {
                 id[..id.find('"').unwrap()].parse().unwrap()
             })
             .collect()
+    }
+
+    /// A target that pops up where a vehicle stands is visited at the time of the replan that
+    /// assigned it, right after it: that replan's panel numbers it on its route, to visit, as
+    /// it was then (it was drawn visited already), and the end's shows it visited.
+    #[test]
+    fn a_target_visited_right_after_its_replan_is_still_to_visit_on_its_panel() {
+        let (scenario, report) = run(r#"(
+  name: "here",
+  world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+  vehicles: [(id: 1, position: (10.0, 10.0), speed: 1.0)],
+  targets: [(id: 1, position: (90.0, 10.0), value: 100.0)],
+  events: [(time: 20.0, event: PopUpTarget((id: 2, position: (30.0, 10.0), value: 100.0)))],
+)"#);
+        let visit = report
+            .visited
+            .iter()
+            .find(|v| v.target == 2)
+            .expect("visited");
+        assert_eq!(
+            (visit.time, visit.plan, report.replans[1].time),
+            (20.0, 1, 20.0)
+        );
+        let to_visit = |svg: &str| targets_drawn(svg, "<circle class=\"target\"");
+        let visited = |svg: &str| targets_drawn(svg, "<circle class=\"target visited\"");
+        let options = PanelOptions {
+            heading: true,
+            legend_of_what_is_drawn: true,
+        };
+        let popped = trajectory_svg_with(&scenario, &report, Some(1), options);
+        let end = trajectory_svg(&scenario, &report, None);
+        assert_eq!((to_visit(&popped), visited(&popped)), (vec![1, 2], vec![]));
+        assert!(!popped.contains(">visited target<"), "{popped}");
+        assert_eq!((to_visit(&end), visited(&end)), (vec![], vec![1, 2]));
     }
 
     /// A target the assignment could not take was drawn as one still to plan: now it has its
