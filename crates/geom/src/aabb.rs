@@ -4,7 +4,8 @@ use crate::Point;
 
 /// Relative margin by which a box is grown before the segment test of broad-phase culling.
 ///
-/// With [`crate::view::SLOPE_MARGIN`], one of the kernel's two tolerances. It makes culling conservative: rounding in the
+/// With [`crate::view::SLOPE_MARGIN`], one of the kernel's two culling tolerances (the crate's
+/// docs list all four). It makes culling conservative: rounding in the
 /// floating-point slab test can only keep a box that the segment misses, never drop one it
 /// enters. The exact narrow phase then decides.
 pub const BROAD_PHASE_MARGIN: f64 = 1e-9;

@@ -3,11 +3,15 @@
 //!
 //! Every predicate here is *exact*: orientation tests use Shewchuk's adaptive-precision
 //! `orient2d` (the [`robust`] crate), so no tolerance is needed to decide whether a segment
-//! touches a corner, runs along an edge or crosses an interior. The only inexact steps are
-//! culling, conservative by construction: broad-phase boxes (see [`aabb::BROAD_PHASE_MARGIN`])
-//! may keep an obstacle they could have culled, never the reverse, and a [`View`] settles a
-//! test by slopes only with a margin far above their rounding, leaving the rest to the exact
-//! predicate.
+//! touches a corner, runs along an edge or crosses an interior. Four tolerances remain, none
+//! in a predicate. Two only decide which tests reach the exact predicate, conservatively:
+//! broad-phase boxes (see [`aabb::BROAD_PHASE_MARGIN`]) may keep an obstacle they could have
+//! culled, never the reverse, and a [`View`] settles a test by slopes only with a margin
+//! ([`view::SLOPE_MARGIN`]) far above their rounding. Two belong to constructions, which
+//! compute new points and so round: [`within_rounding_outside`] moves a point computed on a
+//! side out of the polygon by at most [`ROUNDING_ULPS`] units in the last place, and
+//! [`Polygon::grown`] returns the polygon unchanged for a margin below what its coordinates
+//! resolve (a relative 1e-12).
 //!
 //! ```
 //! use uavplan_geom::{Obstacles, Point, Polygon};
