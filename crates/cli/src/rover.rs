@@ -12,7 +12,8 @@ use anyhow::{Context, Result};
 use serde::Serialize;
 use uavplan_mission::{
     DEFAULT_MIN_TURN_RADIUS, LinkStats, ObstacleApproach, Position, RegionCrossing, RoverLink,
-    RoverRunOptions, RoverRunReport, SamRisk, Scenario, label_half_width, label_spot, run_rover,
+    RoverRunOptions, RoverRunReport, Scenario, label_half_width, label_spot, run_rover,
+    sigma_opacity, xml_escape,
 };
 
 use uavplan_geom::Polygon;
@@ -300,13 +301,6 @@ impl Frame {
     }
 }
 
-fn xml_escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
 /// The width and height, in pixels, of [`scenario_svg`]'s documents for `scenario` at
 /// `width` pixels wide, with or without the legend.
 pub fn scenario_svg_size(scenario: &Scenario, width: f64, legend: bool) -> (f64, f64) {
@@ -318,13 +312,6 @@ pub fn scenario_svg_size(scenario: &Scenario, width: f64, legend: bool) -> (f64,
 /// Room above the world in [`scenario_svg`]: the title, and the legend's line.
 fn header(legend: bool) -> f64 {
     if legend { 46.0 } else { 28.0 }
-}
-
-/// The fill opacity of [`scenario_svg`]'s shading of an area of `sigma` in a scenario whose
-/// largest sigma is `largest`: from 0.1 (sigma 0) to 0.7 (the largest).
-pub fn sigma_opacity(sigma: f64, largest: f64) -> f64 {
-    let shade = if largest > 0.0 { sigma / largest } else { 0.0 };
-    0.1 + 0.6 * shade
 }
 
 /// A picture of a rover scenario, `width` pixels wide, as a standalone SVG document: the
@@ -375,32 +362,8 @@ pub fn scenario_svg(
     );
     // What the planner sees: the uncertainty regions and the risk SAM sites (each a region of
     // its sigma), the obstacles and the no-fly SAM sites (each an obstacle).
-    let regions: Vec<(Vec<Position>, f64)> = scenario
-        .uncertainty_regions
-        .iter()
-        .map(|region| (region.vertices.clone(), region.sigma))
-        .chain(
-            scenario
-                .sam_sites
-                .iter()
-                .filter_map(|site| match site.risk {
-                    SamRisk::Risk { sigma } => Some((site.vertices(), sigma)),
-                    SamRisk::NoFly => None,
-                }),
-        )
-        .collect();
-    let obstacles: Vec<Vec<Position>> = scenario
-        .obstacles
-        .iter()
-        .map(|o| o.vertices.clone())
-        .chain(
-            scenario
-                .sam_sites
-                .iter()
-                .filter(|site| site.is_no_fly())
-                .map(|site| site.vertices()),
-        )
-        .collect();
+    let regions = scenario.uncertain_areas();
+    let obstacles = scenario.keep_out_areas();
     let max_sigma = regions.iter().map(|r| r.1).fold(0.0, f64::max);
     for (vertices, sigma) in &regions {
         let _ = write!(

@@ -10,7 +10,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, bail};
 use clap::ValueEnum;
 use serde::Serialize;
-use uavplan_mission::SearchScenario;
+use uavplan_mission::{SearchScenario, xml_escape};
 use uavplan_search_track::{
     Motion, PlannerKind, ProbabilityMap, Road, SearchSimulation, StepRecord, TargetStatus, UavState,
 };
@@ -642,13 +642,6 @@ pub fn animation_svg(
     svg.push_str(&chrome(&layout));
     svg.push_str("</svg>\n");
     svg
-}
-
-fn xml_escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// The steps the heat maps are drawn at: `--heatmaps`, or the start, the middle and the end.

@@ -78,23 +78,25 @@ impl Obstacles {
     /// interior of no obstacle. A point that is not finite sees nothing: no exact answer
     /// exists for it, and "visible" would let a path through.
     pub fn is_visible(&self, p: Point, q: Point) -> bool {
-        is_finite(p) && is_finite(q) && self.first_blocker(p, q).is_none()
+        is_finite(p) && is_finite(q) && self.any_blocker(p, q).is_none()
     }
 
-    /// An obstacle whose interior the segment `p-q` passes through, nearer ones tried first.
+    /// An obstacle whose interior the segment `p-q` passes through, if any: whichever the
+    /// search meets first (nearer boxes are tried first, but it need not be the first along
+    /// the segment).
     ///
     /// `p` and `q` must be finite (a debug build panics otherwise; see
     /// [`Obstacles::is_visible`], which answers for any point).
-    pub fn first_blocker(&self, p: Point, q: Point) -> Option<usize> {
+    pub fn any_blocker(&self, p: Point, q: Point) -> Option<usize> {
         debug_assert!(
             is_finite(p) && is_finite(q),
-            "first_blocker takes finite points, not {p:?} and {q:?}"
+            "any_blocker takes finite points, not {p:?} and {q:?}"
         );
-        self.first_blocker_but(p, q, &[])
+        self.any_blocker_but(p, q, &[])
     }
 
-    /// [`Obstacles::first_blocker`], testing no obstacle whose index is in `skip`.
-    pub(crate) fn first_blocker_but(&self, p: Point, q: Point, skip: &[usize]) -> Option<usize> {
+    /// [`Obstacles::any_blocker`], testing no obstacle whose index is in `skip`.
+    pub(crate) fn any_blocker_but(&self, p: Point, q: Point, skip: &[usize]) -> Option<usize> {
         let mut blocker = None;
         self.bvh.any_along_segment(p, q, |i| {
             if !skip.contains(&i) && segment_enters_interior(p, q, &self.polygons[i]) {
@@ -210,7 +212,7 @@ mod tests {
             for &a in &probes {
                 assert_eq!(obstacles.containing(a), fresh.containing(a));
                 for &b in &probes {
-                    assert_eq!(obstacles.first_blocker(a, b), fresh.first_blocker(a, b));
+                    assert_eq!(obstacles.any_blocker(a, b), fresh.any_blocker(a, b));
                 }
             }
         };

@@ -71,19 +71,6 @@ pub fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
         || (o4 == 0 && on_closed_collinear(c, d, b))
 }
 
-/// Whether the open segments `a-b` and `c-d` cross at one point interior to both, with the
-/// four endpoints in general position around the crossing. Exact.
-pub fn segments_cross_properly(a: Point, b: Point, c: Point, d: Point) -> bool {
-    let o1 = orientation(a, b, c).sign();
-    let o2 = orientation(a, b, d).sign();
-    if o1 * o2 >= 0 {
-        return false;
-    }
-    let o3 = orientation(c, d, a).sign();
-    let o4 = orientation(c, d, b).sign();
-    o3 * o4 < 0
-}
-
 /// For `a`, `b`, `c` known to be collinear: whether `c` lies on the closed segment `a-b`.
 pub fn on_closed_collinear(a: Point, b: Point, c: Point) -> bool {
     c == a || c == b || strictly_between_collinear(a, b, c)
@@ -107,19 +94,13 @@ mod tests {
 
     #[test]
     fn crossing_cases() {
-        assert!(segments_cross_properly(
+        assert!(segments_intersect(
             p(0., 0.),
             p(2., 2.),
             p(0., 2.),
             p(2., 0.)
         ));
-        // Touching at an endpoint is an intersection but not a proper crossing.
-        assert!(!segments_cross_properly(
-            p(0., 0.),
-            p(1., 1.),
-            p(1., 1.),
-            p(2., 0.)
-        ));
+        // Touching at an endpoint is an intersection.
         assert!(segments_intersect(
             p(0., 0.),
             p(1., 1.),

@@ -130,10 +130,7 @@ impl View<'_> {
             return false;
         }
         if self.cones.len() < self.obstacles.len() {
-            return self
-                .obstacles
-                .first_blocker_but(self.from, q, skip)
-                .is_none();
+            return self.obstacles.any_blocker_but(self.from, q, skip).is_none();
         }
         let d = q - self.from;
         for (index, cone) in self.cones.iter().enumerate() {

@@ -1,4 +1,5 @@
-//! The scenario seen by the cost map: its initial scene and its events as world changes.
+//! The scenario seen by the planner: its initial scene and its events as the cost map's world
+//! changes, and the areas it fears and those it keeps out of, for pictures.
 
 use uavplan_costmap::{Scene, WorldChange};
 use uavplan_geom::{Point, Polygon, PolygonError};
@@ -78,6 +79,32 @@ impl Scenario {
                 .collect(),
             obstacles,
         })
+    }
+
+    /// The areas that make travel uncertain, as `(vertices, sigma)`: each uncertainty region,
+    /// then each risk SAM site (as [`SamSite::vertices`]), in the file's order. The areas the
+    /// cost rule reads ([`crate::UncertaintyField::of_scenario`]), for pictures.
+    pub fn uncertain_areas(&self) -> Vec<(Vec<Position>, f64)> {
+        let regions = self
+            .uncertainty_regions
+            .iter()
+            .map(|region| (region.vertices.clone(), region.sigma));
+        let sites = self.sam_sites.iter().filter_map(|site| match site.risk {
+            SamRisk::Risk { sigma } => Some((site.vertices(), sigma)),
+            SamRisk::NoFly => None,
+        });
+        regions.chain(sites).collect()
+    }
+
+    /// The areas no path may cross, as their vertices: each obstacle known at the start, then
+    /// each no-fly SAM site; [`Scenario::initial_scene`]'s obstacles, for pictures.
+    pub fn keep_out_areas(&self) -> Vec<Vec<Position>> {
+        let sites = self.sam_sites.iter().filter(|site| site.is_no_fly());
+        self.obstacles
+            .iter()
+            .map(|o| o.vertices.clone())
+            .chain(sites.map(SamSite::vertices))
+            .collect()
     }
 }
 

@@ -71,7 +71,8 @@ pub use mission_run::{
     Trajectory, UnassignedTarget, Visit, run_mission, start_assignment_problem,
 };
 pub use picture::{
-    PanelOptions, label_half_width, label_spot, timing_svg, trajectory_svg, trajectory_svg_with,
+    PanelOptions, label_half_width, label_spot, sigma_opacity, timing_svg, trajectory_svg,
+    trajectory_svg_with, xml_escape,
 };
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};
 pub use rover_run::{

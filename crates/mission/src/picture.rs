@@ -262,7 +262,7 @@ pub fn trajectory_svg_with(
             "<text class=\"title\" x=\"{}\" y=\"28\" font-size=\"{}\">{}</text>",
             num(MARGIN),
             size.floor(),
-            escape(&title)
+            xml_escape(&title)
         );
     }
 
@@ -418,7 +418,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
         "<text class=\"title\" x=\"{}\" y=\"28\" font-size=\"16\">{}: planning time per \
          replan</text>",
         num(left),
-        escape(&titled_name(&report.scenario, report))
+        xml_escape(&titled_name(&report.scenario, report))
     );
     let phase_names = phase_names(report.assigner);
 
@@ -490,7 +490,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
             svg,
             "<g class=\"replan\"><title>replan {index} at t = {:.1} s: {}; total {}</title>",
             record.time,
-            escape(&record.trigger),
+            xml_escape(&record.trigger),
             duration_label(total)
         );
         for (phase, &seconds) in times.iter().enumerate() {
@@ -508,7 +508,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
                 PHASE_COLOURS[phase],
                 phase_names[phase],
                 duration_label(seconds),
-                escape(&share_label(seconds, total))
+                xml_escape(&share_label(seconds, total))
             );
         }
         let _ = writeln!(
@@ -555,7 +555,7 @@ pub fn timing_svg(report: &MissionReport) -> String {
             num(y + 12.0),
             num(y + 26.0),
             duration_label(seconds),
-            escape(&share_label(seconds, run_total)),
+            xml_escape(&share_label(seconds, run_total)),
             x = num(legend_x + 20.0)
         );
     }
@@ -836,17 +836,17 @@ fn risk_sigmas(scenario: &Scenario) -> impl Iterator<Item = f64> + '_ {
 /// one scale that both are shaded on.
 fn strongest_sigma(scenario: &Scenario) -> f64 {
     scenario
-        .uncertainty_regions
-        .iter()
-        .map(|r| r.sigma)
-        .chain(risk_sigmas(scenario))
+        .uncertain_areas()
+        .into_iter()
+        .map(|(_, sigma)| sigma)
         .filter(|s| s.is_finite())
         .fold(0.0, f64::max)
 }
 
 /// The fill opacity of an area of `sigma`, darker for a larger sigma: from 0.12 (sigma 0) to
-/// 0.5 (`strongest`, the largest of the picture's areas).
-fn sigma_opacity(sigma: f64, strongest: f64) -> f64 {
+/// 0.5 (`strongest`, the largest of the picture's areas). Every picture of uncertain areas
+/// shades them so (the mission's panels, the rover's, Fig. 5-5's key).
+pub fn sigma_opacity(sigma: f64, strongest: f64) -> f64 {
     let share = if strongest > 0.0 && sigma.is_finite() {
         (sigma / strongest).clamp(0.0, 1.0)
     } else {
@@ -1170,7 +1170,7 @@ fn draw_left_out_note(svg: &mut String, note: &[(String, bool)], frame: &Frame, 
             } else {
                 TARGET_COLOUR
             },
-            escape(line)
+            xml_escape(line)
         );
     }
 }
@@ -1217,7 +1217,7 @@ fn draw_targets(
                 "<g class=\"target left-out\" data-target=\"{id}\"><title>target {id} left \
                  out: {}</title>\n{}</g>\n<text x=\"{}\" y=\"{}\" font-size=\"11\" \
                  fill=\"{TARGET_COLOUR}\">{id}</text>",
-                escape(reason),
+                xml_escape(reason),
                 left_out_mark(x, y),
                 num(x + TARGET_LABEL_DX),
                 num(y + 12.0)
@@ -1607,7 +1607,7 @@ fn draw_legend(svg: &mut String, entries: &[(Symbol, String)], frame: &Frame) {
             symbol.svg(x, y),
             num(x + 30.0),
             num(y + 4.0),
-            escape(label)
+            xml_escape(label)
         );
     }
     // The scale bar: a round length of the world, at most 80 px.
@@ -1786,7 +1786,7 @@ fn num_with(value: f64, decimals: usize) -> String {
 }
 
 /// Text safe inside an SVG element or attribute.
-fn escape(text: &str) -> String {
+pub fn xml_escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
@@ -1805,8 +1805,8 @@ fn escape(text: &str) -> String {
 mod tests {
     use super::{
         Frame, LEFT_OUT_COLOUR, MARGIN, MIN_BAR, NOTE_CHARACTERS, PanelOptions, TITLE_ROOM,
-        centroid, duration_label, escape, label_half_width, label_spot, left_out_note, log_decades,
-        num, scale_bar_length, share_label, timing_svg, trajectory_svg, trajectory_svg_with,
+        centroid, duration_label, label_half_width, label_spot, left_out_note, log_decades, num,
+        scale_bar_length, share_label, timing_svg, trajectory_svg, trajectory_svg_with, xml_escape,
     };
     use crate::{
         Assigner, MissionOptions, MissionReport, MissionState, Position, ReplanSeconds, Scenario,
@@ -2533,7 +2533,7 @@ mod tests {
             assert!(!svg.contains("a<b>"));
             assert_well_formed(&svg);
         }
-        assert_eq!(escape("'&'"), "&apos;&amp;&apos;");
+        assert_eq!(xml_escape("'&'"), "&apos;&amp;&apos;");
     }
 
     #[test]

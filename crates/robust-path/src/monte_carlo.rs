@@ -56,13 +56,6 @@ pub struct Histogram {
     pub above: usize,
 }
 
-impl Histogram {
-    /// Width of one bin.
-    pub fn bin_width(&self) -> f64 {
-        (self.upper - self.lower) / self.counts.len() as f64
-    }
-}
-
 impl CostDistribution {
     fn new(costs: Vec<f64>) -> CostDistribution {
         let n = costs.len() as f64;

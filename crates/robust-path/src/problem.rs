@@ -44,11 +44,6 @@ impl RobustProblem {
     pub fn goal(&self) -> usize {
         self.goal
     }
-
-    /// The graph, origin and goal, by value.
-    pub fn into_parts(self) -> (UncertainGraph, usize, usize) {
-        (self.graph, self.origin, self.goal)
-    }
 }
 
 #[cfg(test)]

@@ -88,7 +88,6 @@ pub struct PioneerLink<S: Read + Write> {
     odometry: Unwrapped,
     robot_identity: Vec<String>,
     malformed: u64,
-    last_sip: Option<Sip>,
     /// Information packets the last `read_pose` took.
     sips_in_last_read: usize,
     closed: bool,
@@ -181,7 +180,6 @@ impl<S: Read + Write> PioneerLink<S> {
             odometry: Unwrapped::default(),
             robot_identity: Vec::new(),
             malformed: 0,
-            last_sip: None,
             sips_in_last_read: 0,
             closed: false,
             set_nonblocking,
@@ -222,11 +220,6 @@ impl<S: Read + Write> PioneerLink<S> {
     /// The decoder's counts of frames and of skipped bytes.
     pub fn decoder_stats(&self) -> crate::protocol::DecoderStats {
         self.decoder.stats()
-    }
-
-    /// The last information packet received.
-    pub fn last_sip(&self) -> Option<&Sip> {
-        self.last_sip.as_ref()
     }
 
     /// Sends one command.
@@ -335,13 +328,11 @@ impl<S: Read + Write> PioneerLink<S> {
     /// Moves the odometry on by one information packet and returns the pose it gives.
     fn take_sip(&mut self, sip: Sip) -> Pose {
         self.odometry.update(&sip);
-        let pose = Pose::new(
+        Pose::new(
             self.odometry.x_mm as f64 / 1000.0,
             self.odometry.y_mm as f64 / 1000.0,
             sip.heading_radians(),
-        );
-        self.last_sip = Some(sip);
-        pose
+        )
     }
 }
 

@@ -92,14 +92,6 @@ impl ProbabilityMap {
     pub fn update(&mut self, index: usize, zeta: f64, detected: bool) {
         self.values[index] = bayes_update(self.values[index], zeta, detected);
     }
-
-    /// The number of cells with P >= `gamma` (eq. 4.8).
-    pub fn confirmed_cells(&self, gamma: f64) -> usize {
-        self.values
-            .iter()
-            .filter(|&&p| is_confirmed(p, gamma))
-            .count()
-    }
 }
 
 #[cfg(test)]

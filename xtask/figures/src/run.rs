@@ -12,6 +12,8 @@ use std::time::{Duration, Instant};
 use anyhow::{Context as _, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use uavplan_mission::write_atomically;
+
 use crate::report::{self, FigureResult};
 use crate::{Context, Figure, ReportRow};
 
@@ -120,7 +122,7 @@ pub fn run_figures(figures: &[Box<dyn Figure>], ctx: &Context) -> Result<RunSumm
 
     let report = report::render(&results, ctx.quick);
     let report_path = ctx.out_dir.join("REPORT.md");
-    write_atomically(&report_path, &report)?;
+    write_file(&report_path, &report)?;
     Ok(RunSummary {
         results,
         report_path,
@@ -150,8 +152,8 @@ fn run_one(figure: &dyn Figure, ctx: &Context) -> Result<Vec<ReportRow>, String>
         Err(payload) => return Err(format!("panicked: {}", panic_message(payload.as_ref()))),
     };
     let id = figure.id();
-    write_atomically(&ctx.out_dir.join(format!("{id}.svg")), &output.svg)
-        .and_then(|()| write_atomically(&ctx.out_dir.join(format!("{id}.csv")), &output.csv))
+    write_file(&ctx.out_dir.join(format!("{id}.svg")), &output.svg)
+        .and_then(|()| write_file(&ctx.out_dir.join(format!("{id}.csv")), &output.csv))
         .map_err(|error| format!("{error:#}"))?;
     Ok(output.rows)
 }
@@ -166,14 +168,11 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// Writes `path.tmp`, then renames it over `path`, so a reader never sees half a file.
-fn write_atomically(path: &Path, contents: &str) -> Result<()> {
-    let mut temporary = path.as_os_str().to_owned();
-    temporary.push(".tmp");
-    let temporary = PathBuf::from(temporary);
-    fs::write(&temporary, contents).with_context(|| format!("writing {}", temporary.display()))?;
-    fs::rename(&temporary, path)
-        .with_context(|| format!("renaming {} to {}", temporary.display(), path.display()))
+/// Writes `contents` to `path` through [`write_atomically`]: a reader sees the old file or the
+/// whole new one.
+fn write_file(path: &Path, contents: &str) -> Result<()> {
+    write_atomically(path, contents.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 #[cfg(test)]

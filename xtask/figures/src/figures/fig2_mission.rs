@@ -10,7 +10,7 @@ use std::sync::Arc;
 use anyhow::{Context as _, Result, ensure};
 use uavplan_mission::{
     CostMapMode, Event, MissionOptions, MissionReport, PanelOptions, ReplanSeconds, Scenario,
-    run_mission, trajectory_svg, trajectory_svg_with, write_atomically,
+    run_mission, trajectory_svg, trajectory_svg_with, write_atomically, xml_escape,
 };
 
 use super::per_mode::PerMode;
@@ -168,14 +168,6 @@ pub(super) fn replan_label(index: usize, time: f64) -> String {
     format!("{index} (t={time:.0})")
 }
 
-/// Text safe inside an SVG element or attribute.
-fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
 /// The number in the attribute `name="..."` of an SVG document's root element.
 fn root_dimension(svg: &str, name: &str) -> Result<f64> {
     let root = &svg[..svg
@@ -250,7 +242,7 @@ pub(super) fn panel_grid(
          viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"sans-serif\">\n<rect x=\"0\" \
          y=\"0\" width=\"{width:.0}\" height=\"{height:.0}\" fill=\"white\"/>\n<text x=\"16\" \
          y=\"27\" font-size=\"20\">{}</text>\n",
-        escape(title)
+        xml_escape(title)
     );
     for (index, ((_, svg), lines)) in panels.iter().zip(&captions).enumerate() {
         let x = cell.0 * (index % columns) as f64;
@@ -261,7 +253,7 @@ pub(super) fn panel_grid(
                  font-weight=\"bold\">{}</text>\n",
                 x + 16.0,
                 y + 18.0 + CAPTION_LINE * line_index as f64,
-                escape(line)
+                xml_escape(line)
             ));
         }
         let body = svg

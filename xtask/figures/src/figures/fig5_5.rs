@@ -6,8 +6,10 @@
 use std::path::PathBuf;
 
 use anyhow::{Context as _, Result, ensure};
-use uavplan::rover::{scenario_svg, scenario_svg_size, sigma_opacity};
-use uavplan_mission::{RoverLink, RoverRunOptions, RoverRunReport, SamRisk, Scenario, run_rover};
+use uavplan::rover::{scenario_svg, scenario_svg_size};
+use uavplan_mission::{
+    RoverLink, RoverRunOptions, RoverRunReport, Scenario, run_rover, sigma_opacity,
+};
 
 use crate::{Context, Figure, FigureOutput, ReportRow, Verdict, csv};
 
@@ -46,18 +48,9 @@ const KEY_HEIGHT: f64 = 64.0;
 /// increasing order, each once.
 fn sigmas(scenario: &Scenario) -> Vec<f64> {
     let mut sigmas: Vec<f64> = scenario
-        .uncertainty_regions
-        .iter()
-        .map(|region| region.sigma)
-        .chain(
-            scenario
-                .sam_sites
-                .iter()
-                .filter_map(|site| match site.risk {
-                    SamRisk::Risk { sigma } => Some(sigma),
-                    SamRisk::NoFly => None,
-                }),
-        )
+        .uncertain_areas()
+        .into_iter()
+        .map(|(_, sigma)| sigma)
         .collect();
     sigmas.sort_by(f64::total_cmp);
     sigmas.dedup();
