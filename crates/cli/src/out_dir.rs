@@ -23,8 +23,10 @@ pub(crate) fn check_out_directory(directory: &Path, names: &[String]) -> Result<
                 }
             }
         }
-        // Not there yet (or not to be looked at: creating it says why).
-        Err(_) => {}
+        // Not there yet: creating it makes it.
+        Err(error) if error.kind() == std::io::ErrorKind::NotFound => {}
+        // Never to be made (a file on its way: "Not a directory"), or not to be looked at.
+        Err(error) => bail!("--out {}: {error}", directory.display()),
     }
     Ok(())
 }

@@ -588,7 +588,7 @@ fn a_bad_option_value_is_a_usage_error_naming_the_option() {
     let graph = "no-such-graph.json";
     let non_negative = "must be a finite number >= 0";
     let seconds = "must be a number of seconds > 0";
-    let cases: [(&[&str], &str, &str, &str); 26] = [
+    let cases: [(&[&str], &str, &str, &str); 27] = [
         (
             &["run", tiny, "--alpha"],
             "-1",
@@ -666,6 +666,12 @@ fn a_bad_option_value_is_a_usage_error_naming_the_option() {
             "-1",
             "--timeout <SECONDS>",
             seconds,
+        ),
+        (
+            &["rover", rover, "--alpha", "1", "--timeout"],
+            "1e-12",
+            "--timeout <SECONDS>",
+            "must be a number of seconds of at least 1e-9 (a nanosecond)",
         ),
         (
             &["robust-path", graph, "--alpha"],

@@ -272,3 +272,32 @@ fn a_robot_that_never_answers_is_a_timeout() {
         "{error}"
     );
 }
+
+/// An `--out` under a file can never be made: it was found after the drive (a real robot's
+/// drive), when the picture was to be written. It is said before, and nothing is printed.
+#[test]
+fn an_out_under_a_file_is_refused_before_the_drive() {
+    let dir = scratch_dir("out-under-file");
+    let file = dir.join("afile");
+    std::fs::write(&file, "mine").unwrap();
+    let out = file.join("sub");
+    let output = uavplan(&[
+        "rover",
+        "scenarios/fig5-5.ron",
+        "--alpha",
+        "0.1",
+        "--link",
+        "in-process",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(stdout(&output).is_empty(), "{}", stdout(&output));
+    assert!(
+        stderr(&output).contains("afile/sub: Not a directory"),
+        "{}",
+        stderr(&output)
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "mine");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -76,9 +76,10 @@ pub use picture::{
 };
 pub use replay::{PhaseSeconds, Replan, ReplayError, ReplayReport, ReplayStep, replay};
 pub use rover_run::{
-    DEFAULT_MIN_TURN_RADIUS, LinkStats, ObstacleApproach, PIONEER_SIP_PERIOD, RegionCrossing,
-    RegionKind, RoverDrive, RoverLink, RoverPlan, RoverRunError, RoverRunOptions, RoverRunReport,
-    ServerStats, ServerTiming, lab_positioning, plan_rover_route, run_rover,
+    DEFAULT_MIN_TURN_RADIUS, ESTIMATE_SLACK, LinkStats, MAX_DRIVE_CYCLES, ObstacleApproach,
+    PIONEER_SIP_PERIOD, RegionCrossing, RegionKind, RoverDrive, RoverLink, RoverPlan,
+    RoverRunError, RoverRunOptions, RoverRunReport, ServerStats, ServerTiming, lab_positioning,
+    plan_rover_route, run_rover,
 };
 pub use scenario::{
     AfterTarget, DEFAULT_VEHICLE_KIND, Event, Obstacle, Position, SamRisk, SamSite, Scenario,

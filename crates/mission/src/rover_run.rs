@@ -204,6 +204,27 @@ pub enum RoverRunError {
     /// ARSP refused its input.
     #[error("ARSP: {0}")]
     Plan(PlanError),
+    /// The goal is where the rover starts.
+    #[error("target {target} is where vehicle {vehicle} starts: there is nothing to drive")]
+    GoalAtStart {
+        /// The vehicle.
+        vehicle: u32,
+        /// The target.
+        target: u32,
+    },
+    /// The drive's budget of control cycles is more than a drive may take.
+    #[error(
+        "the drive may take {cycles:.3e} control cycles ({length:.3e} m at {speed} m/s), more \
+         than the {MAX_DRIVE_CYCLES} a drive may take: every cycle's pose is kept"
+    )]
+    TooLong {
+        /// The budget.
+        cycles: f64,
+        /// The path's length, metres.
+        length: f64,
+        /// The vehicle's speed, m/s.
+        speed: f64,
+    },
     /// The goal cannot be reached from the start.
     #[error("no path from vehicle {vehicle} to target {target}")]
     NoPath {
@@ -241,7 +262,32 @@ pub enum RoverRunError {
         /// Distance from the last position to the goal, metres.
         distance: f64,
     },
+    /// The follower stopped where the position estimate put the rover at the goal, but the
+    /// rover truly stopped further off: the estimate had lost it (a stretch without fixes,
+    /// then a jump).
+    #[error(
+        "the rover stopped {distance:.3} m from the goal, beyond the goal tolerance of \
+         {tolerance} m, where its position estimate put it at the goal: the positioning system \
+         had a fix in {fixes} of {cycles} control cycles"
+    )]
+    MissedGoal {
+        /// Distance from the last true position to the goal, metres.
+        distance: f64,
+        /// The follower's goal tolerance, metres.
+        tolerance: f64,
+        /// IPS fixes during the drive.
+        fixes: u64,
+        /// Control cycles of the drive.
+        cycles: usize,
+    },
 }
+
+/// How far off the position estimate may have been where the follower stopped, for the drive
+/// still to count as reaching the goal: 1 cm, some 75 sigmas of the positioning system (with
+/// fixes, the filter's error stays under a millimetre). A drive the follower finished that
+/// truly stopped further from the goal than the goal tolerance, this, and its last move (the
+/// follower stops a rover whose move passes the goal) is [`RoverRunError::MissedGoal`].
+pub const ESTIMATE_SLACK: f64 = 0.01;
 
 from_causes!(RoverRunError {
     Visibility(CostmapError),
@@ -413,6 +459,12 @@ fn ends(scenario: &Scenario) -> Result<Ends, RoverRunError> {
     let [target] = scenario.targets.as_slice() else {
         return Err(RoverRunError::TargetCount(scenario.targets.len()));
     };
+    if vehicle.position == target.position {
+        return Err(RoverRunError::GoalAtStart {
+            vehicle: vehicle.id,
+            target: target.id,
+        });
+    }
     Ok(Ends {
         vehicle: vehicle.id,
         target: target.id,
@@ -503,7 +555,11 @@ fn waypoints(graph: &UncertainGraph, route: &ArspRoute) -> Vec<Point> {
 }
 
 fn polyline_length(points: &[Point]) -> f64 {
-    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+    // From +0: an empty `sum` of floats is -0, written "-0.000 m driven".
+    points
+        .windows(2)
+        .map(|w| (w[1] - w[0]).norm())
+        .fold(0.0, |total, leg| total + leg)
 }
 
 /// Plans the ARSP path of a rover scenario (one vehicle, one target) for `alpha`, keeping
@@ -594,10 +650,23 @@ pub fn lab_positioning(world: &World) -> PositioningParams {
     ])
 }
 
+/// The most control cycles a drive may take: 10 million, some 6 days of robot time at 50 ms
+/// a cycle; every cycle keeps a pose (and a true position), some 400 MB at the most. A valid
+/// scenario of a 1e9 m world asked for 1e11 and ran out of memory before it said anything.
+pub const MAX_DRIVE_CYCLES: usize = 10_000_000;
+
 /// The budget of control cycles for a path: four times its length at cruise speed, plus a
-/// minute.
-fn cycle_budget(length: f64, speed: f64, period: f64) -> usize {
-    ((4.0 * length / speed + 60.0) / period).ceil() as usize
+/// minute; at most [`MAX_DRIVE_CYCLES`].
+fn cycle_budget(length: f64, speed: f64, period: f64) -> Result<usize, RoverRunError> {
+    let cycles = ((4.0 * length / speed + 60.0) / period).ceil();
+    if cycles > MAX_DRIVE_CYCLES as f64 {
+        return Err(RoverRunError::TooLong {
+            cycles,
+            length,
+            speed,
+        });
+    }
+    Ok(cycles as usize)
 }
 
 /// Records the true pose of the in-process rover after each cycle.
@@ -671,20 +740,24 @@ impl<L: Rover> Rover for TrackedLink<'_, L> {
     }
 }
 
-/// What a drive is measured against: the goal, its budget of control cycles, and the
-/// obstacles as they are (not grown by the clearance).
+/// What a drive is measured against: the goal and the follower's tolerance, its budget of
+/// control cycles, and the obstacles as they are (not grown by the clearance).
 struct Course<'a> {
     goal: Point,
+    tolerance: f64,
     budget: usize,
     obstacles: &'a [(u32, Polygon)],
 }
 
 /// The drive as the report gives it; it took `periods` control periods of `period` robot
-/// seconds (more than its cycles over a link whose reads took queued packets).
+/// seconds (more than its cycles over a link whose reads took queued packets), with `fixes`
+/// IPS fixes. A drive the follower finished must truly have stopped at the goal
+/// ([`ESTIMATE_SLACK`]): the follower decides on estimates.
 fn drive_summary(
     report: &DriveReport,
     truth: &[Point],
     (periods, period): (usize, f64),
+    fixes: u64,
     course: &Course<'_>,
 ) -> Result<RoverDrive, RoverRunError> {
     let last = truth.last().copied().unwrap_or(course.goal);
@@ -693,6 +766,18 @@ fn drive_summary(
         return Err(RoverRunError::NotFinished {
             cycles: course.budget,
             distance: distance_to_goal,
+        });
+    }
+    let last_move = match truth {
+        [.., before, last] => (last - before).norm(),
+        _ => 0.0,
+    };
+    if distance_to_goal > course.tolerance + ESTIMATE_SLACK + last_move {
+        return Err(RoverRunError::MissedGoal {
+            distance: distance_to_goal,
+            tolerance: course.tolerance,
+            fixes,
+            cycles: report.poses.len(),
         });
     }
     let max_estimate_error = report
@@ -744,22 +829,29 @@ pub fn run_rover(
     let path: Vec<Point> = plan.waypoints.iter().map(Position::point).collect();
     let first_leg = path[1] - path[0];
     let start = Pose::new(ends.start.x, ends.start.y, first_leg.y.atan2(first_leg.x));
-    let mut follower = PathFollower::new(path, vehicle, FollowerParams::for_vehicle(&vehicle))?;
     let sensor = PositioningSensor::new(lab_positioning(&scenario.world), options.seed)?;
+    // The control period: one cycle per IPS fix in process, per information packet over a
+    // link.
+    let period = match options.link {
+        RoverLink::InProcess => sensor.params().period,
+        RoverLink::SimulatedServer | RoverLink::Tcp(_) => options.link_period,
+    };
+    let tuning = FollowerParams::for_vehicle(&vehicle, period);
+    let tolerance = tuning.goal_tolerance;
+    let mut follower = PathFollower::new(path, vehicle, tuning)?;
     // The planner checked them.
     let obstacles = scenario
         .initial_scene()
         .map_err(|(id, error)| RoverRunError::Obstacle { id, error })?
         .obstacles;
-    let course = |period| Course {
+    let course = Course {
         goal: ends.goal,
-        budget: cycle_budget(plan.length, vehicle.speed, period),
+        tolerance,
+        budget: cycle_budget(plan.length, vehicle.speed, period)?,
         obstacles: &obstacles,
     };
     let (drive, link) = match &options.link {
         RoverLink::InProcess => {
-            let period = sensor.params().period;
-            let course = course(period);
             let budget = course.budget;
             let rover =
                 SimulatedRover::new(Vehicle::new(vehicle, start), sensor, KalmanParams::rover())?;
@@ -771,7 +863,7 @@ pub fn run_rover(
                 drive_path(&mut recorded, &mut follower, budget).map_err(RoverRunError::Link)?;
             let (fixes, dropouts) = recorded.rover.fix_counts();
             let periods = (report.poses.len(), period);
-            let drive = drive_summary(&report, &recorded.truth, periods, &course)?;
+            let drive = drive_summary(&report, &recorded.truth, periods, fixes, &course)?;
             let link = LinkStats {
                 link: options.link.name(),
                 poses: report.poses.len() as u64,
@@ -783,7 +875,6 @@ pub fn run_rover(
         }
         RoverLink::SimulatedServer => {
             let timing = options.server;
-            let course = course(options.link_period);
             // Long enough for the whole budget in real time, and a little more.
             let real_budget = course.budget as f64 * timing.sip_period.as_secs_f64() + 5.0;
             let server = SimulatedRobotServer::start(ServerConfig {
@@ -803,8 +894,13 @@ pub fn run_rover(
                 &mut follower,
                 &course,
             );
-            // The link is closed (or dropped, which closes it) by now, so the server ends.
-            let seen = server.join();
+            // The link is closed (or dropped, which closes it) by now, so the server ends;
+            // one the client never reached is told to.
+            let seen = if result.is_ok() {
+                server.join()
+            } else {
+                server.stop()
+            };
             let (drive, mut link) = result?;
             link.server = Some(ServerStats {
                 sips_sent: seen.sips_sent,
@@ -814,14 +910,9 @@ pub fn run_rover(
             });
             (drive, link)
         }
-        RoverLink::Tcp(address) => drive_link(
-            address,
-            options,
-            start,
-            sensor,
-            &mut follower,
-            &course(options.link_period),
-        )?,
+        RoverLink::Tcp(address) => {
+            drive_link(address, options, start, sensor, &mut follower, &course)?
+        }
     };
     Ok(RoverRunReport {
         scenario: scenario.name.clone(),
@@ -872,7 +963,13 @@ fn drive_link(
         server: None,
     };
     link.close().map_err(RoverRunError::Link)?;
-    let drive = drive_summary(&report, &truth, (packets, options.link_period), course)?;
+    let drive = drive_summary(
+        &report,
+        &truth,
+        (packets, options.link_period),
+        fixes,
+        course,
+    )?;
     Ok((drive, stats))
 }
 
@@ -1053,6 +1150,95 @@ mod tests {
         ];
         let error = plan_rover_route(&scenario, 0.1, 0.0).unwrap_err();
         assert_eq!(error.to_string(), "no path from vehicle 1 to target 1");
+    }
+
+    /// A route within 2.1 m of a transmitter has no IPS fix (under its beam): the estimate
+    /// stayed at the start while the rover drove on, past the goal, then jumped at the first
+    /// fix; the follower took the jump for a move across the goal and the drive "reached" it,
+    /// 1 m off. Either link.
+    #[test]
+    fn a_drive_the_estimate_finished_away_from_the_goal_is_an_error() {
+        let scenario = Scenario::from_ron_str(
+            r#"(
+  name: "blind",
+  world: (min: (0.0, 0.0), max: (6.0, 8.0)),
+  vehicles: [(id: 1, position: (0.3, 3.5), speed: 0.25)],
+  targets: [(id: 1, position: (0.3, 4.6), value: 1.0)],
+)"#,
+            "blind.ron",
+        )
+        .unwrap();
+        for link in [RoverLink::InProcess, RoverLink::SimulatedServer] {
+            let error = run_rover(&scenario, &RoverRunOptions::new(0.0, link)).unwrap_err();
+            let RoverRunError::MissedGoal {
+                distance, fixes, ..
+            } = error
+            else {
+                panic!("{error}");
+            };
+            assert!(distance > 0.5 && fixes <= 2, "{error}");
+            assert!(
+                error.to_string().starts_with("the rover stopped 1.0"),
+                "{error}"
+            );
+        }
+    }
+
+    /// A goal at the start made the follower refuse its path ("waypoint 1 repeats waypoint
+    /// 0"); a drive of 1e11 cycles (a 1e9 m world) ran out of memory before it said anything.
+    #[test]
+    fn a_drive_with_nothing_to_do_or_too_much_says_so_at_once() {
+        let scenario = |world: f64, goal: f64| {
+            Scenario::from_ron_str(
+                &format!(
+                    "(name: \"x\", world: (min: (0.0, 0.0), max: ({world:?}, {world:?})),\n\
+                     vehicles: [(id: 1, position: (1.0, 1.0), speed: 0.25)],\n\
+                     targets: [(id: 2, position: ({goal:?}, {goal:?}), value: 1.0)])"
+                ),
+                "x.ron",
+            )
+            .unwrap()
+        };
+        let options = RoverRunOptions::new(0.0, RoverLink::InProcess);
+        let error = run_rover(&scenario(6.0, 1.0), &options).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "target 2 is where vehicle 1 starts: there is nothing to drive"
+        );
+        let error = run_rover(&scenario(1e9, 1e9), &options).unwrap_err();
+        assert!(
+            matches!(error, RoverRunError::TooLong { cycles, .. } if cycles > 1e11),
+            "{error}"
+        );
+    }
+
+    /// With a 1 mm turning radius the lookahead was 2 mm, less than a cycle's travel, and the
+    /// goal tolerance 0.1 mm, under the IPS noise: the rover spun at its start.
+    #[test]
+    fn an_agile_rover_drives_a_straight_line() {
+        let scenario = Scenario::from_ron_str(
+            r#"(
+  name: "agile",
+  world: (min: (0.0, 0.0), max: (6.0, 8.0)),
+  vehicles: [(id: 1, position: (1.0, 1.0), speed: 0.25)],
+  targets: [(id: 1, position: (5.0, 7.0), value: 1.0)],
+)"#,
+            "agile.ron",
+        )
+        .unwrap();
+        let options = RoverRunOptions {
+            min_turn_radius: 0.001,
+            ..RoverRunOptions::new(0.0, RoverLink::InProcess)
+        };
+        let drive = run_rover(&scenario, &options).unwrap().drive;
+        assert!(drive.distance_to_goal < 0.02, "{}", drive.distance_to_goal);
+        assert!(drive.max_cross_track < 0.01, "{}", drive.max_cross_track);
+        let length = (4.0_f64.powi(2) + 6.0_f64.powi(2)).sqrt();
+        assert!(
+            drive.driven_length < length + 0.05,
+            "{}",
+            drive.driven_length
+        );
     }
 
     #[test]

@@ -32,13 +32,28 @@ pub struct FollowerParams {
 /// "at the goal", as soon as its last leg began.
 pub const MAX_GOAL_TOLERANCE: f64 = 0.05;
 
+/// The smallest goal tolerance [`FollowerParams::for_vehicle`] gives, metres: some 75 sigmas
+/// of the thesis's positioning system. A tenth of a 1 mm radius was 0.1 mm, under the
+/// sensor's noise, and the rover circled the goal until its budget ran out.
+pub const MIN_GOAL_TOLERANCE: f64 = 0.01;
+
+/// The shortest lookahead [`FollowerParams::for_vehicle`] gives, in control cycles of travel
+/// at cruise speed. A lookahead within a cycle or two of the rover is reached, and passed,
+/// between two commands: at a 1 mm turning radius (a 2 mm lookahead) the rover spun at its
+/// start instead of driving a straight line.
+pub const MIN_LOOKAHEAD_CYCLES: f64 = 4.0;
+
 impl FollowerParams {
-    /// Our tuning for `vehicle`: a lookahead of twice the turning radius, a goal tolerance
-    /// of a tenth of it, at most [`MAX_GOAL_TOLERANCE`].
-    pub fn for_vehicle(vehicle: &VehicleParams) -> Self {
+    /// Our tuning for `vehicle` commanded every `period` seconds: a lookahead of twice the
+    /// turning radius, and at least [`MIN_LOOKAHEAD_CYCLES`] cycles of travel; a goal
+    /// tolerance of a tenth of the radius, within [`MIN_GOAL_TOLERANCE`] and
+    /// [`MAX_GOAL_TOLERANCE`].
+    pub fn for_vehicle(vehicle: &VehicleParams, period: f64) -> Self {
+        let cycles = MIN_LOOKAHEAD_CYCLES * vehicle.speed * period;
         Self {
-            lookahead: 2.0 * vehicle.min_turn_radius,
-            goal_tolerance: (0.1 * vehicle.min_turn_radius).min(MAX_GOAL_TOLERANCE),
+            lookahead: (2.0 * vehicle.min_turn_radius).max(cycles),
+            goal_tolerance: (0.1 * vehicle.min_turn_radius)
+                .clamp(MIN_GOAL_TOLERANCE, MAX_GOAL_TOLERANCE),
         }
     }
 }

@@ -23,7 +23,10 @@ pub mod tracker;
 pub mod vehicle;
 
 pub use error::{FilterInputError, LinkError, PacketError, ParameterError};
-pub use follower::{FollowerOutput, FollowerParams, MAX_GOAL_TOLERANCE, PathFollower};
+pub use follower::{
+    FollowerOutput, FollowerParams, MAX_GOAL_TOLERANCE, MIN_GOAL_TOLERANCE, MIN_LOOKAHEAD_CYCLES,
+    PathFollower,
+};
 pub use kalman::{KalmanFilter, KalmanParams};
 pub use link::{LinkConfig, PioneerLink};
 pub use positioning::{

@@ -90,6 +90,8 @@ pub struct PioneerLink<S: Read + Write> {
     malformed: u64,
     /// Information packets the last `read_pose` took.
     sips_in_last_read: usize,
+    /// The turn rate asked for and not yet sent, deg/s ([`turn_rate_argument`]).
+    turn_rate_owed: f64,
     closed: bool,
     /// Switches the stream between blocking (with its read timeout) and non-blocking reads,
     /// for taking what has already arrived without waiting; `None` for a stream that
@@ -181,6 +183,7 @@ impl<S: Read + Write> PioneerLink<S> {
             robot_identity: Vec::new(),
             malformed: 0,
             sips_in_last_read: 0,
+            turn_rate_owed: 0.0,
             closed: false,
             set_nonblocking,
         };
@@ -352,13 +355,19 @@ fn velocity_argument(speed: f64) -> i16 {
         .clamp(f64::from(i16::MIN), f64::from(i16::MAX)) as i16
 }
 
-/// Radians per second to the RVEL argument (deg/s), truncated towards zero so that the
-/// robot never turns tighter than asked (the turning radius holds after quantisation).
-fn turn_rate_argument(turn_rate: f64) -> i16 {
-    turn_rate
-        .to_degrees()
+/// Radians per second to the RVEL argument, in whole deg/s, with the rate the earlier
+/// commands owe (`owed`, deg/s) added and what this one leaves owing put back: error
+/// diffusion, so that over the cycles the robot turns through the angle asked. Truncated
+/// towards zero, a rate under 1 deg/s (a 14.3 m turning radius at 0.25 m/s) was never sent
+/// and the robot drove straight; now a command may turn up to 1 deg/s tighter than asked,
+/// for a cycle, and what is owed is always under 1 deg/s.
+fn turn_rate_argument(turn_rate: f64, owed: &mut f64) -> i16 {
+    let wanted = turn_rate.to_degrees() + *owed;
+    let sent = wanted
         .trunc()
-        .clamp(f64::from(i16::MIN), f64::from(i16::MAX)) as i16
+        .clamp(f64::from(i16::MIN), f64::from(i16::MAX));
+    *owed = (wanted - sent).clamp(-1.0, 1.0);
+    sent as i16
 }
 
 impl<S: Read + Write> Rover for PioneerLink<S> {
@@ -370,8 +379,13 @@ impl<S: Read + Write> Rover for PioneerLink<S> {
                 turn_rate: command.turn_rate,
             });
         }
+        if command == DriveCommand::STOP {
+            // A stop owes nothing: the next drive starts afresh.
+            self.turn_rate_owed = 0.0;
+        }
+        let turn_rate = turn_rate_argument(command.turn_rate, &mut self.turn_rate_owed);
         self.send_command(Command::Vel(velocity_argument(command.speed)))?;
-        self.send_command(Command::RVel(turn_rate_argument(command.turn_rate)))
+        self.send_command(Command::RVel(turn_rate))
     }
 
     /// The newest pose: every information packet that has already arrived is taken (the
@@ -439,10 +453,39 @@ mod tests {
     }
 
     #[test]
-    fn turn_rates_round_towards_zero_and_speeds_to_nearest() {
-        assert_eq!(turn_rate_argument(0.4999), 28);
-        assert_eq!(turn_rate_argument(-0.4999), -28);
+    fn turn_rates_carry_what_whole_degrees_leave_and_speeds_round_to_nearest() {
+        let mut owed = 0.0;
+        assert_eq!(turn_rate_argument(0.4999, &mut owed), 28);
+        assert!((owed - (0.4999_f64.to_degrees() - 28.0)).abs() < 1e-12);
+        let mut owed = 0.0;
+        assert_eq!(turn_rate_argument(-0.4999, &mut owed), -28);
+        // 0.6 deg/s, which truncation sent as 0 every time: 0 or 1, 6 degrees in 10 cycles
+        // (give or take the one owed).
+        let mut owed = 0.0;
+        let slow = 0.6_f64.to_radians();
+        let sent: Vec<i16> = (0..10)
+            .map(|_| turn_rate_argument(slow, &mut owed))
+            .collect();
+        assert!(sent.iter().all(|&s| s == 0 || s == 1), "{sent:?}");
+        assert!(matches!(sent.iter().sum::<i16>(), 5 | 6), "{sent:?}");
         assert_eq!(velocity_argument(0.2496), 250);
         assert_eq!(velocity_argument(1e9), i16::MAX);
+    }
+
+    proptest::proptest! {
+        /// Over any run of commands within RVEL's range, the whole degrees sent add up to
+        /// the rate asked for, within 1 deg/s.
+        #[test]
+        fn the_turn_sent_adds_up_to_the_turn_asked(
+            rates in proptest::collection::vec(-100.0..100.0_f64, 1..200),
+        ) {
+            let mut owed = 0.0;
+            let (mut asked, mut sent) = (0.0, 0.0);
+            for rate in rates {
+                asked += rate;
+                sent += f64::from(turn_rate_argument(rate.to_radians(), &mut owed));
+                proptest::prop_assert!((asked - sent).abs() < 1.0 + 1e-9, "{asked} {sent}");
+            }
+        }
     }
 }

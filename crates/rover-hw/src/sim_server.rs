@@ -11,6 +11,8 @@ use crate::protocol::{
 use crate::vehicle::{Pose, integrate_arc};
 use std::io::{ErrorKind, Read, Write};
 use std::net::{SocketAddr, TcpListener, TcpStream};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
@@ -87,6 +89,8 @@ pub struct ServerReport {
 pub struct SimulatedRobotServer {
     address: SocketAddr,
     handle: JoinHandle<ServerReport>,
+    /// Set by [`SimulatedRobotServer::stop`]: the server stops at its next poll.
+    stop: Arc<AtomicBool>,
 }
 
 impl SimulatedRobotServer {
@@ -103,13 +107,27 @@ impl SimulatedRobotServer {
         let listener = TcpListener::bind("127.0.0.1:0")?;
         let address = listener.local_addr()?;
         listener.set_nonblocking(true)?;
-        let handle = std::thread::spawn(move || serve(listener, config));
-        Ok(Self { address, handle })
+        let stop = Arc::new(AtomicBool::new(false));
+        let told = Arc::clone(&stop);
+        let handle = std::thread::spawn(move || serve(listener, config, &told));
+        Ok(Self {
+            address,
+            handle,
+            stop,
+        })
     }
 
     /// Where to connect.
     pub fn address(&self) -> SocketAddr {
         self.address
+    }
+
+    /// Tells the server to stop within a poll (a few milliseconds), whether or not a client
+    /// came, and returns its report: for a client that failed before it connected, which
+    /// [`SimulatedRobotServer::join`] would wait for until `max_duration`.
+    pub fn stop(self) -> ServerReport {
+        self.stop.store(true, Ordering::Relaxed);
+        self.join()
     }
 
     /// Waits for the server to stop and returns its report (a default report if its
@@ -164,7 +182,7 @@ impl Robot {
     }
 }
 
-fn serve(listener: TcpListener, config: ServerConfig) -> ServerReport {
+fn serve(listener: TcpListener, config: ServerConfig, stop: &AtomicBool) -> ServerReport {
     let started = Instant::now();
     let deadline = started + config.max_duration;
     let mut report = ServerReport {
@@ -176,7 +194,7 @@ fn serve(listener: TcpListener, config: ServerConfig) -> ServerReport {
         handshake_done: false,
         closed_by_client: false,
     };
-    let Some(mut stream) = accept_before(&listener, deadline) else {
+    let Some(mut stream) = accept_before(&listener, deadline, stop) else {
         return report;
     };
     let mut robot = Robot {
@@ -193,7 +211,7 @@ fn serve(listener: TcpListener, config: ServerConfig) -> ServerReport {
     let mut last_command = Instant::now();
     let mut next_sip = Instant::now() + config.sip_period;
     let dt = config.sip_period.as_secs_f64() * config.time_scale;
-    'serve: while Instant::now() < deadline {
+    'serve: while Instant::now() < deadline && !stop.load(Ordering::Relaxed) {
         match stream.read(&mut buffer) {
             Ok(0) => break,
             Ok(n) => decoder.push(&buffer[..n]),
@@ -289,9 +307,13 @@ fn send(stream: &mut TcpStream, packet: &ServerPacket) -> std::io::Result<()> {
     stream.write_all(&bytes)
 }
 
-/// Accepts one client before `deadline`, polling the non-blocking listener.
-fn accept_before(listener: &TcpListener, deadline: Instant) -> Option<TcpStream> {
-    while Instant::now() < deadline {
+/// Accepts one client before `deadline` (or `stop`), polling the non-blocking listener.
+fn accept_before(
+    listener: &TcpListener,
+    deadline: Instant,
+    stop: &AtomicBool,
+) -> Option<TcpStream> {
+    while Instant::now() < deadline && !stop.load(Ordering::Relaxed) {
         match listener.accept() {
             Ok((stream, _)) => {
                 // A short read timeout makes the serve loop poll; the OS socket is blocking.

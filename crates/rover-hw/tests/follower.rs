@@ -1,8 +1,8 @@
 //! The path follower driving the simulated rover (vehicle, IPS, Kalman filter) along paths.
 
 use uavplan_rover_hw::{
-    DriveCommand, FollowerParams, KalmanParams, ParameterError, PathFollower, Point, Pose,
-    PositioningParams, PositioningSensor, SimulatedRover, Vehicle, VehicleParams, drive_path,
+    DriveCommand, FollowerParams, IPS_PERIOD, KalmanParams, ParameterError, PathFollower, Point,
+    Pose, PositioningParams, PositioningSensor, SimulatedRover, Vehicle, VehicleParams, drive_path,
 };
 
 fn rover(start: Pose, seed: u64) -> (SimulatedRover, VehicleParams) {
@@ -20,8 +20,12 @@ fn check(path: &[(f64, f64)], start: Pose, seed: u64) -> (bool, f64, f64) {
     let (mut rover, params) = rover(start, seed);
     let points: Vec<Point> = path.iter().map(|&(x, y)| Point::new(x, y)).collect();
     let goal = points[points.len() - 1];
-    let mut follower =
-        PathFollower::new(points, params, FollowerParams::for_vehicle(&params)).unwrap();
+    let mut follower = PathFollower::new(
+        points,
+        params,
+        FollowerParams::for_vehicle(&params, IPS_PERIOD),
+    )
+    .unwrap();
     let report = drive_path(&mut rover, &mut follower, 20_000).unwrap();
     (
         report.finished,
@@ -43,8 +47,12 @@ fn a_straight_leg_is_flown_on_the_line() {
 fn an_offset_start_converges_to_the_line() {
     let (mut rover, params) = rover(Pose::new(0.0, 0.8, 0.0), 2);
     let path = vec![Point::new(0.0, 0.0), Point::new(8.0, 0.0)];
-    let mut follower =
-        PathFollower::new(path, params, FollowerParams::for_vehicle(&params)).unwrap();
+    let mut follower = PathFollower::new(
+        path,
+        params,
+        FollowerParams::for_vehicle(&params, IPS_PERIOD),
+    )
+    .unwrap();
     let report = drive_path(&mut rover, &mut follower, 20_000).unwrap();
     assert!(report.finished);
     let late = &report.poses[report.poses.len() * 3 / 4..];
@@ -75,7 +83,7 @@ fn a_goal_behind_the_rover_is_reached_by_turning_round() {
 #[test]
 fn bad_paths_are_refused_with_the_waypoint_at_fault() {
     let params = VehicleParams::new(0.25, 0.5).unwrap();
-    let tuning = FollowerParams::for_vehicle(&params);
+    let tuning = FollowerParams::for_vehicle(&params, IPS_PERIOD);
     let p = |x: f64, y: f64| Point::new(x, y);
     assert_eq!(
         PathFollower::new(vec![p(0.0, 0.0)], params, tuning),
@@ -99,8 +107,12 @@ fn past_the_end_but_off_the_goal_is_not_finished() {
     let params = VehicleParams::new(0.25, 0.5).unwrap();
     let path = vec![Point::new(0.0, 0.0), Point::new(10.0, 0.0)];
     for (x, y) in [(10.5, 3.0), (20.0, 3.0), (20.0, 0.01), (10.2, 0.06)] {
-        let mut follower =
-            PathFollower::new(path.clone(), params, FollowerParams::for_vehicle(&params)).unwrap();
+        let mut follower = PathFollower::new(
+            path.clone(),
+            params,
+            FollowerParams::for_vehicle(&params, IPS_PERIOD),
+        )
+        .unwrap();
         let output = follower.command(Pose::new(x, y, 0.0));
         assert!(!output.finished, "({x}, {y}) finished");
         assert!(!follower.is_finished());
@@ -118,7 +130,7 @@ fn past_the_end_but_off_the_goal_is_not_finished() {
 fn a_move_that_steps_over_the_goal_finishes() {
     let params = VehicleParams::new(0.25, 0.5).unwrap();
     let path = vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
-    let tuning = FollowerParams::for_vehicle(&params);
+    let tuning = FollowerParams::for_vehicle(&params, IPS_PERIOD);
     assert_eq!(tuning.goal_tolerance, 0.05);
     let mut follower = PathFollower::new(path.clone(), params, tuning).unwrap();
     assert!(!follower.command(Pose::new(0.9, 0.04, 0.0)).finished);
@@ -152,8 +164,12 @@ fn a_goal_inside_the_turning_circle_is_reached_by_looping_back() {
 fn a_drive_cut_short_by_its_budget_is_not_finished() {
     let (mut rover, params) = rover(Pose::new(0.0, 0.0, 0.0), 10);
     let path = vec![Point::new(0.0, 0.0), Point::new(5.0, 0.0)];
-    let mut follower =
-        PathFollower::new(path, params, FollowerParams::for_vehicle(&params)).unwrap();
+    let mut follower = PathFollower::new(
+        path,
+        params,
+        FollowerParams::for_vehicle(&params, IPS_PERIOD),
+    )
+    .unwrap();
     let report = drive_path(&mut rover, &mut follower, 100).unwrap();
     assert!(!report.finished);
     assert_eq!(report.poses.len(), 100);
@@ -163,7 +179,8 @@ fn a_drive_cut_short_by_its_budget_is_not_finished() {
 #[test]
 fn the_goal_tolerance_is_a_tenth_of_the_radius_up_to_five_centimetres() {
     let tolerance = |radius: f64| {
-        FollowerParams::for_vehicle(&VehicleParams::new(0.25, radius).unwrap()).goal_tolerance
+        FollowerParams::for_vehicle(&VehicleParams::new(0.25, radius).unwrap(), IPS_PERIOD)
+            .goal_tolerance
     };
     assert_eq!(tolerance(0.2), 0.1 * 0.2);
     assert_eq!(tolerance(0.5), uavplan_rover_hw::MAX_GOAL_TOLERANCE);

@@ -7,6 +7,9 @@ use uavplan_rover_hw::{
     Point, Pose, Rover, ServerConfig, SimulatedRobotServer, VehicleParams, drive_path,
 };
 
+/// The robot time between two information packets of [`fast_server`], seconds.
+const ROBOT_PERIOD: f64 = 0.1;
+
 /// Packets every 10 ms of real time, each 100 ms of robot time (the firmware's rate).
 fn fast_server(silent_after_sips: Option<u32>) -> SimulatedRobotServer {
     SimulatedRobotServer::start(ServerConfig {
@@ -37,8 +40,12 @@ fn a_planned_path_is_driven_over_loopback_tcp() {
         Point::new(1.5, 0.0),
         Point::new(1.5, 1.5),
     ];
-    let mut follower =
-        PathFollower::new(path, vehicle, FollowerParams::for_vehicle(&vehicle)).unwrap();
+    let mut follower = PathFollower::new(
+        path,
+        vehicle,
+        FollowerParams::for_vehicle(&vehicle, ROBOT_PERIOD),
+    )
+    .unwrap();
     let report = drive_path(&mut link, &mut follower, 1_000).unwrap();
     assert!(report.finished, "did not reach the goal");
     assert!(
@@ -315,4 +322,19 @@ fn no_robot_at_all_is_a_handshake_timeout() {
         .unwrap_or_default();
     assert!(error.starts_with("no SYNC0 echo from the robot"), "{error}");
     drop(listener);
+}
+
+/// A server no client reaches (the client failed first) waited for one until `max_duration`:
+/// a run whose link was refused hung for its whole drive budget. `stop` ends it at once.
+#[test]
+fn a_server_told_to_stop_stops_without_a_client() {
+    let server = fast_server(None);
+    let started = std::time::Instant::now();
+    let report = server.stop();
+    assert!(
+        started.elapsed() < Duration::from_secs(2),
+        "{:?}",
+        started.elapsed()
+    );
+    assert!(!report.handshake_done && report.sips_sent == 0);
 }
