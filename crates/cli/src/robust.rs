@@ -181,8 +181,10 @@ pub fn load_graph(path: &FilePath) -> Result<RobustProblem> {
 
 /// [`load_graph`] without the note.
 pub(crate) fn read_graph(path: &FilePath) -> Result<RobustProblem> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("{}: cannot read the file", path.display()))?;
+    let bytes =
+        std::fs::read(path).with_context(|| format!("{}: cannot read the file", path.display()))?;
+    let text = uavplan_mission::utf8_text(bytes)
+        .map_err(|error| anyhow::anyhow!("{}:{error}", path.display()))?;
     // Skipped here too, so that the positions found in the text below are the parser's.
     let text = without_byte_order_mark(&text);
     let extension = path

@@ -599,3 +599,50 @@ fn a_second_visit_of_an_id_comes_after_the_replan_that_assigned_it_again() {
         .expect("the second visit");
     assert!(first < replan && replan < second, "{text}");
 }
+
+/// A file that is not UTF-8 said only "cannot read the file: stream did not contain valid
+/// UTF-8": now the line and column of the first byte that is not, for every kind of file.
+#[test]
+fn text_that_is_not_utf8_is_located() {
+    let directory = out_directory("not-utf8");
+    let cases: [(&str, &str, &[u8], &str); 4] = [
+        (
+            "run",
+            "x.ron",
+            b"(\n  name: \"a\xffb\",",
+            "x.ron:2:11: not UTF-8 text (byte 0xFF)",
+        ),
+        (
+            "search",
+            "x.ron",
+            b"(name: \xfe",
+            "x.ron:1:8: not UTF-8 text (byte 0xFE)",
+        ),
+        (
+            "robust-path",
+            "g.json",
+            b"{\n\n \xc3(",
+            "g.json:3:2: not UTF-8 text (byte 0xC3)",
+        ),
+        (
+            "run",
+            "u16.ron",
+            b"\xff\xfe(\0n\0",
+            "u16.ron:1:1: not UTF-8 text: it starts as UTF-16 does; save it as UTF-8",
+        ),
+    ];
+    for (command, name, bytes, expected) in cases {
+        let path = directory.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        let path = path.to_str().unwrap();
+        let output = if command == "robust-path" {
+            uavplan(&[command, path, "--alpha", "1"])
+        } else {
+            uavplan(&[command, path])
+        };
+        assert_eq!(output.status.code(), Some(1), "{command} {name}");
+        let stderr = stderr(&output);
+        assert!(stderr.contains(expected), "{command} {name}: {stderr}");
+    }
+    std::fs::remove_dir_all(&directory).unwrap();
+}

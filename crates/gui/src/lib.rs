@@ -67,7 +67,7 @@ use serde::{Deserialize, Serialize};
 use uavplan_geom::ShortNumber;
 use uavplan_mission::{
     Assigner, Format, MissionOptions, MissionReport, Scenario, ScenarioError, SearchScenario,
-    TextPosition,
+    TextPosition, utf8_text,
 };
 use uavplan_rhta::RhtaOptions;
 
@@ -277,21 +277,13 @@ fn body_text(body: Result<Bytes, BytesRejection>) -> Result<String, ApiError> {
         };
         ApiError::new(status, error)
     })?;
-    String::from_utf8(bytes.to_vec()).map_err(|error| {
-        let valid = &bytes[..error.utf8_error().valid_up_to()];
-        let valid = std::str::from_utf8(valid).expect("valid up to here");
-        body_error(position_after(valid), "not UTF-8 text")
+    utf8_text(bytes.to_vec()).map_err(|error| {
+        let position = TextPosition {
+            line: error.line,
+            column: error.column,
+        };
+        body_error(position, error.message)
     })
-}
-
-/// The position just after `text`.
-fn position_after(text: &str) -> TextPosition {
-    let line = text.matches('\n').count() + 1;
-    let last_line = text.rsplit('\n').next().unwrap_or_default();
-    TextPosition {
-        line,
-        column: last_line.chars().count() + 1,
-    }
 }
 
 /// `position` in a text that begins at `start` of another: where it is in the other.

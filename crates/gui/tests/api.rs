@@ -367,7 +367,10 @@ async fn request_body_errors_name_the_line_and_column_in_the_body_as_sent() {
     assert_eq!(response.status(), StatusCode::BAD_REQUEST);
     let bytes = response.into_body().collect().await.unwrap().to_bytes();
     let body: Value = serde_json::from_slice(&bytes).unwrap();
-    assert_eq!(body, json!({"error": "request body:2:5: not UTF-8 text"}));
+    assert_eq!(
+        body,
+        json!({"error": "request body:2:5: not UTF-8 text (byte 0xFF)"})
+    );
 }
 
 #[tokio::test]

@@ -61,8 +61,8 @@ mod uncertainty;
 mod validate;
 
 pub use load::{
-    Format, ScenarioError, SyntaxError, deserialize, hidden_sibling, without_byte_order_mark,
-    write_atomically,
+    Format, ScenarioError, SyntaxError, deserialize, hidden_sibling, utf8_text,
+    without_byte_order_mark, write_atomically,
 };
 pub use locate::TextPosition;
 pub use mission_run::{

@@ -4,8 +4,8 @@
 mod requested;
 
 use crate::locate::{
-    LastToken, TextPosition, Unclosed, closing, is_identifier_char, offset_of, position_of,
-    skip_blanks, unclosed_bracket,
+    LastToken, TextIndex, TextPosition, Unclosed, closing, is_identifier_char, offset_of,
+    position_of, skip_blanks, unclosed_bracket,
 };
 use crate::scenario::Scenario;
 use crate::validate::{EntityRef, Problem};
@@ -171,6 +171,14 @@ impl Scenario {
                 file: path.to_owned(),
                 source,
             },
+            ReadFailure::NotUtf8(format, error) => ScenarioError::Parse {
+                file: path.to_owned(),
+                format,
+                line: error.line,
+                column: error.column,
+                field: None,
+                message: error.message,
+            },
         })?;
         Scenario::parse(&text, format, path)
     }
@@ -261,13 +269,47 @@ pub(crate) enum ReadFailure {
     UnknownFormat,
     /// The file could not be read.
     Read(io::Error),
+    /// The file, of the format, is not UTF-8 text: where it stops being ([`utf8_text`]).
+    NotUtf8(Format, SyntaxError),
 }
 
 /// The text of `path` and its format, by the extension (checked before the file is read).
 pub(crate) fn read_text(path: &Path) -> Result<(String, Format), ReadFailure> {
     let format = Format::from_path(path).ok_or(ReadFailure::UnknownFormat)?;
-    let text = std::fs::read_to_string(path).map_err(ReadFailure::Read)?;
+    let bytes = std::fs::read(path).map_err(ReadFailure::Read)?;
+    let text = utf8_text(bytes).map_err(|error| ReadFailure::NotUtf8(format, error))?;
     Ok((text, format))
+}
+
+/// `bytes` as text, or where it stops being UTF-8: the line and column of the first byte
+/// that is not, and a message that says so (and, for a file that starts with UTF-16's byte
+/// order mark, that it looks like UTF-16). A file read with `read_to_string` said only
+/// "stream did not contain valid UTF-8".
+///
+/// ```
+/// use uavplan_mission::utf8_text;
+///
+/// let error = utf8_text(b"(name: \"x\",\n world: \xff)".to_vec()).unwrap_err();
+/// assert_eq!(error.to_string(), "2:9: not UTF-8 text (byte 0xFF)");
+/// ```
+pub fn utf8_text(bytes: Vec<u8>) -> Result<String, SyntaxError> {
+    String::from_utf8(bytes).map_err(|error| {
+        let bytes = error.as_bytes();
+        let valid = error.utf8_error().valid_up_to();
+        let before = std::str::from_utf8(&bytes[..valid]).expect("valid up to here");
+        let position = position_of(before, before.len());
+        let message = if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
+            "not UTF-8 text: it starts as UTF-16 does; save it as UTF-8".to_owned()
+        } else {
+            format!("not UTF-8 text (byte 0x{:02X})", bytes[valid])
+        };
+        SyntaxError {
+            line: position.line,
+            column: position.column,
+            field: None,
+            message,
+        }
+    })
 }
 
 /// Where and why a text is not a value of the type it was read as ([`deserialize`]).
@@ -846,17 +888,21 @@ pub(crate) fn sort_by_position<P: Located>(problems: &mut [P]) {
 /// Fills in where each problem's entity is written in `text`, and sorts the problems by
 /// where they are written ([`sort_by_position`]).
 fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
+    if problems.is_empty() {
+        return problems;
+    }
+    let mut index = TextIndex::new(text);
     for problem in &mut problems {
         problem.location = match problem.entity {
-            EntityRef::World => TextPosition::of_field(text, "world"),
-            EntityRef::Vehicle { index, .. } => TextPosition::of_element(text, "vehicles", index),
-            EntityRef::Target { index, .. } => TextPosition::of_element(text, "targets", index),
-            EntityRef::Obstacle { index, .. } => TextPosition::of_element(text, "obstacles", index),
-            EntityRef::SamSite { index, .. } => TextPosition::of_element(text, "sam_sites", index),
-            EntityRef::UncertaintyRegion { index, .. } => {
-                TextPosition::of_element(text, "uncertainty_regions", index)
+            EntityRef::World => index.field("world"),
+            EntityRef::Vehicle { index: i, .. } => index.element("vehicles", i),
+            EntityRef::Target { index: i, .. } => index.element("targets", i),
+            EntityRef::Obstacle { index: i, .. } => index.element("obstacles", i),
+            EntityRef::SamSite { index: i, .. } => index.element("sam_sites", i),
+            EntityRef::UncertaintyRegion { index: i, .. } => {
+                index.element("uncertainty_regions", i)
             }
-            EntityRef::Event { index, .. } => TextPosition::of_element(text, "events", index),
+            EntityRef::Event { index: i, .. } => index.element("events", i),
         };
     }
     sort_by_position(&mut problems);

@@ -8,6 +8,7 @@
 //! the parser read before its error, so it never has to report an error of its own; on text
 //! it does not understand it finds nothing rather than something wrong.
 
+use std::collections::BTreeMap;
 use std::fmt;
 
 /// A place in a text: 1-based line and 1-based column, counted in characters (as ron and
@@ -64,40 +65,76 @@ impl TextPosition {
 
     /// Where element `index` (from 0) of the list in top-level field `field` begins.
     pub fn of_element(text: &str, field: &str, index: usize) -> Option<TextPosition> {
-        let tokens = tokenize(text);
-        let open = field_value_index(&tokens, field)?;
-        if tokens[open].kind != TokenKind::Open('[') {
-            return None;
-        }
-        // Walk the list at depth one below its bracket; an element starts at the first token
-        // after the `[` or after a comma at that depth, unless that token closes the list.
-        let mut depth = 0usize;
-        let mut element = 0usize;
-        let mut expecting_element = true;
-        for token in &tokens[open + 1..] {
-            match token.kind {
-                TokenKind::Close(_) if depth == 0 => return None,
-                TokenKind::Comma if depth == 0 => {
-                    expecting_element = true;
-                    continue;
-                }
-                _ => {}
-            }
-            if expecting_element && depth == 0 {
-                if element == index {
-                    return Some(token.position);
-                }
-                element += 1;
-                expecting_element = false;
-            }
-            match token.kind {
-                TokenKind::Open(_) => depth += 1,
-                TokenKind::Close(_) => depth -= 1,
-                _ => {}
-            }
-        }
-        None
+        list_elements(&tokenize(text), field)?.get(index).copied()
     }
+}
+
+/// A text tokenized once, for the places of many fields and elements: each
+/// [`TextPosition::of_element`] tokenizes the whole text, and a file with 20,000 problems took
+/// minutes to locate them.
+pub(crate) struct TextIndex {
+    tokens: Vec<Token>,
+    /// Where each element of the lists looked up so far begins, by field.
+    lists: BTreeMap<String, Option<Vec<TextPosition>>>,
+}
+
+impl TextIndex {
+    pub(crate) fn new(text: &str) -> TextIndex {
+        TextIndex {
+            tokens: tokenize(text),
+            lists: BTreeMap::new(),
+        }
+    }
+
+    /// [`TextPosition::of_field`].
+    pub(crate) fn field(&self, field: &str) -> Option<TextPosition> {
+        field_value_index(&self.tokens, field).map(|i| self.tokens[i].position)
+    }
+
+    /// [`TextPosition::of_element`].
+    pub(crate) fn element(&mut self, field: &str, index: usize) -> Option<TextPosition> {
+        let tokens = &self.tokens;
+        self.lists
+            .entry(field.to_owned())
+            .or_insert_with(|| list_elements(tokens, field))
+            .as_ref()?
+            .get(index)
+            .copied()
+    }
+}
+
+/// Where each element of the list in top-level field `field` begins; `None` when the field
+/// is not written or holds no list.
+fn list_elements(tokens: &[Token], field: &str) -> Option<Vec<TextPosition>> {
+    let open = field_value_index(tokens, field)?;
+    if tokens[open].kind != TokenKind::Open('[') {
+        return None;
+    }
+    // Walk the list at depth one below its bracket; an element starts at the first token
+    // after the `[` or after a comma at that depth, unless that token closes the list.
+    let mut depth = 0usize;
+    let mut elements = Vec::new();
+    let mut expecting_element = true;
+    for token in &tokens[open + 1..] {
+        match token.kind {
+            TokenKind::Close(_) if depth == 0 => break,
+            TokenKind::Comma if depth == 0 => {
+                expecting_element = true;
+                continue;
+            }
+            _ => {}
+        }
+        if expecting_element && depth == 0 {
+            elements.push(token.position);
+            expecting_element = false;
+        }
+        match token.kind {
+            TokenKind::Open(_) => depth += 1,
+            TokenKind::Close(_) => depth -= 1,
+            _ => {}
+        }
+    }
+    Some(elements)
 }
 
 /// The first position from `start` that is not blank (whitespace or a comment), but not past
@@ -565,6 +602,16 @@ mod tests {
             );
         }
         assert_eq!(TextPosition::of_element(&clean, field, marks.len()), None);
+        // The index of many lookups finds the same, in any order, the field too.
+        let mut index = TextIndex::new(&clean);
+        for k in (0..=marks.len()).rev() {
+            assert_eq!(index.element(field, k), marks.get(k).copied(), "{clean}");
+        }
+        assert_eq!(
+            index.field(field),
+            TextPosition::of_field(&clean, field),
+            "{clean}"
+        );
     }
 
     #[test]

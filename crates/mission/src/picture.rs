@@ -1785,11 +1785,17 @@ fn num_with(value: f64, decimals: usize) -> String {
     }
 }
 
-/// Text safe inside an SVG element or attribute.
+/// Text safe inside an SVG element or attribute: the five XML specials escaped, and each
+/// character XML 1.0 does not allow at all (the control characters but tab, line feed and
+/// carriage return, and U+FFFE and U+FFFF; a scenario named "a\u{1}b" made every picture
+/// of it unreadable) replaced by U+FFFD.
 pub fn xml_escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
+            '\t' | '\n' | '\r' => out.push(c),
+            c if c.is_control() && u32::from(c) < 0x20 => out.push('\u{fffd}'),
+            '\u{fffe}' | '\u{ffff}' => out.push('\u{fffd}'),
             '&' => out.push_str("&amp;"),
             '<' => out.push_str("&lt;"),
             '>' => out.push_str("&gt;"),
@@ -2522,18 +2528,22 @@ mod tests {
 
     #[test]
     fn names_and_triggers_are_escaped() {
-        let text = SCENARIO.replace("picture test", "a<b> & \\\"c\\\"");
+        let text = SCENARIO.replace("picture test", "a<b> & \\\"c\\\"\\u{1}");
         let (scenario, report) = run(&text);
-        assert_eq!(scenario.name, "a<b> & \"c\"");
+        assert_eq!(scenario.name, "a<b> & \"c\"\u{1}");
         for svg in [
             trajectory_svg(&scenario, &report, Some(0)),
             timing_svg(&report),
         ] {
-            assert!(svg.contains("a&lt;b&gt; &amp; &quot;c&quot;"), "{svg}");
-            assert!(!svg.contains("a<b>"));
+            assert!(
+                svg.contains("a&lt;b&gt; &amp; &quot;c&quot;\u{fffd}"),
+                "{svg}"
+            );
+            assert!(!svg.contains("a<b>") && !svg.contains('\u{1}'));
             assert_well_formed(&svg);
         }
         assert_eq!(xml_escape("'&'"), "&apos;&amp;&apos;");
+        assert_eq!(xml_escape("a\u{1}b\tc\u{ffff}"), "a\u{fffd}b\tc\u{fffd}");
     }
 
     #[test]

@@ -250,6 +250,13 @@ impl SearchScenario {
                 file: path.to_owned(),
                 source,
             },
+            ReadFailure::NotUtf8(_, error) => SearchScenarioError::Parse {
+                file: path.to_owned(),
+                line: error.line,
+                column: error.column,
+                field: None,
+                message: error.message,
+            },
         })?;
         SearchScenario::parse(&text, format, path)
     }

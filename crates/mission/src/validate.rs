@@ -853,50 +853,52 @@ impl Checker {
 }
 
 /// A cycle of the precedence graph (`target -> the targets it comes after`), if any, as the
-/// targets on it in order, starting from the smallest id on it.
+/// targets on it in order, starting from the smallest id on it. Depth first, on a stack of
+/// its own: a chain of 100,000 "after"s overflowed the thread's stack when it recursed.
 fn find_cycle(precedences: &BTreeMap<u32, Vec<u32>>) -> Option<Vec<u32>> {
     #[derive(Clone, Copy, PartialEq)]
     enum Mark {
         Open,
         Done,
     }
-    fn visit(
-        node: u32,
-        precedences: &BTreeMap<u32, Vec<u32>>,
-        marks: &mut BTreeMap<u32, Mark>,
-        stack: &mut Vec<u32>,
-    ) -> Option<Vec<u32>> {
-        match marks.get(&node) {
-            Some(Mark::Done) => return None,
-            Some(Mark::Open) => {
-                let start = stack
-                    .iter()
-                    .position(|&n| n == node)
-                    .expect("open nodes are stacked");
-                let mut cycle = stack[start..].to_vec();
-                let smallest = (0..cycle.len())
-                    .min_by_key(|&i| cycle[i])
-                    .expect("non-empty");
-                cycle.rotate_left(smallest);
-                return Some(cycle);
-            }
-            None => {}
+    let before = |node: u32| -> &[u32] { precedences.get(&node).map_or(&[], Vec::as_slice) };
+    let mut marks: BTreeMap<u32, Mark> = BTreeMap::new();
+    for &root in precedences.keys() {
+        if marks.contains_key(&root) {
+            continue;
         }
-        marks.insert(node, Mark::Open);
-        stack.push(node);
-        for &before in precedences.get(&node).into_iter().flatten() {
-            if let Some(cycle) = visit(before, precedences, marks, stack) {
-                return Some(cycle);
+        // The open path from `root`, each node with the index of its next precedence.
+        let mut path: Vec<(u32, usize)> = vec![(root, 0)];
+        marks.insert(root, Mark::Open);
+        while let Some((node, next)) = path.last_mut() {
+            let Some(&child) = before(*node).get(*next) else {
+                marks.insert(*node, Mark::Done);
+                path.pop();
+                continue;
+            };
+            *next += 1;
+            match marks.get(&child) {
+                Some(Mark::Done) => {}
+                Some(Mark::Open) => {
+                    let start = path
+                        .iter()
+                        .position(|&(n, _)| n == child)
+                        .expect("open nodes are on the path");
+                    let mut cycle: Vec<u32> = path[start..].iter().map(|&(n, _)| n).collect();
+                    let smallest = (0..cycle.len())
+                        .min_by_key(|&i| cycle[i])
+                        .expect("non-empty");
+                    cycle.rotate_left(smallest);
+                    return Some(cycle);
+                }
+                None => {
+                    marks.insert(child, Mark::Open);
+                    path.push((child, 0));
+                }
             }
         }
-        stack.pop();
-        marks.insert(node, Mark::Done);
-        None
     }
-    let mut marks = BTreeMap::new();
-    precedences
-        .keys()
-        .find_map(|&node| visit(node, precedences, &mut marks, &mut Vec::new()))
+    None
 }
 
 /// The live sets of ids while the events are simulated in order.
@@ -909,6 +911,9 @@ struct Timeline {
 
 #[cfg(test)]
 mod tests {
+    use std::collections::BTreeMap;
+
+    use super::find_cycle;
     use crate::Scenario;
 
     /// A valid scenario to edit: world 0..100, vehicle 1 at (10, 5), targets 1 and 2,
@@ -1147,6 +1152,21 @@ mod tests {
                 ),
             "target 1: the after constraints form a cycle through targets 1, 3, 2: none can go first\n\
              event 0 at t=5: target 3: comes after target 8, which the scenario never has",
+        );
+    }
+
+    /// A chain of 100,000 "after"s (a 7 MB file, or a 1 MB body the GUI checks) overflowed
+    /// the stack of the recursive search, and the process aborted.
+    #[test]
+    fn a_long_chain_of_afters_is_searched_without_recursion() {
+        let n = 200_000;
+        let mut chain: BTreeMap<u32, Vec<u32>> = (0..n).map(|i| (i, vec![i + 1])).collect();
+        assert_eq!(find_cycle(&chain), None);
+        chain.insert(n, vec![5]);
+        let cycle = find_cycle(&chain).expect("the cycle back to 5");
+        assert_eq!(
+            (cycle.len(), cycle[0], cycle[cycle.len() - 1]),
+            (n as usize - 4, 5, n)
         );
     }
 
