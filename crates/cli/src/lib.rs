@@ -8,6 +8,16 @@
 
 #![allow(clippy::print_stderr, reason = "a command line prints its errors")]
 
+/// `eprintln!`, but a stderr that cannot be written (`2>/dev/full`) is let be: a message about
+/// a failure must not fail itself (`eprintln!` panics, and the command exited 101, a panic's
+/// code, instead of its own).
+macro_rules! eprintln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 pub mod assign;
 pub mod gui;
 mod out_dir;
@@ -29,7 +39,7 @@ use uavplan_costmap::{CostMap, VisibilityGraph};
 use uavplan_geom::ShortNumber;
 use uavplan_mission::{Scenario, SearchScenario};
 
-pub(crate) use out_dir::{check_out_directory, write_out_files};
+pub(crate) use out_dir::{check_out_directory, remove_earlier_pictures, write_out_files};
 
 /// Robust multi-UAV planning: scenarios, visibility graphs and cost maps.
 #[derive(Debug, Parser)]

@@ -158,6 +158,39 @@ fn stage(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     file.sync_all()
 }
 
+/// Removes from `directory` the pictures `PREFIX<n>.svg` (`n` written as the commands write
+/// it: decimal digits, no leading zero) that are not among `written`: those of an earlier
+/// run, so that the folder holds one run's (`replan-<k>.svg` of a run with more replans,
+/// `heatmap-<step>.svg` of a longer search). Returns their names, by `n`.
+pub(crate) fn remove_earlier_pictures(
+    directory: &Path,
+    prefix: &str,
+    written: &[String],
+) -> Result<Vec<String>> {
+    let number = |name: &str| -> Option<u64> {
+        let digits = name.strip_prefix(prefix)?.strip_suffix(".svg")?;
+        let plain = !digits.is_empty()
+            && digits.bytes().all(|b| b.is_ascii_digit())
+            && (digits == "0" || !digits.starts_with('0'));
+        plain.then(|| digits.parse().ok()).flatten()
+    };
+    let mut stale = Vec::new();
+    for entry in std::fs::read_dir(directory)
+        .with_context(|| format!("cannot read {}", directory.display()))?
+    {
+        let entry = entry.with_context(|| format!("cannot read {}", directory.display()))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let is_file = entry.file_type().is_ok_and(|t| !t.is_dir());
+        if is_file && number(&name).is_some() && !written.contains(&name) {
+            std::fs::remove_file(entry.path())
+                .with_context(|| format!("cannot remove {}", entry.path().display()))?;
+            stale.push(name);
+        }
+    }
+    stale.sort_by_key(|name| number(name));
+    Ok(stale)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -365,31 +365,8 @@ pub fn write_pictures(
     pictures.push(("timing.svg".to_owned(), timing_svg(report)));
     crate::write_out_files(directory, &pictures)?;
 
-    let mut stale = Vec::new();
-    for entry in std::fs::read_dir(directory)
-        .with_context(|| format!("cannot read {}", directory.display()))?
-    {
-        let entry = entry.with_context(|| format!("cannot read {}", directory.display()))?;
-        let name = entry.file_name().to_string_lossy().into_owned();
-        let is_file = entry.file_type().is_ok_and(|t| !t.is_dir());
-        if is_file && replan_picture_number(&name).is_some_and(|k| k >= replans) {
-            std::fs::remove_file(entry.path())
-                .with_context(|| format!("cannot remove {}", entry.path().display()))?;
-            stale.push(name);
-        }
-    }
-    stale.sort_by_key(|name| replan_picture_number(name));
-    Ok(stale)
-}
-
-/// `k` of a file named exactly `replan-<k>.svg`, `k` written as this command writes it
-/// (decimal digits, no leading zero).
-fn replan_picture_number(name: &str) -> Option<usize> {
-    let digits = name.strip_prefix("replan-")?.strip_suffix(".svg")?;
-    let plain = !digits.is_empty()
-        && digits.bytes().all(|b| b.is_ascii_digit())
-        && (digits == "0" || !digits.starts_with('0'));
-    plain.then(|| digits.parse().ok()).flatten()
+    let written: Vec<String> = pictures.into_iter().map(|(name, _)| name).collect();
+    crate::remove_earlier_pictures(directory, "replan-", &written)
 }
 
 /// Runs `uavplan run`.

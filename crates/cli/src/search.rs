@@ -721,13 +721,22 @@ pub fn run(args: &SearchArgs) -> Result<ExitCode> {
             animation_svg(&run.frames, &roads, grid.width, grid.height, &title),
         ));
         crate::write_out_files(directory, &pictures)?;
-        let names: Vec<&str> = pictures.iter().map(|(name, _)| name.as_str()).collect();
+        let names: Vec<String> = pictures.into_iter().map(|(name, _)| name).collect();
+        let stale = crate::remove_earlier_pictures(directory, "heatmap-", &names)?;
         eprintln!(
             "note: wrote {} to {}: {}",
-            crate::output::count(pictures.len(), "picture"),
+            crate::output::count(names.len(), "picture"),
             directory.display(),
             names.join(", ")
         );
+        if !stale.is_empty() {
+            eprintln!(
+                "note: removed {} of an earlier run from {}: {}",
+                crate::output::count(stale.len(), "heat map"),
+                directory.display(),
+                stale.join(", ")
+            );
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -158,13 +158,16 @@ fn out_says_what_it_wrote_in_one_line() {
     ] {
         assert!(dir.join(name).is_file(), "{name}");
     }
-    // The start and the middle of one step are the same heat map, written once.
+    // The start and the middle of one step are the same heat map, written once; the first
+    // run's later ones go.
     let out = uavplan(&["search", SEARCH, "--steps", "1", "--out", out_dir]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(
         stderr(&out),
         format!(
-            "note: wrote 3 pictures to {out_dir}: heatmap-0.svg, heatmap-1.svg, animation.svg\n"
+            "note: wrote 3 pictures to {out_dir}: heatmap-0.svg, heatmap-1.svg, animation.svg\n\
+             note: removed 2 heat maps of an earlier run from {out_dir}: heatmap-6.svg, \
+             heatmap-12.svg\n"
         )
     );
     std::fs::remove_dir_all(&dir).unwrap();
@@ -183,6 +186,40 @@ fn a_directory_is_named_as_one() {
             "error: {}: is a directory, not a scenario file (.ron or .json)\n",
             dir.display()
         )
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A second, shorter run into the same `--out` left the first run's later heat maps beside
+/// its own: they are removed, with a note, as `run` removes an earlier run's replans.
+#[test]
+fn out_into_an_earlier_runs_folder_leaves_only_this_runs_heat_maps() {
+    let dir = scratch("earlier");
+    let out_dir = dir.to_str().unwrap();
+    let search = |steps: &str| uavplan(&["search", SEARCH, "--steps", steps, "--out", out_dir]);
+    assert!(search("10").status.success());
+    std::fs::write(dir.join("heatmap-07.svg"), "not ours").unwrap();
+    let second = search("4");
+    assert!(second.status.success(), "{}", stderr(&second));
+    assert!(
+        stderr(&second).contains("removed 2 heat maps of an earlier run from"),
+        "{}",
+        stderr(&second)
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "animation.svg",
+            "heatmap-0.svg",
+            "heatmap-07.svg",
+            "heatmap-2.svg",
+            "heatmap-4.svg"
+        ]
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }

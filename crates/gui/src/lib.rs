@@ -503,9 +503,23 @@ async fn save(
             ),
         ));
     }
-    scenario
-        .save(&path)
-        .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, format!("{file}: {e}")))?;
+    if path.is_dir() {
+        return Err(ApiError::new(
+            StatusCode::CONFLICT,
+            format!("{file} is a directory in the folder: save the scenario under another name"),
+        ));
+    }
+    // The server's own path stays out of the message: the folder's name for it is `file`.
+    scenario.save(&path).map_err(|error| {
+        let reason = match error {
+            ScenarioError::Write { source, .. } => format!("cannot write the file: {source}"),
+            other => other.to_string(),
+        };
+        ApiError::new(
+            StatusCode::INTERNAL_SERVER_ERROR,
+            format!("{file}: {reason}"),
+        )
+    })?;
     tracing::info!(%file, "scenario saved");
     Ok(Json(SavedBody { file }))
 }

@@ -206,6 +206,21 @@ async fn search_scenarios_and_invalid_files_are_marked_and_their_errors_say_why(
          mission scenario under another name"
     );
     assert_eq!(std::fs::read(dir.join("s1.ron")).unwrap(), before);
+    // Over a directory of the folder: 409 too (it was a 500 with the server's path).
+    std::fs::create_dir(dir.join("d.ron")).unwrap();
+    let (status, answer) = send_json(
+        &app,
+        Method::PUT,
+        "/api/scenarios/d.ron",
+        Some(mission.clone()),
+    )
+    .await;
+    assert_eq!(status, StatusCode::CONFLICT, "{answer}");
+    assert_eq!(
+        answer["error"],
+        "d.ron is a directory in the folder: save the scenario under another name"
+    );
+    assert!(dir.join("d.ron").is_dir());
     let (status, answer) = send_json(
         &app,
         Method::PUT,

@@ -232,7 +232,8 @@ impl Checker {
                 .or_insert(("obstacle", polygon));
         }
         // No-fly SAM sites are obstacles to the planner, under their own ids. A site at fault
-        // (a radius of 2e9, a centre outside the world) has no disc, like an obstacle whose
+        // (a radius of 2e9, a centre outside the world; a no-fly site with an obstacle's id
+        // is not among the live obstacles either) has no disc, like an obstacle whose
         // polygon is invalid: it is reported once, for its fault, not also for every vehicle
         // and target its disc would cover.
         let obstacle_ids: BTreeSet<u32> = live_obstacles.keys().copied().collect();
