@@ -5,7 +5,7 @@ mod requested;
 
 use crate::locate::{
     LastToken, TextIndex, TextPosition, Unclosed, closing, is_identifier_char, offset_of,
-    position_of, skip_blanks, unclosed_bracket,
+    position_of, skip_blanks, unclosed_bracket, unclosed_comment,
 };
 use crate::scenario::Scenario;
 use crate::validate::{EntityRef, Problem};
@@ -527,6 +527,17 @@ fn ron_fault(text: &str, error: &ron::error::SpannedError, requested: Requested)
         let (min, max) = integer.bounds();
         format!("must be a whole number from {min} to {max}, not {written}")
     };
+    // At the comment, not at a bracket the end of the file left open (`value: 50.0 /* ...`
+    // blamed the target's `(`).
+    if matches!(error.code, ron::Error::UnclosedBlockComment)
+        && let Some(at) = unclosed_comment(text)
+    {
+        return plain(
+            at,
+            "this `/*` comment is not closed by the end of the file: a `*/` may be missing"
+                .to_owned(),
+        );
+    }
     if matches!(error.code, ron::Error::IntegerOutOfBounds)
         && let Some((at, written)) = integer_literal(text, start, end)
     {
@@ -1279,6 +1290,13 @@ mod tests {
             Format::Ron,
             "(name: \"x\", world: 3",
             "bad.ron:1:20: world: Expected opening `(` for struct `World`",
+        );
+        // A comment the end leaves open is that (the target's `(` was blamed), nested too.
+        check(
+            Format::Ron,
+            &VALID.replace("value: 1.0", "value: 1.0 /* more /* and */ to come"),
+            "bad.ron:5:54: targets[0]: this `/*` comment is not closed by the end of the file: \
+             a `*/` may be missing",
         );
     }
 

@@ -480,8 +480,9 @@ impl Cursor<'_> {
         }
     }
 
-    /// Skips a block comment after its `/*`; RON block comments nest.
-    fn block_comment(&mut self) {
+    /// Skips a block comment after its `/*`; RON block comments nest. Whether it was closed
+    /// before the end of the text.
+    fn block_comment(&mut self) -> bool {
         let mut depth = 1usize;
         while let Some(c) = self.bump() {
             match (c, self.peek()) {
@@ -489,7 +490,7 @@ impl Cursor<'_> {
                     self.bump();
                     depth -= 1;
                     if depth == 0 {
-                        return;
+                        return true;
                     }
                 }
                 ('/', Some('*')) => {
@@ -499,6 +500,7 @@ impl Cursor<'_> {
                 _ => {}
             }
         }
+        false
     }
 }
 
@@ -507,6 +509,18 @@ pub(crate) fn is_identifier_char(c: char) -> bool {
 }
 
 fn tokenize(text: &str) -> Vec<Token> {
+    tokenize_noting_comment(text).0
+}
+
+/// Where a block comment (`/*`) that the end of `text` leaves open begins, if one does: ron
+/// then says only that the text ended, and a bracket before it was blamed.
+pub(crate) fn unclosed_comment(text: &str) -> Option<TextPosition> {
+    tokenize_noting_comment(text).1
+}
+
+/// The tokens of `text`, and where a block comment the end of it leaves open begins.
+fn tokenize_noting_comment(text: &str) -> (Vec<Token>, Option<TextPosition>) {
+    let mut unclosed = None;
     let mut cursor = Cursor {
         chars: text.chars().peekable(),
         position: TextPosition { line: 1, column: 1 },
@@ -546,7 +560,9 @@ fn tokenize(text: &str) -> Vec<Token> {
             }
             '/' if cursor.peek() == Some('*') => {
                 cursor.bump();
-                cursor.block_comment();
+                if !cursor.block_comment() {
+                    unclosed = Some(position);
+                }
             }
             'r' if matches!(cursor.peek(), Some('#' | '"')) => {
                 cursor.raw_string();
@@ -568,7 +584,7 @@ fn tokenize(text: &str) -> Vec<Token> {
             _ => push(TokenKind::Other),
         }
     }
-    tokens
+    (tokens, unclosed)
 }
 
 #[cfg(test)]
