@@ -4,8 +4,9 @@
 
 use std::f64::consts::FRAC_PI_4;
 use uavplan_search_track::{
-    ClaimedCells, Grid, Motion, PlannerKind, PlanningContext, Position, PriorDisc, Road,
-    SearchParameters, SearchSimulation, SearchWorld, TargetSpec, UavStart, UavState, plan_tree,
+    ClaimedCells, Cooperation, Grid, Motion, PlannerKind, PlanningContext, Position, PriorDisc,
+    Road, SearchParameters, SearchSimulation, SearchWorld, TargetSpec, UavStart, UavState,
+    plan_tree,
 };
 
 fn static_world() -> SearchWorld {
@@ -183,4 +184,53 @@ fn the_static_model_keeps_no_estimates() {
     let targets = simulation.targets();
     assert!(targets.iter().any(|t| t.found_at.is_some()));
     assert!(targets.iter().all(|t| t.estimate.is_none()));
+}
+
+/// Two UAVs nearly head-on over a uniform map. The first plans the same either way (nothing
+/// is planned before it). Planning alone (`Cooperation::Independent`), the second predicts the
+/// first straight ahead; planning in turn (`Sequential`, the default), it sees the path the
+/// first chose and turns a step further from it: here the two end the step 5.3 cells apart
+/// instead of 3.4.
+#[test]
+fn planning_in_turn_keeps_a_team_apart_where_planning_alone_does_not() {
+    let world = SearchWorld {
+        grid: Grid {
+            width: 80,
+            height: 80,
+        },
+        prior: 0.5,
+        discs: vec![],
+        uavs: vec![
+            UavStart {
+                position: Position(40.0, 20.0),
+                heading: std::f64::consts::FRAC_PI_2,
+            },
+            UavStart {
+                position: Position(41.0, 28.0),
+                heading: -1.2,
+            },
+        ],
+        targets: vec![],
+    };
+    let first_step = |cooperation| {
+        let parameters = SearchParameters {
+            cooperation,
+            ..SearchParameters::default()
+        };
+        let mut simulation =
+            SearchSimulation::new(&world, &parameters, PlannerKind::Tree, 3).unwrap();
+        simulation.run(1);
+        let uavs = simulation.uavs();
+        (uavs[0], uavs[1])
+    };
+    let (first_alone, second_alone) = first_step(Cooperation::Independent);
+    let (first_in_turn, second_in_turn) = first_step(Cooperation::Sequential);
+    assert_eq!(first_alone, first_in_turn);
+    assert_ne!(second_alone.heading, second_in_turn.heading);
+    let apart_alone = first_alone.position.distance(second_alone.position);
+    let apart_in_turn = first_in_turn.position.distance(second_in_turn.position);
+    assert!(
+        apart_in_turn > apart_alone + 1.0,
+        "in turn {apart_in_turn}, alone {apart_alone}"
+    );
 }
