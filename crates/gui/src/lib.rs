@@ -343,7 +343,7 @@ fn parse_scenario_within(text: &str) -> Result<Scenario, ApiError> {
                 file,
                 problems: problems
                     .into_iter()
-                    .map(|problem| uavplan_mission::Problem {
+                    .map(|problem| uavplan_mission::ScenarioProblem {
                         location: problem.location.map(|at| shifted(at, start)),
                         ..problem
                     })

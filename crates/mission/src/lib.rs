@@ -87,4 +87,4 @@ pub use scenario::{
 };
 pub use search_scenario::{SearchPart, SearchProblem, SearchScenario, SearchScenarioError};
 pub use uncertainty::{MAX_SIGMA, UncertaintyField};
-pub use validate::{EntityRef, MAX_COORDINATE, MAX_TIME, MIN_SPEED, Problem};
+pub use validate::{EntityRef, MAX_COORDINATE, MAX_TIME, MIN_SPEED, ScenarioProblem};

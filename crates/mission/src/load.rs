@@ -8,7 +8,7 @@ use crate::locate::{
     position_of, skip_blanks, unclosed_bracket, unclosed_comment,
 };
 use crate::scenario::Scenario;
-use crate::validate::{EntityRef, Problem};
+use crate::validate::{EntityRef, ScenarioProblem};
 use requested::{IntegerType, Recording, Requested};
 use serde::de::DeserializeOwned;
 use serde_path_to_error::{Path as FieldPath, Segment};
@@ -108,7 +108,7 @@ pub enum ScenarioError {
         /// The file.
         file: PathBuf,
         /// Every problem found, each with its location in the text when it was found.
-        problems: Vec<Problem>,
+        problems: Vec<ScenarioProblem>,
     },
 }
 
@@ -132,7 +132,7 @@ pub(crate) trait Located: fmt::Display {
     fn location(&self) -> Option<TextPosition>;
 }
 
-impl Located for Problem {
+impl Located for ScenarioProblem {
     fn location(&self) -> Option<TextPosition> {
         self.location
     }
@@ -898,7 +898,7 @@ pub(crate) fn sort_by_position<P: Located>(problems: &mut [P]) {
 
 /// Fills in where each problem's entity is written in `text`, and sorts the problems by
 /// where they are written ([`sort_by_position`]).
-fn locate_problems(text: &str, mut problems: Vec<Problem>) -> Vec<Problem> {
+fn locate_problems(text: &str, mut problems: Vec<ScenarioProblem>) -> Vec<ScenarioProblem> {
     if problems.is_empty() {
         return problems;
     }

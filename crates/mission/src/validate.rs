@@ -30,7 +30,7 @@ fn is_stated_time(time: f64) -> bool {
     (0.0..=MAX_TIME).contains(&time)
 }
 
-/// The part of a scenario that a [`Problem`] is about.
+/// The part of a scenario that a [`ScenarioProblem`] is about.
 ///
 /// Indices are 0-based positions in the scenario's lists, as written in the file; they are
 /// what locates the entity in the file's text when the id is duplicated.
@@ -103,7 +103,7 @@ impl fmt::Display for EntityRef {
 /// Displays as `entity: message`, for example
 /// `obstacle 3: edges 0 and 2 intersect: the polygon is not simple`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Problem {
+pub struct ScenarioProblem {
     /// What is at fault.
     pub entity: EntityRef,
     /// What is wrong with it, as a sentence fragment without the entity.
@@ -113,7 +113,7 @@ pub struct Problem {
     pub location: Option<TextPosition>,
 }
 
-impl fmt::Display for Problem {
+impl fmt::Display for ScenarioProblem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}: {}", self.entity, self.message)
     }
@@ -175,7 +175,7 @@ impl Scenario {
     /// every problem found, unlocated, in the order world, vehicles, targets, obstacles, SAM
     /// sites, uncertainty regions, the targets' `after` constraints, events. The loaders
     /// locate them in the text and sort them by line and column.
-    pub fn validate(&self) -> Result<(), Vec<Problem>> {
+    pub fn validate(&self) -> Result<(), Vec<ScenarioProblem>> {
         let problems = Checker::default().run(self);
         if problems.is_empty() {
             Ok(())
@@ -192,39 +192,40 @@ type LiveObstacles = BTreeMap<u32, (&'static str, Option<Polygon>)>;
 
 #[derive(Default)]
 struct Checker {
-    problems: Vec<Problem>,
+    problems: Vec<ScenarioProblem>,
     /// The kinds of the scenario's vehicles, for the targets' kinds.
     vehicle_kinds: BTreeSet<String>,
 }
 
 impl Checker {
     fn report(&mut self, entity: EntityRef, message: impl Into<String>) {
-        self.problems.push(Problem {
+        self.problems.push(ScenarioProblem {
             entity,
             message: message.into(),
             location: None,
         });
     }
 
-    fn run(mut self, scenario: &Scenario) -> Vec<Problem> {
+    fn run(mut self, scenario: &Scenario) -> Vec<ScenarioProblem> {
         let world = self.check_world(&scenario.world);
 
         // Obstacle polygons are needed by the vehicle and target checks, but their problems
         // are reported after them, in file order.
-        let (polygons, mut polygon_problems): (Vec<Option<Polygon>>, Vec<Vec<Problem>>) = scenario
-            .obstacles
-            .iter()
-            .enumerate()
-            .map(|(index, obstacle)| {
-                let entity = EntityRef::Obstacle {
-                    id: obstacle.id,
-                    index,
-                };
-                let mut checker = Checker::default();
-                let polygon = checker.check_polygon(entity, "", &obstacle.vertices, world);
-                (polygon, checker.problems)
-            })
-            .unzip();
+        let (polygons, mut polygon_problems): (Vec<Option<Polygon>>, Vec<Vec<ScenarioProblem>>) =
+            scenario
+                .obstacles
+                .iter()
+                .enumerate()
+                .map(|(index, obstacle)| {
+                    let entity = EntityRef::Obstacle {
+                        id: obstacle.id,
+                        index,
+                    };
+                    let mut checker = Checker::default();
+                    let polygon = checker.check_polygon(entity, "", &obstacle.vertices, world);
+                    (polygon, checker.problems)
+                })
+                .unzip();
         let mut live_obstacles = LiveObstacles::new();
         for (obstacle, polygon) in scenario.obstacles.iter().zip(polygons) {
             live_obstacles
@@ -237,7 +238,7 @@ impl Checker {
         // polygon is invalid: it is reported once, for its fault, not also for every vehicle
         // and target its disc would cover.
         let obstacle_ids: BTreeSet<u32> = live_obstacles.keys().copied().collect();
-        let (discs, mut sam_problems): (Vec<Option<Polygon>>, Vec<Vec<Problem>>) = scenario
+        let (discs, mut sam_problems): (Vec<Option<Polygon>>, Vec<Vec<ScenarioProblem>>) = scenario
             .sam_sites
             .iter()
             .enumerate()
