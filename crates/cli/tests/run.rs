@@ -209,16 +209,6 @@ fn out_directory(name: &str) -> std::path::PathBuf {
     directory
 }
 
-/// The names in `directory`, sorted.
-fn names_in(directory: &std::path::Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(directory)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
-
 /// A user's `--out` into the folder of an earlier run with more replans left that run's
 /// last `replan-<k>.svg` beside the new ones. Now the folder holds one run: the pictures
 /// named exactly `replan-<k>.svg` past this run's count go, and nothing else is touched.

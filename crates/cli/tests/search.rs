@@ -206,13 +206,8 @@ fn out_into_an_earlier_runs_folder_leaves_only_this_runs_heat_maps() {
         "{}",
         stderr(&second)
     );
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
     assert_eq!(
-        names,
+        names_in(&dir),
         [
             "animation.svg",
             "heatmap-0.svg",

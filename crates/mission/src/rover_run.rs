@@ -1034,6 +1034,20 @@ mod tests {
         Scenario::load(&path).unwrap()
     }
 
+    /// A floor of `world` metres (width, height) with vehicle 1 at `start` (0.25 m/s) and
+    /// target 2 at `goal`, nothing else.
+    fn one_leg(world: (f64, f64), start: (f64, f64), goal: (f64, f64)) -> Scenario {
+        Scenario::from_ron_str(
+            &format!(
+                "(name: \"leg\", world: (min: (0.0, 0.0), max: {world:?}),\n\
+                 vehicles: [(id: 1, position: {start:?}, speed: 0.25)],\n\
+                 targets: [(id: 2, position: {goal:?}, value: 1.0)])"
+            ),
+            "leg.ron",
+        )
+        .unwrap()
+    }
+
     /// The one region a plan crosses.
     fn only_region(plan: &RoverPlan) -> u32 {
         let ids: Vec<u32> = plan.regions.iter().map(|r| r.id).collect();
@@ -1158,16 +1172,7 @@ mod tests {
     /// 1 m off. Either link.
     #[test]
     fn a_drive_the_estimate_finished_away_from_the_goal_is_an_error() {
-        let scenario = Scenario::from_ron_str(
-            r#"(
-  name: "blind",
-  world: (min: (0.0, 0.0), max: (6.0, 8.0)),
-  vehicles: [(id: 1, position: (0.3, 3.5), speed: 0.25)],
-  targets: [(id: 1, position: (0.3, 4.6), value: 1.0)],
-)"#,
-            "blind.ron",
-        )
-        .unwrap();
+        let scenario = one_leg((6.0, 8.0), (0.3, 3.5), (0.3, 4.6));
         for link in [RoverLink::InProcess, RoverLink::SimulatedServer] {
             let error = run_rover(&scenario, &RoverRunOptions::new(0.0, link)).unwrap_err();
             let RoverRunError::MissedGoal {
@@ -1188,24 +1193,13 @@ mod tests {
     /// 0"); a drive of 1e11 cycles (a 1e9 m world) ran out of memory before it said anything.
     #[test]
     fn a_drive_with_nothing_to_do_or_too_much_says_so_at_once() {
-        let scenario = |world: f64, goal: f64| {
-            Scenario::from_ron_str(
-                &format!(
-                    "(name: \"x\", world: (min: (0.0, 0.0), max: ({world:?}, {world:?})),\n\
-                     vehicles: [(id: 1, position: (1.0, 1.0), speed: 0.25)],\n\
-                     targets: [(id: 2, position: ({goal:?}, {goal:?}), value: 1.0)])"
-                ),
-                "x.ron",
-            )
-            .unwrap()
-        };
         let options = RoverRunOptions::new(0.0, RoverLink::InProcess);
-        let error = run_rover(&scenario(6.0, 1.0), &options).unwrap_err();
+        let error = run_rover(&one_leg((6.0, 8.0), (1.0, 1.0), (1.0, 1.0)), &options).unwrap_err();
         assert_eq!(
             error.to_string(),
             "target 2 is where vehicle 1 starts: there is nothing to drive"
         );
-        let error = run_rover(&scenario(1e9, 1e9), &options).unwrap_err();
+        let error = run_rover(&one_leg((1e9, 1e9), (1.0, 1.0), (1e9, 1e9)), &options).unwrap_err();
         assert!(
             matches!(error, RoverRunError::TooLong { cycles, .. } if cycles > 1e11),
             "{error}"
@@ -1216,16 +1210,7 @@ mod tests {
     /// goal tolerance 0.1 mm, under the IPS noise: the rover spun at its start.
     #[test]
     fn an_agile_rover_drives_a_straight_line() {
-        let scenario = Scenario::from_ron_str(
-            r#"(
-  name: "agile",
-  world: (min: (0.0, 0.0), max: (6.0, 8.0)),
-  vehicles: [(id: 1, position: (1.0, 1.0), speed: 0.25)],
-  targets: [(id: 1, position: (5.0, 7.0), value: 1.0)],
-)"#,
-            "agile.ron",
-        )
-        .unwrap();
+        let scenario = one_leg((6.0, 8.0), (1.0, 1.0), (5.0, 7.0));
         let options = RoverRunOptions {
             min_turn_radius: 0.001,
             ..RoverRunOptions::new(0.0, RoverLink::InProcess)
