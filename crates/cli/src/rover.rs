@@ -225,7 +225,14 @@ pub fn rover_text(report: &RoverRunReport) -> String {
         drive.max_estimate_error * 1e3
     );
     if let Some(closest) = drive.closest_obstacle {
-        let _ = if closest.distance < 0.0 {
+        let _ = if closest.distance < 0.0 && -closest.distance < 0.0005 {
+            // It would read "went 0.000 m into it".
+            writeln!(
+                text,
+                "obstacle {}: the drive went less than 0.001 m into it",
+                closest.id
+            )
+        } else if closest.distance < 0.0 {
             writeln!(
                 text,
                 "obstacle {}: the drive went {:.3} m into it",
@@ -514,8 +521,10 @@ mod tests {
         assert_eq!(svg.matches("<polygon").count(), 4);
         assert_eq!(svg.matches("fill=\"#d55e00\"").count(), 2);
         assert_eq!(svg.matches("fill=\"#606060\"").count(), 2);
-        // The risk site's shade is its sigma's, 0.2 against the largest, 0.3: 0.1 + 0.6 x 2/3.
+        // Shaded as every picture shades a sigma (`sigma_opacity`): the region's 0.3, the
+        // largest, 0.12 + 0.38; the risk site's 0.2, 0.12 + 0.38 x 2/3.
         assert!(svg.contains("fill-opacity=\"0.50\""), "{svg}");
+        assert!(svg.contains("fill-opacity=\"0.37\""), "{svg}");
         let last_obstacle = svg.rfind("fill=\"#606060\"").unwrap();
         for sigma in ["&#963;=0.3<", "&#963;=0.2<"] {
             assert!(svg.find(sigma).expect(sigma) > last_obstacle, "{sigma}");

@@ -214,8 +214,9 @@ pub enum RoverRunError {
     },
     /// The drive's budget of control cycles is more than a drive may take.
     #[error(
-        "the drive may take {cycles:.3e} control cycles ({length:.3e} m at {speed} m/s), more \
-         than the {MAX_DRIVE_CYCLES} a drive may take: every cycle's pose is kept"
+        "the drive may take {cycles:.3e} control cycles ({length:.3e} m at {} m/s), more \
+         than the {MAX_DRIVE_CYCLES} a drive may take: every cycle's pose is kept",
+        ShortNumber(*.speed)
     )]
     TooLong {
         /// The budget.
@@ -267,8 +268,9 @@ pub enum RoverRunError {
     /// then a jump).
     #[error(
         "the rover stopped {distance:.3} m from the goal, beyond the goal tolerance of \
-         {tolerance} m, where its position estimate put it at the goal: the positioning system \
-         had a fix in {fixes} of {cycles} control cycles"
+         {} m, where its position estimate put it at the goal: the positioning system \
+         had a fix in {fixes} of {cycles} control cycles",
+        ShortNumber(*.tolerance)
     )]
     MissedGoal {
         /// Distance from the last true position to the goal, metres.
