@@ -1073,7 +1073,24 @@ impl Mission {
         {
             trajectory.push((self.now, target.position));
         }
-        if let Some(window) = target.window
+        // A predecessor missed since this plan was made (a missed visit makes no replan):
+        // the target can no longer be visited after it.
+        let unfollowable = target.after.iter().find(|a| {
+            !self.visit_times.contains_key(&a.target) && self.missed.contains_key(&a.target)
+        });
+        if let Some(after) = unfollowable {
+            tracing::warn!(
+                target = target.id,
+                vehicle = vehicle_id,
+                time = self.now,
+                predecessor = after.target,
+                "the target it must follow was missed: the target is missed too"
+            );
+            self.missed.insert(
+                target.id,
+                LeftOutReason::Assignment(UnassignedReason::PredecessorUnservable(after.target)),
+            );
+        } else if let Some(window) = target.window
             && self.now > window.close + TIME_SLACK
         {
             tracing::warn!(
@@ -1499,7 +1516,7 @@ impl Mission {
                 _ => None,
             })
             .collect();
-        let mut left_out = Vec::new();
+        let mut left_out: BTreeMap<u32, LeftOutReason> = BTreeMap::new();
         let mut targets = Vec::new();
         for target in self.targets.values() {
             // A predecessor visited already opens the window instead (`target_spec`), even
@@ -1509,20 +1526,56 @@ impl Mission {
                     && !self.visit_times.contains_key(&a.target)
                     && future.contains(&a.target)
             });
-            if let Some(after) = waits_for {
-                left_out.push(UnassignedTarget {
-                    target: target.id,
-                    reason: LeftOutReason::PredecessorNotFound(after.target),
-                });
-                continue;
+            // One whose window closed and was not visited can no longer be followed.
+            let missed = target.after.iter().find(|a| {
+                !self.targets.contains_key(&a.target)
+                    && !self.visit_times.contains_key(&a.target)
+                    && self.missed.contains_key(&a.target)
+            });
+            let reason = if let Some(after) = waits_for {
+                LeftOutReason::PredecessorNotFound(after.target)
+            } else if let Some(after) = missed {
+                LeftOutReason::Assignment(UnassignedReason::PredecessorUnservable(after.target))
+            } else {
+                match self.target_spec(target) {
+                    Ok(spec) => {
+                        targets.push(spec);
+                        continue;
+                    }
+                    Err(reason) => reason,
+                }
+            };
+            left_out.insert(target.id, reason);
+        }
+        // Targets that must follow one left out are left out too: planned without their
+        // "after", they were visited before it, or waited for it at their place for ever.
+        // A follower of one that waits for a target not found yet waits for that one too.
+        loop {
+            let before = left_out.len();
+            targets.retain(|spec| {
+                let Some(after) = spec.after.iter().find(|a| left_out.contains_key(&a.target))
+                else {
+                    return true;
+                };
+                let reason = match left_out[&after.target] {
+                    LeftOutReason::PredecessorNotFound(first) => {
+                        LeftOutReason::PredecessorNotFound(first)
+                    }
+                    _ => LeftOutReason::Assignment(UnassignedReason::PredecessorUnservable(
+                        after.target,
+                    )),
+                };
+                left_out.insert(spec.id, reason);
+                false
+            });
+            if left_out.len() == before {
+                break;
             }
-            targets.push(self.target_spec(target));
         }
-        // Targets that must follow one left out are left out too.
-        let kept: BTreeSet<u32> = targets.iter().map(|t| t.id).collect();
-        for spec in &mut targets {
-            spec.after.retain(|a| kept.contains(&a.target));
-        }
+        let left_out = left_out
+            .into_iter()
+            .map(|(target, reason)| UnassignedTarget { target, reason })
+            .collect();
         let (_, costs) = self
             .planning
             .as_deref()
@@ -1532,8 +1585,10 @@ impl Mission {
     }
 
     /// A live target as RHTA sees it now: visited predecessors become the opening of its
-    /// window; removed ones are dropped.
-    fn target_spec(&self, target: &Target) -> TargetSpec {
+    /// window; removed ones are dropped. A window the gap after a visited predecessor closes
+    /// is the reason it is left out (it was made an instant past the close, where a vehicle
+    /// could wait for it: RHTA sent one, and the visit was missed).
+    fn target_spec(&self, target: &Target) -> Result<TargetSpec, LeftOutReason> {
         let mut spec = TargetSpec::new(target.id, target.value);
         spec.kinds = target.kinds.clone();
         let mut open = target.window.map(|w| w.open);
@@ -1548,22 +1603,13 @@ impl Mission {
                 });
             }
         }
-        spec.window = open.map(|open| uavplan_rhta::TimeWindow {
-            open,
-            close: close.max(open),
-        });
-        if target
-            .window
-            .is_some_and(|w| open.is_some_and(|o| o > w.close))
-        {
-            // The gap after a visited predecessor ends after the window: nothing can make it,
-            // and RHTA says so (its window is empty but for an instant past the close).
-            spec.window = Some(uavplan_rhta::TimeWindow {
-                open: open.unwrap_or(0.0),
-                close: open.unwrap_or(0.0),
-            });
+        if open.is_some_and(|open| open > close) {
+            return Err(LeftOutReason::Assignment(
+                UnassignedReason::WindowImpossible,
+            ));
         }
-        spec
+        spec.window = open.map(|open| uavplan_rhta::TimeWindow { open, close });
+        Ok(spec)
     }
 
     /// Each vehicle's legs from the assignment; records the routes.

@@ -468,6 +468,113 @@ fn a_target_that_must_follow_one_not_found_yet_waits_for_it() {
     assert_eq!(order, [2, 1]);
 }
 
+/// Who a report left out, and why, as codes with their predecessor.
+fn left_out_at(report: &MissionReport, replan: usize) -> Vec<(u32, &'static str, Option<u32>)> {
+    report.replans[replan]
+        .unassigned
+        .iter()
+        .map(|u| (u.target, u.reason.code(), u.reason.predecessor()))
+        .collect()
+}
+
+/// Target 2 must come 100 s after target 1 and close at 120; target 1 is visited at 50, so
+/// 2 cannot be made. At the replan of t = 60 its window became the instant 150, which a
+/// vehicle can wait for: one was sent, missed it, and target 3, which must follow 2, was
+/// then visited without it.
+#[test]
+fn a_window_a_predecessors_gap_closes_is_left_out_with_its_followers() {
+    let scenario = parse(
+        r#"(
+        name: "closed by the gap",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [
+            (id: 1, position: (0.0, 0.0), speed: 1.0),
+            (id: 2, position: (0.0, 100.0), speed: 1.0),
+            (id: 3, position: (100.0, 0.0), speed: 1.0),
+        ],
+        targets: [
+            (id: 1, position: (0.0, 50.0), value: 100.0),
+            (id: 2, position: (50.0, 50.0), value: 100.0, after: [(target: 1, gap: 100.0)],
+             window: Some((open: 0.0, close: 120.0))),
+            (id: 3, position: (100.0, 50.0), value: 100.0, after: [(target: 2, gap: 0.0)]),
+            (id: 4, position: (100.0, 100.0), value: 100.0),
+        ],
+        events: [(time: 60.0, event: PopUpTarget((id: 5, position: (90.0, 0.0), value: 1.0)))],
+    )"#,
+    );
+    let report = run(&scenario);
+    let expected = [
+        (2, "window_impossible", None),
+        (3, "predecessor_unservable", Some(2)),
+    ];
+    assert_eq!(left_out_at(&report, 0), expected);
+    assert_eq!(left_out_at(&report, 1), expected);
+    let visited: Vec<u32> = report.visited.iter().map(|v| v.target).collect();
+    assert!(
+        !visited.contains(&2) && !visited.contains(&3),
+        "{visited:?}"
+    );
+}
+
+/// Target 2 must follow target 1, which waits for target 7 (not found until t = 200): 2 was
+/// planned without its "after", flown to at once, and its vehicle waited there for 1 until
+/// the replan, missing target 3's window.
+#[test]
+fn a_follower_of_a_target_that_waits_waits_too() {
+    let scenario = parse(
+        r#"(
+        name: "waits in a chain",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (0.0, 0.0), speed: 1.0)],
+        targets: [
+            (id: 1, position: (0.0, 50.0), value: 100.0, after: [(target: 7, gap: 5.0)]),
+            (id: 2, position: (10.0, 50.0), value: 100.0, after: [(target: 1, gap: 5.0)]),
+            (id: 3, position: (60.0, 50.0), value: 100.0, window: Some((open: 0.0, close: 150.0))),
+        ],
+        events: [(time: 200.0, event: PopUpTarget((id: 7, position: (50.0, 50.0), value: 10.0)))],
+    )"#,
+    );
+    let report = run(&scenario);
+    assert_eq!(
+        left_out_at(&report, 0),
+        [
+            (1, "predecessor_not_found", Some(7)),
+            (2, "predecessor_not_found", Some(7)),
+        ]
+    );
+    let order: Vec<u32> = report.visited.iter().map(|v| v.target).collect();
+    assert_eq!(order, [3, 7, 1, 2]);
+    assert!(report.unassigned.is_empty(), "{:?}", report.unassigned);
+}
+
+/// Five targets at one place with a chain of "after"s and a zero gap: RHTA put target 8
+/// after its follower 18 on one vehicle (the same instant), and the vehicle waited at 18 for
+/// its own next visit for ever, the mission "complete" with four targets never visited.
+#[test]
+fn a_zero_gap_chain_at_one_place_is_flown_in_order() {
+    let scenario = parse(
+        r#"(
+        name: "one place",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [
+            (id: 1, position: (50.0, 50.0), speed: 0.5, kind: "rover"),
+            (id: 2, position: (50.0, 60.0), speed: 1.0),
+        ],
+        targets: [
+            (id: 14, position: (50.0, 50.0), value: 50.0),
+            (id: 8, position: (50.0, 50.0), value: 100.0, after: [(target: 14, gap: 5.0)]),
+            (id: 18, position: (50.0, 50.0), value: 150.0, after: [(target: 8, gap: 0.0)]),
+            (id: 17, position: (50.0, 50.0), value: 0.0),
+            (id: 1, position: (50.0, 60.0), value: 100.0, kinds: ["rover"]),
+        ],
+    )"#,
+    );
+    let report = run(&scenario);
+    assert_eq!(report.visited.len(), 5, "{:?}", report.unassigned);
+    let at = |id: u32| report.visited.iter().position(|v| v.target == id).unwrap();
+    assert!(at(14) < at(8) && at(8) < at(18));
+}
+
 /// A predecessor already visited is not waited for because a target of its id pops up again
 /// later: the replans before that pop-up must not depend on it (they dropped the follower as
 /// "not found yet").

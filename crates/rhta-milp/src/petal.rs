@@ -343,11 +343,16 @@ impl Context<'_> {
         if !problem.capable[v][j] || label.sequence.contains(&c) {
             return None;
         }
-        // A target already in the petal that must follow `j` would come before it.
+        // A target already in the petal, or committed to this vehicle, that must follow `j`
+        // would come before it (at the same instant, with a zero gap and no travel: the
+        // vehicle's order is still the order of the visits).
         if label
             .sequence
             .iter()
             .any(|&b| problem.successors[j].contains(&self.open[b as usize]))
+            || problem.successors[j]
+                .iter()
+                .any(|&s| self.state.committed[s].is_some_and(|(w, _)| w == v))
         {
             return None;
         }

@@ -452,6 +452,48 @@ mod tests {
         );
     }
 
+    /// Five targets at one place, a chain of "after"s with a zero gap (14, then 8 five
+    /// seconds on, then 18). Horizon 1 committed 18 to vehicle 1 while 8 was on vehicle 2's
+    /// petal; horizon 2 gave 8 to vehicle 1 after 18, at the same instant, which the time
+    /// rows allow: the mission's vehicle then waited at 18 for its own next visit, for ever.
+    #[test]
+    fn a_predecessor_never_follows_its_follower_on_one_vehicle() {
+        let mut slow = VehicleSpec::new(1, 0.5);
+        slow.kind = "rover".into();
+        let after = |id: u32, value: f64, before: u32, gap: f64| {
+            let mut spec = TargetSpec::new(id, value);
+            spec.after = vec![AfterTarget {
+                target: before,
+                gap,
+            }];
+            spec
+        };
+        let mut rover_only = TargetSpec::new(1, 100.0);
+        rover_only.kinds = vec!["rover".into()];
+        let problem = plane_problem(
+            vec![(slow, (50.0, 50.0)), (vehicle(2), (50.0, 60.0))],
+            // In id order, as the mission builds its problems.
+            vec![
+                (rover_only, (50.0, 60.0)),
+                (after(8, 100.0, 14, 5.0), (50.0, 50.0)),
+                (TargetSpec::new(14, 50.0), (50.0, 50.0)),
+                (TargetSpec::new(17, 0.0), (50.0, 50.0)),
+                (after(18, 150.0, 8, 0.0), (50.0, 50.0)),
+            ],
+        );
+        let options = RhtaOptions {
+            discount: 1.0,
+            ..RhtaOptions::default()
+        };
+        // `check` verifies the order on each vehicle too.
+        let assignment = check(&problem, &options);
+        assert!(
+            assignment.unassigned.is_empty(),
+            "{:?}",
+            planned(&assignment)
+        );
+    }
+
     #[test]
     fn targets_left_out_are_reported_with_their_reason() {
         let mut closed = TargetSpec::new(2, 100.0);

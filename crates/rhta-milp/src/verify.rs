@@ -13,7 +13,7 @@ use crate::{Assignment, Problem, TIME_TOLERANCE};
 /// each target visited at most once; the vehicle's kind allowed by the target; each
 /// arrival no earlier than the previous one (or the vehicle's availability) plus the
 /// travel time; each arrival inside the target's window; each "after" predecessor visited,
-/// at least the gap before; every target either visited or listed as unassigned, not
+/// at least the gap before, and earlier in the order on one vehicle; every target either visited or listed as unassigned, not
 /// both; the score equal to `sum value * discount^(arrival - t0)`, `t0` the
 /// [`Problem::planning_time`] (relative 1e-9). Inequalities allow [`TIME_TOLERANCE`].
 /// Every comparison fails on NaN: a NaN arrival, score or discount is reported (and a NaN
@@ -32,6 +32,8 @@ pub fn verify(problem: &Problem, assignment: &Assignment) -> Vec<String> {
         problems.push(format!("discount {discount} is not in (0, 1]"));
     }
     let mut visit: HashMap<usize, f64> = HashMap::new();
+    // Where each visit stands: its vehicle, and its place in that vehicle's order.
+    let mut place: HashMap<usize, (usize, usize)> = HashMap::new();
     let mut score = 0.0;
     for plan in &assignment.vehicles {
         let Some(v) = problem.vehicle_index(plan.id) else {
@@ -49,11 +51,12 @@ pub fn verify(problem: &Problem, assignment: &Assignment) -> Vec<String> {
         }
         let vehicle = &problem.vehicles[v];
         let mut previous: Option<(usize, f64)> = None;
-        for (&id, &arrival) in plan.targets.iter().zip(&plan.arrivals) {
+        for (order, (&id, &arrival)) in plan.targets.iter().zip(&plan.arrivals).enumerate() {
             let Some(j) = problem.target_index(id) else {
                 problems.push(format!("vehicle {}: unknown target {id}", plan.id));
                 continue;
             };
+            place.insert(j, (v, order));
             if visit.insert(j, arrival).is_some() {
                 problems.push(format!("target {id}: visited more than once"));
             }
@@ -93,7 +96,18 @@ pub fn verify(problem: &Problem, assignment: &Assignment) -> Vec<String> {
                 Some(&t) if !(arrival >= t + gap - TIME_TOLERANCE) => problems.push(format!(
                     "target {id}: arrival {arrival} is less than {gap} after target {pred}'s {t}"
                 )),
-                Some(_) => {}
+                // On one vehicle the order is the order of the visits: a follower before its
+                // predecessor, at the same instant (a zero gap, no travel), is visited first.
+                Some(_) => match (place.get(&j), place.get(&k)) {
+                    (Some(&(v, at)), Some(&(w, before))) if v == w && before > at => {
+                        problems.push(format!(
+                            "target {id}: comes before target {pred}, which it must follow, on \
+                             vehicle {}",
+                            problem.vehicles[v].id
+                        ));
+                    }
+                    _ => {}
+                },
             }
         }
     }
