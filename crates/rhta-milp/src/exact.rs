@@ -6,7 +6,7 @@ use std::time::Instant;
 use crate::milp::{fallback_record, solve_horizon};
 use crate::petal::{EnumerationStop, enumerate};
 use crate::state::PlanState;
-use crate::{Assignment, Problem, RhtaError, RhtaOptions};
+use crate::{Assignment, Problem, RhtaError, RhtaOptions, SolveStatus};
 
 /// The optimal assignment of `problem`: the horizon MILP with petals as long as the number
 /// of servable targets and no cost-to-go, so its optimum is the best plan of all
@@ -15,7 +15,8 @@ use crate::{Assignment, Problem, RhtaError, RhtaOptions};
 /// Only small instances are practical: dominance keeps one order per target set, except
 /// for sets through targets with "after" constraints, and [`RhtaOptions::max_petals`] caps
 /// the enumeration. [`RhtaOptions::time_limit`] bounds the whole call, the enumeration
-/// included: a limit that stops the cut rounds keeps their best choice
+/// included: a limit that stops the cut rounds keeps their best choice, or the
+/// [`crate::greedy()`] plan where that scores more
 /// ([`SolveStatus::TimeLimit`](crate::SolveStatus::TimeLimit), not proven optimal), and
 /// a limit reached before any choice (in the enumeration or the first MILP), like HiGHS
 /// failing, falls back to [`crate::greedy()`] with a `tracing::warn!` and a
@@ -87,12 +88,25 @@ pub fn exact(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rht
             fallback_record(petals.len(), started)
         }
     };
-    Ok(crate::rhta::assemble(
-        problem,
-        &state,
-        options.discount,
-        vec![record],
-    ))
+    let assignment = crate::rhta::assemble(problem, &state, options.discount, vec![record]);
+    // Stopped before its optimum, the MILP's best choice may score less than the greedy
+    // plan (a chain of "after"s, with few rounds in the limit): the baseline keeps the better.
+    if assignment.solves[0].status == SolveStatus::TimeLimit {
+        let greedy = crate::greedy::greedy(problem, options)?;
+        if greedy.score > assignment.score {
+            tracing::info!(
+                exact = assignment.score,
+                greedy = greedy.score,
+                "exact task assignment stopped at its time limit below the greedy plan: the \
+                 greedy plan is kept"
+            );
+            return Ok(Assignment {
+                solves: assignment.solves,
+                ..greedy
+            });
+        }
+    }
+    Ok(assignment)
 }
 
 #[cfg(test)]
@@ -102,8 +116,69 @@ mod tests {
     use super::*;
     use crate::testing::plane_problem;
     use crate::{
-        RandomInstanceParams, SolveStatus, TargetSpec, VehicleSpec, plan, random_instance, verify,
+        AfterTarget, RandomInstanceParams, SolveStatus, TargetSpec, TimeWindow, VehicleSpec, plan,
+        random_instance, verify,
     };
+
+    /// Three vehicles and six targets with a chain of "after"s: stopped by a 1 s limit after
+    /// a few cut rounds, the MILP's best choice scored some 81 where the greedy
+    /// plan scores 82.0. The baseline keeps the better, whatever the machine gets done in the
+    /// limit (optimal, stopped, or fallen back, it is at least greedy's).
+    #[test]
+    fn stopped_at_its_limit_the_exact_baseline_is_no_worse_than_greedy() {
+        let vehicle = |id: u32, speed: f64, kind: &str| {
+            let mut spec = VehicleSpec::new(id, speed);
+            spec.kind = kind.into();
+            spec
+        };
+        let target = |id: u32, value: f64, after: &[(u32, f64)]| {
+            let mut spec = TargetSpec::new(id, value);
+            spec.after = after
+                .iter()
+                .map(|&(target, gap)| AfterTarget { target, gap })
+                .collect();
+            spec
+        };
+        let mut rover_only = target(10, 55.5, &[]);
+        rover_only.kinds = vec!["rover".into()];
+        let mut windowed = target(27, 68.8, &[(10, 31.0)]);
+        windowed.window = Some(TimeWindow {
+            open: 136.0,
+            close: 305.0,
+        });
+        let mut uav_only = target(2, 145.3, &[]);
+        uav_only.kinds = vec!["uav".into()];
+        let problem = plane_problem(
+            vec![
+                (vehicle(1, 1.398, "rover"), (78.79, 27.81)),
+                (vehicle(2, 1.354, "uav"), (82.97, 55.67)),
+                (vehicle(3, 1.494, "uav"), (35.75, 84.22)),
+            ],
+            vec![
+                (uav_only, (22.45, 2.02)),
+                (target(7, 54.7, &[(14, 46.0)]), (19.48, 4.12)),
+                (target(9, 10.1, &[]), (53.89, 93.29)),
+                (rover_only, (56.15, 86.97)),
+                (target(14, 1.7, &[(9, 32.0), (10, 52.0)]), (53.78, 52.64)),
+                (windowed, (31.07, 74.5)),
+            ],
+        );
+        let options = RhtaOptions {
+            discount: 0.98,
+            time_limit: Some(Duration::from_secs(1)),
+            ..RhtaOptions::default()
+        };
+        let best = exact(&problem, &options).unwrap();
+        assert!(verify(&problem, &best).is_empty());
+        let greedy = crate::greedy(&problem, &options).unwrap();
+        assert!(
+            best.score >= greedy.score - 1e-9,
+            "exact {} ({:?}) below greedy {}",
+            best.score,
+            best.solves[0].status,
+            greedy.score
+        );
+    }
 
     /// The instance of the report: 4 vehicles and 16 targets, whose exact baseline enumerates
     /// more than 2,000,000 petals for vehicle 1 (45 s in a release build). The enumeration

@@ -1,6 +1,7 @@
 //! The receding-horizon loop: solve a horizon, commit each vehicle's first target, move
 //! the vehicles there, and solve again until every reachable target is assigned.
 
+use std::collections::HashMap;
 use std::time::Instant;
 
 use crate::milp::{fallback_record, solve_horizon};
@@ -157,28 +158,86 @@ fn warm_start(petals: &PetalSet, remainder: &Remainder) -> Option<Vec<usize>> {
     (!start.is_empty()).then_some(start)
 }
 
-/// The assignment of the committed visits in `state`.
+/// The earliest arrival at each committed visit, in the committed orders: the least times
+/// with each arrival no earlier than the one before plus the travel (the vehicle's
+/// availability plus its start travel for the first), its window's opening, and each
+/// predecessor's arrival plus the gap; never later than the committed time, which holds all
+/// of these. A committed time may be later: a follower committed behind its predecessor's
+/// plan of that horizon waits for it, and a later horizon may plan the predecessor sooner
+/// (the follower then came 40 s later than the mission flew it, and the score said less).
+fn earliest_arrivals(problem: &Problem, state: &PlanState) -> Vec<Vec<f64>> {
+    let place: HashMap<usize, (usize, usize)> = state
+        .sequences
+        .iter()
+        .enumerate()
+        .flat_map(|(v, visits)| {
+            visits
+                .iter()
+                .enumerate()
+                .map(move |(i, &(j, _))| (j, (v, i)))
+        })
+        .collect();
+    let mut arrivals: Vec<Vec<f64>> = state
+        .sequences
+        .iter()
+        .map(|visits| vec![f64::NEG_INFINITY; visits.len()])
+        .collect();
+    // From below, each pass raises the times towards the least ones that hold every bound;
+    // the bounds chain through at most every visit once.
+    for _ in 0..=place.len() {
+        let mut changed = false;
+        for (v, visits) in state.sequences.iter().enumerate() {
+            for (i, &(j, committed)) in visits.iter().enumerate() {
+                let mut t = match i {
+                    0 => problem.vehicles[v].available_at + problem.start_travel(v, j),
+                    _ => arrivals[v][i - 1] + problem.target_travel(v, visits[i - 1].0, j),
+                };
+                t = t.max(problem.window(j).0);
+                for &(k, gap) in &problem.predecessors[j] {
+                    if let Some(&(w, x)) = place.get(&k) {
+                        t = t.max(arrivals[w][x] + gap);
+                    }
+                }
+                let t = t.min(committed);
+                if t != arrivals[v][i] {
+                    arrivals[v][i] = t;
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    arrivals
+}
+
+/// The assignment of the committed visits in `state`, each at its earliest arrival in the
+/// committed orders ([`earliest_arrivals`]).
 pub(crate) fn assemble(
     problem: &Problem,
     state: &PlanState,
     discount: f64,
     solves: Vec<SolveRecord>,
 ) -> Assignment {
+    let arrivals = earliest_arrivals(problem, state);
     let vehicles = problem
         .vehicles
         .iter()
         .zip(&state.sequences)
-        .map(|(vehicle, visits)| VehiclePlan {
+        .zip(&arrivals)
+        .map(|((vehicle, visits), arrivals)| VehiclePlan {
             id: vehicle.id,
             targets: visits.iter().map(|&(j, _)| problem.targets[j].id).collect(),
-            arrivals: visits.iter().map(|&(_, t)| t).collect(),
+            arrivals: arrivals.clone(),
         })
         .collect();
     let score = state
         .sequences
         .iter()
         .flatten()
-        .map(|&(j, t)| problem.visit_score(j, t, discount))
+        .zip(arrivals.iter().flatten())
+        .map(|(&(j, _), &t)| problem.visit_score(j, t, discount))
         // From +0: an empty `sum` of floats is -0, which would print as "-0.000".
         .fold(0.0, |total, score| total + score);
     let unassigned = (0..problem.targets.len())
@@ -491,6 +550,62 @@ mod tests {
             assignment.unassigned.is_empty(),
             "{:?}",
             planned(&assignment)
+        );
+    }
+
+    /// Horizon 1 planned target 28 on vehicle 4 at 183.7 and committed its follower 26 (18 s
+    /// after it) at 201.7; horizon 2 gave 28 to vehicle 3 at 141, and 26 kept 201.7 though
+    /// 159 was open: the plan said 245.86 where the flight earned 250.20.
+    #[test]
+    fn committed_visits_come_at_their_earliest_in_the_committed_orders() {
+        let kind = |id: u32, kind: &str| {
+            let mut spec = VehicleSpec::new(id, 1.0);
+            spec.kind = kind.into();
+            spec
+        };
+        let mut uav_only = TargetSpec::new(22, 150.0);
+        uav_only.kinds = vec!["uav".into()];
+        let mut follower = TargetSpec::new(26, 50.0);
+        follower.after = vec![AfterTarget {
+            target: 28,
+            gap: 18.0,
+        }];
+        let mut windowed = TargetSpec::new(28, 50.0);
+        windowed.window = Some(TimeWindow {
+            open: 141.0,
+            close: 267.0,
+        });
+        let problem = plane_problem(
+            vec![
+                (kind(1, "rover"), (30.0, 90.0)),
+                (kind(3, "uav"), (50.0, 50.0)),
+                (kind(4, "rover"), (70.0, 20.0)),
+            ],
+            vec![
+                (TargetSpec::new(12, 100.0), (10.0, 0.0)),
+                (uav_only, (30.0, 30.0)),
+                (follower, (20.0, 40.0)),
+                (windowed, (90.0, 90.0)),
+            ],
+        );
+        let assignment = check(&problem, &RhtaOptions::default());
+        let arrival = |id: u32| {
+            assignment
+                .vehicles
+                .iter()
+                .find_map(|v| {
+                    let at = v.targets.iter().position(|&t| t == id)?;
+                    Some(v.arrivals[at])
+                })
+                .expect("visited")
+        };
+        assert_eq!(arrival(26), arrival(28) + 18.0, "{:?}", assignment.vehicles);
+        let best = exact(&problem, &RhtaOptions::default()).unwrap();
+        assert!(
+            (assignment.score - best.score).abs() < 1e-9,
+            "{} against {}",
+            assignment.score,
+            best.score
         );
     }
 
