@@ -232,10 +232,10 @@ pub mod option_value {
     /// after the run began).
     pub fn seconds(text: &str) -> Result<f64, String> {
         match text.parse::<f64>() {
-            Ok(x) if Duration::try_from_secs_f64(x).is_ok_and(|d| !d.is_zero()) => Ok(x),
             Ok(x) if x > 0.0 && x < 1e-9 => {
                 Err("must be a number of seconds of at least 1e-9 (a nanosecond)".to_owned())
             }
+            Ok(x) if Duration::try_from_secs_f64(x).is_ok_and(|d| !d.is_zero()) => Ok(x),
             Ok(x) if x > 0.0 => Err(format!(
                 "must be a number of seconds > 0 and below {:.1e}, the longest duration",
                 Duration::MAX.as_secs_f64()

@@ -955,11 +955,13 @@ fn robust_path_says_which_nodes_and_weights_it_takes() {
 
 /// An error written to a stderr that cannot take it (`2>/dev/full`) made `eprintln!` panic,
 /// and the command exited 101, a panic's code: it exits 1, its own.
+#[cfg(target_os = "linux")]
 #[test]
 fn an_error_to_a_full_stderr_still_exits_with_its_code() {
-    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
-        return; // No /dev/full on this system: nothing to test against.
-    };
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("Linux has /dev/full");
     let status = std::process::Command::new(env!("CARGO_BIN_EXE_uavplan"))
         .args(["check", "scenarios/no-such.ron"])
         .current_dir(root())

@@ -1075,9 +1075,7 @@ impl Mission {
         }
         // A predecessor missed since this plan was made (a missed visit makes no replan):
         // the target can no longer be visited after it.
-        let unfollowable = target.after.iter().find(|a| {
-            !self.visit_times.contains_key(&a.target) && self.missed.contains_key(&a.target)
-        });
+        let unfollowable = target.after.iter().find(|a| self.was_missed(a.target));
         if let Some(after) = unfollowable {
             tracing::warn!(
                 target = target.id,
@@ -1214,8 +1212,9 @@ impl Mission {
                     self.targets.entry(target.id)
                 {
                     entry.insert(target.clone());
-                    // Popped up again under its id: moved, no longer removed.
+                    // Popped up again under its id: moved, no longer removed or missed.
                     self.removed.remove(&target.id);
+                    self.missed.remove(&target.id);
                     self.pending.push(WorldChange::PopUpTarget {
                         id: target.id,
                         position: target.position.point(),
@@ -1527,11 +1526,7 @@ impl Mission {
                     && future.contains(&a.target)
             });
             // One whose window closed and was not visited can no longer be followed.
-            let missed = target.after.iter().find(|a| {
-                !self.targets.contains_key(&a.target)
-                    && !self.visit_times.contains_key(&a.target)
-                    && self.missed.contains_key(&a.target)
-            });
+            let missed = target.after.iter().find(|a| self.was_missed(a.target));
             let reason = if let Some(after) = waits_for {
                 LeftOutReason::PredecessorNotFound(after.target)
             } else if let Some(after) = missed {
@@ -1584,6 +1579,14 @@ impl Mission {
         Ok((problem, left_out))
     }
 
+    /// Whether target `id` was missed (reached after its window closed) and is neither
+    /// visited nor live again: what follows it can no longer be visited.
+    fn was_missed(&self, id: u32) -> bool {
+        self.missed.contains_key(&id)
+            && !self.visit_times.contains_key(&id)
+            && !self.targets.contains_key(&id)
+    }
+
     /// A live target as RHTA sees it now: visited predecessors become the opening of its
     /// window; removed ones are dropped. A window the gap after a visited predecessor closes
     /// is the reason it is left out (it was made an instant past the close, where a vehicle
@@ -1603,12 +1606,17 @@ impl Mission {
                 });
             }
         }
-        if open.is_some_and(|open| open > close) {
+        // Within the visits' slack of the close it can still be made (a predecessor flown a
+        // rounding error later than planned).
+        if open.is_some_and(|open| open > close + TIME_SLACK) {
             return Err(LeftOutReason::Assignment(
                 UnassignedReason::WindowImpossible,
             ));
         }
-        spec.window = open.map(|open| uavplan_rhta::TimeWindow { open, close });
+        spec.window = open.map(|open| uavplan_rhta::TimeWindow {
+            open,
+            close: close.max(open),
+        });
         Ok(spec)
     }
 
@@ -1746,5 +1754,74 @@ impl Mission {
             end_time,
             trajectories,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A target reached after its window closed is missed; what follows it can no longer be
+    /// visited. The plans' own flights do not miss windows (a miss is the loop's guard
+    /// against a flight later than its plan), so the miss is set here by hand: the follower
+    /// is left out at the next replan, and a vehicle that reaches it on a plan made before
+    /// the miss misses it too. Both were planned and visited as if nothing had happened.
+    #[test]
+    fn the_followers_of_a_missed_target_are_missed_too() {
+        let scenario = Scenario::from_ron_str(
+            r#"(
+  name: "missed",
+  world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+  vehicles: [(id: 1, position: (0.0, 0.0), speed: 1.0)],
+  targets: [
+    (id: 1, position: (0.0, 10.0), value: 1.0),
+    (id: 2, position: (0.0, 20.0), value: 1.0, after: [(target: 1, gap: 0.0)]),
+  ],
+)"#,
+            "missed.ron",
+        )
+        .unwrap();
+        let mut mission = Mission::new(scenario, MissionOptions::default()).unwrap();
+        mission
+            .update_cost_map(&mut ReplanSeconds::default())
+            .unwrap();
+        let window_missed = LeftOutReason::WindowMissed {
+            vehicle: 1,
+            time: 10.0,
+            close: 5.0,
+        };
+        mission.targets.remove(&1);
+        mission.missed.insert(1, window_missed);
+        let unservable = LeftOutReason::Assignment(UnassignedReason::PredecessorUnservable(1));
+        let (problem, left_out) = mission.problem().unwrap();
+        assert_eq!(problem.targets().len(), 0);
+        assert_eq!(
+            left_out,
+            [UnassignedTarget {
+                target: 2,
+                reason: unservable,
+            }]
+        );
+        // The older plan: vehicle 1 at target 2, its leg there.
+        let vehicle = mission.vehicles.get_mut(&1).unwrap();
+        vehicle.place(Point::new(0.0, 20.0));
+        vehicle.legs.push_back(Leg {
+            target: 2,
+            waypoints: VecDeque::from([Point::new(0.0, 20.0)]),
+        });
+        mission.visit(1);
+        assert!(mission.visits.is_empty());
+        assert_eq!(mission.missed.get(&2), Some(&unservable));
+        // A missed target that pops up again (moved) is live and followable again.
+        let target = Target {
+            id: 1,
+            position: Position(0.0, 30.0),
+            value: 1.0,
+            kinds: Vec::new(),
+            window: None,
+            after: Vec::new(),
+        };
+        mission.apply(&Event::PopUpTarget(target)).unwrap();
+        assert!(!mission.was_missed(1));
     }
 }

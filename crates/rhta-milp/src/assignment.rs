@@ -68,7 +68,8 @@ pub enum SolveStatus {
     /// HiGHS failed or found no feasible choice in time, or the time limit ran out before
     /// the petal enumeration finished (then [`SolveRecord::petals`] is 0): the previous
     /// horizon's remaining plan, or else a greedy choice, was used (logged with
-    /// `tracing::warn!`).
+    /// `tracing::warn!`); or the exact baseline stopped (as for `TimeLimit`) with a best
+    /// choice below the greedy plan, which it kept (logged with `tracing::info!`).
     Fallback,
 }
 

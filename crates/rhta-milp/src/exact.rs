@@ -15,9 +15,10 @@ use crate::{Assignment, Problem, RhtaError, RhtaOptions, SolveStatus};
 /// Only small instances are practical: dominance keeps one order per target set, except
 /// for sets through targets with "after" constraints, and [`RhtaOptions::max_petals`] caps
 /// the enumeration. [`RhtaOptions::time_limit`] bounds the whole call, the enumeration
-/// included: a limit that stops the cut rounds keeps their best choice, or the
-/// [`crate::greedy()`] plan where that scores more
-/// ([`SolveStatus::TimeLimit`](crate::SolveStatus::TimeLimit), not proven optimal), and
+/// included: a limit that stops the cut rounds keeps their best choice
+/// ([`SolveStatus::TimeLimit`](crate::SolveStatus::TimeLimit), not proven optimal), or the
+/// [`crate::greedy()`] plan where that scores more (a
+/// [`SolveStatus::Fallback`](crate::SolveStatus::Fallback) record), and
 /// a limit reached before any choice (in the enumeration or the first MILP), like HiGHS
 /// failing, falls back to [`crate::greedy()`] with a `tracing::warn!` and a
 /// [`SolveStatus::Fallback`](crate::SolveStatus::Fallback) record.
@@ -100,10 +101,9 @@ pub fn exact(problem: &Problem, options: &RhtaOptions) -> Result<Assignment, Rht
                 "exact task assignment stopped at its time limit below the greedy plan: the \
                  greedy plan is kept"
             );
-            return Ok(Assignment {
-                solves: assignment.solves,
-                ..greedy
-            });
+            let mut solves = assignment.solves;
+            solves[0].status = SolveStatus::Fallback;
+            return Ok(Assignment { solves, ..greedy });
         }
     }
     Ok(assignment)
@@ -120,12 +120,12 @@ mod tests {
         random_instance, verify,
     };
 
-    /// Three vehicles and six targets with a chain of "after"s: stopped by a 1 s limit after
-    /// a few cut rounds, the MILP's best choice scored some 81 where the greedy
-    /// plan scores 82.0. The baseline keeps the better, whatever the machine gets done in the
-    /// limit (optimal, stopped, or fallen back, it is at least greedy's).
+    /// Three vehicles and six targets with a chain of "after"s: stopped after a few cut
+    /// rounds (by a 10 s limit, or here by the cap on rounds), the MILP's best choice scored
+    /// 80.7 to 81.0 where the greedy plan scores 82.0. The baseline keeps the greedy plan then,
+    /// recorded as a fallback.
     #[test]
-    fn stopped_at_its_limit_the_exact_baseline_is_no_worse_than_greedy() {
+    fn stopped_before_its_optimum_the_exact_baseline_keeps_a_better_greedy_plan() {
         let vehicle = |id: u32, speed: f64, kind: &str| {
             let mut spec = VehicleSpec::new(id, speed);
             spec.kind = kind.into();
@@ -163,21 +163,20 @@ mod tests {
                 (windowed, (31.07, 74.5)),
             ],
         );
+        // One cut round, so that the stop does not depend on the machine: its choice scores
+        // less than greedy's plan, which is kept, and the record says so.
         let options = RhtaOptions {
             discount: 0.98,
-            time_limit: Some(Duration::from_secs(1)),
+            time_limit: None,
+            max_cut_rounds: 1,
             ..RhtaOptions::default()
         };
         let best = exact(&problem, &options).unwrap();
         assert!(verify(&problem, &best).is_empty());
         let greedy = crate::greedy(&problem, &options).unwrap();
-        assert!(
-            best.score >= greedy.score - 1e-9,
-            "exact {} ({:?}) below greedy {}",
-            best.score,
-            best.solves[0].status,
-            greedy.score
-        );
+        assert_eq!(best.solves[0].status, SolveStatus::Fallback);
+        assert_eq!(best.score, greedy.score);
+        assert_eq!(best.vehicles, greedy.vehicles);
     }
 
     /// The instance of the report: 4 vehicles and 16 targets, whose exact baseline enumerates

@@ -553,6 +553,45 @@ mod tests {
         );
     }
 
+    /// Four targets at the vehicles' place with zero gaps: 7 after 13 and 10, 13 after 4.
+    /// With m = 3, vehicle 1 was given [13] and vehicle 2 [10, 7, 4], all at t = 0: the
+    /// times hold, but 13 waits for 4, which comes after 7, which waits for 13 (a cycle
+    /// through a committed visit and another vehicle, which no check of one vehicle sees).
+    #[test]
+    fn the_visits_order_has_no_cycle_through_other_vehicles() {
+        let mut rover = VehicleSpec::new(1, 1.0);
+        rover.kind = "rover".into();
+        let target = |id: u32, value: f64, kind: Option<&str>, after: &[u32]| {
+            let mut spec = TargetSpec::new(id, value);
+            spec.kinds = kind.into_iter().map(Into::into).collect();
+            spec.after = after
+                .iter()
+                .map(|&target| AfterTarget { target, gap: 0.0 })
+                .collect();
+            (spec, (50.0, 50.0))
+        };
+        let problem = plane_problem(
+            vec![(rover, (50.0, 50.0)), (vehicle(2), (50.0, 50.0))],
+            vec![
+                target(4, 28.0, None, &[]),
+                target(7, 52.0, Some("uav"), &[13, 10]),
+                target(10, 97.0, Some("uav"), &[]),
+                target(13, 54.0, Some("rover"), &[4]),
+            ],
+        );
+        let options = RhtaOptions {
+            horizon: 3,
+            ..RhtaOptions::default()
+        };
+        // `check` verifies that the orders and the "after"s have no cycle.
+        let assignment = check(&problem, &options);
+        assert!(
+            assignment.unassigned.is_empty(),
+            "{:?}",
+            planned(&assignment)
+        );
+    }
+
     /// Horizon 1 planned target 28 on vehicle 4 at 183.7 and committed its follower 26 (18 s
     /// after it) at 201.7; horizon 2 gave 28 to vehicle 3 at 141, and 26 kept 201.7 though
     /// 159 was open: the plan said 245.86 where the flight earned 250.20.

@@ -55,6 +55,65 @@ fn prefixes(nodes: impl IntoIterator<Item = (usize, usize)>) -> Vec<(usize, usiz
     longest.into_iter().collect()
 }
 
+/// The petal nodes on or behind a cycle of the visits' order that runs through committed
+/// visits, if there is one: a petal's target that a committed visit must follow (an
+/// obligation), the committed visit, and a petal target that must follow it, back to the
+/// first. Its times may all hold (at one place, with zero gaps), but no vehicle can go first:
+/// each waits for a visit that waits for it. The constraint graph itself (`incoming`) holds
+/// no committed visits; here each is a node of its own.
+fn order_cycle_through_commitments(
+    problem: &Problem,
+    state: &PlanState,
+    nodes: &[(usize, usize)],
+    incoming: &[Vec<(usize, f64)>],
+    target: impl Fn(usize) -> usize,
+) -> Option<Vec<usize>> {
+    let mut committed: HashMap<usize, usize> = HashMap::new();
+    let mut edges: Vec<(usize, usize)> = Vec::new();
+    for (u, from) in incoming.iter().enumerate() {
+        edges.extend(from.iter().map(|&(w, _)| (w, u)));
+    }
+    let node_of_commitment = |k: usize, committed: &mut HashMap<usize, usize>| {
+        let next = nodes.len() + committed.len();
+        *committed.entry(k).or_insert(next)
+    };
+    for u in 0..nodes.len() {
+        let j = target(u);
+        for &(k, _) in &problem.predecessors[j] {
+            if state.committed[k].is_some() {
+                edges.push((node_of_commitment(k, &mut committed), u));
+            }
+        }
+        for &s in &problem.successors[j] {
+            if state.committed[s].is_some() {
+                edges.push((u, node_of_commitment(s, &mut committed)));
+            }
+        }
+    }
+    if committed.is_empty() {
+        return None;
+    }
+    let n = nodes.len() + committed.len();
+    let mut outgoing: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut indegree = vec![0usize; n];
+    for &(from, to) in &edges {
+        outgoing[from].push(to);
+        indegree[to] += 1;
+    }
+    let mut queue: VecDeque<usize> = (0..n).filter(|&u| indegree[u] == 0).collect();
+    let mut done = 0;
+    while let Some(u) = queue.pop_front() {
+        done += 1;
+        for &x in &outgoing[u] {
+            indegree[x] -= 1;
+            if indegree[x] == 0 {
+                queue.push_back(x);
+            }
+        }
+    }
+    (done < n).then(|| (0..nodes.len()).filter(|&u| indegree[u] > 0).collect())
+}
+
 /// The earliest schedule of `chosen` (at most one petal per vehicle, each target at most
 /// once) from `state`.
 ///
@@ -103,6 +162,13 @@ pub(crate) fn earliest_schedule(
                 });
             }
         }
+    }
+    if let Some(on_cycle) =
+        order_cycle_through_commitments(problem, state, &nodes, &incoming, target)
+    {
+        return Err(Conflict {
+            prefixes: prefixes(on_cycle.into_iter().map(|u| nodes[u])),
+        });
     }
     // Kahn's algorithm over the constraint graph.
     let mut outgoing: Vec<Vec<usize>> = vec![Vec::new(); nodes.len()];

@@ -13,7 +13,9 @@ use crate::{Assignment, Problem, TIME_TOLERANCE};
 /// each target visited at most once; the vehicle's kind allowed by the target; each
 /// arrival no earlier than the previous one (or the vehicle's availability) plus the
 /// travel time; each arrival inside the target's window; each "after" predecessor visited,
-/// at least the gap before, and earlier in the order on one vehicle; every target either visited or listed as unassigned, not
+/// at least the gap before; no cycle through the vehicles' orders and the "after"s (at one
+/// place with zero gaps the times hold, but each visit waits for one that waits for it);
+/// every target either visited or listed as unassigned, not
 /// both; the score equal to `sum value * discount^(arrival - t0)`, `t0` the
 /// [`Problem::planning_time`] (relative 1e-9). Inequalities allow [`TIME_TOLERANCE`].
 /// Every comparison fails on NaN: a NaN arrival, score or discount is reported (and a NaN
@@ -96,20 +98,20 @@ pub fn verify(problem: &Problem, assignment: &Assignment) -> Vec<String> {
                 Some(&t) if !(arrival >= t + gap - TIME_TOLERANCE) => problems.push(format!(
                     "target {id}: arrival {arrival} is less than {gap} after target {pred}'s {t}"
                 )),
-                // On one vehicle the order is the order of the visits: a follower before its
-                // predecessor, at the same instant (a zero gap, no travel), is visited first.
-                Some(_) => match (place.get(&j), place.get(&k)) {
-                    (Some(&(v, at)), Some(&(w, before))) if v == w && before > at => {
-                        problems.push(format!(
-                            "target {id}: comes before target {pred}, which it must follow, on \
-                             vehicle {}",
-                            problem.vehicles[v].id
-                        ));
-                    }
-                    _ => {}
-                },
+                Some(_) => {}
             }
         }
+    }
+    if let Some(cycle) = order_cycle(problem, assignment, &place) {
+        let ids: Vec<String> = cycle
+            .iter()
+            .map(|&j| problem.targets[j].id.to_string())
+            .collect();
+        problems.push(format!(
+            "targets {}: each vehicle's order and the \"after\"s form a cycle: none can be \
+             visited first",
+            ids.join(", ")
+        ));
     }
     for u in &assignment.unassigned {
         match problem.target_index(u.id) {
@@ -136,6 +138,60 @@ pub fn verify(problem: &Problem, assignment: &Assignment) -> Vec<String> {
         ));
     }
     problems
+}
+
+/// The visited targets on or behind a cycle of the visits' order, if there is one: each
+/// vehicle's visit before its next, each predecessor before its follower (indices, by
+/// index).
+fn order_cycle(
+    problem: &Problem,
+    assignment: &Assignment,
+    place: &HashMap<usize, (usize, usize)>,
+) -> Option<Vec<usize>> {
+    let mut indegree: HashMap<usize, usize> = place.keys().map(|&j| (j, 0)).collect();
+    let mut outgoing: HashMap<usize, Vec<usize>> = HashMap::new();
+    let mut edge = |from: usize, to: usize| {
+        outgoing.entry(from).or_default().push(to);
+        *indegree.get_mut(&to).expect("visited") += 1;
+    };
+    for plan in &assignment.vehicles {
+        let order: Vec<usize> = plan
+            .targets
+            .iter()
+            .filter_map(|&id| problem.target_index(id))
+            .collect();
+        for pair in order.windows(2) {
+            edge(pair[0], pair[1]);
+        }
+    }
+    for &j in place.keys() {
+        for &(k, _) in &problem.predecessors[j] {
+            if place.contains_key(&k) {
+                edge(k, j);
+            }
+        }
+    }
+    let mut ready: Vec<usize> = indegree
+        .iter()
+        .filter(|&(_, &d)| d == 0)
+        .map(|(&j, _)| j)
+        .collect();
+    while let Some(j) = ready.pop() {
+        for &x in outgoing.get(&j).into_iter().flatten() {
+            let d = indegree.get_mut(&x).expect("visited");
+            *d -= 1;
+            if *d == 0 {
+                ready.push(x);
+            }
+        }
+    }
+    let mut left: Vec<usize> = indegree
+        .into_iter()
+        .filter(|&(_, d)| d > 0)
+        .map(|(j, _)| j)
+        .collect();
+    left.sort_unstable();
+    (!left.is_empty()).then_some(left)
 }
 
 #[cfg(test)]

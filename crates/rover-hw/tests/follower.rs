@@ -177,13 +177,20 @@ fn a_drive_cut_short_by_its_budget_is_not_finished() {
 }
 
 #[test]
-fn the_goal_tolerance_is_a_tenth_of_the_radius_up_to_five_centimetres() {
-    let tolerance = |radius: f64| {
-        FollowerParams::for_vehicle(&VehicleParams::new(0.25, radius).unwrap(), IPS_PERIOD)
-            .goal_tolerance
+fn the_tuning_follows_the_radius_within_its_floors_and_ceiling() {
+    let tuning = |speed: f64, radius: f64| {
+        FollowerParams::for_vehicle(&VehicleParams::new(speed, radius).unwrap(), IPS_PERIOD)
     };
+    let tolerance = |radius: f64| tuning(0.25, radius).goal_tolerance;
     assert_eq!(tolerance(0.2), 0.1 * 0.2);
     assert_eq!(tolerance(0.5), uavplan_rover_hw::MAX_GOAL_TOLERANCE);
     // A 100 m radius gave 10 m: the drive "arrived" as soon as its last leg began.
     assert_eq!(tolerance(100.0), 0.05);
+    // A 1 mm radius gave 0.1 mm, under the IPS noise.
+    assert_eq!(tolerance(0.001), uavplan_rover_hw::MIN_GOAL_TOLERANCE);
+    // The lookahead: twice the radius, and at least four cycles of travel (it was 2 mm).
+    assert_eq!(tuning(0.25, 0.5).lookahead, 1.0);
+    let cycles = uavplan_rover_hw::MIN_LOOKAHEAD_CYCLES * 0.25 * IPS_PERIOD;
+    assert_eq!(tuning(0.25, 0.001).lookahead, cycles);
+    assert_eq!(tuning(5.0, 0.02).lookahead, 4.0 * 5.0 * IPS_PERIOD);
 }

@@ -325,14 +325,19 @@ fn no_robot_at_all_is_a_handshake_timeout() {
 }
 
 /// A server no client reaches (the client failed first) waited for one until `max_duration`:
-/// a run whose link was refused hung for its whole drive budget. `stop` ends it at once.
+/// a run whose link was refused hung for its whole drive budget. `stop` ends it within a
+/// poll; the check is only that it comes long before the server's minute (not a speed).
 #[test]
 fn a_server_told_to_stop_stops_without_a_client() {
-    let server = fast_server(None);
+    let server = SimulatedRobotServer::start(ServerConfig {
+        max_duration: Duration::from_secs(60),
+        ..ServerConfig::default()
+    })
+    .unwrap();
     let started = std::time::Instant::now();
     let report = server.stop();
     assert!(
-        started.elapsed() < Duration::from_secs(2),
+        started.elapsed() < Duration::from_secs(30),
         "{:?}",
         started.elapsed()
     );
