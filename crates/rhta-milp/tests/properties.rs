@@ -1,12 +1,14 @@
 //! Property tests on random small instances: every schedule RHTA or the exact baseline
 //! returns is feasible, a target reported `not_reached` really is out of every vehicle's
 //! reach after its last visit, RHTA never beats the exact optimum, RHTA with a horizon covering
-//! every target equals it, and the exact baseline equals brute force over all plans.
+//! every target equals it, the exact baseline equals brute force over all plans, and at one
+//! place with zero gaps the visits' order has no cycle.
 
 use proptest::prelude::*;
 use uavplan_rhta::{
-    Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus, TIME_TOLERANCE,
-    UnassignedReason, exact, plan, random_instance, verify,
+    AfterTarget, Assignment, Problem, RandomInstanceParams, RhtaOptions, SolveStatus,
+    TIME_TOLERANCE, TargetSpec, UnassignedReason, VehicleSpec, exact, plan, random_instance,
+    verify,
 };
 
 /// The best score over every plan (each target to a vehicle or to none, every visiting
@@ -216,6 +218,48 @@ fn instance(
         )
 }
 
+/// Vehicles and targets all at one place, "after"s with zero gaps (each on targets earlier in
+/// the list, so they form no cycle of their own) and kinds: every time of a plan may be 0,
+/// and only the order of the visits tells a follower from its predecessor.
+fn one_place_instance() -> impl Strategy<Value = Problem> {
+    (
+        proptest::collection::vec(any::<bool>(), 2..=3),
+        proptest::collection::vec((1u32..100, 0u8..3, any::<u8>()), 3..=6),
+    )
+        .prop_map(|(rovers, targets)| {
+            let kind = |rover: bool| if rover { "rover" } else { "uav" };
+            let vehicles = rovers
+                .iter()
+                .enumerate()
+                .map(|(v, &rover)| {
+                    let mut spec = VehicleSpec::new(v as u32 + 1, 1.0);
+                    spec.kind = kind(rover).into();
+                    spec
+                })
+                .collect();
+            let id = |i: usize| 3 * i as u32 + 4;
+            let targets = targets
+                .iter()
+                .enumerate()
+                .map(|(i, &(value, kinds, mask))| {
+                    let mut spec = TargetSpec::new(id(i), f64::from(value));
+                    if kinds > 0 {
+                        spec.kinds = vec![kind(kinds == 1).into()];
+                    }
+                    spec.after = (0..i)
+                        .filter(|e| mask & (1 << e) != 0)
+                        .map(|e| AfterTarget {
+                            target: id(e),
+                            gap: 0.0,
+                        })
+                        .collect();
+                    spec
+                })
+                .collect();
+            Problem::new(vehicles, targets, |_, _| Some(0.0)).unwrap()
+        })
+}
+
 fn close(a: f64, b: f64) -> bool {
     // The MILPs stop at a relative gap of 1e-6.
     (a - b).abs() <= 1e-5 * a.abs().max(b.abs()).max(1e-9)
@@ -270,5 +314,21 @@ proptest! {
         prop_assert!(close(best.score, oracle), "exact {} vs brute force {}", best.score, oracle);
         prop_assert!(close(rhta.score, best.score), "RHTA {} vs exact {}\n{:#?}\n{:#?}",
             rhta.score, best.score, rhta, best);
+    }
+
+    /// At one place with zero gaps every time holds at t = 0, but the visits' order may
+    /// still have a cycle through two vehicles (vehicle 1's [13], vehicle 2's [10, 7, 4],
+    /// with 13 after 4 and 7 after 13: each visit waits for one that waits for it, and the
+    /// mission deadlocked). `verify` checks the orders with the "after"s.
+    #[test]
+    fn at_one_place_the_visits_order_has_no_cycle(
+        problem in one_place_instance(),
+        m in 1usize..=3,
+    ) {
+        let options = RhtaOptions { horizon: m, ..RhtaOptions::default() };
+        for assignment in [plan(&problem, &options).unwrap(), exact(&problem, &options).unwrap()] {
+            let violations = verify(&problem, &assignment);
+            prop_assert!(violations.is_empty(), "m = {}: {:#?}\n{:#?}", m, violations, assignment);
+        }
     }
 }
