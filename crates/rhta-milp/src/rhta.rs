@@ -277,6 +277,34 @@ mod tests {
             .collect()
     }
 
+    /// A target at `at` worth `value`, only for vehicles of `kinds` (any when empty), after
+    /// each `(target, gap)` of `after`.
+    fn target_at(
+        id: u32,
+        value: f64,
+        kinds: &[&str],
+        after: &[(u32, f64)],
+        at: (f64, f64),
+    ) -> (TargetSpec, (f64, f64)) {
+        let mut spec = TargetSpec::new(id, value);
+        spec.kinds = kinds.iter().map(|&k| k.to_owned()).collect();
+        spec.after = after
+            .iter()
+            .map(|&(target, gap)| AfterTarget { target, gap })
+            .collect();
+        (spec, at)
+    }
+
+    /// [`check`], and every target assigned.
+    fn check_all_assigned(problem: &Problem, options: &RhtaOptions) {
+        let assignment = check(problem, options);
+        assert!(
+            assignment.unassigned.is_empty(),
+            "{:?}",
+            planned(&assignment)
+        );
+    }
+
     fn check(problem: &Problem, options: &RhtaOptions) -> Assignment {
         let assignment = plan(problem, options).expect("plans");
         assert_eq!(assignment.discount, options.discount);
@@ -519,38 +547,24 @@ mod tests {
     fn a_predecessor_never_follows_its_follower_on_one_vehicle() {
         let mut slow = VehicleSpec::new(1, 0.5);
         slow.kind = "rover".into();
-        let after = |id: u32, value: f64, before: u32, gap: f64| {
-            let mut spec = TargetSpec::new(id, value);
-            spec.after = vec![AfterTarget {
-                target: before,
-                gap,
-            }];
-            spec
-        };
-        let mut rover_only = TargetSpec::new(1, 100.0);
-        rover_only.kinds = vec!["rover".into()];
+        let here = (50.0, 50.0);
         let problem = plane_problem(
-            vec![(slow, (50.0, 50.0)), (vehicle(2), (50.0, 60.0))],
+            vec![(slow, here), (vehicle(2), (50.0, 60.0))],
             // In id order, as the mission builds its problems.
             vec![
-                (rover_only, (50.0, 60.0)),
-                (after(8, 100.0, 14, 5.0), (50.0, 50.0)),
-                (TargetSpec::new(14, 50.0), (50.0, 50.0)),
-                (TargetSpec::new(17, 0.0), (50.0, 50.0)),
-                (after(18, 150.0, 8, 0.0), (50.0, 50.0)),
+                target_at(1, 100.0, &["rover"], &[], (50.0, 60.0)),
+                target_at(8, 100.0, &[], &[(14, 5.0)], here),
+                target_at(14, 50.0, &[], &[], here),
+                target_at(17, 0.0, &[], &[], here),
+                target_at(18, 150.0, &[], &[(8, 0.0)], here),
             ],
         );
         let options = RhtaOptions {
             discount: 1.0,
             ..RhtaOptions::default()
         };
-        // `check` verifies the order on each vehicle too.
-        let assignment = check(&problem, &options);
-        assert!(
-            assignment.unassigned.is_empty(),
-            "{:?}",
-            planned(&assignment)
-        );
+        // `check` verifies that the orders and the "after"s have no cycle.
+        check_all_assigned(&problem, &options);
     }
 
     /// Four targets at the vehicles' place with zero gaps: 7 after 13 and 10, 13 after 4.
@@ -561,22 +575,14 @@ mod tests {
     fn the_visits_order_has_no_cycle_through_other_vehicles() {
         let mut rover = VehicleSpec::new(1, 1.0);
         rover.kind = "rover".into();
-        let target = |id: u32, value: f64, kind: Option<&str>, after: &[u32]| {
-            let mut spec = TargetSpec::new(id, value);
-            spec.kinds = kind.into_iter().map(Into::into).collect();
-            spec.after = after
-                .iter()
-                .map(|&target| AfterTarget { target, gap: 0.0 })
-                .collect();
-            (spec, (50.0, 50.0))
-        };
+        let here = (50.0, 50.0);
         let problem = plane_problem(
-            vec![(rover, (50.0, 50.0)), (vehicle(2), (50.0, 50.0))],
+            vec![(rover, here), (vehicle(2), here)],
             vec![
-                target(4, 28.0, None, &[]),
-                target(7, 52.0, Some("uav"), &[13, 10]),
-                target(10, 97.0, Some("uav"), &[]),
-                target(13, 54.0, Some("rover"), &[4]),
+                target_at(4, 28.0, &[], &[], here),
+                target_at(7, 52.0, &["uav"], &[(13, 0.0), (10, 0.0)], here),
+                target_at(10, 97.0, &["uav"], &[], here),
+                target_at(13, 54.0, &["rover"], &[(4, 0.0)], here),
             ],
         );
         let options = RhtaOptions {
@@ -584,12 +590,7 @@ mod tests {
             ..RhtaOptions::default()
         };
         // `check` verifies that the orders and the "after"s have no cycle.
-        let assignment = check(&problem, &options);
-        assert!(
-            assignment.unassigned.is_empty(),
-            "{:?}",
-            planned(&assignment)
-        );
+        check_all_assigned(&problem, &options);
     }
 
     /// Horizon 1 planned target 28 on vehicle 4 at 183.7 and committed its follower 26 (18 s
