@@ -1,6 +1,6 @@
 //! Building the visibility graph from scratch: the fast builder and the plain oracle.
 
-use uavplan_geom::{Obstacles, Polygon, segment_enters_interior};
+use uavplan_geom::{Obstacles, Polygon, is_within_coordinate_range, segment_enters_interior};
 
 use crate::graph::{GraphVersion, Node, corner_nodes, tangent_at_both};
 use crate::parallel::flat_map_range;
@@ -55,6 +55,17 @@ impl VisibilityGraph {
     /// A graph holding the scene's obstacles and nodes, without edges; validates the scene.
     fn with_nodes(scene: &Scene) -> Result<VisibilityGraph, CostmapError> {
         let mut graph = VisibilityGraph::default();
+        if let Some(bounds) = scene.bounds {
+            let corner_in_range = |p: uavplan_geom::Point| is_within_coordinate_range(p.x, p.y);
+            if !(corner_in_range(bounds.min)
+                && corner_in_range(bounds.max)
+                && bounds.min.x <= bounds.max.x
+                && bounds.min.y <= bounds.max.y)
+            {
+                return Err(CostmapError::InvalidBounds(bounds));
+            }
+            graph.bounds = Some(bounds);
+        }
         let mut by_id: Vec<&(u32, Polygon)> = scene.obstacles.iter().collect();
         by_id.sort_by_key(|(id, _)| *id);
         if let Some(pair) = by_id.windows(2).find(|pair| pair[0].0 == pair[1].0) {
@@ -91,7 +102,7 @@ impl VisibilityGraph {
         }
         let corners: Vec<Node> = graph
             .polygons()
-            .flat_map(|(id, polygon)| corner_nodes(id, polygon))
+            .flat_map(|(id, polygon)| corner_nodes(id, polygon, graph.bounds))
             .collect();
         for corner in corners {
             graph.insert_node(corner);

@@ -103,6 +103,7 @@ impl CostMap {
     ///     vehicles: vec![(1, Point::new(0.0, 0.0))],
     ///     targets: vec![(1, Point::new(3.0, 4.0)), (2, Point::new(3.0, 0.0))],
     ///     obstacles: vec![],
+    ///     bounds: None,
     /// };
     /// let graph = VisibilityGraph::build(&scene)?;
     /// let costs = CostMap::to_targets(&graph);

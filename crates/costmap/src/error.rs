@@ -1,7 +1,7 @@
 //! Errors of the cost map: changes that do not fit the current scene.
 
 use crate::NodeKey;
-use uavplan_geom::ShortNumber;
+use uavplan_geom::{Aabb, ShortNumber};
 
 /// Why a scene or a change was refused. The graph is left unchanged.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -65,6 +65,36 @@ pub enum CostmapError {
         /// The vertex's y coordinate.
         y: f64,
     },
+    /// A vehicle or target lies outside the scene's bounds.
+    #[error(
+        "{node} at ({}, {}) lies outside the bounds ({}, {})-({}, {})",
+        ShortNumber(*.x),
+        ShortNumber(*.y),
+        ShortNumber(.bounds.min.x),
+        ShortNumber(.bounds.min.y),
+        ShortNumber(.bounds.max.x),
+        ShortNumber(.bounds.max.y)
+    )]
+    OutsideBounds {
+        /// The vehicle or target.
+        node: NodeKey,
+        /// Its x coordinate.
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+        /// The scene's bounds.
+        bounds: Aabb,
+    },
+    /// The scene's bounds are not a box: a corner not finite or beyond
+    /// [`uavplan_geom::MAX_COORDINATE`], or its lower corner above or right of its upper one.
+    #[error(
+        "the bounds ({}, {})-({}, {}) are not a box within +-1e9 with its lower corner first",
+        ShortNumber(.0.min.x),
+        ShortNumber(.0.min.y),
+        ShortNumber(.0.max.x),
+        ShortNumber(.0.max.y)
+    )]
+    InvalidBounds(Aabb),
     /// A coordinate is NaN or infinite.
     #[error("{node} has a non-finite position ({}, {})", ShortNumber(*.x), ShortNumber(*.y))]
     NonFinite {

@@ -4,7 +4,7 @@ use std::collections::{BTreeSet, HashMap};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use uavplan_geom::{
-    Obstacles, Orientation, Point, Polygon, View, is_within_coordinate_range, orientation,
+    Aabb, Obstacles, Orientation, Point, Polygon, View, is_within_coordinate_range, orientation,
 };
 
 use crate::{CostmapError, NodeIndex, NodeKey, Scene};
@@ -66,6 +66,9 @@ pub struct VisibilityGraph {
     pub(crate) obstacle_ids: Vec<u32>,
     /// The obstacles, in the order of their ids, with the spatial index over them.
     pub(crate) obstacles: Obstacles,
+    /// The scene's bounds: no corner outside them is a node, no vehicle or target lies
+    /// outside them.
+    pub(crate) bounds: Option<Aabb>,
     /// This state of the graph: new at the build and at every update.
     pub(crate) version: GraphVersion,
 }
@@ -160,7 +163,13 @@ impl VisibilityGraph {
                 .polygons()
                 .map(|(id, polygon)| (id, polygon.clone()))
                 .collect(),
+            bounds: self.bounds,
         }
+    }
+
+    /// The scene's bounds, if it has them (see [`Scene`]).
+    pub fn bounds(&self) -> Option<Aabb> {
+        self.bounds
     }
 
     /// Number of live nodes.
@@ -392,8 +401,8 @@ impl VisibilityGraph {
         }
     }
 
-    /// Fails when `position` is not finite, lies beyond [`uavplan_geom::MAX_COORDINATE`] or lies strictly
-    /// inside an obstacle.
+    /// Fails when `position` is not finite, lies beyond [`uavplan_geom::MAX_COORDINATE`], lies
+    /// outside the bounds or lies strictly inside an obstacle.
     pub(crate) fn check_free(&self, node: NodeKey, position: Point) -> Result<(), CostmapError> {
         if !position.x.is_finite() || !position.y.is_finite() {
             return Err(CostmapError::NonFinite {
@@ -407,6 +416,14 @@ impl VisibilityGraph {
                 node,
                 x: position.x,
                 y: position.y,
+            });
+        }
+        if let Some(bounds) = self.bounds.filter(|b| !b.contains(position)) {
+            return Err(CostmapError::OutsideBounds {
+                node,
+                x: position.x,
+                y: position.y,
+                bounds,
             });
         }
         if let Some(&index) = self.obstacles.containing(position).first() {
@@ -465,16 +482,23 @@ pub(crate) fn tangent(node: &Node, other: Point) -> bool {
     }
 }
 
-/// The corner nodes of obstacle `id`.
-pub(crate) fn corner_nodes(id: u32, polygon: &Polygon) -> impl Iterator<Item = Node> + '_ {
-    polygon.convex_corners().map(move |i| Node {
-        key: NodeKey::Corner {
-            obstacle: id,
-            vertex: polygon.input_index(i) as u32,
-        },
-        position: polygon.vertex(i),
-        beside: Some(polygon.neighbours(i)),
-        // Set by `VisibilityGraph::index_corners` once the obstacle is indexed.
-        convex_obstacle: None,
-    })
+/// The corner nodes of obstacle `id`: its convex corners within `bounds` (closed).
+pub(crate) fn corner_nodes(
+    id: u32,
+    polygon: &Polygon,
+    bounds: Option<Aabb>,
+) -> impl Iterator<Item = Node> + '_ {
+    polygon
+        .convex_corners()
+        .filter(move |&i| bounds.is_none_or(|b| b.contains(polygon.vertex(i))))
+        .map(move |i| Node {
+            key: NodeKey::Corner {
+                obstacle: id,
+                vertex: polygon.input_index(i) as u32,
+            },
+            position: polygon.vertex(i),
+            beside: Some(polygon.neighbours(i)),
+            // Set by `VisibilityGraph::index_corners` once the obstacle is indexed.
+            convex_obstacle: None,
+        })
 }

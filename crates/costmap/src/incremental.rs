@@ -51,6 +51,7 @@ impl VisibilityGraph {
     ///     vehicles: vec![(1, Point::new(0.0, 0.0)), (2, Point::new(10.0, 0.0))],
     ///     targets: vec![(1, Point::new(5.0, 10.0))],
     ///     obstacles: vec![],
+    ///     bounds: None,
     /// };
     /// let mut graph = VisibilityGraph::build(&scene)?;
     /// let mut costs = CostMap::compute(&graph);
@@ -82,6 +83,7 @@ impl VisibilityGraph {
     ///     vehicles: vec![(1, Point::new(0.0, 0.0)), (2, Point::new(10.0, 0.0))],
     ///     targets: vec![(1, Point::new(5.0, 10.0)), (2, Point::new(5.0, 5.0))],
     ///     obstacles: vec![],
+    ///     bounds: None,
     /// };
     /// let mut graph = VisibilityGraph::build(&scene)?;
     /// let mut costs = CostMap::to_targets(&graph);
@@ -184,7 +186,7 @@ impl VisibilityGraph {
         }
         self.obstacle_ids.insert(index, id);
         self.obstacles.insert(index, polygon.clone());
-        let corners: Vec<Node> = corner_nodes(id, polygon).collect();
+        let corners: Vec<Node> = corner_nodes(id, polygon, self.bounds).collect();
         let new_slots: Vec<NodeIndex> = corners
             .into_iter()
             .map(|corner| {
@@ -337,6 +339,7 @@ mod tests {
             vehicles: vec![(1, Point::new(0.0, 0.0)), (2, Point::new(20.0, 0.0))],
             targets: vec![(1, Point::new(0.0, 20.0)), (2, Point::new(20.0, 20.0))],
             obstacles: vec![(1, square(8.0, 8.0, 4.0))],
+            bounds: None,
         }
     }
 

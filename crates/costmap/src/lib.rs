@@ -41,6 +41,7 @@
 //!     vehicles: vec![(1, Point::new(0.0, 0.0))],
 //!     targets: vec![(7, Point::new(10.0, 0.0))],
 //!     obstacles: vec![(1, wall)],
+//!     bounds: None,
 //! };
 //! let mut graph = VisibilityGraph::build(&scene)?;
 //! let mut costs = CostMap::compute(&graph);

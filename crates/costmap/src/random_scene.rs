@@ -93,6 +93,7 @@ pub fn random_scene(params: &RandomSceneParams) -> Scene {
         vehicles,
         targets,
         obstacles,
+        bounds: None,
     }
 }
 
@@ -120,7 +121,8 @@ fn random_convex_polygon(rng: &mut impl Rng, centre: Point, radius: f64) -> Opti
 }
 
 /// A random change that is valid for `graph`'s current scene (ids above 10 000 for
-/// popped-up entities, so they never clash with generated ones).
+/// popped-up entities, so they never clash with generated ones). Positions are drawn in the
+/// scene's bounds when it has them; popped-up obstacles may reach past them.
 pub fn random_change(
     graph: &VisibilityGraph,
     rng: &mut impl Rng,
@@ -133,8 +135,16 @@ pub fn random_change(
         .flat_map(|(_, p)| p.vertices().iter().map(|v| v.x.max(v.y)))
         .chain(scene.targets.iter().map(|t| t.1.x.max(t.1.y)))
         .fold(10.0, f64::max);
+    let (low, high) = scene
+        .bounds
+        .map_or((Point::new(0.0, 0.0), Point::new(size, size)), |b| {
+            (b.min, b.max)
+        });
     let free_point = |rng: &mut dyn rand::Rng| loop {
-        let p = Point::new(rng.random_range(0.0..size), rng.random_range(0.0..size));
+        let p = Point::new(
+            rng.random_range(low.x..high.x),
+            rng.random_range(low.y..high.y),
+        );
         if scene
             .obstacles
             .iter()
@@ -147,7 +157,10 @@ pub fn random_change(
         let kind = rng.random_range(0..6);
         match kind {
             0 => {
-                let centre = Point::new(rng.random_range(0.0..size), rng.random_range(0.0..size));
+                let centre = Point::new(
+                    rng.random_range(low.x..high.x),
+                    rng.random_range(low.y..high.y),
+                );
                 let radius = rng.random_range(RADIUS.0..RADIUS.1);
                 let Some(polygon) = random_convex_polygon(rng, centre, radius) else {
                     continue;

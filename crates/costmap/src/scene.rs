@@ -1,6 +1,6 @@
 //! The input of the cost map: a scene of vehicles, targets and obstacles, and its changes.
 
-use uavplan_geom::{Point, Polygon};
+use uavplan_geom::{Aabb, Point, Polygon};
 
 /// Vehicles, targets and obstacles at one moment, each with its id.
 ///
@@ -9,6 +9,12 @@ use uavplan_geom::{Point, Polygon};
 /// either. Paths may touch obstacle corners and run along obstacle edges, so two obstacles
 /// that only touch leave a zero-width seam a path may follow, along their shared edge or
 /// through a shared corner: to close a wall, let its pieces overlap.
+///
+/// A scene may have `bounds`, the world's rectangle: the vehicles and targets lie in it
+/// (closed), and the corners of obstacles strictly outside it are not nodes, so every path
+/// stays in it (a segment between two points of a box stays in the box). An obstacle may reach
+/// past the bounds: that closes the border where it does, as overlapping pieces close a wall.
+/// One whose side lies on the bounds leaves that side a seam, as touching obstacles do.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
     /// Vehicle ids and positions.
@@ -17,6 +23,9 @@ pub struct Scene {
     pub targets: Vec<(u32, Point)>,
     /// Obstacle ids and polygons. Obstacles may touch (leaving a seam, see above) or overlap.
     pub obstacles: Vec<(u32, Polygon)>,
+    /// The world's rectangle, if paths must stay in one (see above); `None` for the whole
+    /// plane.
+    pub bounds: Option<Aabb>,
 }
 
 /// One change of the world, as listed in thesis sec. 2.1.

@@ -17,6 +17,7 @@ fn scene() -> Scene {
         vehicles: vec![(1, Point::new(0.0, 0.0))],
         targets: vec![(1, Point::new(10.0, 0.0)), (2, Point::new(5.0, 5.0))],
         obstacles: vec![(1, square)],
+        bounds: None,
     }
 }
 

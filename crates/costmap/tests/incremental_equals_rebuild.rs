@@ -7,7 +7,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use uavplan_costmap::random_scene::{RandomSceneParams, random_change, random_scene};
 use uavplan_costmap::{CostMap, NodeKey, Scene, VisibilityGraph, WorldChange};
-use uavplan_geom::{Point, Polygon};
+use uavplan_geom::{Aabb, Point, Polygon};
 
 /// Applies `changes` one by one and checks every invariant after each.
 fn check_sequence(scene: &Scene, changes: impl Fn(&VisibilityGraph, usize) -> Option<WorldChange>) {
@@ -88,6 +88,13 @@ fn check_to_targets(graph: &VisibilityGraph, to_targets: &CostMap, full: &CostMa
                 (x, y) => panic!("{from} to {to}: {x:?} against {y:?}"),
             }
             if let Some(path) = to_targets.path(graph, from, to) {
+                if let Some(bounds) = graph.bounds() {
+                    assert!(
+                        path.waypoints.iter().all(|&p| bounds.contains(p)),
+                        "{from} to {to}: the path {:?} leaves the bounds {bounds:?}",
+                        path.waypoints
+                    );
+                }
                 assert_eq!(path.nodes.first(), Some(&from));
                 assert_eq!(path.nodes.last(), Some(&to));
                 let length: f64 = path
@@ -101,6 +108,17 @@ fn check_to_targets(graph: &VisibilityGraph, to_targets: &CostMap, full: &CostMa
     }
 }
 
+/// `steps` random changes of `scene`, drawn from `seed`, through [`check_sequence`].
+fn check_random_sequence(scene: &Scene, seed: u64, steps: usize) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut next_id = 10_000;
+    let rng = std::cell::RefCell::new(&mut rng);
+    let next_id = std::cell::RefCell::new(&mut next_id);
+    check_sequence(scene, |graph, step| {
+        (step < steps).then(|| random_change(graph, *rng.borrow_mut(), *next_id.borrow_mut()))
+    });
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
@@ -108,14 +126,19 @@ proptest! {
     #[test]
     fn random_event_sequences(seed in any::<u64>(), obstacles in 0usize..14, steps in 1usize..10) {
         let params = RandomSceneParams { obstacles, vehicles: 3, targets: 5, seed };
-        let scene = random_scene(&params);
-        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed);
-        let mut next_id = 10_000;
-        let rng = std::cell::RefCell::new(&mut rng);
-        let next_id = std::cell::RefCell::new(&mut next_id);
-        check_sequence(&scene, |graph, step| {
-            (step < steps).then(|| random_change(graph, *rng.borrow_mut(), *next_id.borrow_mut()))
-        });
+        check_random_sequence(&random_scene(&params), seed ^ 0x5eed, steps);
+    }
+
+    /// The same in a bounded world: obstacles pop up across its border, and no path leaves it.
+    #[test]
+    fn random_event_sequences_in_bounds(seed in any::<u64>(), obstacles in 0usize..14, steps in 1usize..10) {
+        let params = RandomSceneParams { obstacles, vehicles: 3, targets: 5, seed };
+        let size = params.world_size();
+        let scene = Scene {
+            bounds: Some(Aabb { min: Point::new(0.0, 0.0), max: Point::new(size, size) }),
+            ..random_scene(&params)
+        };
+        check_random_sequence(&scene, seed ^ 0xb0d5, steps);
     }
 }
 
@@ -170,6 +193,7 @@ fn grid_scene() -> impl Strategy<Value = (Scene, Vec<GridEvent>)> {
                 vehicles,
                 targets,
                 obstacles,
+                bounds: None,
             },
             events,
         )

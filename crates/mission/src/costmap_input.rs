@@ -78,6 +78,7 @@ impl Scenario {
                 .map(|t| (t.id, t.position.point()))
                 .collect(),
             obstacles,
+            bounds: Some(self.world.bounds()),
         })
     }
 

@@ -970,6 +970,7 @@ impl Mission {
                 .iter()
                 .map(|(&id, p)| (id, p.clone()))
                 .collect(),
+            bounds: Some(self.scenario.world.bounds()),
         }
     }
 

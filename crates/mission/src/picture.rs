@@ -279,6 +279,17 @@ pub fn trajectory_svg_with(
         num(y0 - y1)
     );
 
+    // Areas may reach past the border (an obstacle closes it there, a no-fly disc may cross
+    // it): they are drawn within the world, as the vehicles see them.
+    let _ = writeln!(
+        svg,
+        "<clipPath id=\"world-clip\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n\
+         <g class=\"areas\" clip-path=\"url(#world-clip)\">",
+        num(x0),
+        num(y1),
+        num(x1 - x0),
+        num(y0 - y1)
+    );
     draw_uncertainty(&mut svg, scenario, &frame);
     draw_sam_sites(&mut svg, scenario, &world, &frame);
     for vertices in world.obstacles.values() {
@@ -289,6 +300,7 @@ pub fn trajectory_svg_with(
             frame.points(vertices)
         );
     }
+    svg.push_str("</g>\n");
     let marks = mark_boxes(report, &visits, &world, &frame, time);
     label_sigmas(&mut svg, scenario, &world, &frame, &marks);
 
@@ -2090,6 +2102,23 @@ mod tests {
                 ("target visited".to_owned(), x(60.0))
             ]
         );
+    }
+
+    #[test]
+    fn areas_are_drawn_within_the_world() {
+        let (scenario, report) = run(SCENARIO);
+        let svg = trajectory_svg(&scenario, &report, None);
+        let open = svg
+            .find("<g class=\"areas\" clip-path=\"url(#world-clip)\">")
+            .unwrap();
+        let close = open + svg[open..].find("</g>").unwrap();
+        assert!(svg.find("<clipPath id=\"world-clip\">").unwrap() < open);
+        let obstacles: Vec<usize> = svg
+            .match_indices("class=\"obstacle\"")
+            .map(|m| m.0)
+            .collect();
+        assert!(!obstacles.is_empty());
+        assert!(obstacles.iter().all(|&at| open < at && at < close));
     }
 
     #[test]

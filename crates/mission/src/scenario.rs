@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
+use uavplan_geom::Aabb;
 
 /// A whole scenario: what is known at the start and what happens later.
 ///
@@ -50,6 +51,14 @@ impl World {
     /// Whether `p` lies in the closed rectangle (the border belongs to the world).
     pub fn contains(&self, p: Position) -> bool {
         self.min.0 <= p.0 && p.0 <= self.max.0 && self.min.1 <= p.1 && p.1 <= self.max.1
+    }
+
+    /// The rectangle as the cost map's bounds: paths stay in it.
+    pub fn bounds(&self) -> Aabb {
+        Aabb {
+            min: self.min.point(),
+            max: self.max.point(),
+        }
     }
 }
 

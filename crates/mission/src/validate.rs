@@ -715,8 +715,8 @@ impl Checker {
         }
     }
 
-    /// Validates the polygon of an obstacle or region and that its vertices lie in the world;
-    /// returns the polygon when it is valid.
+    /// Validates the polygon of an obstacle or region and that it meets the world; returns the
+    /// polygon when it is valid.
     fn check_polygon(
         &mut self,
         entity: EntityRef,
@@ -732,20 +732,17 @@ impl Checker {
                 return None;
             }
         };
-        if let Some(world) = world {
-            for (k, &vertex) in vertices.iter().enumerate() {
-                if !world.contains(vertex) {
-                    self.report(
-                        entity,
-                        format!(
-                            "{prefix}vertex {k} {} is outside the world {}-{}",
-                            Coordinates(vertex),
-                            Coordinates(world.min),
-                            Coordinates(world.max)
-                        ),
-                    );
-                }
-            }
+        // It may reach past the border (an obstacle then closes the border there), but not
+        // lie wholly outside: that is a mistake, not a part of the world.
+        if let Some(world) = world.filter(|w| !w.bounds().intersects(polygon.aabb())) {
+            self.report(
+                entity,
+                format!(
+                    "{prefix}lies wholly outside the world {}-{}",
+                    Coordinates(world.min),
+                    Coordinates(world.max)
+                ),
+            );
         }
         Some(polygon)
     }
@@ -1332,11 +1329,16 @@ mod tests {
             "[(id: 3, vertices: [(20.0, 20.0), (inf, 30.0), (40.0, 40.0)])]",
             "obstacle 3: vertex 1 has a non-finite coordinate (inf, 30)",
         );
+        // An obstacle may reach past the border (it closes the border there), not lie beyond it.
         check_field(
             "obstacles",
             "[(id: 3, vertices: [(90.0, 90.0), (110.0, 90.0), (110.0, 110.0), (90.0, 100.0)])]",
-            "obstacle 3: vertex 1 (110.0, 90.0) is outside the world (0.0, 0.0)-(100.0, 100.0)\n\
-             obstacle 3: vertex 2 (110.0, 110.0) is outside the world (0.0, 0.0)-(100.0, 100.0)",
+            "",
+        );
+        check_field(
+            "obstacles",
+            "[(id: 3, vertices: [(101.0, 90.0), (110.0, 90.0), (110.0, 110.0)])]",
+            "obstacle 3: lies wholly outside the world (0.0, 0.0)-(100.0, 100.0)",
         );
         check_field(
             "obstacles",
@@ -1525,7 +1527,11 @@ mod tests {
         );
         check_events(
             "[(time: 1.0, event: PopUpObstacle((id: 2, vertices: [(90.0, 40.0), (120.0, 40.0), (90.0, 50.0)])))]",
-            "event 0 at t=1: obstacle 2: vertex 1 (120.0, 40.0) is outside the world (0.0, 0.0)-(100.0, 100.0)",
+            "",
+        );
+        check_events(
+            "[(time: 1.0, event: PopUpObstacle((id: 2, vertices: [(-30.0, 40.0), (-20.0, 40.0), (-20.0, 50.0)])))]",
+            "event 0 at t=1: obstacle 2: lies wholly outside the world (0.0, 0.0)-(100.0, 100.0)",
         );
         // A popped-up obstacle blocks later pop-ups.
         check_events(

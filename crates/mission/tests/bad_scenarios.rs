@@ -98,7 +98,7 @@ tests/data/bad-entities.ron:8:5: vehicle 1: duplicate id: the vehicle at index 0
 tests/data/bad-entities.ron:8:5: vehicle 1: speed must be finite and >= 0.001, not 0.0
 tests/data/bad-entities.ron:11:5: target 1: position (25.0, 25.0) is inside obstacle 1
 tests/data/bad-entities.ron:13:5: target 3: value must be finite, >= 0 and <= 1e12, not -10.0
-tests/data/bad-entities.ron:17:5: obstacle 2: vertex 1 (105.0, 50.0) is outside the world (0.0, 0.0)-(100.0, 100.0)
+tests/data/bad-entities.ron:17:5: obstacle 2: lies wholly outside the world (0.0, 0.0)-(100.0, 100.0)
 tests/data/bad-entities.ron:18:5: obstacle 3: a polygon needs at least 3 vertices, this one has 2
 tests/data/bad-entities.ron:19:5: obstacle 2: duplicate id: the obstacle at index 1 has id 2 too
 ",

@@ -225,6 +225,59 @@ fn an_unreachable_target_is_reported_unassigned_and_the_rest_is_flown() {
     );
 }
 
+/// A wall across the world between a vehicle and a target, from `bottom` to `top`.
+fn across_the_world(bottom: f64, top: f64, popped_up: bool) -> Scenario {
+    let wall = format!(
+        "(id: 1, vertices: [(45.0, {bottom}), (55.0, {bottom}), (55.0, {top}), (45.0, {top})])"
+    );
+    let (obstacles, events) = if popped_up {
+        (
+            String::new(),
+            format!("(time: 5.0, event: PopUpObstacle({wall}))"),
+        )
+    } else {
+        (wall, String::new())
+    };
+    parse(&format!(
+        r#"(
+        name: "across",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 50.0), speed: 1.0)],
+        targets: [(id: 1, position: (90.0, 50.0), value: 100.0)],
+        obstacles: [{obstacles}],
+        events: [{events}],
+    )"#
+    ))
+}
+
+#[test]
+fn a_wall_reaching_past_the_border_closes_the_world_and_one_on_it_leaves_a_seam() {
+    for popped_up in [false, true] {
+        for mode in [CostMapMode::Incremental, CostMapMode::Scratch] {
+            // Past the border: no way round (it went round outside the world, or along it).
+            let report = with_mode(&across_the_world(-5.0, 105.0, popped_up), mode);
+            assert!(report.visited.is_empty(), "{popped_up} {mode:?}");
+            assert_eq!(report.unassigned.len(), 1);
+            assert_eq!(
+                report.unassigned[0].reason.to_string(),
+                "no allowed vehicle can reach it"
+            );
+            // On the border: the border is a seam, as between two touching obstacles.
+            let report = with_mode(&across_the_world(0.0, 100.0, popped_up), mode);
+            assert_eq!(report.visited.len(), 1, "{popped_up} {mode:?}");
+            let route = &report.replans.last().unwrap().routes[0];
+            assert!(
+                route
+                    .waypoints
+                    .iter()
+                    .all(|p| (0.0..=100.0).contains(&p.0) && (0.0..=100.0).contains(&p.1)),
+                "{:?}",
+                route.waypoints
+            );
+        }
+    }
+}
+
 #[test]
 fn an_obstacle_that_pops_up_over_a_vehicle_takes_it() {
     let scenario = parse(

@@ -1,17 +1,18 @@
 //! A small reader of `scenarios/*.ron` for the benchmarks: the vehicles, every target
 //! (those known at the start and those that pop up later), the obstacles and the no-fly SAM
-//! sites. rhta may not depend on `uavplan-mission` (SPEC "Layers", dev-dependencies too), so
+//! sites, in the world's bounds. rhta may not depend on `uavplan-mission` (SPEC "Layers", dev-dependencies too), so
 //! this reads just what the task assignment needs and builds the cost map through costmap;
 //! SAM discs become the same 16-sided circumscribed polygons `uavplan-mission` uses.
 
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 use uavplan_costmap::{CostMap, Scene, VisibilityGraph};
-use uavplan_geom::{Point, Polygon};
+use uavplan_geom::{Aabb, Point, Polygon};
 use uavplan_rhta::{AfterTarget, DEFAULT_KIND, Problem, TargetSpec, TimeWindow, VehicleSpec};
 
 #[derive(Deserialize)]
 struct File {
+    world: FileWorld,
     vehicles: Vec<FileVehicle>,
     targets: Vec<FileTarget>,
     #[serde(default)]
@@ -20,6 +21,12 @@ struct File {
     sam_sites: Vec<FileSam>,
     #[serde(default)]
     events: Vec<FileTimed>,
+}
+
+#[derive(Deserialize)]
+struct FileWorld {
+    min: (f64, f64),
+    max: (f64, f64),
 }
 
 #[derive(Deserialize)]
@@ -149,6 +156,10 @@ pub(crate) fn load(path: &str) -> Problem {
             .collect(),
         targets: targets.iter().map(|t| (t.id, point(t.position))).collect(),
         obstacles,
+        bounds: Some(Aabb {
+            min: point(file.world.min),
+            max: point(file.world.max),
+        }),
     };
     let costs = CostMap::compute(&VisibilityGraph::build(&scene).unwrap());
     let vehicles = file

@@ -46,6 +46,7 @@
 //!         (3, Point::new(5.0, 12.0)),
 //!     ],
 //!     obstacles: vec![(1, wall)],
+//!     bounds: None,
 //! };
 //! let costs = CostMap::compute(&VisibilityGraph::build(&scene)?);
 //! let mut strike = TargetSpec::new(3, 100.0);

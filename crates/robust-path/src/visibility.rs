@@ -88,6 +88,7 @@ mod tests {
             vehicles: vec![(1, Point::new(0.0, 0.0))],
             targets: vec![(7, Point::new(10.0, 0.0))],
             obstacles: vec![(1, wall)],
+            bounds: None,
         };
         let visibility = VisibilityGraph::build(&scene).unwrap();
         // Travel below the wall (y < 0) is uncertain.
