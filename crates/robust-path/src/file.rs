@@ -464,6 +464,18 @@ mod tests {
         );
     }
 
+    /// Numbers read back exactly from JSON too (serde_json's default parser rounds about one
+    /// number in five by an ulp: this upper came back as ...895).
+    #[test]
+    fn json_reads_back_the_numbers_it_wrote() {
+        let upper = 0.21188820511242898;
+        let graph = UncertainGraph::from_intervals(2, false, &[(0, 1, 0.1, upper)]).unwrap();
+        let problem = RobustProblem::new(graph, 0, 1).unwrap();
+        let back = RobustProblem::from_json_str(&problem.to_json_string().unwrap()).unwrap();
+        assert_eq!(back.graph().arc(0).upper().to_bits(), upper.to_bits());
+        assert_eq!(back, problem);
+    }
+
     #[test]
     fn a_byte_order_mark_is_skipped_and_columns_count_after_it() {
         let json = r#"{"node_count":2,"arcs":[{"from":0,"to":1,"lower":1,"upper":1}],"origin":0,"goal":1}"#;
