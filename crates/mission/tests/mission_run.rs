@@ -279,6 +279,27 @@ fn a_wall_reaching_past_the_border_closes_the_world_and_one_on_it_leaves_a_seam(
 }
 
 #[test]
+fn the_way_round_a_no_fly_disc_across_the_border_stays_in_the_world() {
+    // Over the top of the disc, outside the world, is 89.53 m; under it, 91.55 m.
+    let report = run(&parse(
+        r#"(
+        name: "disc at the border",
+        world: (min: (0.0, 0.0), max: (100.0, 100.0)),
+        vehicles: [(id: 1, position: (10.0, 100.0), speed: 1.0)],
+        targets: [(id: 1, position: (90.0, 100.0), value: 100.0)],
+        sam_sites: [(id: 5, position: (50.0, 99.0), radius: 20.0, risk: NoFly)],
+    )"#,
+    ));
+    let route = &report.replans[0].routes[0];
+    assert!(
+        route.waypoints.iter().all(|p| p.1 <= 100.0),
+        "{:?}",
+        route.waypoints
+    );
+    assert!((report.visited[0].time - 91.549).abs() < 1e-3);
+}
+
+#[test]
 fn an_obstacle_that_pops_up_over_a_vehicle_takes_it() {
     let scenario = parse(
         r#"(
