@@ -367,6 +367,12 @@ pub fn scenario_svg(
         r##"<g transform="translate(0,{header})"><rect x="0" y="0" width="{width:.1}" height="{:.1}" fill="none" stroke="#000000"/>"##,
         height - header
     );
+    // Areas may reach past the world's border: drawn within it, as the rover sees them.
+    let _ = write!(
+        svg,
+        r##"<clipPath id="floor-clip"><rect x="0" y="0" width="{width:.1}" height="{:.1}"/></clipPath><g clip-path="url(#floor-clip)">"##,
+        height - header
+    );
     // What the planner sees: the uncertainty regions and the risk SAM sites (each a region of
     // its sigma), the obstacles and the no-fly SAM sites (each an obstacle).
     let regions = scenario.uncertain_areas();
@@ -409,6 +415,7 @@ pub fn scenario_svg(
             }
         }
     }
+    svg.push_str("</g>");
     // Each region's sigma where no obstacle hides it, over the obstacles.
     let keep_out: Vec<&[Position]> = obstacles.iter().map(Vec::as_slice).collect();
     for (vertices, sigma) in &regions {

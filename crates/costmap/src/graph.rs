@@ -245,12 +245,14 @@ impl VisibilityGraph {
         self.edges().into_iter().map(|(a, b, _)| (a, b)).collect()
     }
 
-    /// Whether two graphs have the same nodes at the same positions and the same edges with
-    /// the same lengths, whatever their slots.
+    /// Whether two graphs have the same nodes at the same positions, the same edges with the
+    /// same lengths, whatever their slots, and the same bounds.
     pub fn same_as(&self, other: &VisibilityGraph) -> bool {
         let positions =
             |g: &VisibilityGraph| -> Vec<_> { g.nodes().into_iter().map(|n| (n.0, n.2)).collect() };
-        positions(self) == positions(other) && self.edges() == other.edges()
+        positions(self) == positions(other)
+            && self.edges() == other.edges()
+            && self.bounds == other.bounds
     }
 
     /// The obstacles with their ids, by id.

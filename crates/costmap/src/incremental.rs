@@ -72,8 +72,8 @@ impl VisibilityGraph {
     /// covers the lot.
     ///
     /// On error (a key that is no live vehicle or target, a vehicle moved that is unknown or
-    /// removed too, one listed twice, a position inside an obstacle or not finite) the graph
-    /// is unchanged.
+    /// removed too, one listed twice, a position inside an obstacle, outside the bounds or not
+    /// finite) the graph is unchanged.
     ///
     /// ```
     /// use uavplan_costmap::{CostMap, NodeKey, Scene, VisibilityGraph};

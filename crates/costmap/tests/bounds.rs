@@ -96,6 +96,8 @@ fn popping_up_and_removing_a_wall_past_the_border_equals_a_rebuild() {
     assert_eq!(costs.cost(NodeKey::Vehicle(1), NodeKey::Target(1)), None);
     let delta = graph.apply(&WorldChange::RemoveObstacle(2)).unwrap();
     costs.refresh(&graph, &delta);
+    scene.obstacles.pop();
+    assert!(graph.same_as(&VisibilityGraph::build(&scene).unwrap()));
     assert_eq!(
         costs.cost(NodeKey::Vehicle(1), NodeKey::Target(1)),
         Some(80.0)

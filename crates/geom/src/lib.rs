@@ -5,8 +5,8 @@
 //! `orient2d` (the [`robust`] crate), so no tolerance is needed to decide whether a segment
 //! touches a corner, runs along an edge or crosses an interior. Exact, that is, for
 //! coordinates whose products of differences neither overflow nor underflow a double: beyond
-//! about 1e150 or below about 1e-150 in magnitude `orient2d` overflows or loses its last bits
-//! and answers `Collinear`. The cost map and the mission hold coordinates to
+//! about 1e150 or below about 1e-150 in magnitude `orient2d` overflows or underflows, and the
+//! answer may be `Collinear` or a wrong sign. The cost map and the mission hold coordinates to
 //! [`MAX_COORDINATE`] (1e9), far inside that range. Four tolerances remain, none
 //! in a predicate. Two only decide which tests reach the exact predicate, conservatively:
 //! broad-phase boxes (see [`aabb::BROAD_PHASE_MARGIN`]) may keep an obstacle they could have

@@ -300,7 +300,16 @@ pub fn trajectory_svg_with(
             frame.points(vertices)
         );
     }
-    svg.push_str("</g>\n");
+    // The border again, over the areas that cover its inner half.
+    let _ = writeln!(
+        svg,
+        "</g>\n<rect class=\"world-border\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" \
+         stroke=\"#444\" stroke-width=\"1\"/>",
+        num(x0),
+        num(y1),
+        num(x1 - x0),
+        num(y0 - y1)
+    );
     let marks = mark_boxes(report, &visits, &world, &frame, time);
     label_sigmas(&mut svg, scenario, &world, &frame, &marks);
 

@@ -8,8 +8,8 @@ use std::fmt;
 use uavplan_geom::{Polygon, ShortNumber};
 
 /// How far from the origin a coordinate may be, in metres ([`uavplan_geom::MAX_COORDINATE`],
-/// which says why). The world's corners are held to this bound, and everything else must lie
-/// in the world.
+/// which says why). The world's corners and the polygons' vertices are held to this bound, and
+/// every position must lie in the world.
 pub const MAX_COORDINATE: f64 = uavplan_geom::MAX_COORDINATE;
 
 pub(crate) use uavplan_geom::is_within_coordinate_range;
@@ -732,8 +732,20 @@ impl Checker {
                 return None;
             }
         };
+        for (k, &vertex) in vertices.iter().enumerate() {
+            if !is_within_coordinate_range(vertex.0, vertex.1) {
+                self.report(
+                    entity,
+                    format!(
+                        "{prefix}vertex {k} {} is too far out: coordinates must be within +-1e9 \
+                         (a million kilometres)",
+                        Coordinates(vertex)
+                    ),
+                );
+            }
+        }
         // It may reach past the border (an obstacle then closes the border there), but not
-        // lie wholly outside: that is a mistake, not a part of the world.
+        // lie wholly outside (its box does not meet the world): a mistake, not a part of it.
         if let Some(world) = world.filter(|w| !w.bounds().intersects(polygon.aabb())) {
             self.report(
                 entity,
@@ -1177,6 +1189,14 @@ mod tests {
                 &format!("sam_sites: {sites},\n uncertainty_regions: {regions},\n events: [],"),
             )
         };
+        // A region may reach past the border, not beyond +-1e9.
+        check(
+            &with(
+                "[]",
+                "[(id: 4, vertices: [(90.0, 90.0), (1e300, 90.0), (90.0, 95.0)], sigma: 0.1)]",
+            ),
+            "uncertainty region 4: vertex 1 (1e300, 90.0) is too far out: coordinates must be within +-1e9 (a million kilometres)",
+        );
         check(
             &with(
                 "[(id: 7, position: (50.0, 50.0), radius: 5.0), (id: 8, position: (80.0, 50.0), radius: 5.0, risk: Risk(sigma: 0.5))]",
@@ -1340,6 +1360,12 @@ mod tests {
             "[(id: 3, vertices: [(101.0, 90.0), (110.0, 90.0), (110.0, 110.0)])]",
             "obstacle 3: lies wholly outside the world (0.0, 0.0)-(100.0, 100.0)",
         );
+        check_field(
+            "obstacles",
+            "[(id: 3, vertices: [(90.0, 90.0), (2e9, 90.0), (90.0, 95.0)])]",
+            "obstacle 3: vertex 1 (2000000000.0, 90.0) is too far out: coordinates must be within +-1e9 (a million kilometres)",
+        );
+
         check_field(
             "obstacles",
             "[(id: 3, vertices: [(40.0, 40.0), (45.0, 40.0), (45.0, 45.0)]), (id: 3, vertices: [(60.0, 40.0), (65.0, 40.0), (65.0, 45.0)])]",
@@ -1532,6 +1558,10 @@ mod tests {
         check_events(
             "[(time: 1.0, event: PopUpObstacle((id: 2, vertices: [(-30.0, 40.0), (-20.0, 40.0), (-20.0, 50.0)])))]",
             "event 0 at t=1: obstacle 2: lies wholly outside the world (0.0, 0.0)-(100.0, 100.0)",
+        );
+        check_events(
+            "[(time: 1.0, event: PopUpObstacle((id: 2, vertices: [(-3e9, 40.0), (20.0, 40.0), (20.0, 50.0)])))]",
+            "event 0 at t=1: obstacle 2: vertex 0 (-3000000000.0, 40.0) is too far out: coordinates must be within +-1e9 (a million kilometres)",
         );
         // A popped-up obstacle blocks later pop-ups.
         check_events(
