@@ -416,8 +416,13 @@ pub fn scenario_svg(
         }
     }
     svg.push_str("</g>");
-    // Each region's sigma where no obstacle hides it, over the obstacles.
-    let keep_out: Vec<&[Position]> = obstacles.iter().map(Vec::as_slice).collect();
+    // Each region's sigma where no obstacle hides it, in the world, over the obstacles.
+    let outside = scenario.world.surround();
+    let keep_out: Vec<&[Position]> = obstacles
+        .iter()
+        .chain(&outside)
+        .map(Vec::as_slice)
+        .collect();
     for (vertices, sigma) in &regions {
         let label = format!("&#963;={sigma}");
         let half_width = label_half_width(&label, 12.0) / frame.scale;

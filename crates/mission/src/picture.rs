@@ -924,10 +924,12 @@ fn label_sigmas(
         .filter(|site| site.risk == SamRisk::NoFly && !world.removed_obstacles.contains(&site.id))
         .map(|site| site.vertices())
         .collect();
+    let outside = scenario.world.surround();
     let keep_out: Vec<&[Position]> = world
         .obstacles
         .values()
         .chain(&no_fly)
+        .chain(&outside)
         .map(Vec::as_slice)
         .chain(marks.iter().map(|mark| &mark[..]))
         .collect();
@@ -3010,6 +3012,29 @@ mod tests {
         assert_eq!(label_spot(&square, &[&cover[..]], 0.5), Position(1.0, 1.0));
         let line = [Position(0.0, 0.0), Position(2.0, 0.0), Position(4.0, 0.0)];
         assert_eq!(label_spot(&line, &[], 0.5), Position(2.0, 0.0));
+    }
+
+    #[test]
+    fn a_label_stays_in_the_world_where_its_region_reaches_past_the_border() {
+        let world = crate::World {
+            min: Position(0.0, 0.0),
+            max: Position(100.0, 100.0),
+        };
+        // Mostly outside: the vertex mean is at x = 115.
+        let region = [
+            Position(90.0, 40.0),
+            Position(140.0, 40.0),
+            Position(140.0, 60.0),
+            Position(90.0, 60.0),
+        ];
+        let outside = world.surround();
+        let keep_out: Vec<&[Position]> = outside.iter().map(Vec::as_slice).collect();
+        let Position(x, y) = label_spot(&region, &keep_out, 2.0);
+        assert!(
+            (90.0..=98.0).contains(&x) && (40.0..=60.0).contains(&y),
+            "({x}, {y})"
+        );
+        assert!(label_spot(&region, &[], 2.0).0 > 100.0);
     }
 }
 

@@ -53,6 +53,28 @@ impl World {
         self.min.0 <= p.0 && p.0 <= self.max.0 && self.min.1 <= p.1 && p.1 <= self.max.1
     }
 
+    /// Four rectangles round the world, their inner sides on its border and as wide as its
+    /// larger side: the outside as keep-out areas (for [`crate::label_spot`], so that a label
+    /// stays in the world where its region reaches past the border).
+    pub fn surround(&self) -> [Vec<Position>; 4] {
+        let (Position(x0, y0), Position(x1, y1)) = (self.min, self.max);
+        let f = (x1 - x0).max(y1 - y0);
+        let rectangle = |a: f64, b: f64, c: f64, d: f64| {
+            vec![
+                Position(a, b),
+                Position(c, b),
+                Position(c, d),
+                Position(a, d),
+            ]
+        };
+        [
+            rectangle(x0 - f, y0 - f, x1 + f, y0),
+            rectangle(x0 - f, y1, x1 + f, y1 + f),
+            rectangle(x0 - f, y0, x0, y1),
+            rectangle(x1, y0, x1 + f, y1),
+        ]
+    }
+
     /// The rectangle as the cost map's bounds: paths stay in it.
     pub fn bounds(&self) -> Aabb {
         Aabb {
