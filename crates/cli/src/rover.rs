@@ -362,16 +362,18 @@ pub fn scenario_svg(
             }
         );
     }
+    let floor_box = format!(
+        r#"x="0" y="0" width="{width:.1}" height="{:.1}""#,
+        height - header
+    );
     let _ = write!(
         svg,
-        r##"<g transform="translate(0,{header})"><rect x="0" y="0" width="{width:.1}" height="{:.1}" fill="none" stroke="#000000"/>"##,
-        height - header
+        r##"<g transform="translate(0,{header})"><rect {floor_box} fill="none" stroke="#000000"/>"##
     );
     // Areas may reach past the world's border: drawn within it, as the rover sees them.
     let _ = write!(
         svg,
-        r##"<clipPath id="floor-clip"><rect x="0" y="0" width="{width:.1}" height="{:.1}"/></clipPath><g clip-path="url(#floor-clip)">"##,
-        height - header
+        r##"<clipPath id="floor-clip"><rect {floor_box}/></clipPath><g clip-path="url(#floor-clip)">"##
     );
     // What the planner sees: the uncertainty regions and the risk SAM sites (each a region of
     // its sigma), the obstacles and the no-fly SAM sites (each an obstacle).

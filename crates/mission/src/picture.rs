@@ -269,26 +269,24 @@ pub fn trajectory_svg_with(
     // The world rectangle.
     let (x0, y0) = frame.px(scenario.world.min);
     let (x1, y1) = frame.px(scenario.world.max);
-    let _ = writeln!(
-        svg,
-        "<rect class=\"world\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#fbfbf8\" \
-         stroke=\"#444\" stroke-width=\"1\"/>",
+    let world_box = format!(
+        "x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"",
         num(x0),
         num(y1),
         num(x1 - x0),
         num(y0 - y1)
+    );
+    let _ = writeln!(
+        svg,
+        "<rect class=\"world\" {world_box} fill=\"#fbfbf8\" stroke=\"#444\" stroke-width=\"1\"/>"
     );
 
     // Areas may reach past the border (an obstacle closes it there, a no-fly disc may cross
     // it): they are drawn within the world, as the vehicles see them.
     let _ = writeln!(
         svg,
-        "<clipPath id=\"world-clip\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n\
-         <g class=\"areas\" clip-path=\"url(#world-clip)\">",
-        num(x0),
-        num(y1),
-        num(x1 - x0),
-        num(y0 - y1)
+        "<clipPath id=\"world-clip\"><rect {world_box}/></clipPath>\n\
+         <g class=\"areas\" clip-path=\"url(#world-clip)\">"
     );
     draw_uncertainty(&mut svg, scenario, &frame);
     draw_sam_sites(&mut svg, scenario, &world, &frame);
@@ -303,12 +301,8 @@ pub fn trajectory_svg_with(
     // The border again, over the areas that cover its inner half.
     let _ = writeln!(
         svg,
-        "</g>\n<rect class=\"world-border\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" \
-         stroke=\"#444\" stroke-width=\"1\"/>",
-        num(x0),
-        num(y1),
-        num(x1 - x0),
-        num(y0 - y1)
+        "</g>\n<rect class=\"world-border\" {world_box} fill=\"none\" stroke=\"#444\" \
+         stroke-width=\"1\"/>"
     );
     let marks = mark_boxes(report, &visits, &world, &frame, time);
     label_sigmas(&mut svg, scenario, &world, &frame, &marks);

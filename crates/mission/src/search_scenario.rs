@@ -35,7 +35,7 @@ use crate::load::{
     without_byte_order_mark,
 };
 use crate::locate::TextPosition;
-use crate::validate::{MAX_COORDINATE, is_within_coordinate_range};
+use crate::validate::{MAX_COORDINATE, is_within_coordinate_range, too_far_out};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::io;
@@ -214,12 +214,11 @@ impl SearchScenario {
             // Non-finite centres and radii are search-track's to report.
             let center = disc.center;
             if center.is_finite() && !is_within_coordinate_range(center.0, center.1) {
-                report(format!(
-                    "center ({}, {}) is too far out: coordinates must be within +-1e9 \
-                     (a million kilometres)",
+                report(too_far_out(format_args!(
+                    "center ({}, {})",
                     ShortNumber(center.0),
                     ShortNumber(center.1)
-                ));
+                )));
             }
             if disc.radius.is_finite() && disc.radius > MAX_COORDINATE {
                 report(format!(

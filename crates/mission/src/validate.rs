@@ -12,6 +12,11 @@ use uavplan_geom::{Polygon, ShortNumber};
 /// every position must lie in the world.
 pub const MAX_COORDINATE: f64 = uavplan_geom::MAX_COORDINATE;
 
+/// The problem of `what` (a named point) beyond [`MAX_COORDINATE`].
+pub(crate) fn too_far_out(what: impl fmt::Display) -> String {
+    format!("{what} is too far out: coordinates must be within +-1e9 (a million kilometres)")
+}
+
 pub(crate) use uavplan_geom::is_within_coordinate_range;
 
 /// The latest time a scenario may state, in seconds: an event's time, a vehicle's
@@ -397,11 +402,7 @@ impl Checker {
                 // Still usable: what lies outside it is worth reporting too.
                 self.report(
                     EntityRef::World,
-                    format!(
-                        "{name} {} is too far out: coordinates must be within +-1e9 \
-                         (a million kilometres)",
-                        Coordinates(corner)
-                    ),
+                    too_far_out(format_args!("{name} {}", Coordinates(corner))),
                 );
             }
         }
@@ -736,11 +737,7 @@ impl Checker {
             if !is_within_coordinate_range(vertex.0, vertex.1) {
                 self.report(
                     entity,
-                    format!(
-                        "{prefix}vertex {k} {} is too far out: coordinates must be within +-1e9 \
-                         (a million kilometres)",
-                        Coordinates(vertex)
-                    ),
+                    too_far_out(format_args!("{prefix}vertex {k} {}", Coordinates(vertex))),
                 );
             }
         }
