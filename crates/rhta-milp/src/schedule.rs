@@ -93,17 +93,21 @@ fn order_cycle_through_commitments(
     if committed.is_empty() {
         return None;
     }
-    let n = nodes.len() + committed.len();
+    let unsorted = on_or_behind_a_cycle(nodes.len() + committed.len(), &edges);
+    (!unsorted.is_empty()).then(|| unsorted.into_iter().filter(|&u| u < nodes.len()).collect())
+}
+
+/// The nodes of the directed graph on `0..n` with `edges` that no topological order reaches
+/// (those on a cycle or behind one), ascending: empty when the graph has no cycle (Kahn).
+pub(crate) fn on_or_behind_a_cycle(n: usize, edges: &[(usize, usize)]) -> Vec<usize> {
     let mut outgoing: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut indegree = vec![0usize; n];
-    for &(from, to) in &edges {
+    for &(from, to) in edges {
         outgoing[from].push(to);
         indegree[to] += 1;
     }
     let mut queue: VecDeque<usize> = (0..n).filter(|&u| indegree[u] == 0).collect();
-    let mut done = 0;
     while let Some(u) = queue.pop_front() {
-        done += 1;
         for &x in &outgoing[u] {
             indegree[x] -= 1;
             if indegree[x] == 0 {
@@ -111,7 +115,7 @@ fn order_cycle_through_commitments(
             }
         }
     }
-    (done < n).then(|| (0..nodes.len()).filter(|&u| indegree[u] > 0).collect())
+    (0..n).filter(|&u| indegree[u] > 0).collect()
 }
 
 /// The earliest schedule of `chosen` (at most one petal per vehicle, each target at most

@@ -4,6 +4,7 @@
 
 use std::collections::HashMap;
 
+use crate::schedule::on_or_behind_a_cycle;
 use crate::{Assignment, Problem, TIME_TOLERANCE};
 
 /// Everything wrong with `assignment` as a plan of `problem`; empty when the schedule is
@@ -148,49 +149,34 @@ fn order_cycle(
     assignment: &Assignment,
     place: &HashMap<usize, (usize, usize)>,
 ) -> Option<Vec<usize>> {
-    let mut indegree: HashMap<usize, usize> = place.keys().map(|&j| (j, 0)).collect();
-    let mut outgoing: HashMap<usize, Vec<usize>> = HashMap::new();
-    let mut edge = |from: usize, to: usize| {
-        outgoing.entry(from).or_default().push(to);
-        *indegree.get_mut(&to).expect("visited") += 1;
-    };
+    // The visited targets by index, numbered densely in ascending order.
+    let mut visited: Vec<usize> = place.keys().copied().collect();
+    visited.sort_unstable();
+    let dense: HashMap<usize, usize> = visited.iter().enumerate().map(|(u, &j)| (j, u)).collect();
+    let mut edges: Vec<(usize, usize)> = Vec::new();
     for plan in &assignment.vehicles {
         let order: Vec<usize> = plan
             .targets
             .iter()
             .filter_map(|&id| problem.target_index(id))
             .collect();
-        for pair in order.windows(2) {
-            edge(pair[0], pair[1]);
-        }
+        edges.extend(
+            order
+                .windows(2)
+                .map(|pair| (dense[&pair[0]], dense[&pair[1]])),
+        );
     }
-    for &j in place.keys() {
+    for (u, &j) in visited.iter().enumerate() {
         for &(k, _) in &problem.predecessors[j] {
-            if place.contains_key(&k) {
-                edge(k, j);
+            if let Some(&w) = dense.get(&k) {
+                edges.push((w, u));
             }
         }
     }
-    let mut ready: Vec<usize> = indegree
-        .iter()
-        .filter(|&(_, &d)| d == 0)
-        .map(|(&j, _)| j)
-        .collect();
-    while let Some(j) = ready.pop() {
-        for &x in outgoing.get(&j).into_iter().flatten() {
-            let d = indegree.get_mut(&x).expect("visited");
-            *d -= 1;
-            if *d == 0 {
-                ready.push(x);
-            }
-        }
-    }
-    let mut left: Vec<usize> = indegree
+    let left: Vec<usize> = on_or_behind_a_cycle(visited.len(), &edges)
         .into_iter()
-        .filter(|&(_, d)| d > 0)
-        .map(|(j, _)| j)
+        .map(|u| visited[u])
         .collect();
-    left.sort_unstable();
     (!left.is_empty()).then_some(left)
 }
 
